@@ -1,0 +1,40 @@
+//! glint's legacy GLSL front end: preprocesses GLSL 110-460 and GLSL ES 100/300 as users wrote
+//! it and lowers each program to Vulkan-style GLSL 450 that naga accepts, with a source map
+//! from every byte of the output back to the user's file. It knows nothing of naga.
+//!
+//! ```
+//! use glint_compat::{lower_program, Files, Input, Options, Stage};
+//!
+//! let mut files = Files::new();
+//! let vert = files.add(
+//!     "shader.vert",
+//!     "#version 150\nin vec4 vPosition;\nuniform mat4 ModelView;\nvoid main() { gl_Position = ModelView * vPosition; }\n",
+//! );
+//! let frag = files.add("shader.frag", "#version 150\nvoid main() { gl_FragColor = vec4(1.0); }\n");
+//! let inputs = [
+//!     Input { file: vert, stage: Stage::Vertex },
+//!     Input { file: frag, stage: Stage::Fragment },
+//! ];
+//! let (program, warnings) = lower_program(&files, &inputs, &Options::default()).unwrap();
+//! assert!(warnings.is_empty());
+//! assert!(program.stages[0].source.contains("layout(std140, set = 0, binding = 0) uniform Uniforms {"));
+//! assert!(program.stages[1].source.contains("layout(location = 0) out vec4 fragColor;"));
+//! ```
+
+pub mod diag;
+pub mod lex;
+pub mod lower;
+pub mod parse;
+pub mod pp;
+pub mod srcmap;
+pub mod types;
+pub mod version;
+
+pub use diag::{Diagnostic, Diagnostics, FileId, Files, Label, Severity, SourceFile, Span};
+pub use lower::{
+    lower_program, Block, ClipSpace, Input, Interface, LoweredStage, Options, Program, Sampler,
+    Uniform,
+};
+pub use srcmap::SourceMap;
+pub use types::{Scalar, Ty};
+pub use version::{Profile, Stage, Version};

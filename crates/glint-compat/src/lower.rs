@@ -1,0 +1,1692 @@
+//! Stage 4: lowers a linked program (one file per stage) to Vulkan-style GLSL 450 that naga
+//! accepts, with a source map per stage.
+//!
+//! What changes, and why:
+//! - loose uniforms of both stages become one std140 block at set 0, binding 0 (vertex stage's
+//!   members first, then those only the fragment stage declares), so the layout is the one
+//!   glslang's relaxed Vulkan mode gives `gl_DefaultUniformBlock`;
+//! - types naga cannot hold in such a block (bool, matCx2, arrays of scalars and 2-vectors,
+//!   structs holding them) are stored in a layout-identical form and converted at every use;
+//! - combined samplers become a texture and a sampler binding;
+//! - `attribute`, `varying`, `in`/`out` get locations (varyings matched by name);
+//! - `gl_FragColor`/`gl_FragData`, `texture2D` and friends, `gl_VertexID`/`gl_InstanceID` get
+//!   their modern forms; precision qualifiers are dropped;
+//! - in `ClipSpace::Gl`, the vertex shader remaps depth from GL's [-w, w] to [0, w].
+
+use std::collections::{HashMap, HashSet};
+use std::rc::Rc;
+
+use crate::diag::{Diagnostic, FileId, Files, Span};
+use crate::lex::{Kind, Token};
+use crate::parse::{self, ArrayDim, BlockDecl, Item, Storage, TypeSpec, VarDecl};
+use crate::pp::{self, parse_int};
+use crate::srcmap::{SourceMap, Writer};
+use crate::types::{
+    is_builtin_type, load_element, load_expr, load_fn_name, needs_std140_lowering,
+    split_sampler, std140_storage, std140_struct_name, Scalar, Structs, Ty,
+};
+use crate::version::{Stage, Version};
+
+/// Where a vertex shader's clip-space depth ends up.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum ClipSpace {
+    /// `Gl` for input below GLSL 440 and for GLSL ES, else `Native`.
+    #[default]
+    Auto,
+    /// The shader was written for GL's [-w, w] depth: glint appends the remap to [0, w].
+    Gl,
+    /// The shader already writes [0, w] depth.
+    Native,
+}
+
+#[derive(Clone, Debug, Default)]
+pub struct Options {
+    /// `-D NAME[=VALUE]`.
+    pub defines: Vec<(String, String)>,
+    pub clip_space: ClipSpace,
+}
+
+/// One stage of the program to lower.
+#[derive(Clone, Copy, Debug)]
+pub struct Input {
+    pub file: FileId,
+    pub stage: Stage,
+}
+
+/// A member of the default uniform block, as the user declared it.
+#[derive(Clone, Debug)]
+pub struct Uniform {
+    pub name: String,
+    /// The type the user wrote.
+    pub ty: Ty,
+    /// The type glint stores (equal to `ty` unless it needed lowering).
+    pub storage: Ty,
+    /// The initializer's text, the default value.
+    pub default: Option<String>,
+    /// Stages that declare it.
+    pub stages: Vec<Stage>,
+    pub span: Span,
+}
+
+/// A uniform or buffer block the user declared.
+#[derive(Clone, Debug)]
+pub struct Block {
+    pub name: String,
+    pub instance: Option<String>,
+    pub binding: u32,
+    pub buffer: bool,
+    pub stages: Vec<Stage>,
+    pub span: Span,
+}
+
+/// A combined sampler, split in two.
+#[derive(Clone, Debug)]
+pub struct Sampler {
+    pub name: String,
+    /// The GLSL type the user wrote (`sampler2D`).
+    pub ty: String,
+    pub texture_binding: u32,
+    pub sampler_binding: u32,
+    /// The names glint gives the texture and the sampler.
+    pub texture_name: String,
+    pub sampler_name: String,
+    pub comparison: bool,
+    pub stages: Vec<Stage>,
+    pub span: Span,
+}
+
+/// A vertex input, varying or fragment output.
+#[derive(Clone, Debug)]
+pub struct Interface {
+    pub name: String,
+    pub location: u32,
+    pub ty: Ty,
+    pub interpolation: Option<String>,
+    pub span: Span,
+}
+
+#[derive(Clone, Debug)]
+pub struct LoweredStage {
+    pub stage: Stage,
+    pub file: FileId,
+    pub version: Version,
+    /// GLSL 450 for naga.
+    pub source: String,
+    pub map: SourceMap,
+}
+
+/// A lowered program: the GLSL 450 of each stage and what glint decided about its interface.
+#[derive(Clone, Debug)]
+pub struct Program {
+    pub stages: Vec<LoweredStage>,
+    /// The default block's members, in block order.
+    pub uniforms: Vec<Uniform>,
+    /// The default block's binding (set 0), when there are loose uniforms.
+    pub uniform_binding: Option<u32>,
+    /// The GLSL names glint gave the default block and its instance.
+    pub uniform_block_name: String,
+    pub uniform_instance_name: String,
+    pub blocks: Vec<Block>,
+    pub samplers: Vec<Sampler>,
+    pub vertex_inputs: Vec<Interface>,
+    pub varyings: Vec<Interface>,
+    pub fragment_outputs: Vec<Interface>,
+    /// Whether the vertex stage got the GL depth remap.
+    pub clip_remap: bool,
+}
+
+/// Lowers `inputs` (at most one per stage) as one program. Returns the program and its
+/// warnings, or every diagnostic found (errors and warnings).
+pub fn lower_program(
+    files: &Files,
+    inputs: &[Input],
+    options: &Options,
+) -> Result<(Program, Vec<Diagnostic>), Vec<Diagnostic>> {
+    let mut diags = Vec::new();
+    let mut stages: Vec<StageCx> = Vec::new();
+    for input in inputs {
+        let text = &files.get(input.file).text;
+        let pre = pp::preprocess(input.file, text, input.stage, &options.defines, &mut diags);
+        let items = parse::parse(&pre.tokens, &mut diags);
+        stages.push(StageCx {
+            input: *input,
+            version: pre.version,
+            toks: pre.tokens,
+            items,
+            info: StageInfo::default(),
+        });
+    }
+    if diags.iter().any(Diagnostic::is_error) {
+        return Err(diags);
+    }
+    for s in &mut stages {
+        s.collect(&mut diags);
+    }
+    if diags.iter().any(Diagnostic::is_error) {
+        return Err(diags);
+    }
+    let mut cx = ProgramCx::new(&stages, options);
+    cx.link(&stages, &mut diags);
+    if diags.iter().any(Diagnostic::is_error) {
+        return Err(diags);
+    }
+    let mut lowered = Vec::new();
+    for i in 0..stages.len() {
+        lowered.push(cx.emit(files, &stages, i, &mut diags));
+    }
+    if diags.iter().any(Diagnostic::is_error) {
+        return Err(diags);
+    }
+    let program = Program {
+        stages: lowered,
+        uniforms: cx.uniforms,
+        uniform_binding: cx.uniform_binding,
+        uniform_block_name: cx.block_name,
+        uniform_instance_name: cx.instance_name,
+        blocks: cx.blocks.into_iter().map(|b| b.info).collect(),
+        samplers: cx.samplers,
+        vertex_inputs: cx.vertex_inputs,
+        varyings: cx.varyings,
+        fragment_outputs: cx.fragment_outputs,
+        clip_remap: cx.clip_remap,
+    };
+    Ok((program, diags))
+}
+
+struct StageCx {
+    input: Input,
+    version: Version,
+    toks: Vec<Token>,
+    items: Vec<Item>,
+    info: StageInfo,
+}
+
+#[derive(Default)]
+struct StageInfo {
+    consts: HashMap<Rc<str>, i64>,
+    /// Struct name -> (members, item index, span of the name).
+    structs: Vec<(Rc<str>, Vec<(Rc<str>, Ty)>, usize, Span)>,
+    uniforms: Vec<UniformDecl>,
+    samplers: Vec<SamplerDecl>,
+    io: Vec<IoDecl>,
+    functions: HashSet<Rc<str>>,
+    frag_color: Option<Span>,
+    frag_data: Vec<(u32, Span)>,
+    writes_position: bool,
+    idents: HashSet<Rc<str>>,
+}
+
+struct UniformDecl {
+    name: Rc<str>,
+    ty: Ty,
+    span: Span,
+    init: Option<String>,
+    item: usize,
+}
+
+struct SamplerDecl {
+    name: Rc<str>,
+    ty: Rc<str>,
+    binding: Option<u32>,
+    span: Span,
+}
+
+#[derive(Clone)]
+struct IoDecl {
+    name: Rc<str>,
+    ty: Ty,
+    output: bool,
+    interpolation: Option<Rc<str>>,
+    location: Option<u32>,
+    span: Span,
+    /// The declaration's item and declarator index.
+    item: usize,
+    decl: usize,
+}
+
+const COMPAT_BUILTINS: &[&str] = &[
+    "gl_Vertex",
+    "gl_Normal",
+    "gl_Color",
+    "gl_SecondaryColor",
+    "gl_MultiTexCoord0",
+    "gl_MultiTexCoord1",
+    "gl_MultiTexCoord2",
+    "gl_MultiTexCoord3",
+    "gl_FogCoord",
+    "gl_ModelViewMatrix",
+    "gl_ProjectionMatrix",
+    "gl_ModelViewProjectionMatrix",
+    "gl_NormalMatrix",
+    "gl_TextureMatrix",
+    "gl_ModelViewMatrixInverse",
+    "gl_FrontColor",
+    "gl_BackColor",
+    "gl_TexCoord",
+    "gl_LightSource",
+    "gl_FrontMaterial",
+    "gl_LightModel",
+    "gl_FogFragCoord",
+    "gl_ClipVertex",
+    "ftransform",
+];
+
+/// The modern name of a legacy texture function, and whether its result was a vec4 that the
+/// modern call returns as a float (the shadow functions).
+fn texture_function(name: &str) -> Option<(&'static str, bool)> {
+    Some(match name {
+        "texture1D" | "texture2D" | "texture3D" | "textureCube" => ("texture", false),
+        "texture1DProj" | "texture2DProj" | "texture3DProj" => ("textureProj", false),
+        "texture1DLod" | "texture2DLod" | "texture3DLod" | "textureCubeLod" | "texture2DLodEXT"
+        | "textureCubeLodEXT" => ("textureLod", false),
+        "texture1DProjLod" | "texture2DProjLod" | "texture3DProjLod" | "texture2DProjLodEXT" => {
+            ("textureProjLod", false)
+        }
+        "texture2DGradEXT" | "textureCubeGradEXT" => ("textureGrad", false),
+        "texture2DProjGradEXT" => ("textureProjGrad", false),
+        "shadow1D" | "shadow2D" => ("texture", true),
+        "shadow1DProj" | "shadow2DProj" => ("textureProj", true),
+        "shadow1DLod" | "shadow2DLod" => ("textureLod", true),
+        "shadow2DProjLod" => ("textureProjLod", true),
+        _ => return None,
+    })
+}
+
+fn tok_span(toks: &[Token], r: &std::ops::Range<usize>) -> Span {
+    let first = toks[r.start].span;
+    let last = toks[r.end.max(r.start + 1) - 1].span;
+    first.to(last)
+}
+
+impl StageCx {
+    fn err(&self, d: Diagnostic, diags: &mut Vec<Diagnostic>) {
+        diags.push(d);
+    }
+
+    fn const_eval(&self, range: &std::ops::Range<usize>) -> Option<i64> {
+        let toks = &self.toks[range.clone()];
+        let mut e = ConstEval {
+            toks,
+            pos: 0,
+            consts: &self.info.consts,
+        };
+        let v = e.expr(0)?;
+        (e.pos == toks.len()).then_some(v)
+    }
+
+    fn array_len(&self, dim: &ArrayDim) -> Result<u32, Diagnostic> {
+        let span = tok_span(&self.toks, &dim.range);
+        if dim.size.is_empty() {
+            return Err(Diagnostic::error("E0301", "array size is missing")
+                .at(span, "this array needs a size"));
+        }
+        match self.const_eval(&dim.size) {
+            Some(n) if n > 0 && n <= 1 << 20 => Ok(n as u32),
+            Some(n) => Err(Diagnostic::error("E0302", format!("array size must be positive and at most 1048576, found {n}"))
+                .at(span, "here")),
+            None => Err(Diagnostic::error("E0303", "array size must be a constant integer expression")
+                .at(span, "not a constant")),
+        }
+    }
+
+    fn resolve(&self, ty: &TypeSpec, dims: &[ArrayDim]) -> Result<Ty, Diagnostic> {
+        let names: HashSet<&str> = self.info.structs.iter().map(|s| &*s.0).collect();
+        let mut t = Ty::from_name(&ty.name, |n| names.contains(n)).ok_or_else(|| {
+            Diagnostic::error("E0304", format!("unknown type '{}'", ty.name))
+                .at(self.toks[ty.name_tok].span, "not a type")
+        })?;
+        if matches!(t, Ty::Scalar(Scalar::Double) | Ty::Vector(Scalar::Double, _))
+            || (ty.name.starts_with("dmat"))
+        {
+            return Err(Diagnostic::error("E0305", format!("'{}' (double precision) is not supported by glint's targets", ty.name))
+                .at(self.toks[ty.name_tok].span, "WGSL has no f64"));
+        }
+        for d in ty.array.iter().rev().chain(dims.iter().rev()) {
+            t = Ty::Array(Box::new(t), self.array_len(d)?);
+        }
+        Ok(t)
+    }
+
+    /// Gathers what lowering needs to know, and reports what the version forbids.
+    fn collect(&mut self, diags: &mut Vec<Diagnostic>) {
+        let stage = self.input.stage;
+        let v = self.version;
+        for t in &self.toks {
+            if t.is_ident() {
+                self.info.idents.insert(t.text.clone());
+            }
+        }
+        let items = std::mem::take(&mut self.items);
+        for (idx, item) in items.iter().enumerate() {
+            match item {
+                Item::Struct(s) => self.collect_struct(s, idx, diags),
+                Item::Var(var) => {
+                    if let Some(def) = &var.ty.def {
+                        self.collect_struct(def, idx, diags);
+                    }
+                    self.collect_var(var, idx, diags);
+                }
+                Item::Function(f) => {
+                    self.info.functions.insert(f.name.clone());
+                    if f.name.starts_with("gl_") {
+                        self.err(
+                            Diagnostic::error("E0306", format!("'{}': names beginning with 'gl_' are reserved", f.name))
+                                .at(self.toks[f.name_tok].span, "reserved name"),
+                            diags,
+                        );
+                    }
+                }
+                Item::Block(b) => self.collect_block(b, diags),
+                _ => {}
+            }
+        }
+        self.items = items;
+        // Built-ins used anywhere.
+        let mut precision_float = false;
+        let mut checked_precision = !(v.is_es() && stage == Stage::Fragment);
+        for (i, t) in self.toks.iter().enumerate() {
+            if t.is("precision") && self.toks.get(i + 2).is_some_and(|t| t.is("float")) {
+                precision_float = true;
+            }
+            if !checked_precision
+                && !precision_float
+                && matches!(Ty::from_name(&t.text, |_| false), Some(ty) if ty.scalar() == Some(Scalar::Float) && !ty.is_opaque())
+                && !(i > 0 && parse::is_precision(&self.toks[i - 1].text))
+                && !(i > 0 && self.toks[i - 1].is("precision"))
+            {
+                checked_precision = true;
+                diags.push(
+                    Diagnostic::error("E0307", format!("'{}' has no precision: a GLSL ES fragment shader needs a default precision for float", t.text))
+                        .at(t.span, "no precision qualifier")
+                        .note("add 'precision mediump float;' (or highp) at the top of the shader"),
+                );
+            }
+            if !t.is_ident() || (i > 0 && self.toks[i - 1].is(".")) {
+                continue;
+            }
+            match &*t.text {
+                "gl_Position" => self.info.writes_position = true,
+                "gl_FragColor" | "gl_FragData" if stage == Stage::Fragment => {
+                    if !v.has_legacy_builtins() {
+                        diags.push(
+                            Diagnostic::error("E0308", format!("'{}' is not available in {v}", t.text))
+                                .at(t.span, "removed in GLSL 420 core and GLSL ES 300")
+                                .note("declare an output ('out vec4 fragColor;') and write to it"),
+                        );
+                    } else if t.is("gl_FragColor") {
+                        self.info.frag_color.get_or_insert(t.span);
+                    } else {
+                        match (self.toks.get(i + 1), self.toks.get(i + 2), self.toks.get(i + 3)) {
+                            (Some(o), Some(n), Some(c))
+                                if o.is("[") && n.kind == Kind::Int && c.is("]") =>
+                            {
+                                let k = parse_int(&n.text).unwrap_or(0).clamp(0, 7) as u32;
+                                self.info.frag_data.push((k, t.span));
+                            }
+                            _ => diags.push(
+                                Diagnostic::error("E0309", "gl_FragData must be indexed with a constant integer")
+                                    .at(t.span, "glint maps each element to its own output"),
+                            ),
+                        }
+                    }
+                }
+                name if COMPAT_BUILTINS.contains(&name) => diags.push(
+                    Diagnostic::error("E0310", format!("compatibility-profile built-in '{name}' is not supported"))
+                        .at(t.span, "fixed-function state")
+                        .note("declare a vertex input or a uniform for it and set it from the application"),
+                ),
+                name if !v.has_legacy_builtins()
+                    && texture_function(name).is_some()
+                    && !self.info.functions.contains(name)
+                    && self.toks.get(i + 1).is_some_and(|t| t.is("(")) =>
+                {
+                    diags.push(
+                        Diagnostic::error("E0311", format!("'{name}' is not available in {v}"))
+                            .at(t.span, "removed in GLSL 420 core and GLSL ES 300")
+                            .note(format!("use '{}'", texture_function(name).map_or("texture", |f| f.0))),
+                    );
+                }
+                _ => {}
+            }
+        }
+        if let (Some(c), Some(d)) = (self.info.frag_color, self.info.frag_data.first()) {
+            diags.push(
+                Diagnostic::error("E0312", "a shader may not write both gl_FragColor and gl_FragData")
+                    .at(d.1, "gl_FragData used here")
+                    .also(c, "gl_FragColor used here"),
+            );
+        }
+    }
+
+    fn collect_struct(&mut self, s: &parse::StructDef, idx: usize, diags: &mut Vec<Diagnostic>) {
+        let mut members = Vec::new();
+        for m in &s.members {
+            for d in &m.decls {
+                match self.resolve(&m.ty, &d.array) {
+                    Ok(t) => members.push((d.name.clone(), t)),
+                    Err(e) => diags.push(e),
+                }
+            }
+        }
+        if let Some((name, tok)) = &s.name {
+            self.info
+                .structs
+                .push((name.clone(), members, idx, self.toks[*tok].span));
+        }
+    }
+
+    fn collect_block(&mut self, b: &BlockDecl, diags: &mut Vec<Diagnostic>) {
+        let storage = b.quals.storage();
+        if matches!(storage, Some(Storage::In | Storage::Out)) && &*b.name != "gl_PerVertex" {
+            diags.push(
+                Diagnostic::error("E0313", format!("interface block '{}' for stage inputs or outputs is not supported", b.name))
+                    .at(self.toks[b.name_tok].span, "in/out block")
+                    .note("declare each member as its own 'in'/'out' variable"),
+            );
+        }
+        for m in &b.members {
+            for d in &m.decls {
+                if let Err(e) = self.resolve(&m.ty, &d.array) {
+                    diags.push(e);
+                }
+            }
+        }
+    }
+
+    fn collect_var(&mut self, var: &VarDecl, idx: usize, diags: &mut Vec<Diagnostic>) {
+        let stage = self.input.stage;
+        let v = self.version;
+        for d in &var.decls {
+            if d.name.starts_with("gl_") {
+                diags.push(
+                    Diagnostic::error("E0306", format!("'{}': names beginning with 'gl_' are reserved", d.name))
+                        .at(self.toks[d.name_tok].span, "reserved name"),
+                );
+            }
+        }
+        let Some((storage, stok)) = var.quals.storage else {
+            return;
+        };
+        let stok_span = self.toks[stok].span;
+        match storage {
+            Storage::Const => {
+                let is_int = matches!(&*var.ty.name, "int" | "uint");
+                for d in &var.decls {
+                    if let (true, Some(init)) = (is_int && d.array.is_empty(), &d.init) {
+                        if let Some(value) = self.const_eval(init) {
+                            self.info.consts.insert(d.name.clone(), value);
+                        }
+                    }
+                }
+            }
+            Storage::Uniform => {
+                for d in &var.decls {
+                    let ty = match self.resolve(&var.ty, &d.array) {
+                        Ok(t) => t,
+                        Err(e) => {
+                            diags.push(e);
+                            continue;
+                        }
+                    };
+                    let span = self.toks[d.name_tok].span;
+                    if ty.is_opaque() {
+                        if matches!(ty, Ty::Array(..)) {
+                            diags.push(
+                                Diagnostic::error("E0314", format!("arrays of samplers ('{}') are not supported", d.name))
+                                    .at(span, "sampler array"),
+                            );
+                            continue;
+                        }
+                        if split_sampler(&var.ty.name).is_none() {
+                            diags.push(
+                                Diagnostic::error("E0315", format!("uniform type '{}' is not supported", var.ty.name))
+                                    .at(self.toks[var.ty.name_tok].span, "glint splits combined samplers of 1D, 2D, 3D, cube and array textures"),
+                            );
+                            continue;
+                        }
+                        let binding = var
+                            .quals
+                            .layout_value("binding")
+                            .and_then(|r| self.const_eval(r))
+                            .map(|b| b as u32);
+                        self.info.samplers.push(SamplerDecl {
+                            name: d.name.clone(),
+                            ty: var.ty.name.clone(),
+                            binding,
+                            span,
+                        });
+                        continue;
+                    }
+                    let init = d.init.as_ref().map(|r| {
+                        self.toks[r.clone()]
+                            .iter()
+                            .map(|t| &*t.text)
+                            .collect::<Vec<_>>()
+                            .join(" ")
+                    });
+                    self.info.uniforms.push(UniformDecl {
+                        name: d.name.clone(),
+                        ty,
+                        span,
+                        init,
+                        item: idx,
+                    });
+                }
+            }
+            Storage::Attribute | Storage::Varying | Storage::In | Storage::Out => {
+                let word = &*self.toks[stok].text;
+                let legacy = matches!(storage, Storage::Attribute | Storage::Varying);
+                if legacy && !v.has_attribute_varying() {
+                    diags.push(
+                        Diagnostic::error("E0316", format!("'{word}' is a reserved word in {v}"))
+                            .at(stok_span, "removed in GLSL ES 300")
+                            .note(if storage == Storage::Attribute { "use 'in'" } else { "use 'out' in the vertex shader and 'in' in the fragment shader" }),
+                    );
+                    return;
+                }
+                if !legacy && !v.has_in_out_globals() {
+                    diags.push(
+                        Diagnostic::error("E0317", format!("'{word}' at global scope is not available in {v}"))
+                            .at(stok_span, "needs GLSL 130 or GLSL ES 300")
+                            .note(if stage == Stage::Vertex && storage == Storage::In { "use 'attribute'" } else { "use 'varying'" }),
+                    );
+                    return;
+                }
+                if storage == Storage::Attribute && stage != Stage::Vertex {
+                    diags.push(
+                        Diagnostic::error("E0318", "'attribute' declares vertex inputs and cannot be used in a fragment shader")
+                            .at(stok_span, "not a vertex shader"),
+                    );
+                    return;
+                }
+                let output = match storage {
+                    Storage::Out => true,
+                    Storage::Varying => stage == Stage::Vertex,
+                    _ => false,
+                };
+                let location = var
+                    .quals
+                    .layout_value("location")
+                    .and_then(|r| self.const_eval(r))
+                    .map(|l| l as u32);
+                let interpolation = var.quals.interpolation.as_ref().map(|i| i.0.clone());
+                for (k, d) in var.decls.iter().enumerate() {
+                    let ty = match self.resolve(&var.ty, &d.array) {
+                        Ok(t) => t,
+                        Err(e) => {
+                            diags.push(e);
+                            continue;
+                        }
+                    };
+                    let span = self.toks[d.name_tok].span;
+                    if matches!(ty, Ty::Struct(_) | Ty::Opaque(_)) || matches!(&ty, Ty::Array(e, _) if matches!(**e, Ty::Struct(_))) {
+                        diags.push(
+                            Diagnostic::error("E0319", format!("'{}': stage inputs and outputs of type '{ty}' are not supported", d.name))
+                                .at(span, "struct or opaque interface variable"),
+                        );
+                        continue;
+                    }
+                    if ty.scalar() == Some(Scalar::Bool) {
+                        diags.push(
+                            Diagnostic::error("E0320", format!("'{}': stage inputs and outputs cannot be bool", d.name))
+                                .at(span, "bool interface variable"),
+                        );
+                        continue;
+                    }
+                    let integer = matches!(ty.scalar(), Some(Scalar::Int | Scalar::Uint));
+                    let is_varying_in = stage == Stage::Fragment && !output;
+                    if integer && is_varying_in && interpolation.as_deref() != Some("flat") {
+                        diags.push(
+                            Diagnostic::error("E0321", format!("integer fragment input '{}' must be qualified 'flat'", d.name))
+                                .at(span, "integers are not interpolated"),
+                        );
+                        continue;
+                    }
+                    self.info.io.push(IoDecl {
+                        name: d.name.clone(),
+                        ty,
+                        output,
+                        interpolation: interpolation.clone(),
+                        location: if k == 0 { location } else { location.map(|l| l + k as u32) },
+                        span,
+                        item: idx,
+                        decl: k,
+                    });
+                }
+            }
+            _ => {}
+        }
+    }
+}
+
+struct ConstEval<'a> {
+    toks: &'a [Token],
+    pos: usize,
+    consts: &'a HashMap<Rc<str>, i64>,
+}
+
+impl ConstEval<'_> {
+    fn expr(&mut self, min: u8) -> Option<i64> {
+        let mut lhs = self.atom()?;
+        loop {
+            let Some(op) = self.toks.get(self.pos) else { break };
+            let prec = match &*op.text {
+                "+" | "-" => 1,
+                "*" | "/" | "%" => 2,
+                "<<" | ">>" => 0,
+                _ => break,
+            };
+            if prec < min {
+                break;
+            }
+            let op = op.text.clone();
+            self.pos += 1;
+            let rhs = self.expr(prec + 1)?;
+            lhs = match &*op {
+                "+" => lhs.checked_add(rhs)?,
+                "-" => lhs.checked_sub(rhs)?,
+                "*" => lhs.checked_mul(rhs)?,
+                "/" => lhs.checked_div(rhs)?,
+                "%" => lhs.checked_rem(rhs)?,
+                "<<" => lhs.checked_shl(u32::try_from(rhs).ok()?)?,
+                _ => lhs.checked_shr(u32::try_from(rhs).ok()?)?,
+            };
+        }
+        Some(lhs)
+    }
+
+    fn atom(&mut self) -> Option<i64> {
+        let t = self.toks.get(self.pos)?;
+        self.pos += 1;
+        match t.kind {
+            Kind::Int => parse_int(&t.text),
+            Kind::Ident => self.consts.get(&t.text).copied(),
+            _ if t.is("(") => {
+                let v = self.expr(0)?;
+                (self.toks.get(self.pos)?.is(")")).then(|| self.pos += 1)?;
+                Some(v)
+            }
+            _ if t.is("-") => self.atom().map(|v| -v),
+            _ if t.is("+") => self.atom(),
+            _ => None,
+        }
+    }
+}
+
+struct UserBlock {
+    info: Block,
+    explicit: Option<u32>,
+}
+
+/// Decisions that span both stages: the uniform block, bindings, locations, names.
+struct ProgramCx {
+    uniforms: Vec<Uniform>,
+    uniform_binding: Option<u32>,
+    block_name: String,
+    instance_name: String,
+    blocks: Vec<UserBlock>,
+    samplers: Vec<Sampler>,
+    vertex_inputs: Vec<Interface>,
+    varyings: Vec<Interface>,
+    fragment_outputs: Vec<Interface>,
+    /// Location of every interface declaration, per stage: (name) -> location.
+    locations: Vec<HashMap<Rc<str>, u32>>,
+    structs: Structs,
+    /// Where each struct is defined: stage index, members' declaration span.
+    struct_home: HashMap<Rc<str>, (usize, Span)>,
+    frag_color_name: String,
+    frag_data_names: Vec<(u32, String)>,
+    main_name: String,
+    clip_remap: bool,
+    taken: HashSet<String>,
+    sampler_param_suffix: String,
+}
+
+impl ProgramCx {
+    fn new(stages: &[StageCx], options: &Options) -> Self {
+        let mut taken: HashSet<String> = HashSet::new();
+        for s in stages {
+            taken.extend(s.info.idents.iter().map(|i| i.to_string()));
+        }
+        let vertex = stages.iter().find(|s| s.input.stage == Stage::Vertex);
+        let clip_remap = vertex.is_some_and(|v| match options.clip_space {
+            ClipSpace::Gl => true,
+            ClipSpace::Native => false,
+            ClipSpace::Auto => v.version.is_es() || v.version.number < 440,
+        } && v.info.writes_position);
+        let mut cx = ProgramCx {
+            uniforms: Vec::new(),
+            uniform_binding: None,
+            block_name: String::new(),
+            instance_name: String::new(),
+            blocks: Vec::new(),
+            samplers: Vec::new(),
+            vertex_inputs: Vec::new(),
+            varyings: Vec::new(),
+            fragment_outputs: Vec::new(),
+            locations: vec![HashMap::new(); stages.len()],
+            structs: Structs::new(),
+            struct_home: HashMap::new(),
+            frag_color_name: String::new(),
+            frag_data_names: Vec::new(),
+            main_name: String::new(),
+            clip_remap,
+            taken,
+            sampler_param_suffix: String::new(),
+        };
+        cx.block_name = cx.fresh("Uniforms");
+        cx.instance_name = cx.fresh("uniforms");
+        cx.frag_color_name = cx.fresh("fragColor");
+        cx.main_name = cx.fresh("glint_main");
+        cx.sampler_param_suffix = "_sampler".into();
+        cx
+    }
+
+    /// `base`, or `base_`, `base__`, ... : a name no user identifier and no earlier generated
+    /// name has.
+    fn fresh(&mut self, base: &str) -> String {
+        let mut name = base.to_string();
+        while self.taken.contains(&name) {
+            name.push('_');
+        }
+        self.taken.insert(name.clone());
+        name
+    }
+
+    fn link(&mut self, stages: &[StageCx], diags: &mut Vec<Diagnostic>) {
+        // Structs of both stages.
+        for (si, s) in stages.iter().enumerate() {
+            for (name, members, _, span) in &s.info.structs {
+                match self.structs.get(name) {
+                    Some(existing) if existing != members => {
+                        let (hs, hspan) = self.struct_home[name];
+                        let _ = hs;
+                        diags.push(
+                            Diagnostic::error("E0401", format!("struct '{name}' is defined differently in the two stages"))
+                                .at(*span, "this definition")
+                                .also(hspan, "differs from this one"),
+                        );
+                    }
+                    Some(_) => {}
+                    None => {
+                        self.structs.insert(name.clone(), members.clone());
+                        self.struct_home.insert(name.clone(), (si, *span));
+                    }
+                }
+            }
+        }
+        // The default block: vertex stage first, then what only later stages declare.
+        let mut order: Vec<usize> = (0..stages.len()).collect();
+        order.sort_by_key(|&i| stages[i].input.stage);
+        for &si in &order {
+            let s = &stages[si];
+            for u in &s.info.uniforms {
+                if let Some(existing) = self.uniforms.iter_mut().find(|e| *e.name == *u.name) {
+                    if existing.ty != u.ty {
+                        diags.push(
+                            Diagnostic::error(
+                                "E0402",
+                                format!(
+                                    "uniform '{}' is declared {} in one stage and {} in another",
+                                    u.name, existing.ty, u.ty
+                                ),
+                            )
+                            .at(u.span, format!("declared {} here", u.ty))
+                            .also(existing.span, format!("declared {} here", existing.ty)),
+                        );
+                    } else if !existing.stages.contains(&s.input.stage) {
+                        existing.stages.push(s.input.stage);
+                    }
+                    continue;
+                }
+                self.uniforms.push(Uniform {
+                    name: u.name.to_string(),
+                    storage: std140_storage(&u.ty, &self.structs),
+                    ty: u.ty.clone(),
+                    default: u.init.clone(),
+                    stages: vec![s.input.stage],
+                    span: u.span,
+                });
+            }
+        }
+        // Bindings: explicit ones are kept; the default block takes 0 when free, then user
+        // blocks, then each sampler's texture and sampler.
+        let mut used: HashSet<u32> = HashSet::new();
+        for &si in &order {
+            let s = &stages[si];
+            for item in &s.items {
+                if let Item::Block(b) = item {
+                    if &*b.name == "gl_PerVertex" {
+                        continue;
+                    }
+                    let explicit = b
+                        .quals
+                        .layout_value("binding")
+                        .and_then(|r| s.const_eval(r))
+                        .map(|v| v as u32);
+                    if let Some(e) = self.blocks.iter_mut().find(|e| e.info.name == *b.name) {
+                        if !e.info.stages.contains(&s.input.stage) {
+                            e.info.stages.push(s.input.stage);
+                        }
+                        if e.explicit.is_none() {
+                            e.explicit = explicit;
+                        }
+                        continue;
+                    }
+                    if let Some(e) = explicit {
+                        used.insert(e);
+                    }
+                    self.blocks.push(UserBlock {
+                        info: Block {
+                            name: b.name.to_string(),
+                            instance: b.instance.as_ref().map(|i| i.name.to_string()),
+                            binding: explicit.unwrap_or(0),
+                            buffer: b.quals.storage() == Some(Storage::Buffer),
+                            stages: vec![s.input.stage],
+                            span: s.toks[b.name_tok].span,
+                        },
+                        explicit,
+                    });
+                }
+            }
+            for smp in &s.info.samplers {
+                if let Some(b) = smp.binding {
+                    used.insert(b);
+                }
+            }
+        }
+        let mut next = 0u32;
+        let mut take = |used: &mut HashSet<u32>| {
+            while used.contains(&next) {
+                next += 1;
+            }
+            used.insert(next);
+            next
+        };
+        if !self.uniforms.is_empty() {
+            self.uniform_binding = Some(take(&mut used));
+        }
+        for b in &mut self.blocks {
+            b.info.binding = match b.explicit {
+                Some(e) => e,
+                None => take(&mut used),
+            };
+        }
+        for &si in &order {
+            let s = &stages[si];
+            for smp in &s.info.samplers {
+                if let Some(e) = self.samplers.iter_mut().find(|e| *e.name == *smp.name) {
+                    if e.ty != *smp.ty {
+                        diags.push(
+                            Diagnostic::error("E0402", format!("uniform '{}' is declared {} in one stage and {} in another", smp.name, e.ty, smp.ty))
+                                .at(smp.span, "here")
+                                .also(e.span, "and here"),
+                        );
+                    }
+                    if !e.stages.contains(&s.input.stage) {
+                        e.stages.push(s.input.stage);
+                    }
+                    continue;
+                }
+                let (_, comparison) = split_sampler(&smp.ty).expect("checked in collect");
+                let texture_binding = smp.binding.unwrap_or_else(|| take(&mut used));
+                let sampler_binding = take(&mut used);
+                let sampler_name = format!("{}{}", smp.name, self.sampler_param_suffix);
+                let sampler_name = if self.taken.contains(&sampler_name) {
+                    self.fresh(&sampler_name)
+                } else {
+                    self.taken.insert(sampler_name.clone());
+                    sampler_name
+                };
+                self.samplers.push(Sampler {
+                    name: smp.name.to_string(),
+                    ty: smp.ty.to_string(),
+                    texture_binding,
+                    sampler_binding,
+                    texture_name: smp.name.to_string(),
+                    sampler_name,
+                    comparison,
+                    stages: vec![s.input.stage],
+                    span: smp.span,
+                });
+            }
+        }
+        self.assign_locations(stages, diags);
+        if let Some(span) = stages
+            .iter()
+            .find(|s| s.input.stage == Stage::Fragment)
+            .and_then(|s| s.info.frag_color)
+        {
+            self.fragment_outputs.push(Interface {
+                name: "gl_FragColor".into(),
+                location: 0,
+                ty: Ty::Vector(Scalar::Float, 4),
+                interpolation: None,
+                span,
+            });
+        }
+        // Names for gl_FragData[n].
+        let mut indices: Vec<u32> = stages
+            .iter()
+            .flat_map(|s| s.info.frag_data.iter().map(|d| d.0))
+            .collect();
+        indices.sort_unstable();
+        indices.dedup();
+        for k in indices {
+            let n = self.fresh(&format!("fragData{k}"));
+            self.frag_data_names.push((k, n));
+        }
+    }
+
+    fn assign_locations(&mut self, stages: &[StageCx], diags: &mut Vec<Diagnostic>) {
+        let vert = stages.iter().position(|s| s.input.stage == Stage::Vertex);
+        let frag = stages.iter().position(|s| s.input.stage == Stage::Fragment);
+        let number = |decls: Vec<&IoDecl>| -> Vec<(IoDecl, u32)> {
+            let mut used: HashSet<u32> = HashSet::new();
+            for d in &decls {
+                if let Some(l) = d.location {
+                    used.extend(l..l + d.ty.location_count());
+                }
+            }
+            let mut next = 0;
+            decls
+                .into_iter()
+                .map(|d| {
+                    let l = d.location.unwrap_or_else(|| {
+                        let n = d.ty.location_count();
+                        while (next..next + n).any(|l| used.contains(&l)) {
+                            next += 1;
+                        }
+                        used.extend(next..next + n);
+                        let l = next;
+                        next += n;
+                        l
+                    });
+                    (d.clone(), l)
+                })
+                .collect()
+        };
+        let iface = |d: &IoDecl, l: u32| Interface {
+            name: d.name.to_string(),
+            location: l,
+            ty: d.ty.clone(),
+            interpolation: d.interpolation.as_ref().map(|i| i.to_string()),
+            span: d.span,
+        };
+        if let Some(vi) = vert {
+            let io = &stages[vi].info.io;
+            for (d, l) in number(io.iter().filter(|d| !d.output).collect()) {
+                self.locations[vi].insert(d.name.clone(), l);
+                self.vertex_inputs.push(iface(&d, l));
+            }
+            for (d, l) in number(io.iter().filter(|d| d.output).collect()) {
+                self.locations[vi].insert(d.name.clone(), l);
+                self.varyings.push(iface(&d, l));
+            }
+        }
+        if let Some(fi) = frag {
+            let io = &stages[fi].info.io;
+            let inputs: Vec<&IoDecl> = io.iter().filter(|d| !d.output).collect();
+            if let Some(vi) = vert {
+                let vouts: Vec<&IoDecl> =
+                    stages[vi].info.io.iter().filter(|d| d.output).collect();
+                for d in &inputs {
+                    match vouts.iter().find(|v| v.name == d.name) {
+                        None => diags.push(
+                            Diagnostic::error("E0403", format!("fragment input '{}' has no matching vertex output", d.name))
+                                .at(d.span, "read here")
+                                .note(format!("the vertex shader ({}) declares no output of that name", stages[vi].input.stage)),
+                        ),
+                        Some(v) if v.ty != d.ty => diags.push(
+                            Diagnostic::error("E0404", format!("fragment input '{}' is {} but the vertex output is {}", d.name, d.ty, v.ty))
+                                .at(d.span, format!("declared {} here", d.ty))
+                                .also(v.span, format!("declared {} here", v.ty)),
+                        ),
+                        Some(v) => {
+                            let l = self.locations[vi][&v.name];
+                            if let Some(explicit) = d.location.filter(|e| *e != l) {
+                                diags.push(
+                                    Diagnostic::error("E0405", format!("fragment input '{}' is at location {explicit} but the vertex output is at location {l}", d.name))
+                                        .at(d.span, "here")
+                                        .also(v.span, "vertex output"),
+                                );
+                            }
+                            self.locations[fi].insert(d.name.clone(), l);
+                        }
+                    }
+                }
+                for v in &vouts {
+                    if !inputs.iter().any(|d| d.name == v.name) {
+                        diags.push(
+                            Diagnostic::warning("W0401", format!("vertex output '{}' is not read by the fragment shader", v.name))
+                                .at(v.span, "written but never read"),
+                        );
+                    }
+                }
+            } else {
+                for (d, l) in number(inputs) {
+                    self.locations[fi].insert(d.name.clone(), l);
+                    self.varyings.push(iface(&d, l));
+                }
+            }
+            let outputs: Vec<&IoDecl> = io.iter().filter(|d| d.output).collect();
+            for (d, l) in number(outputs) {
+                self.locations[fi].insert(d.name.clone(), l);
+                self.fragment_outputs.push(iface(&d, l));
+            }
+        }
+    }
+
+    /// Structs the block needs, inner ones first.
+    fn struct_order(&self, ty: &Ty, out: &mut Vec<Rc<str>>) {
+        match ty {
+            Ty::Struct(s) => {
+                if out.contains(s) {
+                    return;
+                }
+                if let Some(members) = self.structs.get(s) {
+                    for (_, t) in members {
+                        self.struct_order(t, out);
+                    }
+                }
+                out.push(s.clone());
+            }
+            Ty::Array(e, _) => self.struct_order(e, out),
+            _ => {}
+        }
+    }
+
+    fn emit(
+        &self,
+        files: &Files,
+        stages: &[StageCx],
+        si: usize,
+        diags: &mut Vec<Diagnostic>,
+    ) -> LoweredStage {
+        let s = &stages[si];
+        let stage = s.input.stage;
+        let toks = &s.toks;
+        let mut w = Writer::new(files);
+        let file_start = Span::new(s.input.file, 0, 0);
+        w.gen_lines("#version 450", s.version.span.unwrap_or(file_start));
+
+        // Rewrites inside function bodies and initializers.
+        let mut edits = Edits::new(toks.len());
+        let mut rw = Rewriter::new(self, s, &mut edits, diags);
+        rw.plan();
+
+        // Fragment outputs for gl_FragColor / gl_FragData.
+        if stage == Stage::Fragment {
+            if let Some(span) = s.info.frag_color {
+                w.gen_lines(
+                    &format!("layout(location = 0) out vec4 {};", self.frag_color_name),
+                    span,
+                );
+            }
+            for (k, name) in &self.frag_data_names {
+                if let Some(span) = s.info.frag_data.iter().find(|d| d.0 == *k).map(|d| d.1) {
+                    w.gen_lines(&format!("layout(location = {k}) out vec4 {name};"), span);
+                }
+            }
+        }
+
+        let has_uniforms = !s.info.uniforms.is_empty();
+        let first_uniform_item = s.info.uniforms.iter().map(|u| u.item).min();
+        // Structs emitted with the uniform block, so their own definitions later are dropped.
+        let mut injected: HashSet<Rc<str>> = HashSet::new();
+        let mut needed = Vec::new();
+        if has_uniforms {
+            for u in &self.uniforms {
+                self.struct_order(&u.ty, &mut needed);
+            }
+            for name in &needed {
+                let defined_before = s
+                    .info
+                    .structs
+                    .iter()
+                    .any(|d| d.0 == *name && Some(d.2) < first_uniform_item);
+                if !defined_before {
+                    injected.insert(name.clone());
+                }
+            }
+        }
+
+        for (idx, item) in s.items.iter().enumerate() {
+            if Some(idx) == first_uniform_item {
+                self.emit_uniform_section(&mut w, &needed, &injected, file_start);
+            }
+            match item {
+                Item::Empty(_) | Item::Precision(_) => {}
+                Item::QualifierOnly(q, r) => {
+                    if q.other.iter().any(|&i| toks[i].is("invariant")) {
+                        diags.push(
+                            Diagnostic::warning("W0301", "'invariant' is dropped: naga does not keep it")
+                                .at(tok_span(toks, r), "ignored"),
+                        );
+                    } else {
+                        emit_range(&mut w, toks, r.clone(), &edits);
+                    }
+                }
+                Item::Struct(def) => {
+                    let skip = def.name.as_ref().is_some_and(|n| injected.contains(&n.0));
+                    if !skip {
+                        emit_range(&mut w, toks, def.range.start..item.range().end, &edits);
+                    }
+                }
+                Item::Var(var) => self.emit_var(&mut w, s, si, idx, var, &edits, &injected),
+                Item::Block(b) => self.emit_block(&mut w, s, b, &edits),
+                Item::Function(f) => {
+                    emit_range(&mut w, toks, f.range.clone(), &edits);
+                }
+            }
+        }
+        if has_uniforms && first_uniform_item.is_none() {
+            self.emit_uniform_section(&mut w, &needed, &injected, file_start);
+        }
+        if stage == Stage::Vertex && self.clip_remap {
+            let span = s
+                .items
+                .iter()
+                .find_map(|i| match i {
+                    Item::Function(f) if &*f.name == "main" && f.body.is_some() => {
+                        Some(toks[f.name_tok].span)
+                    }
+                    _ => None,
+                })
+                .unwrap_or(file_start);
+            w.gen_lines(
+                &format!(
+                    "void main() {{\n    {}();\n    // GL clip-space depth [-w, w] to [0, w]\n    gl_Position.z = (gl_Position.z + gl_Position.w) * 0.5;\n}}",
+                    self.main_name
+                ),
+                span,
+            );
+        }
+        let (source, map) = w.finish();
+        LoweredStage {
+            stage,
+            file: s.input.file,
+            version: s.version,
+            source,
+            map,
+        }
+    }
+
+    fn emit_uniform_section(
+        &self,
+        w: &mut Writer,
+        needed: &[Rc<str>],
+        injected: &HashSet<Rc<str>>,
+        fallback: Span,
+    ) {
+        // User structs the block needs but this stage has not defined yet.
+        for name in needed {
+            let span = self.struct_home.get(name).map_or(fallback, |h| h.1);
+            if injected.contains(name) {
+                let members = &self.structs[name];
+                let body: Vec<String> = members
+                    .iter()
+                    .map(|(m, t)| format!("    {};", t.declare(m)))
+                    .collect();
+                w.gen_lines(&format!("struct {name} {{\n{}\n}};", body.join("\n")), span);
+            }
+        }
+        // Layout-identical structs for those that need lowering, and their converters.
+        for name in needed {
+            let span = self.struct_home.get(name).map_or(fallback, |h| h.1);
+            let ty = Ty::Struct(name.clone());
+            if !needs_std140_lowering(&ty, &self.structs) {
+                continue;
+            }
+            let members = &self.structs[name];
+            let shadow = std140_struct_name(name);
+            let body: Vec<String> = members
+                .iter()
+                .map(|(m, t)| format!("    {};", std140_storage(t, &self.structs).declare(m)))
+                .collect();
+            w.gen_lines(&format!("struct {shadow} {{\n{}\n}};", body.join("\n")), span);
+            let loads: Vec<String> = members
+                .iter()
+                .map(|(m, t)| load_expr(t, &format!("v.{m}"), &self.structs))
+                .collect();
+            w.gen_lines(
+                &format!(
+                    "{name} {}({shadow} v) {{\n    return {name}({});\n}}",
+                    load_fn_name(name),
+                    loads.join(", ")
+                ),
+                span,
+            );
+        }
+        let binding = self.uniform_binding.unwrap_or(0);
+        w.gen_lines(
+            &format!(
+                "layout(std140, set = 0, binding = {binding}) uniform {} {{",
+                self.block_name
+            ),
+            self.uniforms.first().map_or(fallback, |u| u.span),
+        );
+        for u in &self.uniforms {
+            w.gen_lines(&format!("    {};", u.storage.declare(&u.name)), u.span);
+        }
+        w.gen_lines("};", self.uniforms.first().map_or(fallback, |u| u.span));
+        for u in &self.uniforms {
+            if let (true, Ty::Array(e, _)) =
+                (needs_std140_lowering(&u.ty, &self.structs), &u.ty)
+            {
+                w.gen_lines(
+                    &format!(
+                        "{} {}(int i) {{\n    return {};\n}}",
+                        e,
+                        at_fn_name(&u.name),
+                        load_element(e, &u.name, "i", &self.structs)
+                    ),
+                    u.span,
+                );
+            }
+        }
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn emit_var(
+        &self,
+        w: &mut Writer,
+        s: &StageCx,
+        si: usize,
+        idx: usize,
+        var: &VarDecl,
+        edits: &Edits,
+        injected: &HashSet<Rc<str>>,
+    ) {
+        let toks = &s.toks;
+        match var.quals.storage() {
+            Some(Storage::Uniform) => {
+                // A struct defined inside a uniform declaration lives on without it.
+                if let Some(def) = &var.ty.def {
+                    if def.name.as_ref().is_some_and(|n| !injected.contains(&n.0)) {
+                        emit_range(w, toks, def.range.clone(), edits);
+                        w.gen(";", toks[def.range.start].span);
+                    }
+                }
+                for d in &var.decls {
+                    let Some(smp) = self.samplers.iter().find(|x| *x.name == *d.name) else {
+                        continue;
+                    };
+                    let (tex_ty, cmp) = split_sampler(&smp.ty).expect("checked in collect");
+                    let span = toks[d.name_tok].span;
+                    w.gen_lines(
+                        &format!(
+                            "layout(set = 0, binding = {}) uniform {tex_ty} {};\nlayout(set = 0, binding = {}) uniform {} {};",
+                            smp.texture_binding,
+                            smp.texture_name,
+                            smp.sampler_binding,
+                            if cmp { "samplerShadow" } else { "sampler" },
+                            smp.sampler_name
+                        ),
+                        span,
+                    );
+                }
+            }
+            Some(Storage::Attribute | Storage::Varying | Storage::In | Storage::Out) => {
+                for io in s.info.io.iter().filter(|d| d.item == idx) {
+                    let d = &var.decls[io.decl];
+                    let l = self.locations[si].get(&io.name).copied().unwrap_or(0);
+                    let mut layout: Vec<String> = var
+                        .quals
+                        .layout
+                        .iter()
+                        .filter(|(k, _, _)| &**k != "location")
+                        .map(|(k, v, _)| match v {
+                            Some(r) => format!(
+                                "{k} = {}",
+                                toks[r.clone()].iter().map(|t| &*t.text).collect::<String>()
+                            ),
+                            None => k.to_string(),
+                        })
+                        .collect();
+                    layout.insert(0, format!("location = {l}"));
+                    let mut quals = format!("layout({})", layout.join(", "));
+                    if let Some((i, _)) = &var.quals.interpolation {
+                        quals.push(' ');
+                        quals.push_str(i);
+                    }
+                    for &o in &var.quals.other {
+                        quals.push(' ');
+                        quals.push_str(&toks[o].text);
+                    }
+                    quals.push_str(if io.output { " out" } else { " in" });
+                    let decl_start = toks[var.range.start].span;
+                    w.gen_lines("", decl_start);
+                    w.gen(&quals, decl_start);
+                    w.gen(" ", decl_start);
+                    w.gen(&io.ty.declare(&d.name), io.span);
+                    w.gen(";", io.span);
+                    w.gen_lines("", io.span);
+                }
+            }
+            _ => emit_range(w, toks, var.range.clone(), edits),
+        }
+    }
+
+    fn emit_block(&self, w: &mut Writer, s: &StageCx, b: &BlockDecl, edits: &Edits) {
+        let toks = &s.toks;
+        if &*b.name == "gl_PerVertex" {
+            return;
+        }
+        let info = self
+            .blocks
+            .iter()
+            .find(|x| x.info.name == *b.name)
+            .map(|x| &x.info);
+        let Some(info) = info else { return };
+        let mut layout: Vec<String> = b
+            .quals
+            .layout
+            .iter()
+            .filter(|(k, _, _)| !matches!(&**k, "binding" | "set" | "shared" | "packed" | "std140"))
+            .map(|(k, v, _)| match v {
+                Some(r) => format!(
+                    "{k} = {}",
+                    toks[r.clone()].iter().map(|t| &*t.text).collect::<String>()
+                ),
+                None => k.to_string(),
+            })
+            .collect();
+        if !info.buffer && !layout.iter().any(|l| l == "std430") {
+            layout.insert(0, "std140".into());
+        } else if info.buffer && !layout.iter().any(|l| l == "std430" || l == "std140") {
+            layout.insert(0, "std430".into());
+        }
+        layout.push(format!("set = 0, binding = {}", info.binding));
+        let span = toks[b.name_tok].span;
+        w.gen_lines("", span);
+        w.gen(
+            &format!(
+                "layout({}) {} ",
+                layout.join(", "),
+                if info.buffer { "buffer" } else { "uniform" }
+            ),
+            toks[b.range.start].span,
+        );
+        // The rest of the block as written, from its name on.
+        emit_range(w, toks, b.name_tok..b.range.end, edits);
+    }
+}
+
+fn at_fn_name(uniform: &str) -> String {
+    format!("glint_at_{uniform}")
+}
+
+/// Per-token rewrites: replacement text (empty deletes) and text appended after.
+struct Edits {
+    replace: Vec<Option<String>>,
+    append: HashMap<usize, String>,
+}
+
+impl Edits {
+    fn new(n: usize) -> Self {
+        Edits {
+            replace: vec![None; n],
+            append: HashMap::new(),
+        }
+    }
+
+    fn set(&mut self, i: usize, text: impl Into<String>) {
+        self.replace[i] = Some(text.into());
+    }
+
+    fn after(&mut self, i: usize, text: &str) {
+        self.append.entry(i).or_default().push_str(text);
+    }
+}
+
+fn emit_range(w: &mut Writer, toks: &[Token], r: std::ops::Range<usize>, edits: &Edits) {
+    for i in r {
+        match &edits.replace[i] {
+            Some(t) => w.replace(&toks[i], t),
+            None => w.token(&toks[i]),
+        }
+        if let Some(a) = edits.append.get(&i) {
+            w.gen(a, toks[i].span);
+        }
+    }
+}
+
+/// Plans the per-token rewrites of one stage.
+struct Rewriter<'a> {
+    cx: &'a ProgramCx,
+    s: &'a StageCx,
+    edits: &'a mut Edits,
+    diags: &'a mut Vec<Diagnostic>,
+    matching: Vec<usize>,
+    struct_names: HashSet<Rc<str>>,
+}
+
+impl<'a> Rewriter<'a> {
+    fn new(
+        cx: &'a ProgramCx,
+        s: &'a StageCx,
+        edits: &'a mut Edits,
+        diags: &'a mut Vec<Diagnostic>,
+    ) -> Self {
+        let toks = &s.toks;
+        let mut matching = vec![usize::MAX; toks.len()];
+        let mut stack = Vec::new();
+        for (i, t) in toks.iter().enumerate() {
+            if t.kind != Kind::Punct {
+                continue;
+            }
+            match &*t.text {
+                "(" | "[" | "{" => stack.push(i),
+                ")" | "]" | "}" => {
+                    if let Some(o) = stack.pop() {
+                        matching[o] = i;
+                        matching[i] = o;
+                    }
+                }
+                _ => {}
+            }
+        }
+        let struct_names = s.info.structs.iter().map(|x| x.0.clone()).collect();
+        Rewriter {
+            cx,
+            s,
+            edits,
+            diags,
+            matching,
+            struct_names,
+        }
+    }
+
+    fn plan(&mut self) {
+        let toks = &self.s.toks;
+        // Precision qualifiers go everywhere; naga has none.
+        for (i, t) in toks.iter().enumerate() {
+            if parse::is_precision(&t.text) {
+                self.edits.set(i, "");
+            }
+        }
+        for item in &self.s.items {
+            match item {
+                Item::Function(f) => {
+                    let mut params: HashMap<Rc<str>, Rc<str>> = HashMap::new();
+                    let mut shadow: HashSet<Rc<str>> = HashSet::new();
+                    for p in &f.params {
+                        let is_sampler = split_sampler(&p.ty.name).is_some();
+                        if let Some((name, _)) = &p.name {
+                            if is_sampler {
+                                params.insert(name.clone(), p.ty.name.clone());
+                            } else {
+                                shadow.insert(name.clone());
+                            }
+                        }
+                        if let Some((tex, _)) = split_sampler(&p.ty.name) {
+                            // `in sampler2D s` -> `texture2D s, sampler s_sampler`
+                            for &q in p.quals.storage.iter().map(|(_, i)| i) {
+                                self.edits.set(q, "");
+                            }
+                            self.edits.set(p.ty.name_tok, tex);
+                            let cmp = p.ty.name.ends_with("Shadow");
+                            let stype = if cmp { "samplerShadow" } else { "sampler" };
+                            let (last, sname) = match &p.name {
+                                Some((n, i)) => (*i, format!(" {n}{}", self.cx.sampler_param_suffix)),
+                                None => (p.ty.name_tok, String::new()),
+                            };
+                            self.edits.after(last, &format!(", {stype}{sname}"));
+                        }
+                    }
+                    if self.s.input.stage == Stage::Vertex
+                        && self.cx.clip_remap
+                        && &*f.name == "main"
+                        && f.body.is_some()
+                    {
+                        self.edits.set(f.name_tok, self.cx.main_name.clone());
+                    }
+                    if let Some(body) = &f.body {
+                        self.body(body.clone(), &params, shadow);
+                    }
+                }
+                Item::Var(v) if v.quals.storage() != Some(Storage::Uniform) => {
+                    for d in &v.decls {
+                        if let Some(init) = &d.init {
+                            self.body(init.clone(), &HashMap::new(), HashSet::new());
+                        }
+                    }
+                }
+                _ => {}
+            }
+        }
+    }
+
+    fn uniform(&self, name: &str) -> Option<&'a Uniform> {
+        self.cx.uniforms.iter().find(|u| u.name == name)
+    }
+
+    fn body(
+        &mut self,
+        range: std::ops::Range<usize>,
+        sampler_params: &HashMap<Rc<str>, Rc<str>>,
+        params: HashSet<Rc<str>>,
+    ) {
+        let toks = &self.s.toks;
+        let stage = self.s.input.stage;
+        let mut scopes: Vec<HashSet<Rc<str>>> = vec![params];
+        let mut calls: Vec<bool> = Vec::new();
+        let mut i = range.start;
+        while i < range.end {
+            let t = &toks[i];
+            let prev = i.checked_sub(1).map(|p| &toks[p]);
+            let next = toks.get(i + 1);
+            match &*t.text {
+                "{" => scopes.push(HashSet::new()),
+                "}" => {
+                    scopes.pop();
+                }
+                "(" => calls.push(prev.is_some_and(|p| {
+                    p.is_ident() && self.s.info.functions.contains(&p.text)
+                })),
+                ")" => {
+                    calls.pop();
+                }
+                "precision" => {
+                    while i < range.end && !toks[i].is(";") {
+                        self.edits.set(i, "");
+                        i += 1;
+                    }
+                    if i < range.end {
+                        self.edits.set(i, "");
+                    }
+                }
+                _ => {}
+            }
+            if !t.is_ident() || prev.is_some_and(|p| p.is(".")) {
+                i += 1;
+                continue;
+            }
+            let declares = prev.is_some_and(|p| {
+                p.is_ident() && (is_builtin_type(&p.text) || self.struct_names.contains(&p.text))
+            });
+            if declares {
+                if let Some(s) = scopes.last_mut() {
+                    s.insert(t.text.clone());
+                }
+                i += 1;
+                continue;
+            }
+            if scopes.iter().any(|s| s.contains(&t.text)) {
+                i += 1;
+                continue;
+            }
+            let name = &*t.text;
+            let direct_arg = calls.last() == Some(&true)
+                && prev.is_some_and(|p| p.is("(") || p.is(","))
+                && next.is_some_and(|n| n.is(",") || n.is(")"));
+            if let Some(sty) = sampler_params.get(name) {
+                let sname = format!("{name}{}", self.cx.sampler_param_suffix);
+                let text = if direct_arg {
+                    format!("{name}, {sname}")
+                } else {
+                    format!("{sty}({name}, {sname})")
+                };
+                self.edits.set(i, text);
+            } else if let Some(smp) = self.cx.samplers.iter().find(|s| s.name == name) {
+                let text = if direct_arg {
+                    format!("{}, {}", smp.texture_name, smp.sampler_name)
+                } else {
+                    format!("{}({}, {})", smp.ty, smp.texture_name, smp.sampler_name)
+                };
+                self.edits.set(i, text);
+            } else if let Some(u) = self
+                .uniform(name)
+                .filter(|u| needs_std140_lowering(&u.ty, &self.cx.structs))
+            {
+                let indexed = next.is_some_and(|n| n.is("[")) && matches!(u.ty, Ty::Array(..));
+                if indexed {
+                    let open = i + 1;
+                    let close = self.matching[open];
+                    self.edits.set(i, format!("{}(int(", at_fn_name(&u.name)));
+                    self.edits.set(open, "");
+                    self.edits.set(close, "))");
+                } else {
+                    self.edits
+                        .set(i, format!("({})", load_expr(&u.ty, &u.name, &self.cx.structs)));
+                }
+            } else if name == "gl_FragColor" && stage == Stage::Fragment {
+                self.edits.set(i, self.cx.frag_color_name.clone());
+            } else if name == "gl_FragData" && stage == Stage::Fragment {
+                if let (Some(n), true) = (toks.get(i + 2), i + 3 < toks.len()) {
+                    let k = parse_int(&n.text).unwrap_or(0) as u32;
+                    if let Some((_, fname)) = self.cx.frag_data_names.iter().find(|d| d.0 == k) {
+                        self.edits.set(i, fname.clone());
+                        self.edits.set(i + 1, "");
+                        self.edits.set(i + 2, "");
+                        self.edits.set(i + 3, "");
+                    }
+                }
+            } else if name == "gl_VertexID" {
+                self.edits.set(i, "int(gl_VertexIndex)");
+            } else if name == "gl_InstanceID" {
+                self.edits.set(i, "int(gl_InstanceIndex)");
+                self.diags.push(
+                    Diagnostic::warning("W0302", "gl_InstanceID becomes gl_InstanceIndex, which counts from the draw's first instance")
+                        .at(t.span, "differs from GL when the first instance (base instance) is not 0"),
+                );
+            } else if let (Some((modern, shadow)), true) = (
+                texture_function(name),
+                next.is_some_and(|n| n.is("(")) && !self.s.info.functions.contains(name),
+            ) {
+                if shadow {
+                    self.edits.set(i, format!("vec4({modern}"));
+                    let close = self.matching[i + 1];
+                    self.edits.after(close, ")");
+                } else {
+                    self.edits.set(i, modern);
+                }
+            }
+            i += 1;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,138 @@
+use super::*;
+
+fn lower(vert: &str, frag: &str) -> Result<Program, Vec<Diagnostic>> {
+    let mut files = Files::new();
+    let mut inputs = Vec::new();
+    if !vert.is_empty() {
+        let v = files.add("t.vert", vert);
+        inputs.push(Input { file: v, stage: Stage::Vertex });
+    }
+    if !frag.is_empty() {
+        let f = files.add("t.frag", frag);
+        inputs.push(Input { file: f, stage: Stage::Fragment });
+    }
+    lower_program(&files, &inputs, &Options::default()).map(|(p, _)| p)
+}
+
+fn messages(r: Result<Program, Vec<Diagnostic>>) -> Vec<String> {
+    match r {
+        Ok(_) => Vec::new(),
+        Err(d) => d.into_iter().filter(|d| d.is_error()).map(|d| d.message).collect(),
+    }
+}
+
+#[test]
+fn loose_uniforms_become_one_block_vertex_first() {
+    let p = lower(
+        "#version 150\nuniform vec4 a, b;\nuniform float s;\nvoid main() { gl_Position = a * s; }",
+        "#version 150\nuniform float s;\nuniform vec3 c;\nvoid main() { gl_FragColor = vec4(c, s); }",
+    )
+    .expect("lowers");
+    let names: Vec<_> = p.uniforms.iter().map(|u| u.name.as_str()).collect();
+    assert_eq!(names, ["a", "b", "s", "c"]);
+    assert_eq!(p.uniforms[2].stages, [Stage::Vertex, Stage::Fragment]);
+    for s in &p.stages {
+        assert!(s.source.contains("    vec4 a;\n    vec4 b;\n    float s;\n    vec3 c;\n"), "{}", s.source);
+    }
+}
+
+#[test]
+fn varyings_match_by_name() {
+    let p = lower(
+        "#version 120\nattribute vec4 p;\nattribute mat4 m;\nattribute vec2 uv;\nvarying vec2 a;\nvarying vec4 b;\nvoid main() { a = uv; b = p; gl_Position = m * p; }",
+        "#version 120\nvarying vec4 b;\nvarying vec2 a;\nvoid main() { gl_FragColor = b + a.xyxy; }",
+    )
+    .expect("lowers");
+    let inputs: Vec<_> = p.vertex_inputs.iter().map(|i| (i.name.as_str(), i.location)).collect();
+    assert_eq!(inputs, [("p", 0), ("m", 1), ("uv", 5)]);
+    assert!(p.stages[1].source.contains("layout(location = 1) in vec4 b;"), "{}", p.stages[1].source);
+    assert!(p.stages[1].source.contains("layout(location = 0) in vec2 a;"));
+}
+
+#[test]
+fn lowered_types_convert_at_every_use() {
+    let p = lower(
+        "",
+        "#version 150\nuniform float w[3];\nuniform bool on;\nuniform mat2 m;\nout vec4 o;\nvoid main() { float x = w[1] + w[int(gl_FragCoord.x)]; if (on) x += m[0].x; o = vec4(x); }",
+    )
+    .expect("lowers");
+    let src = &p.stages[0].source;
+    assert!(src.contains("vec4 w[3];"), "{src}");
+    assert!(src.contains("uint on;"));
+    assert!(src.contains("vec4 m[2];"));
+    assert!(src.contains("glint_at_w(int(1))"), "{src}");
+    assert!(src.contains("((on != 0u))"), "{src}");
+    assert!(src.contains("(mat2(m[0].xy, m[1].xy))[0].x"), "{src}");
+}
+
+#[test]
+fn samplers_split_and_follow_into_functions() {
+    let p = lower(
+        "",
+        "#version 120\nuniform sampler2D tex;\nvec4 f(sampler2D s, vec2 uv) { return texture2D(s, uv); }\nvoid main() { gl_FragColor = f(tex, vec2(0.5)) + texture2D(tex, vec2(0.0)); }",
+    )
+    .expect("lowers");
+    let src = &p.stages[0].source;
+    assert!(src.contains("uniform texture2D tex;"), "{src}");
+    assert!(src.contains("uniform sampler tex_sampler;"));
+    assert!(src.contains("vec4 f(texture2D s, sampler s_sampler, vec2 uv)"), "{src}");
+    assert!(src.contains("texture(sampler2D(s, s_sampler), uv)"), "{src}");
+    assert!(src.contains("f(tex, tex_sampler, vec2(0.5))"), "{src}");
+    assert_eq!(p.samplers[0].texture_binding, 0);
+    assert_eq!(p.samplers[0].sampler_binding, 1);
+}
+
+#[test]
+fn local_shadowing_a_uniform_is_left_alone() {
+    let p = lower("", "#version 150\nuniform bool on;\nout vec4 o;\nvoid main() { bool on = false; o = vec4(float(on)); }")
+        .expect("lowers");
+    assert!(p.stages[0].source.contains("vec4(float(on))"), "{}", p.stages[0].source);
+}
+
+#[test]
+fn gl_depth_remap_wraps_main() {
+    let p = lower("#version 150\nin vec4 p;\nvoid main() { gl_Position = p; }", "").expect("lowers");
+    let src = &p.stages[0].source;
+    assert!(src.contains("void glint_main()"), "{src}");
+    assert!(src.contains("gl_Position.z = (gl_Position.z + gl_Position.w) * 0.5;"));
+    let p = lower("#version 450\nlayout(location = 0) in vec4 p;\nvoid main() { gl_Position = p; }", "").expect("lowers");
+    assert!(!p.clip_remap);
+}
+
+#[test]
+fn version_rules() {
+    assert_eq!(
+        messages(lower("#version 120\nin vec4 p;\nvoid main() { gl_Position = p; }", "")),
+        ["'in' at global scope is not available in GLSL 120"]
+    );
+    assert_eq!(
+        messages(lower("", "#version 300 es\nprecision mediump float;\nvoid main() { gl_FragColor = vec4(1.0); }")),
+        ["'gl_FragColor' is not available in GLSL ES 300 es"]
+    );
+    assert_eq!(
+        messages(lower("", "#version 100\nvarying vec4 c;\nvoid main() { gl_FragColor = c; }")),
+        ["'vec4' has no precision: a GLSL ES fragment shader needs a default precision for float"]
+    );
+}
+
+#[test]
+fn link_errors_name_both_sides() {
+    let r = lower(
+        "#version 150\nout vec3 c;\nuniform float s;\nvoid main() { c = vec3(s); gl_Position = vec4(0.0); }",
+        "#version 150\nin vec4 c;\nin vec2 d;\nuniform int s;\nvoid main() { gl_FragColor = c; }",
+    );
+    assert_eq!(
+        messages(r),
+        [
+            "uniform 's' is declared float in one stage and int in another",
+            "fragment input 'c' is vec4 but the vertex output is vec3",
+            "fragment input 'd' has no matching vertex output",
+        ]
+    );
+}
+
+#[test]
+fn uniform_in_disabled_ifdef_does_not_exist() {
+    let p = lower("#version 150\n#ifdef SPOT\nuniform float cutoff;\n#endif\nuniform vec4 pos;\nvoid main() { gl_Position = pos; }", "").expect("lowers");
+    assert_eq!(p.uniforms.len(), 1);
+}

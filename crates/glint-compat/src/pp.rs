@@ -1,0 +1,949 @@
+//! Stage 2: the GLSL preprocessor. `#version`, `#define` (object- and function-like, `##`),
+//! `#undef`, `#if`/`#ifdef`/`#ifndef`/`#elif`/`#else`/`#endif`, `#error`, `#extension`,
+//! `#pragma`, `#line`. Tokens a macro produces carry the span of the macro's use, so every
+//! diagnostic points at text the user wrote.
+
+use std::collections::{HashMap, VecDeque};
+use std::rc::Rc;
+
+use crate::diag::{Diagnostic, FileId, Span};
+use crate::lex::{lex, Kind, Token};
+use crate::version::{Profile, Stage, Version, DESKTOP_VERSIONS, ES_VERSIONS};
+
+/// Limits that keep hostile input from exhausting time or memory.
+pub const MAX_EXPANDED_TOKENS: usize = 1_000_000;
+pub const MAX_CONDITIONAL_DEPTH: usize = 256;
+pub const MAX_EXPR_DEPTH: usize = 256;
+
+#[derive(Clone, Debug)]
+struct Macro {
+    id: u32,
+    params: Option<Vec<Rc<str>>>,
+    body: Vec<Token>,
+    span: Span,
+}
+
+/// What preprocessing leaves: the tokens and what the directives said.
+#[derive(Clone, Debug)]
+pub struct Preprocessed {
+    pub tokens: Vec<Token>,
+    pub version: Version,
+    /// `#extension NAME : behavior`, in order.
+    pub extensions: Vec<(String, String, Span)>,
+}
+
+struct Cond {
+    /// This group's tokens are kept.
+    active: bool,
+    /// Some group of this `#if` chain was already taken.
+    taken: bool,
+    /// The enclosing group is active.
+    parent_active: bool,
+    seen_else: bool,
+    span: Span,
+}
+
+struct Pp<'a> {
+    file: FileId,
+    stage: Stage,
+    version: Version,
+    macros: HashMap<Rc<str>, Macro>,
+    next_id: u32,
+    expanded: usize,
+    diags: &'a mut Vec<Diagnostic>,
+    empty: Rc<[u32]>,
+}
+
+/// Preprocesses one file. `defines` are `-D NAME[=VALUE]` from the command line.
+pub fn preprocess(
+    file: FileId,
+    text: &str,
+    stage: Stage,
+    defines: &[(String, String)],
+    diags: &mut Vec<Diagnostic>,
+) -> Preprocessed {
+    let tokens = lex(file, text, diags);
+    let mut lines: Vec<&[Token]> = Vec::new();
+    let mut start = 0;
+    for i in 1..=tokens.len() {
+        if i == tokens.len() || tokens[i].line != tokens[start].line {
+            lines.push(&tokens[start..i]);
+            start = i;
+        }
+    }
+    let mut pp = Pp {
+        file,
+        stage,
+        version: Version::default(),
+        macros: HashMap::new(),
+        next_id: 0,
+        expanded: 0,
+        diags,
+        empty: Rc::from(Vec::new()),
+    };
+    let mut first_line = 0;
+    if let Some(line) = lines.first() {
+        if line[0].is("#") && line.get(1).is_some_and(|t| t.is("version")) {
+            pp.version = pp.parse_version(line);
+            first_line = 1;
+        }
+    }
+    pp.predefine();
+    for (name, value) in defines {
+        let mut d = Vec::new();
+        let body = lex(file, value, &mut d);
+        let body = body
+            .into_iter()
+            .map(|mut t| {
+                t.span = Span::new(file, 0, 0);
+                t
+            })
+            .collect();
+        pp.define_builtin(name, body);
+    }
+
+    let mut out = Vec::new();
+    let mut chunk: Vec<Token> = Vec::new();
+    let mut conds: Vec<Cond> = Vec::new();
+    let mut extensions = Vec::new();
+    for line in &lines[first_line..] {
+        let active = conds.last().is_none_or(|c| c.active);
+        if !(line[0].is("#") && line[0].first) {
+            if active {
+                chunk.extend(line.iter().cloned());
+            }
+            continue;
+        }
+        // A directive ends the text before it: expand that first (macros it defines apply after).
+        if !chunk.is_empty() {
+            let c = std::mem::take(&mut chunk);
+            out.extend(pp.expand(c));
+        }
+        let hash = &line[0];
+        let Some(name) = line.get(1) else { continue };
+        let args = &line[2..];
+        let dspan = hash.span.to(line[line.len() - 1].span);
+        match &*name.text {
+            "if" | "ifdef" | "ifndef" => {
+                if conds.len() >= MAX_CONDITIONAL_DEPTH {
+                    pp.diags.push(
+                        Diagnostic::error("E0110", "conditional directives nested too deeply")
+                            .at(dspan, format!("more than {MAX_CONDITIONAL_DEPTH} levels")),
+                    );
+                    continue;
+                }
+                let value = active && pp.condition(&name.text, args, dspan);
+                conds.push(Cond {
+                    active: value,
+                    taken: value,
+                    parent_active: active,
+                    seen_else: false,
+                    span: dspan,
+                });
+            }
+            "elif" => {
+                let Some(c) = conds.last() else {
+                    pp.unmatched(name, dspan);
+                    continue;
+                };
+                let (parent_active, taken, seen_else) = (c.parent_active, c.taken, c.seen_else);
+                if seen_else {
+                    pp.diags.push(
+                        Diagnostic::error("E0111", "#elif after #else").at(dspan, "here"),
+                    );
+                }
+                let value = parent_active && !taken && pp.condition("if", args, dspan);
+                let c = conds.last_mut().expect("checked above");
+                c.active = value;
+                c.taken |= value;
+            }
+            "else" => {
+                let Some(c) = conds.last_mut() else {
+                    pp.unmatched(name, dspan);
+                    continue;
+                };
+                if c.seen_else {
+                    pp.diags.push(
+                        Diagnostic::error("E0111", "#else after #else").at(dspan, "here"),
+                    );
+                }
+                c.seen_else = true;
+                c.active = c.parent_active && !c.taken;
+                c.taken = true;
+            }
+            "endif" => {
+                if conds.pop().is_none() {
+                    pp.unmatched(name, dspan);
+                }
+            }
+            _ if !active => {}
+            "define" => pp.define(args, dspan),
+            "undef" => {
+                if let Some(n) = args.first().filter(|t| t.is_ident()) {
+                    if n.text.starts_with("GL_") || n.text.starts_with("__") {
+                        pp.diags.push(
+                            Diagnostic::error(
+                                "E0103",
+                                format!("cannot undefine the predefined macro '{}'", n.text),
+                            )
+                            .at(n.span, "predefined"),
+                        );
+                    } else {
+                        pp.macros.remove(&n.text);
+                    }
+                } else {
+                    pp.diags.push(
+                        Diagnostic::error("E0101", "#undef needs a macro name").at(dspan, "here"),
+                    );
+                }
+            }
+            "error" => {
+                let msg: Vec<&str> = args.iter().map(|t| &*t.text).collect();
+                pp.diags.push(
+                    Diagnostic::error("E0120", format!("#error {}", msg.join(" ")))
+                        .at(dspan, "#error directive"),
+                );
+            }
+            "extension" => {
+                let parts: Vec<&str> = args.iter().map(|t| &*t.text).collect();
+                match parts.as_slice() {
+                    [name, ":", behavior]
+                        if matches!(*behavior, "require" | "enable" | "warn" | "disable") =>
+                    {
+                        extensions.push((name.to_string(), behavior.to_string(), dspan));
+                    }
+                    _ => pp.diags.push(
+                        Diagnostic::error(
+                            "E0121",
+                            "malformed #extension: expected '#extension NAME : require|enable|warn|disable'",
+                        )
+                        .at(dspan, "here"),
+                    ),
+                }
+            }
+            "pragma" | "line" => {}
+            "version" => pp.diags.push(
+                Diagnostic::error(
+                    "E0104",
+                    "#version must occur before anything else in the file except comments and white space",
+                )
+                .at(dspan, "too late"),
+            ),
+            "include" => pp.diags.push(
+                Diagnostic::error("E0122", "#include is not supported")
+                    .at(dspan, "here")
+                    .note("paste the included text into the shader, or use -D for configuration"),
+            ),
+            other => pp.diags.push(
+                Diagnostic::error("E0100", format!("unknown preprocessor directive '#{other}'"))
+                    .at(name.span, "unknown directive"),
+            ),
+        }
+    }
+    if !chunk.is_empty() {
+        out.extend(pp.expand(chunk));
+    }
+    for c in conds {
+        pp.diags.push(
+            Diagnostic::error("E0112", "unterminated conditional directive")
+                .at(c.span, "this needs an #endif"),
+        );
+    }
+    Preprocessed {
+        tokens: out,
+        version: pp.version,
+        extensions,
+    }
+}
+
+impl Pp<'_> {
+    fn parse_version(&mut self, line: &[Token]) -> Version {
+        let span = line[0].span.to(line[line.len() - 1].span);
+        let mut v = Version {
+            span: Some(span),
+            ..Version::default()
+        };
+        let Some(num) = line.get(2) else {
+            self.diags.push(
+                Diagnostic::error("E0105", "#version needs a version number").at(span, "here"),
+            );
+            return v;
+        };
+        let number: Option<u32> = num.text.parse().ok();
+        let profile = line.get(3).map(|t| &*t.text);
+        let Some(number) = number else {
+            self.diags.push(
+                Diagnostic::error("E0105", format!("invalid version number '{}'", num.text))
+                    .at(num.span, "expected a number such as 150 or 300"),
+            );
+            return v;
+        };
+        v.number = number;
+        v.profile = match profile {
+            Some("es") => Profile::Es,
+            Some("core") => Profile::Core,
+            Some("compatibility") => Profile::Compatibility,
+            None if number == 100 => Profile::Es,
+            None if number >= 150 => Profile::Core,
+            None => Profile::Compatibility,
+            Some(other) => {
+                self.diags.push(
+                    Diagnostic::error("E0106", format!("unknown profile '{other}'"))
+                        .at(line[3].span, "expected core, compatibility or es"),
+                );
+                Profile::Core
+            }
+        };
+        if line.len() > 4 {
+            self.diags.push(
+                Diagnostic::error("E0106", "unexpected text after #version")
+                    .at(line[4].span, "here"),
+            );
+        }
+        let known = if v.profile == Profile::Es {
+            ES_VERSIONS
+        } else {
+            DESKTOP_VERSIONS
+        };
+        if !known.contains(&number) {
+            self.diags.push(
+                Diagnostic::error("E0105", format!("unsupported GLSL version {number}"))
+                    .at(num.span, "not a GLSL version")
+                    .note("glint accepts GLSL 110, 120, 130, 140, 150, 330, 400-460 and GLSL ES 100, 300, 310, 320"),
+            );
+        } else if v.profile == Profile::Es && !ES_VERSIONS.contains(&number) {
+            self.diags.push(
+                Diagnostic::error("E0105", format!("there is no GLSL ES version {number}"))
+                    .at(num.span, "here"),
+            );
+        } else if number == 100 && profile.is_some_and(|p| p != "es") {
+            self.diags.push(
+                Diagnostic::error("E0106", "GLSL ES 100 takes no profile")
+                    .at(line[3].span, "here"),
+            );
+        } else if number < 150 && matches!(profile, Some("core" | "compatibility")) {
+            self.diags.push(
+                Diagnostic::error(
+                    "E0106",
+                    format!("versions before 150 do not take a profile (found '{}')", profile.unwrap_or("")),
+                )
+                .at(line[3].span, "here"),
+            );
+        }
+        v
+    }
+
+    fn predefine(&mut self) {
+        let v = self.version;
+        self.define_int("__VERSION__", v.number as i64);
+        self.define_int("__FILE__", 0);
+        if v.is_es() {
+            self.define_int("GL_ES", 1);
+            if self.stage == Stage::Fragment {
+                self.define_int("GL_FRAGMENT_PRECISION_HIGH", 1);
+            }
+        } else {
+            self.define_int("GL_core_profile", 1);
+            if v.profile == Profile::Compatibility && v.number >= 150 {
+                self.define_int("GL_compatibility_profile", 1);
+            }
+        }
+    }
+
+    fn define_int(&mut self, name: &str, value: i64) {
+        let tok = Token {
+            kind: Kind::Int,
+            text: Rc::from(value.to_string()),
+            span: Span::new(self.file, 0, 0),
+            line: 0,
+            first: false,
+            space: false,
+            hide: self.empty.clone(),
+        };
+        self.define_builtin(name, vec![tok]);
+    }
+
+    fn define_builtin(&mut self, name: &str, body: Vec<Token>) {
+        let id = self.next_id;
+        self.next_id += 1;
+        self.macros.insert(
+            Rc::from(name),
+            Macro {
+                id,
+                params: None,
+                body,
+                span: Span::new(self.file, 0, 0),
+            },
+        );
+    }
+
+    fn unmatched(&mut self, name: &Token, span: Span) {
+        self.diags.push(
+            Diagnostic::error("E0113", format!("#{} without #if", name.text))
+                .at(span, "nothing to match"),
+        );
+    }
+
+    fn define(&mut self, args: &[Token], span: Span) {
+        let Some(name) = args.first().filter(|t| t.is_ident()) else {
+            self.diags.push(
+                Diagnostic::error("E0101", "#define needs a macro name").at(span, "here"),
+            );
+            return;
+        };
+        if name.text.starts_with("GL_") || name.text.contains("__") {
+            self.diags.push(
+                Diagnostic::error(
+                    "E0102",
+                    format!("macro names beginning with 'GL_' or containing '__' are reserved (found '{}')", name.text),
+                )
+                .at(name.span, "reserved name"),
+            );
+            return;
+        }
+        let mut rest = &args[1..];
+        let mut params = None;
+        if let Some(open) = rest.first().filter(|t| t.is("(") && !t.space) {
+            let mut ps = Vec::new();
+            let mut i = 1;
+            let mut ok = false;
+            while i < rest.len() {
+                let t = &rest[i];
+                if t.is(")") && (ps.is_empty() || !rest[i - 1].is(",")) {
+                    ok = true;
+                    break;
+                }
+                if t.is_ident() && (i == 1 || rest[i - 1].is(",")) {
+                    ps.push(t.text.clone());
+                } else if !(t.is(",") && rest[i - 1].is_ident()) {
+                    break;
+                }
+                i += 1;
+            }
+            if !ok {
+                self.diags.push(
+                    Diagnostic::error("E0101", "malformed macro parameter list")
+                        .at(open.span, "parameters start here"),
+                );
+                return;
+            }
+            rest = &rest[i + 1..];
+            params = Some(ps);
+        }
+        let body: Vec<Token> = rest.to_vec();
+        if let Some(old) = self.macros.get(&name.text) {
+            let same = old.params == params
+                && old.body.len() == body.len()
+                && old.body.iter().zip(&body).all(|(a, b)| a.text == b.text);
+            if !same {
+                self.diags.push(
+                    Diagnostic::error(
+                        "E0107",
+                        format!("macro '{}' redefined with a different body", name.text),
+                    )
+                    .at(name.span, "redefined here")
+                    .also(old.span, "first defined here"),
+                );
+            }
+            return;
+        }
+        let id = self.next_id;
+        self.next_id += 1;
+        self.macros.insert(
+            name.text.clone(),
+            Macro {
+                id,
+                params,
+                body,
+                span: name.span,
+            },
+        );
+    }
+
+    fn condition(&mut self, directive: &str, args: &[Token], span: Span) -> bool {
+        match directive {
+            "ifdef" | "ifndef" => {
+                let Some(n) = args.first().filter(|t| t.is_ident()) else {
+                    self.diags.push(
+                        Diagnostic::error("E0101", format!("#{directive} needs a macro name"))
+                            .at(span, "here"),
+                    );
+                    return false;
+                };
+                self.macros.contains_key(&n.text) == (directive == "ifdef")
+            }
+            _ => {
+                if args.is_empty() {
+                    self.diags.push(
+                        Diagnostic::error("E0114", "#if needs an expression").at(span, "here"),
+                    );
+                    return false;
+                }
+                // `defined X` and `defined(X)` are resolved before macro expansion.
+                let mut toks = Vec::new();
+                let mut i = 0;
+                while i < args.len() {
+                    let t = &args[i];
+                    if t.is("defined") {
+                        let (name, skip) = match (args.get(i + 1), args.get(i + 2), args.get(i + 3))
+                        {
+                            (Some(o), Some(n), Some(c)) if o.is("(") && c.is(")") => (Some(n), 4),
+                            (Some(n), _, _) if n.is_ident() => (Some(n), 2),
+                            _ => (None, 1),
+                        };
+                        let Some(name) = name else {
+                            self.diags.push(
+                                Diagnostic::error("E0114", "'defined' needs a macro name")
+                                    .at(t.span, "here"),
+                            );
+                            return false;
+                        };
+                        let mut one = t.clone();
+                        one.kind = Kind::Int;
+                        one.text = Rc::from(if self.macros.contains_key(&name.text) {
+                            "1"
+                        } else {
+                            "0"
+                        });
+                        toks.push(one);
+                        i += skip;
+                    } else {
+                        toks.push(t.clone());
+                        i += 1;
+                    }
+                }
+                let toks = self.expand(toks);
+                let mut eval = Eval {
+                    toks: &toks,
+                    pos: 0,
+                    es: self.version.is_es(),
+                    depth: 0,
+                    error: None,
+                };
+                let v = eval.ternary();
+                if eval.error.is_none() && eval.pos < toks.len() {
+                    eval.error = Some((toks[eval.pos].span, format!("unexpected '{}' in #if expression", toks[eval.pos].text)));
+                }
+                if let Some((s, msg)) = eval.error {
+                    self.diags
+                        .push(Diagnostic::error("E0114", msg).at(s, "in this #if expression"));
+                    return false;
+                }
+                v != 0
+            }
+        }
+    }
+
+    /// Expands every macro in `input`, rescanning results (Prosser's algorithm, with hide sets
+    /// taken from the macro's name).
+    fn expand(&mut self, input: Vec<Token>) -> Vec<Token> {
+        let mut input: VecDeque<Token> = input.into();
+        let mut out = Vec::with_capacity(input.len());
+        while let Some(tok) = input.pop_front() {
+            if !tok.is_ident() {
+                out.push(tok);
+                continue;
+            }
+            if tok.is("__LINE__") {
+                let mut t = tok.clone();
+                t.kind = Kind::Int;
+                t.text = Rc::from((tok.line + 1).to_string());
+                out.push(t);
+                continue;
+            }
+            let Some(m) = self.macros.get(&tok.text) else {
+                out.push(tok);
+                continue;
+            };
+            if tok.hide.contains(&m.id) {
+                out.push(tok);
+                continue;
+            }
+            let m = m.clone();
+            let mut span = tok.span;
+            let mut hide: Vec<u32> = tok.hide.to_vec();
+            hide.push(m.id);
+            let hide: Rc<[u32]> = Rc::from(hide);
+            let body = match &m.params {
+                None => paste(&m.body, self.file, self.diags),
+                Some(params) => {
+                    if !input.front().is_some_and(|t| t.is("(")) {
+                        out.push(tok);
+                        continue;
+                    }
+                    let Some((args, close)) = collect_args(&mut input) else {
+                        self.diags.push(
+                            Diagnostic::error(
+                                "E0108",
+                                format!("unterminated call of macro '{}'", tok.text),
+                            )
+                            .at(tok.span, "arguments start here"),
+                        );
+                        return out;
+                    };
+                    span = span.to(close);
+                    let args = if params.is_empty() && args.len() == 1 && args[0].is_empty() {
+                        Vec::new()
+                    } else {
+                        args
+                    };
+                    if args.len() != params.len() {
+                        self.diags.push(
+                            Diagnostic::error(
+                                "E0109",
+                                format!(
+                                    "macro '{}' takes {} argument(s) but {} were given",
+                                    tok.text,
+                                    params.len(),
+                                    args.len()
+                                ),
+                            )
+                            .at(span, "this call")
+                            .also(m.span, "defined here"),
+                        );
+                        continue;
+                    }
+                    let expanded: Vec<Vec<Token>> =
+                        args.iter().map(|a| self.expand(a.clone())).collect();
+                    let mut body = Vec::new();
+                    for (k, b) in m.body.iter().enumerate() {
+                        let pasting = m.body.get(k + 1).is_some_and(|t| t.is("##"))
+                            || (k > 0 && m.body[k - 1].is("##"));
+                        match params.iter().position(|p| *p == b.text) {
+                            Some(p) if pasting => body.extend(args[p].iter().cloned()),
+                            Some(p) => body.extend(expanded[p].iter().cloned()),
+                            None => body.push(b.clone()),
+                        }
+                    }
+                    paste(&body, self.file, self.diags)
+                }
+            };
+            self.expanded += body.len();
+            if self.expanded > MAX_EXPANDED_TOKENS {
+                self.diags.push(
+                    Diagnostic::error("E0115", "macro expansion is too large")
+                        .at(tok.span, format!("expanding this exceeds {MAX_EXPANDED_TOKENS} tokens")),
+                );
+                return out;
+            }
+            for (k, mut t) in body.into_iter().enumerate().rev() {
+                t.span = span;
+                t.line = tok.line;
+                t.first = k == 0 && tok.first;
+                t.space = if k == 0 { tok.space } else { t.space };
+                let mut h = t.hide.to_vec();
+                h.extend(hide.iter().copied());
+                t.hide = Rc::from(h);
+                input.push_front(t);
+            }
+        }
+        out
+    }
+}
+
+/// Splits `( a, (b, c) )` at its top-level commas; returns the arguments and the `)` span.
+fn collect_args(input: &mut VecDeque<Token>) -> Option<(Vec<Vec<Token>>, Span)> {
+    input.pop_front(); // `(`
+    let mut args = vec![Vec::new()];
+    let mut depth = 0usize;
+    while let Some(t) = input.pop_front() {
+        if t.is("(") {
+            depth += 1;
+        } else if t.is(")") {
+            if depth == 0 {
+                return Some((args, t.span));
+            }
+            depth -= 1;
+        } else if t.is(",") && depth == 0 {
+            args.push(Vec::new());
+            continue;
+        }
+        args.last_mut().expect("never empty").push(t);
+    }
+    None
+}
+
+/// Applies `##` token pasting.
+fn paste(body: &[Token], file: FileId, diags: &mut Vec<Diagnostic>) -> Vec<Token> {
+    if !body.iter().any(|t| t.is("##")) {
+        return body.to_vec();
+    }
+    let mut out: Vec<Token> = Vec::new();
+    let mut i = 0;
+    while i < body.len() {
+        if body[i].is("##") && !out.is_empty() && i + 1 < body.len() {
+            let left = out.pop().expect("checked");
+            let text = format!("{}{}", left.text, body[i + 1].text);
+            let mut d = Vec::new();
+            let toks = lex(file, &text, &mut d);
+            if toks.len() == 1 && d.is_empty() {
+                let mut t = left.clone();
+                t.kind = toks[0].kind;
+                t.text = Rc::from(text);
+                out.push(t);
+            } else {
+                diags.push(
+                    Diagnostic::error(
+                        "E0116",
+                        format!("pasting '{}' and '{}' does not give a valid token", left.text, body[i + 1].text),
+                    )
+                    .at(body[i].span, "here"),
+                );
+                out.push(left);
+                out.push(body[i + 1].clone());
+            }
+            i += 2;
+        } else {
+            out.push(body[i].clone());
+            i += 1;
+        }
+    }
+    out
+}
+
+struct Eval<'a> {
+    toks: &'a [Token],
+    pos: usize,
+    es: bool,
+    depth: usize,
+    error: Option<(Span, String)>,
+}
+
+impl Eval<'_> {
+    fn fail(&mut self, msg: String) -> i64 {
+        if self.error.is_none() {
+            let span = self
+                .toks
+                .get(self.pos)
+                .or(self.toks.last())
+                .map(|t| t.span)
+                .expect("the expression is not empty");
+            self.error = Some((span, msg));
+        }
+        0
+    }
+
+    fn peek(&self) -> Option<&str> {
+        self.toks.get(self.pos).map(|t| &*t.text)
+    }
+
+    fn ternary(&mut self) -> i64 {
+        let c = self.binary(0);
+        if self.peek() == Some("?") {
+            self.pos += 1;
+            let a = self.ternary();
+            if self.peek() != Some(":") {
+                return self.fail("expected ':' in #if expression".into());
+            }
+            self.pos += 1;
+            let b = self.ternary();
+            return if c != 0 { a } else { b };
+        }
+        c
+    }
+
+    fn binary(&mut self, min_prec: u8) -> i64 {
+        let mut lhs = self.unary();
+        loop {
+            let Some(op) = self.peek() else { break };
+            let prec = match op {
+                "||" => 1,
+                "&&" => 2,
+                "|" => 3,
+                "^" => 4,
+                "&" => 5,
+                "==" | "!=" => 6,
+                "<" | ">" | "<=" | ">=" => 7,
+                "<<" | ">>" => 8,
+                "+" | "-" => 9,
+                "*" | "/" | "%" => 10,
+                _ => break,
+            };
+            if prec < min_prec {
+                break;
+            }
+            let op = op.to_string();
+            self.pos += 1;
+            let rhs = self.binary(prec + 1);
+            lhs = match op.as_str() {
+                "||" => (lhs != 0 || rhs != 0) as i64,
+                "&&" => (lhs != 0 && rhs != 0) as i64,
+                "|" => lhs | rhs,
+                "^" => lhs ^ rhs,
+                "&" => lhs & rhs,
+                "==" => (lhs == rhs) as i64,
+                "!=" => (lhs != rhs) as i64,
+                "<" => (lhs < rhs) as i64,
+                ">" => (lhs > rhs) as i64,
+                "<=" => (lhs <= rhs) as i64,
+                ">=" => (lhs >= rhs) as i64,
+                "<<" => lhs.wrapping_shl(rhs as u32),
+                ">>" => lhs.wrapping_shr(rhs as u32),
+                "+" => lhs.wrapping_add(rhs),
+                "-" => lhs.wrapping_sub(rhs),
+                "*" => lhs.wrapping_mul(rhs),
+                "/" | "%" if rhs == 0 => {
+                    self.pos -= 1;
+                    return self.fail("division by zero in #if expression".into());
+                }
+                "/" => lhs.wrapping_div(rhs),
+                _ => lhs.wrapping_rem(rhs),
+            };
+        }
+        lhs
+    }
+
+    fn unary(&mut self) -> i64 {
+        self.depth += 1;
+        if self.depth > MAX_EXPR_DEPTH {
+            return self.fail("#if expression nested too deeply".into());
+        }
+        let v = match self.peek() {
+            Some("+") => {
+                self.pos += 1;
+                self.unary()
+            }
+            Some("-") => {
+                self.pos += 1;
+                self.unary().wrapping_neg()
+            }
+            Some("~") => {
+                self.pos += 1;
+                !self.unary()
+            }
+            Some("!") => {
+                self.pos += 1;
+                (self.unary() == 0) as i64
+            }
+            Some("(") => {
+                self.pos += 1;
+                let v = self.ternary();
+                if self.peek() != Some(")") {
+                    return self.fail("expected ')' in #if expression".into());
+                }
+                self.pos += 1;
+                v
+            }
+            Some(_) => {
+                let t = &self.toks[self.pos];
+                match t.kind {
+                    Kind::Int => match parse_int(&t.text) {
+                        Some(v) => {
+                            self.pos += 1;
+                            v
+                        }
+                        None => self.fail(format!("invalid integer '{}' in #if expression", t.text)),
+                    },
+                    Kind::Ident if !self.es => {
+                        // An identifier that is not a macro evaluates to 0, as in C.
+                        self.pos += 1;
+                        0
+                    }
+                    Kind::Ident => self.fail(format!(
+                        "undefined macro '{}' in #if expression (not allowed in GLSL ES)",
+                        t.text
+                    )),
+                    _ => self.fail(format!("unexpected '{}' in #if expression", t.text)),
+                }
+            }
+            None => self.fail("#if expression ends too early".into()),
+        };
+        self.depth -= 1;
+        v
+    }
+}
+
+/// A GLSL integer literal: decimal, octal (`017`) or hexadecimal (`0x1F`), optional `u`.
+pub fn parse_int(text: &str) -> Option<i64> {
+    let t = text.strip_suffix(['u', 'U']).unwrap_or(text);
+    if let Some(h) = t.strip_prefix("0x").or_else(|| t.strip_prefix("0X")) {
+        i64::from_str_radix(h, 16).ok()
+    } else if t.len() > 1 && t.starts_with('0') {
+        i64::from_str_radix(&t[1..], 8).ok()
+    } else {
+        t.parse().ok()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn pp(src: &str, defines: &[(&str, &str)]) -> (String, Vec<Diagnostic>) {
+        let mut d = Vec::new();
+        let defines: Vec<_> = defines
+            .iter()
+            .map(|(a, b)| (a.to_string(), b.to_string()))
+            .collect();
+        let p = preprocess(FileId(0), src, Stage::Vertex, &defines, &mut d);
+        let text: Vec<&str> = p.tokens.iter().map(|t| &*t.text).collect();
+        (text.join(" "), d)
+    }
+
+    #[test]
+    fn object_and_function_macros() {
+        let (t, d) = pp("#define N 4\n#define SQ(x) ((x)*(x))\nfloat a[N]; float b = SQ(N+1);", &[]);
+        assert!(d.is_empty(), "{d:?}");
+        assert_eq!(t, "float a [ 4 ] ; float b = ( ( 4 + 1 ) * ( 4 + 1 ) ) ;");
+    }
+
+    #[test]
+    fn conditionals_drop_disabled_text() {
+        let src = "#version 150\n#ifdef SPOT\nuniform float cutoff;\n#elif defined(DIR) && __VERSION__ >= 150\nuniform vec4 dir;\n#else\nuniform vec4 pos;\n#endif\n";
+        assert_eq!(pp(src, &[]).0, "uniform vec4 pos ;");
+        assert_eq!(pp(src, &[("SPOT", "1")]).0, "uniform float cutoff ;");
+        assert_eq!(pp(src, &[("DIR", "")]).0, "uniform vec4 dir ;");
+    }
+
+    #[test]
+    fn self_reference_does_not_loop() {
+        let (t, d) = pp("#define A A + B\n#define B A\nA", &[]);
+        assert!(d.is_empty());
+        assert_eq!(t, "A + A");
+    }
+
+    #[test]
+    fn macro_tokens_point_at_the_use() {
+        let mut d = Vec::new();
+        let src = "#define N 4\nfloat a[N];";
+        let p = preprocess(FileId(0), src, Stage::Vertex, &[], &mut d);
+        let four = p.tokens.iter().find(|t| t.is("4")).expect("expanded");
+        assert_eq!(&src[four.span.start as usize..four.span.end as usize], "N");
+    }
+
+    #[test]
+    fn version_and_profile() {
+        let mut d = Vec::new();
+        let p = preprocess(FileId(0), "#version 300 es\n", Stage::Fragment, &[], &mut d);
+        assert_eq!((p.version.number, p.version.profile), (300, Profile::Es));
+        let p = preprocess(FileId(0), "void main(){}", Stage::Fragment, &[], &mut d);
+        assert_eq!((p.version.number, p.version.profile), (110, Profile::Compatibility));
+        assert!(d.is_empty());
+    }
+
+    #[test]
+    fn errors_are_located() {
+        let (_, d) = pp("#if 1/0\n#endif\n#foo\n#if 1\n", &[]);
+        let msgs: Vec<_> = d.iter().map(|d| d.message.as_str()).collect();
+        assert_eq!(
+            msgs,
+            [
+                "division by zero in #if expression",
+                "unknown preprocessor directive '#foo'",
+                "unterminated conditional directive"
+            ]
+        );
+    }
+
+    #[test]
+    fn exponential_macros_hit_the_limit() {
+        let mut src = String::from("#define A0 x x\n");
+        for i in 1..40 {
+            src.push_str(&format!("#define A{i} A{} A{}\n", i - 1, i - 1));
+        }
+        src.push_str("A39");
+        let (_, d) = pp(&src, &[]);
+        assert_eq!(d.len(), 1);
+        assert_eq!(d[0].message, "macro expansion is too large");
+    }
+}

@@ -1,0 +1,412 @@
+//! GLSL types of global declarations, and how each is laid out in a std140 block that naga
+//! accepts for both SPIR-V and WGSL.
+
+use std::collections::HashMap;
+use std::fmt;
+use std::rc::Rc;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Scalar {
+    Bool,
+    Int,
+    Uint,
+    Float,
+    Double,
+}
+
+impl Scalar {
+    fn prefix(self) -> &'static str {
+        match self {
+            Scalar::Bool => "b",
+            Scalar::Int => "i",
+            Scalar::Uint => "u",
+            Scalar::Float => "",
+            Scalar::Double => "d",
+        }
+    }
+
+    fn name(self) -> &'static str {
+        match self {
+            Scalar::Bool => "bool",
+            Scalar::Int => "int",
+            Scalar::Uint => "uint",
+            Scalar::Float => "float",
+            Scalar::Double => "double",
+        }
+    }
+}
+
+/// A GLSL type as a declaration names it.
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+pub enum Ty {
+    Scalar(Scalar),
+    Vector(Scalar, u8),
+    /// `matCxR`: columns, rows (float only; `dmat` is rejected before this).
+    Matrix(u8, u8),
+    Struct(Rc<str>),
+    Array(Box<Ty>, u32),
+    /// A sampler, image or other opaque type, by its GLSL name.
+    Opaque(Rc<str>),
+    Void,
+}
+
+impl Ty {
+    /// Parses a type name (`vec4`, `mat3x2`, `sampler2D`, a struct's name). `None` for a name
+    /// that is neither built in nor in `structs`.
+    pub fn from_name(name: &str, is_struct: impl Fn(&str) -> bool) -> Option<Ty> {
+        let scalar = |s: &str| match s {
+            "bool" => Some(Scalar::Bool),
+            "int" => Some(Scalar::Int),
+            "uint" => Some(Scalar::Uint),
+            "float" => Some(Scalar::Float),
+            "double" => Some(Scalar::Double),
+            _ => None,
+        };
+        if name == "void" {
+            return Some(Ty::Void);
+        }
+        if let Some(s) = scalar(name) {
+            return Some(Ty::Scalar(s));
+        }
+        for (p, s) in [
+            ("bvec", Scalar::Bool),
+            ("ivec", Scalar::Int),
+            ("uvec", Scalar::Uint),
+            ("dvec", Scalar::Double),
+            ("vec", Scalar::Float),
+        ] {
+            if let Some(n) = name.strip_prefix(p) {
+                if let Ok(n @ 2..=4) = n.parse::<u8>() {
+                    return Some(Ty::Vector(s, n));
+                }
+            }
+        }
+        if let Some(dims) = name.strip_prefix("mat") {
+            let (c, r) = match dims.split_once('x') {
+                Some((c, r)) => (c.parse::<u8>().ok()?, r.parse::<u8>().ok()?),
+                None => {
+                    let n = dims.parse::<u8>().ok()?;
+                    (n, n)
+                }
+            };
+            if (2..=4).contains(&c) && (2..=4).contains(&r) {
+                return Some(Ty::Matrix(c, r));
+            }
+            return None;
+        }
+        if is_opaque_name(name) {
+            return Some(Ty::Opaque(Rc::from(name)));
+        }
+        if is_struct(name) {
+            return Some(Ty::Struct(Rc::from(name)));
+        }
+        None
+    }
+
+    pub fn is_opaque(&self) -> bool {
+        match self {
+            Ty::Opaque(_) => true,
+            Ty::Array(e, _) => e.is_opaque(),
+            _ => false,
+        }
+    }
+
+    /// The scalar kind of a scalar, vector or matrix.
+    pub fn scalar(&self) -> Option<Scalar> {
+        match self {
+            Ty::Scalar(s) | Ty::Vector(s, _) => Some(*s),
+            Ty::Matrix(..) => Some(Scalar::Float),
+            Ty::Array(e, _) => e.scalar(),
+            _ => None,
+        }
+    }
+
+    /// Locations an input or output of this type takes.
+    pub fn location_count(&self) -> u32 {
+        match self {
+            Ty::Matrix(c, _) => *c as u32,
+            Ty::Array(e, n) => e.location_count() * n,
+            Ty::Vector(Scalar::Double, 3 | 4) => 2,
+            _ => 1,
+        }
+    }
+
+    /// `float` for `float`, `float[4]` for an array (the constructor's spelling).
+    pub fn name(&self) -> String {
+        self.to_string()
+    }
+
+    /// The declaration of `name` with this type: `float w[4]`, `vec4 m[2][3]`.
+    pub fn declare(&self, name: &str) -> String {
+        let mut dims = String::new();
+        let mut t = self;
+        while let Ty::Array(e, n) = t {
+            dims.push_str(&format!("[{n}]"));
+            t = e;
+        }
+        format!("{t} {name}{dims}")
+    }
+}
+
+impl fmt::Display for Ty {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Ty::Scalar(s) => f.write_str(s.name()),
+            Ty::Vector(s, n) => write!(f, "{}vec{n}", s.prefix()),
+            Ty::Matrix(c, r) if c == r => write!(f, "mat{c}"),
+            Ty::Matrix(c, r) => write!(f, "mat{c}x{r}"),
+            Ty::Struct(n) | Ty::Opaque(n) => f.write_str(n),
+            Ty::Array(e, n) => {
+                let mut dims = format!("[{n}]");
+                let mut t = &**e;
+                while let Ty::Array(e, n) = t {
+                    dims.push_str(&format!("[{n}]"));
+                    t = e;
+                }
+                write!(f, "{t}{dims}")
+            }
+            Ty::Void => f.write_str("void"),
+        }
+    }
+}
+
+pub fn is_opaque_name(name: &str) -> bool {
+    let n = name
+        .strip_prefix('i')
+        .or_else(|| name.strip_prefix('u'))
+        .unwrap_or(name);
+    n.starts_with("sampler")
+        || n.starts_with("image")
+        || n.starts_with("texture")
+        || name == "atomic_uint"
+        || name == "subpassInput"
+}
+
+/// The combined sampler types glint splits into a texture and a sampler: the texture type and
+/// whether the sampler is a comparison sampler.
+pub fn split_sampler(name: &str) -> Option<(String, bool)> {
+    let (prefix, rest) = match name.as_bytes().first() {
+        Some(b'i') => ("i", &name[1..]),
+        Some(b'u') => ("u", &name[1..]),
+        _ => ("", name),
+    };
+    let dim = rest.strip_prefix("sampler")?;
+    let (dim, shadow) = match dim.strip_suffix("Shadow") {
+        Some(d) => (d, true),
+        None => (dim, false),
+    };
+    if !matches!(
+        dim,
+        "1D" | "2D" | "3D" | "Cube" | "1DArray" | "2DArray" | "CubeArray" | "2DMS" | "2DMSArray"
+    ) || (shadow && !prefix.is_empty())
+    {
+        return None;
+    }
+    Some((format!("{prefix}texture{dim}"), shadow))
+}
+
+/// Every struct of a program by name: members in order.
+pub type Structs = HashMap<Rc<str>, Vec<(Rc<str>, Ty)>>;
+
+/// Whether naga cannot hold `ty` in a std140 uniform block as it is: bool (not host-shareable,
+/// and forbidden in WGSL uniforms), matCx2 (naga rejects the 8-byte column stride), arrays of
+/// scalars and 2-vectors (naga's WGSL drops the 16-byte std140 array stride), and structs and
+/// arrays holding any of them.
+pub fn needs_std140_lowering(ty: &Ty, structs: &Structs) -> bool {
+    match ty {
+        Ty::Scalar(Scalar::Bool) | Ty::Vector(Scalar::Bool, _) => true,
+        Ty::Matrix(_, 2) => true,
+        Ty::Array(e, _) => match &**e {
+            Ty::Scalar(_) | Ty::Vector(_, 2) => true,
+            other => needs_std140_lowering(other, structs),
+        },
+        Ty::Struct(s) => structs
+            .get(s)
+            .is_some_and(|m| m.iter().any(|(_, t)| needs_std140_lowering(t, structs))),
+        _ => false,
+    }
+}
+
+/// The name of the layout-identical struct glint declares for a struct that needs lowering.
+pub fn std140_struct_name(s: &str) -> String {
+    format!("glint_std140_{s}")
+}
+
+fn storage_scalar(s: Scalar) -> Scalar {
+    if s == Scalar::Bool {
+        Scalar::Uint
+    } else {
+        s
+    }
+}
+
+/// The type glint declares in the block in place of `ty`: byte-identical under std140, and one
+/// naga accepts. Equal to `ty` when it needs no lowering.
+pub fn std140_storage(ty: &Ty, structs: &Structs) -> Ty {
+    if !needs_std140_lowering(ty, structs) {
+        return ty.clone();
+    }
+    match ty {
+        Ty::Scalar(s) => Ty::Scalar(storage_scalar(*s)),
+        Ty::Vector(s, n) => Ty::Vector(storage_scalar(*s), *n),
+        Ty::Matrix(c, _) => Ty::Array(Box::new(Ty::Vector(Scalar::Float, 4)), *c as u32),
+        Ty::Struct(s) => Ty::Struct(Rc::from(std140_struct_name(s))),
+        Ty::Array(e, n) => match &**e {
+            Ty::Scalar(s) | Ty::Vector(s, _) => {
+                Ty::Array(Box::new(Ty::Vector(storage_scalar(*s), 4)), *n)
+            }
+            Ty::Matrix(c, _) => Ty::Array(
+                Box::new(Ty::Vector(Scalar::Float, 4)),
+                *c as u32 * n,
+            ),
+            other => Ty::Array(Box::new(std140_storage(other, structs)), *n),
+        },
+        other => other.clone(),
+    }
+}
+
+/// The function that converts a lowered struct back: `glint_load_S`.
+pub fn load_fn_name(s: &str) -> String {
+    format!("glint_load_{s}")
+}
+
+fn swizzle(n: u8) -> &'static str {
+    match n {
+        1 => "x",
+        2 => "xy",
+        3 => "xyz",
+        _ => "xyzw",
+    }
+}
+
+fn to_user_scalar(s: Scalar, n: u8, e: String) -> String {
+    match (s, n) {
+        (Scalar::Bool, 1) => format!("({e} != 0u)"),
+        (Scalar::Bool, n) => format!("notEqual({e}, uvec{n}(0u))"),
+        _ => e,
+    }
+}
+
+/// A GLSL expression of type `ty` that reads the value stored, as [`std140_storage`] lays it
+/// out, in the expression `stored`.
+pub fn load_expr(ty: &Ty, stored: &str, structs: &Structs) -> String {
+    if !needs_std140_lowering(ty, structs) {
+        return stored.to_string();
+    }
+    match ty {
+        Ty::Scalar(s) => to_user_scalar(*s, 1, stored.to_string()),
+        Ty::Vector(s, n) => to_user_scalar(*s, *n, stored.to_string()),
+        Ty::Matrix(..) => matrix_from_columns(ty, stored, "0"),
+        Ty::Struct(s) => format!("{}({stored})", load_fn_name(s)),
+        Ty::Array(e, n) => {
+            let elems: Vec<String> = (0..*n)
+                .map(|i| load_element(e, stored, &i.to_string(), structs))
+                .collect();
+            format!("{}({})", ty.name(), elems.join(", "))
+        }
+        _ => stored.to_string(),
+    }
+}
+
+/// Element `index` (a GLSL int expression) of an array of `elem`, stored as
+/// [`std140_storage`] lays out the whole array in `stored`.
+pub fn load_element(elem: &Ty, stored: &str, index: &str, structs: &Structs) -> String {
+    match elem {
+        Ty::Scalar(s) => to_user_scalar(*s, 1, format!("{stored}[{index}].x")),
+        Ty::Vector(s, n) if *n <= 2 => {
+            to_user_scalar(*s, *n, format!("{stored}[{index}].{}", swizzle(*n)))
+        }
+        Ty::Matrix(c, 2) => matrix_from_columns(elem, stored, &format!("{c} * ({index})")),
+        other => load_expr(other, &format!("{stored}[{index}]"), structs),
+    }
+}
+
+/// `matCx2(stored[base + 0].xy, ...)`: a matCx2 from its std140 columns.
+fn matrix_from_columns(ty: &Ty, stored: &str, base: &str) -> String {
+    let Ty::Matrix(c, r) = ty else {
+        unreachable!("only matrices are built from columns")
+    };
+    let cols: Vec<String> = (0..*c)
+        .map(|k| {
+            let idx = if base == "0" {
+                k.to_string()
+            } else {
+                format!("{base} + {k}")
+            };
+            format!("{stored}[{idx}].{}", swizzle(*r))
+        })
+        .collect();
+    format!("{ty}({})", cols.join(", "))
+}
+
+/// Built-in type names, for telling declarations from expressions in function bodies.
+pub fn is_builtin_type(name: &str) -> bool {
+    Ty::from_name(name, |_| false).is_some()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn structs() -> Structs {
+        let mut s = Structs::new();
+        s.insert(
+            Rc::from("L"),
+            vec![
+                (Rc::from("pos"), Ty::Vector(Scalar::Float, 3)),
+                (Rc::from("on"), Ty::Scalar(Scalar::Bool)),
+            ],
+        );
+        s.insert(
+            Rc::from("P"),
+            vec![(Rc::from("c"), Ty::Vector(Scalar::Float, 4))],
+        );
+        s
+    }
+
+    #[test]
+    fn names_parse() {
+        assert_eq!(Ty::from_name("mat3x2", |_| false), Some(Ty::Matrix(3, 2)));
+        assert_eq!(Ty::from_name("uvec3", |_| false), Some(Ty::Vector(Scalar::Uint, 3)));
+        assert_eq!(Ty::from_name("vec5", |_| false), None);
+        assert!(Ty::from_name("sampler2DShadow", |_| false).is_some_and(|t| t.is_opaque()));
+    }
+
+    #[test]
+    fn what_needs_lowering() {
+        let s = structs();
+        let f = Ty::Scalar(Scalar::Float);
+        assert!(!needs_std140_lowering(&f, &s));
+        assert!(needs_std140_lowering(&Ty::Array(Box::new(f.clone()), 4), &s));
+        assert!(!needs_std140_lowering(
+            &Ty::Array(Box::new(Ty::Vector(Scalar::Float, 3)), 4),
+            &s
+        ));
+        assert!(needs_std140_lowering(&Ty::Matrix(3, 2), &s));
+        assert!(!needs_std140_lowering(&Ty::Matrix(2, 3), &s));
+        assert!(needs_std140_lowering(&Ty::Struct(Rc::from("L")), &s));
+        assert!(!needs_std140_lowering(&Ty::Struct(Rc::from("P")), &s));
+    }
+
+    #[test]
+    fn storage_and_loads() {
+        let s = structs();
+        let w = Ty::Array(Box::new(Ty::Scalar(Scalar::Float)), 3);
+        assert_eq!(std140_storage(&w, &s).declare("w"), "vec4 w[3]");
+        assert_eq!(load_expr(&w, "w", &s), "float[3](w[0].x, w[1].x, w[2].x)");
+        let m = Ty::Array(Box::new(Ty::Matrix(2, 2)), 2);
+        assert_eq!(std140_storage(&m, &s).declare("m"), "vec4 m[4]");
+        assert_eq!(
+            load_element(&Ty::Matrix(2, 2), "m", "i", &s),
+            "mat2(m[2 * (i) + 0].xy, m[2 * (i) + 1].xy)"
+        );
+        let b = Ty::Vector(Scalar::Bool, 3);
+        assert_eq!(load_expr(&b, "b", &s), "notEqual(b, uvec3(0u))");
+        let l = Ty::Array(Box::new(Ty::Struct(Rc::from("L"))), 2);
+        assert_eq!(
+            std140_storage(&l, &s).declare("ls"),
+            "glint_std140_L ls[2]"
+        );
+        assert_eq!(load_element(&Ty::Struct(Rc::from("L")), "ls", "i", &s), "glint_load_L(ls[i])");
+    }
+}

@@ -1,0 +1,136 @@
+//! GLSL versions and profiles, and what each allows.
+
+use std::fmt;
+
+use crate::diag::Span;
+
+/// A shader stage glint compiles.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Stage {
+    Vertex,
+    Fragment,
+    Compute,
+}
+
+impl Stage {
+    /// The stage a file name implies: `.vert`/`.vs`/`.vsh`/`.glslv`, `.frag`/`.fs`/`.fsh`/`.glslf`,
+    /// `.comp`/`.cs`. A trailing `.glsl` is looked through (`shader.vert.glsl`).
+    pub fn from_path(path: &str) -> Option<Stage> {
+        let name = path.rsplit(['/', '\\']).next().unwrap_or(path);
+        let name = name.strip_suffix(".glsl").unwrap_or(name);
+        let ext = name.rsplit_once('.')?.1.to_ascii_lowercase();
+        Stage::from_name(&ext)
+    }
+
+    /// `vert`, `vertex`, `vs`, `frag`, `fragment`, `fs`, `comp`, `compute`, `cs`.
+    pub fn from_name(name: &str) -> Option<Stage> {
+        match name {
+            "vert" | "vertex" | "vs" | "vsh" | "glslv" => Some(Stage::Vertex),
+            "frag" | "fragment" | "fs" | "fsh" | "glslf" => Some(Stage::Fragment),
+            "comp" | "compute" | "cs" => Some(Stage::Compute),
+            _ => None,
+        }
+    }
+
+    /// The short name glint uses in file names (`vert`, `frag`, `comp`).
+    pub fn short(self) -> &'static str {
+        match self {
+            Stage::Vertex => "vert",
+            Stage::Fragment => "frag",
+            Stage::Compute => "comp",
+        }
+    }
+}
+
+impl fmt::Display for Stage {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            Stage::Vertex => "vertex",
+            Stage::Fragment => "fragment",
+            Stage::Compute => "compute",
+        })
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Profile {
+    Core,
+    Compatibility,
+    Es,
+}
+
+/// A `#version` directive, or the version a file without one has (110, as the GLSL spec says).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Version {
+    pub number: u32,
+    pub profile: Profile,
+    /// The directive, if the file has one.
+    pub span: Option<Span>,
+}
+
+impl Default for Version {
+    fn default() -> Self {
+        Version {
+            number: 110,
+            profile: Profile::Compatibility,
+            span: None,
+        }
+    }
+}
+
+pub const DESKTOP_VERSIONS: &[u32] = &[
+    110, 120, 130, 140, 150, 330, 400, 410, 420, 430, 440, 450, 460,
+];
+pub const ES_VERSIONS: &[u32] = &[100, 300, 310, 320];
+
+impl Version {
+    pub fn is_es(self) -> bool {
+        self.profile == Profile::Es
+    }
+
+    /// Desktop GLSL at least `desktop`, or ES at least `es`.
+    pub fn at_least(self, desktop: u32, es: u32) -> bool {
+        if self.is_es() {
+            self.number >= es
+        } else {
+            self.number >= desktop
+        }
+    }
+
+    /// `in`/`out` at global scope: GLSL 130, ES 300.
+    pub fn has_in_out_globals(self) -> bool {
+        self.at_least(130, 300)
+    }
+
+    /// `attribute`/`varying`: every desktop version, ES 100 only.
+    pub fn has_attribute_varying(self) -> bool {
+        !self.is_es() || self.number == 100
+    }
+
+    /// `gl_FragColor`, `gl_FragData` and `texture2D` and its friends: desktop before 420 or in the
+    /// compatibility profile, ES 100.
+    pub fn has_legacy_builtins(self) -> bool {
+        if self.is_es() {
+            self.number == 100
+        } else {
+            self.number < 420 || self.profile == Profile::Compatibility
+        }
+    }
+
+    /// Implicit int-to-float conversions: desktop GLSL 120 and later, never ES.
+    pub fn has_implicit_conversions(self) -> bool {
+        !self.is_es() && self.number >= 120
+    }
+}
+
+impl fmt::Display for Version {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self.profile {
+            Profile::Es if self.number == 100 => write!(f, "GLSL ES 100"),
+            Profile::Es => write!(f, "GLSL ES {} es", self.number),
+            _ if self.number < 150 => write!(f, "GLSL {}", self.number),
+            Profile::Core => write!(f, "GLSL {} core", self.number),
+            Profile::Compatibility => write!(f, "GLSL {} compatibility", self.number),
+        }
+    }
+}
