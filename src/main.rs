@@ -1,1 +1,447 @@
-fn main() {}
+//! The `glint` command line: check and compile legacy GLSL programs to SPIR-V and WGSL.
+
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use clap::{Args, Parser, Subcommand};
+use glint_core::{
+    compile_program, is_internal, render, ClipSpace, Compiled, Diagnostic, Files, Input,
+    MessageFormat, Options, Severity, Stage,
+};
+
+mod lecture;
+
+const EXIT_STATUS: &str = "\
+EXIT STATUS:
+    0  success (warnings allowed)
+    1  errors in the input shaders
+    2  usage or I/O error
+    3  internal error (a bug in glint or naga)";
+
+/// glint: a GLSL toolchain and validator. Takes GLSL 110-460 and GLSL ES 100/300 as it was
+/// written (loose uniforms, attribute/varying, gl_FragColor, texture2D) and produces validated
+/// SPIR-V and WGSL through naga.
+#[derive(Parser, Debug)]
+#[command(name = "glint", version, after_help = EXIT_STATUS)]
+struct Cli {
+    #[command(subcommand)]
+    command: Option<Command>,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Check and compile the lecture's bundled shaders and print their uniform layout (the
+    /// default when no command is given).
+    Lecture {
+        /// Also write the outputs here.
+        #[arg(short = 'o', long)]
+        out_dir: Option<PathBuf>,
+    },
+    /// Check a program: lower, link, compile and validate every stage; write nothing.
+    Check(CommonArgs),
+    /// Compile a program to `<name>.<stage>.spv` and `<name>.<stage>.wgsl`.
+    Compile {
+        #[command(flatten)]
+        common: CommonArgs,
+        /// Output directory.
+        #[arg(short = 'o', long)]
+        out_dir: Option<PathBuf>,
+        /// What to write: any of spirv, wgsl, glsl450 (comma-separated). glsl450 without -o
+        /// prints the lowered source.
+        #[arg(long, value_delimiter = ',', default_value = "spirv,wgsl")]
+        emit: Vec<Emit>,
+        /// Write Make-style dependencies of the outputs to this file.
+        #[arg(long)]
+        depfile: Option<PathBuf>,
+        /// Flip gl_Position.y in SPIR-V (naga's ADJUST_COORDINATE_SPACE), for raw Vulkan. Off
+        /// by default: wgpu does not flip it back.
+        #[arg(long)]
+        flip_y: bool,
+        /// Base name of the outputs (default: the first file's name without its extension).
+        #[arg(long)]
+        name: Option<String>,
+    },
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+enum Emit {
+    Spirv,
+    Wgsl,
+    Glsl450,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+enum ClipArg {
+    /// GL depth [-w, w]: remap to [0, w] (the default below GLSL 440 and for GLSL ES).
+    Gl,
+    /// Already [0, w]: leave gl_Position alone.
+    Native,
+}
+
+#[derive(Args, Debug)]
+struct CommonArgs {
+    /// Shader files of one program (the stage from the extension: .vert .frag .vs .fs .vsh
+    /// .fsh .comp), or directories: each holds programs grouped by file name.
+    #[arg(required = true)]
+    files: Vec<PathBuf>,
+    /// The stage of every file, overriding the extension.
+    #[arg(short = 'S', long = "stage")]
+    stage: Option<String>,
+    /// Define a macro: NAME or NAME=VALUE.
+    #[arg(short = 'D', value_name = "NAME[=VALUE]")]
+    defines: Vec<String>,
+    /// Clip-space convention of the vertex shader's gl_Position.
+    #[arg(long, value_enum)]
+    clip_space: Option<ClipArg>,
+    /// How diagnostics are printed: human, gcc, glslang or json.
+    #[arg(long, default_value = "human")]
+    message_format: MessageFormat,
+}
+
+/// Files past this size are rejected before any parsing.
+const MAX_FILE_BYTES: u64 = 4 << 20;
+
+/// A problem outside the shaders: exit status 2.
+struct UsageError(String);
+
+/// What one run produced: diagnostics to print and the worst thing that happened.
+struct Outcome {
+    status: u8,
+}
+
+fn main() -> ExitCode {
+    // Panics are caught and reported as internal errors; the default hook's message would
+    // only duplicate that.
+    std::panic::set_hook(Box::new(|_| {}));
+    let cli = match Cli::try_parse() {
+        Ok(c) => c,
+        Err(e) => {
+            let _ = e.print();
+            return ExitCode::from(if e.use_stderr() { 2 } else { 0 });
+        }
+    };
+    // naga's parsers recurse; give them a deep stack rather than trusting the main thread's.
+    let worker = std::thread::Builder::new()
+        .stack_size(256 << 20)
+        .spawn(move || std::panic::catch_unwind(move || run(cli)));
+    match worker.map(|h| h.join()) {
+        Ok(Ok(Ok(code))) => ExitCode::from(code),
+        Ok(Ok(Err(p))) | Ok(Err(p)) => {
+            let msg = p
+                .downcast_ref::<&str>()
+                .map(|s| s.to_string())
+                .or_else(|| p.downcast_ref::<String>().cloned())
+                .unwrap_or_else(|| "unknown panic".into());
+            eprintln!("glint: internal error: {msg}");
+            ExitCode::from(3)
+        }
+        Err(e) => {
+            eprintln!("glint: cannot start: {e}");
+            ExitCode::from(2)
+        }
+    }
+}
+
+fn run(cli: Cli) -> u8 {
+    let result = match cli.command.unwrap_or(Command::Lecture { out_dir: None }) {
+        Command::Lecture { out_dir } => lecture::run(out_dir.as_deref()),
+        Command::Check(common) => check_or_compile(&common, None),
+        Command::Compile {
+            common,
+            out_dir,
+            emit,
+            depfile,
+            flip_y,
+            name,
+        } => check_or_compile(
+            &common,
+            Some(CompileArgs {
+                out_dir,
+                emit,
+                depfile,
+                flip_y,
+                name,
+            }),
+        ),
+    };
+    match result {
+        Ok(o) => o.status,
+        Err(UsageError(msg)) => {
+            eprintln!("glint: error: {msg}");
+            2
+        }
+    }
+}
+
+struct CompileArgs {
+    out_dir: Option<PathBuf>,
+    emit: Vec<Emit>,
+    depfile: Option<PathBuf>,
+    flip_y: bool,
+    name: Option<String>,
+}
+
+/// One program to compile: its files and their stages.
+struct ProgramFiles {
+    name: String,
+    files: Vec<(PathBuf, Stage)>,
+}
+
+fn stage_of(path: &Path, forced: Option<Stage>) -> Option<Stage> {
+    forced.or_else(|| Stage::from_path(&path.to_string_lossy()))
+}
+
+fn gather(common: &CommonArgs) -> Result<Vec<ProgramFiles>, UsageError> {
+    let forced = match &common.stage {
+        Some(s) => Some(Stage::from_name(s).ok_or_else(|| {
+            UsageError(format!("unknown stage '{s}' (expected vert, frag or comp)"))
+        })?),
+        None => None,
+    };
+    let mut loose = Vec::new();
+    let mut programs = Vec::new();
+    for path in &common.files {
+        if path.is_dir() {
+            let mut entries: Vec<PathBuf> = std::fs::read_dir(path)
+                .map_err(|e| UsageError(format!("{}: {e}", path.display())))?
+                .filter_map(|e| e.ok().map(|e| e.path()))
+                .filter(|p| p.is_file() && stage_of(p, forced).is_some())
+                .collect();
+            entries.sort();
+            let mut by_name: Vec<ProgramFiles> = Vec::new();
+            for p in entries {
+                let stem = program_name(&p);
+                let stage = stage_of(&p, forced).expect("filtered above");
+                match by_name.iter_mut().find(|g| g.name == stem) {
+                    Some(g) => g.files.push((p, stage)),
+                    None => by_name.push(ProgramFiles {
+                        name: stem,
+                        files: vec![(p, stage)],
+                    }),
+                }
+            }
+            if by_name.is_empty() {
+                return Err(UsageError(format!(
+                    "{}: no shader files (.vert, .frag, .vs, .fs, .vsh, .fsh, .comp) in this directory",
+                    path.display()
+                )));
+            }
+            programs.extend(by_name);
+        } else {
+            let stage = stage_of(path, forced).ok_or_else(|| {
+                UsageError(format!(
+                    "{}: cannot tell the stage from the file name; name it .vert or .frag, or pass -S vert|frag",
+                    path.display()
+                ))
+            })?;
+            loose.push((path.clone(), stage));
+        }
+    }
+    if !loose.is_empty() {
+        programs.insert(
+            0,
+            ProgramFiles {
+                name: program_name(&loose[0].0),
+                files: loose,
+            },
+        );
+    }
+    for p in &programs {
+        let mut stages: Vec<Stage> = p.files.iter().map(|f| f.1).collect();
+        stages.sort();
+        if stages.windows(2).any(|w| w[0] == w[1]) {
+            return Err(UsageError(format!(
+                "program '{}' has two files for the same stage; give one file per stage",
+                p.name
+            )));
+        }
+    }
+    Ok(programs)
+}
+
+/// `lecture` for `lecture.vert`, `lecture.vert.glsl` and `dir/lecture.frag`.
+fn program_name(path: &Path) -> String {
+    let name = path
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    let name = name.strip_suffix(".glsl").unwrap_or(&name).to_string();
+    match name.rsplit_once('.') {
+        Some((stem, _)) if !stem.is_empty() => stem.to_string(),
+        _ => name,
+    }
+}
+
+fn parse_defines(defines: &[String]) -> Result<Vec<(String, String)>, UsageError> {
+    defines
+        .iter()
+        .map(|d| {
+            let (name, value) = d.split_once('=').unwrap_or((d, "1"));
+            let ok = name
+                .chars()
+                .enumerate()
+                .all(|(i, c)| c == '_' || c.is_ascii_alphabetic() || (i > 0 && c.is_ascii_digit()));
+            if name.is_empty() || !ok {
+                return Err(UsageError(format!("-D {d}: '{name}' is not a macro name")));
+            }
+            Ok((name.to_string(), value.to_string()))
+        })
+        .collect()
+}
+
+/// Reads a shader file; problems with the file itself are diagnostics on that file.
+pub(crate) fn read_source(path: &Path) -> Result<String, UsageError> {
+    let meta = std::fs::metadata(path).map_err(|e| UsageError(format!("{}: {e}", path.display())))?;
+    if meta.len() > MAX_FILE_BYTES {
+        return Err(UsageError(format!(
+            "{}: file is {} bytes; glint reads shader files of at most {MAX_FILE_BYTES} bytes",
+            path.display(),
+            meta.len()
+        )));
+    }
+    let bytes = std::fs::read(path).map_err(|e| UsageError(format!("{}: {e}", path.display())))?;
+    String::from_utf8(bytes).map_err(|e| {
+        UsageError(format!(
+            "{}: not UTF-8 text (invalid byte at offset {}); is this a shader source file?",
+            path.display(),
+            e.utf8_error().valid_up_to()
+        ))
+    })
+}
+
+fn color_for(format: MessageFormat) -> bool {
+    format == MessageFormat::Human
+        && std::io::stderr().is_terminal()
+        && std::env::var_os("NO_COLOR").is_none()
+}
+
+pub(crate) fn print_diagnostics(files: &Files, diags: &[Diagnostic], format: MessageFormat) {
+    if diags.is_empty() {
+        return;
+    }
+    let text = render(files, diags, format, color_for(format));
+    eprint!("{text}");
+}
+
+/// Exit status for a set of diagnostics from a failed compile.
+pub(crate) fn failure_status(diags: &[Diagnostic]) -> u8 {
+    if diags.iter().any(is_internal) {
+        3
+    } else {
+        1
+    }
+}
+
+fn check_or_compile(common: &CommonArgs, compile: Option<CompileArgs>) -> Result<Outcome, UsageError> {
+    let programs = gather(common)?;
+    let defines = parse_defines(&common.defines)?;
+    let options = Options {
+        lower: glint_core::LowerOptions {
+            defines,
+            clip_space: match common.clip_space {
+                Some(ClipArg::Gl) => ClipSpace::Gl,
+                Some(ClipArg::Native) => ClipSpace::Native,
+                None => ClipSpace::Auto,
+            },
+        },
+        spv_flip_y: compile.as_ref().is_some_and(|c| c.flip_y),
+    };
+    let mut status = 0u8;
+    for p in &programs {
+        let mut files = Files::new();
+        let mut inputs = Vec::new();
+        for (path, stage) in &p.files {
+            let text = read_source(path)?;
+            let file = files.add(path.display().to_string(), text);
+            inputs.push(Input { file, stage: *stage });
+        }
+        match compile_program(&files, &inputs, &options) {
+            Err(diags) => {
+                print_diagnostics(&files, &diags, common.message_format);
+                status = status.max(failure_status(&diags));
+            }
+            Ok(c) => {
+                print_diagnostics(&files, &c.warnings, common.message_format);
+                match &compile {
+                    None => {
+                        if common.message_format != MessageFormat::Json {
+                            println!("{}", summary(&p.name, &files, &c));
+                        }
+                    }
+                    Some(args) => write_outputs(args, &p.name, &files, &c)?,
+                }
+            }
+        }
+    }
+    Ok(Outcome { status })
+}
+
+pub(crate) fn summary(name: &str, files: &Files, c: &Compiled) -> String {
+    let stages: Vec<String> = c
+        .stages
+        .iter()
+        .map(|s| format!("{} {}", s.stage(), files.get(s.lowered.file).name))
+        .collect();
+    let warnings = c
+        .warnings
+        .iter()
+        .filter(|w| w.severity == Severity::Warning)
+        .count();
+    let mut line = format!("{name}: ok ({})", stages.join(", "));
+    if let Some(b) = glint_core::reflect::default_block(c) {
+        line.push_str(&format!(
+            "; uniform block {} bytes, {} members",
+            b.binding_size,
+            c.program.uniforms.len()
+        ));
+    }
+    if !c.program.samplers.is_empty() {
+        line.push_str(&format!("; {} sampler(s)", c.program.samplers.len()));
+    }
+    if warnings > 0 {
+        line.push_str(&format!("; {warnings} warning(s)"));
+    }
+    line
+}
+
+fn write_outputs(args: &CompileArgs, default_name: &str, files: &Files, c: &Compiled) -> Result<(), UsageError> {
+    let name = args.name.as_deref().unwrap_or(default_name);
+    let Some(dir) = &args.out_dir else {
+        if args.emit.contains(&Emit::Glsl450) {
+            for s in &c.stages {
+                println!("// {} stage, lowered from {}", s.stage(), files.get(s.lowered.file).name);
+                print!("{}", s.lowered.source);
+            }
+            return Ok(());
+        }
+        return Err(UsageError("compile needs an output directory (-o DIR), or --emit glsl450 to print the lowered source".into()));
+    };
+    std::fs::create_dir_all(dir).map_err(|e| UsageError(format!("{}: {e}", dir.display())))?;
+    let mut written = Vec::new();
+    for s in &c.stages {
+        let stage = s.stage().short();
+        let mut outputs: Vec<(PathBuf, Vec<u8>)> = Vec::new();
+        if args.emit.contains(&Emit::Spirv) {
+            outputs.push((dir.join(format!("{name}.{stage}.spv")), s.spirv_bytes()));
+        }
+        if args.emit.contains(&Emit::Wgsl) {
+            outputs.push((dir.join(format!("{name}.{stage}.wgsl")), s.wgsl.clone().into_bytes()));
+        }
+        if args.emit.contains(&Emit::Glsl450) {
+            outputs.push((dir.join(format!("{name}.{stage}.450.glsl")), s.lowered.source.clone().into_bytes()));
+        }
+        for (path, bytes) in outputs {
+            std::fs::write(&path, bytes).map_err(|e| UsageError(format!("{}: {e}", path.display())))?;
+            written.push(path);
+        }
+    }
+    if let Some(dep) = &args.depfile {
+        let escape = |p: &str| p.replace(' ', "\\ ");
+        let targets: Vec<String> = written.iter().map(|p| escape(&p.display().to_string())).collect();
+        let deps: Vec<String> = files.iter().map(|(_, f)| escape(&f.name)).collect();
+        let text = format!("{}: {}\n", targets.join(" "), deps.join(" "));
+        std::fs::write(dep, text).map_err(|e| UsageError(format!("{}: {e}", dep.display())))?;
+    }
+    Ok(())
+}

@@ -1,1 +1,28 @@
+//! glint's compiler core: compiles a legacy GLSL program (lowered by `glint-compat`) through
+//! naga's GLSL front end and validator to SPIR-V and WGSL, converts naga's errors into glint's
+//! [`Diagnostic`]s in the user's own files, and renders them.
+//!
+//! ```
+//! use glint_core::{compile_program, Files, Input, Options, Stage};
+//!
+//! let mut files = Files::new();
+//! let vert = files.add(
+//!     "lecture.vert",
+//!     "#version 150\nin vec4 vPosition;\nuniform mat4 ModelView;\nvoid main() { gl_Position = ModelView * vPosition; }\n",
+//! );
+//! let compiled = compile_program(&files, &[Input { file: vert, stage: Stage::Vertex }], &Options::default()).unwrap();
+//! assert_eq!(compiled.stages[0].spirv[0], 0x0723_0203); // the SPIR-V magic number
+//! assert!(compiled.stages[0].wgsl.contains("var<uniform> uniforms: Uniforms;"));
+//! ```
 
+pub mod compile;
+pub mod errors;
+pub mod reflect;
+pub mod render;
+
+pub use compile::{compile_program, is_internal, Compiled, CompiledStage, Options};
+pub use glint_compat::{
+    ClipSpace, Diagnostic, FileId, Files, Input, Program, Severity, Span, Stage,
+};
+pub use glint_compat::Options as LowerOptions;
+pub use render::{render, MessageFormat};

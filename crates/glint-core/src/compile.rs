@@ -1,0 +1,279 @@
+//! lower -> naga glsl-in -> naga Validator (all checks) -> SPIR-V and WGSL, the WGSL parsed and
+//! validated again, its uniform layouts checked against the module's.
+
+use std::panic::{catch_unwind, AssertUnwindSafe};
+
+use glint_compat::{lower_program, Diagnostic, Files, Input, LoweredStage, Program, Span, Stage};
+use naga::valid::{Capabilities, ModuleInfo, ValidationFlags, Validator};
+
+use crate::errors;
+
+#[derive(Clone, Debug, Default)]
+pub struct Options {
+    pub lower: glint_compat::Options,
+    /// Write SPIR-V with `gl_Position.y` flipped (naga's `ADJUST_COORDINATE_SPACE`), for raw
+    /// Vulkan with a GL-style projection. Off for wgpu, which does not flip it back.
+    pub spv_flip_y: bool,
+}
+
+/// One stage, compiled and validated.
+#[derive(Debug)]
+pub struct CompiledStage {
+    pub lowered: LoweredStage,
+    pub module: naga::Module,
+    pub info: ModuleInfo,
+    pub spirv: Vec<u32>,
+    pub wgsl: String,
+}
+
+impl CompiledStage {
+    pub fn stage(&self) -> Stage {
+        self.lowered.stage
+    }
+
+    /// SPIR-V words as little-endian bytes, as a `.spv` file holds them.
+    pub fn spirv_bytes(&self) -> Vec<u8> {
+        self.spirv.iter().flat_map(|w| w.to_le_bytes()).collect()
+    }
+}
+
+/// A compiled program: the lowering's decisions and each stage's outputs.
+#[derive(Debug)]
+pub struct Compiled {
+    pub program: Program,
+    pub stages: Vec<CompiledStage>,
+    /// Warnings (compilation succeeded).
+    pub warnings: Vec<Diagnostic>,
+}
+
+fn panic_message(p: &(dyn std::any::Any + Send)) -> String {
+    if let Some(s) = p.downcast_ref::<&str>() {
+        s.to_string()
+    } else if let Some(s) = p.downcast_ref::<String>() {
+        s.clone()
+    } else {
+        "unknown panic".into()
+    }
+}
+
+fn internal(files: &Files, stage: &LoweredStage, what: &str, msg: String) -> Diagnostic {
+    Diagnostic::error(
+        "E9000",
+        format!("internal error in {what} while compiling {}: {msg}", files.get(stage.file).name),
+    )
+    .at(Span::new(stage.file, 0, 0), "in this file")
+    .note("this is a bug in glint or naga, not in the shader; please report it with the shader attached")
+}
+
+/// Is `d` an internal error (exit status 3) rather than an error in the input?
+pub fn is_internal(d: &Diagnostic) -> bool {
+    d.code == "E9000"
+}
+
+/// Compiles a program: one file per stage, linked.
+///
+/// # Errors
+/// Every diagnostic found (errors and warnings) when any stage fails; internal errors (a panic
+/// inside naga, invalid output) have code `E9000`.
+pub fn compile_program(
+    files: &Files,
+    inputs: &[Input],
+    options: &Options,
+) -> Result<Compiled, Vec<Diagnostic>> {
+    let (program, mut warnings) = lower_program(files, inputs, &options.lower)?;
+    let mut stages = Vec::new();
+    let mut errors = Vec::new();
+    for lowered in &program.stages {
+        match compile_stage(files, &program, lowered, options) {
+            Ok(s) => stages.push(s),
+            Err(mut e) => errors.append(&mut e),
+        }
+    }
+    if !errors.is_empty() {
+        warnings.append(&mut errors);
+        return Err(warnings);
+    }
+    Ok(Compiled {
+        program,
+        stages,
+        warnings,
+    })
+}
+
+fn compile_stage(
+    files: &Files,
+    program: &Program,
+    lowered: &LoweredStage,
+    options: &Options,
+) -> Result<CompiledStage, Vec<Diagnostic>> {
+    let naga_stage = match lowered.stage {
+        Stage::Vertex => naga::ShaderStage::Vertex,
+        Stage::Fragment => naga::ShaderStage::Fragment,
+        Stage::Compute => naga::ShaderStage::Compute,
+    };
+    let source = lowered.source.as_str();
+    let parsed = catch_unwind(AssertUnwindSafe(|| {
+        naga::front::glsl::Frontend::default()
+            .parse(&naga::front::glsl::Options::from(naga_stage), source)
+    }));
+    let mut module = match parsed {
+        Err(p) => return Err(vec![internal(files, lowered, "naga's GLSL front end", panic_message(&*p))]),
+        Ok(Err(e)) => {
+            return Err(e.errors.iter().map(|e| errors::from_glsl(lowered, e)).collect());
+        }
+        Ok(Ok(m)) => m,
+    };
+    name_uniform_instance(&mut module, program);
+    let info = validate(files, lowered, &module)?;
+
+    let mut flags = naga::back::spv::WriterFlags::LABEL_VARYINGS;
+    if options.spv_flip_y {
+        flags |= naga::back::spv::WriterFlags::ADJUST_COORDINATE_SPACE;
+    }
+    let spv_options = naga::back::spv::Options {
+        lang_version: (1, 0),
+        flags,
+        // With no binding map, naga decorates each resource with its own group and binding.
+        fake_missing_bindings: true,
+        ..naga::back::spv::Options::default()
+    };
+    let pipeline = naga::back::spv::PipelineOptions {
+        shader_stage: naga_stage,
+        entry_point: "main".into(),
+    };
+    let spirv = match catch_unwind(AssertUnwindSafe(|| {
+        naga::back::spv::write_vec(&module, &info, &spv_options, Some(&pipeline))
+    })) {
+        Err(p) => return Err(vec![internal(files, lowered, "naga's SPIR-V writer", panic_message(&*p))]),
+        Ok(Err(e)) => return Err(vec![internal(files, lowered, "naga's SPIR-V writer", e.to_string())]),
+        Ok(Ok(words)) => words,
+    };
+    let wgsl = match catch_unwind(AssertUnwindSafe(|| {
+        naga::back::wgsl::write_string(&module, &info, naga::back::wgsl::WriterFlags::empty())
+    })) {
+        Err(p) => return Err(vec![internal(files, lowered, "naga's WGSL writer", panic_message(&*p))]),
+        Ok(Err(e)) => return Err(vec![internal(files, lowered, "naga's WGSL writer", e.to_string())]),
+        Ok(Ok(s)) => s,
+    };
+    check_wgsl(files, lowered, &module, &wgsl)?;
+    Ok(CompiledStage {
+        lowered: lowered.clone(),
+        module,
+        info,
+        spirv,
+        wgsl,
+    })
+}
+
+fn validate(
+    files: &Files,
+    lowered: &LoweredStage,
+    module: &naga::Module,
+) -> Result<ModuleInfo, Vec<Diagnostic>> {
+    let result = catch_unwind(AssertUnwindSafe(|| {
+        Validator::new(ValidationFlags::all(), Capabilities::default()).validate(module)
+    }));
+    match result {
+        Err(p) => Err(vec![internal(files, lowered, "naga's validator", panic_message(&*p))]),
+        Ok(Err(e)) => Err(vec![errors::from_validation(lowered, module, &e)]),
+        Ok(Ok(info)) => Ok(info),
+    }
+}
+
+/// naga calls an anonymous block's instance `global` in WGSL: give it glint's name.
+fn name_uniform_instance(module: &mut naga::Module, program: &Program) {
+    let Some(binding) = program.uniform_binding else {
+        return;
+    };
+    for (_, var) in module.global_variables.iter_mut() {
+        if var.space == naga::AddressSpace::Uniform
+            && var.binding == Some(naga::ResourceBinding { group: 0, binding })
+        {
+            var.name = Some(program.uniform_instance_name.clone());
+        }
+    }
+}
+
+/// Parses and validates the WGSL naga wrote, and checks that every buffer has the same layout
+/// in it as in the module (naga's WGSL writer has dropped std140 array strides before).
+fn check_wgsl(
+    files: &Files,
+    lowered: &LoweredStage,
+    module: &naga::Module,
+    wgsl: &str,
+) -> Result<(), Vec<Diagnostic>> {
+    let reparsed = catch_unwind(AssertUnwindSafe(|| naga::front::wgsl::parse_str(wgsl)));
+    let back = match reparsed {
+        Err(p) => return Err(vec![internal(files, lowered, "naga's WGSL front end", panic_message(&*p))]),
+        Ok(Err(e)) => {
+            return Err(vec![internal(files, lowered, "the WGSL naga wrote", e.emit_to_string(wgsl))])
+        }
+        Ok(Ok(m)) => m,
+    };
+    let valid = catch_unwind(AssertUnwindSafe(|| {
+        Validator::new(ValidationFlags::all(), Capabilities::default()).validate(&back)
+    }));
+    match valid {
+        Ok(Ok(_)) => {}
+        Ok(Err(e)) => {
+            return Err(vec![internal(files, lowered, "the WGSL naga wrote", e.emit_to_string(wgsl))])
+        }
+        Err(p) => return Err(vec![internal(files, lowered, "naga's validator", panic_message(&*p))]),
+    }
+    let a = buffer_layouts(module);
+    let b = buffer_layouts(&back);
+    if a != b {
+        return Err(vec![internal(
+            files,
+            lowered,
+            "naga's WGSL writer",
+            format!("the uniform layout differs between SPIR-V and WGSL: {a:?} against {b:?}"),
+        )]);
+    }
+    Ok(())
+}
+
+/// Every buffer's binding and the flattened (offset, scalar width) of each leaf member.
+pub fn buffer_layouts(module: &naga::Module) -> Vec<(u32, Vec<(u32, u32)>)> {
+    let mut out = Vec::new();
+    for (_, var) in module.global_variables.iter() {
+        if !matches!(var.space, naga::AddressSpace::Uniform | naga::AddressSpace::Storage { .. }) {
+            continue;
+        }
+        let Some(b) = var.binding else { continue };
+        let mut leaves = Vec::new();
+        flatten(module, var.ty, 0, &mut leaves);
+        out.push((b.binding, leaves));
+    }
+    out.sort();
+    out
+}
+
+fn flatten(module: &naga::Module, ty: naga::Handle<naga::Type>, base: u32, out: &mut Vec<(u32, u32)>) {
+    use naga::TypeInner as T;
+    match &module.types[ty].inner {
+        T::Struct { members, .. } => {
+            for m in members {
+                flatten(module, m.ty, base + m.offset, out);
+            }
+        }
+        T::Array {
+            base: elem,
+            size: naga::ArraySize::Constant(n),
+            stride,
+        } => {
+            for i in 0..n.get() {
+                flatten(module, *elem, base + i * stride, out);
+            }
+        }
+        T::Matrix { columns, rows, scalar } => {
+            let col_stride = if *rows as u32 == 2 { 8 } else { 16 } * scalar.width as u32 / 4;
+            for c in 0..*columns as u32 {
+                out.push((base + c * col_stride, *rows as u32));
+            }
+        }
+        T::Vector { size, .. } => out.push((base, *size as u32)),
+        T::Scalar(_) | T::Atomic(_) => out.push((base, 1)),
+        _ => out.push((base, 0)),
+    }
+}
