@@ -247,6 +247,9 @@ fn gather(common: &CommonArgs) -> Result<Vec<ProgramFiles>, UsageError> {
             },
         );
     }
+    for p in &mut programs {
+        p.files.sort_by_key(|f| f.1);
+    }
     for p in &programs {
         let mut stages: Vec<Stage> = p.files.iter().map(|f| f.1).collect();
         stages.sort();

@@ -1245,15 +1245,30 @@ impl ProgramCx {
                 .map(|(m, t)| format!("    {};", std140_storage(t, &self.structs).declare(m)))
                 .collect();
             w.gen_lines(&format!("struct {shadow} {{\n{}\n}};", body.join("\n")), span);
-            let loads: Vec<String> = members
-                .iter()
-                .map(|(m, t)| load_expr(t, &format!("v.{m}"), &self.structs))
-                .collect();
+            // Member by member: naga gives arrays inside structs the std140 stride, so a
+            // constructor's `float[2](...)` would not have the member's type.
+            let mut body = Vec::new();
+            for (m, t) in members {
+                match t {
+                    Ty::Array(e, n) if needs_std140_lowering(t, &self.structs) => {
+                        for i in 0..*n {
+                            body.push(format!(
+                                "    r.{m}[{i}] = {};",
+                                load_element(e, &format!("v.{m}"), &i.to_string(), &self.structs)
+                            ));
+                        }
+                    }
+                    _ => body.push(format!(
+                        "    r.{m} = {};",
+                        load_expr(t, &format!("v.{m}"), &self.structs)
+                    )),
+                }
+            }
             w.gen_lines(
                 &format!(
-                    "{name} {}({shadow} v) {{\n    return {name}({});\n}}",
+                    "{name} {}({shadow} v) {{\n    {name} r;\n{}\n    return r;\n}}",
                     load_fn_name(name),
-                    loads.join(", ")
+                    body.join("\n")
                 ),
                 span,
             );

@@ -74,6 +74,10 @@ pub fn from_glsl(stage: &LoweredStage, e: &naga::front::glsl::Error) -> Diagnost
         ErrorKind::VariableAlreadyDeclared(v) => {
             ("E1006", format!("'{}' is already declared", user_words(v)))
         }
+        ErrorKind::UnsupportedMatrixWithTwoRowsInStd140 { columns } => (
+            "E1010",
+            format!("a struct member of type mat{columns}x2 is not supported: naga lays out every struct with std140, which it cannot do for matrices with two rows; store the columns as vec2 members"),
+        ),
         ErrorKind::NotImplemented(what) => ("E1007", format!("not supported: {what}")),
         ErrorKind::SemanticError(s) => ("E1008", user_words(&lower_first(&clean(s)))),
         other => ("E1009", user_words(&lower_first(&clean(&other.to_string())))),

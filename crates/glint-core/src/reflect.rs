@@ -34,11 +34,14 @@ pub struct BlockLayout {
 /// The default uniform block's layout, if the program has loose uniforms.
 pub fn default_block(c: &Compiled) -> Option<BlockLayout> {
     let binding = c.program.uniform_binding?;
-    let stage = c.stages.first()?;
-    let module = &stage.module;
-    let (_, var) = module.global_variables.iter().find(|(_, v)| {
+    let is_block = |v: &naga::GlobalVariable| {
         v.space == naga::AddressSpace::Uniform
             && v.binding == Some(naga::ResourceBinding { group: 0, binding })
+    };
+    // Every stage that declares loose uniforms holds the whole block.
+    let (module, var) = c.stages.iter().find_map(|s| {
+        let (_, v) = s.module.global_variables.iter().find(|(_, v)| is_block(v))?;
+        Some((&s.module, v))
     })?;
     let naga::TypeInner::Struct { members, .. } = &module.types[var.ty].inner else {
         return None;
@@ -74,17 +77,38 @@ fn walk(
         offset,
         size: type_size(module, ty),
     });
-    let (inner, user_inner) = match (&module.types[ty].inner, user) {
-        (naga::TypeInner::Array { base, .. }, Ty::Array(e, _)) => (*base, &**e),
-        _ => (ty, user),
+    let members_of = |h: naga::Handle<naga::Type>| match &module.types[h].inner {
+        naga::TypeInner::Struct { members, .. } => Some(members.clone()),
+        _ => None,
     };
-    if let naga::TypeInner::Struct { members, .. } = &module.types[inner].inner {
-        let Ty::Struct(_) = user_inner else { return };
-        for m in members {
-            let mname = m.name.clone().unwrap_or_default();
-            let mty = user_member_type(module, m.ty);
-            walk(module, m.ty, &mty, &format!("{name}.{mname}"), offset + m.offset, out);
+    match (&module.types[ty].inner, user) {
+        (naga::TypeInner::Struct { members, .. }, Ty::Struct(_)) => {
+            for m in members {
+                let mname = m.name.clone().unwrap_or_default();
+                let mty = user_member_type(module, m.ty);
+                walk(module, m.ty, &mty, &format!("{name}.{mname}"), offset + m.offset, out);
+            }
         }
+        // An array of structs: each element as `a[i].m`, and element 0 again as `a.m`, the
+        // two spellings glslang's reflection uses.
+        (
+            naga::TypeInner::Array {
+                base,
+                size: naga::ArraySize::Constant(n),
+                stride,
+            },
+            Ty::Array(e, _),
+        ) if members_of(*base).is_some() => {
+            for i in 0..n.get() {
+                walk(module, *base, e, &format!("{name}[{i}]"), offset + i * stride, out);
+            }
+            for m in members_of(*base).unwrap_or_default() {
+                let mname = m.name.clone().unwrap_or_default();
+                let mty = user_member_type(module, m.ty);
+                walk(module, m.ty, &mty, &format!("{name}.{mname}"), offset + m.offset, out);
+            }
+        }
+        _ => {}
     }
 }
 

@@ -1,0 +1,123 @@
+//! Helpers shared by glint's end-to-end tests: the external oracles, snapshots, the corpus.
+
+#![allow(dead_code)]
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use glint_core::{compile_program, Compiled, Diagnostic, Files, Input, Options, Stage};
+
+pub fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// Tests that need an external tool fail without it on CI (`CI=true`) and skip elsewhere.
+pub fn required() -> bool {
+    std::env::var("CI").is_ok_and(|v| v == "true" || v == "1")
+        || std::env::var("GLINT_REQUIRE_TOOLS").is_ok_and(|v| v == "1")
+}
+
+/// The path of `tool` on PATH, or `None` (after saying why) when it is missing off CI.
+pub fn tool(name: &str) -> Option<PathBuf> {
+    let path = std::env::var_os("PATH")?;
+    for dir in std::env::split_paths(&path) {
+        let p = dir.join(name);
+        if p.is_file() {
+            return Some(p);
+        }
+    }
+    if required() {
+        panic!("{name} is required with CI=true but is not on PATH (install glslang-tools / spirv-tools)");
+    }
+    eprintln!("skipping: {name} is not on PATH");
+    None
+}
+
+/// A program of the corpus: `tests/in/programs/NAME.vert` and `NAME.frag`.
+pub struct CorpusProgram {
+    pub name: String,
+    pub vert: PathBuf,
+    pub frag: PathBuf,
+}
+
+pub fn corpus() -> Vec<CorpusProgram> {
+    let dir = root().join("tests/in/programs");
+    let mut names: Vec<String> = std::fs::read_dir(&dir)
+        .expect("corpus directory")
+        .filter_map(|e| e.ok())
+        .filter_map(|e| {
+            let p = e.path();
+            if p.extension()? != "vert" {
+                return None;
+            }
+            Some(p.file_stem()?.to_string_lossy().into_owned())
+        })
+        .collect();
+    names.sort();
+    names
+        .into_iter()
+        .map(|name| CorpusProgram {
+            vert: dir.join(format!("{name}.vert")),
+            frag: dir.join(format!("{name}.frag")),
+            name,
+        })
+        .collect()
+}
+
+/// Loads files under their path relative to the repository root, so that rendered
+/// diagnostics are the same on every machine.
+pub fn load(paths: &[&Path]) -> (Files, Vec<Input>) {
+    let mut files = Files::new();
+    let mut inputs = Vec::new();
+    for p in paths {
+        let text = std::fs::read_to_string(p).expect("readable test input");
+        let rel = p.strip_prefix(root()).unwrap_or(p).display().to_string();
+        let file = files.add(rel, text);
+        let stage = Stage::from_path(&p.to_string_lossy()).expect("stage from extension");
+        inputs.push(Input { file, stage });
+    }
+    (files, inputs)
+}
+
+pub fn compile(paths: &[&Path]) -> (Files, Result<Compiled, Vec<Diagnostic>>) {
+    let (files, inputs) = load(paths);
+    let r = compile_program(&files, &inputs, &Options::default());
+    (files, r)
+}
+
+/// Compares `actual` with the committed snapshot at `tests/out/REL`; with `GLINT_BLESS=1`
+/// writes it instead. A missing snapshot is a failure.
+pub fn snapshot(rel: &str, actual: &str, failures: &mut Vec<String>) {
+    let path = root().join("tests/out").join(rel);
+    if std::env::var("GLINT_BLESS").is_ok_and(|v| v == "1") {
+        std::fs::create_dir_all(path.parent().expect("has a parent")).expect("mkdir");
+        std::fs::write(&path, actual).expect("write snapshot");
+        return;
+    }
+    match std::fs::read_to_string(&path) {
+        Ok(expected) if expected == actual => {}
+        Ok(_) => failures.push(format!("{rel}: differs from the snapshot (rerun with GLINT_BLESS=1 and review git diff)")),
+        Err(_) => failures.push(format!("{rel}: no snapshot (run with GLINT_BLESS=1 to create it, then review it)")),
+    }
+}
+
+/// Runs a program, returning (exit success, stdout + stderr).
+pub fn run(cmd: &mut Command) -> (bool, String) {
+    let out = cmd.output().expect("the tool runs");
+    let mut s = String::from_utf8_lossy(&out.stdout).into_owned();
+    s.push_str(&String::from_utf8_lossy(&out.stderr));
+    (out.status.success(), s)
+}
+
+/// glslangValidator takes no `#version` to mean GLSL ES 100; the GLSL spec (and glint) say
+/// 110. Hand glslang a copy that says so.
+pub fn glslang_input(p: &Path, scratch: &Path) -> PathBuf {
+    let text = std::fs::read_to_string(p).expect("readable");
+    if text.trim_start().starts_with("#version") {
+        return p.to_path_buf();
+    }
+    std::fs::create_dir_all(scratch).expect("scratch dir");
+    let copy = scratch.join(p.file_name().expect("a file"));
+    std::fs::write(&copy, format!("#version 110\n#line 1\n{text}")).expect("write copy");
+    copy
+}

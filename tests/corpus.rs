@@ -1,0 +1,266 @@
+//! The legacy corpus: every program compiles, its outputs match the committed snapshots, pass
+//! the external validators, and its uniform layout equals glslang's.
+
+mod common;
+
+use std::collections::HashMap;
+use std::process::Command;
+
+use common::{compile, corpus, glslang_input, run, snapshot, tool};
+use glint_core::{reflect, render, MessageFormat};
+
+fn reflection_text(c: &glint_core::Compiled) -> String {
+    let mut s = String::new();
+    if let Some(b) = reflect::default_block(c) {
+        s.push_str(&format!(
+            "uniform block {} set {} binding {} size {} binding_size {}\n",
+            b.name, b.set, b.binding, b.size, b.binding_size
+        ));
+        for m in &b.members {
+            s.push_str(&format!("  {:>5} {:>5} {} {}\n", m.offset, m.size, m.ty, m.name));
+        }
+    }
+    for b in &c.program.blocks {
+        s.push_str(&format!("block {} binding {}\n", b.name, b.binding));
+    }
+    for smp in &c.program.samplers {
+        s.push_str(&format!(
+            "sampler {} {} texture {} binding {} sampler {} binding {}\n",
+            smp.name, smp.ty, smp.texture_name, smp.texture_binding, smp.sampler_name, smp.sampler_binding
+        ));
+    }
+    for (what, list) in [
+        ("vertex input", &c.program.vertex_inputs),
+        ("varying", &c.program.varyings),
+        ("fragment output", &c.program.fragment_outputs),
+    ] {
+        for i in list {
+            s.push_str(&format!("{what} {} {} location {}\n", i.ty, i.name, i.location));
+        }
+    }
+    s
+}
+
+#[test]
+fn corpus_has_the_programs_the_front_end_promises() {
+    assert!(corpus().len() >= 30, "at least 30 legacy programs");
+}
+
+#[test]
+fn corpus_compiles_and_matches_snapshots() {
+    let mut failures = Vec::new();
+    let spirv_dis = tool("spirv-dis");
+    for p in corpus() {
+        let (files, r) = compile(&[&p.vert, &p.frag]);
+        let c = match r {
+            Ok(c) => c,
+            Err(d) => {
+                failures.push(format!("{}: {}", p.name, render(&files, &d, MessageFormat::Human, false)));
+                continue;
+            }
+        };
+        let warnings = render(&files, &c.warnings, MessageFormat::Human, false);
+        snapshot(&format!("programs/{}.warnings.txt", p.name), &warnings, &mut failures);
+        snapshot(&format!("programs/{}.reflect.txt", p.name), &reflection_text(&c), &mut failures);
+        for s in &c.stages {
+            let stage = s.stage().short();
+            snapshot(&format!("programs/{}.{stage}.450.glsl", p.name), &s.lowered.source, &mut failures);
+            snapshot(&format!("programs/{}.{stage}.wgsl", p.name), &s.wgsl, &mut failures);
+            if let Some(dis) = &spirv_dis {
+                let dir = std::env::temp_dir().join(format!("glint-dis-{}", std::process::id()));
+                std::fs::create_dir_all(&dir).expect("temp dir");
+                let spv = dir.join(format!("{}.{stage}.spv", p.name));
+                std::fs::write(&spv, s.spirv_bytes()).expect("write");
+                let (ok, text) = run(Command::new(dis).arg("--raw-id").arg(&spv));
+                assert!(ok, "spirv-dis failed on {}: {text}", p.name);
+                snapshot(&format!("programs/{}.{stage}.spvasm", p.name), &text, &mut failures);
+            }
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+#[test]
+fn corpus_outputs_pass_spirv_val_naga_and_tint() {
+    let Some(spirv_val) = tool("spirv-val") else { return };
+    let naga_cli = tool_optional("naga");
+    let tint = tool_optional("tint");
+    let dir = std::env::temp_dir().join(format!("glint-val-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let mut failures = Vec::new();
+    let mut checked = 0;
+    for p in corpus() {
+        let (_, r) = compile(&[&p.vert, &p.frag]);
+        let c = r.unwrap_or_else(|_| panic!("{} compiles (see the snapshot test)", p.name));
+        for s in &c.stages {
+            let stage = s.stage().short();
+            let spv = dir.join(format!("{}.{stage}.spv", p.name));
+            std::fs::write(&spv, s.spirv_bytes()).expect("write");
+            let (ok, out) = run(Command::new(&spirv_val).arg("--target-env").arg("vulkan1.0").arg(&spv));
+            if !ok {
+                failures.push(format!("spirv-val {}.{stage}: {out}", p.name));
+            }
+            let wgsl = dir.join(format!("{}.{stage}.wgsl", p.name));
+            std::fs::write(&wgsl, &s.wgsl).expect("write");
+            if let Some(n) = &naga_cli {
+                let (ok, out) = run(Command::new(n).arg(&wgsl));
+                if !ok {
+                    failures.push(format!("naga {}.{stage}: {out}", p.name));
+                }
+            }
+            if let Some(t) = &tint {
+                let (ok, out) = run(Command::new(t).args(["--format", "wgsl", "-o", "/dev/null"]).arg(&wgsl));
+                if !ok {
+                    failures.push(format!("tint {}.{stage}: {out}", p.name));
+                }
+            }
+            checked += 1;
+        }
+    }
+    assert!(checked >= 60);
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+/// naga's CLI and tint are used where installed; CI's Debian packages do not carry them.
+fn tool_optional(name: &str) -> Option<std::path::PathBuf> {
+    let path = std::env::var_os("PATH")?;
+    std::env::split_paths(&path)
+        .map(|d| d.join(name))
+        .find(|p| p.is_file())
+}
+
+/// glslang's layout of `gl_DefaultUniformBlock`, read from the SPIR-V it writes (its `-q`
+/// reflection misreports strides of scalar arrays inside structs): member path -> offset, named
+/// as glint's reflection names them (`s.m`, `a[1].m`, and `a.m` for element 0).
+fn glslang_block_layout(spvasm: &str, out: &mut HashMap<String, u32>) {
+    let mut names: HashMap<(String, u32), String> = HashMap::new();
+    let mut offsets: HashMap<(String, u32), u32> = HashMap::new();
+    let mut strides: HashMap<String, u32> = HashMap::new();
+    let mut structs: HashMap<String, Vec<String>> = HashMap::new();
+    let mut arrays: HashMap<String, (String, String)> = HashMap::new();
+    let mut constants: HashMap<String, u32> = HashMap::new();
+    let mut block = None;
+    for line in spvasm.lines() {
+        let words: Vec<&str> = line.split_whitespace().collect();
+        match words.as_slice() {
+            ["OpName", id, name] if *name == "\"gl_DefaultUniformBlock\"" => block = Some(id.to_string()),
+            ["OpMemberName", id, idx, name] => {
+                names.insert((id.to_string(), idx.parse().unwrap_or(0)), name.trim_matches('"').to_string());
+            }
+            ["OpMemberDecorate", id, idx, "Offset", off] => {
+                offsets.insert((id.to_string(), idx.parse().unwrap_or(0)), off.parse().unwrap_or(0));
+            }
+            ["OpDecorate", id, "ArrayStride", st] => {
+                strides.insert(id.to_string(), st.parse().unwrap_or(0));
+            }
+            [id, "=", "OpTypeStruct", members @ ..] => {
+                structs.insert(id.to_string(), members.iter().map(|m| m.to_string()).collect());
+            }
+            [id, "=", "OpTypeArray", elem, len] => {
+                arrays.insert(id.to_string(), (elem.to_string(), len.to_string()));
+            }
+            [id, "=", "OpConstant", _, value] => {
+                constants.insert(id.to_string(), value.parse().unwrap_or(0));
+            }
+            _ => {}
+        }
+    }
+    struct Cx<'a> {
+        names: &'a HashMap<(String, u32), String>,
+        offsets: &'a HashMap<(String, u32), u32>,
+        strides: &'a HashMap<String, u32>,
+        structs: &'a HashMap<String, Vec<String>>,
+        arrays: &'a HashMap<String, (String, String)>,
+        constants: &'a HashMap<String, u32>,
+    }
+    fn walk(cx: &Cx, sid: &str, base: u32, prefix: &str, out: &mut HashMap<String, u32>) {
+        for (k, ty) in cx.structs[sid].iter().enumerate() {
+            let key = (sid.to_string(), k as u32);
+            let name = format!("{prefix}{}", cx.names.get(&key).cloned().unwrap_or_default());
+            let off = base + cx.offsets.get(&key).copied().unwrap_or(0);
+            out.insert(name.clone(), off);
+            if cx.structs.contains_key(ty) {
+                walk(cx, ty, off, &format!("{name}."), out);
+            } else if let Some((elem, len)) = cx.arrays.get(ty) {
+                if cx.structs.contains_key(elem) {
+                    let stride = cx.strides.get(ty).copied().unwrap_or(0);
+                    for i in 0..cx.constants.get(len).copied().unwrap_or(0) {
+                        walk(cx, elem, off + i * stride, &format!("{name}[{i}]."), out);
+                    }
+                    walk(cx, elem, off, &format!("{name}."), out);
+                }
+            }
+        }
+    }
+    let Some(block) = block else { return };
+    let cx = Cx { names: &names, offsets: &offsets, strides: &strides, structs: &structs, arrays: &arrays, constants: &constants };
+    walk(&cx, &block, 0, "", out);
+}
+
+/// The default block's size from `glslangValidator -q` reflection.
+fn glslang_block_size(text: &str) -> Option<u32> {
+    text.lines()
+        .find(|l| l.starts_with("gl_DefaultUniformBlock:"))
+        .and_then(|l| l.split(", ").find_map(|f| f.strip_prefix("size ")))
+        .and_then(|v| v.parse().ok())
+}
+
+#[test]
+fn uniform_offsets_equal_glslangs() {
+    let Some(glslang) = tool("glslangValidator") else { return };
+    let Some(dis) = tool("spirv-dis") else { return };
+    let scratch = std::env::temp_dir().join(format!("glint-glslang-{}", std::process::id()));
+    std::fs::create_dir_all(&scratch).expect("scratch");
+    let mut failures = Vec::new();
+    let mut compared = 0;
+    for p in corpus() {
+        let (_, r) = compile(&[&p.vert, &p.frag]);
+        let c = r.unwrap_or_else(|_| panic!("{} compiles", p.name));
+        let out_dir = scratch.join(&p.name);
+        std::fs::create_dir_all(&out_dir).expect("scratch");
+        let (ok, out) = run(
+            Command::new(&glslang)
+                .args(["-V", "-R", "--aml", "--amb", "-l", "-q"])
+                .arg(glslang_input(&p.vert, &scratch))
+                .arg(glslang_input(&p.frag, &scratch))
+                .current_dir(&out_dir),
+        );
+        if !ok {
+            // glslang cannot make SPIR-V of some inputs glint takes (GLSL below 140, ES 100,
+            // texture2D, gl_FragData).
+            let first = out.lines().find(|l| l.starts_with("ERROR")).unwrap_or("");
+            eprintln!("glslang does not take {}: {first}", p.name);
+            continue;
+        }
+        let mut theirs = HashMap::new();
+        for stage in ["vert", "frag"] {
+            let (ok, text) = run(Command::new(&dis).arg("--raw-id").arg(out_dir.join(format!("{stage}.spv"))));
+            assert!(ok, "spirv-dis of glslang's {stage}.spv for {}: {text}", p.name);
+            glslang_block_layout(&text, &mut theirs);
+        }
+        let Some(block) = reflect::default_block(&c) else {
+            assert!(theirs.is_empty(), "{}: glslang has a default block, glint has none", p.name);
+            continue;
+        };
+        compared += 1;
+        if glslang_block_size(&out) != Some(block.size) {
+            failures.push(format!("{}: block size {} but glslang says {:?}", p.name, block.size, glslang_block_size(&out)));
+        }
+        let ours: HashMap<String, u32> = block.members.iter().map(|m| (m.name.clone(), m.offset)).collect();
+        for (name, offset) in &theirs {
+            match ours.get(name) {
+                Some(o) if o == offset => {}
+                Some(o) => failures.push(format!("{}: '{name}' at {o}, glslang says {offset}", p.name)),
+                None => failures.push(format!("{}: glint has no '{name}' (glslang: offset {offset})", p.name)),
+            }
+        }
+        for u in &c.program.uniforms {
+            if !theirs.contains_key(&u.name) {
+                failures.push(format!("{}: glslang has no '{}'", p.name, u.name));
+            }
+        }
+    }
+    assert!(compared >= 20, "only {compared} programs compared with glslang");
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+

@@ -1,0 +1,4 @@
+#version 120
+attribute vec2 pos;
+varying vec2 uv;
+void main() { uv = pos; gl_Position = vec4(pos, 0.0, 1.0); }

@@ -1,0 +1,9 @@
+#version 330
+in vec2 vUv;
+in vec3 vNormal;
+layout(location = 1) out vec4 normalOut;
+out vec4 colorOut;
+void main() {
+    colorOut = vec4(vUv, 0.0, 1.0);
+    normalOut = vec4(vNormal, 0.0);
+}

@@ -1,0 +1,9 @@
+#version 400
+in vec3 world;
+out vec4 color;
+uniform vec3 eye;
+float fresnel(vec3 v, vec3 n, float power) { return pow(1.0 - max(dot(v, n), 0.0), power); }
+void main() {
+    vec3 v = normalize(eye - world);
+    color = vec4(vec3(fresnel(v, vec3(0.0, 1.0, 0.0), 5.0)), 1.0);
+}

@@ -1,0 +1,9 @@
+#version 450
+layout(location = 0) out vec4 fragColor;
+layout(location = 0) in vec2 uv;
+layout(std140, set = 0, binding = 0) uniform Uniforms {
+    vec4 tint;
+};
+void main() {
+    fragColor = vec4(uv, 0.0, 1.0) * tint;
+}

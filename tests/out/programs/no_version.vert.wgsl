@@ -1,0 +1,33 @@
+struct VertexOutput {
+    @location(0) uv: vec2<f32>,
+    @builtin(position) gl_Position: vec4<f32>,
+}
+
+var<private> pos_1: vec2<f32>;
+var<private> uv: vec2<f32>;
+var<private> gl_Position: vec4<f32>;
+
+fn glint_main() {
+    let _e2 = pos_1;
+    uv = ((_e2 * 0.5f) + vec2(0.5f));
+    let _e9 = pos_1;
+    gl_Position = vec4<f32>(_e9.x, _e9.y, 0f, 1f);
+    return;
+}
+
+fn main_1() {
+    glint_main();
+    let _e4 = gl_Position;
+    let _e6 = gl_Position;
+    gl_Position.z = ((_e4.z + _e6.w) * 0.5f);
+    return;
+}
+
+@vertex 
+fn main(@location(0) pos: vec2<f32>) -> VertexOutput {
+    pos_1 = pos;
+    main_1();
+    let _e7 = uv;
+    let _e9 = gl_Position;
+    return VertexOutput(_e7, _e9);
+}

@@ -1,0 +1,36 @@
+#version 450
+layout(location = 0) in vec4 vPosition;
+layout(location = 1) in vec3 vNormal;
+layout(location = 0) out vec4 color;
+layout(std140, set = 0, binding = 0) uniform Uniforms {
+    vec4 AmbientProduct;
+    vec4 DiffuseProduct;
+    vec4 SpecularProduct;
+    mat4 ModelView;
+    mat4 Projection;
+    vec4 LightPosition;
+    vec3 SpotDirection;
+    float SpotCutoff;
+    float SpotExponent;
+    float Shininess;
+};
+void glint_main() {
+    vec3 pos = (ModelView * vPosition).xyz;
+    vec3 L = normalize(LightPosition.xyz - pos);
+    vec3 E = normalize(-pos);
+    vec3 H = normalize(L + E);
+    vec3 N = normalize(ModelView * vec4(vNormal, 0.0)).xyz;
+    float cosPhi = dot(-L, normalize(SpotDirection));
+    float spot = cosPhi >= cos(SpotCutoff) ? pow(max(cosPhi, 0.0), SpotExponent) : 0.0;
+    vec4 diffuse = max(dot(L, N), 0.0) * DiffuseProduct;
+    vec4 specular = pow(max(dot(N, H), 0.0), Shininess) * SpecularProduct;
+    if (dot(L, N) < 0.0) specular = vec4(0.0);
+    gl_Position = Projection * ModelView * vPosition;
+    color = AmbientProduct + spot * (diffuse + specular);
+    color.a = 1.0;
+}
+void main() {
+    glint_main();
+    // GL clip-space depth [-w, w] to [0, w]
+    gl_Position.z = (gl_Position.z + gl_Position.w) * 0.5;
+}

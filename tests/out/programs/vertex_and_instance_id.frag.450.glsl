@@ -1,0 +1,4 @@
+#version 450
+layout(location = 0) in float shade;
+layout(location = 0) out vec4 c;
+void main() { c = vec4(shade); }
