@@ -118,6 +118,6 @@ pub fn glslang_input(p: &Path, scratch: &Path) -> PathBuf {
     }
     std::fs::create_dir_all(scratch).expect("scratch dir");
     let copy = scratch.join(p.file_name().expect("a file"));
-    std::fs::write(&copy, format!("#version 110\n#line 1\n{text}")).expect("write copy");
+    std::fs::write(&copy, format!("#version 110\n#line 0\n{text}")).expect("write copy");
     copy
 }

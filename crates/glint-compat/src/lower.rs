@@ -147,7 +147,8 @@ pub fn lower_program(
     for input in inputs {
         let text = &files.get(input.file).text;
         let pre = pp::preprocess(input.file, text, input.stage, &options.defines, &mut diags);
-        let items = parse::parse(&pre.tokens, &mut diags);
+        let eof = Span::new(input.file, text.len(), text.len());
+        let items = parse::parse(&pre.tokens, eof, &mut diags);
         stages.push(StageCx {
             input: *input,
             version: pre.version,
@@ -292,6 +293,27 @@ fn texture_function(name: &str) -> Option<(&'static str, bool)> {
     })
 }
 
+/// `vec2(1.0, 2.0, 3.0)`: a vector constructor given more literal scalars than it has
+/// components (naga drops the extra ones; GLSL rejects them).
+fn literal_constructor_overflow(name: &str, toks: &[Token], open: usize) -> bool {
+    let Some(Ty::Vector(_, n)) = Ty::from_name(name, |_| false) else {
+        return false;
+    };
+    let mut args = 1;
+    let mut i = open + 1;
+    while let Some(t) = toks.get(i) {
+        match &*t.text {
+            ")" => return args > n as usize,
+            "," => args += 1,
+            "-" | "+" => {}
+            _ if matches!(t.kind, Kind::Int | Kind::Float) || t.is("true") || t.is("false") => {}
+            _ => return false,
+        }
+        i += 1;
+    }
+    false
+}
+
 fn tok_span(toks: &[Token], r: &std::ops::Range<usize>) -> Span {
     let first = toks[r.start].span;
     let last = toks[r.end.max(r.start + 1) - 1].span;
@@ -405,6 +427,16 @@ impl StageCx {
                 continue;
             }
             match &*t.text {
+                "discard" if stage != Stage::Fragment => diags.push(
+                    Diagnostic::error("E0322", format!("'discard' is only allowed in a fragment shader, not in a {stage} shader"))
+                        .at(t.span, "not a fragment shader"),
+                ),
+                name if self.toks.get(i + 1).is_some_and(|n| n.is("(")) && literal_constructor_overflow(name, &self.toks, i + 1) => {
+                    diags.push(
+                        Diagnostic::error("E0323", format!("too many arguments to the '{name}' constructor"))
+                            .at(t.span, "more components than the type has"),
+                    );
+                }
                 "gl_Position" => self.info.writes_position = true,
                 "gl_FragColor" | "gl_FragData" if stage == Stage::Fragment => {
                     if !v.has_legacy_builtins() {
@@ -1573,6 +1605,61 @@ impl<'a> Rewriter<'a> {
         }
     }
 
+    /// Outside fragment shaders GL samples the base level where there are no derivatives;
+    /// naga wants that said: `texture(s, uv)` becomes `textureLod(s, uv, 0.0)`.
+    fn explicit_lod<'n>(&mut self, modern: &'n str, close: usize) -> &'n str {
+        if self.s.input.stage == Stage::Fragment {
+            return modern;
+        }
+        let lod = match modern {
+            "texture" => "textureLod",
+            "textureProj" => "textureProjLod",
+            "textureOffset" => "textureLodOffset",
+            other => return other,
+        };
+        if lod == "textureLodOffset" {
+            // textureLodOffset(s, P, lod, offset): the level goes before the offset.
+            let toks = &self.s.toks;
+            let mut depth = 0;
+            let mut last_comma = None;
+            for (k, t) in toks.iter().enumerate().take(close).skip(self.matching[close] + 1) {
+                match &*t.text {
+                    "(" | "[" | "{" => depth += 1,
+                    ")" | "]" | "}" => depth -= 1,
+                    "," if depth == 0 => last_comma = Some(k),
+                    _ => {}
+                }
+            }
+            let Some(c) = last_comma else { return modern };
+            self.edits.after(c, " 0.0,");
+        } else {
+            self.edits.after(close - 1, ", 0.0");
+        }
+        lod
+    }
+
+    /// Whether the name at `i` (with any `.field` and `[index]` after it) is assigned to.
+    fn assigns(&self, i: usize) -> bool {
+        let toks = &self.s.toks;
+        if i > 0 && (toks[i - 1].is("++") || toks[i - 1].is("--")) {
+            return true;
+        }
+        let mut k = i + 1;
+        loop {
+            match toks.get(k) {
+                Some(t) if t.is(".") => k += 2,
+                Some(t) if t.is("[") => k = self.matching[k] + 1,
+                _ => break,
+            }
+        }
+        toks.get(k).is_some_and(|t| {
+            matches!(
+                &*t.text,
+                "=" | "+=" | "-=" | "*=" | "/=" | "%=" | "<<=" | ">>=" | "&=" | "|=" | "^=" | "++" | "--"
+            )
+        })
+    }
+
     fn uniform(&self, name: &str) -> Option<&'a Uniform> {
         self.cx.uniforms.iter().find(|u| u.name == name)
     }
@@ -1633,6 +1720,15 @@ impl<'a> Rewriter<'a> {
                 continue;
             }
             let name = &*t.text;
+            if let Some(u) = self.uniform(name) {
+                if self.assigns(i) {
+                    self.diags.push(
+                        Diagnostic::error("E0324", format!("cannot assign to uniform '{name}'"))
+                            .at(t.span, "uniforms are read-only in shaders")
+                            .also(u.span, "declared here"),
+                    );
+                }
+            }
             let direct_arg = calls.last() == Some(&true)
                 && prev.is_some_and(|p| p.is("(") || p.is(","))
                 && next.is_some_and(|n| n.is(",") || n.is(")"));
@@ -1690,11 +1786,21 @@ impl<'a> Rewriter<'a> {
                 texture_function(name),
                 next.is_some_and(|n| n.is("(")) && !self.s.info.functions.contains(name),
             ) {
+                let close = self.matching[i + 1];
+                let modern = self.explicit_lod(modern, close);
                 if shadow {
                     self.edits.set(i, format!("vec4({modern}"));
-                    let close = self.matching[i + 1];
                     self.edits.after(close, ")");
                 } else {
+                    self.edits.set(i, modern);
+                }
+            } else if matches!(name, "texture" | "textureProj" | "textureOffset")
+                && next.is_some_and(|n| n.is("("))
+                && !self.s.info.functions.contains(name)
+            {
+                let close = self.matching[i + 1];
+                let modern = self.explicit_lod(name, close);
+                if modern != name {
                     self.edits.set(i, modern);
                 }
             }

@@ -202,8 +202,9 @@ type PResult<T> = Result<T, Diagnostic>;
 
 /// Parses a whole translation unit. Returns the items that parsed and one diagnostic per
 /// declaration that did not (parsing resumes after the next `;` or `}` at the top level).
-pub fn parse(toks: &[Token], diags: &mut Vec<Diagnostic>) -> Vec<Item> {
-    if let Err(d) = check_nesting(toks) {
+/// `eof` is the (empty) span at the end of the file, where an unclosed bracket is reported.
+pub fn parse(toks: &[Token], eof: Span, diags: &mut Vec<Diagnostic>) -> Vec<Item> {
+    if let Err(d) = check_nesting(toks, eof) {
         diags.push(d);
         return Vec::new();
     }
@@ -224,7 +225,7 @@ pub fn parse(toks: &[Token], diags: &mut Vec<Diagnostic>) -> Vec<Item> {
 }
 
 /// Rejects unbalanced or too deeply nested brackets before anything recurses over them.
-fn check_nesting(toks: &[Token]) -> PResult<()> {
+fn check_nesting(toks: &[Token], eof: Span) -> PResult<()> {
     let mut stack: Vec<&Token> = Vec::new();
     for t in toks {
         if t.kind != Kind::Punct {
@@ -267,9 +268,11 @@ fn check_nesting(toks: &[Token]) -> PResult<()> {
         }
     }
     if let Some(open) = stack.pop() {
+        let end = eof;
         return Err(
-            Diagnostic::error("E0202", format!("'{}' is never closed", open.text))
-                .at(open.span, "opened here"),
+            Diagnostic::error("E0202", format!("unexpected end of file: '{}' is never closed", open.text))
+                .at(end, "the file ends here")
+                .also(open.span, "opened here"),
         );
     }
     Ok(())
@@ -729,7 +732,7 @@ mod tests {
     fn items(src: &str) -> (Vec<Token>, Vec<Item>, Vec<Diagnostic>) {
         let mut d = Vec::new();
         let p = preprocess(FileId(0), src, Stage::Vertex, &[], &mut d);
-        let items = parse(&p.tokens, &mut d);
+        let items = parse(&p.tokens, Span::new(FileId(0), src.len(), src.len()), &mut d);
         (p.tokens, items, d)
     }
 

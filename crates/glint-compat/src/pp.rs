@@ -243,10 +243,12 @@ pub fn preprocess(
     if !chunk.is_empty() {
         out.extend(pp.expand(chunk));
     }
+    let eof = Span::new(file, text.len(), text.len());
     for c in conds {
         pp.diags.push(
-            Diagnostic::error("E0112", "unterminated conditional directive")
-                .at(c.span, "this needs an #endif"),
+            Diagnostic::error("E0112", "unexpected end of file: missing #endif")
+                .at(eof, "the file ends here")
+                .also(c.span, "this conditional needs an #endif"),
         );
     }
     Preprocessed {
@@ -930,7 +932,7 @@ mod tests {
             [
                 "division by zero in #if expression",
                 "unknown preprocessor directive '#foo'",
-                "unterminated conditional directive"
+                "unexpected end of file: missing #endif"
             ]
         );
     }

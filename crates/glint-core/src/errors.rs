@@ -79,13 +79,14 @@ pub fn from_glsl(stage: &LoweredStage, e: &naga::front::glsl::Error) -> Diagnost
             format!("a struct member of type mat{columns}x2 is not supported: naga lays out every struct with std140, which it cannot do for matrices with two rows; store the columns as vec2 members"),
         ),
         ErrorKind::NotImplemented(what) => ("E1007", format!("not supported: {what}")),
-        ErrorKind::SemanticError(s) => ("E1008", user_words(&lower_first(&clean(s)))),
+        ErrorKind::SemanticError(s) => ("E1008", semantic(&user_words(&lower_first(&clean(s))))),
         other => ("E1009", user_words(&lower_first(&clean(&other.to_string())))),
     };
     Diagnostic::error(code, msg).at(span, "here")
 }
 
-/// A naga validation error, with every span it carries.
+/// A naga validation error, with every span it carries. The last span is the most specific
+/// (the expression), so it is the primary one.
 pub fn from_validation(
     stage: &LoweredStage,
     module: &naga::Module,
@@ -98,26 +99,145 @@ pub fn from_validation(
         src = s.source();
     }
     // The innermost cause says what is wrong; the outer ones say where.
-    let message = chain.last().cloned().unwrap_or_default();
+    let message = specific_message(module, e.as_inner())
+        .unwrap_or_else(|| rephrase(&lower_first(chain.last().map_or("", String::as_str))));
     let mut d = Diagnostic::error("E1100", lower_first(&message));
-    let mut first = true;
-    for (span, label) in e.spans() {
+    let spans: Vec<_> = e.spans().collect();
+    for (i, (span, label)) in spans.iter().enumerate().rev() {
         let s = map_span(stage, *span);
         let label = describe(module, label);
-        if first {
+        if i == spans.len() - 1 {
             d = d.at(s, label);
-            first = false;
         } else {
             d = d.also(s, label);
         }
     }
-    if first {
+    if spans.is_empty() {
         d = d.at(Span::new(stage.file, 0, 0), "in this shader");
     }
     for outer in chain.iter().rev().skip(1) {
         d = d.note(lower_first(outer));
     }
     d
+}
+
+/// Messages built from the error's structure, where naga's text would name IR handles.
+fn specific_message(module: &naga::Module, e: &naga::valid::ValidationError) -> Option<String> {
+    use naga::valid::{EntryPointError, FunctionError, LocalVariableError, ValidationError};
+    let (func, fe) = match e {
+        ValidationError::Function { handle, source, .. } => (&module.functions[*handle], source),
+        ValidationError::EntryPoint { name, source: EntryPointError::Function(fe), .. } => {
+            let ep = module.entry_points.iter().find(|ep| &ep.name == name)?;
+            (&ep.function, fe)
+        }
+        _ => return None,
+    };
+    match fe {
+        FunctionError::LocalVariable {
+            handle,
+            name,
+            source: LocalVariableError::InitializerType,
+        } => {
+            let var = &func.local_variables[*handle];
+            let want = glsl_type(module, &module.types[var.ty]);
+            let got = var.init.and_then(|init| match &func.expressions[init] {
+                naga::Expression::Compose { ty, .. } => Some(glsl_type(module, &module.types[*ty])),
+                naga::Expression::Literal(l) => Some(literal_type(l).to_string()),
+                naga::Expression::Splat { size, value } => match &func.expressions[*value] {
+                    naga::Expression::Literal(l) => {
+                        let t = literal_type(l);
+                        let p = if t == "float" { String::new() } else { t[..1].to_string() };
+                        Some(format!("{p}vec{}", *size as u8))
+                    }
+                    _ => None,
+                },
+                _ => None,
+            });
+            Some(match got {
+                Some(got) => format!("cannot initialise '{want} {name}' with a value of type {got}"),
+                None => format!("cannot initialise '{want} {name}' with a value of another type"),
+            })
+        }
+        FunctionError::InvalidReturnType { expected_ty: None, .. } => {
+            Some("a void function cannot return a value".into())
+        }
+        FunctionError::InvalidReturnType { .. } => {
+            Some("the returned value does not have the function's return type".into())
+        }
+        _ => None,
+    }
+}
+
+fn literal_type(l: &naga::Literal) -> &'static str {
+    match l {
+        naga::Literal::Bool(_) => "bool",
+        naga::Literal::I32(_) | naga::Literal::AbstractInt(_) | naga::Literal::I64(_) => "int",
+        naga::Literal::U32(_) | naga::Literal::U64(_) => "uint",
+        naga::Literal::F64(_) => "double",
+        _ => "float",
+    }
+}
+
+/// naga's wording where it says less than a GLSL user needs.
+fn rephrase(msg: &str) -> String {
+    let table = [
+        (
+            "the pointer doesn't relate to a valid destination for a store",
+            "cannot assign to this: it is a uniform, a shader input or a constant",
+        ),
+        (
+            "the `if` condition is not a boolean scalar",
+            "the condition of an 'if' must be a bool",
+        ),
+        (
+            "uses operations forbidden at this stage",
+            "the shader uses an operation its stage does not allow",
+        ),
+    ];
+    for (naga, ours) in table {
+        if msg.eq_ignore_ascii_case(naga) {
+            return ours.to_string();
+        }
+    }
+    if let Some(rest) = msg.strip_prefix("operation ") {
+        if let Some((op, tail)) = rest.split_once(" can't work with ") {
+            let sym = match op {
+                "Add" => "+",
+                "Subtract" => "-",
+                "Multiply" => "*",
+                "Divide" => "/",
+                "Modulo" => "%",
+                "Equal" => "==",
+                "NotEqual" => "!=",
+                "Less" => "<",
+                "LessEqual" => "<=",
+                "Greater" => ">",
+                "GreaterEqual" => ">=",
+                "And" => "&",
+                "InclusiveOr" => "|",
+                "ExclusiveOr" => "^",
+                "LogicalAnd" => "&&",
+                "LogicalOr" => "||",
+                "ShiftLeft" => "<<",
+                "ShiftRight" => ">>",
+                other => other,
+            };
+            let operands = tail.replace("a value of type ", "").replace(['(', ')'], "");
+            return format!("no operation '{sym}' takes operands of types {operands}");
+        }
+    }
+    msg.to_string()
+}
+
+/// naga's GLSL front-end wording, in the terms glslang users know.
+fn semantic(msg: &str) -> String {
+    if msg == "variable cannot be used in LHS position" {
+        return "cannot assign to this: it is a constant, a uniform or a shader input".into();
+    }
+    if let Some(name) = msg.strip_prefix("unknown function ") {
+        return format!("no function {name} matches these arguments");
+    }
+    msg.to_string()
 }
 
 fn lower_first(s: &str) -> String {
@@ -131,7 +251,81 @@ fn lower_first(s: &str) -> String {
 }
 
 fn clean(s: &str) -> String {
-    s.replace("naga::ir::", "").replace("naga::", "")
+    debug_types(&s.replace("naga::ir::", "").replace("naga::", ""))
+}
+
+/// Replaces Debug-printed IR types (`Vector { size: Tri, scalar: Scalar { kind: Float, width: 4 } }`)
+/// with GLSL names (`vec3`).
+fn debug_types(s: &str) -> String {
+    let mut out = String::new();
+    let mut rest = s;
+    loop {
+        let starts = ["Scalar(Scalar {", "Vector {", "Matrix {"];
+        let Some((at, _)) = starts
+            .iter()
+            .filter_map(|p| rest.find(p).map(|i| (i, *p)))
+            .min_by_key(|x| x.0)
+        else {
+            break;
+        };
+        // The balanced extent of the Debug text.
+        let mut depth = 0i32;
+        let mut end = rest.len();
+        for (i, c) in rest[at..].char_indices() {
+            match c {
+                '{' | '(' => depth += 1,
+                '}' | ')' => {
+                    depth -= 1;
+                    if depth == 0 {
+                        end = at + i + 1;
+                        break;
+                    }
+                }
+                _ => {}
+            }
+        }
+        let text = &rest[at..end];
+        let kind = |t: &str| {
+            if t.contains("kind: Bool") {
+                "b"
+            } else if t.contains("kind: Sint") {
+                "i"
+            } else if t.contains("kind: Uint") {
+                "u"
+            } else {
+                ""
+            }
+        };
+        let size = |t: &str, key: &str| -> u8 {
+            match t.split(key).nth(1).map(|r| r.trim_start()) {
+                Some(r) if r.starts_with("Bi") => 2,
+                Some(r) if r.starts_with("Tri") => 3,
+                _ => 4,
+            }
+        };
+        let glsl = if text.starts_with("Scalar") {
+            match kind(text) {
+                "b" => "bool".to_string(),
+                "i" => "int".to_string(),
+                "u" => "uint".to_string(),
+                _ => "float".to_string(),
+            }
+        } else if text.starts_with("Vector") {
+            format!("{}vec{}", kind(text), size(text, "size:"))
+        } else {
+            let (c, r) = (size(text, "columns:"), size(text, "rows:"));
+            if c == r {
+                format!("mat{c}")
+            } else {
+                format!("mat{c}x{r}")
+            }
+        };
+        out.push_str(&rest[..at]);
+        out.push_str(&glsl);
+        rest = &rest[end..];
+    }
+    out.push_str(rest);
+    out
 }
 
 /// Rewrites `[N]` handles: `[N] (of type [M])` -> `a value of type T`, `type [M]` -> `type T`,

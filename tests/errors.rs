@@ -1,0 +1,118 @@
+//! Negative cases: every one is an error in glint, at the line glslangValidator reports
+//! (where glslang rejects it and names a line), and its rendered diagnostic matches the
+//! committed snapshot, so a test shows what a user sees.
+
+mod common;
+
+use std::path::PathBuf;
+use std::process::Command;
+
+use common::{compile, glslang_input, root, run, snapshot, tool};
+use glint_core::{render, MessageFormat};
+
+/// Each case: one file, or `NAME.vert` + `NAME.frag` for a link error.
+fn cases() -> Vec<(String, Vec<PathBuf>)> {
+    let dir = root().join("tests/in/errors");
+    let mut names: Vec<String> = std::fs::read_dir(&dir)
+        .expect("errors directory")
+        .filter_map(|e| e.ok().map(|e| e.file_name().to_string_lossy().into_owned()))
+        .collect();
+    names.sort();
+    let mut out: Vec<(String, Vec<PathBuf>)> = Vec::new();
+    for n in names {
+        let (stem, _) = n.rsplit_once('.').expect("an extension");
+        match out.iter_mut().find(|c| c.0 == stem) {
+            Some(c) => c.1.push(dir.join(&n)),
+            None => out.push((stem.to_string(), vec![dir.join(&n)])),
+        }
+    }
+    for c in &mut out {
+        // Vertex stage first, as glslang and glint link them.
+        c.1.sort_by_key(|p| p.extension().is_some_and(|e| e == "frag"));
+    }
+    out
+}
+
+/// The line of glslang's first `ERROR: file:LINE:` message, if it names one.
+fn glslang_first_error_line(out: &str) -> Option<(String, usize)> {
+    let line = out.lines().find(|l| l.starts_with("ERROR: "))?;
+    let rest = line.strip_prefix("ERROR: ")?;
+    let mut parts = rest.splitn(3, ':');
+    let file = parts.next()?.to_string();
+    let n = parts.next()?.trim().parse().ok()?;
+    Some((file, n))
+}
+
+#[test]
+fn there_are_enough_negative_cases() {
+    assert!(cases().len() >= 30);
+}
+
+#[test]
+fn every_case_is_an_error_with_a_snapshot() {
+    let mut failures = Vec::new();
+    for (name, paths) in cases() {
+        let refs: Vec<&std::path::Path> = paths.iter().map(|p| p.as_path()).collect();
+        let (files, r) = compile(&refs);
+        match r {
+            Ok(_) => failures.push(format!("{name}: glint accepted it")),
+            Err(d) => {
+                assert!(d.iter().any(|d| d.is_error()), "{name}: failed without an error");
+                assert!(d.iter().all(|d| d.primary_span().is_some()), "{name}: a diagnostic without a location");
+                let text = render(&files, &d, MessageFormat::Human, false);
+                snapshot(&format!("errors/{name}.txt"), &text, &mut failures);
+            }
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+#[test]
+fn glint_rejects_what_glslang_rejects_at_the_same_line() {
+    let Some(glslang) = tool("glslangValidator") else { return };
+    let scratch = std::env::temp_dir().join(format!("glint-neg-{}", std::process::id()));
+    let mut failures = Vec::new();
+    let mut same_line = 0;
+    for (name, paths) in cases() {
+        let refs: Vec<&std::path::Path> = paths.iter().map(|p| p.as_path()).collect();
+        let mut cmd = Command::new(&glslang);
+        if paths.len() > 1 {
+            cmd.arg("-l");
+        }
+        for p in &paths {
+            cmd.arg(glslang_input(p, &scratch));
+        }
+        let (ok, out) = run(cmd.current_dir(root()));
+        let (files, r) = compile(&refs);
+        let ours = match r {
+            Ok(_) if ok => continue,
+            Ok(_) => {
+                failures.push(format!("{name}: glslang rejects it, glint accepts it: {out}"));
+                continue;
+            }
+            Err(d) => d,
+        };
+        if ok {
+            eprintln!("{name}: glint is stricter than glslang here");
+            continue;
+        }
+        let Some((gfile, gline)) = glslang_first_error_line(&out) else {
+            continue; // glslang names no line (a link or version error)
+        };
+        let first = ours.iter().find(|d| d.is_error()).and_then(|d| glint_core::render::location(&files, d));
+        match first {
+            // glslang names the file, or for a single file its string number 0.
+            Some(l)
+                if l.line == gline
+                    && (gfile.chars().all(|c| c.is_ascii_digit())
+                        || gfile.ends_with(l.file.rsplit('/').next().unwrap_or(""))) =>
+            {
+                same_line += 1
+            }
+            Some(l) => failures.push(format!("{name}: glslang says {gfile}:{gline}, glint says {}:{}", l.file, l.line)),
+            None => failures.push(format!("{name}: glint's error has no location")),
+        }
+    }
+    assert!(same_line >= 25, "only {same_line} cases located by both");
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}

@@ -1,0 +1,5 @@
+#version 300 es
+precision mediump float;
+void main() {
+    gl_FragColor = vec4(1.0);
+}

@@ -1,0 +1,3 @@
+#version 150
+in vec4 colour;
+void main() { gl_FragColor = colour; }

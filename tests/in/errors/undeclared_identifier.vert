@@ -1,0 +1,5 @@
+#version 150
+in vec4 p;
+void main() {
+    gl_Position = p * scale;
+}

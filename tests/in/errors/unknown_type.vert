@@ -1,0 +1,3 @@
+#version 150
+uniform vex4 color;
+void main() { gl_Position = color; }

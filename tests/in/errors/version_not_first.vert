@@ -1,0 +1,3 @@
+#define X 1
+#version 150
+void main() { gl_Position = vec4(0.0); }
