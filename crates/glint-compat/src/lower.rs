@@ -1067,7 +1067,7 @@ impl ProgramCx {
                         None => diags.push(
                             Diagnostic::error("E0403", format!("fragment input '{}' has no matching vertex output", d.name))
                                 .at(d.span, "read here")
-                                .note(format!("the vertex shader ({}) declares no output of that name", stages[vi].input.stage)),
+                                .note(format!("the vertex shader declares no output named '{}'", d.name)),
                         ),
                         Some(v) if v.ty != d.ty => diags.push(
                             Diagnostic::error("E0404", format!("fragment input '{}' is {} but the vertex output is {}", d.name, d.ty, v.ty))

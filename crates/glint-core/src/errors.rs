@@ -105,7 +105,11 @@ pub fn from_validation(
     let spans: Vec<_> = e.spans().collect();
     for (i, (span, label)) in spans.iter().enumerate().rev() {
         let s = map_span(stage, *span);
-        let label = describe(module, label);
+        let label = match describe(module, label).as_str() {
+            "Function" => "in this function".to_string(),
+            "expression" => "this expression".to_string(),
+            other => other.to_string(),
+        };
         if i == spans.len() - 1 {
             d = d.at(s, label);
         } else {
@@ -116,7 +120,16 @@ pub fn from_validation(
         d = d.at(Span::new(stage.file, 0, 0), "in this shader");
     }
     for outer in chain.iter().rev().skip(1) {
-        d = d.note(lower_first(outer));
+        let outer = lower_first(outer);
+        if let Some(name) = outer
+            .strip_prefix("function ")
+            .or_else(|| outer.strip_prefix("entry point "))
+            .and_then(|r| r.strip_suffix(" is invalid"))
+        {
+            d = d.note(format!("in function {}", name.split(" at ").next().unwrap_or(name)));
+        } else if !outer.ends_with("expression is invalid") {
+            d = d.note(outer);
+        }
     }
     d
 }
@@ -222,7 +235,10 @@ fn rephrase(msg: &str) -> String {
                 "ShiftRight" => ">>",
                 other => other,
             };
-            let operands = tail.replace("a value of type ", "").replace(['(', ')'], "");
+            let operands = tail
+                .replace("a value of type ", "")
+                .replace("of type ", "")
+                .replace(['(', ')'], "");
             return format!("no operation '{sym}' takes operands of types {operands}");
         }
     }
