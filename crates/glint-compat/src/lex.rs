@@ -45,6 +45,9 @@ const PUNCT2: &[&str] = &[
 ];
 const PUNCT1: &str = "+-*/%<>=!~&|^?:;,.()[]{}#";
 
+/// Characters GLSL does not have that are reported one by one before lexing gives up.
+pub const MAX_CHAR_ERRORS: usize = 20;
+
 /// Tokenizes `text`. Errors (an unterminated comment, a character GLSL does not have) are
 /// collected; lexing goes on after them.
 pub fn lex(file: FileId, text: &str, diags: &mut Vec<Diagnostic>) -> Vec<Token> {
@@ -55,6 +58,7 @@ pub fn lex(file: FileId, text: &str, diags: &mut Vec<Diagnostic>) -> Vec<Token> 
     let mut first = true;
     let mut space = false;
     let empty: Rc<[u32]> = Rc::from(Vec::new());
+    let mut bad = 0;
     while i < bytes.len() {
         let c = bytes[i];
         match c {
@@ -131,6 +135,14 @@ pub fn lex(file: FileId, text: &str, diags: &mut Vec<Diagnostic>) -> Vec<Token> 
                 } else {
                     let ch = text[i..].chars().next().unwrap_or('\u{fffd}');
                     i += ch.len_utf8();
+                    bad += 1;
+                    if bad > MAX_CHAR_ERRORS {
+                        diags.push(
+                            Diagnostic::error("E0003", "too many unexpected characters; is this a GLSL source file?")
+                                .at(Span::new(file, start, i), "giving up here"),
+                        );
+                        return Vec::new();
+                    }
                     diags.push(
                         Diagnostic::error(
                             "E0002",
