@@ -132,7 +132,7 @@ fn tool_optional(name: &str) -> Option<std::path::PathBuf> {
 /// glslang's layout of `gl_DefaultUniformBlock`, read from the SPIR-V it writes (its `-q`
 /// reflection misreports strides of scalar arrays inside structs): member path -> offset, named
 /// as glint's reflection names them (`s.m`, `a[1].m`, and `a.m` for element 0).
-fn glslang_block_layout(spvasm: &str, out: &mut HashMap<String, u32>) {
+fn glslang_block_layout(spvasm: &str, block_name: &str, out: &mut HashMap<String, u32>) {
     let mut names: HashMap<(String, u32), String> = HashMap::new();
     let mut offsets: HashMap<(String, u32), u32> = HashMap::new();
     let mut strides: HashMap<String, u32> = HashMap::new();
@@ -143,7 +143,7 @@ fn glslang_block_layout(spvasm: &str, out: &mut HashMap<String, u32>) {
     for line in spvasm.lines() {
         let words: Vec<&str> = line.split_whitespace().collect();
         match words.as_slice() {
-            ["OpName", id, name] if *name == "\"gl_DefaultUniformBlock\"" => block = Some(id.to_string()),
+            ["OpName", id, name] if name.trim_matches('"') == block_name => block = Some(id.to_string()),
             ["OpMemberName", id, idx, name] => {
                 names.insert((id.to_string(), idx.parse().unwrap_or(0)), name.trim_matches('"').to_string());
             }
@@ -213,6 +213,7 @@ fn uniform_offsets_equal_glslangs() {
     std::fs::create_dir_all(&scratch).expect("scratch");
     let mut failures = Vec::new();
     let mut compared = 0;
+    let mut compared_blocks = 0;
     for p in corpus() {
         let (_, r) = compile(&[&p.vert, &p.frag]);
         let c = r.unwrap_or_else(|_| panic!("{} compiles", p.name));
@@ -233,10 +234,26 @@ fn uniform_offsets_equal_glslangs() {
             continue;
         }
         let mut theirs = HashMap::new();
+        let mut disassembly = Vec::new();
         for stage in ["vert", "frag"] {
             let (ok, text) = run(Command::new(&dis).arg("--raw-id").arg(out_dir.join(format!("{stage}.spv"))));
             assert!(ok, "spirv-dis of glslang's {stage}.spv for {}: {text}", p.name);
-            glslang_block_layout(&text, &mut theirs);
+            glslang_block_layout(&text, "gl_DefaultUniformBlock", &mut theirs);
+            disassembly.push(text);
+        }
+        for b in reflect::user_blocks(&c) {
+            let mut their_block = HashMap::new();
+            for text in &disassembly {
+                glslang_block_layout(text, &b.name, &mut their_block);
+            }
+            assert!(!their_block.is_empty(), "{}: glslang has no block {}", p.name, b.name);
+            for m in &b.members {
+                match their_block.get(&m.name) {
+                    Some(o) if *o == m.offset => {}
+                    other => failures.push(format!("{}: block {} member '{}' at {}, glslang says {other:?}", p.name, b.name, m.name, m.offset)),
+                }
+            }
+            compared_blocks += 1;
         }
         let Some(block) = reflect::default_block(&c) else {
             assert!(theirs.is_empty(), "{}: glslang has a default block, glint has none", p.name);
@@ -261,6 +278,7 @@ fn uniform_offsets_equal_glslangs() {
         }
     }
     assert!(compared >= 20, "only {compared} programs compared with glslang");
+    assert!(compared_blocks >= 3, "only {compared_blocks} user blocks compared with glslang");
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 

@@ -211,6 +211,8 @@ struct StageInfo {
     samplers: Vec<SamplerDecl>,
     io: Vec<IoDecl>,
     functions: HashSet<Rc<str>>,
+    /// Uniform blocks: name, instance, members (name, type, span).
+    blocks: Vec<(Rc<str>, Option<Rc<str>>, Vec<(Rc<str>, Ty, Span)>)>,
     frag_color: Option<Span>,
     frag_data: Vec<(u32, Span)>,
     writes_position: bool,
@@ -516,12 +518,21 @@ impl StageCx {
                     .note("declare each member as its own 'in'/'out' variable"),
             );
         }
+        let mut members = Vec::new();
         for m in &b.members {
             for d in &m.decls {
-                if let Err(e) = self.resolve(&m.ty, &d.array) {
-                    diags.push(e);
+                match self.resolve(&m.ty, &d.array) {
+                    Ok(t) => members.push((d.name.clone(), t, self.toks[d.name_tok].span)),
+                    Err(e) => diags.push(e),
                 }
             }
+        }
+        if storage == Some(Storage::Uniform) {
+            self.info.blocks.push((
+                b.name.clone(),
+                b.instance.as_ref().map(|i| i.name.clone()),
+                members,
+            ));
         }
     }
 
@@ -750,6 +761,28 @@ struct UserBlock {
     explicit: Option<u32>,
 }
 
+/// A member of a user's uniform block stored in a lowered form.
+struct BlockMember {
+    block: Rc<str>,
+    instance: Option<Rc<str>>,
+    name: Rc<str>,
+    ty: Ty,
+}
+
+impl BlockMember {
+    /// The GLSL expression that names the stored member.
+    fn base(&self) -> String {
+        match &self.instance {
+            Some(i) => format!("{i}.{}", self.name),
+            None => self.name.to_string(),
+        }
+    }
+
+    fn at_fn(&self) -> String {
+        format!("glint_at_{}_{}", self.block, self.name)
+    }
+}
+
 /// Decisions that span both stages: the uniform block, bindings, locations, names.
 struct ProgramCx {
     uniforms: Vec<Uniform>,
@@ -763,6 +796,8 @@ struct ProgramCx {
     fragment_outputs: Vec<Interface>,
     /// Location of every interface declaration, per stage: (name) -> location.
     locations: Vec<HashMap<Rc<str>, u32>>,
+    /// Members of the user's uniform blocks whose types need lowering.
+    block_members: Vec<BlockMember>,
     structs: Structs,
     /// Where each struct is defined: stage index, members' declaration span.
     struct_home: HashMap<Rc<str>, (usize, Span)>,
@@ -797,6 +832,7 @@ impl ProgramCx {
             varyings: Vec::new(),
             fragment_outputs: Vec::new(),
             locations: vec![HashMap::new(); stages.len()],
+            block_members: Vec::new(),
             structs: Structs::new(),
             struct_home: HashMap::new(),
             frag_color_name: String::new(),
@@ -843,6 +879,24 @@ impl ProgramCx {
                     None => {
                         self.structs.insert(name.clone(), members.clone());
                         self.struct_home.insert(name.clone(), (si, *span));
+                    }
+                }
+            }
+        }
+        for s in stages {
+            for (block, instance, members) in &s.info.blocks {
+                for (name, ty, _) in members {
+                    let known = self
+                        .block_members
+                        .iter()
+                        .any(|m| m.block == *block && m.name == *name);
+                    if !known && needs_std140_lowering(ty, &self.structs) {
+                        self.block_members.push(BlockMember {
+                            block: block.clone(),
+                            instance: instance.clone(),
+                            name: name.clone(),
+                            ty: ty.clone(),
+                        });
                     }
                 }
             }
@@ -1166,6 +1220,7 @@ impl ProgramCx {
         let first_uniform_item = s.info.uniforms.iter().map(|u| u.item).min();
         // Structs emitted with the uniform block, so their own definitions later are dropped.
         let mut injected: HashSet<Rc<str>> = HashSet::new();
+        let mut emitted: HashSet<Rc<str>> = HashSet::new();
         let mut needed = Vec::new();
         if has_uniforms {
             for u in &self.uniforms {
@@ -1185,7 +1240,7 @@ impl ProgramCx {
 
         for (idx, item) in s.items.iter().enumerate() {
             if Some(idx) == first_uniform_item {
-                self.emit_uniform_section(&mut w, &needed, &injected, file_start);
+                self.emit_uniform_section(&mut w, &needed, &injected, &mut emitted, file_start);
             }
             match item {
                 Item::Empty(_) | Item::Precision(_) => {}
@@ -1206,14 +1261,14 @@ impl ProgramCx {
                     }
                 }
                 Item::Var(var) => self.emit_var(&mut w, s, si, idx, var, &edits, &injected),
-                Item::Block(b) => self.emit_block(&mut w, s, b, &edits),
+                Item::Block(b) => self.emit_block(&mut w, s, b, &edits, &mut emitted),
                 Item::Function(f) => {
                     emit_range(&mut w, toks, f.range.clone(), &edits);
                 }
             }
         }
         if has_uniforms && first_uniform_item.is_none() {
-            self.emit_uniform_section(&mut w, &needed, &injected, file_start);
+            self.emit_uniform_section(&mut w, &needed, &injected, &mut emitted, file_start);
         }
         if stage == Stage::Vertex && self.clip_remap {
             let span = s
@@ -1244,30 +1299,19 @@ impl ProgramCx {
         }
     }
 
-    fn emit_uniform_section(
+    /// Layout-identical structs for the structs in `needed` that need lowering, and their
+    /// converters; each once per stage.
+    fn emit_std140_structs(
         &self,
         w: &mut Writer,
         needed: &[Rc<str>],
-        injected: &HashSet<Rc<str>>,
+        emitted: &mut HashSet<Rc<str>>,
         fallback: Span,
     ) {
-        // User structs the block needs but this stage has not defined yet.
-        for name in needed {
-            let span = self.struct_home.get(name).map_or(fallback, |h| h.1);
-            if injected.contains(name) {
-                let members = &self.structs[name];
-                let body: Vec<String> = members
-                    .iter()
-                    .map(|(m, t)| format!("    {};", t.declare(m)))
-                    .collect();
-                w.gen_lines(&format!("struct {name} {{\n{}\n}};", body.join("\n")), span);
-            }
-        }
-        // Layout-identical structs for those that need lowering, and their converters.
         for name in needed {
             let span = self.struct_home.get(name).map_or(fallback, |h| h.1);
             let ty = Ty::Struct(name.clone());
-            if !needs_std140_lowering(&ty, &self.structs) {
+            if !needs_std140_lowering(&ty, &self.structs) || !emitted.insert(name.clone()) {
                 continue;
             }
             let members = &self.structs[name];
@@ -1305,6 +1349,42 @@ impl ProgramCx {
                 span,
             );
         }
+    }
+
+    /// `ElemTy at(int i)` for a lowered array, so `a[i]` reads one element.
+    fn emit_at_fn(&self, w: &mut Writer, ty: &Ty, base: &str, name: &str, span: Span) {
+        if let (true, Ty::Array(e, _)) = (needs_std140_lowering(ty, &self.structs), ty) {
+            w.gen_lines(
+                &format!(
+                    "{e} {name}(int i) {{\n    return {};\n}}",
+                    load_element(e, base, "i", &self.structs)
+                ),
+                span,
+            );
+        }
+    }
+
+    fn emit_uniform_section(
+        &self,
+        w: &mut Writer,
+        needed: &[Rc<str>],
+        injected: &HashSet<Rc<str>>,
+        emitted: &mut HashSet<Rc<str>>,
+        fallback: Span,
+    ) {
+        // User structs the block needs but this stage has not defined yet.
+        for name in needed {
+            let span = self.struct_home.get(name).map_or(fallback, |h| h.1);
+            if injected.contains(name) {
+                let members = &self.structs[name];
+                let body: Vec<String> = members
+                    .iter()
+                    .map(|(m, t)| format!("    {};", t.declare(m)))
+                    .collect();
+                w.gen_lines(&format!("struct {name} {{\n{}\n}};", body.join("\n")), span);
+            }
+        }
+        self.emit_std140_structs(w, needed, emitted, fallback);
         let binding = self.uniform_binding.unwrap_or(0);
         w.gen_lines(
             &format!(
@@ -1318,19 +1398,7 @@ impl ProgramCx {
         }
         w.gen_lines("};", self.uniforms.first().map_or(fallback, |u| u.span));
         for u in &self.uniforms {
-            if let (true, Ty::Array(e, _)) =
-                (needs_std140_lowering(&u.ty, &self.structs), &u.ty)
-            {
-                w.gen_lines(
-                    &format!(
-                        "{} {}(int i) {{\n    return {};\n}}",
-                        e,
-                        at_fn_name(&u.name),
-                        load_element(e, &u.name, "i", &self.structs)
-                    ),
-                    u.span,
-                );
-            }
+            self.emit_at_fn(w, &u.ty, &u.name, &at_fn_name(&u.name), u.span);
         }
     }
 
@@ -1415,11 +1483,23 @@ impl ProgramCx {
         }
     }
 
-    fn emit_block(&self, w: &mut Writer, s: &StageCx, b: &BlockDecl, edits: &Edits) {
+    fn emit_block(
+        &self,
+        w: &mut Writer,
+        s: &StageCx,
+        b: &BlockDecl,
+        edits: &Edits,
+        emitted: &mut HashSet<Rc<str>>,
+    ) {
         let toks = &s.toks;
         if &*b.name == "gl_PerVertex" {
             return;
         }
+        let mut needed = Vec::new();
+        for x in self.block_members.iter().filter(|x| *x.block == *b.name) {
+            self.struct_order(&x.ty, &mut needed);
+        }
+        self.emit_std140_structs(w, &needed, emitted, toks[b.name_tok].span);
         let info = self
             .blocks
             .iter()
@@ -1455,8 +1535,44 @@ impl ProgramCx {
             ),
             toks[b.range.start].span,
         );
-        // The rest of the block as written, from its name on.
-        emit_range(w, toks, b.name_tok..b.range.end, edits);
+        let lowered = |m: &str| {
+            self.block_members
+                .iter()
+                .find(|x| *x.block == *b.name && *x.name == *m)
+        };
+        if b.quals.storage() != Some(Storage::Uniform)
+            || !b.members.iter().flat_map(|m| &m.decls).any(|d| lowered(&d.name).is_some())
+        {
+            // The rest of the block as written, from its name on.
+            emit_range(w, toks, b.name_tok..b.range.end, edits);
+            return;
+        }
+        w.token(&toks[b.name_tok]);
+        w.gen(" {", span);
+        for m in &b.members {
+            for d in &m.decls {
+                let dspan = toks[d.name_tok].span;
+                match lowered(&d.name) {
+                    Some(x) => {
+                        let decl = std140_storage(&x.ty, &self.structs).declare(&x.name);
+                        w.gen_lines(&format!("    {decl};"), dspan);
+                    }
+                    None => {
+                        w.gen_lines("", dspan);
+                        w.gen("    ", dspan);
+                        emit_range(w, toks, m.quals.range.start..m.ty.range.end, edits);
+                        emit_range(w, toks, d.range.clone(), edits);
+                        w.gen(";", dspan);
+                    }
+                }
+            }
+        }
+        w.gen_lines("", span);
+        let close = b.instance.as_ref().map_or(b.range.end - 2, |i| i.range.start - 1);
+        emit_range(w, toks, close..b.range.end, edits);
+        for x in self.block_members.iter().filter(|x| *x.block == *b.name) {
+            self.emit_at_fn(w, &x.ty, &x.base(), &x.at_fn(), span);
+        }
     }
 }
 
@@ -1660,6 +1776,20 @@ impl<'a> Rewriter<'a> {
         })
     }
 
+    /// The lowered block member named at `i`: `m` for a block without an instance, `inst.m`.
+    fn block_member(&self, i: usize) -> Option<&'a BlockMember> {
+        let toks = &self.s.toks;
+        let t = &toks[i];
+        self.cx.block_members.iter().find(|x| match &x.instance {
+            None => *x.name == *t.text,
+            Some(inst) => {
+                **inst == *t.text
+                    && toks.get(i + 1).is_some_and(|d| d.is("."))
+                    && toks.get(i + 2).is_some_and(|m| *m.text == *x.name)
+            }
+        })
+    }
+
     fn uniform(&self, name: &str) -> Option<&'a Uniform> {
         self.cx.uniforms.iter().find(|u| u.name == name)
     }
@@ -1761,6 +1891,22 @@ impl<'a> Rewriter<'a> {
                 } else {
                     self.edits
                         .set(i, format!("({})", load_expr(&u.ty, &u.name, &self.cx.structs)));
+                }
+            } else if let Some(x) = self.block_member(i) {
+                let skip = if x.instance.is_some() { 2 } else { 0 };
+                for k in 1..=skip {
+                    self.edits.set(i + k, "");
+                }
+                let after = i + skip + 1;
+                let indexed = toks.get(after).is_some_and(|n| n.is("[")) && matches!(x.ty, Ty::Array(..));
+                if indexed {
+                    let close = self.matching[after];
+                    self.edits.set(i, format!("{}(int(", x.at_fn()));
+                    self.edits.set(after, "");
+                    self.edits.set(close, "))");
+                } else {
+                    self.edits
+                        .set(i, format!("({})", load_expr(&x.ty, &x.base(), &self.cx.structs)));
                 }
             } else if name == "gl_FragColor" && stage == Stage::Fragment {
                 self.edits.set(i, self.cx.frag_color_name.clone());

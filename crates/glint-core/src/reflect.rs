@@ -31,6 +31,41 @@ pub struct BlockLayout {
     pub members: Vec<MemberLayout>,
 }
 
+/// The layouts of the user's own uniform blocks (not buffers), by block name.
+pub fn user_blocks(c: &Compiled) -> Vec<BlockLayout> {
+    let mut out = Vec::new();
+    for b in c.program.blocks.iter().filter(|b| !b.buffer) {
+        let found = c.stages.iter().find_map(|s| {
+            let (_, v) = s.module.global_variables.iter().find(|(_, v)| {
+                v.space == naga::AddressSpace::Uniform
+                    && v.binding == Some(naga::ResourceBinding { group: 0, binding: b.binding })
+            })?;
+            Some((&s.module, v))
+        });
+        let Some((module, var)) = found else { continue };
+        let naga::TypeInner::Struct { members, .. } = &module.types[var.ty].inner else {
+            continue;
+        };
+        let mut list = Vec::new();
+        let mut end = 0;
+        for m in members {
+            let size = type_size(module, m.ty);
+            end = end.max(m.offset + size);
+            let user = user_member_type(module, m.ty);
+            walk(module, m.ty, &user, m.name.as_deref().unwrap_or(""), m.offset, &mut list);
+        }
+        out.push(BlockLayout {
+            name: b.name.clone(),
+            set: 0,
+            binding: b.binding,
+            size: end,
+            binding_size: end.div_ceil(16) * 16,
+            members: list,
+        });
+    }
+    out
+}
+
 /// The default uniform block's layout, if the program has loose uniforms.
 pub fn default_block(c: &Compiled) -> Option<BlockLayout> {
     let binding = c.program.uniform_binding?;
