@@ -1559,7 +1559,9 @@ impl ProgramCx {
                     }
                     None => {
                         w.gen_lines("", dspan);
-                        w.gen("    ", dspan);
+                        if !toks[m.range.start].first {
+                            w.gen("    ", dspan);
+                        }
                         emit_range(w, toks, m.quals.range.start..m.ty.range.end, edits);
                         emit_range(w, toks, d.range.clone(), edits);
                         w.gen(";", dspan);

@@ -153,7 +153,10 @@ impl<'a> Writer<'a> {
 
     /// Text that takes the place of `tok`, laid out where `tok` would be.
     pub fn replace(&mut self, tok: &Token, text: &str) {
-        self.space_before(tok);
+        // A deleted token keeps only its line break; the next token brings its own spacing.
+        if !text.is_empty() || tok.first {
+            self.space_before(tok);
+        }
         if !text.is_empty() {
             self.record(text, tok.span, false);
         }

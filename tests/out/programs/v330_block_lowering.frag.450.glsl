@@ -1,6 +1,5 @@
 #version 450
 layout(std140, set = 0, binding = 1) uniform Material {
-    
     vec4 baseColor;
     vec4 roughness[2];
     uvec2 flags;
