@@ -20,8 +20,14 @@ pub fn run(out_dir: Option<&Path>) -> Result<Outcome, UsageError> {
         let v = files.add(format!("shaders/glsl/{name}.vert"), *vert);
         let f = files.add(format!("shaders/glsl/{name}.frag"), *frag);
         let inputs = [
-            Input { file: v, stage: Stage::Vertex },
-            Input { file: f, stage: Stage::Fragment },
+            Input {
+                file: v,
+                stage: Stage::Vertex,
+            },
+            Input {
+                file: f,
+                stage: Stage::Fragment,
+            },
         ];
         let compiled = match compile_program(&files, &inputs, &Options::default()) {
             Ok(c) => c,
@@ -44,13 +50,22 @@ pub fn run(out_dir: Option<&Path>) -> Result<Outcome, UsageError> {
             }
         }
         for i in &compiled.program.vertex_inputs {
-            println!("  vertex input  {} at location {} ({})", i.name, i.location, i.ty);
+            println!(
+                "  vertex input  {} at location {} ({})",
+                i.name, i.location, i.ty
+            );
         }
         for i in &compiled.program.varyings {
-            println!("  varying       {} at location {} ({})", i.name, i.location, i.ty);
+            println!(
+                "  varying       {} at location {} ({})",
+                i.name, i.location, i.ty
+            );
         }
         for i in &compiled.program.fragment_outputs {
-            println!("  output        {} at location {} ({})", i.name, i.location, i.ty);
+            println!(
+                "  output        {} at location {} ({})",
+                i.name, i.location, i.ty
+            );
         }
         for s in &compiled.stages {
             println!(
@@ -63,7 +78,10 @@ pub fn run(out_dir: Option<&Path>) -> Result<Outcome, UsageError> {
                 std::fs::create_dir_all(dir)
                     .map_err(|e| UsageError(format!("{}: {e}", dir.display())))?;
                 let short = s.stage().short();
-                for (ext, bytes) in [("spv", s.spirv_bytes()), ("wgsl", s.wgsl.clone().into_bytes())] {
+                for (ext, bytes) in [
+                    ("spv", s.spirv_bytes()),
+                    ("wgsl", s.wgsl.clone().into_bytes()),
+                ] {
                     let path = dir.join(format!("{name}.{short}.{ext}"));
                     std::fs::write(&path, bytes)
                         .map_err(|e| UsageError(format!("{}: {e}", path.display())))?;

@@ -1,5 +1,8 @@
 //! The `glint` command line: check and compile legacy GLSL programs to SPIR-V and WGSL.
 
+// The binary is the one place that writes to stdout and stderr.
+#![allow(clippy::print_stdout, clippy::print_stderr)]
+
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -295,7 +298,8 @@ fn parse_defines(defines: &[String]) -> Result<Vec<(String, String)>, UsageError
 
 /// Reads a shader file; problems with the file itself are diagnostics on that file.
 pub(crate) fn read_source(path: &Path) -> Result<String, UsageError> {
-    let meta = std::fs::metadata(path).map_err(|e| UsageError(format!("{}: {e}", path.display())))?;
+    let meta =
+        std::fs::metadata(path).map_err(|e| UsageError(format!("{}: {e}", path.display())))?;
     if meta.len() > MAX_FILE_BYTES {
         return Err(UsageError(format!(
             "{}: file is {} bytes; glint reads shader files of at most {MAX_FILE_BYTES} bytes",
@@ -336,7 +340,10 @@ pub(crate) fn failure_status(diags: &[Diagnostic]) -> u8 {
     }
 }
 
-fn check_or_compile(common: &CommonArgs, compile: Option<CompileArgs>) -> Result<Outcome, UsageError> {
+fn check_or_compile(
+    common: &CommonArgs,
+    compile: Option<CompileArgs>,
+) -> Result<Outcome, UsageError> {
     let programs = gather(common)?;
     let defines = parse_defines(&common.defines)?;
     let options = Options {
@@ -349,6 +356,7 @@ fn check_or_compile(common: &CommonArgs, compile: Option<CompileArgs>) -> Result
             },
         },
         spv_flip_y: compile.as_ref().is_some_and(|c| c.flip_y),
+        verify_wgsl: true,
     };
     let mut status = 0u8;
     for p in &programs {
@@ -357,7 +365,10 @@ fn check_or_compile(common: &CommonArgs, compile: Option<CompileArgs>) -> Result
         for (path, stage) in &p.files {
             let text = read_source(path)?;
             let file = files.add(path.display().to_string(), text);
-            inputs.push(Input { file, stage: *stage });
+            inputs.push(Input {
+                file,
+                stage: *stage,
+            });
         }
         match compile_program(&files, &inputs, &options) {
             Err(diags) => {
@@ -408,12 +419,21 @@ pub(crate) fn summary(name: &str, files: &Files, c: &Compiled) -> String {
     line
 }
 
-fn write_outputs(args: &CompileArgs, default_name: &str, files: &Files, c: &Compiled) -> Result<(), UsageError> {
+fn write_outputs(
+    args: &CompileArgs,
+    default_name: &str,
+    files: &Files,
+    c: &Compiled,
+) -> Result<(), UsageError> {
     let name = args.name.as_deref().unwrap_or(default_name);
     let Some(dir) = &args.out_dir else {
         if args.emit.contains(&Emit::Glsl450) {
             for s in &c.stages {
-                println!("// {} stage, lowered from {}", s.stage(), files.get(s.lowered.file).name);
+                println!(
+                    "// {} stage, lowered from {}",
+                    s.stage(),
+                    files.get(s.lowered.file).name
+                );
                 print!("{}", s.lowered.source);
             }
             return Ok(());
@@ -429,19 +449,29 @@ fn write_outputs(args: &CompileArgs, default_name: &str, files: &Files, c: &Comp
             outputs.push((dir.join(format!("{name}.{stage}.spv")), s.spirv_bytes()));
         }
         if args.emit.contains(&Emit::Wgsl) {
-            outputs.push((dir.join(format!("{name}.{stage}.wgsl")), s.wgsl.clone().into_bytes()));
+            outputs.push((
+                dir.join(format!("{name}.{stage}.wgsl")),
+                s.wgsl.clone().into_bytes(),
+            ));
         }
         if args.emit.contains(&Emit::Glsl450) {
-            outputs.push((dir.join(format!("{name}.{stage}.450.glsl")), s.lowered.source.clone().into_bytes()));
+            outputs.push((
+                dir.join(format!("{name}.{stage}.450.glsl")),
+                s.lowered.source.clone().into_bytes(),
+            ));
         }
         for (path, bytes) in outputs {
-            std::fs::write(&path, bytes).map_err(|e| UsageError(format!("{}: {e}", path.display())))?;
+            std::fs::write(&path, bytes)
+                .map_err(|e| UsageError(format!("{}: {e}", path.display())))?;
             written.push(path);
         }
     }
     if let Some(dep) = &args.depfile {
         let escape = |p: &str| p.replace(' ', "\\ ");
-        let targets: Vec<String> = written.iter().map(|p| escape(&p.display().to_string())).collect();
+        let targets: Vec<String> = written
+            .iter()
+            .map(|p| escape(&p.display().to_string()))
+            .collect();
         let deps: Vec<String> = files.iter().map(|(_, f)| escape(&f.name)).collect();
         let text = format!("{}: {}\n", targets.join(" "), deps.join(" "));
         std::fs::write(dep, text).map_err(|e| UsageError(format!("{}: {e}", dep.display())))?;

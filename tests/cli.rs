@@ -1,6 +1,8 @@
 //! The `glint` binary end to end: commands, outputs, message formats, exit statuses, and
 //! inputs that must not crash it.
 
+#![allow(clippy::print_stderr)] // tests say why they skip
+
 mod common;
 
 use std::path::Path;
@@ -37,14 +39,28 @@ fn no_command_runs_the_lecture() {
     assert_eq!(o.status.code(), Some(0), "{err}");
     assert!(out.starts_with("lecture: ok (vertex shaders/glsl/lecture.vert, fragment shaders/glsl/lecture.frag); uniform block 208 bytes, 7 members"), "{out}");
     // The offsets glslang reports for the lecture's gl_DefaultUniformBlock.
-    for (offset, name) in [(0, "AmbientProduct"), (48, "ModelView"), (112, "Projection"), (176, "LightPosition"), (192, "Shininess")] {
-        assert!(out.lines().any(|l| l.trim_start().starts_with(&offset.to_string()) && l.ends_with(name)), "{name} at {offset}: {out}");
+    for (offset, name) in [
+        (0, "AmbientProduct"),
+        (48, "ModelView"),
+        (112, "Projection"),
+        (176, "LightPosition"),
+        (192, "Shininess"),
+    ] {
+        assert!(
+            out.lines()
+                .any(|l| l.trim_start().starts_with(&offset.to_string()) && l.ends_with(name)),
+            "{name} at {offset}: {out}"
+        );
     }
 }
 
 #[test]
 fn check_prints_a_summary_and_exits_0() {
-    let o = glint(&["check", "shaders/glsl/lecture.vert", "shaders/glsl/lecture.frag"]);
+    let o = glint(&[
+        "check",
+        "shaders/glsl/lecture.vert",
+        "shaders/glsl/lecture.frag",
+    ]);
     assert_eq!(o.status.code(), Some(0));
     assert!(text(&o).0.contains("lecture: ok"));
 }
@@ -54,7 +70,10 @@ fn check_takes_a_directory_of_programs() {
     let o = glint(&["check", "tests/in/programs"]);
     let (out, err) = text(&o);
     assert_eq!(o.status.code(), Some(0), "{err}");
-    assert_eq!(out.lines().filter(|l| l.contains(": ok (")).count(), common::corpus().len());
+    assert_eq!(
+        out.lines().filter(|l| l.contains(": ok (")).count(),
+        common::corpus().len()
+    );
 }
 
 #[test]
@@ -62,11 +81,21 @@ fn compile_writes_the_four_files_and_a_depfile() {
     let d = temp("compile");
     let dep = d.join("lecture.d");
     let o = glint(&[
-        "compile", "shaders/glsl/lecture.vert", "shaders/glsl/lecture.frag",
-        "-o", d.to_str().expect("utf-8"), "--depfile", dep.to_str().expect("utf-8"),
+        "compile",
+        "shaders/glsl/lecture.vert",
+        "shaders/glsl/lecture.frag",
+        "-o",
+        d.to_str().expect("utf-8"),
+        "--depfile",
+        dep.to_str().expect("utf-8"),
     ]);
     assert_eq!(o.status.code(), Some(0), "{}", text(&o).1);
-    for f in ["lecture.vert.spv", "lecture.frag.spv", "lecture.vert.wgsl", "lecture.frag.wgsl"] {
+    for f in [
+        "lecture.vert.spv",
+        "lecture.frag.spv",
+        "lecture.vert.wgsl",
+        "lecture.frag.wgsl",
+    ] {
         assert!(d.join(f).is_file(), "{f}");
     }
     let spv = std::fs::read(d.join("lecture.vert.spv")).expect("spv");
@@ -76,16 +105,34 @@ fn compile_writes_the_four_files_and_a_depfile() {
     assert_eq!(targets.split(' ').count(), 4);
     assert_eq!(deps, "shaders/glsl/lecture.vert shaders/glsl/lecture.frag");
     // Byte-identical from run to run.
-    let first: Vec<Vec<u8>> = ["lecture.vert.spv", "lecture.frag.wgsl"].iter().map(|f| std::fs::read(d.join(f)).expect("read")).collect();
-    let o = glint(&["compile", "shaders/glsl/lecture.vert", "shaders/glsl/lecture.frag", "-o", d.to_str().expect("utf-8")]);
+    let first: Vec<Vec<u8>> = ["lecture.vert.spv", "lecture.frag.wgsl"]
+        .iter()
+        .map(|f| std::fs::read(d.join(f)).expect("read"))
+        .collect();
+    let o = glint(&[
+        "compile",
+        "shaders/glsl/lecture.vert",
+        "shaders/glsl/lecture.frag",
+        "-o",
+        d.to_str().expect("utf-8"),
+    ]);
     assert!(o.status.success());
-    let second: Vec<Vec<u8>> = ["lecture.vert.spv", "lecture.frag.wgsl"].iter().map(|f| std::fs::read(d.join(f)).expect("read")).collect();
+    let second: Vec<Vec<u8>> = ["lecture.vert.spv", "lecture.frag.wgsl"]
+        .iter()
+        .map(|f| std::fs::read(d.join(f)).expect("read"))
+        .collect();
     assert_eq!(first, second);
 }
 
 #[test]
 fn emit_glsl450_prints_the_lowered_source() {
-    let o = glint(&["compile", "shaders/glsl/lecture.vert", "shaders/glsl/lecture.frag", "--emit", "glsl450"]);
+    let o = glint(&[
+        "compile",
+        "shaders/glsl/lecture.vert",
+        "shaders/glsl/lecture.frag",
+        "--emit",
+        "glsl450",
+    ]);
     let (out, _) = text(&o);
     assert!(o.status.success());
     assert!(out.contains("layout(std140, set = 0, binding = 0) uniform Uniforms {"));
@@ -99,9 +146,17 @@ fn defines_from_the_command_line() {
     std::fs::write(&f, "#version 150\n#ifdef SPOT\nuniform float cutoff;\n#endif\nuniform vec4 p;\nvoid main() { gl_Position = p * float(LIGHTS); }\n").expect("write");
     let path = f.to_str().expect("utf-8");
     let o = glint(&["check", path, "-D", "LIGHTS=2"]);
-    assert!(text(&o).0.contains("uniform block 16 bytes, 1 members"), "{:?}", text(&o));
+    assert!(
+        text(&o).0.contains("uniform block 16 bytes, 1 members"),
+        "{:?}",
+        text(&o)
+    );
     let o = glint(&["check", path, "-D", "LIGHTS=2", "-DSPOT"]);
-    assert!(text(&o).0.contains("uniform block 32 bytes, 2 members"), "{:?}", text(&o));
+    assert!(
+        text(&o).0.contains("uniform block 32 bytes, 2 members"),
+        "{:?}",
+        text(&o)
+    );
     let o = glint(&["check", path]);
     assert_eq!(o.status.code(), Some(1), "LIGHTS undefined is an error");
 }
@@ -111,14 +166,26 @@ fn message_formats() {
     let f = "tests/in/errors/undeclared_identifier.vert";
     let o = glint(&["check", "--message-format", "gcc", f]);
     assert_eq!(o.status.code(), Some(1));
-    assert_eq!(text(&o).1, format!("{f}:4:23: error: 'scale' is not declared [E1002]\n"));
+    assert_eq!(
+        text(&o).1,
+        format!("{f}:4:23: error: 'scale' is not declared [E1002]\n")
+    );
     let o = glint(&["check", "--message-format", "glslang", f]);
     assert_eq!(text(&o).1, format!("ERROR: {f}:4: 'scale' is not declared\nERROR: 1 compilation error.  No code generated.\n"));
     let o = glint(&["check", "--message-format", "json", f]);
     let v: serde_json::Value = serde_json::from_str(text(&o).1.trim()).expect("one JSON object");
-    assert_eq!((v["file"].as_str(), v["line"].as_u64(), v["column"].as_u64()), (Some(f), Some(4), Some(23)));
-    assert_eq!((v["end_line"].as_u64(), v["end_column"].as_u64()), (Some(4), Some(28)));
-    assert_eq!((v["severity"].as_str(), v["code"].as_str()), (Some("error"), Some("E1002")));
+    assert_eq!(
+        (v["file"].as_str(), v["line"].as_u64(), v["column"].as_u64()),
+        (Some(f), Some(4), Some(23))
+    );
+    assert_eq!(
+        (v["end_line"].as_u64(), v["end_column"].as_u64()),
+        (Some(4), Some(28))
+    );
+    assert_eq!(
+        (v["severity"].as_str(), v["code"].as_str()),
+        (Some("error"), Some("E1002"))
+    );
 }
 
 #[test]
@@ -126,9 +193,20 @@ fn all_errors_of_a_run_are_reported() {
     let d = temp("many");
     let f = d.join("many.frag");
     std::fs::write(&f, "#version 150\nuniform float a;\nuniform sampler2D t;\nvoid main() {\n    a = 1.0;\n    a += 2.0;\n    gl_FragColor = vec4(0.0);\n}\n").expect("write");
-    let o = glint(&["check", "--message-format", "gcc", f.to_str().expect("utf-8")]);
+    let o = glint(&[
+        "check",
+        "--message-format",
+        "gcc",
+        f.to_str().expect("utf-8"),
+    ]);
     let (_, err) = text(&o);
-    assert_eq!(err.lines().filter(|l| l.contains(": error: cannot assign to uniform 'a'")).count(), 2, "{err}");
+    assert_eq!(
+        err.lines()
+            .filter(|l| l.contains(": error: cannot assign to uniform 'a'"))
+            .count(),
+        2,
+        "{err}"
+    );
 }
 
 #[test]
@@ -141,7 +219,13 @@ fn usage_and_io_errors_exit_2() {
     let o = glint(&["check", "README.md"]);
     assert_eq!(o.status.code(), Some(2));
     assert!(text(&o).1.contains("cannot tell the stage"));
-    assert_eq!(glint(&["compile", "shaders/glsl/lecture.vert"]).status.code(), Some(2), "compile without -o");
+    assert_eq!(
+        glint(&["compile", "shaders/glsl/lecture.vert"])
+            .status
+            .code(),
+        Some(2),
+        "compile without -o"
+    );
 }
 
 #[test]
@@ -161,29 +245,52 @@ fn check_file(name: &str, bytes: &[u8]) -> Output {
 fn assert_clean_failure(o: &Output, code: i32) {
     let (_, err) = text(o);
     assert_eq!(o.status.code(), Some(code), "{err}");
-    assert!(!err.contains("panicked") && !err.contains("RUST_BACKTRACE"), "{err}");
+    assert!(
+        !err.contains("panicked") && !err.contains("RUST_BACKTRACE"),
+        "{err}"
+    );
 }
 
 #[test]
 fn binary_input_is_an_error_not_a_crash() {
-    let bytes: Vec<u8> = (0..4096u32).map(|i| (i.wrapping_mul(2654435761) >> 13) as u8).collect();
+    let bytes: Vec<u8> = (0..4096u32)
+        .map(|i| (i.wrapping_mul(2654435761) >> 13) as u8)
+        .collect();
     assert_clean_failure(&check_file("binary", &bytes), 2);
     let mut nul = b"#version 150\nvoid main() {".to_vec();
     nul.extend([0u8; 64]);
     nul.extend(b"}\n");
     let o = check_file("nul", &nul);
     assert_clean_failure(&o, 1);
-    assert!(text(&o).1.lines().filter(|l| l.starts_with("error")).count() <= 21, "errors are capped");
+    assert!(
+        text(&o)
+            .1
+            .lines()
+            .filter(|l| l.starts_with("error"))
+            .count()
+            <= 21,
+        "errors are capped"
+    );
 }
 
 #[test]
 fn deep_nesting_is_an_error_not_a_stack_overflow() {
-    let src = format!("#version 150\nout vec4 o;\nvoid main() {{ o = vec4({}1.0{}); }}\n", "(".repeat(5000), ")".repeat(5000));
+    let src = format!(
+        "#version 150\nout vec4 o;\nvoid main() {{ o = vec4({}1.0{}); }}\n",
+        "(".repeat(5000),
+        ")".repeat(5000)
+    );
     let o = check_file("deep", src.as_bytes());
     assert_clean_failure(&o, 1);
     assert!(text(&o).1.contains("nested more than"));
-    let src = format!("#version 150\nout vec4 o;\nvoid main() {{ float x = {}1.0; o = vec4(x); }}\n", "-".repeat(20000));
-    assert!(check_file("unary", src.as_bytes()).status.code().is_some_and(|c| c == 0 || c == 1));
+    let src = format!(
+        "#version 150\nout vec4 o;\nvoid main() {{ float x = {}1.0; o = vec4(x); }}\n",
+        "-".repeat(20000)
+    );
+    assert!(check_file("unary", src.as_bytes())
+        .status
+        .code()
+        .is_some_and(|c| c == 0 || c == 1));
 }
 
 #[test]

@@ -1,6 +1,8 @@
 //! The legacy corpus: every program compiles, its outputs match the committed snapshots, pass
 //! the external validators, and its uniform layout equals glslang's.
 
+#![allow(clippy::print_stderr)] // tests say why they skip
+
 mod common;
 
 use std::collections::HashMap;
@@ -17,7 +19,10 @@ fn reflection_text(c: &glint_core::Compiled) -> String {
             b.name, b.set, b.binding, b.size, b.binding_size
         ));
         for m in &b.members {
-            s.push_str(&format!("  {:>5} {:>5} {} {}\n", m.offset, m.size, m.ty, m.name));
+            s.push_str(&format!(
+                "  {:>5} {:>5} {} {}\n",
+                m.offset, m.size, m.ty, m.name
+            ));
         }
     }
     for b in &c.program.blocks {
@@ -26,7 +31,12 @@ fn reflection_text(c: &glint_core::Compiled) -> String {
     for smp in &c.program.samplers {
         s.push_str(&format!(
             "sampler {} {} texture {} binding {} sampler {} binding {}\n",
-            smp.name, smp.ty, smp.texture_name, smp.texture_binding, smp.sampler_name, smp.sampler_binding
+            smp.name,
+            smp.ty,
+            smp.texture_name,
+            smp.texture_binding,
+            smp.sampler_name,
+            smp.sampler_binding
         ));
     }
     for (what, list) in [
@@ -35,7 +45,10 @@ fn reflection_text(c: &glint_core::Compiled) -> String {
         ("fragment output", &c.program.fragment_outputs),
     ] {
         for i in list {
-            s.push_str(&format!("{what} {} {} location {}\n", i.ty, i.name, i.location));
+            s.push_str(&format!(
+                "{what} {} {} location {}\n",
+                i.ty, i.name, i.location
+            ));
         }
     }
     s
@@ -55,17 +68,37 @@ fn corpus_compiles_and_matches_snapshots() {
         let c = match r {
             Ok(c) => c,
             Err(d) => {
-                failures.push(format!("{}: {}", p.name, render(&files, &d, MessageFormat::Human, false)));
+                failures.push(format!(
+                    "{}: {}",
+                    p.name,
+                    render(&files, &d, MessageFormat::Human, false)
+                ));
                 continue;
             }
         };
         let warnings = render(&files, &c.warnings, MessageFormat::Human, false);
-        snapshot(&format!("programs/{}.warnings.txt", p.name), &warnings, &mut failures);
-        snapshot(&format!("programs/{}.reflect.txt", p.name), &reflection_text(&c), &mut failures);
+        snapshot(
+            &format!("programs/{}.warnings.txt", p.name),
+            &warnings,
+            &mut failures,
+        );
+        snapshot(
+            &format!("programs/{}.reflect.txt", p.name),
+            &reflection_text(&c),
+            &mut failures,
+        );
         for s in &c.stages {
             let stage = s.stage().short();
-            snapshot(&format!("programs/{}.{stage}.450.glsl", p.name), &s.lowered.source, &mut failures);
-            snapshot(&format!("programs/{}.{stage}.wgsl", p.name), &s.wgsl, &mut failures);
+            snapshot(
+                &format!("programs/{}.{stage}.450.glsl", p.name),
+                &s.lowered.source,
+                &mut failures,
+            );
+            snapshot(
+                &format!("programs/{}.{stage}.wgsl", p.name),
+                &s.wgsl,
+                &mut failures,
+            );
             if let Some(dis) = &spirv_dis {
                 let dir = std::env::temp_dir().join(format!("glint-dis-{}", std::process::id()));
                 std::fs::create_dir_all(&dir).expect("temp dir");
@@ -73,7 +106,11 @@ fn corpus_compiles_and_matches_snapshots() {
                 std::fs::write(&spv, s.spirv_bytes()).expect("write");
                 let (ok, text) = run(Command::new(dis).arg("--raw-id").arg(&spv));
                 assert!(ok, "spirv-dis failed on {}: {text}", p.name);
-                snapshot(&format!("programs/{}.{stage}.spvasm", p.name), &text, &mut failures);
+                snapshot(
+                    &format!("programs/{}.{stage}.spvasm", p.name),
+                    &text,
+                    &mut failures,
+                );
             }
         }
     }
@@ -82,7 +119,9 @@ fn corpus_compiles_and_matches_snapshots() {
 
 #[test]
 fn corpus_outputs_pass_spirv_val_naga_and_tint() {
-    let Some(spirv_val) = tool("spirv-val") else { return };
+    let Some(spirv_val) = tool("spirv-val") else {
+        return;
+    };
     let naga_cli = tool_optional("naga");
     let tint = tool_optional("tint");
     let dir = std::env::temp_dir().join(format!("glint-val-{}", std::process::id()));
@@ -96,7 +135,10 @@ fn corpus_outputs_pass_spirv_val_naga_and_tint() {
             let stage = s.stage().short();
             let spv = dir.join(format!("{}.{stage}.spv", p.name));
             std::fs::write(&spv, s.spirv_bytes()).expect("write");
-            let (ok, out) = run(Command::new(&spirv_val).arg("--target-env").arg("vulkan1.0").arg(&spv));
+            let (ok, out) = run(Command::new(&spirv_val)
+                .arg("--target-env")
+                .arg("vulkan1.0")
+                .arg(&spv));
             if !ok {
                 failures.push(format!("spirv-val {}.{stage}: {out}", p.name));
             }
@@ -109,7 +151,9 @@ fn corpus_outputs_pass_spirv_val_naga_and_tint() {
                 }
             }
             if let Some(t) = &tint {
-                let (ok, out) = run(Command::new(t).args(["--format", "wgsl", "-o", "/dev/null"]).arg(&wgsl));
+                let (ok, out) = run(Command::new(t)
+                    .args(["--format", "wgsl", "-o", "/dev/null"])
+                    .arg(&wgsl));
                 if !ok {
                     failures.push(format!("tint {}.{stage}: {out}", p.name));
                 }
@@ -143,18 +187,29 @@ fn glslang_block_layout(spvasm: &str, block_name: &str, out: &mut HashMap<String
     for line in spvasm.lines() {
         let words: Vec<&str> = line.split_whitespace().collect();
         match words.as_slice() {
-            ["OpName", id, name] if name.trim_matches('"') == block_name => block = Some(id.to_string()),
+            ["OpName", id, name] if name.trim_matches('"') == block_name => {
+                block = Some(id.to_string())
+            }
             ["OpMemberName", id, idx, name] => {
-                names.insert((id.to_string(), idx.parse().unwrap_or(0)), name.trim_matches('"').to_string());
+                names.insert(
+                    (id.to_string(), idx.parse().unwrap_or(0)),
+                    name.trim_matches('"').to_string(),
+                );
             }
             ["OpMemberDecorate", id, idx, "Offset", off] => {
-                offsets.insert((id.to_string(), idx.parse().unwrap_or(0)), off.parse().unwrap_or(0));
+                offsets.insert(
+                    (id.to_string(), idx.parse().unwrap_or(0)),
+                    off.parse().unwrap_or(0),
+                );
             }
             ["OpDecorate", id, "ArrayStride", st] => {
                 strides.insert(id.to_string(), st.parse().unwrap_or(0));
             }
             [id, "=", "OpTypeStruct", members @ ..] => {
-                structs.insert(id.to_string(), members.iter().map(|m| m.to_string()).collect());
+                structs.insert(
+                    id.to_string(),
+                    members.iter().map(|m| m.to_string()).collect(),
+                );
             }
             [id, "=", "OpTypeArray", elem, len] => {
                 arrays.insert(id.to_string(), (elem.to_string(), len.to_string()));
@@ -176,7 +231,10 @@ fn glslang_block_layout(spvasm: &str, block_name: &str, out: &mut HashMap<String
     fn walk(cx: &Cx, sid: &str, base: u32, prefix: &str, out: &mut HashMap<String, u32>) {
         for (k, ty) in cx.structs[sid].iter().enumerate() {
             let key = (sid.to_string(), k as u32);
-            let name = format!("{prefix}{}", cx.names.get(&key).cloned().unwrap_or_default());
+            let name = format!(
+                "{prefix}{}",
+                cx.names.get(&key).cloned().unwrap_or_default()
+            );
             let off = base + cx.offsets.get(&key).copied().unwrap_or(0);
             out.insert(name.clone(), off);
             if cx.structs.contains_key(ty) {
@@ -193,7 +251,14 @@ fn glslang_block_layout(spvasm: &str, block_name: &str, out: &mut HashMap<String
         }
     }
     let Some(block) = block else { return };
-    let cx = Cx { names: &names, offsets: &offsets, strides: &strides, structs: &structs, arrays: &arrays, constants: &constants };
+    let cx = Cx {
+        names: &names,
+        offsets: &offsets,
+        strides: &strides,
+        structs: &structs,
+        arrays: &arrays,
+        constants: &constants,
+    };
     walk(&cx, &block, 0, "", out);
 }
 
@@ -207,7 +272,9 @@ fn glslang_block_size(text: &str) -> Option<u32> {
 
 #[test]
 fn uniform_offsets_equal_glslangs() {
-    let Some(glslang) = tool("glslangValidator") else { return };
+    let Some(glslang) = tool("glslangValidator") else {
+        return;
+    };
     let Some(dis) = tool("spirv-dis") else { return };
     let scratch = std::env::temp_dir().join(format!("glint-glslang-{}", std::process::id()));
     std::fs::create_dir_all(&scratch).expect("scratch");
@@ -219,13 +286,11 @@ fn uniform_offsets_equal_glslangs() {
         let c = r.unwrap_or_else(|_| panic!("{} compiles", p.name));
         let out_dir = scratch.join(&p.name);
         std::fs::create_dir_all(&out_dir).expect("scratch");
-        let (ok, out) = run(
-            Command::new(&glslang)
-                .args(["-V", "-R", "--aml", "--amb", "-l", "-q"])
-                .arg(glslang_input(&p.vert, &scratch))
-                .arg(glslang_input(&p.frag, &scratch))
-                .current_dir(&out_dir),
-        );
+        let (ok, out) = run(Command::new(&glslang)
+            .args(["-V", "-R", "--aml", "--amb", "-l", "-q"])
+            .arg(glslang_input(&p.vert, &scratch))
+            .arg(glslang_input(&p.frag, &scratch))
+            .current_dir(&out_dir));
         if !ok {
             // glslang cannot make SPIR-V of some inputs glint takes (GLSL below 140, ES 100,
             // texture2D, gl_FragData).
@@ -236,8 +301,14 @@ fn uniform_offsets_equal_glslangs() {
         let mut theirs = HashMap::new();
         let mut disassembly = Vec::new();
         for stage in ["vert", "frag"] {
-            let (ok, text) = run(Command::new(&dis).arg("--raw-id").arg(out_dir.join(format!("{stage}.spv"))));
-            assert!(ok, "spirv-dis of glslang's {stage}.spv for {}: {text}", p.name);
+            let (ok, text) = run(Command::new(&dis)
+                .arg("--raw-id")
+                .arg(out_dir.join(format!("{stage}.spv"))));
+            assert!(
+                ok,
+                "spirv-dis of glslang's {stage}.spv for {}: {text}",
+                p.name
+            );
             glslang_block_layout(&text, "gl_DefaultUniformBlock", &mut theirs);
             disassembly.push(text);
         }
@@ -246,29 +317,56 @@ fn uniform_offsets_equal_glslangs() {
             for text in &disassembly {
                 glslang_block_layout(text, &b.name, &mut their_block);
             }
-            assert!(!their_block.is_empty(), "{}: glslang has no block {}", p.name, b.name);
+            assert!(
+                !their_block.is_empty(),
+                "{}: glslang has no block {}",
+                p.name,
+                b.name
+            );
             for m in &b.members {
                 match their_block.get(&m.name) {
                     Some(o) if *o == m.offset => {}
-                    other => failures.push(format!("{}: block {} member '{}' at {}, glslang says {other:?}", p.name, b.name, m.name, m.offset)),
+                    other => failures.push(format!(
+                        "{}: block {} member '{}' at {}, glslang says {other:?}",
+                        p.name, b.name, m.name, m.offset
+                    )),
                 }
             }
             compared_blocks += 1;
         }
         let Some(block) = reflect::default_block(&c) else {
-            assert!(theirs.is_empty(), "{}: glslang has a default block, glint has none", p.name);
+            assert!(
+                theirs.is_empty(),
+                "{}: glslang has a default block, glint has none",
+                p.name
+            );
             continue;
         };
         compared += 1;
         if glslang_block_size(&out) != Some(block.size) {
-            failures.push(format!("{}: block size {} but glslang says {:?}", p.name, block.size, glslang_block_size(&out)));
+            failures.push(format!(
+                "{}: block size {} but glslang says {:?}",
+                p.name,
+                block.size,
+                glslang_block_size(&out)
+            ));
         }
-        let ours: HashMap<String, u32> = block.members.iter().map(|m| (m.name.clone(), m.offset)).collect();
+        let ours: HashMap<String, u32> = block
+            .members
+            .iter()
+            .map(|m| (m.name.clone(), m.offset))
+            .collect();
         for (name, offset) in &theirs {
             match ours.get(name) {
                 Some(o) if o == offset => {}
-                Some(o) => failures.push(format!("{}: '{name}' at {o}, glslang says {offset}", p.name)),
-                None => failures.push(format!("{}: glint has no '{name}' (glslang: offset {offset})", p.name)),
+                Some(o) => failures.push(format!(
+                    "{}: '{name}' at {o}, glslang says {offset}",
+                    p.name
+                )),
+                None => failures.push(format!(
+                    "{}: glint has no '{name}' (glslang: offset {offset})",
+                    p.name
+                )),
             }
         }
         for u in &c.program.uniforms {
@@ -277,8 +375,13 @@ fn uniform_offsets_equal_glslangs() {
             }
         }
     }
-    assert!(compared >= 20, "only {compared} programs compared with glslang");
-    assert!(compared_blocks >= 3, "only {compared_blocks} user blocks compared with glslang");
+    assert!(
+        compared >= 20,
+        "only {compared} programs compared with glslang"
+    );
+    assert!(
+        compared_blocks >= 3,
+        "only {compared_blocks} user blocks compared with glslang"
+    );
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
-

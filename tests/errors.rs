@@ -2,6 +2,8 @@
 //! (where glslang rejects it and names a line), and its rendered diagnostic matches the
 //! committed snapshot, so a test shows what a user sees.
 
+#![allow(clippy::print_stderr)] // tests say why they skip
+
 mod common;
 
 use std::path::PathBuf;
@@ -57,8 +59,14 @@ fn every_case_is_an_error_with_a_snapshot() {
         match r {
             Ok(_) => failures.push(format!("{name}: glint accepted it")),
             Err(d) => {
-                assert!(d.iter().any(|d| d.is_error()), "{name}: failed without an error");
-                assert!(d.iter().all(|d| d.primary_span().is_some()), "{name}: a diagnostic without a location");
+                assert!(
+                    d.iter().any(|d| d.is_error()),
+                    "{name}: failed without an error"
+                );
+                assert!(
+                    d.iter().all(|d| d.primary_span().is_some()),
+                    "{name}: a diagnostic without a location"
+                );
                 let text = render(&files, &d, MessageFormat::Human, false);
                 snapshot(&format!("errors/{name}.txt"), &text, &mut failures);
             }
@@ -69,7 +77,9 @@ fn every_case_is_an_error_with_a_snapshot() {
 
 #[test]
 fn glint_rejects_what_glslang_rejects_at_the_same_line() {
-    let Some(glslang) = tool("glslangValidator") else { return };
+    let Some(glslang) = tool("glslangValidator") else {
+        return;
+    };
     let scratch = std::env::temp_dir().join(format!("glint-neg-{}", std::process::id()));
     let mut failures = Vec::new();
     let mut same_line = 0;
@@ -87,7 +97,9 @@ fn glint_rejects_what_glslang_rejects_at_the_same_line() {
         let ours = match r {
             Ok(_) if ok => continue,
             Ok(_) => {
-                failures.push(format!("{name}: glslang rejects it, glint accepts it: {out}"));
+                failures.push(format!(
+                    "{name}: glslang rejects it, glint accepts it: {out}"
+                ));
                 continue;
             }
             Err(d) => d,
@@ -99,7 +111,10 @@ fn glint_rejects_what_glslang_rejects_at_the_same_line() {
         let Some((gfile, gline)) = glslang_first_error_line(&out) else {
             continue; // glslang names no line (a link or version error)
         };
-        let first = ours.iter().find(|d| d.is_error()).and_then(|d| glint_core::render::location(&files, d));
+        let first = ours
+            .iter()
+            .find(|d| d.is_error())
+            .and_then(|d| glint_core::render::location(&files, d));
         match first {
             // glslang names the file, or for a single file its string number 0.
             Some(l)
@@ -109,7 +124,10 @@ fn glint_rejects_what_glslang_rejects_at_the_same_line() {
             {
                 same_line += 1
             }
-            Some(l) => failures.push(format!("{name}: glslang says {gfile}:{gline}, glint says {}:{}", l.file, l.line)),
+            Some(l) => failures.push(format!(
+                "{name}: glslang says {gfile}:{gline}, glint says {}:{}",
+                l.file, l.line
+            )),
             None => failures.push(format!("{name}: glint's error has no location")),
         }
     }

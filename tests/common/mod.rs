@@ -1,6 +1,6 @@
 //! Helpers shared by glint's end-to-end tests: the external oracles, snapshots, the corpus.
 
-#![allow(dead_code)]
+#![allow(dead_code, clippy::print_stderr)]
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -96,8 +96,12 @@ pub fn snapshot(rel: &str, actual: &str, failures: &mut Vec<String>) {
     }
     match std::fs::read_to_string(&path) {
         Ok(expected) if expected == actual => {}
-        Ok(_) => failures.push(format!("{rel}: differs from the snapshot (rerun with GLINT_BLESS=1 and review git diff)")),
-        Err(_) => failures.push(format!("{rel}: no snapshot (run with GLINT_BLESS=1 to create it, then review it)")),
+        Ok(_) => failures.push(format!(
+            "{rel}: differs from the snapshot (rerun with GLINT_BLESS=1 and review git diff)"
+        )),
+        Err(_) => failures.push(format!(
+            "{rel}: no snapshot (run with GLINT_BLESS=1 to create it, then review it)"
+        )),
     }
 }
 

@@ -38,12 +38,81 @@ impl Token {
     }
 }
 
-const PUNCT3: &[&str] = &["<<=", ">>=", "..."];
-const PUNCT2: &[&str] = &[
-    "++", "--", "&&", "||", "^^", "==", "!=", "<=", ">=", "+=", "-=", "*=", "/=", "%=", "&=", "|=",
-    "^=", "<<", ">>", "##",
-];
-const PUNCT1: &str = "+-*/%<>=!~&|^?:;,.()[]{}#";
+/// Shares one allocation among the tokens of a file that spell the same name or number: a
+/// small open-addressing table with an FNV hash (names repeat; hashing them with SipHash
+/// costs more than the allocation it saves).
+#[derive(Default)]
+struct Interner {
+    slots: Vec<Option<Rc<str>>>,
+    len: usize,
+}
+
+impl Interner {
+    fn hash(s: &str) -> usize {
+        let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+        for b in s.bytes() {
+            h = (h ^ b as u64).wrapping_mul(0x0100_0000_01b3);
+        }
+        h as usize
+    }
+
+    fn intern(&mut self, s: &str) -> Rc<str> {
+        if self.len * 2 >= self.slots.len() {
+            let old = std::mem::take(&mut self.slots);
+            self.slots = vec![None; (old.len() * 2).max(64)];
+            self.len = 0;
+            for v in old.into_iter().flatten() {
+                self.insert(v);
+            }
+        }
+        let mask = self.slots.len() - 1;
+        let mut i = Self::hash(s) & mask;
+        loop {
+            match &self.slots[i] {
+                Some(v) if &**v == s => return v.clone(),
+                Some(_) => i = (i + 1) & mask,
+                None => {
+                    let v: Rc<str> = Rc::from(s);
+                    self.slots[i] = Some(v.clone());
+                    self.len += 1;
+                    return v;
+                }
+            }
+        }
+    }
+
+    fn insert(&mut self, v: Rc<str>) {
+        let mask = self.slots.len() - 1;
+        let mut i = Self::hash(&v) & mask;
+        while self.slots[i].is_some() {
+            i = (i + 1) & mask;
+        }
+        self.slots[i] = Some(v);
+        self.len += 1;
+    }
+}
+
+/// Length of the punctuator at the start of `b` (longest match), if there is one.
+fn punct_len(b: &[u8]) -> Option<usize> {
+    let c = b[0];
+    let n = b.get(1).copied().unwrap_or(0);
+    let n2 = b.get(2).copied().unwrap_or(0);
+    Some(match (c, n) {
+        (b'<', b'<') | (b'>', b'>') if n2 == b'=' => 3,
+        (b'.', b'.') if n2 == b'.' => 3,
+        (b'+', b'+' | b'=')
+        | (b'-', b'-' | b'=')
+        | (b'&', b'&' | b'=')
+        | (b'|', b'|' | b'=')
+        | (b'^', b'^' | b'=')
+        | (b'=' | b'!' | b'*' | b'/' | b'%', b'=')
+        | (b'<', b'=' | b'<')
+        | (b'>', b'=' | b'>')
+        | (b'#', b'#') => 2,
+        _ if b"+-*/%<>=!~&|^?:;,.()[]{}#".contains(&c) => 1,
+        _ => return None,
+    })
+}
 
 /// Characters GLSL does not have that are reported one by one before lexing gives up.
 pub const MAX_CHAR_ERRORS: usize = 20;
@@ -52,13 +121,16 @@ pub const MAX_CHAR_ERRORS: usize = 20;
 /// collected; lexing goes on after them.
 pub fn lex(file: FileId, text: &str, diags: &mut Vec<Diagnostic>) -> Vec<Token> {
     let bytes = text.as_bytes();
-    let mut tokens = Vec::new();
+    // About one token per five bytes of real shaders; growing the vector costs more than this.
+    let mut tokens = Vec::with_capacity(text.len() / 5 + 16);
     let mut i = 0;
     let mut line = 0u32;
     let mut first = true;
     let mut space = false;
     let empty: Rc<[u32]> = Rc::from(Vec::new());
     let mut bad = 0;
+    let mut punct: Vec<(u32, Rc<str>)> = Vec::new();
+    let mut names = Interner::default();
     while i < bytes.len() {
         let c = bytes[i];
         match c {
@@ -69,9 +141,7 @@ pub fn lex(file: FileId, text: &str, diags: &mut Vec<Diagnostic>) -> Vec<Token> 
                 i += 1;
             }
             b'\\' if bytes.get(i + 1) == Some(&b'\n') => i += 2,
-            b'\\' if bytes.get(i + 1) == Some(&b'\r') && bytes.get(i + 2) == Some(&b'\n') => {
-                i += 3
-            }
+            b'\\' if bytes.get(i + 1) == Some(&b'\r') && bytes.get(i + 2) == Some(&b'\n') => i += 3,
             b' ' | b'\t' | b'\r' | 0x0b | 0x0c => {
                 space = true;
                 i += 1;
@@ -122,15 +192,8 @@ pub fn lex(file: FileId, text: &str, diags: &mut Vec<Diagnostic>) -> Vec<Token> 
                     || (c == b'.' && bytes.get(i + 1).is_some_and(u8::is_ascii_digit))
                 {
                     Some(lex_number(bytes, &mut i))
-                } else if let Some(p) = PUNCT3
-                    .iter()
-                    .chain(PUNCT2)
-                    .find(|p| bytes[i..].starts_with(p.as_bytes()))
-                {
-                    i += p.len();
-                    Some(Kind::Punct)
-                } else if PUNCT1.as_bytes().contains(&c) {
-                    i += 1;
+                } else if let Some(n) = punct_len(&bytes[i..]) {
+                    i += n;
                     Some(Kind::Punct)
                 } else {
                     let ch = text[i..].chars().next().unwrap_or('\u{fffd}');
@@ -138,8 +201,11 @@ pub fn lex(file: FileId, text: &str, diags: &mut Vec<Diagnostic>) -> Vec<Token> 
                     bad += 1;
                     if bad > MAX_CHAR_ERRORS {
                         diags.push(
-                            Diagnostic::error("E0003", "too many unexpected characters; is this a GLSL source file?")
-                                .at(Span::new(file, start, i), "giving up here"),
+                            Diagnostic::error(
+                                "E0003",
+                                "too many unexpected characters; is this a GLSL source file?",
+                            )
+                            .at(Span::new(file, start, i), "giving up here"),
                         );
                         return Vec::new();
                     }
@@ -153,9 +219,25 @@ pub fn lex(file: FileId, text: &str, diags: &mut Vec<Diagnostic>) -> Vec<Token> 
                     None
                 };
                 if let Some(kind) = kind {
+                    let t = &text[start..i];
+                    // Punctuation shares one allocation per kind; names and numbers get their own.
+                    let text = match kind {
+                        Kind::Punct => {
+                            let code = t.bytes().fold(0u32, |a, b| a << 8 | b as u32);
+                            match punct.iter().find(|p| p.0 == code) {
+                                Some(p) => p.1.clone(),
+                                None => {
+                                    let p: Rc<str> = Rc::from(t);
+                                    punct.push((code, p.clone()));
+                                    p
+                                }
+                            }
+                        }
+                        _ => names.intern(t),
+                    };
                     tokens.push(Token {
                         kind,
-                        text: Rc::from(&text[start..i]),
+                        text,
                         span: Span::new(file, start, i),
                         line,
                         first,
@@ -177,12 +259,9 @@ fn lex_number(bytes: &[u8], i: &mut usize) -> Kind {
     let hex = bytes[start] == b'0' && matches!(bytes.get(start + 1), Some(b'x' | b'X'));
     while *i < bytes.len() {
         let c = bytes[*i];
-        if c.is_ascii_alphanumeric() || c == b'.' || c == b'_' {
-            *i += 1;
-        } else if (c == b'+' || c == b'-')
-            && !hex
-            && matches!(bytes.get(*i - 1), Some(b'e' | b'E'))
-        {
+        let exponent_sign =
+            (c == b'+' || c == b'-') && !hex && matches!(bytes.get(*i - 1), Some(b'e' | b'E'));
+        if c.is_ascii_alphanumeric() || c == b'.' || c == b'_' || exponent_sign {
             *i += 1;
         } else {
             break;
@@ -219,14 +298,20 @@ mod tests {
 
     #[test]
     fn numbers_with_exponents_and_suffixes() {
-        assert_eq!(texts("1.5e-3+2u*0x1F-.5f"), ["1.5e-3", "+", "2u", "*", "0x1F", "-", ".5f"]);
+        assert_eq!(
+            texts("1.5e-3+2u*0x1F-.5f"),
+            ["1.5e-3", "+", "2u", "*", "0x1F", "-", ".5f"]
+        );
     }
 
     #[test]
     fn comments_and_continuations_are_space() {
         let mut d = Vec::new();
         let t = lex(FileId(0), "a /* x\n */ b // c\\\n d\ne", &mut d);
-        let v: Vec<_> = t.iter().map(|t| (t.text.to_string(), t.line, t.first)).collect();
+        let v: Vec<_> = t
+            .iter()
+            .map(|t| (t.text.to_string(), t.line, t.first))
+            .collect();
         assert_eq!(
             v,
             [

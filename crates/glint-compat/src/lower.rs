@@ -22,8 +22,8 @@ use crate::parse::{self, ArrayDim, BlockDecl, Item, Storage, TypeSpec, VarDecl};
 use crate::pp::{self, parse_int};
 use crate::srcmap::{SourceMap, Writer};
 use crate::types::{
-    is_builtin_type, load_element, load_expr, load_fn_name, needs_std140_lowering,
-    split_sampler, std140_storage, std140_struct_name, Scalar, Structs, Ty,
+    is_builtin_type, load_element, load_expr, load_fn_name, needs_std140_lowering, split_sampler,
+    std140_storage, std140_struct_name, Scalar, Structs, Ty,
 };
 use crate::version::{Stage, Version};
 
@@ -206,18 +206,25 @@ struct StageCx {
 struct StageInfo {
     consts: HashMap<Rc<str>, i64>,
     /// Struct name -> (members, item index, span of the name).
-    structs: Vec<(Rc<str>, Vec<(Rc<str>, Ty)>, usize, Span)>,
+    structs: Vec<StructInfo>,
     uniforms: Vec<UniformDecl>,
     samplers: Vec<SamplerDecl>,
     io: Vec<IoDecl>,
-    functions: HashSet<Rc<str>>,
+    functions: Vec<Rc<str>>,
     /// Uniform blocks: name, instance, members (name, type, span).
-    blocks: Vec<(Rc<str>, Option<Rc<str>>, Vec<(Rc<str>, Ty, Span)>)>,
+    blocks: Vec<BlockInfo>,
     frag_color: Option<Span>,
     frag_data: Vec<(u32, Span)>,
     writes_position: bool,
-    idents: HashSet<Rc<str>>,
+    /// Every identifier token's text, for choosing names no user identifier has.
+    idents: Vec<Rc<str>>,
 }
+
+/// A struct definition: name, members, item index, the name's span.
+type StructInfo = (Rc<str>, Vec<(Rc<str>, Ty)>, usize, Span);
+
+/// A uniform block: name, instance, members (name, type, span).
+type BlockInfo = (Rc<str>, Option<Rc<str>>, Vec<(Rc<str>, Ty, Span)>);
 
 struct UniformDecl {
     name: Rc<str>,
@@ -346,24 +353,39 @@ impl StageCx {
         }
         match self.const_eval(&dim.size) {
             Some(n) if n > 0 && n <= 1 << 20 => Ok(n as u32),
-            Some(n) => Err(Diagnostic::error("E0302", format!("array size must be positive and at most 1048576, found {n}"))
-                .at(span, "here")),
-            None => Err(Diagnostic::error("E0303", "array size must be a constant integer expression")
-                .at(span, "not a constant")),
+            Some(n) => Err(Diagnostic::error(
+                "E0302",
+                format!("array size must be positive and at most 1048576, found {n}"),
+            )
+            .at(span, "here")),
+            None => Err(Diagnostic::error(
+                "E0303",
+                "array size must be a constant integer expression",
+            )
+            .at(span, "not a constant")),
         }
     }
 
     fn resolve(&self, ty: &TypeSpec, dims: &[ArrayDim]) -> Result<Ty, Diagnostic> {
-        let names: HashSet<&str> = self.info.structs.iter().map(|s| &*s.0).collect();
-        let mut t = Ty::from_name(&ty.name, |n| names.contains(n)).ok_or_else(|| {
-            Diagnostic::error("E0304", format!("unknown type '{}'", ty.name))
-                .at(self.toks[ty.name_tok].span, "not a type")
-        })?;
-        if matches!(t, Ty::Scalar(Scalar::Double) | Ty::Vector(Scalar::Double, _))
-            || (ty.name.starts_with("dmat"))
+        let structs = &self.info.structs;
+        let mut t =
+            Ty::from_name(&ty.name, |n| structs.iter().any(|s| &*s.0 == n)).ok_or_else(|| {
+                Diagnostic::error("E0304", format!("unknown type '{}'", ty.name))
+                    .at(self.toks[ty.name_tok].span, "not a type")
+            })?;
+        if matches!(
+            t,
+            Ty::Scalar(Scalar::Double) | Ty::Vector(Scalar::Double, _)
+        ) || (ty.name.starts_with("dmat"))
         {
-            return Err(Diagnostic::error("E0305", format!("'{}' (double precision) is not supported by glint's targets", ty.name))
-                .at(self.toks[ty.name_tok].span, "WGSL has no f64"));
+            return Err(Diagnostic::error(
+                "E0305",
+                format!(
+                    "'{}' (double precision) is not supported by glint's targets",
+                    ty.name
+                ),
+            )
+            .at(self.toks[ty.name_tok].span, "WGSL has no f64"));
         }
         for d in ty.array.iter().rev().chain(dims.iter().rev()) {
             t = Ty::Array(Box::new(t), self.array_len(d)?);
@@ -377,7 +399,7 @@ impl StageCx {
         let v = self.version;
         for t in &self.toks {
             if t.is_ident() {
-                self.info.idents.insert(t.text.clone());
+                self.info.idents.push(t.text.clone());
             }
         }
         let items = std::mem::take(&mut self.items);
@@ -391,11 +413,16 @@ impl StageCx {
                     self.collect_var(var, idx, diags);
                 }
                 Item::Function(f) => {
-                    self.info.functions.insert(f.name.clone());
+                    if !self.info.functions.contains(&f.name) {
+                        self.info.functions.push(f.name.clone());
+                    }
                     if f.name.starts_with("gl_") {
                         self.err(
-                            Diagnostic::error("E0306", format!("'{}': names beginning with 'gl_' are reserved", f.name))
-                                .at(self.toks[f.name_tok].span, "reserved name"),
+                            Diagnostic::error(
+                                "E0306",
+                                format!("'{}': names beginning with 'gl_' are reserved", f.name),
+                            )
+                            .at(self.toks[f.name_tok].span, "reserved name"),
                             diags,
                         );
                     }
@@ -412,12 +439,14 @@ impl StageCx {
             if t.is("precision") && self.toks.get(i + 2).is_some_and(|t| t.is("float")) {
                 precision_float = true;
             }
-            if !checked_precision
-                && !precision_float
-                && matches!(Ty::from_name(&t.text, |_| false), Some(ty) if ty.scalar() == Some(Scalar::Float) && !ty.is_opaque())
-                && !(i > 0 && parse::is_precision(&self.toks[i - 1].text))
-                && !(i > 0 && self.toks[i - 1].is("precision"))
-            {
+            let qualified = i > 0
+                && (parse::is_precision(&self.toks[i - 1].text)
+                    || self.toks[i - 1].is("precision"));
+            let float_type = || {
+                matches!(Ty::from_name(&t.text, |_| false),
+                    Some(ty) if ty.scalar() == Some(Scalar::Float) && !ty.is_opaque())
+            };
+            if !checked_precision && !precision_float && !qualified && float_type() {
                 checked_precision = true;
                 diags.push(
                     Diagnostic::error("E0307", format!("'{}' has no precision: a GLSL ES fragment shader needs a default precision for float", t.text))
@@ -429,6 +458,32 @@ impl StageCx {
                 continue;
             }
             match &*t.text {
+                "float"
+                    if !v.has_implicit_conversions()
+                        && self.toks.get(i + 1).is_some_and(Token::is_ident)
+                        && self.toks.get(i + 2).is_some_and(|t| t.is("="))
+                        && self.toks.get(i + 3).is_some_and(|t| t.kind == Kind::Int)
+                        && self.toks.get(i + 4).is_some_and(|t| t.is(";") || t.is(",")) =>
+                {
+                    let lit = &self.toks[i + 3];
+                    diags.push(
+                        Diagnostic::error("E0325", format!("cannot initialise 'float {}' with the int '{}': {v} has no implicit conversions", self.toks[i + 1].text, lit.text))
+                            .at(lit.span, "an int")
+                            .note(format!("write '{}.0'", lit.text)),
+                    );
+                }
+                "texture" | "textureProj" | "textureLod" | "textureProjLod" | "textureGrad"
+                | "textureOffset" | "texelFetch" | "textureSize"
+                    if !v.at_least(130, 300)
+                        && self.toks.get(i + 1).is_some_and(|t| t.is("("))
+                        && !self.info.functions.iter().any(|f| **f == *t.text) =>
+                {
+                    diags.push(
+                        Diagnostic::error("E0326", format!("'{}' is not available in {v}", t.text))
+                            .at(t.span, "needs GLSL 130 or GLSL ES 300")
+                            .note("use texture2D, textureCube and their friends"),
+                    );
+                }
                 "discard" if stage != Stage::Fragment => diags.push(
                     Diagnostic::error("E0322", format!("'discard' is only allowed in a fragment shader, not in a {stage} shader"))
                         .at(t.span, "not a fragment shader"),
@@ -464,14 +519,14 @@ impl StageCx {
                         }
                     }
                 }
-                name if COMPAT_BUILTINS.contains(&name) => diags.push(
+                name if (name.starts_with("gl_") || name == "ftransform") && COMPAT_BUILTINS.contains(&name) => diags.push(
                     Diagnostic::error("E0310", format!("compatibility-profile built-in '{name}' is not supported"))
                         .at(t.span, "fixed-function state")
                         .note("declare a vertex input or a uniform for it and set it from the application"),
                 ),
                 name if !v.has_legacy_builtins()
                     && texture_function(name).is_some()
-                    && !self.info.functions.contains(name)
+                    && !self.info.functions.iter().any(|f| **f == *name)
                     && self.toks.get(i + 1).is_some_and(|t| t.is("(")) =>
                 {
                     diags.push(
@@ -485,9 +540,12 @@ impl StageCx {
         }
         if let (Some(c), Some(d)) = (self.info.frag_color, self.info.frag_data.first()) {
             diags.push(
-                Diagnostic::error("E0312", "a shader may not write both gl_FragColor and gl_FragData")
-                    .at(d.1, "gl_FragData used here")
-                    .also(c, "gl_FragColor used here"),
+                Diagnostic::error(
+                    "E0312",
+                    "a shader may not write both gl_FragColor and gl_FragData",
+                )
+                .at(d.1, "gl_FragData used here")
+                .also(c, "gl_FragColor used here"),
             );
         }
     }
@@ -513,9 +571,15 @@ impl StageCx {
         let storage = b.quals.storage();
         if matches!(storage, Some(Storage::In | Storage::Out)) && &*b.name != "gl_PerVertex" {
             diags.push(
-                Diagnostic::error("E0313", format!("interface block '{}' for stage inputs or outputs is not supported", b.name))
-                    .at(self.toks[b.name_tok].span, "in/out block")
-                    .note("declare each member as its own 'in'/'out' variable"),
+                Diagnostic::error(
+                    "E0313",
+                    format!(
+                        "interface block '{}' for stage inputs or outputs is not supported",
+                        b.name
+                    ),
+                )
+                .at(self.toks[b.name_tok].span, "in/out block")
+                .note("declare each member as its own 'in'/'out' variable"),
             );
         }
         let mut members = Vec::new();
@@ -542,8 +606,11 @@ impl StageCx {
         for d in &var.decls {
             if d.name.starts_with("gl_") {
                 diags.push(
-                    Diagnostic::error("E0306", format!("'{}': names beginning with 'gl_' are reserved", d.name))
-                        .at(self.toks[d.name_tok].span, "reserved name"),
+                    Diagnostic::error(
+                        "E0306",
+                        format!("'{}': names beginning with 'gl_' are reserved", d.name),
+                    )
+                    .at(self.toks[d.name_tok].span, "reserved name"),
                 );
             }
         }
@@ -575,8 +642,11 @@ impl StageCx {
                     if ty.is_opaque() {
                         if matches!(ty, Ty::Array(..)) {
                             diags.push(
-                                Diagnostic::error("E0314", format!("arrays of samplers ('{}') are not supported", d.name))
-                                    .at(span, "sampler array"),
+                                Diagnostic::error(
+                                    "E0314",
+                                    format!("arrays of samplers ('{}') are not supported", d.name),
+                                )
+                                .at(span, "sampler array"),
                             );
                             continue;
                         }
@@ -623,15 +693,28 @@ impl StageCx {
                     diags.push(
                         Diagnostic::error("E0316", format!("'{word}' is a reserved word in {v}"))
                             .at(stok_span, "removed in GLSL ES 300")
-                            .note(if storage == Storage::Attribute { "use 'in'" } else { "use 'out' in the vertex shader and 'in' in the fragment shader" }),
+                            .note(if storage == Storage::Attribute {
+                                "use 'in'"
+                            } else {
+                                "use 'out' in the vertex shader and 'in' in the fragment shader"
+                            }),
                     );
                     return;
                 }
                 if !legacy && !v.has_in_out_globals() {
                     diags.push(
-                        Diagnostic::error("E0317", format!("'{word}' at global scope is not available in {v}"))
-                            .at(stok_span, "needs GLSL 130 or GLSL ES 300")
-                            .note(if stage == Stage::Vertex && storage == Storage::In { "use 'attribute'" } else { "use 'varying'" }),
+                        Diagnostic::error(
+                            "E0317",
+                            format!("'{word}' at global scope is not available in {v}"),
+                        )
+                        .at(stok_span, "needs GLSL 130 or GLSL ES 300")
+                        .note(
+                            if stage == Stage::Vertex && storage == Storage::In {
+                                "use 'attribute'"
+                            } else {
+                                "use 'varying'"
+                            },
+                        ),
                     );
                     return;
                 }
@@ -662,7 +745,9 @@ impl StageCx {
                         }
                     };
                     let span = self.toks[d.name_tok].span;
-                    if matches!(ty, Ty::Struct(_) | Ty::Opaque(_)) || matches!(&ty, Ty::Array(e, _) if matches!(**e, Ty::Struct(_))) {
+                    if matches!(ty, Ty::Struct(_) | Ty::Opaque(_))
+                        || matches!(&ty, Ty::Array(e, _) if matches!(**e, Ty::Struct(_)))
+                    {
                         diags.push(
                             Diagnostic::error("E0319", format!("'{}': stage inputs and outputs of type '{ty}' are not supported", d.name))
                                 .at(span, "struct or opaque interface variable"),
@@ -671,8 +756,11 @@ impl StageCx {
                     }
                     if ty.scalar() == Some(Scalar::Bool) {
                         diags.push(
-                            Diagnostic::error("E0320", format!("'{}': stage inputs and outputs cannot be bool", d.name))
-                                .at(span, "bool interface variable"),
+                            Diagnostic::error(
+                                "E0320",
+                                format!("'{}': stage inputs and outputs cannot be bool", d.name),
+                            )
+                            .at(span, "bool interface variable"),
                         );
                         continue;
                     }
@@ -680,8 +768,14 @@ impl StageCx {
                     let is_varying_in = stage == Stage::Fragment && !output;
                     if integer && is_varying_in && interpolation.as_deref() != Some("flat") {
                         diags.push(
-                            Diagnostic::error("E0321", format!("integer fragment input '{}' must be qualified 'flat'", d.name))
-                                .at(span, "integers are not interpolated"),
+                            Diagnostic::error(
+                                "E0321",
+                                format!(
+                                    "integer fragment input '{}' must be qualified 'flat'",
+                                    d.name
+                                ),
+                            )
+                            .at(span, "integers are not interpolated"),
                         );
                         continue;
                     }
@@ -690,7 +784,11 @@ impl StageCx {
                         ty,
                         output,
                         interpolation: interpolation.clone(),
-                        location: if k == 0 { location } else { location.map(|l| l + k as u32) },
+                        location: if k == 0 {
+                            location
+                        } else {
+                            location.map(|l| l + k as u32)
+                        },
                         span,
                         item: idx,
                         decl: k,
@@ -711,8 +809,7 @@ struct ConstEval<'a> {
 impl ConstEval<'_> {
     fn expr(&mut self, min: u8) -> Option<i64> {
         let mut lhs = self.atom()?;
-        loop {
-            let Some(op) = self.toks.get(self.pos) else { break };
+        while let Some(op) = self.toks.get(self.pos) {
             let prec = match &*op.text {
                 "+" | "-" => 1,
                 "*" | "/" | "%" => 2,
@@ -803,18 +900,19 @@ struct ProgramCx {
     struct_home: HashMap<Rc<str>, (usize, Span)>,
     frag_color_name: String,
     frag_data_names: Vec<(u32, String)>,
-    main_name: String,
     clip_remap: bool,
-    taken: HashSet<String>,
+    /// User identifiers of every stage and the names glint has generated.
+    user_idents: Vec<Rc<str>>,
+    generated: Vec<String>,
     sampler_param_suffix: String,
 }
 
 impl ProgramCx {
     fn new(stages: &[StageCx], options: &Options) -> Self {
-        let mut taken: HashSet<String> = HashSet::new();
-        for s in stages {
-            taken.extend(s.info.idents.iter().map(|i| i.to_string()));
-        }
+        let user_idents: Vec<Rc<str>> = stages
+            .iter()
+            .flat_map(|s| s.info.idents.iter().cloned())
+            .collect();
         let vertex = stages.iter().find(|s| s.input.stage == Stage::Vertex);
         let clip_remap = vertex.is_some_and(|v| match options.clip_space {
             ClipSpace::Gl => true,
@@ -837,15 +935,14 @@ impl ProgramCx {
             struct_home: HashMap::new(),
             frag_color_name: String::new(),
             frag_data_names: Vec::new(),
-            main_name: String::new(),
             clip_remap,
-            taken,
+            user_idents,
+            generated: Vec::new(),
             sampler_param_suffix: String::new(),
         };
         cx.block_name = cx.fresh("Uniforms");
         cx.instance_name = cx.fresh("uniforms");
         cx.frag_color_name = cx.fresh("fragColor");
-        cx.main_name = cx.fresh("glint_main");
         cx.sampler_param_suffix = "_sampler".into();
         cx
     }
@@ -854,11 +951,15 @@ impl ProgramCx {
     /// name has.
     fn fresh(&mut self, base: &str) -> String {
         let mut name = base.to_string();
-        while self.taken.contains(&name) {
+        while self.is_taken(&name) {
             name.push('_');
         }
-        self.taken.insert(name.clone());
+        self.generated.push(name.clone());
         name
+    }
+
+    fn is_taken(&self, name: &str) -> bool {
+        self.generated.iter().any(|g| g == name) || self.user_idents.iter().any(|i| **i == *name)
     }
 
     fn link(&mut self, stages: &[StageCx], diags: &mut Vec<Diagnostic>) {
@@ -870,9 +971,12 @@ impl ProgramCx {
                         let (hs, hspan) = self.struct_home[name];
                         let _ = hs;
                         diags.push(
-                            Diagnostic::error("E0401", format!("struct '{name}' is defined differently in the two stages"))
-                                .at(*span, "this definition")
-                                .also(hspan, "differs from this one"),
+                            Diagnostic::error(
+                                "E0401",
+                                format!("struct '{name}' is defined differently in the two stages"),
+                            )
+                            .at(*span, "this definition")
+                            .also(hspan, "differs from this one"),
                         );
                     }
                     Some(_) => {}
@@ -1004,9 +1108,15 @@ impl ProgramCx {
                 if let Some(e) = self.samplers.iter_mut().find(|e| *e.name == *smp.name) {
                     if e.ty != *smp.ty {
                         diags.push(
-                            Diagnostic::error("E0402", format!("uniform '{}' is declared {} in one stage and {} in another", smp.name, e.ty, smp.ty))
-                                .at(smp.span, "here")
-                                .also(e.span, "and here"),
+                            Diagnostic::error(
+                                "E0402",
+                                format!(
+                                    "uniform '{}' is declared {} in one stage and {} in another",
+                                    smp.name, e.ty, smp.ty
+                                ),
+                            )
+                            .at(smp.span, "here")
+                            .also(e.span, "and here"),
                         );
                     }
                     if !e.stages.contains(&s.input.stage) {
@@ -1018,12 +1128,7 @@ impl ProgramCx {
                 let texture_binding = smp.binding.unwrap_or_else(|| take(&mut used));
                 let sampler_binding = take(&mut used);
                 let sampler_name = format!("{}{}", smp.name, self.sampler_param_suffix);
-                let sampler_name = if self.taken.contains(&sampler_name) {
-                    self.fresh(&sampler_name)
-                } else {
-                    self.taken.insert(sampler_name.clone());
-                    sampler_name
-                };
+                let sampler_name = self.fresh(&sampler_name);
                 self.samplers.push(Sampler {
                     name: smp.name.to_string(),
                     ty: smp.ty.to_string(),
@@ -1114,19 +1219,33 @@ impl ProgramCx {
             let io = &stages[fi].info.io;
             let inputs: Vec<&IoDecl> = io.iter().filter(|d| !d.output).collect();
             if let Some(vi) = vert {
-                let vouts: Vec<&IoDecl> =
-                    stages[vi].info.io.iter().filter(|d| d.output).collect();
+                let vouts: Vec<&IoDecl> = stages[vi].info.io.iter().filter(|d| d.output).collect();
                 for d in &inputs {
                     match vouts.iter().find(|v| v.name == d.name) {
                         None => diags.push(
-                            Diagnostic::error("E0403", format!("fragment input '{}' has no matching vertex output", d.name))
-                                .at(d.span, "read here")
-                                .note(format!("the vertex shader declares no output named '{}'", d.name)),
+                            Diagnostic::error(
+                                "E0403",
+                                format!(
+                                    "fragment input '{}' has no matching vertex output",
+                                    d.name
+                                ),
+                            )
+                            .at(d.span, "read here")
+                            .note(format!(
+                                "the vertex shader declares no output named '{}'",
+                                d.name
+                            )),
                         ),
                         Some(v) if v.ty != d.ty => diags.push(
-                            Diagnostic::error("E0404", format!("fragment input '{}' is {} but the vertex output is {}", d.name, d.ty, v.ty))
-                                .at(d.span, format!("declared {} here", d.ty))
-                                .also(v.span, format!("declared {} here", v.ty)),
+                            Diagnostic::error(
+                                "E0404",
+                                format!(
+                                    "fragment input '{}' is {} but the vertex output is {}",
+                                    d.name, d.ty, v.ty
+                                ),
+                            )
+                            .at(d.span, format!("declared {} here", d.ty))
+                            .also(v.span, format!("declared {} here", v.ty)),
                         ),
                         Some(v) => {
                             let l = self.locations[vi][&v.name];
@@ -1144,8 +1263,14 @@ impl ProgramCx {
                 for v in &vouts {
                     if !inputs.iter().any(|d| d.name == v.name) {
                         diags.push(
-                            Diagnostic::warning("W0401", format!("vertex output '{}' is not read by the fragment shader", v.name))
-                                .at(v.span, "written but never read"),
+                            Diagnostic::warning(
+                                "W0401",
+                                format!(
+                                    "vertex output '{}' is not read by the fragment shader",
+                                    v.name
+                                ),
+                            )
+                            .at(v.span, "written but never read"),
                         );
                     }
                 }
@@ -1247,8 +1372,11 @@ impl ProgramCx {
                 Item::QualifierOnly(q, r) => {
                     if q.other.iter().any(|&i| toks[i].is("invariant")) {
                         diags.push(
-                            Diagnostic::warning("W0301", "'invariant' is dropped: naga does not keep it")
-                                .at(tok_span(toks, r), "ignored"),
+                            Diagnostic::warning(
+                                "W0301",
+                                "'invariant' is dropped: naga does not keep it",
+                            )
+                            .at(tok_span(toks, r), "ignored"),
                         );
                     } else {
                         emit_range(&mut w, toks, r.clone(), &edits);
@@ -1269,25 +1397,6 @@ impl ProgramCx {
         }
         if has_uniforms && first_uniform_item.is_none() {
             self.emit_uniform_section(&mut w, &needed, &injected, &mut emitted, file_start);
-        }
-        if stage == Stage::Vertex && self.clip_remap {
-            let span = s
-                .items
-                .iter()
-                .find_map(|i| match i {
-                    Item::Function(f) if &*f.name == "main" && f.body.is_some() => {
-                        Some(toks[f.name_tok].span)
-                    }
-                    _ => None,
-                })
-                .unwrap_or(file_start);
-            w.gen_lines(
-                &format!(
-                    "void main() {{\n    {}();\n    // GL clip-space depth [-w, w] to [0, w]\n    gl_Position.z = (gl_Position.z + gl_Position.w) * 0.5;\n}}",
-                    self.main_name
-                ),
-                span,
-            );
         }
         let (source, map) = w.finish();
         LoweredStage {
@@ -1320,7 +1429,10 @@ impl ProgramCx {
                 .iter()
                 .map(|(m, t)| format!("    {};", std140_storage(t, &self.structs).declare(m)))
                 .collect();
-            w.gen_lines(&format!("struct {shadow} {{\n{}\n}};", body.join("\n")), span);
+            w.gen_lines(
+                &format!("struct {shadow} {{\n{}\n}};", body.join("\n")),
+                span,
+            );
             // Member by member: naga gives arrays inside structs the std140 stride, so a
             // constructor's `float[2](...)` would not have the member's type.
             let mut body = Vec::new();
@@ -1541,7 +1653,11 @@ impl ProgramCx {
                 .find(|x| *x.block == *b.name && *x.name == *m)
         };
         if b.quals.storage() != Some(Storage::Uniform)
-            || !b.members.iter().flat_map(|m| &m.decls).any(|d| lowered(&d.name).is_some())
+            || !b
+                .members
+                .iter()
+                .flat_map(|m| &m.decls)
+                .any(|d| lowered(&d.name).is_some())
         {
             // The rest of the block as written, from its name on.
             emit_range(w, toks, b.name_tok..b.range.end, edits);
@@ -1570,7 +1686,10 @@ impl ProgramCx {
             }
         }
         w.gen_lines("", span);
-        let close = b.instance.as_ref().map_or(b.range.end - 2, |i| i.range.start - 1);
+        let close = b
+            .instance
+            .as_ref()
+            .map_or(b.range.end - 2, |i| i.range.start - 1);
         emit_range(w, toks, close..b.range.end, edits);
         for x in self.block_members.iter().filter(|x| *x.block == *b.name) {
             self.emit_at_fn(w, &x.ty, &x.base(), &x.at_fn(), span);
@@ -1617,6 +1736,44 @@ fn emit_range(w: &mut Writer, toks: &[Token], r: std::ops::Range<usize>, edits: 
     }
 }
 
+/// Built-in names the rewriter changes (sorted, for binary search).
+const LEGACY_NAMES: &[&str] = &[
+    "gl_FragColor",
+    "gl_FragData",
+    "gl_InstanceID",
+    "gl_VertexID",
+    "shadow1D",
+    "shadow1DLod",
+    "shadow1DProj",
+    "shadow2D",
+    "shadow2DLod",
+    "shadow2DProj",
+    "shadow2DProjLod",
+    "texture",
+    "texture1D",
+    "texture1DLod",
+    "texture1DProj",
+    "texture1DProjLod",
+    "texture2D",
+    "texture2DGradEXT",
+    "texture2DLod",
+    "texture2DLodEXT",
+    "texture2DProj",
+    "texture2DProjGradEXT",
+    "texture2DProjLod",
+    "texture2DProjLodEXT",
+    "texture3D",
+    "texture3DLod",
+    "texture3DProj",
+    "texture3DProjLod",
+    "textureCube",
+    "textureCubeGradEXT",
+    "textureCubeLod",
+    "textureCubeLodEXT",
+    "textureOffset",
+    "textureProj",
+];
+
 /// Plans the per-token rewrites of one stage.
 struct Rewriter<'a> {
     cx: &'a ProgramCx,
@@ -1625,6 +1782,8 @@ struct Rewriter<'a> {
     diags: &'a mut Vec<Diagnostic>,
     matching: Vec<usize>,
     struct_names: HashSet<Rc<str>>,
+    /// Sorted names that may need a rewrite; every other identifier is left as it is.
+    interesting: Vec<Rc<str>>,
 }
 
 impl<'a> Rewriter<'a> {
@@ -1653,6 +1812,14 @@ impl<'a> Rewriter<'a> {
             }
         }
         let struct_names = s.info.structs.iter().map(|x| x.0.clone()).collect();
+        let mut interesting: Vec<Rc<str>> = Vec::new();
+        interesting.extend(cx.uniforms.iter().map(|u| Rc::from(u.name.as_str())));
+        interesting.extend(cx.samplers.iter().map(|u| Rc::from(u.name.as_str())));
+        for m in &cx.block_members {
+            interesting.push(m.instance.clone().unwrap_or_else(|| m.name.clone()));
+        }
+        interesting.sort_unstable();
+        interesting.dedup();
         Rewriter {
             cx,
             s,
@@ -1660,6 +1827,7 @@ impl<'a> Rewriter<'a> {
             diags,
             matching,
             struct_names,
+            interesting,
         }
     }
 
@@ -1675,14 +1843,14 @@ impl<'a> Rewriter<'a> {
             match item {
                 Item::Function(f) => {
                     let mut params: HashMap<Rc<str>, Rc<str>> = HashMap::new();
-                    let mut shadow: HashSet<Rc<str>> = HashSet::new();
+                    let mut shadow: Vec<Rc<str>> = Vec::new();
                     for p in &f.params {
                         let is_sampler = split_sampler(&p.ty.name).is_some();
                         if let Some((name, _)) = &p.name {
                             if is_sampler {
                                 params.insert(name.clone(), p.ty.name.clone());
                             } else {
-                                shadow.insert(name.clone());
+                                shadow.push(name.clone());
                             }
                         }
                         if let Some((tex, _)) = split_sampler(&p.ty.name) {
@@ -1694,7 +1862,9 @@ impl<'a> Rewriter<'a> {
                             let cmp = p.ty.name.ends_with("Shadow");
                             let stype = if cmp { "samplerShadow" } else { "sampler" };
                             let (last, sname) = match &p.name {
-                                Some((n, i)) => (*i, format!(" {n}{}", self.cx.sampler_param_suffix)),
+                                Some((n, i)) => {
+                                    (*i, format!(" {n}{}", self.cx.sampler_param_suffix))
+                                }
                                 None => (p.ty.name_tok, String::new()),
                             };
                             self.edits.after(last, &format!(", {stype}{sname}"));
@@ -1703,9 +1873,10 @@ impl<'a> Rewriter<'a> {
                     if self.s.input.stage == Stage::Vertex
                         && self.cx.clip_remap
                         && &*f.name == "main"
-                        && f.body.is_some()
                     {
-                        self.edits.set(f.name_tok, self.cx.main_name.clone());
+                        if let Some(body) = &f.body {
+                            self.depth_remap(body.clone());
+                        }
                     }
                     if let Some(body) = &f.body {
                         self.body(body.clone(), &params, shadow);
@@ -1714,7 +1885,7 @@ impl<'a> Rewriter<'a> {
                 Item::Var(v) if v.quals.storage() != Some(Storage::Uniform) => {
                     for d in &v.decls {
                         if let Some(init) = &d.init {
-                            self.body(init.clone(), &HashMap::new(), HashSet::new());
+                            self.body(init.clone(), &HashMap::new(), Vec::new());
                         }
                     }
                 }
@@ -1740,7 +1911,12 @@ impl<'a> Rewriter<'a> {
             let toks = &self.s.toks;
             let mut depth = 0;
             let mut last_comma = None;
-            for (k, t) in toks.iter().enumerate().take(close).skip(self.matching[close] + 1) {
+            for (k, t) in toks
+                .iter()
+                .enumerate()
+                .take(close)
+                .skip(self.matching[close] + 1)
+            {
                 match &*t.text {
                     "(" | "[" | "{" => depth += 1,
                     ")" | "]" | "}" => depth -= 1,
@@ -1754,6 +1930,27 @@ impl<'a> Rewriter<'a> {
             self.edits.after(close - 1, ", 0.0");
         }
         lod
+    }
+
+    /// GL's clip-space depth [-w, w] to [0, w], before every `return` of `main` and at its end.
+    fn depth_remap(&mut self, body: std::ops::Range<usize>) {
+        const REMAP: &str = "gl_Position.z = (gl_Position.z + gl_Position.w) * 0.5;";
+        let toks = &self.s.toks;
+        for i in body.clone() {
+            if !toks[i].is("return") {
+                continue;
+            }
+            let Some(end) = (i..body.end).find(|&k| toks[k].is(";")) else {
+                continue;
+            };
+            self.edits.set(i, format!("{{ {REMAP} return"));
+            self.edits.after(end, " }");
+        }
+        // The last statement before `}`: after the token preceding it.
+        self.edits.after(
+            body.end - 2,
+            &format!("\n    // GL clip-space depth [-w, w] to [0, w]\n    {REMAP}\n"),
+        );
     }
 
     /// Whether the name at `i` (with any `.field` and `[index]` after it) is assigned to.
@@ -1773,7 +1970,18 @@ impl<'a> Rewriter<'a> {
         toks.get(k).is_some_and(|t| {
             matches!(
                 &*t.text,
-                "=" | "+=" | "-=" | "*=" | "/=" | "%=" | "<<=" | ">>=" | "&=" | "|=" | "^=" | "++" | "--"
+                "=" | "+="
+                    | "-="
+                    | "*="
+                    | "/="
+                    | "%="
+                    | "<<="
+                    | ">>="
+                    | "&="
+                    | "|="
+                    | "^="
+                    | "++"
+                    | "--"
             )
         })
     }
@@ -1800,11 +2008,11 @@ impl<'a> Rewriter<'a> {
         &mut self,
         range: std::ops::Range<usize>,
         sampler_params: &HashMap<Rc<str>, Rc<str>>,
-        params: HashSet<Rc<str>>,
+        params: Vec<Rc<str>>,
     ) {
         let toks = &self.s.toks;
         let stage = self.s.input.stage;
-        let mut scopes: Vec<HashSet<Rc<str>>> = vec![params];
+        let mut scopes: Vec<Vec<Rc<str>>> = vec![params];
         let mut calls: Vec<bool> = Vec::new();
         let mut i = range.start;
         while i < range.end {
@@ -1812,13 +2020,13 @@ impl<'a> Rewriter<'a> {
             let prev = i.checked_sub(1).map(|p| &toks[p]);
             let next = toks.get(i + 1);
             match &*t.text {
-                "{" => scopes.push(HashSet::new()),
+                "{" => scopes.push(Vec::new()),
                 "}" => {
                     scopes.pop();
                 }
-                "(" => calls.push(prev.is_some_and(|p| {
-                    p.is_ident() && self.s.info.functions.contains(&p.text)
-                })),
+                "(" => calls.push(
+                    prev.is_some_and(|p| p.is_ident() && self.s.info.functions.contains(&p.text)),
+                ),
                 ")" => {
                     calls.pop();
                 }
@@ -1842,7 +2050,7 @@ impl<'a> Rewriter<'a> {
             });
             if declares {
                 if let Some(s) = scopes.last_mut() {
-                    s.insert(t.text.clone());
+                    s.push(t.text.clone());
                 }
                 i += 1;
                 continue;
@@ -1852,6 +2060,16 @@ impl<'a> Rewriter<'a> {
                 continue;
             }
             let name = &*t.text;
+            if !sampler_params.contains_key(name)
+                && LEGACY_NAMES.binary_search(&name).is_err()
+                && self
+                    .interesting
+                    .binary_search_by(|x| (**x).cmp(name))
+                    .is_err()
+            {
+                i += 1;
+                continue;
+            }
             if let Some(u) = self.uniform(name) {
                 if self.assigns(i) {
                     self.diags.push(
@@ -1891,8 +2109,10 @@ impl<'a> Rewriter<'a> {
                     self.edits.set(open, "");
                     self.edits.set(close, "))");
                 } else {
-                    self.edits
-                        .set(i, format!("({})", load_expr(&u.ty, &u.name, &self.cx.structs)));
+                    self.edits.set(
+                        i,
+                        format!("({})", load_expr(&u.ty, &u.name, &self.cx.structs)),
+                    );
                 }
             } else if let Some(x) = self.block_member(i) {
                 let skip = if x.instance.is_some() { 2 } else { 0 };
@@ -1900,15 +2120,18 @@ impl<'a> Rewriter<'a> {
                     self.edits.set(i + k, "");
                 }
                 let after = i + skip + 1;
-                let indexed = toks.get(after).is_some_and(|n| n.is("[")) && matches!(x.ty, Ty::Array(..));
+                let indexed =
+                    toks.get(after).is_some_and(|n| n.is("[")) && matches!(x.ty, Ty::Array(..));
                 if indexed {
                     let close = self.matching[after];
                     self.edits.set(i, format!("{}(int(", x.at_fn()));
                     self.edits.set(after, "");
                     self.edits.set(close, "))");
                 } else {
-                    self.edits
-                        .set(i, format!("({})", load_expr(&x.ty, &x.base(), &self.cx.structs)));
+                    self.edits.set(
+                        i,
+                        format!("({})", load_expr(&x.ty, &x.base(), &self.cx.structs)),
+                    );
                 }
             } else if name == "gl_FragColor" && stage == Stage::Fragment {
                 self.edits.set(i, self.cx.frag_color_name.clone());
@@ -1932,7 +2155,8 @@ impl<'a> Rewriter<'a> {
                 );
             } else if let (Some((modern, shadow)), true) = (
                 texture_function(name),
-                next.is_some_and(|n| n.is("(")) && !self.s.info.functions.contains(name),
+                next.is_some_and(|n| n.is("("))
+                    && !self.s.info.functions.iter().any(|f| **f == *name),
             ) {
                 let close = self.matching[i + 1];
                 let modern = self.explicit_lod(modern, close);
@@ -1944,7 +2168,7 @@ impl<'a> Rewriter<'a> {
                 }
             } else if matches!(name, "texture" | "textureProj" | "textureOffset")
                 && next.is_some_and(|n| n.is("("))
-                && !self.s.info.functions.contains(name)
+                && !self.s.info.functions.iter().any(|f| **f == *name)
             {
                 let close = self.matching[i + 1];
                 let modern = self.explicit_lod(name, close);

@@ -259,8 +259,10 @@ fn check_nesting(toks: &[Token], eof: Span) -> PResult<()> {
                         .also(open.span, "opened here"))
                     }
                     None => {
-                        return Err(Diagnostic::error("E0202", format!("unmatched '{}'", t.text))
-                            .at(t.span, "nothing to close"))
+                        return Err(
+                            Diagnostic::error("E0202", format!("unmatched '{}'", t.text))
+                                .at(t.span, "nothing to close"),
+                        )
                     }
                 }
             }
@@ -269,11 +271,12 @@ fn check_nesting(toks: &[Token], eof: Span) -> PResult<()> {
     }
     if let Some(open) = stack.pop() {
         let end = eof;
-        return Err(
-            Diagnostic::error("E0202", format!("unexpected end of file: '{}' is never closed", open.text))
-                .at(end, "the file ends here")
-                .also(open.span, "opened here"),
-        );
+        return Err(Diagnostic::error(
+            "E0202",
+            format!("unexpected end of file: '{}' is never closed", open.text),
+        )
+        .at(end, "the file ends here")
+        .also(open.span, "opened here"));
     }
     Ok(())
 }
@@ -483,8 +486,10 @@ impl<'a> Parser<'a> {
         }
         self.pos += 1;
         if members.is_empty() {
-            return Err(Diagnostic::error("E0204", "a struct needs at least one member")
-                .at(self.toks[start].span, "empty struct"));
+            return Err(
+                Diagnostic::error("E0204", "a struct needs at least one member")
+                    .at(self.toks[start].span, "empty struct"),
+            );
         }
         Ok(StructDef {
             name,
@@ -612,8 +617,12 @@ impl<'a> Parser<'a> {
                     return Ok(Item::Struct(*def));
                 }
             }
-            return Err(Diagnostic::error("E0206", "declaration declares nothing")
-                .at(self.toks[start].span.to(self.toks[self.pos - 1].span), "no name here"));
+            return Err(
+                Diagnostic::error("E0206", "declaration declares nothing").at(
+                    self.toks[start].span.to(self.toks[self.pos - 1].span),
+                    "no name here",
+                ),
+            );
         }
         let (name, name_tok) = self.ident("a name")?;
         if self.peek_is("(") {
@@ -645,7 +654,10 @@ impl<'a> Parser<'a> {
                 } else if !self.peek_is(")") {
                     return Err(match self.peek() {
                         Some(t) => self.err(
-                            format!("expected ',' or ')' in the parameter list, found '{}'", t.text),
+                            format!(
+                                "expected ',' or ')' in the parameter list, found '{}'",
+                                t.text
+                            ),
                             "here",
                         ),
                         None => self.err("parameter list is never closed", "here"),
@@ -732,7 +744,11 @@ mod tests {
     fn items(src: &str) -> (Vec<Token>, Vec<Item>, Vec<Diagnostic>) {
         let mut d = Vec::new();
         let p = preprocess(FileId(0), src, Stage::Vertex, &[], &mut d);
-        let items = parse(&p.tokens, Span::new(FileId(0), src.len(), src.len()), &mut d);
+        let items = parse(
+            &p.tokens,
+            Span::new(FileId(0), src.len(), src.len()),
+            &mut d,
+        );
         (p.tokens, items, d)
     }
 
@@ -742,12 +758,19 @@ mod tests {
             "uniform vec4 AmbientProduct, DiffuseProduct, SpecularProduct;\nuniform mat4 ModelView;\nvoid main() { }",
         );
         assert!(d.is_empty(), "{d:?}");
-        let Item::Var(v) = &items[0] else { panic!("{:?}", items[0]) };
+        let Item::Var(v) = &items[0] else {
+            panic!("{:?}", items[0])
+        };
         assert_eq!(v.quals.storage(), Some(Storage::Uniform));
         assert_eq!(&*v.ty.name, "vec4");
         let names: Vec<_> = v.decls.iter().map(|d| &*d.name).collect();
-        assert_eq!(names, ["AmbientProduct", "DiffuseProduct", "SpecularProduct"]);
-        let Item::Function(f) = &items[2] else { panic!() };
+        assert_eq!(
+            names,
+            ["AmbientProduct", "DiffuseProduct", "SpecularProduct"]
+        );
+        let Item::Function(f) = &items[2] else {
+            panic!()
+        };
         assert_eq!(&*f.name, "main");
         assert!(t[f.body.clone().expect("definition").start].is("{"));
     }
@@ -764,7 +787,9 @@ mod tests {
         assert_eq!(b.instance.as_ref().map(|i| &*i.name), Some("m"));
         let v = b.quals.layout_value("binding").expect("binding");
         assert!(t[v.start].is("2"));
-        let Item::Function(f) = &items[3] else { panic!() };
+        let Item::Function(f) = &items[3] else {
+            panic!()
+        };
         assert!(f.body.is_none());
         assert_eq!(&*f.params[0].ty.name, "sampler2D");
     }

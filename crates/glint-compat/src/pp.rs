@@ -48,6 +48,8 @@ struct Pp<'a> {
     stage: Stage,
     version: Version,
     macros: HashMap<Rc<str>, Macro>,
+    /// Bit `b` is set when some macro's name starts with byte `b`.
+    first_bytes: u128,
     next_id: u32,
     expanded: usize,
     diags: &'a mut Vec<Diagnostic>,
@@ -76,6 +78,7 @@ pub fn preprocess(
         stage,
         version: Version::default(),
         macros: HashMap::new(),
+        first_bytes: 0,
         next_id: 0,
         expanded: 0,
         diags,
@@ -320,14 +323,16 @@ impl Pp<'_> {
             );
         } else if number == 100 && profile.is_some_and(|p| p != "es") {
             self.diags.push(
-                Diagnostic::error("E0106", "GLSL ES 100 takes no profile")
-                    .at(line[3].span, "here"),
+                Diagnostic::error("E0106", "GLSL ES 100 takes no profile").at(line[3].span, "here"),
             );
         } else if number < 150 && matches!(profile, Some("core" | "compatibility")) {
             self.diags.push(
                 Diagnostic::error(
                     "E0106",
-                    format!("versions before 150 do not take a profile (found '{}')", profile.unwrap_or("")),
+                    format!(
+                        "versions before 150 do not take a profile (found '{}')",
+                        profile.unwrap_or("")
+                    ),
                 )
                 .at(line[3].span, "here"),
             );
@@ -368,6 +373,7 @@ impl Pp<'_> {
     fn define_builtin(&mut self, name: &str, body: Vec<Token>) {
         let id = self.next_id;
         self.next_id += 1;
+        self.first_bytes |= first_byte_bit(name);
         self.macros.insert(
             Rc::from(name),
             Macro {
@@ -388,9 +394,8 @@ impl Pp<'_> {
 
     fn define(&mut self, args: &[Token], span: Span) {
         let Some(name) = args.first().filter(|t| t.is_ident()) else {
-            self.diags.push(
-                Diagnostic::error("E0101", "#define needs a macro name").at(span, "here"),
-            );
+            self.diags
+                .push(Diagnostic::error("E0101", "#define needs a macro name").at(span, "here"));
             return;
         };
         if name.text.starts_with("GL_") || name.text.contains("__") {
@@ -451,6 +456,7 @@ impl Pp<'_> {
         }
         let id = self.next_id;
         self.next_id += 1;
+        self.first_bytes |= first_byte_bit(&name.text);
         self.macros.insert(
             name.text.clone(),
             Macro {
@@ -524,7 +530,10 @@ impl Pp<'_> {
                 };
                 let v = eval.ternary();
                 if eval.error.is_none() && eval.pos < toks.len() {
-                    eval.error = Some((toks[eval.pos].span, format!("unexpected '{}' in #if expression", toks[eval.pos].text)));
+                    eval.error = Some((
+                        toks[eval.pos].span,
+                        format!("unexpected '{}' in #if expression", toks[eval.pos].text),
+                    ));
                 }
                 if let Some((s, msg)) = eval.error {
                     self.diags
@@ -551,6 +560,13 @@ impl Pp<'_> {
                 t.kind = Kind::Int;
                 t.text = Rc::from((tok.line + 1).to_string());
                 out.push(t);
+                continue;
+            }
+            // Most names cannot be macros: skip the lookup unless a macro starts with the
+            // same byte.
+            let first = tok.text.as_bytes()[0];
+            if first >= 128 || self.first_bytes & (1u128 << first) == 0 {
+                out.push(tok);
                 continue;
             }
             let Some(m) = self.macros.get(&tok.text) else {
@@ -623,8 +639,10 @@ impl Pp<'_> {
             self.expanded += body.len();
             if self.expanded > MAX_EXPANDED_TOKENS {
                 self.diags.push(
-                    Diagnostic::error("E0115", "macro expansion is too large")
-                        .at(tok.span, format!("expanding this exceeds {MAX_EXPANDED_TOKENS} tokens")),
+                    Diagnostic::error("E0115", "macro expansion is too large").at(
+                        tok.span,
+                        format!("expanding this exceeds {MAX_EXPANDED_TOKENS} tokens"),
+                    ),
                 );
                 return out;
             }
@@ -640,6 +658,13 @@ impl Pp<'_> {
             }
         }
         out
+    }
+}
+
+fn first_byte_bit(name: &str) -> u128 {
+    match name.as_bytes().first() {
+        Some(&b) if b < 128 => 1u128 << b,
+        _ => 0,
     }
 }
 
@@ -687,7 +712,11 @@ fn paste(body: &[Token], file: FileId, diags: &mut Vec<Diagnostic>) -> Vec<Token
                 diags.push(
                     Diagnostic::error(
                         "E0116",
-                        format!("pasting '{}' and '{}' does not give a valid token", left.text, body[i + 1].text),
+                        format!(
+                            "pasting '{}' and '{}' does not give a valid token",
+                            left.text,
+                            body[i + 1].text
+                        ),
                     )
                     .at(body[i].span, "here"),
                 );
@@ -746,8 +775,7 @@ impl Eval<'_> {
 
     fn binary(&mut self, min_prec: u8) -> i64 {
         let mut lhs = self.unary();
-        loop {
-            let Some(op) = self.peek() else { break };
+        while let Some(op) = self.peek() {
             let prec = match op {
                 "||" => 1,
                 "&&" => 2,
@@ -834,7 +862,9 @@ impl Eval<'_> {
                             self.pos += 1;
                             v
                         }
-                        None => self.fail(format!("invalid integer '{}' in #if expression", t.text)),
+                        None => {
+                            self.fail(format!("invalid integer '{}' in #if expression", t.text))
+                        }
                     },
                     Kind::Ident if !self.es => {
                         // An identifier that is not a macro evaluates to 0, as in C.
@@ -884,7 +914,10 @@ mod tests {
 
     #[test]
     fn object_and_function_macros() {
-        let (t, d) = pp("#define N 4\n#define SQ(x) ((x)*(x))\nfloat a[N]; float b = SQ(N+1);", &[]);
+        let (t, d) = pp(
+            "#define N 4\n#define SQ(x) ((x)*(x))\nfloat a[N]; float b = SQ(N+1);",
+            &[],
+        );
         assert!(d.is_empty(), "{d:?}");
         assert_eq!(t, "float a [ 4 ] ; float b = ( ( 4 + 1 ) * ( 4 + 1 ) ) ;");
     }
@@ -919,7 +952,10 @@ mod tests {
         let p = preprocess(FileId(0), "#version 300 es\n", Stage::Fragment, &[], &mut d);
         assert_eq!((p.version.number, p.version.profile), (300, Profile::Es));
         let p = preprocess(FileId(0), "void main(){}", Stage::Fragment, &[], &mut d);
-        assert_eq!((p.version.number, p.version.profile), (110, Profile::Compatibility));
+        assert_eq!(
+            (p.version.number, p.version.profile),
+            (110, Profile::Compatibility)
+        );
         assert!(d.is_empty());
     }
 

@@ -119,12 +119,10 @@ impl<'a> Writer<'a> {
             let line_start = file.text[..start.min(file.text.len())]
                 .rfind('\n')
                 .map_or(0, |i| i + 1);
-            let indent: String = file.text[line_start..start.min(file.text.len())]
-                .chars()
-                .take_while(|c| *c == ' ' || *c == '\t')
-                .collect();
             if tok.first {
-                self.text.push_str(&indent);
+                let line = &file.text[line_start..start.min(file.text.len())];
+                let n = line.len() - line.trim_start_matches([' ', '\t']).len();
+                self.text.push_str(&line[..n]);
             }
         } else {
             let adjacent = self

@@ -255,10 +255,7 @@ pub fn std140_storage(ty: &Ty, structs: &Structs) -> Ty {
             Ty::Scalar(s) | Ty::Vector(s, _) => {
                 Ty::Array(Box::new(Ty::Vector(storage_scalar(*s), 4)), *n)
             }
-            Ty::Matrix(c, _) => Ty::Array(
-                Box::new(Ty::Vector(Scalar::Float, 4)),
-                *c as u32 * n,
-            ),
+            Ty::Matrix(c, _) => Ty::Array(Box::new(Ty::Vector(Scalar::Float, 4)), *c as u32 * n),
             other => Ty::Array(Box::new(std140_storage(other, structs)), *n),
         },
         other => other.clone(),
@@ -367,7 +364,10 @@ mod tests {
     #[test]
     fn names_parse() {
         assert_eq!(Ty::from_name("mat3x2", |_| false), Some(Ty::Matrix(3, 2)));
-        assert_eq!(Ty::from_name("uvec3", |_| false), Some(Ty::Vector(Scalar::Uint, 3)));
+        assert_eq!(
+            Ty::from_name("uvec3", |_| false),
+            Some(Ty::Vector(Scalar::Uint, 3))
+        );
         assert_eq!(Ty::from_name("vec5", |_| false), None);
         assert!(Ty::from_name("sampler2DShadow", |_| false).is_some_and(|t| t.is_opaque()));
     }
@@ -377,7 +377,10 @@ mod tests {
         let s = structs();
         let f = Ty::Scalar(Scalar::Float);
         assert!(!needs_std140_lowering(&f, &s));
-        assert!(needs_std140_lowering(&Ty::Array(Box::new(f.clone()), 4), &s));
+        assert!(needs_std140_lowering(
+            &Ty::Array(Box::new(f.clone()), 4),
+            &s
+        ));
         assert!(!needs_std140_lowering(
             &Ty::Array(Box::new(Ty::Vector(Scalar::Float, 3)), 4),
             &s
@@ -403,10 +406,10 @@ mod tests {
         let b = Ty::Vector(Scalar::Bool, 3);
         assert_eq!(load_expr(&b, "b", &s), "notEqual(b, uvec3(0u))");
         let l = Ty::Array(Box::new(Ty::Struct(Rc::from("L"))), 2);
+        assert_eq!(std140_storage(&l, &s).declare("ls"), "glint_std140_L ls[2]");
         assert_eq!(
-            std140_storage(&l, &s).declare("ls"),
-            "glint_std140_L ls[2]"
+            load_element(&Ty::Struct(Rc::from("L")), "ls", "i", &s),
+            "glint_load_L(ls[i])"
         );
-        assert_eq!(load_element(&Ty::Struct(Rc::from("L")), "ls", "i", &s), "glint_load_L(ls[i])");
     }
 }

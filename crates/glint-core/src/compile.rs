@@ -8,12 +8,25 @@ use naga::valid::{Capabilities, ModuleInfo, ValidationFlags, Validator};
 
 use crate::errors;
 
-#[derive(Clone, Debug, Default)]
+#[derive(Clone, Debug)]
 pub struct Options {
     pub lower: glint_compat::Options,
     /// Write SPIR-V with `gl_Position.y` flipped (naga's `ADJUST_COORDINATE_SPACE`), for raw
     /// Vulkan with a GL-style projection. Off for wgpu, which does not flip it back.
     pub spv_flip_y: bool,
+    /// Parse and validate the WGSL naga wrote and check its buffer layouts against the
+    /// module's (on by default; it costs about as much as the WGSL writer's input again).
+    pub verify_wgsl: bool,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Options {
+            lower: glint_compat::Options::default(),
+            spv_flip_y: false,
+            verify_wgsl: true,
+        }
+    }
 }
 
 /// One stage, compiled and validated.
@@ -117,9 +130,20 @@ fn compile_stage(
             .parse(&naga::front::glsl::Options::from(naga_stage), source)
     }));
     let mut module = match parsed {
-        Err(p) => return Err(vec![internal(files, lowered, "naga's GLSL front end", panic_message(&*p))]),
+        Err(p) => {
+            return Err(vec![internal(
+                files,
+                lowered,
+                "naga's GLSL front end",
+                panic_message(&*p),
+            )])
+        }
         Ok(Err(e)) => {
-            return Err(e.errors.iter().map(|e| errors::from_glsl(lowered, e)).collect());
+            return Err(e
+                .errors
+                .iter()
+                .map(|e| errors::from_glsl(lowered, e))
+                .collect());
         }
         Ok(Ok(m)) => m,
     };
@@ -144,18 +168,48 @@ fn compile_stage(
     let spirv = match catch_unwind(AssertUnwindSafe(|| {
         naga::back::spv::write_vec(&module, &info, &spv_options, Some(&pipeline))
     })) {
-        Err(p) => return Err(vec![internal(files, lowered, "naga's SPIR-V writer", panic_message(&*p))]),
-        Ok(Err(e)) => return Err(vec![internal(files, lowered, "naga's SPIR-V writer", e.to_string())]),
+        Err(p) => {
+            return Err(vec![internal(
+                files,
+                lowered,
+                "naga's SPIR-V writer",
+                panic_message(&*p),
+            )])
+        }
+        Ok(Err(e)) => {
+            return Err(vec![internal(
+                files,
+                lowered,
+                "naga's SPIR-V writer",
+                e.to_string(),
+            )])
+        }
         Ok(Ok(words)) => words,
     };
     let wgsl = match catch_unwind(AssertUnwindSafe(|| {
         naga::back::wgsl::write_string(&module, &info, naga::back::wgsl::WriterFlags::empty())
     })) {
-        Err(p) => return Err(vec![internal(files, lowered, "naga's WGSL writer", panic_message(&*p))]),
-        Ok(Err(e)) => return Err(vec![internal(files, lowered, "naga's WGSL writer", e.to_string())]),
+        Err(p) => {
+            return Err(vec![internal(
+                files,
+                lowered,
+                "naga's WGSL writer",
+                panic_message(&*p),
+            )])
+        }
+        Ok(Err(e)) => {
+            return Err(vec![internal(
+                files,
+                lowered,
+                "naga's WGSL writer",
+                e.to_string(),
+            )])
+        }
         Ok(Ok(s)) => s,
     };
-    check_wgsl(files, lowered, &module, &wgsl)?;
+    if options.verify_wgsl {
+        check_wgsl(files, lowered, &module, &wgsl)?;
+    }
     Ok(CompiledStage {
         lowered: lowered.clone(),
         module,
@@ -171,10 +225,17 @@ fn validate(
     module: &naga::Module,
 ) -> Result<ModuleInfo, Vec<Diagnostic>> {
     let result = catch_unwind(AssertUnwindSafe(|| {
-        Validator::new(ValidationFlags::all(), Capabilities::default()).validate(module)
+        Validator::new(ValidationFlags::all(), Capabilities::default())
+            .validate(module)
+            .map_err(Box::new)
     }));
     match result {
-        Err(p) => Err(vec![internal(files, lowered, "naga's validator", panic_message(&*p))]),
+        Err(p) => Err(vec![internal(
+            files,
+            lowered,
+            "naga's validator",
+            panic_message(&*p),
+        )]),
         Ok(Err(e)) => Err(vec![errors::from_validation(lowered, module, &e)]),
         Ok(Ok(info)) => Ok(info),
     }
@@ -204,21 +265,47 @@ fn check_wgsl(
 ) -> Result<(), Vec<Diagnostic>> {
     let reparsed = catch_unwind(AssertUnwindSafe(|| naga::front::wgsl::parse_str(wgsl)));
     let back = match reparsed {
-        Err(p) => return Err(vec![internal(files, lowered, "naga's WGSL front end", panic_message(&*p))]),
+        Err(p) => {
+            return Err(vec![internal(
+                files,
+                lowered,
+                "naga's WGSL front end",
+                panic_message(&*p),
+            )])
+        }
         Ok(Err(e)) => {
-            return Err(vec![internal(files, lowered, "the WGSL naga wrote", e.emit_to_string(wgsl))])
+            return Err(vec![internal(
+                files,
+                lowered,
+                "the WGSL naga wrote",
+                e.emit_to_string(wgsl),
+            )])
         }
         Ok(Ok(m)) => m,
     };
     let valid = catch_unwind(AssertUnwindSafe(|| {
-        Validator::new(ValidationFlags::all(), Capabilities::default()).validate(&back)
+        Validator::new(ValidationFlags::all(), Capabilities::default())
+            .validate(&back)
+            .map_err(Box::new)
     }));
     match valid {
         Ok(Ok(_)) => {}
         Ok(Err(e)) => {
-            return Err(vec![internal(files, lowered, "the WGSL naga wrote", e.emit_to_string(wgsl))])
+            return Err(vec![internal(
+                files,
+                lowered,
+                "the WGSL naga wrote",
+                e.emit_to_string(wgsl),
+            )])
         }
-        Err(p) => return Err(vec![internal(files, lowered, "naga's validator", panic_message(&*p))]),
+        Err(p) => {
+            return Err(vec![internal(
+                files,
+                lowered,
+                "naga's validator",
+                panic_message(&*p),
+            )])
+        }
     }
     let a = buffer_layouts(module);
     let b = buffer_layouts(&back);
@@ -237,7 +324,10 @@ fn check_wgsl(
 pub fn buffer_layouts(module: &naga::Module) -> Vec<(u32, Vec<(u32, u32)>)> {
     let mut out = Vec::new();
     for (_, var) in module.global_variables.iter() {
-        if !matches!(var.space, naga::AddressSpace::Uniform | naga::AddressSpace::Storage { .. }) {
+        if !matches!(
+            var.space,
+            naga::AddressSpace::Uniform | naga::AddressSpace::Storage { .. }
+        ) {
             continue;
         }
         let Some(b) = var.binding else { continue };
@@ -249,7 +339,12 @@ pub fn buffer_layouts(module: &naga::Module) -> Vec<(u32, Vec<(u32, u32)>)> {
     out
 }
 
-fn flatten(module: &naga::Module, ty: naga::Handle<naga::Type>, base: u32, out: &mut Vec<(u32, u32)>) {
+fn flatten(
+    module: &naga::Module,
+    ty: naga::Handle<naga::Type>,
+    base: u32,
+    out: &mut Vec<(u32, u32)>,
+) {
     use naga::TypeInner as T;
     match &module.types[ty].inner {
         T::Struct { members, .. } => {
@@ -266,7 +361,11 @@ fn flatten(module: &naga::Module, ty: naga::Handle<naga::Type>, base: u32, out: 
                 flatten(module, *elem, base + i * stride, out);
             }
         }
-        T::Matrix { columns, rows, scalar } => {
+        T::Matrix {
+            columns,
+            rows,
+            scalar,
+        } => {
             let col_stride = if *rows as u32 == 2 { 8 } else { 16 } * scalar.width as u32 / 4;
             for c in 0..*columns as u32 {
                 out.push((base + c * col_stride, *rows as u32));

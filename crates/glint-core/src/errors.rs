@@ -126,7 +126,10 @@ pub fn from_validation(
             .or_else(|| outer.strip_prefix("entry point "))
             .and_then(|r| r.strip_suffix(" is invalid"))
         {
-            d = d.note(format!("in function {}", name.split(" at ").next().unwrap_or(name)));
+            d = d.note(format!(
+                "in function {}",
+                name.split(" at ").next().unwrap_or(name)
+            ));
         } else if !outer.ends_with("expression is invalid") {
             d = d.note(outer);
         }
@@ -139,7 +142,11 @@ fn specific_message(module: &naga::Module, e: &naga::valid::ValidationError) -> 
     use naga::valid::{EntryPointError, FunctionError, LocalVariableError, ValidationError};
     let (func, fe) = match e {
         ValidationError::Function { handle, source, .. } => (&module.functions[*handle], source),
-        ValidationError::EntryPoint { name, source: EntryPointError::Function(fe), .. } => {
+        ValidationError::EntryPoint {
+            name,
+            source: EntryPointError::Function(fe),
+            ..
+        } => {
             let ep = module.entry_points.iter().find(|ep| &ep.name == name)?;
             (&ep.function, fe)
         }
@@ -159,7 +166,11 @@ fn specific_message(module: &naga::Module, e: &naga::valid::ValidationError) -> 
                 naga::Expression::Splat { size, value } => match &func.expressions[*value] {
                     naga::Expression::Literal(l) => {
                         let t = literal_type(l);
-                        let p = if t == "float" { String::new() } else { t[..1].to_string() };
+                        let p = if t == "float" {
+                            String::new()
+                        } else {
+                            t[..1].to_string()
+                        };
                         Some(format!("{p}vec{}", *size as u8))
                     }
                     _ => None,
@@ -167,13 +178,15 @@ fn specific_message(module: &naga::Module, e: &naga::valid::ValidationError) -> 
                 _ => None,
             });
             Some(match got {
-                Some(got) => format!("cannot initialise '{want} {name}' with a value of type {got}"),
+                Some(got) => {
+                    format!("cannot initialise '{want} {name}' with a value of type {got}")
+                }
                 None => format!("cannot initialise '{want} {name}' with a value of another type"),
             })
         }
-        FunctionError::InvalidReturnType { expected_ty: None, .. } => {
-            Some("a void function cannot return a value".into())
-        }
+        FunctionError::InvalidReturnType {
+            expected_ty: None, ..
+        } => Some("a void function cannot return a value".into()),
         FunctionError::InvalidReturnType { .. } => {
             Some("the returned value does not have the function's return type".into())
         }

@@ -21,8 +21,8 @@ pub mod reflect;
 pub mod render;
 
 pub use compile::{compile_program, is_internal, Compiled, CompiledStage, Options};
+pub use glint_compat::Options as LowerOptions;
 pub use glint_compat::{
     ClipSpace, Diagnostic, FileId, Files, Input, Program, Severity, Span, Stage,
 };
-pub use glint_compat::Options as LowerOptions;
 pub use render::{render, MessageFormat};

@@ -38,7 +38,11 @@ pub fn user_blocks(c: &Compiled) -> Vec<BlockLayout> {
         let found = c.stages.iter().find_map(|s| {
             let (_, v) = s.module.global_variables.iter().find(|(_, v)| {
                 v.space == naga::AddressSpace::Uniform
-                    && v.binding == Some(naga::ResourceBinding { group: 0, binding: b.binding })
+                    && v.binding
+                        == Some(naga::ResourceBinding {
+                            group: 0,
+                            binding: b.binding,
+                        })
             })?;
             Some((&s.module, v))
         });
@@ -52,7 +56,14 @@ pub fn user_blocks(c: &Compiled) -> Vec<BlockLayout> {
             let size = type_size(module, m.ty);
             end = end.max(m.offset + size);
             let user = user_member_type(module, m.ty);
-            walk(module, m.ty, &user, m.name.as_deref().unwrap_or(""), m.offset, &mut list);
+            walk(
+                module,
+                m.ty,
+                &user,
+                m.name.as_deref().unwrap_or(""),
+                m.offset,
+                &mut list,
+            );
         }
         out.push(BlockLayout {
             name: b.name.clone(),
@@ -75,7 +86,11 @@ pub fn default_block(c: &Compiled) -> Option<BlockLayout> {
     };
     // Every stage that declares loose uniforms holds the whole block.
     let (module, var) = c.stages.iter().find_map(|s| {
-        let (_, v) = s.module.global_variables.iter().find(|(_, v)| is_block(v))?;
+        let (_, v) = s
+            .module
+            .global_variables
+            .iter()
+            .find(|(_, v)| is_block(v))?;
         Some((&s.module, v))
     })?;
     let naga::TypeInner::Struct { members, .. } = &module.types[var.ty].inner else {
@@ -121,7 +136,14 @@ fn walk(
             for m in members {
                 let mname = m.name.clone().unwrap_or_default();
                 let mty = user_member_type(module, m.ty);
-                walk(module, m.ty, &mty, &format!("{name}.{mname}"), offset + m.offset, out);
+                walk(
+                    module,
+                    m.ty,
+                    &mty,
+                    &format!("{name}.{mname}"),
+                    offset + m.offset,
+                    out,
+                );
             }
         }
         // An array of structs: each element as `a[i].m`, and element 0 again as `a.m`, the
@@ -135,12 +157,26 @@ fn walk(
             Ty::Array(e, _),
         ) if members_of(*base).is_some() => {
             for i in 0..n.get() {
-                walk(module, *base, e, &format!("{name}[{i}]"), offset + i * stride, out);
+                walk(
+                    module,
+                    *base,
+                    e,
+                    &format!("{name}[{i}]"),
+                    offset + i * stride,
+                    out,
+                );
             }
             for m in members_of(*base).unwrap_or_default() {
                 let mname = m.name.clone().unwrap_or_default();
                 let mty = user_member_type(module, m.ty);
-                walk(module, m.ty, &mty, &format!("{name}.{mname}"), offset + m.offset, out);
+                walk(
+                    module,
+                    m.ty,
+                    &mty,
+                    &format!("{name}.{mname}"),
+                    offset + m.offset,
+                    out,
+                );
             }
         }
         _ => {}
@@ -161,7 +197,10 @@ fn user_member_type(module: &naga::Module, ty: naga::Handle<naga::Type>) -> Ty {
                     } => n.get(),
                     _ => 0,
                 };
-                Ty::Array(Box::new(Ty::Struct(glsl_type(module, &module.types[*base]).into())), n)
+                Ty::Array(
+                    Box::new(Ty::Struct(glsl_type(module, &module.types[*base]).into())),
+                    n,
+                )
             } else {
                 Ty::Opaque(s.into())
             }

@@ -238,8 +238,14 @@ mod tests {
             serde_json::from_str(render(&files, &d, MessageFormat::Json, false).trim())
                 .expect("valid JSON");
         assert_eq!(v["file"], "a.frag");
-        assert_eq!((v["line"].as_u64(), v["column"].as_u64()), (Some(2), Some(3)));
-        assert_eq!((v["end_line"].as_u64(), v["end_column"].as_u64()), (Some(2), Some(4)));
+        assert_eq!(
+            (v["line"].as_u64(), v["column"].as_u64()),
+            (Some(2), Some(3))
+        );
+        assert_eq!(
+            (v["end_line"].as_u64(), v["end_column"].as_u64()),
+            (Some(2), Some(4))
+        );
         assert_eq!(v["severity"], "error");
         assert_eq!(v["code"], "E1001");
     }

@@ -13,14 +13,11 @@ layout(std140, set = 0, binding = 0) uniform Uniforms {
     vec4 SpecularProduct;
     float Shininess;
 };
-void glint_main() {
+void main() {
     fN = mat3(ModelView) * vNormal;
     fPos = (ModelView * vPosition).xyz;
     fUV = vTexCoord;
     gl_Position = Projection * ModelView * vPosition;
-}
-void main() {
-    glint_main();
     // GL clip-space depth [-w, w] to [0, w]
     gl_Position.z = (gl_Position.z + gl_Position.w) * 0.5;
 }

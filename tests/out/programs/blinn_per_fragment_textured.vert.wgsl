@@ -24,7 +24,7 @@ var<private> fUV: vec2<f32>;
 var<uniform> uniforms: Uniforms;
 var<private> gl_Position: vec4<f32>;
 
-fn glint_main() {
+fn main_1() {
     let _e18 = uniforms.ModelView;
     let _e28 = vNormal_1;
     fN = (mat3x3<f32>(_e18[0].xyz, _e18[1].xyz, _e18[2].xyz) * _e28);
@@ -37,14 +37,9 @@ fn glint_main() {
     let _e37 = uniforms.ModelView;
     let _e39 = vPosition_1;
     gl_Position = ((_e36 * _e37) * _e39);
-    return;
-}
-
-fn main_1() {
-    glint_main();
-    let _e20 = gl_Position;
-    let _e22 = gl_Position;
-    gl_Position.z = ((_e20.z + _e22.w) * 0.5f);
+    let _e42 = gl_Position;
+    let _e44 = gl_Position;
+    gl_Position.z = ((_e42.z + _e44.w) * 0.5f);
     return;
 }
 

@@ -9,13 +9,10 @@ layout(std140, set = 0, binding = 0) uniform Uniforms {
 float glint_at_kernel(int i) {
     return kernel[i].x;
 }
-void glint_main() {
+void main() {
     vec4 s = vec4(0.0);
     for (int i = 0; i < M; i++) s += taps[i];
     gl_Position = p + s * glint_at_kernel(int(N));
-}
-void main() {
-    glint_main();
     // GL clip-space depth [-w, w] to [0, w]
     gl_Position.z = (gl_Position.z + gl_Position.w) * 0.5;
 }

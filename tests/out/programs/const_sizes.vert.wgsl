@@ -24,7 +24,7 @@ fn glint_at_kernel(i: i32) -> f32 {
     return _e11.x;
 }
 
-fn glint_main() {
+fn main_1() {
     var s: vec4<f32> = vec4(0f);
     var i_2: i32 = 0i;
 
@@ -46,14 +46,9 @@ fn glint_main() {
     let _e25 = s;
     let _e28 = glint_at_kernel(3i);
     gl_Position = (_e24 + (_e25 * _e28));
-    return;
-}
-
-fn main_1() {
-    glint_main();
-    let _e9 = gl_Position;
-    let _e11 = gl_Position;
-    gl_Position.z = ((_e9.z + _e11.w) * 0.5f);
+    let _e32 = gl_Position;
+    let _e34 = gl_Position;
+    gl_Position.z = ((_e32.z + _e34.w) * 0.5f);
     return;
 }
 

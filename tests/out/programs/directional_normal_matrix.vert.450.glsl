@@ -12,7 +12,7 @@ layout(std140, set = 0, binding = 0) uniform Uniforms {
     vec4 LightPosition;
     float Shininess;
 };
-void glint_main() {
+void main() {
     vec3 pos = (ModelView * vPosition).xyz;
     vec3 L = normalize(LightPosition.xyz - LightPosition.w * pos);
     vec3 E = normalize(-pos);
@@ -23,9 +23,6 @@ void glint_main() {
     gl_Position = Projection * ModelView * vPosition;
     color = AmbientProduct + max(nl, 0.0) * DiffuseProduct + specular;
     color.a = 1.0;
-}
-void main() {
-    glint_main();
     // GL clip-space depth [-w, w] to [0, w]
     gl_Position.z = (gl_Position.z + gl_Position.w) * 0.5;
 }

@@ -21,7 +21,7 @@ var<private> color: vec4<f32>;
 var<uniform> uniforms: Uniforms;
 var<private> gl_Position: vec4<f32>;
 
-fn glint_main() {
+fn main_1() {
     var pos: vec3<f32>;
     var L: vec3<f32>;
     var E: vec3<f32>;
@@ -71,14 +71,9 @@ fn glint_main() {
     let _e81 = specular;
     color = ((_e74 + (max(_e75, 0f) * _e78)) + _e81);
     color.w = 1f;
-    return;
-}
-
-fn main_1() {
-    glint_main();
-    let _e21 = gl_Position;
-    let _e23 = gl_Position;
-    gl_Position.z = ((_e21.z + _e23.w) * 0.5f);
+    let _e86 = gl_Position;
+    let _e88 = gl_Position;
+    gl_Position.z = ((_e86.z + _e88.w) * 0.5f);
     return;
 }
 

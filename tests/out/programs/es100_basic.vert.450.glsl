@@ -6,12 +6,9 @@ layout(std140, set = 0, binding = 0) uniform Uniforms {
     mat4 u_matrix;
     vec4 u_color;
 };
-void glint_main() {
+void main() {
     gl_Position = u_matrix * a_position;
     v_texcoord = a_texcoord;
-}
-void main() {
-    glint_main();
     // GL clip-space depth [-w, w] to [0, w]
     gl_Position.z = (gl_Position.z + gl_Position.w) * 0.5;
 }

@@ -15,20 +15,15 @@ var<private> v_texcoord: vec2<f32>;
 var<uniform> uniforms: Uniforms;
 var<private> gl_Position: vec4<f32>;
 
-fn glint_main() {
+fn main_1() {
     let _e8 = uniforms.u_matrix;
     let _e9 = a_position_1;
     gl_Position = (_e8 * _e9);
     let _e11 = a_texcoord_1;
     v_texcoord = _e11;
-    return;
-}
-
-fn main_1() {
-    glint_main();
-    let _e9 = gl_Position;
-    let _e11 = gl_Position;
-    gl_Position.z = ((_e9.z + _e11.w) * 0.5f);
+    let _e13 = gl_Position;
+    let _e15 = gl_Position;
+    gl_Position.z = ((_e13.z + _e15.w) * 0.5f);
     return;
 }
 

@@ -5,13 +5,10 @@ layout(std140, set = 0, binding = 0) uniform Uniforms {
     float scale;
     uint invert;
 };
-void glint_main() {
+void main() {
     vec4 p = vec4(pos * scale, 1.0);
     col = vec4(pos, 1.0);
     gl_Position = p;
-}
-void main() {
-    glint_main();
     // GL clip-space depth [-w, w] to [0, w]
     gl_Position.z = (gl_Position.z + gl_Position.w) * 0.5;
 }

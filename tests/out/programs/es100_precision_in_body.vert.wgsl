@@ -14,7 +14,7 @@ var<private> col: vec4<f32>;
 var<uniform> uniforms: Uniforms;
 var<private> gl_Position: vec4<f32>;
 
-fn glint_main() {
+fn main_1() {
     var p: vec4<f32>;
 
     let _e6 = pos_1;
@@ -25,14 +25,9 @@ fn glint_main() {
     col = vec4<f32>(_e15.x, _e15.y, _e15.z, 1f);
     let _e22 = p;
     gl_Position = _e22;
-    return;
-}
-
-fn main_1() {
-    glint_main();
-    let _e8 = gl_Position;
-    let _e10 = gl_Position;
-    gl_Position.z = ((_e8.z + _e10.w) * 0.5f);
+    let _e24 = gl_Position;
+    let _e26 = gl_Position;
+    gl_Position.z = ((_e24.z + _e26.w) * 0.5f);
     return;
 }
 

@@ -8,12 +8,9 @@ layout(std140, set = 0, binding = 0) uniform Uniforms {
     vec3 u_reverseLightDirection;
     vec4 u_color;
 };
-void glint_main() {
+void main() {
     gl_Position = u_worldViewProjection * a_position;
     v_normal = mat3(u_world) * a_normal;
-}
-void main() {
-    glint_main();
     // GL clip-space depth [-w, w] to [0, w]
     gl_Position.z = (gl_Position.z + gl_Position.w) * 0.5;
 }

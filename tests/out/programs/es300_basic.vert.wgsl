@@ -17,21 +17,16 @@ var<private> v_normal: vec3<f32>;
 var<uniform> uniforms: Uniforms;
 var<private> gl_Position: vec4<f32>;
 
-fn glint_main() {
+fn main_1() {
     let _e12 = uniforms.u_worldViewProjection;
     let _e13 = a_position_1;
     gl_Position = (_e12 * _e13);
     let _e15 = uniforms.u_world;
     let _e25 = a_normal_1;
     v_normal = (mat3x3<f32>(_e15[0].xyz, _e15[1].xyz, _e15[2].xyz) * _e25);
-    return;
-}
-
-fn main_1() {
-    glint_main();
-    let _e13 = gl_Position;
-    let _e15 = gl_Position;
-    gl_Position.z = ((_e13.z + _e15.w) * 0.5f);
+    let _e28 = gl_Position;
+    let _e30 = gl_Position;
+    gl_Position.z = ((_e28.z + _e30.w) * 0.5f);
     return;
 }
 

@@ -1,9 +1,7 @@
 #version 450
 layout(location = 0) in vec4 p;
 layout(location = 0) out vec3 n;
-void glint_main() { n = p.xyz; gl_Position = p; }
-void main() {
-    glint_main();
+void main() { n = p.xyz; gl_Position = p;
     // GL clip-space depth [-w, w] to [0, w]
     gl_Position.z = (gl_Position.z + gl_Position.w) * 0.5;
 }

@@ -6,9 +6,7 @@ layout(std140, set = 0, binding = 0) uniform Uniforms {
     float unusedScale;
     vec3 unusedFrag;
 };
-void glint_main() { gl_Position = p + used; }
-void main() {
-    glint_main();
+void main() { gl_Position = p + used;
     // GL clip-space depth [-w, w] to [0, w]
     gl_Position.z = (gl_Position.z + gl_Position.w) * 0.5;
 }

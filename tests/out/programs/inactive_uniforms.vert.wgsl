@@ -14,18 +14,13 @@ var<private> p_1: vec4<f32>;
 var<uniform> uniforms: Uniforms;
 var<private> gl_Position: vec4<f32>;
 
-fn glint_main() {
+fn main_1() {
     let _e10 = p_1;
     let _e11 = uniforms.used;
     gl_Position = (_e10 + _e11);
-    return;
-}
-
-fn main_1() {
-    glint_main();
-    let _e11 = gl_Position;
-    let _e13 = gl_Position;
-    gl_Position.z = ((_e11.z + _e13.w) * 0.5f);
+    let _e14 = gl_Position;
+    let _e16 = gl_Position;
+    gl_Position.z = ((_e14.z + _e16.w) * 0.5f);
     return;
 }
 

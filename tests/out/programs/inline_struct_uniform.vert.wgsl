@@ -18,7 +18,7 @@ var<uniform> uniforms: Uniforms;
 var<private> c: vec4<f32>;
 var<private> gl_Position: vec4<f32>;
 
-fn glint_main() {
+fn main_1() {
     var f: Fog;
 
     let _e4 = uniforms.fog;
@@ -28,14 +28,9 @@ fn glint_main() {
     c = vec4<f32>(_e6.color.x, _e6.color.y, _e6.color.z, _e8.density);
     let _e15 = p_1;
     gl_Position = _e15;
-    return;
-}
-
-fn main_1() {
-    glint_main();
-    let _e6 = gl_Position;
-    let _e8 = gl_Position;
-    gl_Position.z = ((_e6.z + _e8.w) * 0.5f);
+    let _e17 = gl_Position;
+    let _e19 = gl_Position;
+    gl_Position.z = ((_e17.z + _e19.w) * 0.5f);
     return;
 }
 

@@ -11,7 +11,7 @@ layout(std140, set = 0, binding = 0) uniform Uniforms {
     vec4 LightPosition;
     float Shininess;
 };
-void glint_main( )
+void main( )
 {
 
     vec3 pos = (ModelView * vPosition).xyz;
@@ -36,9 +36,6 @@ void glint_main( )
 
     color = ambient + diffuse + specular;
     color.a = 1.0;
-}
-void main() {
-    glint_main();
     // GL clip-space depth [-w, w] to [0, w]
     gl_Position.z = (gl_Position.z + gl_Position.w) * 0.5;
 }

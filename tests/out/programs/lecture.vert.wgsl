@@ -20,7 +20,7 @@ var<private> color: vec4<f32>;
 var<uniform> uniforms: Uniforms;
 var<private> gl_Position: vec4<f32>;
 
-fn glint_main() {
+fn main_1() {
     var pos: vec3<f32>;
     var L: vec3<f32>;
     var E: vec3<f32>;
@@ -75,14 +75,9 @@ fn glint_main() {
     let _e91 = specular;
     color = ((_e88 + _e89) + _e91);
     color.w = 1f;
-    return;
-}
-
-fn main_1() {
-    glint_main();
-    let _e19 = gl_Position;
-    let _e21 = gl_Position;
-    gl_Position.z = ((_e19.z + _e21.w) * 0.5f);
+    let _e96 = gl_Position;
+    let _e98 = gl_Position;
+    gl_Position.z = ((_e96.z + _e98.w) * 0.5f);
     return;
 }
 

@@ -8,7 +8,7 @@ layout(std140, set = 0, binding = 0) uniform Uniforms {
     vec4 high;
 };
 float noise(vec2 p) { return fract(sin(dot(p, vec2(12.9898, 78.233))) * 43758.5453); }
-void glint_main() {
+void main() {
     float h = 0.0;
     float amp = 1.0;
     int i = 0;
@@ -20,9 +20,6 @@ void glint_main() {
     }
     height = h;
     gl_Position = vec4(position.x, h, position.z, 1.0);
-}
-void main() {
-    glint_main();
     // GL clip-space depth [-w, w] to [0, w]
     gl_Position.z = (gl_Position.z + gl_Position.w) * 0.5;
 }

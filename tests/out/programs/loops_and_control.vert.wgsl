@@ -24,7 +24,7 @@ fn noise(p: vec2<f32>) -> f32 {
     return fract((sin(dot(_e12, vec2<f32>(12.9898f, 78.233f))) * 43758.547f));
 }
 
-fn glint_main() {
+fn main_1() {
     var h: f32 = 0f;
     var amp: f32 = 1f;
     var i: i32 = 0i;
@@ -59,14 +59,9 @@ fn glint_main() {
     let _e43 = h;
     let _e44 = position_1;
     gl_Position = vec4<f32>(_e41.x, _e43, _e44.z, 1f);
-    return;
-}
-
-fn main_1() {
-    glint_main();
-    let _e12 = gl_Position;
-    let _e14 = gl_Position;
-    gl_Position.z = ((_e12.z + _e14.w) * 0.5f);
+    let _e49 = gl_Position;
+    let _e51 = gl_Position;
+    gl_Position.z = ((_e49.z + _e51.w) * 0.5f);
     return;
 }
 

@@ -7,12 +7,9 @@ layout(std140, set = 0, binding = 0) uniform Uniforms {
     vec3 LightDir;
     vec4 DiffuseProduct;
 };
-void glint_main() {
+void main() {
     color = max(dot(normalize(vFaceNormal), LightDir), 0.0) * DiffuseProduct;
     gl_Position = ModelViewProjection * vPosition;
-}
-void main() {
-    glint_main();
     // GL clip-space depth [-w, w] to [0, w]
     gl_Position.z = (gl_Position.z + gl_Position.w) * 0.5;
 }

@@ -16,7 +16,7 @@ var<private> color: vec4<f32>;
 var<uniform> uniforms: Uniforms;
 var<private> gl_Position: vec4<f32>;
 
-fn glint_main() {
+fn main_1() {
     let _e9 = vFaceNormal_1;
     let _e11 = uniforms.LightDir;
     let _e15 = uniforms.DiffuseProduct;
@@ -24,14 +24,9 @@ fn glint_main() {
     let _e18 = uniforms.ModelViewProjection;
     let _e19 = vPosition_1;
     gl_Position = (_e18 * _e19);
-    return;
-}
-
-fn main_1() {
-    glint_main();
-    let _e11 = gl_Position;
-    let _e13 = gl_Position;
-    gl_Position.z = ((_e11.z + _e13.w) * 0.5f);
+    let _e22 = gl_Position;
+    let _e24 = gl_Position;
+    gl_Position.z = ((_e22.z + _e24.w) * 0.5f);
     return;
 }
 

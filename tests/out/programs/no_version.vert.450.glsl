@@ -1,12 +1,9 @@
 #version 450
 layout(location = 0) in vec2 pos;
 layout(location = 0) out vec2 uv;
-void glint_main() {
+void main() {
     uv = pos * 0.5 + 0.5;
     gl_Position = vec4(pos, 0.0, 1.0);
-}
-void main() {
-    glint_main();
     // GL clip-space depth [-w, w] to [0, w]
     gl_Position.z = (gl_Position.z + gl_Position.w) * 0.5;
 }

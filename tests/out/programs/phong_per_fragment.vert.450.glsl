@@ -13,15 +13,12 @@ layout(std140, set = 0, binding = 0) uniform Uniforms {
     vec4 SpecularProduct;
     float Shininess;
 };
-void glint_main() {
+void main() {
     fN = (ModelView * vec4(vNormal, 0.0)).xyz;
     fE = -(ModelView * vPosition).xyz;
     fL = LightPosition.xyz;
     if (LightPosition.w != 0.0) fL = LightPosition.xyz - (ModelView * vPosition).xyz;
     gl_Position = Projection * ModelView * vPosition;
-}
-void main() {
-    glint_main();
     // GL clip-space depth [-w, w] to [0, w]
     gl_Position.z = (gl_Position.z + gl_Position.w) * 0.5;
 }

@@ -24,7 +24,7 @@ var<private> fL: vec3<f32>;
 var<uniform> uniforms: Uniforms;
 var<private> gl_Position: vec4<f32>;
 
-fn glint_main() {
+fn main_1() {
     let _e19 = uniforms.ModelView;
     let _e20 = vNormal_1;
     fN = (_e19 * vec4<f32>(_e20.x, _e20.y, _e20.z, 0f)).xyz;
@@ -44,14 +44,9 @@ fn glint_main() {
     let _e48 = uniforms.ModelView;
     let _e50 = vPosition_1;
     gl_Position = ((_e47 * _e48) * _e50);
-    return;
-}
-
-fn main_1() {
-    glint_main();
-    let _e21 = gl_Position;
-    let _e23 = gl_Position;
-    gl_Position.z = ((_e21.z + _e23.w) * 0.5f);
+    let _e53 = gl_Position;
+    let _e55 = gl_Position;
+    gl_Position.z = ((_e53.z + _e55.w) * 0.5f);
     return;
 }
 

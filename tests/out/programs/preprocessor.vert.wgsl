@@ -14,7 +14,7 @@ var<private> fog: f32;
 var<uniform> uniforms: Uniforms;
 var<private> gl_Position: vec4<f32>;
 
-fn glint_main() {
+fn main_1() {
     var s: vec4<f32> = vec4(0f);
     var i: i32 = 0i;
 
@@ -40,14 +40,9 @@ fn glint_main() {
     let _e35 = p_1;
     let _e36 = s;
     gl_Position = (_e35 + (_e36 * 0f));
-    return;
-}
-
-fn main_1() {
-    glint_main();
-    let _e8 = gl_Position;
-    let _e10 = gl_Position;
-    gl_Position.z = ((_e8.z + _e10.w) * 0.5f);
+    let _e41 = gl_Position;
+    let _e43 = gl_Position;
+    gl_Position.z = ((_e41.z + _e43.w) * 0.5f);
     return;
 }
 

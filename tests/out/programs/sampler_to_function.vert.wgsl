@@ -7,19 +7,14 @@ var<private> pos_1: vec2<f32>;
 var<private> uv: vec2<f32>;
 var<private> gl_Position: vec4<f32>;
 
-fn glint_main() {
+fn main_1() {
     let _e2 = pos_1;
     uv = _e2;
     let _e4 = pos_1;
     gl_Position = vec4<f32>(_e4.x, _e4.y, 0f, 1f);
-    return;
-}
-
-fn main_1() {
-    glint_main();
-    let _e4 = gl_Position;
-    let _e6 = gl_Position;
-    gl_Position.z = ((_e4.z + _e6.w) * 0.5f);
+    let _e11 = gl_Position;
+    let _e13 = gl_Position;
+    gl_Position.z = ((_e11.z + _e13.w) * 0.5f);
     return;
 }
 

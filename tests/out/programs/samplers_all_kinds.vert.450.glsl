@@ -1,12 +1,9 @@
 #version 450
 layout(location = 0) in vec4 p;
 layout(location = 0) out vec3 dir;
-void glint_main() {
+void main() {
     dir = p.xyz;
     gl_Position = p;
-}
-void main() {
-    glint_main();
     // GL clip-space depth [-w, w] to [0, w]
     gl_Position.z = (gl_Position.z + gl_Position.w) * 0.5;
 }

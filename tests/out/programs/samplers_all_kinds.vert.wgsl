@@ -7,19 +7,14 @@ var<private> p_1: vec4<f32>;
 var<private> dir: vec3<f32>;
 var<private> gl_Position: vec4<f32>;
 
-fn glint_main() {
+fn main_1() {
     let _e2 = p_1;
     dir = _e2.xyz;
     let _e5 = p_1;
     gl_Position = _e5;
-    return;
-}
-
-fn main_1() {
-    glint_main();
-    let _e4 = gl_Position;
-    let _e6 = gl_Position;
-    gl_Position.z = ((_e4.z + _e6.w) * 0.5f);
+    let _e7 = gl_Position;
+    let _e9 = gl_Position;
+    gl_Position.z = ((_e7.z + _e9.w) * 0.5f);
     return;
 }
 

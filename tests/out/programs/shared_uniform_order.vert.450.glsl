@@ -7,9 +7,7 @@ layout(std140, set = 0, binding = 0) uniform Uniforms {
     vec2 onlyFrag;
     vec4 onlyFrag2;
 };
-void glint_main() { gl_Position = m * p * a + vec4(b, 0.0); }
-void main() {
-    glint_main();
+void main() { gl_Position = m * p * a + vec4(b, 0.0);
     // GL clip-space depth [-w, w] to [0, w]
     gl_Position.z = (gl_Position.z + gl_Position.w) * 0.5;
 }

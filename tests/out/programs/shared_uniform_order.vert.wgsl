@@ -15,20 +15,15 @@ var<private> p_1: vec4<f32>;
 var<uniform> uniforms: Uniforms;
 var<private> gl_Position: vec4<f32>;
 
-fn glint_main() {
+fn main_1() {
     let _e12 = uniforms.m;
     let _e13 = p_1;
     let _e15 = uniforms.a;
     let _e17 = uniforms.b;
     gl_Position = (((_e12 * _e13) * _e15) + vec4<f32>(_e17.x, _e17.y, _e17.z, 0f));
-    return;
-}
-
-fn main_1() {
-    glint_main();
-    let _e13 = gl_Position;
-    let _e15 = gl_Position;
-    gl_Position.z = ((_e13.z + _e15.w) * 0.5f);
+    let _e25 = gl_Position;
+    let _e27 = gl_Position;
+    gl_Position.z = ((_e25.z + _e27.w) * 0.5f);
     return;
 }
 

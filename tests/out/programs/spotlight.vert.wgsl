@@ -23,7 +23,7 @@ var<private> color: vec4<f32>;
 var<uniform> uniforms: Uniforms;
 var<private> gl_Position: vec4<f32>;
 
-fn glint_main() {
+fn main_1() {
     var pos: vec3<f32>;
     var L: vec3<f32>;
     var E: vec3<f32>;
@@ -87,14 +87,9 @@ fn glint_main() {
     let _e107 = specular;
     color = (_e104 + (_e105 * (_e106 + _e107)));
     color.w = 1f;
-    return;
-}
-
-fn main_1() {
-    glint_main();
-    let _e25 = gl_Position;
-    let _e27 = gl_Position;
-    gl_Position.z = ((_e25.z + _e27.w) * 0.5f);
+    let _e114 = gl_Position;
+    let _e116 = gl_Position;
+    gl_Position.z = ((_e114.z + _e116.w) * 0.5f);
     return;
 }
 

@@ -11,7 +11,7 @@ var displacement: texture_2d<f32>;
 var displacement_sampler: sampler;
 var<private> gl_Position: vec4<f32>;
 
-fn glint_main() {
+fn main_1() {
     let _e4 = p_1;
     uv = _e4;
     let _e6 = p_1;
@@ -19,14 +19,9 @@ fn glint_main() {
     let _e9 = textureSampleLevel(displacement, displacement_sampler, _e7, 0f);
     let _e11 = (_e6 + _e9.xy);
     gl_Position = vec4<f32>(_e11.x, _e11.y, 0f, 1f);
-    return;
-}
-
-fn main_1() {
-    glint_main();
-    let _e6 = gl_Position;
-    let _e8 = gl_Position;
-    gl_Position.z = ((_e6.z + _e8.w) * 0.5f);
+    let _e18 = gl_Position;
+    let _e20 = gl_Position;
+    gl_Position.z = ((_e18.z + _e20.w) * 0.5f);
     return;
 }
 

@@ -6,12 +6,9 @@ layout(std140, set = 0, binding = 0) uniform Uniforms {
     mat4 uMVP;
     float uAlpha;
 };
-void glint_main() {
+void main() {
     vColor = aColor;
     gl_Position = uMVP * aPosition;
-}
-void main() {
-    glint_main();
     // GL clip-space depth [-w, w] to [0, w]
     gl_Position.z = (gl_Position.z + gl_Position.w) * 0.5;
 }

@@ -15,20 +15,15 @@ var<private> vColor: vec3<f32>;
 var<uniform> uniforms: Uniforms;
 var<private> gl_Position: vec4<f32>;
 
-fn glint_main() {
+fn main_1() {
     let _e7 = aColor_1;
     vColor = _e7;
     let _e9 = uniforms.uMVP;
     let _e10 = aPosition_1;
     gl_Position = (_e9 * _e10);
-    return;
-}
-
-fn main_1() {
-    glint_main();
-    let _e9 = gl_Position;
-    let _e11 = gl_Position;
-    gl_Position.z = ((_e9.z + _e11.w) * 0.5f);
+    let _e13 = gl_Position;
+    let _e15 = gl_Position;
+    gl_Position.z = ((_e13.z + _e15.w) * 0.5f);
     return;
 }
 

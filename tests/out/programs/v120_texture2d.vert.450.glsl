@@ -7,13 +7,10 @@ layout(std140, set = 0, binding = 0) uniform Uniforms {
     float height;
     vec3 lightColor;
 };
-void glint_main() {
+void main() {
     float h = height * texcoord.x;
     v_uv = texcoord;
     gl_Position = mvp * vec4(position + vec3(0.0, h, 0.0), 1.0);
-}
-void main() {
-    glint_main();
     // GL clip-space depth [-w, w] to [0, w]
     gl_Position.z = (gl_Position.z + gl_Position.w) * 0.5;
 }

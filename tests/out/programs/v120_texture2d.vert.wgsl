@@ -16,7 +16,7 @@ var<private> v_uv: vec2<f32>;
 var<uniform> uniforms: Uniforms;
 var<private> gl_Position: vec4<f32>;
 
-fn glint_main() {
+fn main_1() {
     var h: f32;
 
     let _e9 = uniforms.height;
@@ -29,14 +29,9 @@ fn glint_main() {
     let _e19 = h;
     let _e22 = (_e17 + vec3<f32>(0f, _e19, 0f));
     gl_Position = (_e16 * vec4<f32>(_e22.x, _e22.y, _e22.z, 1f));
-    return;
-}
-
-fn main_1() {
-    glint_main();
-    let _e11 = gl_Position;
-    let _e13 = gl_Position;
-    gl_Position.z = ((_e11.z + _e13.w) * 0.5f);
+    let _e30 = gl_Position;
+    let _e32 = gl_Position;
+    gl_Position.z = ((_e30.z + _e32.w) * 0.5f);
     return;
 }
 

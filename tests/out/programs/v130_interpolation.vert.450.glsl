@@ -9,15 +9,12 @@ layout(std140, set = 0, binding = 0) uniform Uniforms {
     mat4 mvp;
     vec4 palette[4];
 };
-void glint_main() {
+void main() {
     gl_Position = mvp * position;
     vMaterial = material;
     vScreen = gl_Position.xy / gl_Position.w;
     vNormal = normalize(position.xyz);
     vDepth = gl_Position.z;
-}
-void main() {
-    glint_main();
     // GL clip-space depth [-w, w] to [0, w]
     gl_Position.z = (gl_Position.z + gl_Position.w) * 0.5;
 }

@@ -21,7 +21,7 @@ var<private> vDepth: f32;
 var<uniform> uniforms: Uniforms;
 var<private> gl_Position: vec4<f32>;
 
-fn glint_main() {
+fn main_1() {
     let _e11 = uniforms.mvp;
     let _e12 = position_1;
     gl_Position = (_e11 * _e12);
@@ -34,14 +34,9 @@ fn glint_main() {
     vNormal = normalize(_e21.xyz);
     let _e24 = gl_Position;
     vDepth = _e24.z;
-    return;
-}
-
-fn main_1() {
-    glint_main();
-    let _e12 = gl_Position;
-    let _e14 = gl_Position;
-    gl_Position.z = ((_e12.z + _e14.w) * 0.5f);
+    let _e27 = gl_Position;
+    let _e29 = gl_Position;
+    gl_Position.z = ((_e27.z + _e29.w) * 0.5f);
     return;
 }
 

@@ -15,14 +15,11 @@ layout(std140, set = 0, binding = 0) uniform Uniforms {
     uvec3 bv3;
     float extra;
 };
-void glint_main() {
+void main() {
     float s = f + float(i) + float(u) + (((b != 0u)) ? 1.0 : 0.0) + v2.x + v3.y + v4.z;
     s += float(iv2.x + iv3.z) + float(uv4.w);
     if ((notEqual(bv2, uvec2(0u))).y || any((notEqual(bv3, uvec3(0u))))) s += 1.0;
     gl_Position = vec4(p * s, 1.0);
-}
-void main() {
-    glint_main();
     // GL clip-space depth [-w, w] to [0, w]
     gl_Position.z = (gl_Position.z + gl_Position.w) * 0.5;
 }

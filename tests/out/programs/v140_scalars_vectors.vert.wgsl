@@ -23,7 +23,7 @@ var<private> p_1: vec3<f32>;
 var<uniform> uniforms: Uniforms;
 var<private> gl_Position: vec4<f32>;
 
-fn glint_main() {
+fn main_1() {
     var local: f32;
     var s: f32;
 
@@ -56,14 +56,9 @@ fn glint_main() {
     let _e80 = s;
     let _e81 = (_e79 * _e80);
     gl_Position = vec4<f32>(_e81.x, _e81.y, _e81.z, 1f);
-    return;
-}
-
-fn main_1() {
-    glint_main();
-    let _e29 = gl_Position;
-    let _e31 = gl_Position;
-    gl_Position.z = ((_e29.z + _e31.w) * 0.5f);
+    let _e88 = gl_Position;
+    let _e90 = gl_Position;
+    gl_Position.z = ((_e88.z + _e90.w) * 0.5f);
     return;
 }
 

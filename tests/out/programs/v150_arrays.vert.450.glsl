@@ -24,16 +24,13 @@ mat2 glint_at_rots(int i) {
 bool glint_at_flags(int i) {
     return (flags[i].x != 0u);
 }
-void glint_main() {
+void main() {
     float w = 0.0;
     for (int k = 0; k < 4; k++) w += glint_at_weights(int(k));
     vec2 o = glint_at_offsets(int(0)) + glint_at_offsets(int(int(gl_VertexIndex) % 3)) + glint_at_rots(int(1)) * glint_at_offsets(int(2));
     vec3 d = dirs[1] * float(glint_at_ids(int(2)));
     float f = glint_at_flags(int(1)) ? 1.0 : 0.0;
     gl_Position = p * w + vec4(o, d.x, f) + colors[1];
-}
-void main() {
-    glint_main();
     // GL clip-space depth [-w, w] to [0, w]
     gl_Position.z = (gl_Position.z + gl_Position.w) * 0.5;
 }

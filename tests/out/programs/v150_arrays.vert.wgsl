@@ -67,7 +67,7 @@ fn glint_at_flags(i_8: i32) -> bool {
     return (_e19.x != 0u);
 }
 
-fn glint_main() {
+fn main_1() {
     var w: f32 = 0f;
     var k: i32 = 0i;
     var o: vec2<f32>;
@@ -113,14 +113,9 @@ fn glint_main() {
     let _e75 = f;
     let _e82 = uniforms.colors[1];
     gl_Position = (((_e69 * _e70) + vec4<f32>(_e72.x, _e72.y, _e73.x, _e75)) + _e82);
-    return;
-}
-
-fn main_1() {
-    glint_main();
-    let _e18 = gl_Position;
-    let _e20 = gl_Position;
-    gl_Position.z = ((_e18.z + _e20.w) * 0.5f);
+    let _e85 = gl_Position;
+    let _e87 = gl_Position;
+    gl_Position.z = ((_e85.z + _e87.w) * 0.5f);
     return;
 }
 

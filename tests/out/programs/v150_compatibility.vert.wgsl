@@ -13,19 +13,14 @@ var<private> c: vec4<f32>;
 var<uniform> uniforms: Uniforms;
 var<private> gl_Position: vec4<f32>;
 
-fn glint_main() {
+fn main_1() {
     let _e4 = uniforms.col;
     c = _e4;
     let _e6 = p_1;
     gl_Position = _e6;
-    return;
-}
-
-fn main_1() {
-    glint_main();
-    let _e6 = gl_Position;
     let _e8 = gl_Position;
-    gl_Position.z = ((_e6.z + _e8.w) * 0.5f);
+    let _e10 = gl_Position;
+    gl_Position.z = ((_e8.z + _e10.w) * 0.5f);
     return;
 }
 

@@ -8,11 +8,8 @@ layout(std140, set = 0, binding = 0) uniform Uniforms {
     int count;
     vec4 tint;
 };
-void glint_main() {
-    gl_Position = p * (a + b + c) + vec4(dir * float(count), 0.0);
-}
 void main() {
-    glint_main();
+    gl_Position = p * (a + b + c) + vec4(dir * float(count), 0.0);
     // GL clip-space depth [-w, w] to [0, w]
     gl_Position.z = (gl_Position.z + gl_Position.w) * 0.5;
 }

@@ -16,7 +16,7 @@ var<private> p_1: vec4<f32>;
 var<uniform> uniforms: Uniforms;
 var<private> gl_Position: vec4<f32>;
 
-fn glint_main() {
+fn main_1() {
     let _e14 = p_1;
     let _e15 = uniforms.a;
     let _e16 = uniforms.b;
@@ -25,14 +25,9 @@ fn glint_main() {
     let _e22 = uniforms.count;
     let _e24 = (_e21 * f32(_e22));
     gl_Position = ((_e14 * ((_e15 + _e16) + _e18)) + vec4<f32>(_e24.x, _e24.y, _e24.z, 0f));
-    return;
-}
-
-fn main_1() {
-    glint_main();
-    let _e15 = gl_Position;
-    let _e17 = gl_Position;
-    gl_Position.z = ((_e15.z + _e17.w) * 0.5f);
+    let _e32 = gl_Position;
+    let _e34 = gl_Position;
+    gl_Position.z = ((_e32.z + _e34.w) * 0.5f);
     return;
 }
 

@@ -18,7 +18,7 @@ var<private> p_1: vec4<f32>;
 var<uniform> uniforms: Uniforms;
 var<private> gl_Position: vec4<f32>;
 
-fn glint_main() {
+fn main_1() {
     var a: vec2<f32>;
     var b: vec3<f32>;
     var c: vec4<f32>;
@@ -69,14 +69,9 @@ fn glint_main() {
     let _e146 = uniforms.m32_[2];
     let _e147 = _e146.xy;
     gl_Position = (_e117 + vec4<f32>(mat2x2<f32>(vec2<f32>(_e122.x, _e122.y), vec2<f32>(_e126.x, _e126.y))[1].x, mat2x2<f32>(vec2<f32>(_e122.x, _e122.y), vec2<f32>(_e126.x, _e126.y))[1].y, mat3x2<f32>(vec2<f32>(_e139.x, _e139.y), vec2<f32>(_e143.x, _e143.y), vec2<f32>(_e147.x, _e147.y))[2].x, mat3x2<f32>(vec2<f32>(_e139.x, _e139.y), vec2<f32>(_e143.x, _e143.y), vec2<f32>(_e147.x, _e147.y))[2].y));
-    return;
-}
-
-fn main_1() {
-    glint_main();
-    let _e19 = gl_Position;
-    let _e21 = gl_Position;
-    gl_Position.z = ((_e19.z + _e21.w) * 0.5f);
+    let _e166 = gl_Position;
+    let _e168 = gl_Position;
+    gl_Position.z = ((_e166.z + _e168.w) * 0.5f);
     return;
 }
 

@@ -39,7 +39,7 @@ layout(std140, set = 0, binding = 0) uniform Uniforms {
 Light glint_at_lights(int i) {
     return glint_load_Light(lights[i]);
 }
-void glint_main() {
+void main() {
     vec4 sum = material.ambient;
     for (int i = 0; i < 2; i++) {
         if (glint_at_lights(int(i)).enabled)
@@ -48,9 +48,6 @@ void glint_main() {
     Light k = (glint_load_Scene(scene)).key;
     c = sum + k.position * material.shininess + vec4((glint_load_Scene(scene)).skew[0], (glint_load_Scene(scene)).skew[1]);
     gl_Position = p;
-}
-void main() {
-    glint_main();
     // GL clip-space depth [-w, w] to [0, w]
     gl_Position.z = (gl_Position.z + gl_Position.w) * 0.5;
 }

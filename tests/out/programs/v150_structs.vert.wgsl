@@ -92,7 +92,7 @@ fn glint_at_lights(i: i32) -> Light {
     return _e14;
 }
 
-fn glint_main() {
+fn main_1() {
     var sum: vec4<f32>;
     var i_2: i32 = 0i;
     var k: Light;
@@ -138,14 +138,9 @@ fn glint_main() {
     c = ((_e60 + (_e61.position * _e63.shininess)) + vec4<f32>(_e69.skew[0].x, _e69.skew[0].y, _e74.skew[1].x, _e74.skew[1].y));
     let _e84 = p_1;
     gl_Position = _e84;
-    return;
-}
-
-fn main_1() {
-    glint_main();
-    let _e11 = gl_Position;
-    let _e13 = gl_Position;
-    gl_Position.z = ((_e11.z + _e13.w) * 0.5f);
+    let _e86 = gl_Position;
+    let _e88 = gl_Position;
+    gl_Position.z = ((_e86.z + _e88.w) * 0.5f);
     return;
 }
 

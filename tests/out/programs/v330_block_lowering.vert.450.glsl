@@ -15,14 +15,11 @@ vec2 glint_at_Skin_uvOffsets(int i) {
 layout(location = 0) in vec4 position;
 layout(location = 1) in vec2 uv;
 layout(location = 0) out vec2 vUv;
-void glint_main() {
+void main() {
     float w = glint_at_Skin_weights(int(0)) + glint_at_Skin_weights(int(2));
     vec4 p = ((skin.enabled != 0u)) ? skin.bones[1] * position * w : position;
     vUv = (mat2(skin.uvRotation[0].xy, skin.uvRotation[1].xy)) * uv + glint_at_Skin_uvOffsets(int(1));
     gl_Position = p;
-}
-void main() {
-    glint_main();
     // GL clip-space depth [-w, w] to [0, w]
     gl_Position.z = (gl_Position.z + gl_Position.w) * 0.5;
 }

@@ -36,7 +36,7 @@ fn glint_at_Skin_uvOffsets(i_2: i32) -> vec2<f32> {
     return _e16.xy;
 }
 
-fn glint_main() {
+fn main_1() {
     var w: f32;
     var local: vec4<f32>;
     var p: vec4<f32>;
@@ -65,14 +65,9 @@ fn glint_main() {
     vUv = ((mat2x2<f32>(vec2<f32>(_e42.x, _e42.y), vec2<f32>(_e47.x, _e47.y)) * _e55) + _e59);
     let _e62 = p;
     gl_Position = _e62;
-    return;
-}
-
-fn main_1() {
-    glint_main();
-    let _e16 = gl_Position;
-    let _e18 = gl_Position;
-    gl_Position.z = ((_e16.z + _e18.w) * 0.5f);
+    let _e64 = gl_Position;
+    let _e66 = gl_Position;
+    gl_Position.z = ((_e64.z + _e66.w) * 0.5f);
     return;
 }
 

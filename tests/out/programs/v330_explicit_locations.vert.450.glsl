@@ -8,13 +8,10 @@ layout(location = 1) out vec2 vUv;
 layout(std140, set = 0, binding = 0) uniform Uniforms {
     mat4 mvp;
 };
-void glint_main() {
+void main() {
     vNormal = normal;
     vUv = uv;
     gl_Position = mvp * position + color * 0.0;
-}
-void main() {
-    glint_main();
     // GL clip-space depth [-w, w] to [0, w]
     gl_Position.z = (gl_Position.z + gl_Position.w) * 0.5;
 }

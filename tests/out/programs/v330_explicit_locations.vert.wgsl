@@ -18,7 +18,7 @@ var<private> vUv: vec2<f32>;
 var<uniform> uniforms: Uniforms;
 var<private> gl_Position: vec4<f32>;
 
-fn glint_main() {
+fn main_1() {
     let _e8 = normal_1;
     vNormal = _e8;
     let _e9 = uv_1;
@@ -27,14 +27,9 @@ fn glint_main() {
     let _e12 = position_1;
     let _e14 = color_1;
     gl_Position = ((_e11 * _e12) + (_e14 * 0f));
-    return;
-}
-
-fn main_1() {
-    glint_main();
-    let _e10 = gl_Position;
-    let _e12 = gl_Position;
-    gl_Position.z = ((_e10.z + _e12.w) * 0.5f);
+    let _e19 = gl_Position;
+    let _e21 = gl_Position;
+    gl_Position.z = ((_e19.z + _e21.w) * 0.5f);
     return;
 }
 

@@ -9,12 +9,9 @@ layout(std140, set = 0, binding = 0) uniform Uniforms {
 };
 layout(location = 0) in vec3 position;
 layout(location = 0) out vec4 vTint;
-void glint_main() {
+void main() {
     vTint = object.tint * time;
     gl_Position = projection * view * object.model * vec4(position, 1.0);
-}
-void main() {
-    glint_main();
     // GL clip-space depth [-w, w] to [0, w]
     gl_Position.z = (gl_Position.z + gl_Position.w) * 0.5;
 }

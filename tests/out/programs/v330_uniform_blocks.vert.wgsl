@@ -27,7 +27,7 @@ var<private> position_1: vec3<f32>;
 var<private> vTint: vec4<f32>;
 var<private> gl_Position: vec4<f32>;
 
-fn glint_main() {
+fn main_1() {
     let _e13 = object;
     let _e15 = uniforms.time;
     vTint = (_e13.tint * _e15);
@@ -36,14 +36,9 @@ fn glint_main() {
     let _e21 = object;
     let _e24 = position_1;
     gl_Position = (((_e18 * _e19) * _e21.model) * vec4<f32>(_e24.x, _e24.y, _e24.z, 1f));
-    return;
-}
-
-fn main_1() {
-    glint_main();
-    let _e15 = gl_Position;
-    let _e17 = gl_Position;
-    gl_Position.z = ((_e15.z + _e17.w) * 0.5f);
+    let _e32 = gl_Position;
+    let _e34 = gl_Position;
+    gl_Position.z = ((_e32.z + _e34.w) * 0.5f);
     return;
 }
 

@@ -7,14 +7,11 @@ layout(std140, set = 0, binding = 0) uniform Uniforms {
     vec3 eye;
 };
 void transform(in vec3 p, out vec4 w) { w = model * vec4(p, 1.0); }
-void glint_main() {
+void main() {
     vec4 w;
     transform(position, w);
     world = w.xyz;
     gl_Position = viewProj * w;
-}
-void main() {
-    glint_main();
     // GL clip-space depth [-w, w] to [0, w]
     gl_Position.z = (gl_Position.z + gl_Position.w) * 0.5;
 }

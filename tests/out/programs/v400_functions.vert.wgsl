@@ -25,7 +25,7 @@ fn transform(p: vec3<f32>, w: ptr<function, vec4<f32>>) {
     return;
 }
 
-fn glint_main() {
+fn main_1() {
     var w_1: vec4<f32>;
 
     let _e9 = position_1;
@@ -35,14 +35,9 @@ fn glint_main() {
     let _e15 = uniforms.viewProj;
     let _e16 = w_1;
     gl_Position = (_e15 * _e16);
-    return;
-}
-
-fn main_1() {
-    glint_main();
-    let _e10 = gl_Position;
-    let _e12 = gl_Position;
-    gl_Position.z = ((_e10.z + _e12.w) * 0.5f);
+    let _e19 = gl_Position;
+    let _e21 = gl_Position;
+    gl_Position.z = ((_e19.z + _e21.w) * 0.5f);
     return;
 }
 

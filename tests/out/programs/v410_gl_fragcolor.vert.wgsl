@@ -5,17 +5,12 @@ struct VertexOutput {
 var<private> p_1: vec2<f32>;
 var<private> gl_Position: vec4<f32>;
 
-fn glint_main() {
+fn main_1() {
     let _e2 = p_1;
     gl_Position = vec4<f32>(_e2.x, _e2.y, 0f, 1f);
-    return;
-}
-
-fn main_1() {
-    glint_main();
-    let _e3 = gl_Position;
-    let _e5 = gl_Position;
-    gl_Position.z = ((_e3.z + _e5.w) * 0.5f);
+    let _e9 = gl_Position;
+    let _e11 = gl_Position;
+    gl_Position.z = ((_e9.z + _e11.w) * 0.5f);
     return;
 }
 

@@ -4,12 +4,9 @@ layout(location = 0) out float shade;
 layout(std140, set = 0, binding = 0) uniform Uniforms {
     vec4 offsets[8];
 };
-void glint_main() {
+void main() {
     shade = float(int(gl_VertexIndex)) * 0.01;
     gl_Position = p + offsets[int(gl_InstanceIndex)];
-}
-void main() {
-    glint_main();
     // GL clip-space depth [-w, w] to [0, w]
     gl_Position.z = (gl_Position.z + gl_Position.w) * 0.5;
 }

@@ -15,21 +15,16 @@ var<private> gl_VertexIndex_1: u32;
 var<private> gl_Position: vec4<f32>;
 var<private> gl_InstanceIndex_1: u32;
 
-fn glint_main() {
+fn main_1() {
     let _e5 = gl_VertexIndex_1;
     shade = (f32(i32(_e5)) * 0.01f);
     let _e12 = p_1;
     let _e13 = gl_InstanceIndex_1;
     let _e16 = uniforms.offsets[i32(_e13)];
     gl_Position = (_e12 + _e16);
-    return;
-}
-
-fn main_1() {
-    glint_main();
-    let _e8 = gl_Position;
-    let _e10 = gl_Position;
-    gl_Position.z = ((_e8.z + _e10.w) * 0.5f);
+    let _e19 = gl_Position;
+    let _e21 = gl_Position;
+    gl_Position.z = ((_e19.z + _e21.w) * 0.5f);
     return;
 }
 

@@ -5,11 +5,17 @@ fn lower(vert: &str, frag: &str) -> Result<Program, Vec<Diagnostic>> {
     let mut inputs = Vec::new();
     if !vert.is_empty() {
         let v = files.add("t.vert", vert);
-        inputs.push(Input { file: v, stage: Stage::Vertex });
+        inputs.push(Input {
+            file: v,
+            stage: Stage::Vertex,
+        });
     }
     if !frag.is_empty() {
         let f = files.add("t.frag", frag);
-        inputs.push(Input { file: f, stage: Stage::Fragment });
+        inputs.push(Input {
+            file: f,
+            stage: Stage::Fragment,
+        });
     }
     lower_program(&files, &inputs, &Options::default()).map(|(p, _)| p)
 }
@@ -17,7 +23,11 @@ fn lower(vert: &str, frag: &str) -> Result<Program, Vec<Diagnostic>> {
 fn messages(r: Result<Program, Vec<Diagnostic>>) -> Vec<String> {
     match r {
         Ok(_) => Vec::new(),
-        Err(d) => d.into_iter().filter(|d| d.is_error()).map(|d| d.message).collect(),
+        Err(d) => d
+            .into_iter()
+            .filter(|d| d.is_error())
+            .map(|d| d.message)
+            .collect(),
     }
 }
 
@@ -32,7 +42,12 @@ fn loose_uniforms_become_one_block_vertex_first() {
     assert_eq!(names, ["a", "b", "s", "c"]);
     assert_eq!(p.uniforms[2].stages, [Stage::Vertex, Stage::Fragment]);
     for s in &p.stages {
-        assert!(s.source.contains("    vec4 a;\n    vec4 b;\n    float s;\n    vec3 c;\n"), "{}", s.source);
+        assert!(
+            s.source
+                .contains("    vec4 a;\n    vec4 b;\n    float s;\n    vec3 c;\n"),
+            "{}",
+            s.source
+        );
     }
 }
 
@@ -43,10 +58,22 @@ fn varyings_match_by_name() {
         "#version 120\nvarying vec4 b;\nvarying vec2 a;\nvoid main() { gl_FragColor = b + a.xyxy; }",
     )
     .expect("lowers");
-    let inputs: Vec<_> = p.vertex_inputs.iter().map(|i| (i.name.as_str(), i.location)).collect();
+    let inputs: Vec<_> = p
+        .vertex_inputs
+        .iter()
+        .map(|i| (i.name.as_str(), i.location))
+        .collect();
     assert_eq!(inputs, [("p", 0), ("m", 1), ("uv", 5)]);
-    assert!(p.stages[1].source.contains("layout(location = 1) in vec4 b;"), "{}", p.stages[1].source);
-    assert!(p.stages[1].source.contains("layout(location = 0) in vec2 a;"));
+    assert!(
+        p.stages[1]
+            .source
+            .contains("layout(location = 1) in vec4 b;"),
+        "{}",
+        p.stages[1].source
+    );
+    assert!(p.stages[1]
+        .source
+        .contains("layout(location = 0) in vec2 a;"));
 }
 
 #[test]
@@ -75,8 +102,14 @@ fn samplers_split_and_follow_into_functions() {
     let src = &p.stages[0].source;
     assert!(src.contains("uniform texture2D tex;"), "{src}");
     assert!(src.contains("uniform sampler tex_sampler;"));
-    assert!(src.contains("vec4 f(texture2D s, sampler s_sampler, vec2 uv)"), "{src}");
-    assert!(src.contains("texture(sampler2D(s, s_sampler), uv)"), "{src}");
+    assert!(
+        src.contains("vec4 f(texture2D s, sampler s_sampler, vec2 uv)"),
+        "{src}"
+    );
+    assert!(
+        src.contains("texture(sampler2D(s, s_sampler), uv)"),
+        "{src}"
+    );
     assert!(src.contains("f(tex, tex_sampler, vec2(0.5))"), "{src}");
     assert_eq!(p.samplers[0].texture_binding, 0);
     assert_eq!(p.samplers[0].sampler_binding, 1);
@@ -86,27 +119,52 @@ fn samplers_split_and_follow_into_functions() {
 fn local_shadowing_a_uniform_is_left_alone() {
     let p = lower("", "#version 150\nuniform bool on;\nout vec4 o;\nvoid main() { bool on = false; o = vec4(float(on)); }")
         .expect("lowers");
-    assert!(p.stages[0].source.contains("vec4(float(on))"), "{}", p.stages[0].source);
+    assert!(
+        p.stages[0].source.contains("vec4(float(on))"),
+        "{}",
+        p.stages[0].source
+    );
 }
 
 #[test]
 fn gl_depth_remap_wraps_main() {
-    let p = lower("#version 150\nin vec4 p;\nvoid main() { gl_Position = p; }", "").expect("lowers");
+    let p = lower(
+        "#version 150\nin vec4 p;\nvoid main() { gl_Position = p; }",
+        "",
+    )
+    .expect("lowers");
     let src = &p.stages[0].source;
-    assert!(src.contains("void glint_main()"), "{src}");
-    assert!(src.contains("gl_Position.z = (gl_Position.z + gl_Position.w) * 0.5;"));
-    let p = lower("#version 450\nlayout(location = 0) in vec4 p;\nvoid main() { gl_Position = p; }", "").expect("lowers");
+    assert!(src.contains("void main() { gl_Position = p;\n    // GL clip-space depth [-w, w] to [0, w]\n    gl_Position.z = (gl_Position.z + gl_Position.w) * 0.5;\n}"), "{src}");
+    let p = lower("#version 150\nin vec4 p;\nvoid main() { gl_Position = p; if (p.x > 0.0) return; gl_Position.x = 1.0; }", "").expect("lowers");
+    assert!(
+        p.stages[0].source.contains(
+            "if (p.x > 0.0) { gl_Position.z = (gl_Position.z + gl_Position.w) * 0.5; return; }"
+        ),
+        "{}",
+        p.stages[0].source
+    );
+    let p = lower(
+        "#version 450\nlayout(location = 0) in vec4 p;\nvoid main() { gl_Position = p; }",
+        "",
+    )
+    .expect("lowers");
     assert!(!p.clip_remap);
 }
 
 #[test]
 fn version_rules() {
     assert_eq!(
-        messages(lower("#version 120\nin vec4 p;\nvoid main() { gl_Position = p; }", "")),
+        messages(lower(
+            "#version 120\nin vec4 p;\nvoid main() { gl_Position = p; }",
+            ""
+        )),
         ["'in' at global scope is not available in GLSL 120"]
     );
     assert_eq!(
-        messages(lower("", "#version 300 es\nprecision mediump float;\nvoid main() { gl_FragColor = vec4(1.0); }")),
+        messages(lower(
+            "",
+            "#version 300 es\nprecision mediump float;\nvoid main() { gl_FragColor = vec4(1.0); }"
+        )),
         ["'gl_FragColor' is not available in GLSL ES 300 es"]
     );
     assert_eq!(
@@ -135,4 +193,9 @@ fn link_errors_name_both_sides() {
 fn uniform_in_disabled_ifdef_does_not_exist() {
     let p = lower("#version 150\n#ifdef SPOT\nuniform float cutoff;\n#endif\nuniform vec4 pos;\nvoid main() { gl_Position = pos; }", "").expect("lowers");
     assert_eq!(p.uniforms.len(), 1);
+}
+
+#[test]
+fn legacy_names_are_sorted_for_binary_search() {
+    assert!(LEGACY_NAMES.windows(2).all(|w| w[0] < w[1]));
 }

@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Runs glint's whole test suite on a fresh Debian 12 machine: installs the external oracles the
+# tests use (glslangValidator, spirv-val, spirv-dis) and the Mesa software drivers when they are
+# missing, then runs `cargo test --workspace`. With CI=true, tests that need an oracle fail
+# instead of skipping when it is missing.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+export PATH="$HOME/.cargo/bin:$PATH"
+
+packages="glslang-tools spirv-tools libvulkan1 mesa-vulkan-drivers libegl1 libegl-mesa0 libgl1-mesa-dri"
+if ! command -v glslangValidator >/dev/null || ! command -v spirv-val >/dev/null || ! command -v spirv-dis >/dev/null; then
+    if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null; then
+        echo "test.sh: installing $packages"
+        apt-get update -qq
+        # shellcheck disable=SC2086
+        DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends $packages >/dev/null
+    else
+        echo "test.sh: glslangValidator/spirv-val missing and cannot install them (need root and apt-get); oracle tests will skip" >&2
+    fi
+fi
+
+cargo test --workspace "$@"
