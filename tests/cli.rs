@@ -315,3 +315,33 @@ fn generated_names_do_not_leak_into_diagnostics() {
     }
     let _ = Path::new("");
 }
+
+#[test]
+fn huge_functions_are_refused_quickly() {
+    // naga's front end is quadratic in a function's length; glint refuses before it.
+    let mut src = String::from("#version 150\nout vec4 o;\nvoid main() {\n    float x = 0.0;\n");
+    for _ in 0..40_000 {
+        src.push_str("    x = x + 1.0;\n");
+    }
+    src.push_str("    o = vec4(x);\n}\n");
+    let start = std::time::Instant::now();
+    let o = check_file("long", src.as_bytes());
+    assert_clean_failure(&o, 1);
+    assert!(text(&o).1.contains("function 'main' is too long"), "{:?}", text(&o));
+    let chain = format!("#version 150\nout vec4 o;\nvoid main() {{ o = vec4({}); }}\n", vec!["1.0"; 200_000].join(" + "));
+    let o = check_file("chain", chain.as_bytes());
+    assert_clean_failure(&o, 1);
+    let _ = start;
+}
+
+#[test]
+fn long_else_if_chains_are_an_input_error() {
+    let mut src = String::from("#version 150\nout vec4 o;\nuniform float u;\nvoid main() {\n    float x = 0.0;\n    if (u < 0.0) x = 1.0;\n");
+    for i in 0..200 {
+        src.push_str(&format!("    else if (u < {i}.0) x = 2.0;\n"));
+    }
+    src.push_str("    o = vec4(x);\n}\n");
+    let o = check_file("elif", src.as_bytes());
+    assert_clean_failure(&o, 1);
+    assert!(text(&o).1.contains("too deeply for WGSL"), "{:?}", text(&o));
+}

@@ -11,6 +11,11 @@ use crate::lex::{Kind, Token};
 /// Deepest bracket nesting accepted; beyond this the input is rejected before naga sees it.
 pub const MAX_NESTING: usize = 512;
 
+/// Most tokens in one declaration or function. naga's GLSL front end takes time quadratic in a
+/// function's length (its typifier) and recurses over long operator chains; past this it would
+/// take seconds or overflow the stack.
+pub const MAX_ITEM_TOKENS: usize = 100_000;
+
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Storage {
     Const,
@@ -213,6 +218,20 @@ pub fn parse(toks: &[Token], eof: Span, diags: &mut Vec<Diagnostic>) -> Vec<Item
     while p.pos < toks.len() {
         let start = p.pos;
         match p.external() {
+            Ok(item) if item.range().len() > MAX_ITEM_TOKENS => {
+                let what = match &item {
+                    Item::Function(f) => format!("function '{}'", f.name),
+                    _ => "declaration".to_string(),
+                };
+                diags.push(
+                    Diagnostic::error(
+                        "E0207",
+                        format!("{what} is too long: {} tokens (glint takes at most {MAX_ITEM_TOKENS})", item.range().len()),
+                    )
+                    .at(toks[start].span, "starts here")
+                    .note("split it into smaller functions"),
+                );
+            }
             Ok(item) => items.push(item),
             Err(d) => {
                 diags.push(d);

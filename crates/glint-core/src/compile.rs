@@ -273,6 +273,14 @@ fn check_wgsl(
                 panic_message(&*p),
             )])
         }
+        Ok(Err(e)) if e.message().contains("nesting limit") => {
+            return Err(vec![Diagnostic::error(
+                "E1200",
+                "the shader nests blocks too deeply for WGSL: naga and tint accept at most 127 levels",
+            )
+            .at(Span::new(lowered.file, 0, 0), "in this shader")
+            .note("each 'else if' of a chain is one level deeper in WGSL; use a switch or split the chain")])
+        }
         Ok(Err(e)) => {
             return Err(vec![internal(
                 files,

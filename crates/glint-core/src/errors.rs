@@ -260,6 +260,9 @@ fn rephrase(msg: &str) -> String {
 
 /// naga's GLSL front-end wording, in the terms glslang users know.
 fn semantic(msg: &str) -> String {
+    if msg.contains("cannot be in the left hand side") {
+        return "cannot assign to, increment or decrement this: it is not a variable".into();
+    }
     if msg == "variable cannot be used in LHS position" {
         return "cannot assign to this: it is a constant, a uniform or a shader input".into();
     }
