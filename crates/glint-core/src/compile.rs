@@ -94,10 +94,18 @@ pub fn compile_program(
     options: &Options,
 ) -> Result<Compiled, Vec<Diagnostic>> {
     let (program, mut warnings) = lower_program(files, inputs, &options.lower)?;
+    let block = program
+        .uniform_binding
+        .map(|b| (b, program.uniform_instance_name.as_str()));
+    let results: Vec<Result<CompiledStage, Vec<Diagnostic>>> = program
+        .stages
+        .iter()
+        .map(|lowered| compile_stage(files, block, lowered, options))
+        .collect();
     let mut stages = Vec::new();
     let mut errors = Vec::new();
-    for lowered in &program.stages {
-        match compile_stage(files, &program, lowered, options) {
+    for r in results {
+        match r {
             Ok(s) => stages.push(s),
             Err(mut e) => errors.append(&mut e),
         }
@@ -115,7 +123,7 @@ pub fn compile_program(
 
 fn compile_stage(
     files: &Files,
-    program: &Program,
+    block: Option<(u32, &str)>,
     lowered: &LoweredStage,
     options: &Options,
 ) -> Result<CompiledStage, Vec<Diagnostic>> {
@@ -147,7 +155,9 @@ fn compile_stage(
         }
         Ok(Ok(m)) => m,
     };
-    name_uniform_instance(&mut module, program);
+    if let Some((binding, name)) = block {
+        name_uniform_instance(&mut module, binding, name);
+    }
     let info = validate(files, lowered, &module)?;
 
     let mut flags = naga::back::spv::WriterFlags::LABEL_VARYINGS;
@@ -242,15 +252,12 @@ fn validate(
 }
 
 /// naga calls an anonymous block's instance `global` in WGSL: give it glint's name.
-fn name_uniform_instance(module: &mut naga::Module, program: &Program) {
-    let Some(binding) = program.uniform_binding else {
-        return;
-    };
+fn name_uniform_instance(module: &mut naga::Module, binding: u32, name: &str) {
     for (_, var) in module.global_variables.iter_mut() {
         if var.space == naga::AddressSpace::Uniform
             && var.binding == Some(naga::ResourceBinding { group: 0, binding })
         {
-            var.name = Some(program.uniform_instance_name.clone());
+            var.name = Some(name.to_string());
         }
     }
 }
