@@ -327,8 +327,15 @@ fn huge_functions_are_refused_quickly() {
     let start = std::time::Instant::now();
     let o = check_file("long", src.as_bytes());
     assert_clean_failure(&o, 1);
-    assert!(text(&o).1.contains("function 'main' is too long"), "{:?}", text(&o));
-    let chain = format!("#version 150\nout vec4 o;\nvoid main() {{ o = vec4({}); }}\n", vec!["1.0"; 200_000].join(" + "));
+    assert!(
+        text(&o).1.contains("function 'main' is too long"),
+        "{:?}",
+        text(&o)
+    );
+    let chain = format!(
+        "#version 150\nout vec4 o;\nvoid main() {{ o = vec4({}); }}\n",
+        vec!["1.0"; 200_000].join(" + ")
+    );
     let o = check_file("chain", chain.as_bytes());
     assert_clean_failure(&o, 1);
     let _ = start;

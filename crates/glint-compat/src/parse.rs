@@ -226,7 +226,10 @@ pub fn parse(toks: &[Token], eof: Span, diags: &mut Vec<Diagnostic>) -> Vec<Item
                 diags.push(
                     Diagnostic::error(
                         "E0207",
-                        format!("{what} is too long: {} tokens (glint takes at most {MAX_ITEM_TOKENS})", item.range().len()),
+                        format!(
+                            "{what} is too long: {} tokens (glint takes at most {MAX_ITEM_TOKENS})",
+                            item.range().len()
+                        ),
                     )
                     .at(toks[start].span, "starts here")
                     .note("split it into smaller functions"),

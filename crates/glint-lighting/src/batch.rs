@@ -82,8 +82,22 @@ impl Vertices<'_> {
         let (ny0, ny1) = self.ny.split_at(mid);
         let (nz0, nz1) = self.nz.split_at(mid);
         (
-            Vertices { px: px0, py: py0, pz: pz0, nx: nx0, ny: ny0, nz: nz0 },
-            Vertices { px: px1, py: py1, pz: pz1, nx: nx1, ny: ny1, nz: nz1 },
+            Vertices {
+                px: px0,
+                py: py0,
+                pz: pz0,
+                nx: nx0,
+                ny: ny0,
+                nz: nz0,
+            },
+            Vertices {
+                px: px1,
+                py: py1,
+                pz: pz1,
+                nx: nx1,
+                ny: ny1,
+                nz: nz1,
+            },
         )
     }
 }
@@ -124,7 +138,16 @@ pub fn shade(
     threads: usize,
 ) -> Result<(), BatchError> {
     let n = v.len();
-    let lens = [v.py.len(), v.pz.len(), v.nx.len(), v.ny.len(), v.nz.len(), out.r.len(), out.g.len(), out.b.len()];
+    let lens = [
+        v.py.len(),
+        v.pz.len(),
+        v.nx.len(),
+        v.ny.len(),
+        v.nz.len(),
+        out.r.len(),
+        out.g.len(),
+        out.b.len(),
+    ];
     if lens.iter().any(|&l| l != n) {
         return Err(BatchError::Lengths);
     }
@@ -146,12 +169,34 @@ pub fn shade(
             let (g0, g1) = std::mem::take(&mut out.g).split_at_mut(k);
             let (b0, b1) = std::mem::take(&mut out.b).split_at_mut(k);
             if tail.is_empty() {
-                kernel(u, head, Colors { r: r0, g: g0, b: b0 });
+                kernel(
+                    u,
+                    head,
+                    Colors {
+                        r: r0,
+                        g: g0,
+                        b: b0,
+                    },
+                );
             } else {
-                s.spawn(move || kernel(u, head, Colors { r: r0, g: g0, b: b0 }));
+                s.spawn(move || {
+                    kernel(
+                        u,
+                        head,
+                        Colors {
+                            r: r0,
+                            g: g0,
+                            b: b0,
+                        },
+                    )
+                });
             }
             v = tail;
-            out = Colors { r: r1, g: g1, b: b1 };
+            out = Colors {
+                r: r1,
+                g: g1,
+                b: b1,
+            };
         }
     });
     Ok(())
@@ -190,9 +235,9 @@ fn log2_fast(x: f32) -> f32 {
     // 2/ln2 * (t + t^3/3 + t^5/5 + t^7/7 + t^9/9), |t| < 0.2
     let p = 0.320_598_5 + t2 * 0.262_308_2;
     let p = 0.412_198_27 + t2 * p;
-    let p = 0.577_078_0 + t2 * p;
+    let p = 0.577_078 + t2 * p;
     let p = 0.961_796_7 + t2 * p;
-    let p = 2.885_390_1 + t2 * p;
+    let p = 2.885_39 + t2 * p;
     e + t * p
 }
 
@@ -200,7 +245,10 @@ fn log2_fast(x: f32) -> f32 {
 #[inline(always)]
 fn exp2_fast(z: f32) -> f32 {
     let zc = z.max(-126.0);
-    let fi = zc.round();
+    // Round to nearest with the 1.5 * 2^23 trick: `round()` is a library call on baseline
+    // x86-64 and would stop the loop from vectorizing.
+    const MAGIC: f32 = 12_582_912.0;
+    let fi = (zc + MAGIC) - MAGIC;
     let f = zc - fi;
     // 2^f = e^(f ln 2) on [-1/2, 1/2]: Taylor to degree 7 (relative error below 1e-8).
     let p = 1.525_273_4e-5 + f * 1.321_548_7e-6;
@@ -310,7 +358,11 @@ pub fn shade_scalar_glam(u: &Uniforms, v: Vertices<'_>, out: Colors<'_>) {
     let mv = Mat4::from_cols_array_2d(&u.model_view);
     let nm = Mat3::from_cols_array_2d(&u.normal_matrix);
     let lp = Vec4::from_array(u.light_position);
-    let (a, d, s) = (Vec3::from(u.ambient), Vec3::from(u.diffuse), Vec3::from(u.specular));
+    let (a, d, s) = (
+        Vec3::from(u.ambient),
+        Vec3::from(u.diffuse),
+        Vec3::from(u.specular),
+    );
     for i in 0..v.len() {
         let p = mv.transform_point3(Vec3::new(v.px[i], v.py[i], v.pz[i]));
         let l = (lp.truncate() - lp.w * p).normalize_or_zero();
@@ -336,7 +388,12 @@ pub fn shade_scalar_glam(u: &Uniforms, v: Vertices<'_>, out: Colors<'_>) {
 }
 
 /// Reference values of the batch's inputs through the f64 model.
-pub fn shade_f64(light: &Light<f64>, material: &Material<f64>, model_view: &M4<f64>, v: Vertices<'_>) -> Vec<[f64; 3]> {
+pub fn shade_f64(
+    light: &Light<f64>,
+    material: &Material<f64>,
+    model_view: &M4<f64>,
+    v: Vertices<'_>,
+) -> Vec<[f64; 3]> {
     use crate::linalg::{v3, v4};
     let u = crate::robust::VertexUniforms::new(*light, material, *model_view);
     (0..v.len())
@@ -370,11 +427,18 @@ mod tests {
             }
             // f32 rounds y * log2(x) to a relative 6e-8, which the exponent multiplies.
             let bound = 1e-6 + 2e-6 * y as f64;
-            assert!(worst < bound, "y = {y}: worst relative error {worst} over {bound}");
+            assert!(
+                worst < bound,
+                "y = {y}: worst relative error {worst} over {bound}"
+            );
         }
         assert_eq!(pow01(0.0, 0.0), 1.0);
         assert_eq!(pow01(0.0, 5.0), 0.0);
-        assert_eq!(pow01(0.99, 1e4), 0.0, "0.99^1e4 = 2e-44 is a denormal: flushed");
+        assert_eq!(
+            pow01(0.99, 1e4),
+            0.0,
+            "0.99^1e4 = 2e-44 is a denormal: flushed"
+        );
         assert!(pow01(0.99, 1e4).is_normal() || pow01(0.99, 1e4) == 0.0);
         assert_eq!(pow01(1.0, 1e5), 1.0);
     }
@@ -393,9 +457,25 @@ mod tests {
             specular: [0.0; 3],
             shininess: 1.0,
         };
-        let v = Vertices { px: &a, py: &a, pz: &b, nx: &a, ny: &a, nz: &a };
+        let v = Vertices {
+            px: &a,
+            py: &a,
+            pz: &b,
+            nx: &a,
+            ny: &a,
+            nz: &a,
+        };
         assert_eq!(
-            shade(&u, v, Colors { r: &mut r, g: &mut g, b: &mut bl }, 1),
+            shade(
+                &u,
+                v,
+                Colors {
+                    r: &mut r,
+                    g: &mut g,
+                    b: &mut bl
+                },
+                1
+            ),
             Err(BatchError::Lengths)
         );
     }

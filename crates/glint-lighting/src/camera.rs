@@ -77,6 +77,9 @@ mod tests {
     #[test]
     fn ortho_matches_glam() {
         let ours: glam::DMat4 = ortho(-2.0, 3.0, -1.0, 4.0, 0.5, 9.0).into();
-        assert!(ours.abs_diff_eq(glam::dcamera::rh::proj::opengl::orthographic(-2.0, 3.0, -1.0, 4.0, 0.5, 9.0), 1e-12));
+        assert!(ours.abs_diff_eq(
+            glam::dcamera::rh::proj::opengl::orthographic(-2.0, 3.0, -1.0, 4.0, 0.5, 9.0),
+            1e-12
+        ));
     }
 }

@@ -27,12 +27,16 @@
 //! assert!((c.x - (0.2 + 1.0 + 1.0)).abs() < 1e-9); // ambient + diffuse + specular
 //! ```
 
+// `!(x > 0.0)` is deliberate throughout: it is true for NaN, which `x <= 0.0` is not.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
 pub mod batch;
 pub mod camera;
 pub mod linalg;
 pub mod model;
 pub mod newell;
 pub mod real;
+pub mod scene;
 
 pub use linalg::{M3, M4, V3, V4};
 pub use model::{

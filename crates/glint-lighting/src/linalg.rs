@@ -219,7 +219,11 @@ impl<T: Real> M3<T> {
     pub fn inverse(&self) -> Self {
         let inv_det = T::ONE / self.determinant();
         let c = self.cofactor().transpose();
-        Self::from_cols(c.cols[0] * inv_det, c.cols[1] * inv_det, c.cols[2] * inv_det)
+        Self::from_cols(
+            c.cols[0] * inv_det,
+            c.cols[1] * inv_det,
+            c.cols[2] * inv_det,
+        )
     }
 
     /// The inverse-transpose: the textbook normal matrix (non-finite when singular).
@@ -259,7 +263,12 @@ impl<T: Real> M4<T> {
 
     pub fn identity() -> Self {
         let (o, z) = (T::ONE, T::ZERO);
-        Self::from_cols(v4(o, z, z, z), v4(z, o, z, z), v4(z, z, o, z), v4(z, z, z, o))
+        Self::from_cols(
+            v4(o, z, z, z),
+            v4(z, o, z, z),
+            v4(z, z, o, z),
+            v4(z, z, z, o),
+        )
     }
 
     pub fn translation(t: V3<T>) -> Self {
@@ -361,7 +370,12 @@ macro_rules! glam_conversions {
         }
         impl From<$m4> for M4<$t> {
             fn from(m: $m4) -> Self {
-                M4::from_cols(m.x_axis.into(), m.y_axis.into(), m.z_axis.into(), m.w_axis.into())
+                M4::from_cols(
+                    m.x_axis.into(),
+                    m.y_axis.into(),
+                    m.z_axis.into(),
+                    m.w_axis.into(),
+                )
             }
         }
         impl From<M4<$t>> for $m4 {

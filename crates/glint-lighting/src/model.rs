@@ -388,7 +388,8 @@ pub mod robust {
                 attenuation *= T::ONE / denom;
             }
         }
-        let lit = products.diffuse * (nl * attenuation) + products.specular * (specular * attenuation);
+        let lit =
+            products.diffuse * (nl * attenuation) + products.specular * (specular * attenuation);
         let c = ambient + lit;
         Terms {
             diffuse: nl,
@@ -442,7 +443,14 @@ pub mod robust {
         position: V4<T>,
         normal: V3<T>,
     ) -> V4<T> {
-        shade(model, &u.light, &u.products, u.shininess, surface(u, position, normal)).color
+        shade(
+            model,
+            &u.light,
+            &u.products,
+            u.shininess,
+            surface(u, position, normal),
+        )
+        .color
     }
 }
 

@@ -15,13 +15,28 @@ fn light(position: glint_lighting::V4<f64>) -> Light<f64> {
 }
 
 fn material() -> Material<f64> {
-    Material::new(v4(1.0, 1.0, 1.0, 1.0), v4(1.0, 0.5, 0.25, 1.0), v4(1.0, 1.0, 1.0, 1.0), 8.0).expect("valid")
+    Material::new(
+        v4(1.0, 1.0, 1.0, 1.0),
+        v4(1.0, 0.5, 0.25, 1.0),
+        v4(1.0, 1.0, 1.0, 1.0),
+        8.0,
+    )
+    .expect("valid")
 }
 
 /// The point (0, 0, -5) in eye space with normal +z, facing the viewer at the origin.
 fn shade(model: Reflection, l: Light<f64>) -> robust::Terms<f64> {
     let p = Products::of(&l, &material());
-    robust::shade(model, &l, &p, 8.0, robust::Surface { position: v3(0.0, 0.0, -5.0), normal: v3(0.0, 0.0, 1.0) })
+    robust::shade(
+        model,
+        &l,
+        &p,
+        8.0,
+        robust::Surface {
+            position: v3(0.0, 0.0, -5.0),
+            normal: v3(0.0, 0.0, 1.0),
+        },
+    )
 }
 
 #[test]
@@ -72,7 +87,18 @@ fn light_behind_the_surface() {
 
 #[test]
 fn negative_shininess_is_rejected() {
-    let e = Material::new(v4(1.0, 1.0, 1.0, 1.0), v4(1.0, 1.0, 1.0, 1.0), v4(1.0, 1.0, 1.0, 1.0), -1.0);
+    let e = Material::new(
+        v4(1.0, 1.0, 1.0, 1.0),
+        v4(1.0, 1.0, 1.0, 1.0),
+        v4(1.0, 1.0, 1.0, 1.0),
+        -1.0,
+    );
     assert!(e.is_err());
-    assert!(Material::new(v4(1.0, 1.0, 1.0, 1.0), v4(1.0, 1.0, 1.0, 1.0), v4(1.0, 1.0, 1.0, 1.0), f64::NAN).is_err());
+    assert!(Material::new(
+        v4(1.0, 1.0, 1.0, 1.0),
+        v4(1.0, 1.0, 1.0, 1.0),
+        v4(1.0, 1.0, 1.0, 1.0),
+        f64::NAN
+    )
+    .is_err());
 }
