@@ -27,7 +27,7 @@ fn main() {
     println!("FLOPS_PER_VERTEX = {FLOPS_PER_VERTEX}");
     println!("| shininess | vertices | variant | ns/vertex | max abs error vs f64 | max rel error (I > 0.05) |");
     println!("|---|---|---|---|---|---|");
-    for shininess in [10.0, 100.0, 1000.0] {
+    for shininess in [10.0, 100.0, 1000.0, 10000.0] {
         let (light, material, mv, u) = lecture_scene(shininess);
         for n in [16 << 10, 64 << 10, 1 << 20] {
             let s = SphereSoa::with_vertices(n);
