@@ -102,3 +102,62 @@ fn negative_shininess_is_rejected() {
     )
     .is_err());
 }
+
+#[test]
+fn vertex_normals_are_area_weighted_and_skip_zero_area_faces() {
+    use glint_lighting::vertex_normals;
+    // Two faces meeting at vertex 0: one in the xy plane (area 2, normal +z) and one in the xz
+    // plane (area 1, normal -y), plus degenerate faces that must add nothing.
+    let p = [
+        v3(0.0, 0.0, 0.0),
+        v3(2.0, 0.0, 0.0),
+        v3(0.0, 2.0, 0.0),
+        v3(0.0, 0.0, -1.0),
+        v3(5.0, 5.0, 5.0),
+    ];
+    let tris = [[0, 1, 2], [0, 3, 1], [0, 0, 1], [4, 4, 4]];
+    let n = vertex_normals(&p, &tris);
+    // Edge cross products are twice the areas: (0, 0, 4) and (0, -2, 0).
+    let want = v3(0.0, -2.0, 4.0).normalize();
+    assert!((n[0] - want).length() < 1e-12, "{:?}", n[0]);
+    assert!((n[2] - v3(0.0, 0.0, 1.0)).length() < 1e-12);
+    assert_eq!(
+        n[4],
+        v3(0.0, 0.0, 0.0),
+        "no face with area touches vertex 4"
+    );
+}
+
+#[test]
+fn distance_attenuation_and_spot_exponent() {
+    use glint_lighting::Spot;
+    let mut l = light(v4(0.0, 0.0, 0.0, 1.0));
+    l.attenuation = Some(v3(1.0, 0.5, 0.25));
+    let p = Products::of(&l, &material());
+    // A point 2 away straight ahead: 1 / (1 + 0.5 * 2 + 0.25 * 4) = 1/3.
+    let s = robust::Surface {
+        position: v3(0.0, 0.0, -2.0),
+        normal: v3(0.0, 0.0, 1.0),
+    };
+    let t = robust::shade(Reflection::BlinnPhong, &l, &p, 8.0, s);
+    assert!((t.attenuation - 1.0 / 3.0).abs() < 1e-15);
+    // A spotlight aimed 30 degrees off the point, cutoff 45, exponent 3: cos(30)^3.
+    let a = 30f64.to_radians();
+    l.attenuation = None;
+    l.spot = Some(Spot {
+        direction: v3(a.sin(), 0.0, -a.cos()),
+        cutoff: 45f64.to_radians(),
+        exponent: 3.0,
+    });
+    let t = robust::shade(Reflection::BlinnPhong, &l, &p, 8.0, s);
+    assert!((t.attenuation - a.cos().powi(3)).abs() < 1e-12);
+    // Outside the cone: nothing but ambient.
+    l.spot = Some(Spot {
+        direction: v3(a.sin(), 0.0, -a.cos()),
+        cutoff: 20f64.to_radians(),
+        exponent: 3.0,
+    });
+    let t = robust::shade(Reflection::BlinnPhong, &l, &p, 8.0, s);
+    assert_eq!(t.attenuation, 0.0);
+    assert_eq!(t.color, v4(0.1, 0.1, 0.1, 1.0));
+}
