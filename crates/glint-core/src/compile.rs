@@ -78,6 +78,21 @@ fn internal(files: &Files, stage: &LoweredStage, what: &str, msg: String) -> Dia
     .note("this is a bug in glint or naga, not in the shader; please report it with the shader attached")
 }
 
+/// Runs a naga back end that should not fail on a validated module: a panic or an error is an
+/// internal error naming the file.
+fn guarded<T, E: std::fmt::Display>(
+    files: &Files,
+    lowered: &LoweredStage,
+    what: &str,
+    f: impl FnOnce() -> Result<T, E>,
+) -> Result<T, Vec<Diagnostic>> {
+    match catch_unwind(AssertUnwindSafe(f)) {
+        Err(p) => Err(vec![internal(files, lowered, what, panic_message(&*p))]),
+        Ok(Err(e)) => Err(vec![internal(files, lowered, what, e.to_string())]),
+        Ok(Ok(v)) => Ok(v),
+    }
+}
+
 /// Is `d` an internal error (exit status 3) rather than an error in the input?
 pub fn is_internal(d: &Diagnostic) -> bool {
     d.code == "E9000"
@@ -175,48 +190,12 @@ fn compile_stage(
         shader_stage: naga_stage,
         entry_point: "main".into(),
     };
-    let spirv = match catch_unwind(AssertUnwindSafe(|| {
+    let spirv = guarded(files, lowered, "naga's SPIR-V writer", || {
         naga::back::spv::write_vec(&module, &info, &spv_options, Some(&pipeline))
-    })) {
-        Err(p) => {
-            return Err(vec![internal(
-                files,
-                lowered,
-                "naga's SPIR-V writer",
-                panic_message(&*p),
-            )])
-        }
-        Ok(Err(e)) => {
-            return Err(vec![internal(
-                files,
-                lowered,
-                "naga's SPIR-V writer",
-                e.to_string(),
-            )])
-        }
-        Ok(Ok(words)) => words,
-    };
-    let wgsl = match catch_unwind(AssertUnwindSafe(|| {
+    })?;
+    let wgsl = guarded(files, lowered, "naga's WGSL writer", || {
         naga::back::wgsl::write_string(&module, &info, naga::back::wgsl::WriterFlags::empty())
-    })) {
-        Err(p) => {
-            return Err(vec![internal(
-                files,
-                lowered,
-                "naga's WGSL writer",
-                panic_message(&*p),
-            )])
-        }
-        Ok(Err(e)) => {
-            return Err(vec![internal(
-                files,
-                lowered,
-                "naga's WGSL writer",
-                e.to_string(),
-            )])
-        }
-        Ok(Ok(s)) => s,
-    };
+    })?;
     if options.verify_wgsl {
         check_wgsl(files, lowered, &module, &wgsl)?;
     }
