@@ -43,6 +43,15 @@ enum Command {
     },
     /// Check a program: lower, link, compile and validate every stage; write nothing.
     Check(CommonArgs),
+    /// Print a program's reflection: uniform blocks with their std140 layout, textures,
+    /// samplers, vertex inputs, varyings and fragment outputs.
+    Reflect {
+        #[command(flatten)]
+        common: CommonArgs,
+        /// `json` (the keys are documented in docs/reflection.md) or `text`.
+        #[arg(long, default_value = "text")]
+        format: ReflectFormat,
+    },
     /// Compile a program to `<name>.<stage>.spv` and `<name>.<stage>.wgsl`.
     Compile {
         #[command(flatten)]
@@ -65,6 +74,12 @@ enum Command {
         #[arg(long)]
         name: Option<String>,
     },
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+enum ReflectFormat {
+    Json,
+    Text,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
@@ -149,7 +164,8 @@ fn main() -> ExitCode {
 fn run(cli: Cli) -> u8 {
     let result = match cli.command.unwrap_or(Command::Lecture { out_dir: None }) {
         Command::Lecture { out_dir } => lecture::run(out_dir.as_deref()),
-        Command::Check(common) => check_or_compile(&common, None),
+        Command::Check(common) => check_or_compile(&common, None, None),
+        Command::Reflect { common, format } => check_or_compile(&common, None, Some(format)),
         Command::Compile {
             common,
             out_dir,
@@ -166,6 +182,7 @@ fn run(cli: Cli) -> u8 {
                 flip_y,
                 name,
             }),
+            None,
         ),
     };
     match result {
@@ -343,6 +360,7 @@ pub(crate) fn failure_status(diags: &[Diagnostic]) -> u8 {
 fn check_or_compile(
     common: &CommonArgs,
     compile: Option<CompileArgs>,
+    reflect: Option<ReflectFormat>,
 ) -> Result<Outcome, UsageError> {
     let programs = gather(common)?;
     let defines = parse_defines(&common.defines)?;
@@ -377,6 +395,17 @@ fn check_or_compile(
             }
             Ok(c) => {
                 print_diagnostics(&files, &c.warnings, common.message_format);
+                if let Some(format) = reflect {
+                    let r = glint_core::reflect::reflect(&c);
+                    match format {
+                        ReflectFormat::Json => println!(
+                            "{}",
+                            serde_json::to_string_pretty(&r).expect("reflection serializes")
+                        ),
+                        ReflectFormat::Text => print!("{}", r.to_text()),
+                    }
+                    continue;
+                }
                 match &compile {
                     None => {
                         if common.message_format != MessageFormat::Json {

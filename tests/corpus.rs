@@ -87,6 +87,12 @@ fn corpus_compiles_and_matches_snapshots() {
             &reflection_text(&c),
             &mut failures,
         );
+        let json = serde_json::to_string_pretty(&reflect::reflect(&c)).expect("serializes");
+        snapshot(
+            &format!("programs/{}.reflect.json", p.name),
+            &(json + "\n"),
+            &mut failures,
+        );
         for s in &c.stages {
             let stage = s.stage().short();
             snapshot(
@@ -384,4 +390,60 @@ fn uniform_offsets_equal_glslangs() {
         "only {compared_blocks} user blocks compared with glslang"
     );
     assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+#[test]
+fn reflection_json_has_the_documented_keys() {
+    let (_, r) = compile(&[
+        &common::root().join("tests/in/programs/v150_structs.vert"),
+        &common::root().join("tests/in/programs/v150_structs.frag"),
+    ]);
+    let v = serde_json::to_value(reflect::reflect(&r.expect("compiles"))).expect("serializes");
+    for key in [
+        "uniform_blocks",
+        "textures",
+        "samplers",
+        "vertex_inputs",
+        "varyings",
+        "fragment_outputs",
+    ] {
+        assert!(v.get(key).is_some_and(|x| x.is_array()), "{key}");
+    }
+    let block = &v["uniform_blocks"][0];
+    for key in ["name", "set", "binding", "size", "members"] {
+        assert!(block.get(key).is_some(), "uniform_blocks[].{key}");
+    }
+    let lights = block["members"]
+        .as_array()
+        .expect("members")
+        .iter()
+        .find(|m| m["name"] == "lights")
+        .expect("lights");
+    for key in [
+        "name",
+        "type",
+        "offset",
+        "size",
+        "array_stride",
+        "matrix_stride",
+    ] {
+        assert!(lights.get(key).is_some(), "members[].{key}");
+    }
+    assert_eq!(lights["type"], "Light[2]");
+    assert_eq!(
+        (lights["offset"].as_u64(), lights["array_stride"].as_u64()),
+        (Some(64), Some(64))
+    );
+    // Nested members: relative to the struct (element 0), falloff is float[2] with stride 16.
+    let falloff = lights["members"]
+        .as_array()
+        .expect("nested")
+        .iter()
+        .find(|m| m["name"] == "falloff")
+        .expect("falloff");
+    assert_eq!(
+        (falloff["offset"].as_u64(), falloff["array_stride"].as_u64()),
+        (Some(32), Some(16))
+    );
+    assert_eq!(falloff["type"], "float[2]");
 }

@@ -73,6 +73,8 @@ pub struct Uniform {
 pub struct Block {
     pub name: String,
     pub instance: Option<String>,
+    /// Members as the user declared them.
+    pub members: Vec<(String, Ty)>,
     pub binding: u32,
     pub buffer: bool,
     pub stages: Vec<Stage>,
@@ -133,6 +135,18 @@ pub struct Program {
     pub fragment_outputs: Vec<Interface>,
     /// Whether the vertex stage got the GL depth remap.
     pub clip_remap: bool,
+    /// Every struct of the program, in the order first defined: name, members.
+    pub structs: Vec<(String, Vec<(String, Ty)>)>,
+}
+
+impl Program {
+    /// The members of struct `name`.
+    pub fn struct_members(&self, name: &str) -> Option<&[(String, Ty)]> {
+        self.structs
+            .iter()
+            .find(|s| s.0 == name)
+            .map(|s| s.1.as_slice())
+    }
 }
 
 /// Lowers `inputs` (at most one per stage) as one program. Returns the program and its
@@ -178,7 +192,20 @@ pub fn lower_program(
     if diags.iter().any(Diagnostic::is_error) {
         return Err(diags);
     }
+    let mut structs: Vec<(String, Vec<(String, Ty)>)> = Vec::new();
+    for s in &stages {
+        for (name, members, _, _) in &s.info.structs {
+            if !structs.iter().any(|x| *x.0 == **name) {
+                let members = members
+                    .iter()
+                    .map(|(n, t)| (n.to_string(), t.clone()))
+                    .collect();
+                structs.push((name.to_string(), members));
+            }
+        }
+    }
     let program = Program {
+        structs,
         stages: lowered,
         uniforms: cx.uniforms,
         uniform_binding: cx.uniform_binding,
@@ -1066,10 +1093,22 @@ impl ProgramCx {
                     if let Some(e) = explicit {
                         used.insert(e);
                     }
+                    let members = s
+                        .info
+                        .blocks
+                        .iter()
+                        .find(|x| x.0 == b.name)
+                        .map(|x| {
+                            x.2.iter()
+                                .map(|(n, t, _)| (n.to_string(), t.clone()))
+                                .collect()
+                        })
+                        .unwrap_or_default();
                     self.blocks.push(UserBlock {
                         info: Block {
                             name: b.name.to_string(),
                             instance: b.instance.as_ref().map(|i| i.name.to_string()),
+                            members,
                             binding: explicit.unwrap_or(0),
                             buffer: b.quals.storage() == Some(Storage::Buffer),
                             stages: vec![s.input.stage],

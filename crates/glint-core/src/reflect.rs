@@ -213,3 +213,495 @@ fn user_member_type(module: &naga::Module, ty: naga::Handle<naga::Type>) -> Ty {
 pub fn type_size(module: &naga::Module, ty: naga::Handle<naga::Type>) -> u32 {
     module.types[ty].inner.size(module.to_ctx())
 }
+
+/// Everything a host program needs to drive a compiled program: its uniform blocks with their
+/// std140 layout, textures and samplers, vertex inputs, varyings and fragment outputs. Read
+/// from the validated naga modules; documented in `docs/reflection.md`.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct Reflection {
+    pub uniform_blocks: Vec<UniformBlock>,
+    pub textures: Vec<Texture>,
+    pub samplers: Vec<SamplerBinding>,
+    pub vertex_inputs: Vec<VertexInput>,
+    pub varyings: Vec<Varying>,
+    pub fragment_outputs: Vec<FragmentOutput>,
+}
+
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct UniformBlock {
+    /// The GLSL block name; `Uniforms` (glint's name) for the loose uniforms.
+    pub name: String,
+    /// The instance name, if the block has one.
+    pub instance: Option<String>,
+    /// The block of loose uniforms (glslang's `gl_DefaultUniformBlock`).
+    pub default: bool,
+    pub set: u32,
+    pub binding: u32,
+    /// The binding size: the end of the last member rounded up to 16.
+    pub size: u32,
+    pub members: Vec<Member>,
+}
+
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct Member {
+    /// The GLSL name.
+    pub name: String,
+    /// The GLSL type as declared (`vec4`, `float[4]`, `Light[2]`).
+    #[serde(rename = "type")]
+    pub ty: String,
+    pub offset: u32,
+    /// Bytes the member covers (an array: stride times length).
+    pub size: u32,
+    pub array_length: Option<u32>,
+    pub array_stride: Option<u32>,
+    pub matrix_stride: Option<u32>,
+    /// The GLSL initializer, the member's default value.
+    pub default: Option<String>,
+    /// Stages whose code reads the member (`vertex`, `fragment`).
+    pub stages: Vec<String>,
+    /// A struct's members (of element 0, for an array of structs), offsets relative to the
+    /// struct's start.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub members: Vec<Member>,
+}
+
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct Texture {
+    /// The GLSL sampler's name.
+    pub name: String,
+    /// The texture's name in the SPIR-V and WGSL.
+    pub texture_name: String,
+    pub set: u32,
+    pub binding: u32,
+    /// `1d`, `2d`, `2d-array`, `3d`, `cube`, `cube-array`.
+    pub dimension: String,
+    /// `float`, `sint`, `uint` or `depth`.
+    pub sample_type: String,
+    pub multisampled: bool,
+    pub stages: Vec<String>,
+}
+
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct SamplerBinding {
+    /// The GLSL sampler's name.
+    pub name: String,
+    /// The sampler's name in the SPIR-V and WGSL.
+    pub sampler_name: String,
+    pub set: u32,
+    pub binding: u32,
+    pub comparison: bool,
+    pub stages: Vec<String>,
+}
+
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct VertexInput {
+    pub name: String,
+    pub location: u32,
+    #[serde(rename = "type")]
+    pub ty: String,
+    /// The wgpu `VertexFormat` of one location (`Float32x4`).
+    pub format: String,
+    /// Locations it takes (a mat4 takes 4, each `format`).
+    pub location_count: u32,
+}
+
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct Varying {
+    pub name: String,
+    pub location: u32,
+    #[serde(rename = "type")]
+    pub ty: String,
+    /// `smooth` (perspective-correct, the default), `flat` or `noperspective`.
+    pub interpolation: String,
+}
+
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct FragmentOutput {
+    pub name: String,
+    pub location: u32,
+    #[serde(rename = "type")]
+    pub ty: String,
+}
+
+fn stage_name(s: glint_compat::Stage) -> String {
+    s.to_string()
+}
+
+/// The wgpu `VertexFormat` for one location of a vertex input of type `ty`, and how many
+/// locations it takes.
+pub fn vertex_format(ty: &Ty) -> Option<(&'static str, u32)> {
+    use glint_compat::Scalar as S;
+    Some(match ty {
+        Ty::Scalar(S::Float) => ("Float32", 1),
+        Ty::Vector(S::Float, 2) => ("Float32x2", 1),
+        Ty::Vector(S::Float, 3) => ("Float32x3", 1),
+        Ty::Vector(S::Float, 4) => ("Float32x4", 1),
+        Ty::Scalar(S::Int) => ("Sint32", 1),
+        Ty::Vector(S::Int, 2) => ("Sint32x2", 1),
+        Ty::Vector(S::Int, 3) => ("Sint32x3", 1),
+        Ty::Vector(S::Int, 4) => ("Sint32x4", 1),
+        Ty::Scalar(S::Uint) => ("Uint32", 1),
+        Ty::Vector(S::Uint, 2) => ("Uint32x2", 1),
+        Ty::Vector(S::Uint, 3) => ("Uint32x3", 1),
+        Ty::Vector(S::Uint, 4) => ("Uint32x4", 1),
+        Ty::Matrix(c, 2) => ("Float32x2", *c as u32),
+        Ty::Matrix(c, 3) => ("Float32x3", *c as u32),
+        Ty::Matrix(c, _) => ("Float32x4", *c as u32),
+        Ty::Array(e, n) => {
+            let (f, k) = vertex_format(e)?;
+            (f, k * n)
+        }
+        _ => return None,
+    })
+}
+
+/// Member indices of the uniform global at `binding` that a module's code reads.
+fn used_members(module: &naga::Module, binding: u32) -> Vec<u32> {
+    let Some((handle, _)) = module.global_variables.iter().find(|(_, v)| {
+        v.space == naga::AddressSpace::Uniform
+            && v.binding == Some(naga::ResourceBinding { group: 0, binding })
+    }) else {
+        return Vec::new();
+    };
+    let mut used = Vec::new();
+    let functions = module
+        .functions
+        .iter()
+        .map(|(_, f)| f)
+        .chain(module.entry_points.iter().map(|e| &e.function));
+    for f in functions {
+        for (_, e) in f.expressions.iter() {
+            if let naga::Expression::AccessIndex { base, index } = e {
+                if matches!(f.expressions[*base], naga::Expression::GlobalVariable(g) if g == handle)
+                    && !used.contains(index)
+                {
+                    used.push(*index);
+                }
+            }
+        }
+    }
+    used
+}
+
+fn member_of(
+    module: &naga::Module,
+    program: &glint_compat::Program,
+    m: &naga::StructMember,
+    name: &str,
+    user: &Ty,
+    base: u32,
+) -> Member {
+    let size = type_size(module, m.ty);
+    let (array_length, array_stride, elem) = match (&module.types[m.ty].inner, user) {
+        (
+            naga::TypeInner::Array {
+                base,
+                size: naga::ArraySize::Constant(n),
+                stride,
+            },
+            Ty::Array(e, len),
+        ) => {
+            // A lowered matCx2 array holds C vec4s an element; the user's length is `len`.
+            let _ = n;
+            (
+                Some(*len),
+                Some(*stride * (n.get() / *len).max(1)),
+                Some((*base, &**e)),
+            )
+        }
+        _ => (None, None, None),
+    };
+    let matrix_stride = match elem.map_or(user, |e| e.1) {
+        Ty::Matrix(..) => Some(16),
+        _ => None,
+    };
+    let struct_name = match elem.map_or(user, |e| e.1) {
+        Ty::Struct(s) => Some(s.to_string()),
+        _ => None,
+    };
+    let mut members = Vec::new();
+    if let Some(sname) = struct_name {
+        let sty = elem.map_or(m.ty, |e| e.0);
+        if let (naga::TypeInner::Struct { members: nm, .. }, Some(um)) =
+            (&module.types[sty].inner, program.struct_members(&sname))
+        {
+            for (k, inner) in nm.iter().enumerate() {
+                let Some((uname, uty)) = um.get(k) else {
+                    continue;
+                };
+                members.push(member_of(module, program, inner, uname, uty, 0));
+            }
+        }
+    }
+    Member {
+        name: name.to_string(),
+        ty: user.to_string(),
+        offset: base + m.offset,
+        size,
+        array_length,
+        array_stride,
+        matrix_stride,
+        default: None,
+        stages: Vec::new(),
+        members,
+    }
+}
+
+/// A struct's members are read wherever the struct is.
+fn set_stages(m: &mut Member, stages: &[String]) {
+    m.stages = stages.to_vec();
+    for inner in &mut m.members {
+        set_stages(inner, stages);
+    }
+}
+
+fn sampler_dimension(glsl: &str) -> (&'static str, &'static str, bool) {
+    let sample = if glsl.starts_with('i') {
+        "sint"
+    } else if glsl.starts_with('u') {
+        "uint"
+    } else if glsl.ends_with("Shadow") {
+        "depth"
+    } else {
+        "float"
+    };
+    let rest = glsl
+        .trim_start_matches(['i', 'u'])
+        .trim_start_matches("sampler");
+    let rest = rest.trim_end_matches("Shadow");
+    let (dim, ms) = match rest {
+        "1D" => ("1d", false),
+        "1DArray" => ("1d-array", false),
+        "2D" => ("2d", false),
+        "2DArray" => ("2d-array", false),
+        "2DMS" => ("2d", true),
+        "2DMSArray" => ("2d-array", true),
+        "3D" => ("3d", false),
+        "Cube" => ("cube", false),
+        _ => ("cube-array", false),
+    };
+    (dim, sample, ms)
+}
+
+/// The program's reflection.
+pub fn reflect(c: &Compiled) -> Reflection {
+    let p = &c.program;
+    let mut uniform_blocks = Vec::new();
+    let mut blocks: Vec<(
+        String,
+        Option<String>,
+        bool,
+        u32,
+        Vec<(String, Ty, Option<String>)>,
+    )> = Vec::new();
+    if let Some(b) = p.uniform_binding {
+        blocks.push((
+            p.uniform_block_name.clone(),
+            None,
+            true,
+            b,
+            p.uniforms
+                .iter()
+                .map(|u| (u.name.clone(), u.ty.clone(), u.default.clone()))
+                .collect(),
+        ));
+    }
+    for b in p.blocks.iter().filter(|b| !b.buffer) {
+        blocks.push((
+            b.name.clone(),
+            b.instance.clone(),
+            false,
+            b.binding,
+            b.members
+                .iter()
+                .map(|(n, t)| (n.clone(), t.clone(), None))
+                .collect(),
+        ));
+    }
+    for (name, instance, default, binding, users) in blocks {
+        let found = c.stages.iter().find_map(|s| {
+            let (_, v) = s.module.global_variables.iter().find(|(_, v)| {
+                v.space == naga::AddressSpace::Uniform
+                    && v.binding == Some(naga::ResourceBinding { group: 0, binding })
+            })?;
+            Some((&s.module, v))
+        });
+        let Some((module, var)) = found else { continue };
+        let naga::TypeInner::Struct { members: nm, .. } = &module.types[var.ty].inner else {
+            continue;
+        };
+        let mut members = Vec::new();
+        let mut end = 0;
+        for (k, m) in nm.iter().enumerate() {
+            let Some((uname, uty, udefault)) = users.get(k) else {
+                continue;
+            };
+            let mut member = member_of(module, p, m, uname, uty, 0);
+            end = end.max(member.offset + member.size);
+            member.default = udefault.clone();
+            let stages: Vec<String> = c
+                .stages
+                .iter()
+                .filter(|s| used_members(&s.module, binding).contains(&(k as u32)))
+                .map(|s| stage_name(s.stage()))
+                .collect();
+            set_stages(&mut member, &stages);
+            members.push(member);
+        }
+        uniform_blocks.push(UniformBlock {
+            name,
+            instance,
+            default,
+            set: 0,
+            binding,
+            size: end.div_ceil(16) * 16,
+            members,
+        });
+    }
+    let stages_of =
+        |v: &[glint_compat::Stage]| v.iter().map(|s| stage_name(*s)).collect::<Vec<_>>();
+    let textures = p
+        .samplers
+        .iter()
+        .map(|s| {
+            let (dimension, sample_type, multisampled) = sampler_dimension(&s.ty);
+            Texture {
+                name: s.name.clone(),
+                texture_name: s.texture_name.clone(),
+                set: 0,
+                binding: s.texture_binding,
+                dimension: dimension.into(),
+                sample_type: sample_type.into(),
+                multisampled,
+                stages: stages_of(&s.stages),
+            }
+        })
+        .collect();
+    let samplers = p
+        .samplers
+        .iter()
+        .map(|s| SamplerBinding {
+            name: s.name.clone(),
+            sampler_name: s.sampler_name.clone(),
+            set: 0,
+            binding: s.sampler_binding,
+            comparison: s.comparison,
+            stages: stages_of(&s.stages),
+        })
+        .collect();
+    let vertex_inputs = p
+        .vertex_inputs
+        .iter()
+        .map(|i| {
+            let (format, location_count) = vertex_format(&i.ty).unwrap_or(("Float32x4", 1));
+            VertexInput {
+                name: i.name.clone(),
+                location: i.location,
+                ty: i.ty.to_string(),
+                format: format.into(),
+                location_count,
+            }
+        })
+        .collect();
+    let varyings = p
+        .varyings
+        .iter()
+        .map(|i| Varying {
+            name: i.name.clone(),
+            location: i.location,
+            ty: i.ty.to_string(),
+            interpolation: i.interpolation.clone().unwrap_or_else(|| "smooth".into()),
+        })
+        .collect();
+    let fragment_outputs = p
+        .fragment_outputs
+        .iter()
+        .map(|i| FragmentOutput {
+            name: i.name.clone(),
+            location: i.location,
+            ty: i.ty.to_string(),
+        })
+        .collect();
+    Reflection {
+        uniform_blocks,
+        textures,
+        samplers,
+        vertex_inputs,
+        varyings,
+        fragment_outputs,
+    }
+}
+
+impl Reflection {
+    /// A plain-text summary, one line per item.
+    pub fn to_text(&self) -> String {
+        use std::fmt::Write as _;
+        let mut s = String::new();
+        fn members(s: &mut String, list: &[Member], indent: usize) {
+            for m in list {
+                let _ = writeln!(
+                    s,
+                    "{:indent$}{:>6} {:>6}  {} {}{}",
+                    "",
+                    m.offset,
+                    m.size,
+                    m.ty,
+                    m.name,
+                    m.default
+                        .as_ref()
+                        .map(|d| format!(" = {d}"))
+                        .unwrap_or_default(),
+                );
+                members(s, &m.members, indent + 4);
+            }
+        }
+        for b in &self.uniform_blocks {
+            let _ = writeln!(
+                s,
+                "uniform block {} (set {}, binding {}): {} bytes",
+                b.name, b.set, b.binding, b.size
+            );
+            let _ = writeln!(s, "  offset   size  member");
+            members(&mut s, &b.members, 2);
+        }
+        for t in &self.textures {
+            let _ = writeln!(
+                s,
+                "texture {} ({} {}) at set {}, binding {}",
+                t.name, t.dimension, t.sample_type, t.set, t.binding
+            );
+        }
+        for t in &self.samplers {
+            let _ = writeln!(
+                s,
+                "sampler {}{} at set {}, binding {}",
+                t.name,
+                if t.comparison { " (comparison)" } else { "" },
+                t.set,
+                t.binding
+            );
+        }
+        for i in &self.vertex_inputs {
+            let _ = writeln!(
+                s,
+                "vertex input {} {} at location {} ({})",
+                i.ty, i.name, i.location, i.format
+            );
+        }
+        for i in &self.varyings {
+            let _ = writeln!(
+                s,
+                "varying {} {} {} at location {}",
+                i.interpolation, i.ty, i.name, i.location
+            );
+        }
+        for i in &self.fragment_outputs {
+            let _ = writeln!(
+                s,
+                "fragment output {} {} at location {}",
+                i.ty, i.name, i.location
+            );
+        }
+        s
+    }
+}
