@@ -355,8 +355,11 @@ pub fn vertex_format(ty: &Ty) -> Option<(&'static str, u32)> {
     })
 }
 
-/// Member indices of the uniform global at `binding` that a module's code reads.
-fn used_members(module: &naga::Module, binding: u32) -> Vec<u32> {
+/// Member indices of the uniform global at `binding` that a stage's code reads: member
+/// accesses that something refers to (naga's GLSL front end adds an access for every block
+/// member to every function, used or not).
+fn used_members(stage: &crate::CompiledStage, binding: u32) -> Vec<u32> {
+    let module = &stage.module;
     let Some((handle, _)) = module.global_variables.iter().find(|(_, v)| {
         v.space == naga::AddressSpace::Uniform
             && v.binding == Some(naga::ResourceBinding { group: 0, binding })
@@ -367,12 +370,19 @@ fn used_members(module: &naga::Module, binding: u32) -> Vec<u32> {
     let functions = module
         .functions
         .iter()
-        .map(|(_, f)| f)
-        .chain(module.entry_points.iter().map(|e| &e.function));
-    for f in functions {
-        for (_, e) in f.expressions.iter() {
+        .map(|(h, f)| (f, &stage.info[h]))
+        .chain(
+            module
+                .entry_points
+                .iter()
+                .enumerate()
+                .map(|(i, e)| (&e.function, stage.info.get_entry_point(i))),
+        );
+    for (f, info) in functions {
+        for (h, e) in f.expressions.iter() {
             if let naga::Expression::AccessIndex { base, index } = e {
                 if matches!(f.expressions[*base], naga::Expression::GlobalVariable(g) if g == handle)
+                    && info[h].ref_count > 0
                     && !used.contains(index)
                 {
                     used.push(*index);
@@ -483,17 +493,15 @@ fn sampler_dimension(glsl: &str) -> (&'static str, &'static str, bool) {
     (dim, sample, ms)
 }
 
+/// A block to reflect: name, instance, whether it is the default block, binding, and its
+/// members as the user declared them (name, type, initializer).
+type BlockSource = (String, Option<String>, bool, u32, Vec<(String, Ty, Option<String>)>);
+
 /// The program's reflection.
 pub fn reflect(c: &Compiled) -> Reflection {
     let p = &c.program;
     let mut uniform_blocks = Vec::new();
-    let mut blocks: Vec<(
-        String,
-        Option<String>,
-        bool,
-        u32,
-        Vec<(String, Ty, Option<String>)>,
-    )> = Vec::new();
+    let mut blocks: Vec<BlockSource> = Vec::new();
     if let Some(b) = p.uniform_binding {
         blocks.push((
             p.uniform_block_name.clone(),
@@ -542,7 +550,7 @@ pub fn reflect(c: &Compiled) -> Reflection {
             let stages: Vec<String> = c
                 .stages
                 .iter()
-                .filter(|s| used_members(&s.module, binding).contains(&(k as u32)))
+                .filter(|s| used_members(s, binding).contains(&(k as u32)))
                 .map(|s| stage_name(s.stage()))
                 .collect();
             set_stages(&mut member, &stages);
