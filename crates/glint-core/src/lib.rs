@@ -23,6 +23,6 @@ pub mod render;
 pub use compile::{compile_program, is_internal, Compiled, CompiledStage, Options};
 pub use glint_compat::Options as LowerOptions;
 pub use glint_compat::{
-    ClipSpace, Diagnostic, FileId, Files, Input, Program, Severity, Span, Stage,
+    ClipSpace, Diagnostic, FileId, Files, Input, Program, Scalar, Severity, Span, Stage, Ty,
 };
 pub use render::{render, MessageFormat};

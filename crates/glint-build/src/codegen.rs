@@ -1,0 +1,723 @@
+//! Rust for a compiled program: std140 uniform structs with compile-time layout proofs,
+//! constructors that take glam values, a vertex struct and its `wgpu::VertexBufferLayout`,
+//! bind group layout entries, entry points and the shader bytes. The generated code depends
+//! on bytemuck, glam and wgpu only.
+
+use std::fmt::Write as _;
+
+use glint_core::reflect::{self, Reflection, UniformBlock};
+use glint_core::{Compiled, Program, Scalar, Ty};
+
+/// `AmbientProduct` -> `ambient_product`, `vPosition` -> `v_position`, `u_color` -> `u_color`.
+pub fn snake_case(name: &str) -> String {
+    let mut out = String::new();
+    let chars: Vec<char> = name.chars().collect();
+    for (i, &c) in chars.iter().enumerate() {
+        if c.is_ascii_uppercase() {
+            let prev_lower = i > 0 && (chars[i - 1].is_ascii_lowercase() || chars[i - 1].is_ascii_digit());
+            let next_lower = chars.get(i + 1).is_some_and(|n| n.is_ascii_lowercase());
+            let prev_upper = i > 0 && chars[i - 1].is_ascii_uppercase();
+            if i > 0 && (prev_lower || (prev_upper && next_lower)) && !out.ends_with('_') {
+                out.push('_');
+            }
+            out.push(c.to_ascii_lowercase());
+        } else {
+            out.push(c);
+        }
+    }
+    let out = out.trim_start_matches('_').to_string();
+    let out = if out.is_empty() { "field".to_string() } else { out };
+    if is_keyword(&out) {
+        format!("r#{out}")
+    } else {
+        out
+    }
+}
+
+/// `lecture` -> `Lecture`, `Light` -> `Light`.
+pub fn camel_case(name: &str) -> String {
+    let mut out = String::new();
+    let mut up = true;
+    for c in name.chars() {
+        if c == '_' || c == '-' {
+            up = true;
+        } else if up {
+            out.push(c.to_ascii_uppercase());
+            up = false;
+        } else {
+            out.push(c);
+        }
+    }
+    out
+}
+
+fn is_keyword(s: &str) -> bool {
+    matches!(
+        s,
+        "as" | "break" | "const" | "continue" | "crate" | "else" | "enum" | "extern" | "false"
+            | "fn" | "for" | "if" | "impl" | "in" | "let" | "loop" | "match" | "mod" | "move"
+            | "mut" | "pub" | "ref" | "return" | "self" | "static" | "struct" | "super"
+            | "trait" | "true" | "type" | "unsafe" | "use" | "where" | "while" | "async"
+            | "await" | "dyn" | "abstract" | "become" | "box" | "do" | "final" | "macro"
+            | "override" | "priv" | "typeof" | "unsized" | "virtual" | "yield" | "try" | "gen"
+    )
+}
+
+/// How a GLSL type is stored in a std140 Rust struct, and what its constructor takes.
+struct Field {
+    /// The Rust type of the field.
+    storage: String,
+    /// The Rust type the constructor takes.
+    param: String,
+    /// The expression converting `param` (a variable named by `{}`) to `storage`.
+    convert: String,
+    /// Bytes of `storage`.
+    size: u32,
+}
+
+fn scalar_rust(s: Scalar) -> &'static str {
+    match s {
+        Scalar::Float => "f32",
+        Scalar::Int => "i32",
+        Scalar::Uint | Scalar::Bool => "u32",
+        Scalar::Double => "f64",
+    }
+}
+
+fn vec_rust(s: Scalar, n: u8) -> String {
+    let p = match s {
+        Scalar::Float => "",
+        Scalar::Int => "I",
+        Scalar::Uint | Scalar::Bool => "U",
+        Scalar::Double => "D",
+    };
+    format!("glam::{p}Vec{n}")
+}
+
+/// `[[f32; 4]; C]` columns of a matrix, from a glam matrix or column arrays.
+fn matrix_field(c: u8, r: u8) -> Field {
+    if c == r && c == 4 {
+        return Field {
+            storage: "glam::Mat4".into(),
+            param: "glam::Mat4".into(),
+            convert: "{}".into(),
+            size: 64,
+        };
+    }
+    let (param, col) = if c == r {
+        (format!("glam::Mat{c}"), "{}.col(CI).to_array()".to_string())
+    } else {
+        (format!("[[f32; {r}]; {c}]"), "{}[CI]".to_string())
+    };
+    let cols: Vec<String> = (0..c)
+        .map(|i| {
+            let col = col.replace("CI", &i.to_string());
+            let parts: Vec<String> = (0..4)
+                .map(|k| if k < r { format!("{col}[{k}]") } else { "0.0".into() })
+                .collect();
+            format!("[{}]", parts.join(", "))
+        })
+        .collect();
+    Field {
+        storage: format!("[[f32; 4]; {c}]"),
+        param,
+        convert: format!("[{}]", cols.join(", ")),
+        size: 16 * c as u32,
+    }
+}
+
+fn field(ty: &Ty, program: &Program) -> Field {
+    match ty {
+        Ty::Scalar(Scalar::Bool) => Field {
+            storage: "u32".into(),
+            param: "bool".into(),
+            convert: "u32::from({})".into(),
+            size: 4,
+        },
+        Ty::Scalar(s) => Field {
+            storage: scalar_rust(*s).into(),
+            param: scalar_rust(*s).into(),
+            convert: "{}".into(),
+            size: 4,
+        },
+        Ty::Vector(Scalar::Bool, n) => Field {
+            storage: vec_rust(Scalar::Uint, *n),
+            param: format!("[bool; {n}]"),
+            convert: format!("{}::from_array({{}}.map(u32::from))", vec_rust(Scalar::Uint, *n)),
+            size: 4 * *n as u32,
+        },
+        Ty::Vector(s, n) => Field {
+            storage: vec_rust(*s, *n),
+            param: vec_rust(*s, *n),
+            convert: "{}".into(),
+            size: 4 * *n as u32,
+        },
+        Ty::Matrix(c, r) => matrix_field(*c, *r),
+        Ty::Struct(name) => Field {
+            storage: camel_case(name),
+            param: camel_case(name),
+            convert: "{}".into(),
+            size: struct_size(name, program),
+        },
+        Ty::Array(e, n) => {
+            let n = *n;
+            match &**e {
+                // 16-byte std140 stride: each element in its own vec4.
+                Ty::Scalar(s) => {
+                    let (st, conv) = if *s == Scalar::Bool {
+                        ("u32", "u32::from(x)")
+                    } else {
+                        (scalar_rust(*s), "x")
+                    };
+                    let zero = if st == "f32" { "0.0" } else { "0" };
+                    Field {
+                        storage: format!("[[{st}; 4]; {n}]"),
+                        param: format!("[{}; {n}]", if *s == Scalar::Bool { "bool" } else { st }),
+                        convert: format!("{{}}.map(|x| [{conv}, {zero}, {zero}, {zero}])"),
+                        size: 16 * n,
+                    }
+                }
+                Ty::Vector(s, k) if *k < 4 => {
+                    let st = scalar_rust(*s);
+                    let zero = if st == "f32" { "0.0" } else { "0" };
+                    let conv = if *s == Scalar::Bool { ".map(u32::from)" } else { "" };
+                    let parts: Vec<String> = (0..4)
+                        .map(|i| if i < *k { format!("a[{i}]") } else { zero.to_string() })
+                        .collect();
+                    let param = if *s == Scalar::Bool {
+                        format!("[[bool; {k}]; {n}]")
+                    } else {
+                        format!("[{}; {n}]", vec_rust(*s, *k))
+                    };
+                    let get = if *s == Scalar::Bool { "x" } else { "x.to_array()" };
+                    Field {
+                        storage: format!("[[{st}; 4]; {n}]"),
+                        param,
+                        convert: format!(
+                            "{{}}.map(|x| {{ let a = {get}{conv}; [{}] }})",
+                            parts.join(", ")
+                        ),
+                        size: 16 * n,
+                    }
+                }
+                Ty::Matrix(c, r) if !(*c == 4 && *r == 4) => {
+                    let m = matrix_field(*c, *r);
+                    Field {
+                        storage: format!("[{}; {n}]", m.storage),
+                        param: format!("[{}; {n}]", m.param),
+                        convert: format!("{{}}.map(|m| {})", m.convert.replace("{}", "m")),
+                        size: m.size * n,
+                    }
+                }
+                other => {
+                    let f = field(other, program);
+                    let convert = if f.convert == "{}" {
+                        "{}".to_string()
+                    } else {
+                        format!("{{}}.map(|x| {})", f.convert.replace("{}", "x"))
+                    };
+                    Field {
+                        storage: format!("[{}; {n}]", f.storage),
+                        param: format!("[{}; {n}]", f.param),
+                        convert,
+                        size: f.size * n,
+                    }
+                }
+            }
+        }
+        Ty::Opaque(_) | Ty::Void => Field {
+            storage: "u32".into(),
+            param: "u32".into(),
+            convert: "{}".into(),
+            size: 4,
+        },
+    }
+}
+
+/// std140 size of a struct: members laid out with std140 alignment, rounded up to 16.
+fn struct_size(name: &str, program: &Program) -> u32 {
+    let mut off = 0u32;
+    for (_, t) in program.struct_members(name).unwrap_or(&[]) {
+        let (a, s) = std140(t, program);
+        off = off.div_ceil(a) * a + s;
+    }
+    off.div_ceil(16) * 16
+}
+
+/// std140 (alignment, size) of a type.
+fn std140(ty: &Ty, program: &Program) -> (u32, u32) {
+    match ty {
+        Ty::Scalar(_) => (4, 4),
+        Ty::Vector(_, 2) => (8, 8),
+        Ty::Vector(_, n) => (16, 4 * *n as u32),
+        Ty::Matrix(c, _) => (16, 16 * *c as u32),
+        Ty::Struct(s) => (16, struct_size(s, program)),
+        Ty::Array(e, n) => {
+            let (a, s) = std140(e, program);
+            let stride = s.div_ceil(16.max(a)) * 16.max(a);
+            (16.max(a), stride * n)
+        }
+        _ => (4, 4),
+    }
+}
+
+/// One generated `#[repr(C)]` struct: fields at the given offsets with explicit padding.
+struct StructGen<'a> {
+    rust_name: String,
+    doc: String,
+    /// (GLSL name, GLSL type, offset).
+    members: Vec<(String, Ty, u32)>,
+    size: u32,
+    program: &'a Program,
+    defaults: Vec<Option<String>>,
+}
+
+impl StructGen<'_> {
+    fn write(&self, out: &mut String) {
+        let name = &self.rust_name;
+        let _ = writeln!(out, "#[doc = {:?}]", self.doc);
+        out.push_str("#[repr(C)]\n#[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]\n");
+        let _ = writeln!(out, "pub struct {name} {{");
+        let mut cur = 0;
+        let mut pad = 0;
+        let mut fields = Vec::new();
+        for (glsl, ty, offset) in &self.members {
+            if *offset > cur {
+                let _ = writeln!(out, "#[doc = \" std140 padding\"] pub _pad{pad}: [u32; {}],", (offset - cur) / 4);
+                pad += 1;
+            }
+            let f = field(ty, self.program);
+            let _ = writeln!(out, "#[doc = {:?}] pub {}: {},", format!(" `{ty} {glsl}`"), snake_case(glsl), f.storage);
+            cur = offset + f.size;
+            fields.push((glsl, ty, offset, f));
+        }
+        let mut tail = None;
+        if self.size > cur {
+            let _ = writeln!(out, "#[doc = \" std140 padding\"] pub _pad{pad}: [u32; {}],", (self.size - cur) / 4);
+            tail = Some(pad);
+        }
+        out.push_str("}\n");
+        let _ = writeln!(
+            out,
+            "const _: () = assert!(core::mem::size_of::<{name}>() == {}, \"{name} must be {} bytes, as the std140 block is\");",
+            self.size, self.size
+        );
+        for (glsl, _, offset, _) in &fields {
+            let _ = writeln!(
+                out,
+                "const _: () = assert!(core::mem::offset_of!({name}, {}) == {offset}, \"'{glsl}' must be at offset {offset}\");",
+                snake_case(glsl)
+            );
+        }
+        // The constructor: glam values in, padding zeroed.
+        let _ = writeln!(out, "impl {name} {{");
+        let _ = writeln!(out, "/// Builds the block from its members; padding is zeroed.");
+        out.push_str("#[allow(clippy::too_many_arguments)]\n");
+        let params: Vec<String> = fields
+            .iter()
+            .map(|(g, _, _, f)| format!("{}: {}", snake_case(g), f.param))
+            .collect();
+        let _ = writeln!(out, "pub fn new({}) -> Self {{", params.join(", "));
+        out.push_str("Self {\n");
+        let mut pad_i = 0;
+        let mut cur = 0;
+        for (g, _, offset, f) in &fields {
+            if **offset > cur {
+                let _ = writeln!(out, "_pad{pad_i}: [0; {}],", (**offset - cur) / 4);
+                pad_i += 1;
+            }
+            let var = snake_case(g);
+            if f.convert == "{}" {
+                let _ = writeln!(out, "{var},");
+            } else {
+                let _ = writeln!(out, "{var}: {},", f.convert.replace("{}", &var));
+            }
+            cur = **offset + f.size;
+        }
+        if let Some(t) = tail {
+            let _ = writeln!(out, "_pad{t}: [0; {}],", (self.size - cur) / 4);
+        }
+        out.push_str("}\n}\n}\n");
+        // Default: the GLSL initializers where they are plain values, zero elsewhere.
+        let sets: Vec<String> = fields
+            .iter()
+            .zip(&self.defaults)
+            .filter_map(|((g, ty, _, f), d)| {
+                let v = d.as_deref().and_then(|d| default_value(ty, d))?;
+                Some(format!("value.{} = {};", snake_case(g), f.convert.replace("{}", &v)))
+            })
+            .collect();
+        if !sets.is_empty() {
+            let _ = writeln!(out, "impl Default for {name} {{");
+            out.push_str("/// The GLSL initializers' values; members without one are zero.\n");
+            out.push_str("fn default() -> Self {\n");
+            out.push_str("let mut value: Self = bytemuck::Zeroable::zeroed();\n");
+            for s in sets {
+                out.push_str(&s);
+                out.push('\n');
+            }
+            out.push_str("value\n}\n}\n");
+        }
+    }
+}
+
+/// A Rust value of the constructor's parameter type for a GLSL initializer such as `1.5`,
+/// `vec3 ( 0.0 , 1.0 , 0.0 )` or `true`; `None` for anything else.
+fn default_value(ty: &Ty, init: &str) -> Option<String> {
+    let toks: Vec<&str> = init.split_whitespace().collect();
+    let number = |t: &[&str], s: Scalar| -> Option<String> {
+        let (neg, t) = match t {
+            ["-", rest @ ..] => ("-", rest),
+            _ => ("", t),
+        };
+        let [lit] = t else { return None };
+        let lit = lit.trim_end_matches(['f', 'F', 'u', 'U']);
+        match s {
+            Scalar::Float => lit.parse::<f64>().ok().map(|v| format!("{neg}{v:?}_f32")),
+            Scalar::Int => lit.parse::<i64>().ok().map(|v| format!("{neg}{v}_i32")),
+            Scalar::Uint => lit.parse::<u64>().ok().map(|v| format!("{v}_u32")),
+            Scalar::Bool => match lit {
+                "true" => Some("true".into()),
+                "false" => Some("false".into()),
+                _ => None,
+            },
+            Scalar::Double => None,
+        }
+    };
+    match ty {
+        Ty::Scalar(s) => number(&toks, *s),
+        Ty::Vector(s, n) if *s != Scalar::Bool => {
+            let inner = toks.get(2..toks.len().checked_sub(1)?)?;
+            if toks.first().is_none_or(|t| *t != ty.to_string()) || toks.get(1) != Some(&"(") || toks.last() != Some(&")") {
+                return None;
+            }
+            let args: Vec<Option<String>> = inner.split(|t| *t == ",").map(|a| number(a, *s)).collect();
+            let args: Option<Vec<String>> = args.into_iter().collect();
+            let args = args?;
+            let v = vec_rust(*s, *n);
+            match args.len() {
+                1 => Some(format!("{v}::splat({})", args[0])),
+                k if k == *n as usize => Some(format!("{v}::new({})", args.join(", "))),
+                _ => None,
+            }
+        }
+        _ => None,
+    }
+}
+
+fn block_struct<'a>(c: &'a Compiled, b: &UniformBlock) -> StructGen<'a> {
+    let program = &c.program;
+    let users: Vec<(String, Ty, Option<String>)> = if b.default {
+        program
+            .uniforms
+            .iter()
+            .map(|u| (u.name.clone(), u.ty.clone(), u.default.clone()))
+            .collect()
+    } else {
+        program
+            .blocks
+            .iter()
+            .find(|x| x.name == b.name)
+            .map(|x| x.members.iter().map(|(n, t)| (n.clone(), t.clone(), None)).collect())
+            .unwrap_or_default()
+    };
+    let members = users
+        .iter()
+        .zip(&b.members)
+        .map(|((n, t, _), m)| (n.clone(), t.clone(), m.offset))
+        .collect();
+    let glsl = if b.default { "the loose uniforms".to_string() } else { format!("uniform block `{}`", b.name) };
+    StructGen {
+        rust_name: camel_case(&b.name),
+        doc: format!(
+            " std140 layout of {glsl} (set {}, binding {}, {} bytes).",
+            b.set, b.binding, b.size
+        ),
+        members,
+        size: b.size,
+        program,
+        defaults: users.into_iter().map(|u| u.2).collect(),
+    }
+}
+
+/// Structs (by GLSL name) that blocks' members use, inner ones first.
+fn structs_used(ty: &Ty, program: &Program, out: &mut Vec<String>) {
+    match ty {
+        Ty::Struct(s) => {
+            if out.iter().any(|x| x == &**s) {
+                return;
+            }
+            for (_, t) in program.struct_members(s).unwrap_or(&[]) {
+                structs_used(t, program, out);
+            }
+            out.push(s.to_string());
+        }
+        Ty::Array(e, _) => structs_used(e, program, out),
+        _ => {}
+    }
+}
+
+/// The reflected layout of struct `name` (member offsets, size) wherever a block holds it.
+fn struct_layout(r: &Reflection, name: &str) -> Option<(Vec<u32>, u32)> {
+    fn find(list: &[reflect::Member], name: &str) -> Option<(Vec<u32>, u32)> {
+        for m in list {
+            let elem = m.ty.split('[').next().unwrap_or("");
+            if elem == name && !m.members.is_empty() {
+                let size = m.array_stride.unwrap_or(m.size);
+                return Some((m.members.iter().map(|x| x.offset).collect(), size));
+            }
+            if let Some(found) = find(&m.members, name) {
+                return Some(found);
+            }
+        }
+        None
+    }
+    r.uniform_blocks.iter().find_map(|b| find(&b.members, name))
+}
+
+fn nested_struct<'a>(name: &str, program: &'a Program, r: &Reflection) -> StructGen<'a> {
+    let members = program.struct_members(name).unwrap_or(&[]);
+    // Offsets from naga's layout of the validated module; std140's rules only as a fallback.
+    let (offsets, size) = struct_layout(r, name).unwrap_or_else(|| {
+        let mut off = 0u32;
+        let mut list = Vec::new();
+        for (_, t) in members {
+            let (a, s) = std140(t, program);
+            off = off.div_ceil(a) * a;
+            list.push(off);
+            off += s;
+        }
+        (list, struct_size(name, program))
+    });
+    StructGen {
+        rust_name: camel_case(name),
+        doc: format!(" std140 layout of GLSL struct `{name}`."),
+        members: members
+            .iter()
+            .zip(offsets)
+            .map(|((n, t), o)| (n.clone(), t.clone(), o))
+            .collect(),
+        size,
+        program,
+        defaults: vec![None; members.len()],
+    }
+}
+
+fn stage_const(s: glint_core::Stage) -> &'static str {
+    match s {
+        glint_core::Stage::Vertex => "VERTEX",
+        glint_core::Stage::Fragment => "FRAGMENT",
+        glint_core::Stage::Compute => "COMPUTE",
+    }
+}
+
+fn visibility(stages: &[String]) -> &'static str {
+    let v = stages.iter().any(|s| s == "vertex");
+    let f = stages.iter().any(|s| s == "fragment");
+    let c = stages.iter().any(|s| s == "compute");
+    match (v, f, c) {
+        (true, true, _) => "wgpu::ShaderStages::VERTEX_FRAGMENT",
+        (true, false, _) => "wgpu::ShaderStages::VERTEX",
+        (false, true, _) => "wgpu::ShaderStages::FRAGMENT",
+        (false, false, true) => "wgpu::ShaderStages::COMPUTE",
+        _ => "wgpu::ShaderStages::VERTEX_FRAGMENT",
+    }
+}
+
+/// The module for one program. `files` names the sources (for the docs), `file_prefix` the
+/// shader files written beside the generated Rust (`lecture` for `lecture.vert.spv`).
+pub fn program_module(name: &str, files: &[String], c: &Compiled) -> String {
+    let r: Reflection = reflect::reflect(c);
+    let program = &c.program;
+    let mut out = String::new();
+    let _ = writeln!(out, "#[doc = {:?}]", format!(" The program `{name}`: {}.", files.join(", ")));
+    let _ = writeln!(out, "pub mod {} {{", snake_case(name));
+    // Structs used by blocks, then the blocks.
+    let mut used = Vec::new();
+    for u in &program.uniforms {
+        structs_used(&u.ty, program, &mut used);
+    }
+    for b in &program.blocks {
+        for (_, t) in &b.members {
+            structs_used(t, program, &mut used);
+        }
+    }
+    for s in &used {
+        nested_struct(s, program, &r).write(&mut out);
+    }
+    for b in &r.uniform_blocks {
+        block_struct(c, b).write(&mut out);
+        let rust = camel_case(&b.name);
+        let _ = writeln!(
+            out,
+            "impl {rust} {{ pub const GROUP: u32 = {}; pub const BINDING: u32 = {}; pub const SIZE: u64 = {}; }}",
+            b.set, b.binding, b.size
+        );
+    }
+    // The vertex struct and its layout.
+    if !r.vertex_inputs.is_empty() {
+        let mut inputs = r.vertex_inputs.clone();
+        inputs.sort_by_key(|i| i.location);
+        out.push_str("/// One vertex, as the vertex shader's inputs take it (tightly packed).\n");
+        out.push_str("#[repr(C)]\n#[derive(Clone, Copy, Debug, Default, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]\n");
+        out.push_str("pub struct Vertex {\n");
+        let mut attrs = Vec::new();
+        let mut offset = 0u32;
+        let mut asserts = Vec::new();
+        for i in &inputs {
+            let (comp, n) = match i.format.as_str() {
+                f if f.starts_with("Float32") => ("f32", f.strip_prefix("Float32x").map_or(1, |k| k.parse().unwrap_or(1))),
+                f if f.starts_with("Sint32") => ("i32", f.strip_prefix("Sint32x").map_or(1, |k| k.parse().unwrap_or(1))),
+                f => ("u32", f.strip_prefix("Uint32x").map_or(1, |k| k.parse().unwrap_or(1))),
+            };
+            let ty = if i.location_count > 1 {
+                format!("[[{comp}; {n}]; {}]", i.location_count)
+            } else if n == 1 {
+                comp.to_string()
+            } else {
+                format!("[{comp}; {n}]")
+            };
+            let _ = writeln!(out, "#[doc = {:?}] pub {}: {ty},", format!(" `in {} {}` at location {}", i.ty, i.name, i.location), snake_case(&i.name));
+            asserts.push((snake_case(&i.name), offset, i.name.clone()));
+            for k in 0..i.location_count {
+                attrs.push(format!(
+                    "wgpu::VertexAttribute {{ format: wgpu::VertexFormat::{}, offset: {}, shader_location: {} }}",
+                    i.format,
+                    offset + k * 4 * n,
+                    i.location + k
+                ));
+            }
+            offset += 4 * n * i.location_count;
+        }
+        out.push_str("}\n");
+        let _ = writeln!(out, "const _: () = assert!(core::mem::size_of::<Vertex>() == {offset}, \"Vertex must be {offset} bytes\");");
+        for (f, o, g) in asserts {
+            let _ = writeln!(out, "const _: () = assert!(core::mem::offset_of!(Vertex, {f}) == {o}, \"vertex input '{g}' must be at offset {o}\");");
+        }
+        let _ = writeln!(out, "/// The vertex attributes, one per shader location.");
+        let _ = writeln!(out, "pub const VERTEX_ATTRIBUTES: [wgpu::VertexAttribute; {}] = [{}];", attrs.len(), attrs.join(", "));
+        out.push_str("/// The vertex buffer layout of [`Vertex`].\n");
+        let _ = writeln!(out, "pub const VERTEX_BUFFER_LAYOUT: wgpu::VertexBufferLayout<'static> = wgpu::VertexBufferLayout {{ array_stride: {offset}, step_mode: wgpu::VertexStepMode::Vertex, attributes: &VERTEX_ATTRIBUTES }};");
+    }
+    // Bind group layout entries, in binding order.
+    let mut entries: Vec<(u32, String)> = Vec::new();
+    for b in &r.uniform_blocks {
+        let stages: Vec<String> = program
+            .stages
+            .iter()
+            .map(|s| s.stage.to_string())
+            .collect();
+        entries.push((
+            b.binding,
+            format!(
+                "wgpu::BindGroupLayoutEntry {{ binding: {}, visibility: {}, ty: wgpu::BindingType::Buffer {{ ty: wgpu::BufferBindingType::Uniform, has_dynamic_offset: false, min_binding_size: core::num::NonZeroU64::new({}) }}, count: None }}",
+                b.binding,
+                visibility(&stages),
+                b.size
+            ),
+        ));
+    }
+    for t in &r.textures {
+        let sample = match t.sample_type.as_str() {
+            "sint" => "wgpu::TextureSampleType::Sint".to_string(),
+            "uint" => "wgpu::TextureSampleType::Uint".to_string(),
+            "depth" => "wgpu::TextureSampleType::Depth".to_string(),
+            _ => format!("wgpu::TextureSampleType::Float {{ filterable: {} }}", !t.multisampled),
+        };
+        let dim = match t.dimension.as_str() {
+            "1d" => "D1",
+            "2d-array" => "D2Array",
+            "3d" => "D3",
+            "cube" => "Cube",
+            "cube-array" => "CubeArray",
+            _ => "D2",
+        };
+        entries.push((
+            t.binding,
+            format!(
+                "wgpu::BindGroupLayoutEntry {{ binding: {}, visibility: {}, ty: wgpu::BindingType::Texture {{ sample_type: {sample}, view_dimension: wgpu::TextureViewDimension::{dim}, multisampled: {} }}, count: None }}",
+                t.binding,
+                visibility(&t.stages),
+                t.multisampled
+            ),
+        ));
+    }
+    for s in &r.samplers {
+        let filtering = r
+            .textures
+            .iter()
+            .find(|t| t.name == s.name)
+            .is_some_and(|t| t.sample_type == "float" && !t.multisampled);
+        let kind = if s.comparison {
+            "Comparison"
+        } else if filtering {
+            "Filtering"
+        } else {
+            "NonFiltering"
+        };
+        entries.push((
+            s.binding,
+            format!(
+                "wgpu::BindGroupLayoutEntry {{ binding: {}, visibility: {}, ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::{kind}), count: None }}",
+                s.binding,
+                visibility(&s.stages)
+            ),
+        ));
+    }
+    entries.sort_by_key(|e| e.0);
+    out.push_str("/// The program's bind group 0, in binding order.\n");
+    let _ = writeln!(
+        out,
+        "pub const BIND_GROUP_LAYOUT_ENTRIES: [wgpu::BindGroupLayoutEntry; {}] = [{}];",
+        entries.len(),
+        entries.into_iter().map(|e| e.1).collect::<Vec<_>>().join(", ")
+    );
+    for s in &c.stages {
+        let k = stage_const(s.stage());
+        let short = s.stage().short();
+        let _ = writeln!(out, "/// The {} stage's entry point.", s.stage());
+        let _ = writeln!(out, "pub const {k}_ENTRY: &str = \"main\";");
+        let _ = writeln!(out, "/// The {} stage as SPIR-V (little-endian words).", s.stage());
+        let _ = writeln!(out, "pub const {k}_SPIRV: &[u8] = include_bytes!(\"{name}.{short}.spv\");");
+        let _ = writeln!(out, "/// The {} stage as WGSL.", s.stage());
+        let _ = writeln!(out, "pub const {k}_WGSL: &str = include_str!(\"{name}.{short}.wgsl\");");
+    }
+    out.push_str("}\n");
+    out
+}
+
+/// Formats generated Rust in-process.
+///
+/// # Errors
+/// The text is not valid Rust (a bug in glint's generator): the parser's message.
+pub fn format(source: &str) -> Result<String, String> {
+    let file = syn::parse_file(source).map_err(|e| format!("generated Rust does not parse: {e}"))?;
+    Ok(prettyplease::unparse(&file))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn names() {
+        assert_eq!(snake_case("AmbientProduct"), "ambient_product");
+        assert_eq!(snake_case("vPosition"), "v_position");
+        assert_eq!(snake_case("u_matrix"), "u_matrix");
+        assert_eq!(snake_case("MVPMatrix"), "mvp_matrix");
+        assert_eq!(snake_case("type"), "r#type");
+        assert_eq!(camel_case("phong_vertex"), "PhongVertex");
+    }
+
+    #[test]
+    fn defaults() {
+        assert_eq!(default_value(&Ty::Scalar(Scalar::Float), "1.5"), Some("1.5_f32".into()));
+        assert_eq!(default_value(&Ty::Scalar(Scalar::Int), "- 3"), Some("-3_i32".into()));
+        assert_eq!(
+            default_value(&Ty::Vector(Scalar::Float, 3), "vec3 ( 0.0 , 1.0 , 0.0 )"),
+            Some("glam::Vec3::new(0.0_f32, 1.0_f32, 0.0_f32)".into())
+        );
+        assert_eq!(default_value(&Ty::Vector(Scalar::Float, 4), "vec4 ( 1.0 )"), Some("glam::Vec4::splat(1.0_f32)".into()));
+        assert_eq!(default_value(&Ty::Scalar(Scalar::Float), "sin ( 1.0 )"), None);
+    }
+}

@@ -1,0 +1,331 @@
+//! glint's build helper: in `build.rs`, compiles legacy GLSL programs to SPIR-V and WGSL with
+//! glint and generates typed Rust for each: a std140 uniform struct per block (`bytemuck::Pod`,
+//! glam fields, explicit padding, a constructor, compile-time layout asserts), a vertex struct
+//! with its `wgpu::VertexBufferLayout`, bind group layout entries, entry points and the shader
+//! bytes. The generated code depends on bytemuck, glam and wgpu only.
+//!
+//! ```no_run
+//! // build.rs
+//! fn main() -> std::process::ExitCode {
+//!     glint_build::Builder::new()
+//!         .program("lecture", ["glsl/lecture.vert", "glsl/lecture.frag"])
+//!         .compile()
+//! }
+//! ```
+//! and in the crate: `include!(concat!(env!("OUT_DIR"), "/glint_shaders.rs"));`, then
+//! `lecture::Uniforms::new(...)`, `lecture::VERTEX_BUFFER_LAYOUT`, `lecture::VERTEX_SPIRV`.
+//!
+//! [`Builder::try_compile`] does the same without printing, for tests and tools (like cc's
+//! `try_compile`); [`Builder::compile`] prints `cargo::rerun-if-changed` for every file it
+//! read, warnings as `cargo::warning=`, and on an error the full diagnostic.
+
+use std::fmt;
+use std::hash::{Hash, Hasher};
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use glint_core::{
+    compile_program, render, ClipSpace, Files, Input, LowerOptions, MessageFormat, Options,
+    Stage,
+};
+
+pub mod codegen;
+
+/// The file the generated module is written to, in the output directory.
+pub const MODULE_FILE: &str = "glint_shaders.rs";
+
+/// What a build produced.
+#[derive(Clone, Debug)]
+pub struct Output {
+    /// The generated Rust module.
+    pub module: PathBuf,
+    /// Every file read (shaders), for `rerun-if-changed`.
+    pub inputs: Vec<PathBuf>,
+    /// Directories scanned for programs.
+    pub dirs: Vec<PathBuf>,
+    /// Rendered warnings (empty when there are none).
+    pub warnings: String,
+    /// Nothing changed since the last build: the outputs were kept.
+    pub up_to_date: bool,
+}
+
+#[derive(Debug)]
+pub enum Error {
+    /// No `OUT_DIR` and no [`Builder::out_dir`].
+    NoOutDir,
+    Io(PathBuf, std::io::Error),
+    /// A file's stage cannot be told from its name.
+    Stage(PathBuf),
+    /// The shaders have errors: the rendered diagnostics, file:line:col first.
+    Shader(String),
+    /// glint generated Rust that does not parse: a bug in glint.
+    Internal(String),
+}
+
+impl fmt::Display for Error {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Error::NoOutDir => f.write_str("OUT_DIR is not set: call out_dir() outside a build script"),
+            Error::Io(p, e) => write!(f, "{}: {e}", p.display()),
+            Error::Stage(p) => write!(
+                f,
+                "{}: cannot tell the shader stage from the file name (use .vert or .frag)",
+                p.display()
+            ),
+            Error::Shader(s) => f.write_str(s.trim_end()),
+            Error::Internal(s) => write!(f, "internal error in glint-build: {s}"),
+        }
+    }
+}
+
+impl std::error::Error for Error {}
+
+#[derive(Clone, Debug)]
+struct ProgramSpec {
+    name: String,
+    files: Vec<PathBuf>,
+    defines: Vec<(String, String)>,
+}
+
+/// Configures and runs a build of shader programs.
+#[derive(Clone, Debug, Default)]
+pub struct Builder {
+    programs: Vec<ProgramSpec>,
+    dirs: Vec<PathBuf>,
+    defines: Vec<(String, String)>,
+    include_dirs: Vec<PathBuf>,
+    clip_space: ClipSpace,
+    out_dir: Option<PathBuf>,
+    base: Option<PathBuf>,
+}
+
+impl Builder {
+    pub fn new() -> Self {
+        Builder::default()
+    }
+
+    /// A program: its name (the generated module's) and its files, one per stage.
+    pub fn program<P: AsRef<Path>>(mut self, name: &str, files: impl IntoIterator<Item = P>) -> Self {
+        self.programs.push(ProgramSpec {
+            name: name.to_string(),
+            files: files.into_iter().map(|p| p.as_ref().to_path_buf()).collect(),
+            defines: Vec::new(),
+        });
+        self
+    }
+
+    /// A variant of a program compiled with its own `#define`s (added to the builder's).
+    pub fn variant<P: AsRef<Path>>(
+        mut self,
+        name: &str,
+        files: impl IntoIterator<Item = P>,
+        defines: &[(&str, &str)],
+    ) -> Self {
+        self.programs.push(ProgramSpec {
+            name: name.to_string(),
+            files: files.into_iter().map(|p| p.as_ref().to_path_buf()).collect(),
+            defines: defines.iter().map(|(a, b)| (a.to_string(), b.to_string())).collect(),
+        });
+        self
+    }
+
+    /// Every program in a directory: files grouped by name (`a.vert` + `a.frag` is `a`).
+    pub fn dir(mut self, path: impl AsRef<Path>) -> Self {
+        self.dirs.push(path.as_ref().to_path_buf());
+        self
+    }
+
+    /// `#define NAME VALUE` for every program.
+    pub fn define(mut self, name: &str, value: &str) -> Self {
+        self.defines.push((name.to_string(), value.to_string()));
+        self
+    }
+
+    /// A directory `#include` may read from. glint does not take `#include` yet; a shader that
+    /// uses one gets an error naming the directive.
+    pub fn include_dir(mut self, path: impl AsRef<Path>) -> Self {
+        self.include_dirs.push(path.as_ref().to_path_buf());
+        self
+    }
+
+    pub fn clip_space(mut self, c: ClipSpace) -> Self {
+        self.clip_space = c;
+        self
+    }
+
+    /// Where to write (default: `OUT_DIR`).
+    pub fn out_dir(mut self, path: impl AsRef<Path>) -> Self {
+        self.out_dir = Some(path.as_ref().to_path_buf());
+        self
+    }
+
+    /// Where relative shader paths start (default: `CARGO_MANIFEST_DIR`, else the current
+    /// directory).
+    pub fn base_dir(mut self, path: impl AsRef<Path>) -> Self {
+        self.base = Some(path.as_ref().to_path_buf());
+        self
+    }
+
+    fn resolve(&self, p: &Path) -> PathBuf {
+        if p.is_absolute() {
+            return p.to_path_buf();
+        }
+        match self.base.clone().or_else(|| std::env::var_os("CARGO_MANIFEST_DIR").map(PathBuf::from)) {
+            Some(b) => b.join(p),
+            None => p.to_path_buf(),
+        }
+    }
+
+    /// The programs, with the directories expanded.
+    fn all_programs(&self) -> Result<Vec<ProgramSpec>, Error> {
+        let mut out = self.programs.clone();
+        for d in &self.dirs {
+            let dir = self.resolve(d);
+            let mut files: Vec<PathBuf> = std::fs::read_dir(&dir)
+                .map_err(|e| Error::Io(dir.clone(), e))?
+                .filter_map(|e| e.ok().map(|e| e.path()))
+                .filter(|p| Stage::from_path(&p.to_string_lossy()).is_some())
+                .collect();
+            files.sort();
+            for f in files {
+                let stem = f
+                    .file_name()
+                    .map(|n| n.to_string_lossy().split('.').next().unwrap_or("").to_string())
+                    .unwrap_or_default();
+                let rel = d.join(f.file_name().unwrap_or_default());
+                match out.iter_mut().find(|p| p.name == stem) {
+                    Some(p) => p.files.push(rel),
+                    None => out.push(ProgramSpec { name: stem, files: vec![rel], defines: Vec::new() }),
+                }
+            }
+        }
+        Ok(out)
+    }
+
+    /// Compiles every program and writes the generated module and the shaders into the output
+    /// directory; prints nothing. Skips the work when the inputs, the options and glint's
+    /// version are those of the last build there.
+    ///
+    /// # Errors
+    /// Shader errors (rendered), unreadable files, no output directory.
+    pub fn try_compile(&self) -> Result<Output, Error> {
+        let out_dir = match &self.out_dir {
+            Some(d) => d.clone(),
+            None => std::env::var_os("OUT_DIR").map(PathBuf::from).ok_or(Error::NoOutDir)?,
+        };
+        let programs = self.all_programs()?;
+        // Read everything first: the hash covers the inputs' contents.
+        let mut sources = Vec::new();
+        let mut hasher = std::hash::DefaultHasher::new();
+        env!("CARGO_PKG_VERSION").hash(&mut hasher);
+        format!("{:?}{:?}{:?}", self.defines, self.clip_space, self.include_dirs).hash(&mut hasher);
+        for p in &programs {
+            p.name.hash(&mut hasher);
+            p.defines.hash(&mut hasher);
+            let mut files = Vec::new();
+            for f in &p.files {
+                let path = self.resolve(f);
+                let text = std::fs::read_to_string(&path).map_err(|e| Error::Io(path.clone(), e))?;
+                f.hash(&mut hasher);
+                text.hash(&mut hasher);
+                let stage = Stage::from_path(&path.to_string_lossy()).ok_or_else(|| Error::Stage(path.clone()))?;
+                files.push((f.clone(), path, text, stage));
+            }
+            files.sort_by_key(|f| f.3);
+            sources.push((p, files));
+        }
+        let hash = format!("{:016x}\n", hasher.finish());
+        let inputs: Vec<PathBuf> = sources.iter().flat_map(|(_, f)| f.iter().map(|x| x.1.clone())).collect();
+        let dirs: Vec<PathBuf> = self.dirs.iter().map(|d| self.resolve(d)).collect();
+        let module = out_dir.join(MODULE_FILE);
+        let stamp = out_dir.join("glint-build.hash");
+        if module.is_file() && std::fs::read_to_string(&stamp).is_ok_and(|h| h == hash) {
+            return Ok(Output { module, inputs, dirs, warnings: String::new(), up_to_date: true });
+        }
+        std::fs::create_dir_all(&out_dir).map_err(|e| Error::Io(out_dir.clone(), e))?;
+        let mut generated = String::new();
+        let mut warnings = String::new();
+        let mut errors = String::new();
+        let mut names: Vec<String> = Vec::new();
+        for (_, f) in &sources {
+            for x in f {
+                let n = x.0.display().to_string();
+                if !names.contains(&n) {
+                    names.push(n);
+                }
+            }
+        }
+        for (p, files) in &sources {
+            let mut fs = Files::new();
+            let mut ins = Vec::new();
+            for (rel, _, text, stage) in files {
+                let file = fs.add(rel.display().to_string(), text.clone());
+                ins.push(Input { file, stage: *stage });
+            }
+            let mut defines = self.defines.clone();
+            defines.extend(p.defines.iter().cloned());
+            let options = Options {
+                lower: LowerOptions { defines, clip_space: self.clip_space },
+                ..Options::default()
+            };
+            match compile_program(&fs, &ins, &options) {
+                Err(d) => errors.push_str(&render(&fs, &d, MessageFormat::Human, false)),
+                Ok(c) => {
+                    warnings.push_str(&render(&fs, &c.warnings, MessageFormat::Human, false));
+                    for s in &c.stages {
+                        let short = s.stage().short();
+                        for (ext, bytes) in [("spv", s.spirv_bytes()), ("wgsl", s.wgsl.clone().into_bytes())] {
+                            let path = out_dir.join(format!("{}.{short}.{ext}", p.name));
+                            std::fs::write(&path, bytes).map_err(|e| Error::Io(path, e))?;
+                        }
+                    }
+                    let file_names: Vec<String> = files.iter().map(|f| f.0.display().to_string()).collect();
+                    generated.push_str(&codegen::program_module(&p.name, &file_names, &c));
+                }
+            }
+        }
+        if !errors.is_empty() {
+            let _ = std::fs::remove_file(&stamp);
+            return Err(Error::Shader(errors));
+        }
+        let header = format!("// Generated by glint-build from {}. Do not edit.\n", names.join(", "));
+        let body = codegen::format(&generated).map_err(Error::Internal)?;
+        std::fs::write(&module, header + &body).map_err(|e| Error::Io(module.clone(), e))?;
+        std::fs::write(&stamp, hash).map_err(|e| Error::Io(stamp.clone(), e))?;
+        Ok(Output { module, inputs, dirs, warnings, up_to_date: false })
+    }
+
+    /// For `build.rs`: [`Builder::try_compile`], then tells cargo what it read and what went
+    /// wrong. Returns the build script's exit status.
+    #[allow(clippy::print_stdout, clippy::print_stderr)] // cargo reads a build script's output
+    pub fn compile(&self) -> ExitCode {
+        // Rerun on any change to what would be read, even when reading fails.
+        if let Ok(programs) = self.all_programs() {
+            for p in &programs {
+                for f in &p.files {
+                    println!("cargo::rerun-if-changed={}", self.resolve(f).display());
+                }
+            }
+        }
+        for d in &self.dirs {
+            println!("cargo::rerun-if-changed={}", self.resolve(d).display());
+        }
+        match self.try_compile() {
+            Ok(out) => {
+                for line in out.warnings.lines().filter(|l| !l.trim().is_empty()) {
+                    println!("cargo::warning={line}");
+                }
+                ExitCode::SUCCESS
+            }
+            Err(e) => {
+                eprintln!("{e}");
+                if let Error::Shader(text) = &e {
+                    if let Some(first) = text.lines().find(|l| l.contains("┌─")) {
+                        println!("cargo::warning=glint: shader errors at{}", first.trim_start().trim_start_matches("┌─"));
+                    }
+                }
+                ExitCode::FAILURE
+            }
+        }
+    }
+}
