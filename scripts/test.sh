@@ -19,4 +19,6 @@ if ! command -v glslangValidator >/dev/null || ! command -v spirv-val >/dev/null
     fi
 fi
 
+# Mesa's device-select layer complains without a session; it changes nothing here.
+export NODEVICE_SELECT=1
 cargo test --workspace "$@"

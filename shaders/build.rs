@@ -8,5 +8,6 @@ fn main() -> std::process::ExitCode {
         .program("phong_fragment", ["glsl/fragment_lighting.vert", "glsl/phong_fragment.frag"])
         .program("spotlight", ["glsl/spotlight.vert", "glsl/lecture.frag"])
         .program("robust", ["glsl/robust.vert", "glsl/lecture.frag"])
+        .program("layout", ["glsl/layout.vert", "glsl/layout.frag"])
         .compile()
 }

@@ -287,7 +287,8 @@ fn uniform_offsets_equal_glslangs() {
     let mut failures = Vec::new();
     let mut compared = 0;
     let mut compared_blocks = 0;
-    for p in corpus() {
+    let programs = corpus().into_iter().chain(common::shader_crate_programs());
+    for p in programs {
         let (_, r) = compile(&[&p.vert, &p.frag]);
         let c = r.unwrap_or_else(|_| panic!("{} compiles", p.name));
         let out_dir = scratch.join(&p.name);
@@ -446,4 +447,11 @@ fn reflection_json_has_the_documented_keys() {
         (Some(32), Some(16))
     );
     assert_eq!(falloff["type"], "float[2]");
+}
+
+#[test]
+fn shader_crate_programs_are_found() {
+    let names: Vec<String> = common::shader_crate_programs().into_iter().map(|p| p.name).collect();
+    assert!(names.len() >= 7, "{names:?}");
+    assert!(names.contains(&"shaders-layout".to_string()));
 }

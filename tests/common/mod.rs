@@ -125,3 +125,23 @@ pub fn glslang_input(p: &Path, scratch: &Path) -> PathBuf {
     std::fs::write(&copy, format!("#version 110\n#line 0\n{text}")).expect("write copy");
     copy
 }
+
+/// The shader crate's programs, as `shaders/build.rs` lists them
+/// (`.program("name", ["glsl/a.vert", "glsl/b.frag"])`).
+pub fn shader_crate_programs() -> Vec<CorpusProgram> {
+    let build = std::fs::read_to_string(root().join("shaders/build.rs")).expect("shaders/build.rs");
+    let mut out = Vec::new();
+    for line in build.lines() {
+        let Some(rest) = line.trim().strip_prefix(".program(") else { continue };
+        let parts: Vec<&str> = rest.split('"').collect();
+        // [ "", name, ", [", vert, ", ", frag, "])" ]
+        if parts.len() >= 6 {
+            out.push(CorpusProgram {
+                name: format!("shaders-{}", parts[1]),
+                vert: root().join("shaders").join(parts[3]),
+                frag: root().join("shaders").join(parts[5]),
+            });
+        }
+    }
+    out
+}

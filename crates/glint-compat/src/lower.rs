@@ -610,8 +610,20 @@ impl StageCx {
             );
         }
         let mut members = Vec::new();
-        for m in &b.members {
+        let last = b.members.len().saturating_sub(1);
+        for (mi, m) in b.members.iter().enumerate() {
             for d in &m.decls {
+                // A buffer's last member may be a runtime-sized array: `float data[];`.
+                let runtime = storage == Some(Storage::Buffer)
+                    && mi == last
+                    && d.array.first().is_some_and(|a| a.size.is_empty());
+                if runtime {
+                    match self.resolve(&m.ty, &d.array[1..]) {
+                        Ok(t) => members.push((d.name.clone(), Ty::Array(Box::new(t), 0), self.toks[d.name_tok].span)),
+                        Err(e) => diags.push(e),
+                    }
+                    continue;
+                }
                 match self.resolve(&m.ty, &d.array) {
                     Ok(t) => members.push((d.name.clone(), t, self.toks[d.name_tok].span)),
                     Err(e) => diags.push(e),

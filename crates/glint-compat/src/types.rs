@@ -156,6 +156,7 @@ impl fmt::Display for Ty {
             Ty::Matrix(c, r) if c == r => write!(f, "mat{c}"),
             Ty::Matrix(c, r) => write!(f, "mat{c}x{r}"),
             Ty::Struct(n) | Ty::Opaque(n) => f.write_str(n),
+            Ty::Array(e, 0) => write!(f, "{e}[]"),
             Ty::Array(e, n) => {
                 let mut dims = format!("[{n}]");
                 let mut t = &**e;

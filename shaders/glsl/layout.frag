@@ -1,0 +1,6 @@
+#version 150
+
+void main()
+{
+    gl_FragColor = vec4(1.0);
+}
