@@ -451,7 +451,10 @@ fn reflection_json_has_the_documented_keys() {
 
 #[test]
 fn shader_crate_programs_are_found() {
-    let names: Vec<String> = common::shader_crate_programs().into_iter().map(|p| p.name).collect();
+    let names: Vec<String> = common::shader_crate_programs()
+        .into_iter()
+        .map(|p| p.name)
+        .collect();
     assert!(names.len() >= 7, "{names:?}");
     assert!(names.contains(&"shaders-layout".to_string()));
 }

@@ -19,18 +19,24 @@ fn device() -> Option<(wgpu::Device, wgpu::Queue, wgpu::AdapterInfo)> {
         backends: wgpu::Backends::VULKAN | wgpu::Backends::GL,
         ..wgpu::InstanceDescriptor::new_without_display_handle_from_env()
     });
-    let adapter = match pollster::block_on(instance.request_adapter(&wgpu::RequestAdapterOptions::default())) {
-        Ok(a) => a,
-        Err(e) => {
-            let msg = format!("no wgpu adapter ({e}); install mesa-vulkan-drivers and libvulkan1 for lavapipe");
-            assert!(!required(), "{msg}");
-            eprintln!("skipping: {msg}");
-            return None;
-        }
-    };
+    let adapter =
+        match pollster::block_on(instance.request_adapter(&wgpu::RequestAdapterOptions::default()))
+        {
+            Ok(a) => a,
+            Err(e) => {
+                let msg = format!(
+                    "no wgpu adapter ({e}); install mesa-vulkan-drivers \
+                 and libvulkan1 for lavapipe"
+                );
+                assert!(!required(), "{msg}");
+                eprintln!("skipping: {msg}");
+                return None;
+            }
+        };
     let info = adapter.get_info();
-    let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor::default()))
-        .unwrap_or_else(|e| panic!("{} ({:?}) gives no device: {e}", info.name, info.backend));
+    let (device, queue) =
+        pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor::default()))
+            .unwrap_or_else(|e| panic!("{} ({:?}) gives no device: {e}", info.name, info.backend));
     Some((device, queue, info))
 }
 
@@ -49,15 +55,65 @@ fn declarations() -> String {
 
 /// Every scalar component of every member, as GLSL expressions, in order.
 const LEAVES: &[&str] = &[
-    "a3.x", "a3.y", "a3.z", "afterA3", "b3.x", "b3.y", "b3.z", "c3.x", "c3.y", "c3.z",
-    "w4[0]", "w4[1]", "w4[2]", "w4[3]", "uv3[0].x", "uv3[0].y", "uv3[1].x", "uv3[1].y",
-    "uv3[2].x", "uv3[2].y", "m2[0][0]", "m2[0][1]", "m2[1][0]", "m2[1][1]", "m3[0][0]",
-    "m3[0][1]", "m3[0][2]", "m3[1][0]", "m3[1][1]", "m3[1][2]", "m3[2][0]", "m3[2][1]",
-    "m3[2][2]", "m32[0][0]", "m32[0][1]", "m32[1][0]", "m32[1][1]", "m32[2][0]", "m32[2][1]",
-    "one.uv.x", "one.uv.y", "one.w", "two[0].uv.x", "two[0].uv.y", "two[0].w", "two[1].uv.x",
-    "two[1].uv.y", "two[1].w", "(flag ? 1.0 : 0.0)", "float(iv2.x)", "float(iv2.y)",
-    "float(u1)", "nested.p.x", "nested.p.y", "nested.p.z", "nested.inner.uv.x",
-    "nested.inner.uv.y", "nested.inner.w", "nested.tail",
+    "a3.x",
+    "a3.y",
+    "a3.z",
+    "afterA3",
+    "b3.x",
+    "b3.y",
+    "b3.z",
+    "c3.x",
+    "c3.y",
+    "c3.z",
+    "w4[0]",
+    "w4[1]",
+    "w4[2]",
+    "w4[3]",
+    "uv3[0].x",
+    "uv3[0].y",
+    "uv3[1].x",
+    "uv3[1].y",
+    "uv3[2].x",
+    "uv3[2].y",
+    "m2[0][0]",
+    "m2[0][1]",
+    "m2[1][0]",
+    "m2[1][1]",
+    "m3[0][0]",
+    "m3[0][1]",
+    "m3[0][2]",
+    "m3[1][0]",
+    "m3[1][1]",
+    "m3[1][2]",
+    "m3[2][0]",
+    "m3[2][1]",
+    "m3[2][2]",
+    "m32[0][0]",
+    "m32[0][1]",
+    "m32[1][0]",
+    "m32[1][1]",
+    "m32[2][0]",
+    "m32[2][1]",
+    "one.uv.x",
+    "one.uv.y",
+    "one.w",
+    "two[0].uv.x",
+    "two[0].uv.y",
+    "two[0].w",
+    "two[1].uv.x",
+    "two[1].uv.y",
+    "two[1].w",
+    "(flag ? 1.0 : 0.0)",
+    "float(iv2.x)",
+    "float(iv2.y)",
+    "float(u1)",
+    "nested.p.x",
+    "nested.p.y",
+    "nested.p.z",
+    "nested.inner.uv.x",
+    "nested.inner.uv.y",
+    "nested.inner.w",
+    "nested.tail",
 ];
 
 fn values() -> (Uniforms, Vec<f32>) {
@@ -68,7 +124,11 @@ fn values() -> (Uniforms, Vec<f32>) {
         glam::Vec3::new(5.0, 5.5, 5.75),
         glam::Vec3::new(6.0, 6.5, 6.75),
         [7.0, 8.0, 9.0, 10.0],
-        [glam::Vec2::new(11.0, 12.0), glam::Vec2::new(13.0, 14.0), glam::Vec2::new(15.0, 16.0)],
+        [
+            glam::Vec2::new(11.0, 12.0),
+            glam::Vec2::new(13.0, 14.0),
+            glam::Vec2::new(15.0, 16.0),
+        ],
         glam::Mat2::from_cols_array(&[17.0, 18.0, 19.0, 20.0]),
         glam::Mat3::from_cols_array(&[21.0, 22.0, 23.0, 24.0, 25.0, 26.0, 27.0, 28.0, 29.0]),
         [[30.0, 31.0], [32.0, 33.0], [34.0, 35.0]],
@@ -90,12 +150,20 @@ fn values() -> (Uniforms, Vec<f32>) {
 
 #[test]
 fn the_gpu_reads_every_member_where_the_struct_wrote_it() {
-    let Some((device, queue, info)) = device() else { return };
-    eprintln!("adapter: {} ({:?}, driver {} {})", info.name, info.backend, info.driver, info.driver_info);
+    let Some((device, queue, info)) = device() else {
+        return;
+    };
+    eprintln!(
+        "adapter: {} ({:?}, driver {} {})",
+        info.name, info.backend, info.driver, info.driver_info
+    );
     let (u, want) = values();
     assert_eq!(LEAVES.len(), want.len());
     // The compute shader: the same declarations, then a copy of each component.
-    let mut glsl = format!("#version 430\nlayout(local_size_x = 1) in;\n{}", declarations());
+    let mut glsl = format!(
+        "#version 430\nlayout(local_size_x = 1) in;\n{}",
+        declarations()
+    );
     glsl.push_str("layout(std430, binding = 1) buffer Out { float data[]; };\nvoid main() {\n");
     for (k, leaf) in LEAVES.iter().enumerate() {
         glsl.push_str(&format!("    data[{k}] = {leaf};\n"));
@@ -105,10 +173,18 @@ fn the_gpu_reads_every_member_where_the_struct_wrote_it() {
     let file = files.add("roundtrip.comp", glsl);
     let compiled = glint_core::compile_program(
         &files,
-        &[glint_core::Input { file, stage: glint_core::Stage::Compute }],
+        &[glint_core::Input {
+            file,
+            stage: glint_core::Stage::Compute,
+        }],
         &glint_core::Options::default(),
     )
-    .unwrap_or_else(|d| panic!("{}", glint_core::render(&files, &d, glint_core::MessageFormat::Human, false)));
+    .unwrap_or_else(|d| {
+        panic!(
+            "{}",
+            glint_core::render(&files, &d, glint_core::MessageFormat::Human, false)
+        )
+    });
     assert_eq!(compiled.program.uniform_binding, Some(0));
     let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
         label: Some("roundtrip"),
@@ -146,8 +222,14 @@ fn the_gpu_reads_every_member_where_the_struct_wrote_it() {
         label: None,
         layout: &pipeline.get_bind_group_layout(0),
         entries: &[
-            wgpu::BindGroupEntry { binding: 0, resource: uniform.as_entire_binding() },
-            wgpu::BindGroupEntry { binding: 1, resource: storage.as_entire_binding() },
+            wgpu::BindGroupEntry {
+                binding: 0,
+                resource: uniform.as_entire_binding(),
+            },
+            wgpu::BindGroupEntry {
+                binding: 1,
+                resource: storage.as_entire_binding(),
+            },
         ],
     });
     let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor::default());
@@ -161,7 +243,9 @@ fn the_gpu_reads_every_member_where_the_struct_wrote_it() {
     queue.submit([encoder.finish()]);
     let slice = readback.slice(..);
     slice.map_async(wgpu::MapMode::Read, |r| r.expect("maps"));
-    device.poll(wgpu::PollType::wait_indefinitely()).expect("the GPU finishes");
+    device
+        .poll(wgpu::PollType::wait_indefinitely())
+        .expect("the GPU finishes");
     let view = slice.get_mapped_range().expect("mapped");
     let got: Vec<f32> = bytemuck::cast_slice(&view).to_vec();
     for (k, (g, w)) in got.iter().zip(&want).enumerate() {

@@ -13,16 +13,16 @@ const TABLE: &[(&str, usize)] = &[
     ("a3", 0),
     ("afterA3", 12), // packs into vec3's last 4 bytes
     ("b3", 16),
-    ("c3", 32), // vec3 then vec3: 16 apart
-    ("w4", 48), // float[4]: stride 16, 64 bytes
-    ("uv3", 112), // vec2[3]: stride 16, 48 bytes
-    ("m2", 160), // two columns of 16
-    ("m3", 192), // three columns of 16
-    ("m32", 240), // three columns of 16 (each a vec2)
-    ("one", 288), // struct Inner { vec2; float } is 16 bytes
-    ("two", 304), // Inner[2]: stride 16
+    ("c3", 32),    // vec3 then vec3: 16 apart
+    ("w4", 48),    // float[4]: stride 16, 64 bytes
+    ("uv3", 112),  // vec2[3]: stride 16, 48 bytes
+    ("m2", 160),   // two columns of 16
+    ("m3", 192),   // three columns of 16
+    ("m32", 240),  // three columns of 16 (each a vec2)
+    ("one", 288),  // struct Inner { vec2; float } is 16 bytes
+    ("two", 304),  // Inner[2]: stride 16
     ("flag", 336), // bool is 4 bytes
-    ("iv2", 344), // ivec2 aligns to 8
+    ("iv2", 344),  // ivec2 aligns to 8
     ("u1", 352),
     ("nested", 368), // struct Outer { vec3; Inner; float } is 48 bytes
 ];
@@ -51,8 +51,23 @@ fn generated_struct_matches_the_std140_table() {
     assert_eq!(Uniforms::SIZE, 416);
     // Nested structs: Inner { vec2 uv @0; float w @8 } in 16; Outer { vec3 p @0; Inner @16;
     // float tail @32 } in 48.
-    assert_eq!((offset_of!(Inner, uv), offset_of!(Inner, w), size_of::<Inner>()), (0, 8, 16));
-    assert_eq!((offset_of!(Outer, p), offset_of!(Outer, inner), offset_of!(Outer, tail), size_of::<Outer>()), (0, 16, 32, 48));
+    assert_eq!(
+        (
+            offset_of!(Inner, uv),
+            offset_of!(Inner, w),
+            size_of::<Inner>()
+        ),
+        (0, 8, 16)
+    );
+    assert_eq!(
+        (
+            offset_of!(Outer, p),
+            offset_of!(Outer, inner),
+            offset_of!(Outer, tail),
+            size_of::<Outer>()
+        ),
+        (0, 16, 32, 48)
+    );
 }
 
 fn f32_at(bytes: &[u8], offset: usize) -> f32 {
@@ -68,7 +83,11 @@ fn constructor_writes_each_value_where_std140_puts_it() {
         glam::Vec3::splat(5.0),
         glam::Vec3::splat(6.0),
         [7.0, 8.0, 9.0, 10.0],
-        [glam::Vec2::new(11.0, 12.0), glam::Vec2::new(13.0, 14.0), glam::Vec2::new(15.0, 16.0)],
+        [
+            glam::Vec2::new(11.0, 12.0),
+            glam::Vec2::new(13.0, 14.0),
+            glam::Vec2::new(15.0, 16.0),
+        ],
         glam::Mat2::from_cols_array(&[17.0, 18.0, 19.0, 20.0]),
         glam::Mat3::from_cols_array(&[21.0, 22.0, 23.0, 24.0, 25.0, 26.0, 27.0, 28.0, 29.0]),
         [[30.0, 31.0], [32.0, 33.0], [34.0, 35.0]],
@@ -82,20 +101,54 @@ fn constructor_writes_each_value_where_std140_puts_it() {
     let b = bytemuck::bytes_of(&u);
     assert_eq!(b.len(), 416);
     let want: &[(usize, f32)] = &[
-        (0, 1.0), (8, 3.0), (12, 4.0), (16, 5.0), (32, 6.0),
-        (48, 7.0), (64, 8.0), (96, 10.0), // w4[i] at 48 + 16 i
-        (112, 11.0), (116, 12.0), (128, 13.0), (144, 15.0), // uv3[i] at 112 + 16 i
-        (160, 17.0), (164, 18.0), (176, 19.0), (180, 20.0), // m2 columns at 160, 176
-        (192, 21.0), (200, 23.0), (208, 24.0), (224, 27.0), (232, 29.0), // m3 columns at 192, 208, 224
-        (240, 30.0), (244, 31.0), (256, 32.0), (272, 34.0), (276, 35.0), // m32 columns at 240, 256, 272
-        (288, 36.0), (292, 36.5), (296, 36.25), // one
-        (304, 40.0), (312, 40.25), (320, 44.0), (328, 44.25), // two[i] at 304 + 16 i
-        (368, 50.0), (376, 50.0), (384, 51.0), (388, 51.5), (392, 51.25), (400, 52.0), // nested
+        (0, 1.0),
+        (8, 3.0),
+        (12, 4.0),
+        (16, 5.0),
+        (32, 6.0),
+        (48, 7.0),
+        (64, 8.0),
+        (96, 10.0), // w4[i] at 48 + 16 i
+        (112, 11.0),
+        (116, 12.0),
+        (128, 13.0),
+        (144, 15.0), // uv3[i] at 112 + 16 i
+        (160, 17.0),
+        (164, 18.0),
+        (176, 19.0),
+        (180, 20.0), // m2 columns at 160, 176
+        (192, 21.0),
+        (200, 23.0),
+        (208, 24.0),
+        (224, 27.0),
+        (232, 29.0), // m3 columns at 192, 208, 224
+        (240, 30.0),
+        (244, 31.0),
+        (256, 32.0),
+        (272, 34.0),
+        (276, 35.0), // m32 columns at 240, 256, 272
+        (288, 36.0),
+        (292, 36.5),
+        (296, 36.25), // one
+        (304, 40.0),
+        (312, 40.25),
+        (320, 44.0),
+        (328, 44.25), // two[i] at 304 + 16 i
+        (368, 50.0),
+        (376, 50.0),
+        (384, 51.0),
+        (388, 51.5),
+        (392, 51.25),
+        (400, 52.0), // nested
     ];
     for &(o, v) in want {
         assert_eq!(f32_at(b, o), v, "offset {o}");
     }
-    assert_eq!(u32::from_le_bytes(b[336..340].try_into().expect("4")), 1, "bool true is 1");
+    assert_eq!(
+        u32::from_le_bytes(b[336..340].try_into().expect("4")),
+        1,
+        "bool true is 1"
+    );
     assert_eq!(i32::from_le_bytes(b[344..348].try_into().expect("4")), -1);
     assert_eq!(i32::from_le_bytes(b[348..352].try_into().expect("4")), -2);
     assert_eq!(u32::from_le_bytes(b[352..356].try_into().expect("4")), 7);

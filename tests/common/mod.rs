@@ -131,15 +131,14 @@ pub fn glslang_input(p: &Path, scratch: &Path) -> PathBuf {
 pub fn shader_crate_programs() -> Vec<CorpusProgram> {
     let build = std::fs::read_to_string(root().join("shaders/build.rs")).expect("shaders/build.rs");
     let mut out = Vec::new();
-    for line in build.lines() {
-        let Some(rest) = line.trim().strip_prefix(".program(") else { continue };
-        let parts: Vec<&str> = rest.split('"').collect();
-        // [ "", name, ", [", vert, ", ", frag, "])" ]
-        if parts.len() >= 6 {
+    // Each `.program(` is followed by three string literals: the name and the two files.
+    for call in build.split(".program(").skip(1) {
+        let strings: Vec<&str> = call.split('"').skip(1).step_by(2).take(3).collect();
+        if let [name, vert, frag] = strings.as_slice() {
             out.push(CorpusProgram {
-                name: format!("shaders-{}", parts[1]),
-                vert: root().join("shaders").join(parts[3]),
-                frag: root().join("shaders").join(parts[5]),
+                name: format!("shaders-{name}"),
+                vert: root().join("shaders").join(vert),
+                frag: root().join("shaders").join(frag),
             });
         }
     }

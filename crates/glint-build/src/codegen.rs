@@ -14,7 +14,8 @@ pub fn snake_case(name: &str) -> String {
     let chars: Vec<char> = name.chars().collect();
     for (i, &c) in chars.iter().enumerate() {
         if c.is_ascii_uppercase() {
-            let prev_lower = i > 0 && (chars[i - 1].is_ascii_lowercase() || chars[i - 1].is_ascii_digit());
+            let prev_lower =
+                i > 0 && (chars[i - 1].is_ascii_lowercase() || chars[i - 1].is_ascii_digit());
             let next_lower = chars.get(i + 1).is_some_and(|n| n.is_ascii_lowercase());
             let prev_upper = i > 0 && chars[i - 1].is_ascii_uppercase();
             if i > 0 && (prev_lower || (prev_upper && next_lower)) && !out.ends_with('_') {
@@ -26,7 +27,11 @@ pub fn snake_case(name: &str) -> String {
         }
     }
     let out = out.trim_start_matches('_').to_string();
-    let out = if out.is_empty() { "field".to_string() } else { out };
+    let out = if out.is_empty() {
+        "field".to_string()
+    } else {
+        out
+    };
     if is_keyword(&out) {
         format!("r#{out}")
     } else {
@@ -54,12 +59,56 @@ pub fn camel_case(name: &str) -> String {
 fn is_keyword(s: &str) -> bool {
     matches!(
         s,
-        "as" | "break" | "const" | "continue" | "crate" | "else" | "enum" | "extern" | "false"
-            | "fn" | "for" | "if" | "impl" | "in" | "let" | "loop" | "match" | "mod" | "move"
-            | "mut" | "pub" | "ref" | "return" | "self" | "static" | "struct" | "super"
-            | "trait" | "true" | "type" | "unsafe" | "use" | "where" | "while" | "async"
-            | "await" | "dyn" | "abstract" | "become" | "box" | "do" | "final" | "macro"
-            | "override" | "priv" | "typeof" | "unsized" | "virtual" | "yield" | "try" | "gen"
+        "as" | "break"
+            | "const"
+            | "continue"
+            | "crate"
+            | "else"
+            | "enum"
+            | "extern"
+            | "false"
+            | "fn"
+            | "for"
+            | "if"
+            | "impl"
+            | "in"
+            | "let"
+            | "loop"
+            | "match"
+            | "mod"
+            | "move"
+            | "mut"
+            | "pub"
+            | "ref"
+            | "return"
+            | "self"
+            | "static"
+            | "struct"
+            | "super"
+            | "trait"
+            | "true"
+            | "type"
+            | "unsafe"
+            | "use"
+            | "where"
+            | "while"
+            | "async"
+            | "await"
+            | "dyn"
+            | "abstract"
+            | "become"
+            | "box"
+            | "do"
+            | "final"
+            | "macro"
+            | "override"
+            | "priv"
+            | "typeof"
+            | "unsized"
+            | "virtual"
+            | "yield"
+            | "try"
+            | "gen"
     )
 }
 
@@ -113,7 +162,13 @@ fn matrix_field(c: u8, r: u8) -> Field {
         .map(|i| {
             let col = col.replace("CI", &i.to_string());
             let parts: Vec<String> = (0..4)
-                .map(|k| if k < r { format!("{col}[{k}]") } else { "0.0".into() })
+                .map(|k| {
+                    if k < r {
+                        format!("{col}[{k}]")
+                    } else {
+                        "0.0".into()
+                    }
+                })
                 .collect();
             format!("[{}]", parts.join(", "))
         })
@@ -143,7 +198,10 @@ fn field(ty: &Ty, program: &Program) -> Field {
         Ty::Vector(Scalar::Bool, n) => Field {
             storage: vec_rust(Scalar::Uint, *n),
             param: format!("[bool; {n}]"),
-            convert: format!("{}::from_array({{}}.map(u32::from))", vec_rust(Scalar::Uint, *n)),
+            convert: format!(
+                "{}::from_array({{}}.map(u32::from))",
+                vec_rust(Scalar::Uint, *n)
+            ),
             size: 4 * *n as u32,
         },
         Ty::Vector(s, n) => Field {
@@ -180,16 +238,30 @@ fn field(ty: &Ty, program: &Program) -> Field {
                 Ty::Vector(s, k) if *k < 4 => {
                     let st = scalar_rust(*s);
                     let zero = if st == "f32" { "0.0" } else { "0" };
-                    let conv = if *s == Scalar::Bool { ".map(u32::from)" } else { "" };
+                    let conv = if *s == Scalar::Bool {
+                        ".map(u32::from)"
+                    } else {
+                        ""
+                    };
                     let parts: Vec<String> = (0..4)
-                        .map(|i| if i < *k { format!("a[{i}]") } else { zero.to_string() })
+                        .map(|i| {
+                            if i < *k {
+                                format!("a[{i}]")
+                            } else {
+                                zero.to_string()
+                            }
+                        })
                         .collect();
                     let param = if *s == Scalar::Bool {
                         format!("[[bool; {k}]; {n}]")
                     } else {
                         format!("[{}; {n}]", vec_rust(*s, *k))
                     };
-                    let get = if *s == Scalar::Bool { "x" } else { "x.to_array()" };
+                    let get = if *s == Scalar::Bool {
+                        "x"
+                    } else {
+                        "x.to_array()"
+                    };
                     Field {
                         storage: format!("[[{st}; 4]; {n}]"),
                         param,
@@ -283,17 +355,31 @@ impl StructGen<'_> {
         let mut fields = Vec::new();
         for (glsl, ty, offset) in &self.members {
             if *offset > cur {
-                let _ = writeln!(out, "#[doc = \" std140 padding\"] pub _pad{pad}: [u32; {}],", (offset - cur) / 4);
+                let _ = writeln!(
+                    out,
+                    "#[doc = \" std140 padding\"] pub _pad{pad}: [u32; {}],",
+                    (offset - cur) / 4
+                );
                 pad += 1;
             }
             let f = field(ty, self.program);
-            let _ = writeln!(out, "#[doc = {:?}] pub {}: {},", format!(" `{ty} {glsl}`"), snake_case(glsl), f.storage);
+            let _ = writeln!(
+                out,
+                "#[doc = {:?}] pub {}: {},",
+                format!(" `{ty} {glsl}`"),
+                snake_case(glsl),
+                f.storage
+            );
             cur = offset + f.size;
             fields.push((glsl, ty, offset, f));
         }
         let mut tail = None;
         if self.size > cur {
-            let _ = writeln!(out, "#[doc = \" std140 padding\"] pub _pad{pad}: [u32; {}],", (self.size - cur) / 4);
+            let _ = writeln!(
+                out,
+                "#[doc = \" std140 padding\"] pub _pad{pad}: [u32; {}],",
+                (self.size - cur) / 4
+            );
             tail = Some(pad);
         }
         out.push_str("}\n");
@@ -311,7 +397,10 @@ impl StructGen<'_> {
         }
         // The constructor: glam values in, padding zeroed.
         let _ = writeln!(out, "impl {name} {{");
-        let _ = writeln!(out, "/// Builds the block from its members; padding is zeroed.");
+        let _ = writeln!(
+            out,
+            "/// Builds the block from its members; padding is zeroed."
+        );
         out.push_str("#[allow(clippy::too_many_arguments)]\n");
         let params: Vec<String> = fields
             .iter()
@@ -344,7 +433,11 @@ impl StructGen<'_> {
             .zip(&self.defaults)
             .filter_map(|((g, ty, _, f), d)| {
                 let v = d.as_deref().and_then(|d| default_value(ty, d))?;
-                Some(format!("value.{} = {};", snake_case(g), f.convert.replace("{}", &v)))
+                Some(format!(
+                    "value.{} = {};",
+                    snake_case(g),
+                    f.convert.replace("{}", &v)
+                ))
             })
             .collect();
         if !sets.is_empty() {
@@ -388,10 +481,14 @@ fn default_value(ty: &Ty, init: &str) -> Option<String> {
         Ty::Scalar(s) => number(&toks, *s),
         Ty::Vector(s, n) if *s != Scalar::Bool => {
             let inner = toks.get(2..toks.len().checked_sub(1)?)?;
-            if toks.first().is_none_or(|t| *t != ty.to_string()) || toks.get(1) != Some(&"(") || toks.last() != Some(&")") {
+            if toks.first().is_none_or(|t| *t != ty.to_string())
+                || toks.get(1) != Some(&"(")
+                || toks.last() != Some(&")")
+            {
                 return None;
             }
-            let args: Vec<Option<String>> = inner.split(|t| *t == ",").map(|a| number(a, *s)).collect();
+            let args: Vec<Option<String>> =
+                inner.split(|t| *t == ",").map(|a| number(a, *s)).collect();
             let args: Option<Vec<String>> = args.into_iter().collect();
             let args = args?;
             let v = vec_rust(*s, *n);
@@ -418,7 +515,12 @@ fn block_struct<'a>(c: &'a Compiled, b: &UniformBlock) -> StructGen<'a> {
             .blocks
             .iter()
             .find(|x| x.name == b.name)
-            .map(|x| x.members.iter().map(|(n, t)| (n.clone(), t.clone(), None)).collect())
+            .map(|x| {
+                x.members
+                    .iter()
+                    .map(|(n, t)| (n.clone(), t.clone(), None))
+                    .collect()
+            })
             .unwrap_or_default()
     };
     let members = users
@@ -426,7 +528,11 @@ fn block_struct<'a>(c: &'a Compiled, b: &UniformBlock) -> StructGen<'a> {
         .zip(&b.members)
         .map(|((n, t, _), m)| (n.clone(), t.clone(), m.offset))
         .collect();
-    let glsl = if b.default { "the loose uniforms".to_string() } else { format!("uniform block `{}`", b.name) };
+    let glsl = if b.default {
+        "the loose uniforms".to_string()
+    } else {
+        format!("uniform block `{}`", b.name)
+    };
     StructGen {
         rust_name: camel_case(&b.name),
         doc: format!(
@@ -530,7 +636,11 @@ pub fn program_module(name: &str, files: &[String], c: &Compiled) -> String {
     let r: Reflection = reflect::reflect(c);
     let program = &c.program;
     let mut out = String::new();
-    let _ = writeln!(out, "#[doc = {:?}]", format!(" The program `{name}`: {}.", files.join(", ")));
+    let _ = writeln!(
+        out,
+        "#[doc = {:?}]",
+        format!(" The program `{name}`: {}.", files.join(", "))
+    );
     let _ = writeln!(out, "pub mod {} {{", snake_case(name));
     // Structs used by blocks, then the blocks.
     let mut used = Vec::new();
@@ -566,9 +676,21 @@ pub fn program_module(name: &str, files: &[String], c: &Compiled) -> String {
         let mut asserts = Vec::new();
         for i in &inputs {
             let (comp, n) = match i.format.as_str() {
-                f if f.starts_with("Float32") => ("f32", f.strip_prefix("Float32x").map_or(1, |k| k.parse().unwrap_or(1))),
-                f if f.starts_with("Sint32") => ("i32", f.strip_prefix("Sint32x").map_or(1, |k| k.parse().unwrap_or(1))),
-                f => ("u32", f.strip_prefix("Uint32x").map_or(1, |k| k.parse().unwrap_or(1))),
+                f if f.starts_with("Float32") => (
+                    "f32",
+                    f.strip_prefix("Float32x")
+                        .map_or(1, |k| k.parse().unwrap_or(1)),
+                ),
+                f if f.starts_with("Sint32") => (
+                    "i32",
+                    f.strip_prefix("Sint32x")
+                        .map_or(1, |k| k.parse().unwrap_or(1)),
+                ),
+                f => (
+                    "u32",
+                    f.strip_prefix("Uint32x")
+                        .map_or(1, |k| k.parse().unwrap_or(1)),
+                ),
             };
             let ty = if i.location_count > 1 {
                 format!("[[{comp}; {n}]; {}]", i.location_count)
@@ -577,7 +699,12 @@ pub fn program_module(name: &str, files: &[String], c: &Compiled) -> String {
             } else {
                 format!("[{comp}; {n}]")
             };
-            let _ = writeln!(out, "#[doc = {:?}] pub {}: {ty},", format!(" `in {} {}` at location {}", i.ty, i.name, i.location), snake_case(&i.name));
+            let _ = writeln!(
+                out,
+                "#[doc = {:?}] pub {}: {ty},",
+                format!(" `in {} {}` at location {}", i.ty, i.name, i.location),
+                snake_case(&i.name)
+            );
             asserts.push((snake_case(&i.name), offset, i.name.clone()));
             for k in 0..i.location_count {
                 attrs.push(format!(
@@ -595,18 +722,19 @@ pub fn program_module(name: &str, files: &[String], c: &Compiled) -> String {
             let _ = writeln!(out, "const _: () = assert!(core::mem::offset_of!(Vertex, {f}) == {o}, \"vertex input '{g}' must be at offset {o}\");");
         }
         let _ = writeln!(out, "/// The vertex attributes, one per shader location.");
-        let _ = writeln!(out, "pub const VERTEX_ATTRIBUTES: [wgpu::VertexAttribute; {}] = [{}];", attrs.len(), attrs.join(", "));
+        let _ = writeln!(
+            out,
+            "pub const VERTEX_ATTRIBUTES: [wgpu::VertexAttribute; {}] = [{}];",
+            attrs.len(),
+            attrs.join(", ")
+        );
         out.push_str("/// The vertex buffer layout of [`Vertex`].\n");
         let _ = writeln!(out, "pub const VERTEX_BUFFER_LAYOUT: wgpu::VertexBufferLayout<'static> = wgpu::VertexBufferLayout {{ array_stride: {offset}, step_mode: wgpu::VertexStepMode::Vertex, attributes: &VERTEX_ATTRIBUTES }};");
     }
     // Bind group layout entries, in binding order.
     let mut entries: Vec<(u32, String)> = Vec::new();
     for b in &r.uniform_blocks {
-        let stages: Vec<String> = program
-            .stages
-            .iter()
-            .map(|s| s.stage.to_string())
-            .collect();
+        let stages: Vec<String> = program.stages.iter().map(|s| s.stage.to_string()).collect();
         entries.push((
             b.binding,
             format!(
@@ -622,7 +750,10 @@ pub fn program_module(name: &str, files: &[String], c: &Compiled) -> String {
             "sint" => "wgpu::TextureSampleType::Sint".to_string(),
             "uint" => "wgpu::TextureSampleType::Uint".to_string(),
             "depth" => "wgpu::TextureSampleType::Depth".to_string(),
-            _ => format!("wgpu::TextureSampleType::Float {{ filterable: {} }}", !t.multisampled),
+            _ => format!(
+                "wgpu::TextureSampleType::Float {{ filterable: {} }}",
+                !t.multisampled
+            ),
         };
         let dim = match t.dimension.as_str() {
             "1d" => "D1",
@@ -670,17 +801,31 @@ pub fn program_module(name: &str, files: &[String], c: &Compiled) -> String {
         out,
         "pub const BIND_GROUP_LAYOUT_ENTRIES: [wgpu::BindGroupLayoutEntry; {}] = [{}];",
         entries.len(),
-        entries.into_iter().map(|e| e.1).collect::<Vec<_>>().join(", ")
+        entries
+            .into_iter()
+            .map(|e| e.1)
+            .collect::<Vec<_>>()
+            .join(", ")
     );
     for s in &c.stages {
         let k = stage_const(s.stage());
         let short = s.stage().short();
         let _ = writeln!(out, "/// The {} stage's entry point.", s.stage());
         let _ = writeln!(out, "pub const {k}_ENTRY: &str = \"main\";");
-        let _ = writeln!(out, "/// The {} stage as SPIR-V (little-endian words).", s.stage());
-        let _ = writeln!(out, "pub const {k}_SPIRV: &[u8] = include_bytes!(\"{name}.{short}.spv\");");
+        let _ = writeln!(
+            out,
+            "/// The {} stage as SPIR-V (little-endian words).",
+            s.stage()
+        );
+        let _ = writeln!(
+            out,
+            "pub const {k}_SPIRV: &[u8] = include_bytes!(\"{name}.{short}.spv\");"
+        );
         let _ = writeln!(out, "/// The {} stage as WGSL.", s.stage());
-        let _ = writeln!(out, "pub const {k}_WGSL: &str = include_str!(\"{name}.{short}.wgsl\");");
+        let _ = writeln!(
+            out,
+            "pub const {k}_WGSL: &str = include_str!(\"{name}.{short}.wgsl\");"
+        );
     }
     out.push_str("}\n");
     out
@@ -691,7 +836,8 @@ pub fn program_module(name: &str, files: &[String], c: &Compiled) -> String {
 /// # Errors
 /// The text is not valid Rust (a bug in glint's generator): the parser's message.
 pub fn format(source: &str) -> Result<String, String> {
-    let file = syn::parse_file(source).map_err(|e| format!("generated Rust does not parse: {e}"))?;
+    let file =
+        syn::parse_file(source).map_err(|e| format!("generated Rust does not parse: {e}"))?;
     Ok(prettyplease::unparse(&file))
 }
 
@@ -711,13 +857,25 @@ mod tests {
 
     #[test]
     fn defaults() {
-        assert_eq!(default_value(&Ty::Scalar(Scalar::Float), "1.5"), Some("1.5_f32".into()));
-        assert_eq!(default_value(&Ty::Scalar(Scalar::Int), "- 3"), Some("-3_i32".into()));
+        assert_eq!(
+            default_value(&Ty::Scalar(Scalar::Float), "1.5"),
+            Some("1.5_f32".into())
+        );
+        assert_eq!(
+            default_value(&Ty::Scalar(Scalar::Int), "- 3"),
+            Some("-3_i32".into())
+        );
         assert_eq!(
             default_value(&Ty::Vector(Scalar::Float, 3), "vec3 ( 0.0 , 1.0 , 0.0 )"),
             Some("glam::Vec3::new(0.0_f32, 1.0_f32, 0.0_f32)".into())
         );
-        assert_eq!(default_value(&Ty::Vector(Scalar::Float, 4), "vec4 ( 1.0 )"), Some("glam::Vec4::splat(1.0_f32)".into()));
-        assert_eq!(default_value(&Ty::Scalar(Scalar::Float), "sin ( 1.0 )"), None);
+        assert_eq!(
+            default_value(&Ty::Vector(Scalar::Float, 4), "vec4 ( 1.0 )"),
+            Some("glam::Vec4::splat(1.0_f32)".into())
+        );
+        assert_eq!(
+            default_value(&Ty::Scalar(Scalar::Float), "sin ( 1.0 )"),
+            None
+        );
     }
 }

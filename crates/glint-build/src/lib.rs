@@ -25,8 +25,7 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use glint_core::{
-    compile_program, render, ClipSpace, Files, Input, LowerOptions, MessageFormat, Options,
-    Stage,
+    compile_program, render, ClipSpace, Files, Input, LowerOptions, MessageFormat, Options, Stage,
 };
 
 pub mod codegen;
@@ -65,7 +64,9 @@ pub enum Error {
 impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Error::NoOutDir => f.write_str("OUT_DIR is not set: call out_dir() outside a build script"),
+            Error::NoOutDir => {
+                f.write_str("OUT_DIR is not set: call out_dir() outside a build script")
+            }
             Error::Io(p, e) => write!(f, "{}: {e}", p.display()),
             Error::Stage(p) => write!(
                 f,
@@ -105,10 +106,17 @@ impl Builder {
     }
 
     /// A program: its name (the generated module's) and its files, one per stage.
-    pub fn program<P: AsRef<Path>>(mut self, name: &str, files: impl IntoIterator<Item = P>) -> Self {
+    pub fn program<P: AsRef<Path>>(
+        mut self,
+        name: &str,
+        files: impl IntoIterator<Item = P>,
+    ) -> Self {
         self.programs.push(ProgramSpec {
             name: name.to_string(),
-            files: files.into_iter().map(|p| p.as_ref().to_path_buf()).collect(),
+            files: files
+                .into_iter()
+                .map(|p| p.as_ref().to_path_buf())
+                .collect(),
             defines: Vec::new(),
         });
         self
@@ -123,8 +131,14 @@ impl Builder {
     ) -> Self {
         self.programs.push(ProgramSpec {
             name: name.to_string(),
-            files: files.into_iter().map(|p| p.as_ref().to_path_buf()).collect(),
-            defines: defines.iter().map(|(a, b)| (a.to_string(), b.to_string())).collect(),
+            files: files
+                .into_iter()
+                .map(|p| p.as_ref().to_path_buf())
+                .collect(),
+            defines: defines
+                .iter()
+                .map(|(a, b)| (a.to_string(), b.to_string()))
+                .collect(),
         });
         self
     }
@@ -170,7 +184,11 @@ impl Builder {
         if p.is_absolute() {
             return p.to_path_buf();
         }
-        match self.base.clone().or_else(|| std::env::var_os("CARGO_MANIFEST_DIR").map(PathBuf::from)) {
+        match self
+            .base
+            .clone()
+            .or_else(|| std::env::var_os("CARGO_MANIFEST_DIR").map(PathBuf::from))
+        {
             Some(b) => b.join(p),
             None => p.to_path_buf(),
         }
@@ -190,12 +208,22 @@ impl Builder {
             for f in files {
                 let stem = f
                     .file_name()
-                    .map(|n| n.to_string_lossy().split('.').next().unwrap_or("").to_string())
+                    .map(|n| {
+                        n.to_string_lossy()
+                            .split('.')
+                            .next()
+                            .unwrap_or("")
+                            .to_string()
+                    })
                     .unwrap_or_default();
                 let rel = d.join(f.file_name().unwrap_or_default());
                 match out.iter_mut().find(|p| p.name == stem) {
                     Some(p) => p.files.push(rel),
-                    None => out.push(ProgramSpec { name: stem, files: vec![rel], defines: Vec::new() }),
+                    None => out.push(ProgramSpec {
+                        name: stem,
+                        files: vec![rel],
+                        defines: Vec::new(),
+                    }),
                 }
             }
         }
@@ -211,36 +239,53 @@ impl Builder {
     pub fn try_compile(&self) -> Result<Output, Error> {
         let out_dir = match &self.out_dir {
             Some(d) => d.clone(),
-            None => std::env::var_os("OUT_DIR").map(PathBuf::from).ok_or(Error::NoOutDir)?,
+            None => std::env::var_os("OUT_DIR")
+                .map(PathBuf::from)
+                .ok_or(Error::NoOutDir)?,
         };
         let programs = self.all_programs()?;
         // Read everything first: the hash covers the inputs' contents.
         let mut sources = Vec::new();
         let mut hasher = std::hash::DefaultHasher::new();
         env!("CARGO_PKG_VERSION").hash(&mut hasher);
-        format!("{:?}{:?}{:?}", self.defines, self.clip_space, self.include_dirs).hash(&mut hasher);
+        format!(
+            "{:?}{:?}{:?}",
+            self.defines, self.clip_space, self.include_dirs
+        )
+        .hash(&mut hasher);
         for p in &programs {
             p.name.hash(&mut hasher);
             p.defines.hash(&mut hasher);
             let mut files = Vec::new();
             for f in &p.files {
                 let path = self.resolve(f);
-                let text = std::fs::read_to_string(&path).map_err(|e| Error::Io(path.clone(), e))?;
+                let text =
+                    std::fs::read_to_string(&path).map_err(|e| Error::Io(path.clone(), e))?;
                 f.hash(&mut hasher);
                 text.hash(&mut hasher);
-                let stage = Stage::from_path(&path.to_string_lossy()).ok_or_else(|| Error::Stage(path.clone()))?;
+                let stage = Stage::from_path(&path.to_string_lossy())
+                    .ok_or_else(|| Error::Stage(path.clone()))?;
                 files.push((f.clone(), path, text, stage));
             }
             files.sort_by_key(|f| f.3);
             sources.push((p, files));
         }
         let hash = format!("{:016x}\n", hasher.finish());
-        let inputs: Vec<PathBuf> = sources.iter().flat_map(|(_, f)| f.iter().map(|x| x.1.clone())).collect();
+        let inputs: Vec<PathBuf> = sources
+            .iter()
+            .flat_map(|(_, f)| f.iter().map(|x| x.1.clone()))
+            .collect();
         let dirs: Vec<PathBuf> = self.dirs.iter().map(|d| self.resolve(d)).collect();
         let module = out_dir.join(MODULE_FILE);
         let stamp = out_dir.join("glint-build.hash");
         if module.is_file() && std::fs::read_to_string(&stamp).is_ok_and(|h| h == hash) {
-            return Ok(Output { module, inputs, dirs, warnings: String::new(), up_to_date: true });
+            return Ok(Output {
+                module,
+                inputs,
+                dirs,
+                warnings: String::new(),
+                up_to_date: true,
+            });
         }
         std::fs::create_dir_all(&out_dir).map_err(|e| Error::Io(out_dir.clone(), e))?;
         let mut generated = String::new();
@@ -260,12 +305,18 @@ impl Builder {
             let mut ins = Vec::new();
             for (rel, _, text, stage) in files {
                 let file = fs.add(rel.display().to_string(), text.clone());
-                ins.push(Input { file, stage: *stage });
+                ins.push(Input {
+                    file,
+                    stage: *stage,
+                });
             }
             let mut defines = self.defines.clone();
             defines.extend(p.defines.iter().cloned());
             let options = Options {
-                lower: LowerOptions { defines, clip_space: self.clip_space },
+                lower: LowerOptions {
+                    defines,
+                    clip_space: self.clip_space,
+                },
                 ..Options::default()
             };
             match compile_program(&fs, &ins, &options) {
@@ -274,12 +325,16 @@ impl Builder {
                     warnings.push_str(&render(&fs, &c.warnings, MessageFormat::Human, false));
                     for s in &c.stages {
                         let short = s.stage().short();
-                        for (ext, bytes) in [("spv", s.spirv_bytes()), ("wgsl", s.wgsl.clone().into_bytes())] {
+                        for (ext, bytes) in [
+                            ("spv", s.spirv_bytes()),
+                            ("wgsl", s.wgsl.clone().into_bytes()),
+                        ] {
                             let path = out_dir.join(format!("{}.{short}.{ext}", p.name));
                             std::fs::write(&path, bytes).map_err(|e| Error::Io(path, e))?;
                         }
                     }
-                    let file_names: Vec<String> = files.iter().map(|f| f.0.display().to_string()).collect();
+                    let file_names: Vec<String> =
+                        files.iter().map(|f| f.0.display().to_string()).collect();
                     generated.push_str(&codegen::program_module(&p.name, &file_names, &c));
                 }
             }
@@ -288,11 +343,20 @@ impl Builder {
             let _ = std::fs::remove_file(&stamp);
             return Err(Error::Shader(errors));
         }
-        let header = format!("// Generated by glint-build from {}. Do not edit.\n", names.join(", "));
+        let header = format!(
+            "// Generated by glint-build from {}. Do not edit.\n",
+            names.join(", ")
+        );
         let body = codegen::format(&generated).map_err(Error::Internal)?;
         std::fs::write(&module, header + &body).map_err(|e| Error::Io(module.clone(), e))?;
         std::fs::write(&stamp, hash).map_err(|e| Error::Io(stamp.clone(), e))?;
-        Ok(Output { module, inputs, dirs, warnings, up_to_date: false })
+        Ok(Output {
+            module,
+            inputs,
+            dirs,
+            warnings,
+            up_to_date: false,
+        })
     }
 
     /// For `build.rs`: [`Builder::try_compile`], then tells cargo what it read and what went
@@ -321,7 +385,10 @@ impl Builder {
                 eprintln!("{e}");
                 if let Error::Shader(text) = &e {
                     if let Some(first) = text.lines().find(|l| l.contains("┌─")) {
-                        println!("cargo::warning=glint: shader errors at{}", first.trim_start().trim_start_matches("┌─"));
+                        println!(
+                            "cargo::warning=glint: shader errors at{}",
+                            first.trim_start().trim_start_matches("┌─")
+                        );
                     }
                 }
                 ExitCode::FAILURE

@@ -619,7 +619,11 @@ impl StageCx {
                     && d.array.first().is_some_and(|a| a.size.is_empty());
                 if runtime {
                     match self.resolve(&m.ty, &d.array[1..]) {
-                        Ok(t) => members.push((d.name.clone(), Ty::Array(Box::new(t), 0), self.toks[d.name_tok].span)),
+                        Ok(t) => members.push((
+                            d.name.clone(),
+                            Ty::Array(Box::new(t), 0),
+                            self.toks[d.name_tok].span,
+                        )),
                         Err(e) => diags.push(e),
                     }
                     continue;

@@ -495,7 +495,13 @@ fn sampler_dimension(glsl: &str) -> (&'static str, &'static str, bool) {
 
 /// A block to reflect: name, instance, whether it is the default block, binding, and its
 /// members as the user declared them (name, type, initializer).
-type BlockSource = (String, Option<String>, bool, u32, Vec<(String, Ty, Option<String>)>);
+type BlockSource = (
+    String,
+    Option<String>,
+    bool,
+    u32,
+    Vec<(String, Ty, Option<String>)>,
+);
 
 /// The program's reflection.
 pub fn reflect(c: &Compiled) -> Reflection {
