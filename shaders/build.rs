@@ -1,6 +1,6 @@
 //! Compiles the lecture's shaders with glint's own build helper.
 
-fn main() -> std::process::ExitCode {
+fn main() -> Result<(), glint_build::Error> {
     glint_build::Builder::new()
         .program("lecture", ["glsl/lecture.vert", "glsl/lecture.frag"])
         .program(
@@ -18,5 +18,7 @@ fn main() -> std::process::ExitCode {
         .program("spotlight", ["glsl/spotlight.vert", "glsl/lecture.frag"])
         .program("robust", ["glsl/robust.vert", "glsl/lecture.frag"])
         .program("layout", ["glsl/layout.vert", "glsl/layout.frag"])
-        .compile()
+        .program("defaults", ["glsl/defaults.vert", "glsl/layout.frag"])
+        .compile()?;
+    Ok(())
 }

@@ -155,3 +155,14 @@ fn constructor_writes_each_value_where_std140_puts_it() {
     // Padding is zero: the bytes between w4's elements, for one.
     assert_eq!(&b[52..64], &[0u8; 12]);
 }
+
+#[test]
+fn default_comes_from_the_glsl_initializers() {
+    let d = shaders::defaults::Uniforms::default();
+    assert_eq!(d.shininess, 100.0);
+    assert_eq!(d.light_direction, glam::Vec3::new(0.0, 1.0, 0.0));
+    assert_eq!(d.tint, glam::Vec4::ONE);
+    assert_eq!(d.count, 3);
+    assert_eq!(d.enabled, 1, "bool true is stored as 1");
+    assert_eq!(d.no_default, 0.0, "no initializer: zero");
+}

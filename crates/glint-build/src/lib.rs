@@ -6,23 +6,24 @@
 //!
 //! ```no_run
 //! // build.rs
-//! fn main() -> std::process::ExitCode {
+//! fn main() -> Result<(), glint_build::Error> {
 //!     glint_build::Builder::new()
 //!         .program("lecture", ["glsl/lecture.vert", "glsl/lecture.frag"])
-//!         .compile()
+//!         .compile()?;
+//!     Ok(())
 //! }
 //! ```
 //! and in the crate: `include!(concat!(env!("OUT_DIR"), "/glint_shaders.rs"));`, then
 //! `lecture::Uniforms::new(...)`, `lecture::VERTEX_BUFFER_LAYOUT`, `lecture::VERTEX_SPIRV`.
 //!
 //! [`Builder::try_compile`] does the same without printing, for tests and tools (like cc's
-//! `try_compile`); [`Builder::compile`] prints `cargo::rerun-if-changed` for every file it
-//! read, warnings as `cargo::warning=`, and on an error the full diagnostic.
+//! `try_compile`); [`Builder::compile`] also prints `cargo::rerun-if-changed` for every file
+//! it reads and warnings as `cargo::warning=`; its error, returned from `main`, shows the full
+//! diagnostic.
 
 use std::fmt;
 use std::hash::{Hash, Hasher};
 use std::path::{Path, PathBuf};
-use std::process::ExitCode;
 
 use glint_core::{
     compile_program, render, ClipSpace, Files, Input, LowerOptions, MessageFormat, Options, Stage,
@@ -48,7 +49,6 @@ pub struct Output {
     pub up_to_date: bool,
 }
 
-#[derive(Debug)]
 pub enum Error {
     /// No `OUT_DIR` and no [`Builder::out_dir`].
     NoOutDir,
@@ -76,6 +76,14 @@ impl fmt::Display for Error {
             Error::Shader(s) => f.write_str(s.trim_end()),
             Error::Internal(s) => write!(f, "internal error in glint-build: {s}"),
         }
+    }
+}
+
+/// The message itself, so that `fn main() -> Result<(), Error>` in a build script shows the
+/// rendered diagnostic rather than a struct dump.
+impl fmt::Debug for Error {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        fmt::Display::fmt(self, f)
     }
 }
 
@@ -359,40 +367,33 @@ impl Builder {
         })
     }
 
-    /// For `build.rs`: [`Builder::try_compile`], then tells cargo what it read and what went
-    /// wrong. Returns the build script's exit status.
-    #[allow(clippy::print_stdout, clippy::print_stderr)] // cargo reads a build script's output
-    pub fn compile(&self) -> ExitCode {
+    /// For `build.rs`: [`Builder::try_compile`], telling cargo every file it reads
+    /// (`cargo::rerun-if-changed`) and every warning (`cargo::warning=`). Return its error from
+    /// `main` and cargo shows the full diagnostic (an [`Error`]'s `Debug` is its message) and
+    /// fails the build, with no panic.
+    ///
+    /// # Errors
+    /// As [`Builder::try_compile`].
+    #[allow(clippy::print_stdout)] // cargo reads a build script's standard output
+    pub fn compile(&self) -> Result<Output, Error> {
         // Rerun on any change to what would be read, even when reading fails.
         if let Ok(programs) = self.all_programs() {
-            for p in &programs {
-                for f in &p.files {
-                    println!("cargo::rerun-if-changed={}", self.resolve(f).display());
+            let mut seen = Vec::new();
+            for f in programs.iter().flat_map(|p| &p.files) {
+                let path = self.resolve(f);
+                if !seen.contains(&path) {
+                    println!("cargo::rerun-if-changed={}", path.display());
+                    seen.push(path);
                 }
             }
         }
         for d in &self.dirs {
             println!("cargo::rerun-if-changed={}", self.resolve(d).display());
         }
-        match self.try_compile() {
-            Ok(out) => {
-                for line in out.warnings.lines().filter(|l| !l.trim().is_empty()) {
-                    println!("cargo::warning={line}");
-                }
-                ExitCode::SUCCESS
-            }
-            Err(e) => {
-                eprintln!("{e}");
-                if let Error::Shader(text) = &e {
-                    if let Some(first) = text.lines().find(|l| l.contains("┌─")) {
-                        println!(
-                            "cargo::warning=glint: shader errors at{}",
-                            first.trim_start().trim_start_matches("┌─")
-                        );
-                    }
-                }
-                ExitCode::FAILURE
-            }
+        let out = self.try_compile()?;
+        for line in out.warnings.lines().filter(|l| !l.trim().is_empty()) {
+            println!("cargo::warning={line}");
         }
+        Ok(out)
     }
 }

@@ -163,7 +163,7 @@ glint-build = {{ path = "{}" }}
     std::fs::write(app.join("Cargo.toml"), manifest).expect("manifest");
     std::fs::write(
         app.join("build.rs"),
-        "fn main() -> std::process::ExitCode {\n    glint_build::Builder::new().program(\"lecture\", [\"glsl/lecture.vert\", \"glsl/lecture.frag\"]).compile()\n}\n",
+        "fn main() -> Result<(), glint_build::Error> {\n    glint_build::Builder::new().program(\"lecture\", [\"glsl/lecture.vert\", \"glsl/lecture.frag\"]).compile()?;\n    Ok(())\n}\n",
     )
     .expect("build.rs");
     std::fs::write(
