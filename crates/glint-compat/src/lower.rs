@@ -1759,14 +1759,14 @@ fn at_fn_name(uniform: &str) -> String {
 /// Per-token rewrites: replacement text (empty deletes) and text appended after.
 struct Edits {
     replace: Vec<Option<String>>,
-    append: HashMap<usize, String>,
+    append: Vec<Option<String>>,
 }
 
 impl Edits {
     fn new(n: usize) -> Self {
         Edits {
             replace: vec![None; n],
-            append: HashMap::new(),
+            append: vec![None; n],
         }
     }
 
@@ -1775,7 +1775,7 @@ impl Edits {
     }
 
     fn after(&mut self, i: usize, text: &str) {
-        self.append.entry(i).or_default().push_str(text);
+        self.append[i].get_or_insert_with(String::new).push_str(text);
     }
 }
 
@@ -1785,7 +1785,7 @@ fn emit_range(w: &mut Writer, toks: &[Token], r: std::ops::Range<usize>, edits: 
             Some(t) => w.replace(&toks[i], t),
             None => w.token(&toks[i]),
         }
-        if let Some(a) = edits.append.get(&i) {
+        if let Some(a) = &edits.append[i] {
             w.gen(a, toks[i].span);
         }
     }
