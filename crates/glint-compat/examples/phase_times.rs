@@ -38,6 +38,14 @@ fn main() {
         },
     ];
     let n = 20_000;
+    if std::env::args().any(|a| a == "--lower-only") {
+        time("lower_program (everything)", n * 5, || {
+            std::hint::black_box(
+                lower_program(&files, &inputs, &Options::default()).expect("lowers"),
+            );
+        });
+        return;
+    }
     time("lex (both files)", n, || {
         let mut d = Vec::new();
         std::hint::black_box(lex::lex(v, VERT, &mut d));

@@ -30,7 +30,9 @@ pub struct Token {
 
 impl Token {
     pub fn is(&self, text: &str) -> bool {
-        &*self.text == text
+        // Most comparisons fail on the length or the first byte; only then call memcmp.
+        let (a, b) = (self.text.as_bytes(), text.as_bytes());
+        a.len() == b.len() && a.first() == b.first() && a == b
     }
 
     pub fn is_ident(&self) -> bool {

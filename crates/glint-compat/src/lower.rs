@@ -484,6 +484,13 @@ impl StageCx {
             if !t.is_ident() || (i > 0 && self.toks[i - 1].is(".")) {
                 continue;
             }
+            // Every name below starts with one of these bytes (vector constructors too).
+            if !matches!(
+                t.text.as_bytes()[0],
+                b'f' | b't' | b'd' | b'g' | b'v' | b'i' | b'u' | b'b' | b's'
+            ) {
+                continue;
+            }
             match &*t.text {
                 "float"
                     if !v.has_implicit_conversions()
@@ -1775,7 +1782,9 @@ impl Edits {
     }
 
     fn after(&mut self, i: usize, text: &str) {
-        self.append[i].get_or_insert_with(String::new).push_str(text);
+        self.append[i]
+            .get_or_insert_with(String::new)
+            .push_str(text);
     }
 }
 
@@ -2074,18 +2083,23 @@ impl<'a> Rewriter<'a> {
             let t = &toks[i];
             let prev = i.checked_sub(1).map(|p| &toks[p]);
             let next = toks.get(i + 1);
-            match &*t.text {
-                "{" => scopes.push(Vec::new()),
-                "}" => {
+            let single = if t.text.len() == 1 {
+                t.text.as_bytes()[0]
+            } else {
+                0
+            };
+            match single {
+                b'{' => scopes.push(Vec::new()),
+                b'}' => {
                     scopes.pop();
                 }
-                "(" => calls.push(
+                b'(' => calls.push(
                     prev.is_some_and(|p| p.is_ident() && self.s.info.functions.contains(&p.text)),
                 ),
-                ")" => {
+                b')' => {
                     calls.pop();
                 }
-                "precision" => {
+                _ if t.is("precision") => {
                     while i < range.end && !toks[i].is(";") {
                         self.edits.set(i, "");
                         i += 1;
