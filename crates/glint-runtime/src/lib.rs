@@ -1,0 +1,418 @@
+//! glint's small wgpu runtime: renders glint-compiled programs headless, into an offscreen
+//! colour target (`Rgba8UnormSrgb` for pictures, `Rgba32Float` for accuracy checks) with a
+//! depth buffer, and reads the pixels back. Everything about a program comes from the code
+//! glint-build generated for it (WGSL, vertex layout, bind group entries, uniform size):
+//!
+//! ```no_run
+//! # use glint_runtime::{Gpu, Pipeline, Mesh, program};
+//! # fn demo(uniforms: &impl bytemuck::Pod, vertices: &[impl bytemuck::Pod], indices: &[u32]) -> Result<(), glint_runtime::Error> {
+//! let gpu = Gpu::new(wgpu::Backends::VULKAN | wgpu::Backends::GL)?;
+//! let pipeline = Pipeline::new(&gpu, &program!(shaders::lecture, Uniforms), wgpu::TextureFormat::Rgba32Float)?;
+//! pipeline.set_uniforms(&gpu, uniforms);
+//! let mesh = Mesh::new(&gpu, vertices, indices);
+//! let frame = glint_runtime::render(&gpu, &pipeline, &[&mesh], 256, 256, [0.0; 4])?;
+//! # Ok(()) }
+//! ```
+
+pub mod mesh;
+
+use std::fmt;
+
+/// What can go wrong, each with what to do about it.
+#[derive(Debug)]
+pub enum Error {
+    /// No adapter: nothing to render with.
+    NoAdapter(String),
+    /// The adapter gave no device.
+    Device(String),
+    /// The adapter cannot render to this format.
+    Format(wgpu::TextureFormat, String),
+    /// Reading the frame back failed.
+    Readback(String),
+}
+
+impl fmt::Display for Error {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Error::NoAdapter(e) => write!(
+                f,
+                "no GPU adapter ({e}); on Debian install `libvulkan1 mesa-vulkan-drivers` (Vulkan on lavapipe) or `libegl1 libegl-mesa0 libgl1-mesa-dri` (GL on llvmpipe)"
+            ),
+            Error::Device(e) => write!(f, "the adapter gives no device: {e}"),
+            Error::Format(t, name) => write!(
+                f,
+                "{name} cannot render to {t:?} (wgpu's GL backend on Mesa cannot render to Rgba32Float: use Vulkan)"
+            ),
+            Error::Readback(e) => write!(f, "reading the frame back failed: {e}"),
+        }
+    }
+}
+
+impl std::error::Error for Error {}
+
+/// An adapter, its device and queue.
+#[derive(Debug)]
+pub struct Gpu {
+    pub adapter: wgpu::Adapter,
+    pub device: wgpu::Device,
+    pub queue: wgpu::Queue,
+    pub info: wgpu::AdapterInfo,
+}
+
+impl Gpu {
+    /// Any adapter of `backends` (a real GPU, Vulkan on lavapipe, GL on llvmpipe).
+    ///
+    /// # Errors
+    /// [`Error::NoAdapter`] says what to install; [`Error::Device`].
+    pub fn new(backends: wgpu::Backends) -> Result<Self, Error> {
+        let instance = wgpu::Instance::new(wgpu::InstanceDescriptor {
+            backends,
+            ..wgpu::InstanceDescriptor::new_without_display_handle_from_env()
+        });
+        let adapter =
+            pollster::block_on(instance.request_adapter(&wgpu::RequestAdapterOptions::default()))
+                .map_err(|e| Error::NoAdapter(e.to_string()))?;
+        let info = adapter.get_info();
+        let (device, queue) =
+            pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor::default()))
+                .map_err(|e| Error::Device(e.to_string()))?;
+        Ok(Gpu {
+            adapter,
+            device,
+            queue,
+            info,
+        })
+    }
+
+    /// `adapter name (backend, driver)`, for reports.
+    pub fn describe(&self) -> String {
+        format!(
+            "{} ({:?}, {} {})",
+            self.info.name, self.info.backend, self.info.driver, self.info.driver_info
+        )
+    }
+
+    pub fn can_render_to(&self, format: wgpu::TextureFormat) -> bool {
+        self.adapter
+            .get_texture_format_features(format)
+            .allowed_usages
+            .contains(wgpu::TextureUsages::RENDER_ATTACHMENT)
+    }
+}
+
+/// A program as glint-build generated it; [`program!`] fills it from a generated module.
+#[derive(Clone, Debug)]
+pub struct ProgramDesc<'a> {
+    pub vertex_wgsl: &'a str,
+    pub fragment_wgsl: &'a str,
+    pub vertex_entry: &'a str,
+    pub fragment_entry: &'a str,
+    pub vertex_layout: wgpu::VertexBufferLayout<'a>,
+    pub bind_group_entries: &'a [wgpu::BindGroupLayoutEntry],
+    /// The uniform block's size, bytes (the generated struct's).
+    pub uniform_size: u64,
+}
+
+/// `program!(shaders::lecture, Uniforms)`: a [`ProgramDesc`] from a module glint-build
+/// generated, with the named uniform struct.
+#[macro_export]
+macro_rules! program {
+    ($($m:ident)::+, $u:ident) => {
+        $crate::ProgramDesc {
+            vertex_wgsl: $($m)::+::VERTEX_WGSL,
+            fragment_wgsl: $($m)::+::FRAGMENT_WGSL,
+            vertex_entry: $($m)::+::VERTEX_ENTRY,
+            fragment_entry: $($m)::+::FRAGMENT_ENTRY,
+            vertex_layout: $($m)::+::VERTEX_BUFFER_LAYOUT,
+            bind_group_entries: &$($m)::+::BIND_GROUP_LAYOUT_ENTRIES,
+            uniform_size: $($m)::+::$u::SIZE,
+        }
+    };
+}
+
+/// A render pipeline for one program and target format, with its uniform buffer bound.
+#[derive(Debug)]
+pub struct Pipeline {
+    pipeline: wgpu::RenderPipeline,
+    bind_group: wgpu::BindGroup,
+    uniforms: wgpu::Buffer,
+    format: wgpu::TextureFormat,
+}
+
+/// The depth format of every target.
+pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
+
+impl Pipeline {
+    /// # Errors
+    /// [`Error::Format`] when the adapter cannot render to `format`.
+    pub fn new(
+        gpu: &Gpu,
+        desc: &ProgramDesc<'_>,
+        format: wgpu::TextureFormat,
+    ) -> Result<Self, Error> {
+        if !gpu.can_render_to(format) {
+            return Err(Error::Format(format, gpu.info.name.clone()));
+        }
+        let device = &gpu.device;
+        let vs = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("vertex"),
+            source: wgpu::ShaderSource::Wgsl(desc.vertex_wgsl.into()),
+        });
+        let fs = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("fragment"),
+            source: wgpu::ShaderSource::Wgsl(desc.fragment_wgsl.into()),
+        });
+        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("program"),
+            entries: desc.bind_group_entries,
+        });
+        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("program"),
+            bind_group_layouts: &[Some(&layout)],
+            immediate_size: 0,
+        });
+        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some("program"),
+            layout: Some(&pipeline_layout),
+            vertex: wgpu::VertexState {
+                module: &vs,
+                entry_point: Some(desc.vertex_entry),
+                compilation_options: Default::default(),
+                buffers: &[Some(desc.vertex_layout.clone())],
+            },
+            fragment: Some(wgpu::FragmentState {
+                module: &fs,
+                entry_point: Some(desc.fragment_entry),
+                compilation_options: Default::default(),
+                targets: &[Some(format.into())],
+            }),
+            primitive: wgpu::PrimitiveState::default(),
+            depth_stencil: Some(wgpu::DepthStencilState {
+                format: DEPTH_FORMAT,
+                depth_write_enabled: Some(true),
+                depth_compare: Some(wgpu::CompareFunction::Less),
+                stencil: Default::default(),
+                bias: Default::default(),
+            }),
+            multisample: wgpu::MultisampleState::default(),
+            multiview_mask: None,
+            cache: None,
+        });
+        let uniforms = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("uniforms"),
+            size: desc.uniform_size,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("program"),
+            layout: &layout,
+            entries: &[wgpu::BindGroupEntry {
+                binding: 0,
+                resource: uniforms.as_entire_binding(),
+            }],
+        });
+        Ok(Pipeline {
+            pipeline,
+            bind_group,
+            uniforms,
+            format,
+        })
+    }
+
+    /// Uploads the program's uniform struct.
+    pub fn set_uniforms<U: bytemuck::Pod>(&self, gpu: &Gpu, u: &U) {
+        gpu.queue
+            .write_buffer(&self.uniforms, 0, bytemuck::bytes_of(u));
+    }
+}
+
+/// Vertex and index buffers.
+#[derive(Debug)]
+pub struct Mesh {
+    vertices: wgpu::Buffer,
+    indices: wgpu::Buffer,
+    count: u32,
+}
+
+impl Mesh {
+    pub fn new<V: bytemuck::Pod>(gpu: &Gpu, vertices: &[V], indices: &[u32]) -> Self {
+        use wgpu::util::DeviceExt;
+        let vb = gpu
+            .device
+            .create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                label: Some("vertices"),
+                contents: bytemuck::cast_slice(vertices),
+                usage: wgpu::BufferUsages::VERTEX,
+            });
+        let ib = gpu
+            .device
+            .create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                label: Some("indices"),
+                contents: bytemuck::cast_slice(indices),
+                usage: wgpu::BufferUsages::INDEX,
+            });
+        Mesh {
+            vertices: vb,
+            indices: ib,
+            count: indices.len() as u32,
+        }
+    }
+}
+
+/// A frame read back: RGBA per pixel, row by row from the top. For `Rgba8UnormSrgb` the values
+/// are the stored (sRGB-encoded) bytes divided by 255.
+#[derive(Clone, Debug)]
+pub struct Frame {
+    pub width: u32,
+    pub height: u32,
+    pub format: wgpu::TextureFormat,
+    pub pixels: Vec<[f32; 4]>,
+}
+
+impl Frame {
+    pub fn at(&self, x: u32, y: u32) -> [f32; 4] {
+        self.pixels[(y * self.width + x) as usize]
+    }
+}
+
+/// Renders `meshes` with `pipeline` into a `width` x `height` target cleared to `clear`.
+///
+/// # Errors
+/// [`Error::Readback`] when mapping the frame fails.
+pub fn render(
+    gpu: &Gpu,
+    pipeline: &Pipeline,
+    meshes: &[&Mesh],
+    width: u32,
+    height: u32,
+    clear: [f64; 4],
+) -> Result<Frame, Error> {
+    let device = &gpu.device;
+    let size = wgpu::Extent3d {
+        width,
+        height,
+        depth_or_array_layers: 1,
+    };
+    let color = device.create_texture(&wgpu::TextureDescriptor {
+        label: Some("color"),
+        size,
+        mip_level_count: 1,
+        sample_count: 1,
+        dimension: wgpu::TextureDimension::D2,
+        format: pipeline.format,
+        usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+        view_formats: &[],
+    });
+    let depth = device.create_texture(&wgpu::TextureDescriptor {
+        label: Some("depth"),
+        size,
+        mip_level_count: 1,
+        sample_count: 1,
+        dimension: wgpu::TextureDimension::D2,
+        format: DEPTH_FORMAT,
+        usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
+        view_formats: &[],
+    });
+    let color_view = color.create_view(&Default::default());
+    let depth_view = depth.create_view(&Default::default());
+    let texel = pipeline.format.block_copy_size(None).unwrap_or(4);
+    let row = (width * texel).div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT)
+        * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
+    let readback = device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("readback"),
+        size: (row * height) as u64,
+        usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    });
+    let mut encoder = device.create_command_encoder(&Default::default());
+    {
+        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("frame"),
+            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                view: &color_view,
+                depth_slice: None,
+                resolve_target: None,
+                ops: wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(wgpu::Color {
+                        r: clear[0],
+                        g: clear[1],
+                        b: clear[2],
+                        a: clear[3],
+                    }),
+                    store: wgpu::StoreOp::Store,
+                },
+            })],
+            depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                view: &depth_view,
+                depth_ops: Some(wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(1.0),
+                    store: wgpu::StoreOp::Store,
+                }),
+                stencil_ops: None,
+            }),
+            timestamp_writes: None,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        });
+        pass.set_pipeline(&pipeline.pipeline);
+        pass.set_bind_group(0, &pipeline.bind_group, &[]);
+        for m in meshes {
+            pass.set_vertex_buffer(0, m.vertices.slice(..));
+            pass.set_index_buffer(m.indices.slice(..), wgpu::IndexFormat::Uint32);
+            pass.draw_indexed(0..m.count, 0, 0..1);
+        }
+    }
+    encoder.copy_texture_to_buffer(
+        wgpu::TexelCopyTextureInfo {
+            texture: &color,
+            mip_level: 0,
+            origin: wgpu::Origin3d::ZERO,
+            aspect: wgpu::TextureAspect::All,
+        },
+        wgpu::TexelCopyBufferInfo {
+            buffer: &readback,
+            layout: wgpu::TexelCopyBufferLayout {
+                offset: 0,
+                bytes_per_row: Some(row),
+                rows_per_image: Some(height),
+            },
+        },
+        size,
+    );
+    gpu.queue.submit([encoder.finish()]);
+    let slice = readback.slice(..);
+    let (tx, rx) = std::sync::mpsc::channel();
+    slice.map_async(wgpu::MapMode::Read, move |r| {
+        let _ = tx.send(r);
+    });
+    device
+        .poll(wgpu::PollType::wait_indefinitely())
+        .map_err(|e| Error::Readback(e.to_string()))?;
+    rx.recv()
+        .map_err(|e| Error::Readback(e.to_string()))?
+        .map_err(|e| Error::Readback(e.to_string()))?;
+    let view = slice
+        .get_mapped_range()
+        .map_err(|e| Error::Readback(format!("{e:?}")))?;
+    let mut pixels = Vec::with_capacity((width * height) as usize);
+    for y in 0..height {
+        let line = &view[(y * row) as usize..(y * row + width * texel) as usize];
+        match pipeline.format {
+            wgpu::TextureFormat::Rgba32Float => {
+                let f: &[f32] = bytemuck::cast_slice(line);
+                pixels.extend(f.chunks_exact(4).map(|c| [c[0], c[1], c[2], c[3]]));
+            }
+            _ => pixels.extend(
+                line.chunks_exact(4)
+                    .map(|c| [c[0], c[1], c[2], c[3]].map(|b| b as f32 / 255.0)),
+            ),
+        }
+    }
+    Ok(Frame {
+        width,
+        height,
+        format: pipeline.format,
+        pixels,
+    })
+}

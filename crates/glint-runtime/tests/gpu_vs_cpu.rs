@@ -1,0 +1,224 @@
+//! The lecture's per-vertex program on the GPU against the f64 CPU reference: every covered
+//! pixel of an Rgba32Float frame equals the lecture model's per-vertex colours, interpolated
+//! perspective-correctly, within NUMERICS.md section 2's tolerance; ill-conditioned and
+//! edge pixels are excluded and counted. With `CI=true` a missing adapter fails the test.
+
+#![allow(clippy::print_stderr)]
+
+use glint_lighting::camera::{look_at, perspective};
+use glint_lighting::linalg::{v3, v4, M4, V4};
+use glint_lighting::{lecture, Light, Material, Products, Uniforms};
+use glint_runtime::mesh::uv_sphere;
+use glint_runtime::{program, render, Gpu, Mesh, Pipeline};
+use shaders::lecture as prog;
+
+fn required() -> bool {
+    std::env::var("CI").is_ok_and(|v| v == "true" || v == "1")
+        || std::env::var("GLINT_REQUIRE_GPU").is_ok_and(|v| v == "1")
+}
+
+fn gpu() -> Option<Gpu> {
+    match Gpu::new(wgpu::Backends::VULKAN) {
+        Ok(g) => Some(g),
+        Err(e) => {
+            assert!(!required(), "{e}");
+            eprintln!("skipping: {e}");
+            None
+        }
+    }
+}
+
+fn mat(m: &M4<f64>) -> glam::Mat4 {
+    glam::DMat4::from(*m).as_mat4()
+}
+
+fn vec(v: V4<f64>) -> glam::Vec4 {
+    glam::DVec4::from(v).as_vec4()
+}
+
+/// The nearest triangle at a pixel: depth, screen barycentrics, vertices, smallest barycentric.
+type Hit = (f64, [f64; 3], [u32; 3], f64);
+
+#[test]
+fn lecture_per_vertex_sphere_matches_the_f64_model() {
+    let Some(gpu) = gpu() else { return };
+    eprintln!("adapter: {}", gpu.describe());
+    let (w, h) = (160u32, 160u32);
+    let shininess = 20.0;
+    let light = Light {
+        ambient: v4(0.2, 0.2, 0.2, 1.0),
+        diffuse: v4(1.0, 1.0, 1.0, 1.0),
+        specular: v4(1.0, 1.0, 1.0, 1.0),
+        position: v4(1.0, 2.0, 3.0, 1.0),
+        spot: None,
+        attenuation: None,
+    };
+    let material = Material::new(
+        v4(1.0, 0.0, 1.0, 1.0),
+        v4(1.0, 0.8, 0.0, 1.0),
+        v4(1.0, 1.0, 1.0, 1.0),
+        shininess,
+    )
+    .expect("valid");
+    let products = Products::of(&light, &material);
+    let view = look_at(v3(0.0, 0.4, 3.0), v3(0.0, 0.0, 0.0), v3(0.0, 1.0, 0.0));
+    let model = M4::rotation(v3(0.0, 1.0, 0.0), 0.3);
+    let mv = view * model;
+    let proj = perspective(45.0, w as f64 / h as f64, 0.5, 10.0);
+    let u64s = Uniforms {
+        products,
+        model_view: mv,
+        projection: proj,
+        light_position: light.position,
+        shininess,
+    };
+
+    let sphere = uv_sphere(24, 32);
+    let vertices: Vec<prog::Vertex> = sphere
+        .positions
+        .iter()
+        .zip(&sphere.normals)
+        .map(|(p, n)| prog::Vertex {
+            v_position: *p,
+            v_normal: *n,
+        })
+        .collect();
+    let pipeline = Pipeline::new(
+        &gpu,
+        &program!(shaders::lecture, Uniforms),
+        wgpu::TextureFormat::Rgba32Float,
+    )
+    .expect("Rgba32Float on Vulkan");
+    pipeline.set_uniforms(
+        &gpu,
+        &prog::Uniforms::new(
+            vec(products.ambient),
+            vec(products.diffuse),
+            vec(products.specular),
+            mat(&mv),
+            mat(&proj),
+            vec(light.position),
+            shininess as f32,
+        ),
+    );
+    let mesh = Mesh::new(&gpu, &vertices, &sphere.indices);
+    let frame = render(&gpu, &pipeline, &[&mesh], w, h, [0.0, 0.0, 0.0, 0.0]).expect("renders");
+
+    // The CPU reference: per-vertex colours of the lecture model in f64.
+    let n = sphere.positions.len();
+    let mut color = Vec::with_capacity(n);
+    let mut screen = Vec::with_capacity(n);
+    let mut spec = Vec::with_capacity(n);
+    let mut bad = Vec::with_capacity(n);
+    let mut grazing = Vec::with_capacity(n);
+    for i in 0..n {
+        let p = sphere.positions[i];
+        let q = sphere.normals[i];
+        let pos = v4(p[0] as f64, p[1] as f64, p[2] as f64, 1.0);
+        let nor = v3(q[0] as f64, q[1] as f64, q[2] as f64);
+        color.push(lecture::blinn_vertex(&u64s, pos, nor));
+        let vecs = lecture::vectors(&u64s, pos, nor);
+        spec.push(vecs.n.dot(vecs.h).max(0.0).powf(shininess));
+        // Where the lecture's model is ill-conditioned (NUMERICS.md section 2).
+        bad.push(vecs.l.dot(vecs.n).abs() < 1e-4 || 1.0 + vecs.l.dot(vecs.e) < 1e-4);
+        // The silhouette band: a surface seen edge-on, where coverage and interpolation are
+        // geometry, not lighting (NUMERICS.md section 5's interior mask is n.v > 0.2).
+        grazing.push(vecs.n.dot(vecs.e) < 0.1);
+        let c = proj * (mv * pos);
+        // Window coordinates (lavapipe interpolates from unsnapped positions; snapping them
+        // to its 1/256-pixel coverage grid makes the comparison 60 times worse).
+        let sx = (c.x / c.w + 1.0) * 0.5 * w as f64;
+        let sy = (1.0 - c.y / c.w) * 0.5 * h as f64;
+        screen.push((sx, sy, c.z / c.w, c.w));
+    }
+    // Rasterize: the nearest triangle at each pixel centre, perspective-correct weights.
+    let mut best: Vec<Option<Hit>> = vec![None; (w * h) as usize];
+    for t in sphere.indices.chunks_exact(3) {
+        let [a, b, c] = [t[0], t[1], t[2]].map(|i| screen[i as usize]);
+        let area = (b.0 - a.0) * (c.1 - a.1) - (b.1 - a.1) * (c.0 - a.0);
+        if area.abs() < 1e-12 {
+            continue;
+        }
+        let (x0, x1) = (
+            a.0.min(b.0).min(c.0).floor().max(0.0) as u32,
+            a.0.max(b.0).max(c.0).ceil().min(w as f64) as u32,
+        );
+        let (y0, y1) = (
+            a.1.min(b.1).min(c.1).floor().max(0.0) as u32,
+            a.1.max(b.1).max(c.1).ceil().min(h as f64) as u32,
+        );
+        for y in y0..y1 {
+            for x in x0..x1 {
+                let (px, py) = (x as f64 + 0.5, y as f64 + 0.5);
+                let e = |p: (f64, f64, f64, f64), q: (f64, f64, f64, f64)| {
+                    (q.0 - p.0) * (py - p.1) - (q.1 - p.1) * (px - p.0)
+                };
+                let l = [e(b, c) / area, e(c, a) / area, e(a, b) / area];
+                if l.iter().any(|&v| v < 0.0) {
+                    continue;
+                }
+                let z = l[0] * a.2 + l[1] * b.2 + l[2] * c.2;
+                let slot = &mut best[(y * w + x) as usize];
+                if slot.is_none_or(|s| z < s.0) {
+                    let margin = l.iter().cloned().fold(f64::INFINITY, f64::min);
+                    *slot = Some((z, l, [t[0], t[1], t[2]], margin));
+                }
+            }
+        }
+    }
+    let (mut compared, mut edge, mut ill, mut coverage, mut band, mut worst) =
+        (0, 0, 0, 0, 0, 0f64);
+    let mut failures = Vec::new();
+    for y in 0..h {
+        for x in 0..w {
+            let g = frame.at(x, y);
+            let covered_gpu = g[3] > 0.5;
+            let Some((_, l, tri, margin)) = best[(y * w + x) as usize] else {
+                if covered_gpu {
+                    coverage += 1;
+                }
+                continue;
+            };
+            if !covered_gpu {
+                coverage += 1;
+                continue;
+            }
+            if margin < 2e-3 {
+                edge += 1;
+                continue;
+            }
+            if tri.iter().any(|&i| bad[i as usize]) {
+                ill += 1;
+                continue;
+            }
+            if tri.iter().any(|&i| grazing[i as usize]) {
+                band += 1;
+                continue;
+            }
+            // Perspective-correct: weights over clip w.
+            let ws: Vec<f64> = (0..3).map(|k| l[k] / screen[tri[k] as usize].3).collect();
+            let sum: f64 = ws.iter().sum();
+            let s_max = tri.iter().map(|&i| spec[i as usize]).fold(0.0, f64::max);
+            for (ch, &got) in g.iter().take(3).enumerate() {
+                let want: f64 = (0..3)
+                    .map(|k| ws[k] / sum * color[tri[k] as usize].to_array()[ch])
+                    .sum();
+                let got = got as f64;
+                let tol = 4e-6 + 2e-5 * want.abs() + s_max * (2e-6 * shininess);
+                worst = worst.max((got - want).abs() / tol);
+                if (got - want).abs() > tol && failures.len() < 10 {
+                    failures.push(format!(
+                        "pixel ({x}, {y}) channel {ch}: GPU {got}, f64 {want}, tolerance {tol}"
+                    ));
+                }
+            }
+            compared += 1;
+        }
+    }
+    eprintln!(
+        "compared {compared} pixels; excluded {edge} at triangle edges, {ill} ill-conditioned, {band} in the silhouette band, {coverage} coverage differences; worst error {worst:.3} of the tolerance"
+    );
+    assert!(compared > 5000, "too few pixels compared: {compared}");
+    assert!(coverage < 200, "{coverage} coverage differences");
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
