@@ -1,5 +1,7 @@
 //! Compiles the lecture's shaders with glint's own build helper.
 
+const SCENE: [&str; 2] = ["glsl/scene.vert", "glsl/scene.frag"];
+
 fn main() -> Result<(), glint_build::Error> {
     glint_build::Builder::new()
         .program("lecture", ["glsl/lecture.vert", "glsl/lecture.frag"])
@@ -19,6 +21,32 @@ fn main() -> Result<(), glint_build::Error> {
         .program("robust", ["glsl/robust.vert", "glsl/lecture.frag"])
         .program("layout", ["glsl/layout.vert", "glsl/layout.frag"])
         .program("defaults", ["glsl/defaults.vert", "glsl/layout.frag"])
+        // The scene variants: per vertex or per fragment, Phong or Blinn-Phong, with or
+        // without a spotlight; each uniform struct holds only what its variant uses.
+        .variant("scene_vertex_blinn", SCENE, &[])
+        .variant("scene_vertex_phong", SCENE, &[("PHONG", "1")])
+        .variant("scene_vertex_blinn_spot", SCENE, &[("SPOT", "1")])
+        .variant(
+            "scene_vertex_phong_spot",
+            SCENE,
+            &[("PHONG", "1"), ("SPOT", "1")],
+        )
+        .variant("scene_fragment_blinn", SCENE, &[("PER_FRAGMENT", "1")])
+        .variant(
+            "scene_fragment_phong",
+            SCENE,
+            &[("PER_FRAGMENT", "1"), ("PHONG", "1")],
+        )
+        .variant(
+            "scene_fragment_blinn_spot",
+            SCENE,
+            &[("PER_FRAGMENT", "1"), ("SPOT", "1")],
+        )
+        .variant(
+            "scene_fragment_phong_spot",
+            SCENE,
+            &[("PER_FRAGMENT", "1"), ("PHONG", "1"), ("SPOT", "1")],
+        )
         .compile()?;
     Ok(())
 }

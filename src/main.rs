@@ -43,6 +43,20 @@ enum Command {
     },
     /// Check a program: lower, link, compile and validate every stage; write nothing.
     Check(CommonArgs),
+    /// Render a scene file (see scenes/README.md) to a PNG through glint's scene shaders.
+    Render {
+        /// The scene, TOML.
+        scene: PathBuf,
+        /// The PNG to write.
+        #[arg(short = 'o', long)]
+        out: PathBuf,
+        /// Which wgpu backend: vulkan, gl, or any.
+        #[arg(long, default_value = "any")]
+        backend: BackendArg,
+        /// Print the adapter, the shader variant and its uniform size.
+        #[arg(long)]
+        verbose: bool,
+    },
     /// Print a program's reflection: uniform blocks with their std140 layout, textures,
     /// samplers, vertex inputs, varyings and fragment outputs.
     Reflect {
@@ -74,6 +88,13 @@ enum Command {
         #[arg(long)]
         name: Option<String>,
     },
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+enum BackendArg {
+    Vulkan,
+    Gl,
+    Any,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
@@ -165,6 +186,12 @@ fn run(cli: Cli) -> u8 {
     let result = match cli.command.unwrap_or(Command::Lecture { out_dir: None }) {
         Command::Lecture { out_dir } => lecture::run(out_dir.as_deref()),
         Command::Check(common) => check_or_compile(&common, None, None),
+        Command::Render {
+            scene,
+            out,
+            backend,
+            verbose,
+        } => render_scene(&scene, &out, backend, verbose),
         Command::Reflect { common, format } => check_or_compile(&common, None, Some(format)),
         Command::Compile {
             common,
@@ -418,6 +445,52 @@ fn check_or_compile(
         }
     }
     Ok(Outcome { status })
+}
+
+fn render_scene(
+    path: &Path,
+    out: &Path,
+    backend: BackendArg,
+    verbose: bool,
+) -> Result<Outcome, UsageError> {
+    use glint_runtime::scene::{render_scene, save_png, Scene};
+    let scene = match Scene::from_file(path) {
+        Ok(s) => s,
+        Err(e) => {
+            eprintln!("{e}");
+            return Ok(Outcome { status: 1 });
+        }
+    };
+    let backends = match backend {
+        BackendArg::Vulkan => wgpu::Backends::VULKAN,
+        BackendArg::Gl => wgpu::Backends::GL,
+        BackendArg::Any => wgpu::Backends::VULKAN | wgpu::Backends::GL,
+    };
+    let gpu = glint_runtime::Gpu::new(backends).map_err(|e| UsageError(e.to_string()))?;
+    let rendered = match render_scene(&gpu, &scene, wgpu::TextureFormat::Rgba8UnormSrgb) {
+        Ok(r) => r,
+        Err(glint_runtime::scene::RenderError::Scene(e)) => {
+            eprintln!("{e}");
+            return Ok(Outcome { status: 1 });
+        }
+        Err(e) => return Err(UsageError(e.to_string())),
+    };
+    save_png(&rendered.frame, out).map_err(UsageError)?;
+    if verbose {
+        println!("adapter: {}", rendered.adapter);
+        println!(
+            "variant: {} (uniform block {} bytes)",
+            rendered.variant, rendered.uniform_size
+        );
+    }
+    println!(
+        "{}: {}x{} -> {}",
+        path.display(),
+        rendered.frame.width,
+        rendered.frame.height,
+        out.display()
+    );
+    Ok(Outcome { status: 0 })
 }
 
 pub(crate) fn summary(name: &str, files: &Files, c: &Compiled) -> String {

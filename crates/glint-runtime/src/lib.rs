@@ -4,17 +4,20 @@
 //! glint-build generated for it (WGSL, vertex layout, bind group entries, uniform size):
 //!
 //! ```no_run
-//! # use glint_runtime::{Gpu, Pipeline, Mesh, program};
-//! # fn demo(uniforms: &impl bytemuck::Pod, vertices: &[impl bytemuck::Pod], indices: &[u32]) -> Result<(), glint_runtime::Error> {
+//! # use glint_runtime::{Draw, Gpu, Pipeline, Mesh, program};
+//! # fn demo(uniforms: &shaders::lecture::Uniforms, vertices: &[shaders::lecture::Vertex], indices: &[u32]) -> Result<(), glint_runtime::Error> {
 //! let gpu = Gpu::new(wgpu::Backends::VULKAN | wgpu::Backends::GL)?;
-//! let pipeline = Pipeline::new(&gpu, &program!(shaders::lecture, Uniforms), wgpu::TextureFormat::Rgba32Float)?;
-//! pipeline.set_uniforms(&gpu, uniforms);
+//! let format = wgpu::TextureFormat::Rgba32Float;
+//! let pipeline = Pipeline::new(&gpu, &program!(shaders::lecture, Uniforms), format)?;
+//! let binding = pipeline.bind(&gpu, uniforms);
 //! let mesh = Mesh::new(&gpu, vertices, indices);
-//! let frame = glint_runtime::render(&gpu, &pipeline, &[&mesh], 256, 256, [0.0; 4])?;
+//! let draw = Draw { pipeline: &pipeline, mesh: &mesh, binding: &binding };
+//! let frame = glint_runtime::render(&gpu, &[draw], format, 256, 256, [0.0; 4])?;
 //! # Ok(()) }
 //! ```
 
 pub mod mesh;
+pub mod scene;
 
 use std::fmt;
 
@@ -130,13 +133,20 @@ macro_rules! program {
     };
 }
 
-/// A render pipeline for one program and target format, with its uniform buffer bound.
+/// A render pipeline for one program and target format.
 #[derive(Debug)]
 pub struct Pipeline {
     pipeline: wgpu::RenderPipeline,
-    bind_group: wgpu::BindGroup,
-    uniforms: wgpu::Buffer,
+    layout: wgpu::BindGroupLayout,
+    uniform_size: u64,
     format: wgpu::TextureFormat,
+}
+
+/// One draw's uniforms: a buffer holding the program's uniform struct, bound at binding 0.
+#[derive(Debug)]
+pub struct Binding {
+    buffer: wgpu::Buffer,
+    group: wgpu::BindGroup,
 }
 
 /// The depth format of every target.
@@ -198,32 +208,44 @@ impl Pipeline {
             multiview_mask: None,
             cache: None,
         });
-        let uniforms = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("uniforms"),
-            size: desc.uniform_size,
-            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        });
-        let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("program"),
-            layout: &layout,
-            entries: &[wgpu::BindGroupEntry {
-                binding: 0,
-                resource: uniforms.as_entire_binding(),
-            }],
-        });
         Ok(Pipeline {
             pipeline,
-            bind_group,
-            uniforms,
+            layout,
+            uniform_size: desc.uniform_size,
             format,
         })
     }
 
-    /// Uploads the program's uniform struct.
-    pub fn set_uniforms<U: bytemuck::Pod>(&self, gpu: &Gpu, u: &U) {
+    /// A binding holding `u`, the program's uniform struct (as glint-build generated it).
+    pub fn bind<U: bytemuck::Pod>(&self, gpu: &Gpu, u: &U) -> Binding {
+        let buffer = gpu.device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("uniforms"),
+            size: self.uniform_size.max(std::mem::size_of::<U>() as u64),
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        gpu.queue.write_buffer(&buffer, 0, bytemuck::bytes_of(u));
+        let group = gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("program"),
+            layout: &self.layout,
+            entries: &[wgpu::BindGroupEntry {
+                binding: 0,
+                resource: buffer.as_entire_binding(),
+            }],
+        });
+        Binding { buffer, group }
+    }
+
+    pub fn format(&self) -> wgpu::TextureFormat {
+        self.format
+    }
+}
+
+impl Binding {
+    /// Replaces the uniforms.
+    pub fn update<U: bytemuck::Pod>(&self, gpu: &Gpu, u: &U) {
         gpu.queue
-            .write_buffer(&self.uniforms, 0, bytemuck::bytes_of(u));
+            .write_buffer(&self.buffer, 0, bytemuck::bytes_of(u));
     }
 }
 
@@ -276,14 +298,22 @@ impl Frame {
     }
 }
 
-/// Renders `meshes` with `pipeline` into a `width` x `height` target cleared to `clear`.
+/// One draw: a mesh with its uniforms, through a pipeline.
+#[derive(Clone, Copy, Debug)]
+pub struct Draw<'a> {
+    pub pipeline: &'a Pipeline,
+    pub mesh: &'a Mesh,
+    pub binding: &'a Binding,
+}
+
+/// Renders `draws` into a `width` x `height` target of `format`, cleared to `clear`.
 ///
 /// # Errors
 /// [`Error::Readback`] when mapping the frame fails.
 pub fn render(
     gpu: &Gpu,
-    pipeline: &Pipeline,
-    meshes: &[&Mesh],
+    draws: &[Draw<'_>],
+    format: wgpu::TextureFormat,
     width: u32,
     height: u32,
     clear: [f64; 4],
@@ -300,7 +330,7 @@ pub fn render(
         mip_level_count: 1,
         sample_count: 1,
         dimension: wgpu::TextureDimension::D2,
-        format: pipeline.format,
+        format,
         usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
         view_formats: &[],
     });
@@ -316,7 +346,7 @@ pub fn render(
     });
     let color_view = color.create_view(&Default::default());
     let depth_view = depth.create_view(&Default::default());
-    let texel = pipeline.format.block_copy_size(None).unwrap_or(4);
+    let texel = format.block_copy_size(None).unwrap_or(4);
     let row = (width * texel).div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT)
         * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
     let readback = device.create_buffer(&wgpu::BufferDescriptor {
@@ -355,12 +385,12 @@ pub fn render(
             occlusion_query_set: None,
             multiview_mask: None,
         });
-        pass.set_pipeline(&pipeline.pipeline);
-        pass.set_bind_group(0, &pipeline.bind_group, &[]);
-        for m in meshes {
-            pass.set_vertex_buffer(0, m.vertices.slice(..));
-            pass.set_index_buffer(m.indices.slice(..), wgpu::IndexFormat::Uint32);
-            pass.draw_indexed(0..m.count, 0, 0..1);
+        for d in draws {
+            pass.set_pipeline(&d.pipeline.pipeline);
+            pass.set_bind_group(0, &d.binding.group, &[]);
+            pass.set_vertex_buffer(0, d.mesh.vertices.slice(..));
+            pass.set_index_buffer(d.mesh.indices.slice(..), wgpu::IndexFormat::Uint32);
+            pass.draw_indexed(0..d.mesh.count, 0, 0..1);
         }
     }
     encoder.copy_texture_to_buffer(
@@ -398,7 +428,7 @@ pub fn render(
     let mut pixels = Vec::with_capacity((width * height) as usize);
     for y in 0..height {
         let line = &view[(y * row) as usize..(y * row + width * texel) as usize];
-        match pipeline.format {
+        match format {
             wgpu::TextureFormat::Rgba32Float => {
                 let f: &[f32] = bytemuck::cast_slice(line);
                 pixels.extend(f.chunks_exact(4).map(|c| [c[0], c[1], c[2], c[3]]));
@@ -412,7 +442,7 @@ pub fn render(
     Ok(Frame {
         width,
         height,
-        format: pipeline.format,
+        format,
         pixels,
     })
 }

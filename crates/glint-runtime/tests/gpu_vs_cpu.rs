@@ -9,7 +9,7 @@ use glint_lighting::camera::{look_at, perspective};
 use glint_lighting::linalg::{v3, v4, M4, V4};
 use glint_lighting::{lecture, Light, Material, Products, Uniforms};
 use glint_runtime::mesh::uv_sphere;
-use glint_runtime::{program, render, Gpu, Mesh, Pipeline};
+use glint_runtime::{program, render, Draw, Gpu, Mesh, Pipeline};
 use shaders::lecture as prog;
 
 fn required() -> bool {
@@ -89,7 +89,7 @@ fn lecture_per_vertex_sphere_matches_the_f64_model() {
         wgpu::TextureFormat::Rgba32Float,
     )
     .expect("Rgba32Float on Vulkan");
-    pipeline.set_uniforms(
+    let binding = pipeline.bind(
         &gpu,
         &prog::Uniforms::new(
             vec(products.ambient),
@@ -102,7 +102,20 @@ fn lecture_per_vertex_sphere_matches_the_f64_model() {
         ),
     );
     let mesh = Mesh::new(&gpu, &vertices, &sphere.indices);
-    let frame = render(&gpu, &pipeline, &[&mesh], w, h, [0.0, 0.0, 0.0, 0.0]).expect("renders");
+    let draw = Draw {
+        pipeline: &pipeline,
+        mesh: &mesh,
+        binding: &binding,
+    };
+    let frame = render(
+        &gpu,
+        &[draw],
+        wgpu::TextureFormat::Rgba32Float,
+        w,
+        h,
+        [0.0, 0.0, 0.0, 0.0],
+    )
+    .expect("renders");
 
     // The CPU reference: per-vertex colours of the lecture model in f64.
     let n = sphere.positions.len();
