@@ -368,8 +368,17 @@ fn render_every_bundled_scene() {
     scenes.sort();
     assert!(scenes.len() >= 4);
     for s in scenes {
-        let out = d.join(format!("{}.png", s.file_stem().expect("a name").to_string_lossy()));
-        let o = glint(&["render", s.to_str().expect("utf-8"), "-o", out.to_str().expect("utf-8"), "--verbose"]);
+        let out = d.join(format!(
+            "{}.png",
+            s.file_stem().expect("a name").to_string_lossy()
+        ));
+        let o = glint(&[
+            "render",
+            s.to_str().expect("utf-8"),
+            "-o",
+            out.to_str().expect("utf-8"),
+            "--verbose",
+        ]);
         let (stdout, stderr) = text(&o);
         if o.status.code() == Some(2) && stderr.contains("no GPU adapter") && !require_gpu() {
             eprintln!("skipping: {stderr}");
@@ -387,22 +396,63 @@ fn bad_scene_files_name_the_file_line_and_key() {
     let d = temp("bad-scenes");
     let good = std::fs::read_to_string(root().join("scenes/lecture.toml")).expect("scene");
     let cases = [
-        ("unknown_key", good.replace("fovy = 45.0", "fovy = 45.0\nzoom = 2.0"), "unknown field `zoom`", Some(9)),
-        ("wrong_type", good.replace("shininess = 100.0", "shininess = \"shiny\""), "invalid type", Some(22)),
-        ("nan", good.replace("shininess = 100.0", "shininess = nan"), "materials.lecture.shininess: must be finite", Some(22)),
-        ("negative_shininess", good.replace("shininess = 100.0", "shininess = -2.0"), "materials.lecture.shininess: must be finite and at least 0, found -2", Some(22)),
-        ("missing_obj", good.replace("mesh = \"uv-sphere\"", "mesh = \"obj\"\npath = \"missing.obj\""), "objects[0].path: no such file", Some(26)),
-        ("unknown_material", good.replace("material = \"lecture\"", "material = \"gold\""), "objects[0].material: no material named 'gold'", Some(27)),
+        (
+            "unknown_key",
+            good.replace("fovy = 45.0", "fovy = 45.0\nzoom = 2.0"),
+            "unknown field `zoom`",
+            Some(9),
+        ),
+        (
+            "wrong_type",
+            good.replace("shininess = 100.0", "shininess = \"shiny\""),
+            "invalid type",
+            Some(22),
+        ),
+        (
+            "nan",
+            good.replace("shininess = 100.0", "shininess = nan"),
+            "materials.lecture.shininess: must be finite",
+            Some(22),
+        ),
+        (
+            "negative_shininess",
+            good.replace("shininess = 100.0", "shininess = -2.0"),
+            "materials.lecture.shininess: must be finite and at least 0, found -2",
+            Some(22),
+        ),
+        (
+            "missing_obj",
+            good.replace(
+                "mesh = \"uv-sphere\"",
+                "mesh = \"obj\"\npath = \"missing.obj\"",
+            ),
+            "objects[0].path: no such file",
+            Some(26),
+        ),
+        (
+            "unknown_material",
+            good.replace("material = \"lecture\"", "material = \"gold\""),
+            "objects[0].material: no material named 'gold'",
+            Some(27),
+        ),
     ];
     for (name, scene, want, line) in cases {
         let f = d.join(format!("{name}.toml"));
         std::fs::write(&f, scene).expect("write");
-        let o = glint(&["render", f.to_str().expect("utf-8"), "-o", d.join("x.png").to_str().expect("utf-8")]);
+        let o = glint(&[
+            "render",
+            f.to_str().expect("utf-8"),
+            "-o",
+            d.join("x.png").to_str().expect("utf-8"),
+        ]);
         let (_, err) = text(&o);
         assert_eq!(o.status.code(), Some(1), "{name}: {err}");
         assert!(err.contains(want), "{name}: {err}");
         if let Some(l) = line {
-            assert!(err.starts_with(&format!("{}:{l}", f.display())), "{name}: {err}");
+            assert!(
+                err.starts_with(&format!("{}:{l}", f.display())),
+                "{name}: {err}"
+            );
         }
     }
 }

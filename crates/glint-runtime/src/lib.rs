@@ -17,6 +17,7 @@
 //! ```
 
 pub mod mesh;
+pub mod reference;
 pub mod scene;
 
 use std::fmt;

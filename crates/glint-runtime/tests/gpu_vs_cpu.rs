@@ -43,6 +43,30 @@ type Hit = (f64, [f64; 3], [u32; 3], f64);
 fn lecture_per_vertex_sphere_matches_the_f64_model() {
     let Some(gpu) = gpu() else { return };
     eprintln!("adapter: {}", gpu.describe());
+    let (lecture, _) = lecture_against_models(&gpu, M4::rotation(v3(0.0, 1.0, 0.0), 0.3));
+    assert!(lecture.is_empty(), "{}", lecture.join("\n"));
+}
+
+#[test]
+fn non_uniform_scale_breaks_the_lectures_normals_and_not_the_robust_model() {
+    // The lecture's shader transforms normals by ModelView: under scale (1, 1, 0.3) the GPU
+    // still computes the lecture's model exactly, but that model is not the robust (normal
+    // matrix) one: most lit pixels differ by far more than the tolerance.
+    let Some(gpu) = gpu() else { return };
+    let model = M4::rotation(v3(0.0, 1.0, 0.0), 0.3) * M4::scale(v3(1.0, 1.0, 0.3));
+    let (lecture, robust_failures) = lecture_against_models(&gpu, model);
+    assert!(lecture.is_empty(), "{}", lecture.join("\n"));
+    assert!(
+        robust_failures.len() > 1000,
+        "only {} pixels differ from the robust model",
+        robust_failures.len()
+    );
+}
+
+/// Renders the lecture's program on a sphere under `model` and compares every covered pixel
+/// with the lecture model's and the robust model's per-vertex colours (interpolated); returns
+/// the pixels beyond the tolerance for each.
+fn lecture_against_models(gpu: &Gpu, model: M4<f64>) -> (Vec<String>, Vec<String>) {
     let (w, h) = (160u32, 160u32);
     let shininess = 20.0;
     let light = Light {
@@ -62,7 +86,6 @@ fn lecture_per_vertex_sphere_matches_the_f64_model() {
     .expect("valid");
     let products = Products::of(&light, &material);
     let view = look_at(v3(0.0, 0.4, 3.0), v3(0.0, 0.0, 0.0), v3(0.0, 1.0, 0.0));
-    let model = M4::rotation(v3(0.0, 1.0, 0.0), 0.3);
     let mv = view * model;
     let proj = perspective(45.0, w as f64 / h as f64, 0.5, 10.0);
     let u64s = Uniforms {
@@ -84,13 +107,13 @@ fn lecture_per_vertex_sphere_matches_the_f64_model() {
         })
         .collect();
     let pipeline = Pipeline::new(
-        &gpu,
+        gpu,
         &program!(shaders::lecture, Uniforms),
         wgpu::TextureFormat::Rgba32Float,
     )
     .expect("Rgba32Float on Vulkan");
     let binding = pipeline.bind(
-        &gpu,
+        gpu,
         &prog::Uniforms::new(
             vec(products.ambient),
             vec(products.diffuse),
@@ -101,14 +124,14 @@ fn lecture_per_vertex_sphere_matches_the_f64_model() {
             shininess as f32,
         ),
     );
-    let mesh = Mesh::new(&gpu, &vertices, &sphere.indices);
+    let mesh = Mesh::new(gpu, &vertices, &sphere.indices);
     let draw = Draw {
         pipeline: &pipeline,
         mesh: &mesh,
         binding: &binding,
     };
     let frame = render(
-        &gpu,
+        gpu,
         &[draw],
         wgpu::TextureFormat::Rgba32Float,
         w,
@@ -120,6 +143,8 @@ fn lecture_per_vertex_sphere_matches_the_f64_model() {
     // The CPU reference: per-vertex colours of the lecture model in f64.
     let n = sphere.positions.len();
     let mut color = Vec::with_capacity(n);
+    let mut robust_color = Vec::with_capacity(n);
+    let rv = glint_lighting::robust::VertexUniforms::new(light, &material, mv);
     let mut screen = Vec::with_capacity(n);
     let mut spec = Vec::with_capacity(n);
     let mut bad = Vec::with_capacity(n);
@@ -130,6 +155,12 @@ fn lecture_per_vertex_sphere_matches_the_f64_model() {
         let pos = v4(p[0] as f64, p[1] as f64, p[2] as f64, 1.0);
         let nor = v3(q[0] as f64, q[1] as f64, q[2] as f64);
         color.push(lecture::blinn_vertex(&u64s, pos, nor));
+        robust_color.push(glint_lighting::robust::vertex(
+            glint_lighting::Reflection::BlinnPhong,
+            &rv,
+            pos,
+            nor,
+        ));
         let vecs = lecture::vectors(&u64s, pos, nor);
         spec.push(vecs.n.dot(vecs.h).max(0.0).powf(shininess));
         // Where the lecture's model is ill-conditioned (NUMERICS.md section 2).
@@ -182,6 +213,7 @@ fn lecture_per_vertex_sphere_matches_the_f64_model() {
     let (mut compared, mut edge, mut ill, mut coverage, mut band, mut worst) =
         (0, 0, 0, 0, 0, 0f64);
     let mut failures = Vec::new();
+    let mut robust_failures = Vec::new();
     for y in 0..h {
         for x in 0..w {
             let g = frame.at(x, y);
@@ -216,6 +248,12 @@ fn lecture_per_vertex_sphere_matches_the_f64_model() {
                 let want: f64 = (0..3)
                     .map(|k| ws[k] / sum * color[tri[k] as usize].to_array()[ch])
                     .sum();
+                let robust_want: f64 = (0..3)
+                    .map(|k| ws[k] / sum * robust_color[tri[k] as usize].to_array()[ch])
+                    .sum();
+                if (got as f64 - robust_want).abs() > 1e-3 {
+                    robust_failures.push(format!("pixel ({x}, {y})"));
+                }
                 let got = got as f64;
                 let tol = 4e-6 + 2e-5 * want.abs() + s_max * (2e-6 * shininess);
                 worst = worst.max((got - want).abs() / tol);
@@ -233,5 +271,6 @@ fn lecture_per_vertex_sphere_matches_the_f64_model() {
     );
     assert!(compared > 5000, "too few pixels compared: {compared}");
     assert!(coverage < 200, "{coverage} coverage differences");
-    assert!(failures.is_empty(), "{}", failures.join("\n"));
+    robust_failures.dedup();
+    (failures, robust_failures)
 }

@@ -1,0 +1,274 @@
+//! The CPU reference of a scene frame: the same meshes and matrices in f64, rasterized at
+//! pixel centres (nearest triangle wins), colours from glint-lighting's robust model, per vertex
+//! then interpolated perspective-correctly, or per fragment from the interpolated eye-space
+//! position and normal, as the scene's shader does. [`compare`] measures a GPU frame against it
+//! within NUMERICS.md section 2's tolerance, excluding and counting what the tolerance
+//! excludes.
+
+use glint_lighting::linalg::{v4, V3};
+use glint_lighting::{robust, Products, Reflection};
+
+use crate::scene::{Frequency, Model, Scene, SceneError};
+use crate::Frame;
+
+/// The reference at one pixel.
+#[derive(Clone, Copy, Debug)]
+pub struct RefPixel {
+    /// Linear RGB.
+    pub color: [f64; 3],
+    /// The smallest barycentric coordinate: near 0 the pixel centre is on a triangle edge.
+    pub margin: f64,
+    /// The model is ill-conditioned here (|n.l|, |n.v| < 1e-4, 1 + l.v < 1e-4, the spot edge).
+    pub ill: bool,
+    /// The surface is seen nearly edge-on (n.v < 0.1): the silhouette band.
+    pub grazing: bool,
+    /// The largest specular factor S involved, for the tolerance's beta term.
+    pub specular: f64,
+    pub shininess: f64,
+}
+
+struct Vtx {
+    screen: (f64, f64, f64, f64),
+    eye: V3<f64>,
+    normal: V3<f64>,
+    color: [f64; 3],
+    specular: f64,
+    ill: bool,
+}
+
+/// The reference frame of `scene`, row by row from the top; `None` where nothing is drawn.
+///
+/// # Errors
+/// An object's mesh does not load.
+pub fn reference(scene: &Scene) -> Result<Vec<Option<RefPixel>>, SceneError> {
+    let (w, h) = (scene.output.width, scene.output.height);
+    let view = scene.view();
+    let proj = scene.projection();
+    let light = scene.eye_light();
+    let model = match scene.shading.model {
+        Model::Phong => Reflection::Phong,
+        Model::BlinnPhong => Reflection::BlinnPhong,
+    };
+    let per_fragment = scene.shading.frequency == Frequency::Fragment;
+    let mut out: Vec<Option<(f64, RefPixel)>> = vec![None; (w * h) as usize];
+    for o in &scene.objects {
+        let data = scene.mesh(o)?;
+        let mv = view * scene.model(o);
+        let nm = robust::normal_matrix(&mv);
+        let material = scene.material(&o.material);
+        let products = Products::of(&light, &material);
+        let shade = |p: V3<f64>, n: V3<f64>| {
+            let s = robust::Surface {
+                position: p,
+                normal: n,
+            };
+            let t = robust::shade(model, &light, &products, material.shininess, s);
+            let c = robust::conditioning(&light, s);
+            let nn = n.normalize_or(V3::splat(0.0));
+            let nv = nn.dot(robust::view_vector(p));
+            let ill = c.n_dot_l.abs() < 1e-4
+                || c.one_plus_l_dot_v < 1e-4
+                || nv.abs() < 1e-4
+                || c.spot_margin.is_some_and(|m| m.abs() < 1e-3);
+            ([t.color.x, t.color.y, t.color.z], t.specular, ill, nv)
+        };
+        let verts: Vec<Vtx> = data
+            .positions
+            .iter()
+            .zip(&data.normals)
+            .map(|(p, n)| {
+                let pos = v4(p[0] as f64, p[1] as f64, p[2] as f64, 1.0);
+                let nor = glint_lighting::linalg::v3(n[0] as f64, n[1] as f64, n[2] as f64);
+                let eye = (mv * pos).xyz();
+                let normal = nm * nor;
+                let c = proj * (mv * pos);
+                let (color, specular, ill, _) = shade(eye, normal);
+                Vtx {
+                    screen: (
+                        (c.x / c.w + 1.0) * 0.5 * w as f64,
+                        (1.0 - c.y / c.w) * 0.5 * h as f64,
+                        c.z / c.w,
+                        c.w,
+                    ),
+                    eye,
+                    normal,
+                    color,
+                    specular,
+                    ill,
+                }
+            })
+            .collect();
+        for t in data.indices.chunks_exact(3) {
+            let [a, b, c] = [
+                &verts[t[0] as usize],
+                &verts[t[1] as usize],
+                &verts[t[2] as usize],
+            ];
+            if [a, b, c].iter().any(|v| v.screen.3 <= 0.0) {
+                continue; // behind the eye: the GPU clips it
+            }
+            let (sa, sb, sc) = (a.screen, b.screen, c.screen);
+            let area = (sb.0 - sa.0) * (sc.1 - sa.1) - (sb.1 - sa.1) * (sc.0 - sa.0);
+            if area.abs() < 1e-12 {
+                continue;
+            }
+            let xs = [sa.0, sb.0, sc.0];
+            let ys = [sa.1, sb.1, sc.1];
+            let x0 = xs
+                .iter()
+                .cloned()
+                .fold(f64::INFINITY, f64::min)
+                .floor()
+                .max(0.0) as u32;
+            let x1 = xs
+                .iter()
+                .cloned()
+                .fold(f64::NEG_INFINITY, f64::max)
+                .ceil()
+                .min(w as f64) as u32;
+            let y0 = ys
+                .iter()
+                .cloned()
+                .fold(f64::INFINITY, f64::min)
+                .floor()
+                .max(0.0) as u32;
+            let y1 = ys
+                .iter()
+                .cloned()
+                .fold(f64::NEG_INFINITY, f64::max)
+                .ceil()
+                .min(h as f64) as u32;
+            for y in y0..y1 {
+                for x in x0..x1 {
+                    let (px, py) = (x as f64 + 0.5, y as f64 + 0.5);
+                    let e = |p: (f64, f64, f64, f64), q: (f64, f64, f64, f64)| {
+                        (q.0 - p.0) * (py - p.1) - (q.1 - p.1) * (px - p.0)
+                    };
+                    let l = [e(sb, sc) / area, e(sc, sa) / area, e(sa, sb) / area];
+                    if l.iter().any(|&v| v < 0.0) {
+                        continue;
+                    }
+                    let z = l[0] * sa.2 + l[1] * sb.2 + l[2] * sc.2;
+                    if !(-1.0..=1.0).contains(&z) {
+                        continue;
+                    }
+                    let slot = &mut out[(y * w + x) as usize];
+                    if slot.is_some_and(|s| s.0 <= z) {
+                        continue;
+                    }
+                    // Perspective-correct weights.
+                    let wts = [l[0] / sa.3, l[1] / sb.3, l[2] / sc.3];
+                    let sum = wts[0] + wts[1] + wts[2];
+                    let wts = wts.map(|v| v / sum);
+                    let tri = [a, b, c];
+                    let margin = l.iter().cloned().fold(f64::INFINITY, f64::min);
+                    let (color, specular, ill, grazing) = if per_fragment {
+                        let p = tri[0].eye * wts[0] + tri[1].eye * wts[1] + tri[2].eye * wts[2];
+                        let n = tri[0].normal * wts[0]
+                            + tri[1].normal * wts[1]
+                            + tri[2].normal * wts[2];
+                        let (c, s, ill, nv) = shade(p, n);
+                        (c, s, ill, nv < 0.1)
+                    } else {
+                        let c = [0, 1, 2].map(|ch| (0..3).map(|k| wts[k] * tri[k].color[ch]).sum());
+                        let s = tri.iter().map(|v| v.specular).fold(0.0, f64::max);
+                        let grazing = tri.iter().any(|v| {
+                            v.normal
+                                .normalize_or(V3::splat(0.0))
+                                .dot(robust::view_vector(v.eye))
+                                < 0.1
+                        });
+                        (c, s, tri.iter().any(|v| v.ill), grazing)
+                    };
+                    *slot = Some((
+                        z,
+                        RefPixel {
+                            color,
+                            margin,
+                            ill,
+                            grazing,
+                            specular,
+                            shininess: material.shininess,
+                        },
+                    ));
+                }
+            }
+        }
+    }
+    Ok(out.into_iter().map(|p| p.map(|p| p.1)).collect())
+}
+
+/// How a GPU frame compares with the reference.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Comparison {
+    pub compared: usize,
+    /// Pixel centres within 2e-3 (barycentric) of a triangle edge: coverage is ambiguous.
+    pub edge: usize,
+    pub ill_conditioned: usize,
+    pub silhouette_band: usize,
+    /// Pixels one side covers and the other does not.
+    pub coverage: usize,
+    /// The largest error as a fraction of the tolerance.
+    pub worst: f64,
+    /// The largest error, linear units.
+    pub max_error: f64,
+    /// Up to 10 pixels beyond the tolerance.
+    pub failures: Vec<String>,
+}
+
+impl std::fmt::Display for Comparison {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "compared {} pixels (max error {:.2e}, {:.3} of the tolerance); excluded {} at triangle edges, {} ill-conditioned, {} in the silhouette band; {} coverage differences",
+            self.compared, self.max_error, self.worst, self.edge, self.ill_conditioned, self.silhouette_band, self.coverage
+        )
+    }
+}
+
+/// Compares an `Rgba32Float` frame (alpha 0 where the clear colour is) with the reference,
+/// per channel within `4e-6 + 2e-5 |I| + S (2e-6 beta)` (NUMERICS.md section 2, ks Is <= 1).
+pub fn compare(frame: &Frame, reference: &[Option<RefPixel>]) -> Comparison {
+    let mut c = Comparison::default();
+    for (i, r) in reference.iter().enumerate() {
+        let g = frame.pixels[i];
+        let covered = g[3] > 0.5;
+        let Some(r) = r else {
+            if covered {
+                c.coverage += 1;
+            }
+            continue;
+        };
+        if !covered {
+            c.coverage += 1;
+            continue;
+        }
+        if r.margin < 2e-3 {
+            c.edge += 1;
+            continue;
+        }
+        if r.ill {
+            c.ill_conditioned += 1;
+            continue;
+        }
+        if r.grazing {
+            c.silhouette_band += 1;
+            continue;
+        }
+        for (ch, (&got, &want)) in g.iter().zip(&r.color).enumerate() {
+            let err = (got as f64 - want).abs();
+            let tol = 4e-6 + 2e-5 * want.abs() + r.specular * (2e-6 * r.shininess.max(1.0));
+            c.worst = c.worst.max(err / tol);
+            c.max_error = c.max_error.max(err);
+            if err > tol && c.failures.len() < 10 {
+                let (x, y) = (i as u32 % frame.width, i as u32 / frame.width);
+                c.failures.push(format!(
+                    "pixel ({x}, {y}) channel {ch}: GPU {}, f64 {want}, tolerance {tol}",
+                    g[ch]
+                ));
+            }
+        }
+        c.compared += 1;
+    }
+    c
+}

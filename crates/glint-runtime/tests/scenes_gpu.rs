@@ -1,0 +1,121 @@
+//! Every bundled scene, and the hard ones, rendered on the GPU into Rgba32Float and compared
+//! with the f64 reference of the same scene: per vertex and per fragment, Phong and
+//! Blinn-Phong, a spotlight, a directional light on a non-uniformly scaled sphere, and depth.
+
+#![allow(clippy::print_stderr)]
+
+use std::path::{Path, PathBuf};
+
+use glint_runtime::reference::{compare, reference};
+use glint_runtime::scene::{render_scene, Scene};
+use glint_runtime::Gpu;
+
+fn required() -> bool {
+    std::env::var("CI").is_ok_and(|v| v == "true" || v == "1")
+        || std::env::var("GLINT_REQUIRE_GPU").is_ok_and(|v| v == "1")
+}
+
+fn gpu() -> Option<Gpu> {
+    match Gpu::new(wgpu::Backends::VULKAN) {
+        Ok(g) => Some(g),
+        Err(e) => {
+            assert!(!required(), "{e}");
+            eprintln!("skipping: {e}");
+            None
+        }
+    }
+}
+
+fn scenes_dir() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../scenes")
+}
+
+fn check(gpu: &Gpu, mut scene: Scene, name: &str, min_compared: usize) {
+    // Alpha 0 where nothing is drawn, so coverage can be read back.
+    scene.output.background = [0.0; 4];
+    let r = render_scene(gpu, &scene, wgpu::TextureFormat::Rgba32Float).expect("renders");
+    let want = reference(&scene).expect("reference");
+    let c = compare(&r.frame, &want);
+    eprintln!("{name} ({}): {c}", r.variant);
+    assert!(
+        c.compared >= min_compared,
+        "{name}: only {} pixels compared",
+        c.compared
+    );
+    assert!(
+        c.coverage * 50 < c.compared,
+        "{name}: {} coverage differences",
+        c.coverage
+    );
+    assert!(c.failures.is_empty(), "{name}:\n{}", c.failures.join("\n"));
+}
+
+#[test]
+fn bundled_scenes_match_the_f64_reference() {
+    let Some(gpu) = gpu() else { return };
+    eprintln!("adapter: {}", gpu.describe());
+    for name in ["lecture", "per_fragment", "spotlight", "directional"] {
+        let scene =
+            Scene::from_file(&scenes_dir().join(format!("{name}.toml"))).expect("valid scene");
+        check(&gpu, scene, name, 10_000);
+    }
+}
+
+fn scene(text: &str) -> Scene {
+    Scene::from_str(text, Path::new("inline.toml")).expect("valid scene")
+}
+
+const LIGHT: &str = r#"
+[light]
+ambient = [0.1, 0.1, 0.1, 1.0]
+diffuse = [0.8, 0.8, 0.8, 1.0]
+specular = [0.6, 0.6, 0.6, 1.0]
+position = [2.0, 3.0, 4.0, 1.0]
+
+[materials.m]
+ambient = [1.0, 1.0, 1.0, 1.0]
+diffuse = [0.9, 0.5, 0.2, 1.0]
+specular = [1.0, 1.0, 1.0, 1.0]
+shininess = 60.0
+"#;
+
+#[test]
+fn every_variant_matches_the_reference() {
+    let Some(gpu) = gpu() else { return };
+    for frequency in ["vertex", "fragment"] {
+        for model in ["phong", "blinn-phong"] {
+            for spot in [false, true] {
+                let spot = if spot {
+                    "spot = { direction = [-0.4, -0.6, -0.8], cutoff = 25.0, exponent = 2.0 }"
+                } else {
+                    ""
+                };
+                let text = format!(
+                    "[camera]\neye = [0.0, 0.3, 3.2]\nat = [0.0, 0.0, 0.0]\n{}\n{spot}\n[[objects]]\nmesh = \"uv-sphere\"\nsegments = [40, 60]\nmaterial = \"m\"\n[shading]\nfrequency = \"{frequency}\"\nmodel = \"{model}\"\n[output]\nwidth = 128\nheight = 128\n",
+                    LIGHT.replace("position = [2.0, 3.0, 4.0, 1.0]", &format!("position = [2.0, 3.0, 4.0, 1.0]\n{spot}")),
+                );
+                let text = text.replacen(&format!("\n{spot}\n[[objects]]"), "\n[[objects]]", 1);
+                check(
+                    &gpu,
+                    scene(&text),
+                    &format!(
+                        "{frequency} {model} {}",
+                        if spot.is_empty() { "" } else { "spot" }
+                    ),
+                    3_000,
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn the_near_object_hides_the_far_one() {
+    // Two spheres overlapping on screen, GL-style projection: depth works only if the vertex
+    // shader's clip-space remap does.
+    let Some(gpu) = gpu() else { return };
+    let text = format!(
+        "[camera]\neye = [0.0, 0.0, 5.0]\nat = [0.0, 0.0, 0.0]\n{LIGHT}\n[[objects]]\nmesh = \"uv-sphere\"\ntranslate = [0.4, 0.0, -1.5]\nmaterial = \"m\"\n[[objects]]\nmesh = \"icosphere\"\nsegments = [4]\nscale = [0.6, 0.6, 0.6]\ntranslate = [-0.3, 0.0, 0.5]\nmaterial = \"m\"\n[output]\nwidth = 160\nheight = 120\n"
+    );
+    check(&gpu, scene(&text), "depth", 1_500);
+}
