@@ -191,7 +191,9 @@ pub fn cube() -> MeshData {
     m
 }
 
-/// A flat polygon (a fan), its normal from Newell's method.
+/// A flat polygon, its normal from Newell's method, triangulated as a fan from its first
+/// vertex (right for convex polygons and for any polygon every vertex of which the first one
+/// sees, such as the concave one in `scenes/polygon.toml`).
 ///
 /// # Errors
 /// A degenerate polygon (no normal).

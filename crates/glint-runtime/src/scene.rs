@@ -82,6 +82,8 @@ pub enum MeshKind {
     Icosphere,
     Torus,
     Cube,
+    /// A flat polygon through `points`, its normal by Newell's method.
+    Polygon,
     Obj,
 }
 
@@ -94,6 +96,9 @@ pub struct ObjectSpec {
     pub segments: Vec<u32>,
     /// For `mesh = "obj"`, relative to the scene file.
     pub path: Option<PathBuf>,
+    /// For `mesh = "polygon"`: its vertices, counter-clockwise.
+    #[serde(default)]
+    pub points: Vec<[f32; 3]>,
     #[serde(default)]
     pub translate: [f64; 3],
     /// `[x, y, z, degrees]`: a rotation about an axis.
@@ -399,6 +404,15 @@ impl Scene {
                     "must be finite numbers".into(),
                 ));
             }
+            if o.mesh == MeshKind::Polygon && mesh::polygon(&o.points).is_err() {
+                return Err(err(
+                    "objects",
+                    Some(i),
+                    "points",
+                    key("points"),
+                    "a polygon needs at least 3 points that are not all on one line".into(),
+                ));
+            }
             if o.mesh == MeshKind::Obj {
                 let Some(p) = &o.path else {
                     return Err(err(
@@ -514,6 +528,13 @@ impl Scene {
             MeshKind::Icosphere => mesh::icosphere(s(0, 3)),
             MeshKind::Torus => mesh::torus(0.7, 0.3, s(0, 48), s(1, 24)),
             MeshKind::Cube => mesh::cube(),
+            MeshKind::Polygon => mesh::polygon(&o.points).map_err(|message| SceneError {
+                file: self.file.display().to_string(),
+                line: None,
+                column: None,
+                key: Some("points".into()),
+                message,
+            })?,
             MeshKind::Obj => {
                 let p = self.resolve(o.path.as_deref().unwrap_or(Path::new("")));
                 mesh::load_obj(&p).map_err(|message| SceneError {

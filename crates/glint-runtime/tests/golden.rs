@@ -33,7 +33,13 @@ fn bundled_scenes_match_their_golden_images() {
     let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../scenes");
     let bless = std::env::var("GLINT_BLESS").is_ok_and(|v| v == "1");
     let mut failures = Vec::new();
-    for name in ["lecture", "per_fragment", "spotlight", "directional"] {
+    for name in [
+        "lecture",
+        "per_fragment",
+        "spotlight",
+        "directional",
+        "polygon",
+    ] {
         let scene = Scene::from_file(&dir.join(format!("{name}.toml"))).expect("valid scene");
         let r = render_scene(&gpu, &scene, wgpu::TextureFormat::Rgba8UnormSrgb).expect("renders");
         let golden = dir.join("golden").join(format!("{name}.png"));

@@ -54,7 +54,13 @@ fn check(gpu: &Gpu, mut scene: Scene, name: &str, min_compared: usize) {
 fn bundled_scenes_match_the_f64_reference() {
     let Some(gpu) = gpu() else { return };
     eprintln!("adapter: {}", gpu.describe());
-    for name in ["lecture", "per_fragment", "spotlight", "directional"] {
+    for name in [
+        "lecture",
+        "per_fragment",
+        "spotlight",
+        "directional",
+        "polygon",
+    ] {
         let scene =
             Scene::from_file(&scenes_dir().join(format!("{name}.toml"))).expect("valid scene");
         check(&gpu, scene, name, 10_000);
