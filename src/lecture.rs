@@ -14,6 +14,109 @@ pub const PROGRAMS: &[(&str, &str, &str)] = &[(
 )];
 
 pub fn run(out_dir: Option<&Path>) -> Result<Outcome, UsageError> {
+    let status = compile_lecture(out_dir)?;
+    if status != 0 {
+        return Ok(Outcome { status });
+    }
+    render_lecture(out_dir.unwrap_or(Path::new("target/glint-lecture")))?;
+    Ok(Outcome { status })
+}
+
+/// The lecture's scene, as bundled in `scenes/lecture.toml`.
+const LECTURE_SCENE: &str = include_str!("../scenes/lecture.toml");
+
+/// Renders the lecture's scene to a PNG, compares the GPU's floating-point frame with the f64
+/// reference, and prints a short speed-against-error table against the exact sphere.
+fn render_lecture(out_dir: &Path) -> Result<(), UsageError> {
+    use glint_runtime::reference::{compare, ground_truth_spheres, image_error, reference};
+    use glint_runtime::scene::{render_scene, save_png, Frequency, Scene};
+    let scene = Scene::from_str(LECTURE_SCENE, Path::new("scenes/lecture.toml"))
+        .map_err(|e| UsageError(e.to_string()))?;
+    let gpu = match glint_runtime::Gpu::new(wgpu::Backends::VULKAN | wgpu::Backends::GL) {
+        Ok(g) => g,
+        Err(e) => {
+            println!("render: skipped: {e}");
+            return Ok(());
+        }
+    };
+    println!("render: {}", gpu.describe());
+    std::fs::create_dir_all(out_dir)
+        .map_err(|e| UsageError(format!("{}: {e}", out_dir.display())))?;
+    let png = out_dir.join("lecture.png");
+    let picture = render_scene(&gpu, &scene, wgpu::TextureFormat::Rgba8UnormSrgb)
+        .map_err(|e| UsageError(e.to_string()))?;
+    save_png(&picture.frame, &png).map_err(UsageError)?;
+    println!(
+        "  scenes/lecture.toml -> {} ({}x{}, shader variant {}, uniform block {} bytes)",
+        png.display(),
+        picture.frame.width,
+        picture.frame.height,
+        picture.variant,
+        picture.uniform_size
+    );
+    if !gpu.can_render_to(wgpu::TextureFormat::Rgba32Float) {
+        println!("  this adapter cannot render Rgba32Float: no comparison with the f64 model");
+        return Ok(());
+    }
+    let mut float_scene = scene.clone();
+    float_scene.output.background = [0.0; 4];
+    let frame = render_scene(&gpu, &float_scene, wgpu::TextureFormat::Rgba32Float)
+        .map_err(|e| UsageError(e.to_string()))?
+        .frame;
+    let want = reference(&float_scene).map_err(|e| UsageError(e.to_string()))?;
+    println!(
+        "  GPU against the f64 model of the same mesh: {}",
+        compare(&frame, &want)
+    );
+    // Speed against error: the exact sphere as ground truth.
+    let truth = ground_truth_spheres(&float_scene);
+    println!("  speed against error (shininess {}, {}x{}; time per render: pipeline, upload, draw, read back):", scene.materials["lecture"].shininess, scene.output.width, scene.output.height);
+    println!(
+        "    {:<12} {:>6} {:>10} {:>10} {:>10}",
+        "lighting", "N_lat", "ms", "RMSE", "max"
+    );
+    let mut points = Vec::new();
+    for frequency in [Frequency::Vertex, Frequency::Fragment] {
+        for n_lat in [8u32, 16, 32, 64, 128] {
+            let mut s = float_scene.clone();
+            s.shading.frequency = frequency;
+            s.objects[0].segments = vec![n_lat, 2 * n_lat];
+            let mut times = Vec::new();
+            let mut last = None;
+            for _ in 0..5 {
+                let t = std::time::Instant::now();
+                let r = render_scene(&gpu, &s, wgpu::TextureFormat::Rgba32Float)
+                    .map_err(|e| UsageError(e.to_string()))?;
+                times.push(t.elapsed().as_secs_f64() * 1e3);
+                last = Some(r.frame);
+            }
+            times.sort_by(f64::total_cmp);
+            let ms = times[times.len() / 2];
+            let e = image_error(&last.expect("rendered"), &truth);
+            let name = match frequency {
+                Frequency::Vertex => "per-vertex",
+                Frequency::Fragment => "per-fragment",
+            };
+            println!(
+                "    {name:<12} {n_lat:>6} {ms:>10.2} {:>10.2e} {:>10.2e}",
+                e.rmse, e.max
+            );
+            points.push((name, n_lat, ms, e.rmse));
+        }
+    }
+    let front: Vec<String> = points
+        .iter()
+        .filter(|p| !points.iter().any(|q| q.2 < p.2 && q.3 < p.3))
+        .map(|p| format!("{} {}", p.0, p.1))
+        .collect();
+    println!(
+        "    Pareto front (no variant both faster and more accurate): {}",
+        front.join(", ")
+    );
+    Ok(())
+}
+
+fn compile_lecture(out_dir: Option<&Path>) -> Result<u8, UsageError> {
     let mut status = 0;
     for (name, vert, frag) in PROGRAMS {
         let mut files = Files::new();
@@ -89,5 +192,5 @@ pub fn run(out_dir: Option<&Path>) -> Result<Outcome, UsageError> {
             }
         }
     }
-    Ok(Outcome { status })
+    Ok(status)
 }

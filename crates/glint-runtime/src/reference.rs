@@ -272,3 +272,129 @@ pub fn compare(frame: &Frame, reference: &[Option<RefPixel>]) -> Comparison {
     }
     c
 }
+
+/// The exact image of a scene whose objects are spheres (`uv-sphere` or `icosphere`, uniform
+/// scale): a ray through each pixel centre, intersected in f64 with the true sphere, shaded
+/// with the robust model at the exact hit point and normal. Returns per pixel the colour and
+/// the true `n.v` (for the interior mask); `None` for a miss. Objects that are not spheres are
+/// not in the image.
+pub fn ground_truth_spheres(scene: &Scene) -> Vec<Option<([f64; 3], f64)>> {
+    use glint_lighting::linalg::v3;
+    let (w, h) = (scene.output.width, scene.output.height);
+    let view = scene.view();
+    let light = scene.eye_light();
+    let model = match scene.shading.model {
+        Model::Phong => Reflection::Phong,
+        Model::BlinnPhong => Reflection::BlinnPhong,
+    };
+    let c = &scene.camera;
+    let tan = (c.fovy.to_radians() / 2.0).tan();
+    let aspect = w as f64 / h as f64;
+    // Spheres in eye space: centre and radius.
+    let spheres: Vec<(V3<f64>, f64, Products<f64>, f64)> = scene
+        .objects
+        .iter()
+        .filter(|o| {
+            matches!(
+                o.mesh,
+                crate::scene::MeshKind::UvSphere | crate::scene::MeshKind::Icosphere
+            )
+        })
+        .map(|o| {
+            let m = view * scene.model(o);
+            let centre = (m * v4(0.0, 0.0, 0.0, 1.0)).xyz();
+            let radius = o.scale[0].abs();
+            let material = scene.material(&o.material);
+            (
+                centre,
+                radius,
+                Products::of(&light, &material),
+                material.shininess,
+            )
+        })
+        .collect();
+    let mut out = Vec::with_capacity((w * h) as usize);
+    for y in 0..h {
+        for x in 0..w {
+            let ndc_x = ((x as f64 + 0.5) / w as f64) * 2.0 - 1.0;
+            let ndc_y = 1.0 - ((y as f64 + 0.5) / h as f64) * 2.0;
+            let d = v3(ndc_x * tan * aspect, ndc_y * tan, -1.0).normalize();
+            let mut best: Option<(f64, usize)> = None;
+            for (k, (centre, radius, _, _)) in spheres.iter().enumerate() {
+                // |t d - c|^2 = r^2 with |d| = 1.
+                let b = d.dot(*centre);
+                let disc = b * b - (centre.dot(*centre) - radius * radius);
+                if disc < 0.0 {
+                    continue;
+                }
+                let t = b - disc.sqrt();
+                if t > 0.0 && best.is_none_or(|(bt, _)| t < bt) {
+                    best = Some((t, k));
+                }
+            }
+            out.push(best.map(|(t, k)| {
+                let (centre, radius, products, shininess) = &spheres[k];
+                let p = d * t;
+                let n = (p - *centre) * (1.0 / radius);
+                let s = robust::Surface {
+                    position: p,
+                    normal: n,
+                };
+                let col = robust::shade(model, &light, products, *shininess, s).color;
+                ([col.x, col.y, col.z], n.dot(robust::view_vector(p)))
+            }));
+        }
+    }
+    out
+}
+
+/// Error of a frame against the exact image on the interior (true n.v > 0.2, covered in
+/// both): RMSE and max in linear units, PSNR after sRGB encoding, and the pixels outside the
+/// interior or covered by one side only.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ImageError {
+    pub rmse: f64,
+    pub max: f64,
+    pub psnr_srgb: f64,
+    pub interior: usize,
+    pub coverage_differences: usize,
+}
+
+pub fn image_error(frame: &Frame, truth: &[Option<([f64; 3], f64)>]) -> ImageError {
+    let (mut sum, mut max, mut sum_srgb, mut n, mut cov) = (0.0, 0.0f64, 0.0, 0usize, 0usize);
+    for (i, t) in truth.iter().enumerate() {
+        let g = frame.pixels[i];
+        let covered = g[3] > 0.5;
+        match t {
+            Some((c, nv)) if covered => {
+                if *nv <= 0.2 {
+                    continue;
+                }
+                for ch in 0..3 {
+                    let e = g[ch] as f64 - c[ch];
+                    sum += e * e;
+                    max = max.max(e.abs());
+                    let es = glint_lighting::srgb_encode(g[ch] as f64)
+                        - glint_lighting::srgb_encode(c[ch]);
+                    sum_srgb += es * es;
+                }
+                n += 1;
+            }
+            None if !covered => {}
+            _ => cov += 1,
+        }
+    }
+    let samples = (3 * n).max(1) as f64;
+    let mse_srgb = sum_srgb / samples;
+    ImageError {
+        rmse: (sum / samples).sqrt(),
+        max,
+        psnr_srgb: if mse_srgb > 0.0 {
+            -10.0 * mse_srgb.log10()
+        } else {
+            f64::INFINITY
+        },
+        interior: n,
+        coverage_differences: cov,
+    }
+}

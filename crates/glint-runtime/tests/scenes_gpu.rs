@@ -125,3 +125,36 @@ fn the_near_object_hides_the_far_one() {
     );
     check(&gpu, scene(&text), "depth", 1_500);
 }
+
+#[test]
+fn per_fragment_lighting_converges_to_the_exact_sphere() {
+    // Against the ray-cast ground truth the per-fragment error falls like h^2: halving the
+    // triangles' size quarters it.
+    let Some(gpu) = gpu() else { return };
+    let mut errors = Vec::new();
+    for n_lat in [8u32, 16, 32, 64] {
+        let text = format!(
+            "[camera]\neye = [0.0, 0.3, 3.2]\nat = [0.0, 0.0, 0.0]\n{LIGHT}\n[[objects]]\nmesh = \"uv-sphere\"\nsegments = [{n_lat}, {}]\nmaterial = \"m\"\n[shading]\nfrequency = \"fragment\"\n[output]\nwidth = 200\nheight = 200\nbackground = [0.0, 0.0, 0.0, 0.0]\n",
+            2 * n_lat
+        );
+        let s = scene(&text);
+        let r = render_scene(&gpu, &s, wgpu::TextureFormat::Rgba32Float).expect("renders");
+        let e = glint_runtime::reference::image_error(
+            &r.frame,
+            &glint_runtime::reference::ground_truth_spheres(&s),
+        );
+        eprintln!(
+            "N_lat {n_lat}: RMSE {:.3e}, max {:.3e}, PSNR {:.1} dB over {} interior pixels",
+            e.rmse, e.max, e.psnr_srgb, e.interior
+        );
+        assert!(e.interior > 10_000);
+        errors.push(e.rmse);
+    }
+    for w in errors.windows(2) {
+        let order = (w[0] / w[1]).log2();
+        assert!(
+            order > 1.5,
+            "observed order {order:.2} between tessellations: {errors:?}"
+        );
+    }
+}
