@@ -570,3 +570,54 @@ fn normal_matrix_of_a_rotation_is_the_rotation() {
         assert!((nm.cols[c] - up.cols[c]).length() < 1e-12);
     }
 }
+
+/// Rounds to IEEE binary16 (10-bit mantissa, round to nearest even; above 65504 is infinite),
+/// held in an f32: what a shader computing in f16 keeps after each operation.
+fn f16(x: f32) -> f32 {
+    if !x.is_finite() {
+        return x;
+    }
+    let a = x.abs();
+    if a >= 65520.0 {
+        return f32::INFINITY.copysign(x);
+    }
+    if a < 6.103_515_6e-5 {
+        // Subnormal f16: a fixed step of 2^-24.
+        let step = 5.960_464_5e-8;
+        return ((x / step).round_ties_even() * step).copysign(x);
+    }
+    let e = a.log2().floor();
+    let step = 2f32.powf(e - 10.0);
+    (x / step).round_ties_even() * step
+}
+
+fn dot16(a: [f32; 3], b: [f32; 3]) -> f32 {
+    let p = [f16(a[0] * b[0]), f16(a[1] * b[1]), f16(a[2] * b[2])];
+    f16(f16(p[0] + p[1]) + p[2])
+}
+
+#[test]
+fn f16_dot_overflows_above_256_and_loses_the_highlight() {
+    // |v|^2 of an unnormalized vector: fine at 200, infinite past 256 (256^2 = 65536 > 65504).
+    assert!(dot16([200.0, 0.0, 0.0], [200.0, 0.0, 0.0]).is_finite());
+    assert!(dot16([300.0, 0.0, 0.0], [300.0, 0.0, 0.0]).is_infinite());
+    // So normalize(L) of a light 300 units away is 0 (or NaN) in f16; the robust f32 model is
+    // right.
+    let l = [300.0f32, 40.0, 20.0];
+    let inv = 1.0 / f16(dot16(l, l).sqrt());
+    assert_eq!(inv, 0.0);
+    let r = robust::light_vector(&light(v4(300.0f32, 40.0, 20.0, 1.0)), v3(0.0, 0.0, 0.0))
+        .expect("a direction");
+    assert!((r.length() - 1.0).abs() < 1e-6);
+    // The specular factor at beta 1000 from an n.h held in f16: off by tens of percent
+    // (NUMERICS: 28 %).
+    let beta = 1000.0f64;
+    let mut worst: f64 = 0.0;
+    for k in 0..200 {
+        let nh = 1.0 - (k as f64 + 0.5) * 2e-6 * 5.0; // S from 1 down to about e^-5
+        let exact = nh.powf(beta);
+        let held = f16(nh as f32) as f64;
+        worst = worst.max((held.powf(beta) - exact).abs() / exact);
+    }
+    assert!(worst > 0.2, "f16 specular error {worst}");
+}
