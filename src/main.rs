@@ -16,6 +16,15 @@ use glint_core::{
 mod lecture;
 
 const EXIT_STATUS: &str = "\
+LINTS (warnings; -A CODE silences one, -W CODE reports it again, --deny warnings fails on any):
+    W1001  normalize of a sum or difference that can be zero (normalize(L + E))
+    W1002  pow of a base that can be negative, or zero with an exponent that can be 0
+    W1003  a normal transformed by a matrix that is not a normal matrix (M * vec4(n, 0.0))
+    W1004  a homogeneous light position used as a point without its w (L.xyz - pos)
+    W1005  the product of two uniform matrices computed per vertex
+    W1006  a deprecated construct (attribute, varying, gl_FragColor, texture2D) and its modern form
+    W1007  a uniform or input declared and never read
+
 EXIT STATUS:
     0  success (warnings allowed)
     1  errors in the input shaders
@@ -136,6 +145,35 @@ struct CommonArgs {
     /// How diagnostics are printed: human, gcc, glslang or json.
     #[arg(long, default_value = "human")]
     message_format: MessageFormat,
+    /// Silence a warning code (W1001 ...), or `warnings` for all.
+    #[arg(short = 'A', value_name = "CODE")]
+    allow: Vec<String>,
+    /// Report a warning code even where -A silenced it.
+    #[arg(short = 'W', value_name = "CODE")]
+    warn: Vec<String>,
+    /// `--deny warnings`: every reported warning is an error (exit status 1).
+    #[arg(long, value_name = "warnings", value_parser = ["warnings"])]
+    deny: Option<String>,
+}
+
+impl CommonArgs {
+    /// Applies -A, -W and --deny to a run's diagnostics.
+    fn filter(&self, diags: Vec<Diagnostic>) -> Vec<Diagnostic> {
+        diags
+            .into_iter()
+            .filter(|d| {
+                d.severity != Severity::Warning
+                    || self.warn.iter().any(|w| w == d.code)
+                    || !self.allow.iter().any(|a| a == d.code || a == "warnings")
+            })
+            .map(|mut d| {
+                if self.deny.is_some() && d.severity == Severity::Warning {
+                    d.severity = Severity::Error;
+                }
+                d
+            })
+            .collect()
+    }
 }
 
 /// Files past this size are rejected before any parsing.
@@ -417,11 +455,17 @@ fn check_or_compile(
         }
         match compile_program(&files, &inputs, &options) {
             Err(diags) => {
+                let diags = common.filter(diags);
                 print_diagnostics(&files, &diags, common.message_format);
                 status = status.max(failure_status(&diags));
             }
-            Ok(c) => {
+            Ok(mut c) => {
+                c.warnings = common.filter(std::mem::take(&mut c.warnings));
                 print_diagnostics(&files, &c.warnings, common.message_format);
+                if c.warnings.iter().any(Diagnostic::is_error) {
+                    status = status.max(1);
+                    continue;
+                }
                 if let Some(format) = reflect {
                     let r = glint_core::reflect::reflect(&c);
                     match format {

@@ -456,3 +456,31 @@ fn bad_scene_files_name_the_file_line_and_key() {
         }
     }
 }
+
+/// Inputs fuzzing found (each once a hang or a crash): every one ends, within seconds, with a
+/// diagnostic and exit status 1.
+#[test]
+fn fuzz_regressions_end_with_a_diagnostic() {
+    for entry in std::fs::read_dir(root().join("tests/in/fuzz")).expect("fuzz inputs") {
+        let path = entry.expect("entry").path();
+        let mut child = Command::new(env!("CARGO_BIN_EXE_glint"))
+            .arg("check")
+            .arg(&path)
+            .stdout(std::process::Stdio::null())
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .expect("glint runs");
+        let start = std::time::Instant::now();
+        let status = loop {
+            if let Some(s) = child.try_wait().expect("wait") {
+                break s;
+            }
+            if start.elapsed() > std::time::Duration::from_secs(20) {
+                let _ = child.kill();
+                panic!("{}: glint did not finish in 20 s", path.display());
+            }
+            std::thread::sleep(std::time::Duration::from_millis(20));
+        };
+        assert_eq!(status.code(), Some(1), "{}", path.display());
+    }
+}

@@ -537,6 +537,13 @@ impl StageCx {
                                 .note("declare an output ('out vec4 fragColor;') and write to it"),
                         );
                     } else if t.is("gl_FragColor") {
+                        if self.info.frag_color.is_none() && v.at_least(130, 300) {
+                            diags.push(
+                                Diagnostic::warning("W1006", "'gl_FragColor' is deprecated since GLSL 130")
+                                    .at(t.span, "deprecated")
+                                    .note("declare 'out vec4 fragColor;' and write to it"),
+                            );
+                        }
                         self.info.frag_color.get_or_insert(t.span);
                     } else {
                         match (self.toks.get(i + 1), self.toks.get(i + 2), self.toks.get(i + 3)) {
@@ -558,6 +565,18 @@ impl StageCx {
                         .at(t.span, "fixed-function state")
                         .note("declare a vertex input or a uniform for it and set it from the application"),
                 ),
+                name if v.has_legacy_builtins()
+                    && v.at_least(130, 300)
+                    && texture_function(name).is_some()
+                    && !self.info.functions.iter().any(|f| **f == *name)
+                    && self.toks.get(i + 1).is_some_and(|t| t.is("(")) =>
+                {
+                    diags.push(
+                        Diagnostic::warning("W1006", format!("'{name}' is deprecated since GLSL 130"))
+                            .at(t.span, "deprecated")
+                            .note(format!("use '{}'", texture_function(name).map_or("texture", |f| f.0))),
+                    );
+                }
                 name if !v.has_legacy_builtins()
                     && texture_function(name).is_some()
                     && !self.info.functions.iter().any(|f| **f == *name)
@@ -774,6 +793,20 @@ impl StageCx {
                             .at(stok_span, "not a vertex shader"),
                     );
                     return;
+                }
+                if legacy && v.at_least(130, 300) && !v.is_es() {
+                    diags.push(
+                        Diagnostic::warning(
+                            "W1006",
+                            format!("'{word}' is deprecated since GLSL 130"),
+                        )
+                        .at(stok_span, "deprecated")
+                        .note(if storage == Storage::Attribute {
+                            "use 'in'"
+                        } else {
+                            "use 'out' in the vertex shader and 'in' in the fragment shader"
+                        }),
+                    );
                 }
                 let output = match storage {
                     Storage::Out => true,

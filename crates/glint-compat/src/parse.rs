@@ -583,10 +583,10 @@ impl<'a> Parser<'a> {
             && self.peek().is_some_and(Token::is_ident)
             && self.at(1).is_some_and(|t| t.is(";") || t.is(","))
         {
-            while !self.peek_is(";") {
+            while self.peek().is_some_and(|t| !t.is(";")) {
                 self.pos += 1;
             }
-            self.pos += 1;
+            self.expect(";")?;
             return Ok(Item::QualifierOnly(quals, start..self.pos));
         }
         // Interface block: `uniform Name { ... } [instance];`
@@ -822,6 +822,14 @@ mod tests {
         assert_eq!(d.len(), 1);
         assert_eq!(d[0].message, "declaration declares nothing");
         assert_eq!(items.len(), 1);
+    }
+
+    /// Found by fuzzing: a qualifier list without its `;` ran the parser past the end forever.
+    #[test]
+    fn qualifier_only_declaration_without_semicolon_ends() {
+        let (_, _, d) = items("precise a, b");
+        assert_eq!(d.len(), 1);
+        assert_eq!(d[0].message, "expected ';' at the end of the file");
     }
 
     #[test]

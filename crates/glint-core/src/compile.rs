@@ -129,11 +129,14 @@ pub fn compile_program(
         warnings.append(&mut errors);
         return Err(warnings);
     }
-    Ok(Compiled {
+    let mut compiled = Compiled {
         program,
         stages,
         warnings,
-    })
+    };
+    let lints = crate::lint::lint(&compiled);
+    compiled.warnings.extend(lints);
+    Ok(compiled)
 }
 
 fn compile_stage(

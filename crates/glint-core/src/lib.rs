@@ -17,6 +17,7 @@
 
 pub mod compile;
 pub mod errors;
+pub mod lint;
 pub mod reflect;
 pub mod render;
 

@@ -1,0 +1,521 @@
+//! Numerical-hazard lints over the validated naga module, each a warning with a stable code, a
+//! note saying why and a suggested fix; spans map back to the user's file.
+//!
+//! | code | what |
+//! |---|---|
+//! | `W1001` | `normalize` of a sum or difference, which can be zero (`normalize(L + E)`) |
+//! | `W1002` | `pow(x, y)` with `x` that can be negative, or zero with a `y` that can be 0 |
+//! | `W1003` | a normal transformed by a matrix that is not a normal matrix (`M * vec4(n, 0.0)`) |
+//! | `W1004` | a homogeneous light position used as a point without its w (`L.xyz - pos`) |
+//! | `W1005` | the product of two uniform matrices computed per vertex |
+//! | `W1007` | a uniform, vertex input or fragment input declared and never read |
+//!
+//! The deprecated constructs (`W1006`) are reported by the front end, where the source's words
+//! are.
+
+use glint_compat::{Diagnostic, LoweredStage, Stage};
+use naga::{BinaryOperator as B, Expression as E, Handle, MathFunction as M};
+
+use crate::compile::{Compiled, CompiledStage};
+use crate::errors::map_span;
+
+/// A uniform member read by `h`: `Load(AccessIndex(GlobalVariable(uniform), i))`.
+fn uniform_member<'a>(
+    module: &'a naga::Module,
+    f: &naga::Function,
+    h: Handle<naga::Expression>,
+) -> Option<(&'a str, &'a naga::TypeInner)> {
+    let E::Load { pointer } = f.expressions[h] else {
+        return None;
+    };
+    let E::AccessIndex { base, index } = f.expressions[pointer] else {
+        return None;
+    };
+    let E::GlobalVariable(g) = f.expressions[base] else {
+        return None;
+    };
+    let var = &module.global_variables[g];
+    if var.space != naga::AddressSpace::Uniform {
+        return None;
+    }
+    let naga::TypeInner::Struct { members, .. } = &module.types[var.ty].inner else {
+        return None;
+    };
+    let m = members.get(index as usize)?;
+    Some((m.name.as_deref().unwrap_or("?"), &module.types[m.ty].inner))
+}
+
+fn literal(f: &naga::Function, h: Handle<naga::Expression>) -> Option<f64> {
+    match f.expressions[h] {
+        E::Literal(naga::Literal::F32(v)) => Some(v as f64),
+        E::Literal(naga::Literal::F64(v)) => Some(v),
+        E::Literal(naga::Literal::AbstractFloat(v)) => Some(v),
+        E::Literal(naga::Literal::I32(v)) => Some(v as f64),
+        E::Literal(naga::Literal::AbstractInt(v)) => Some(v as f64),
+        E::Splat { value, .. } => literal(f, value),
+        _ => None,
+    }
+}
+
+/// The values stored to local variable `lv` (its initializer and every `Store`).
+fn stores(f: &naga::Function, lv: Handle<naga::LocalVariable>) -> Vec<Handle<naga::Expression>> {
+    fn walk(
+        f: &naga::Function,
+        block: &naga::Block,
+        lv: Handle<naga::LocalVariable>,
+        out: &mut Vec<Handle<naga::Expression>>,
+    ) {
+        for st in block.iter() {
+            match st {
+                naga::Statement::Store { pointer, value } => {
+                    if matches!(f.expressions[*pointer], E::LocalVariable(l) if l == lv) {
+                        out.push(*value);
+                    }
+                }
+                naga::Statement::Block(b) => walk(f, b, lv, out),
+                naga::Statement::If { accept, reject, .. } => {
+                    walk(f, accept, lv, out);
+                    walk(f, reject, lv, out);
+                }
+                naga::Statement::Loop {
+                    body, continuing, ..
+                } => {
+                    walk(f, body, lv, out);
+                    walk(f, continuing, lv, out);
+                }
+                naga::Statement::Switch { cases, .. } => {
+                    for c in cases {
+                        walk(f, &c.body, lv, out);
+                    }
+                }
+                _ => {}
+            }
+        }
+    }
+    let mut out: Vec<_> = f.local_variables[lv].init.into_iter().collect();
+    walk(f, &f.body, lv, &mut out);
+    out
+}
+
+/// The local variable a load reads, if it is one.
+fn local_of(
+    f: &naga::Function,
+    h: Handle<naga::Expression>,
+) -> Option<Handle<naga::LocalVariable>> {
+    match f.expressions[h] {
+        E::Load { pointer } => match f.expressions[pointer] {
+            E::LocalVariable(l) => Some(l),
+            _ => None,
+        },
+        _ => None,
+    }
+}
+
+/// The same value: the same expression, or loads of the same local variable.
+fn same_value(
+    f: &naga::Function,
+    a: Handle<naga::Expression>,
+    b: Handle<naga::Expression>,
+) -> bool {
+    a == b || local_of(f, a).is_some_and(|l| local_of(f, b) == Some(l))
+}
+
+/// Whether `h` is a `max(_, c)` / `clamp(_, c, _)` / `abs` / `exp` / ... whose value is at
+/// least 0 (following a local variable to what is stored in it), and whether it can still be 0.
+fn non_negative(f: &naga::Function, h: Handle<naga::Expression>) -> Option<bool> {
+    if let Some(l) = local_of(f, h) {
+        let values = stores(f, l);
+        if values.is_empty() {
+            return None;
+        }
+        let mut zero = false;
+        for v in values {
+            zero |= non_negative_value(f, v)?;
+        }
+        return Some(zero);
+    }
+    non_negative_value(f, h)
+}
+
+fn non_negative_value(f: &naga::Function, h: Handle<naga::Expression>) -> Option<bool> {
+    match &f.expressions[h] {
+        E::Math {
+            fun: M::Max,
+            arg,
+            arg1: Some(b),
+            ..
+        } => {
+            let lo = literal(f, *b).or_else(|| literal(f, *arg))?;
+            (lo >= 0.0).then_some(lo == 0.0)
+        }
+        E::Math {
+            fun: M::Clamp,
+            arg1: Some(lo),
+            ..
+        } => {
+            let lo = literal(f, *lo)?;
+            (lo >= 0.0).then_some(lo == 0.0)
+        }
+        E::Math {
+            fun: M::Abs | M::Length | M::Distance | M::Dot,
+            ..
+        } => Some(true),
+        E::Math {
+            fun: M::Exp | M::Exp2,
+            ..
+        } => Some(false),
+        _ => literal(f, h).and_then(|v| (v >= 0.0).then_some(v == 0.0)),
+    }
+}
+
+/// The span of an expression, or, where naga recorded none (its built-in calls), the union
+/// of its operands' spans.
+fn span_of(f: &naga::Function, h: Handle<naga::Expression>, depth: u32) -> naga::Span {
+    let own = f.expressions.get_span(h);
+    if own.is_defined() || depth > 8 {
+        return own;
+    }
+    let operands: Vec<Handle<naga::Expression>> = match &f.expressions[h] {
+        E::Math {
+            arg,
+            arg1,
+            arg2,
+            arg3,
+            ..
+        } => [Some(*arg), *arg1, *arg2, *arg3]
+            .into_iter()
+            .flatten()
+            .collect(),
+        E::Binary { left, right, .. } => vec![*left, *right],
+        E::Unary { expr, .. } => vec![*expr],
+        E::Load { pointer } => vec![*pointer],
+        E::AccessIndex { base, .. } => vec![*base],
+        E::Access { base, index } => vec![*base, *index],
+        E::Swizzle { vector, .. } => vec![*vector],
+        E::Compose { components, .. } => components.clone(),
+        E::Splat { value, .. } => vec![*value],
+        _ => Vec::new(),
+    };
+    let mut span = naga::Span::UNDEFINED;
+    for o in operands {
+        let s = span_of(f, o, depth + 1);
+        if s.is_defined() {
+            span = if span.is_defined() { span.until(&s) } else { s };
+        }
+    }
+    span
+}
+
+struct Cx<'a> {
+    stage: &'a LoweredStage,
+    out: Vec<Diagnostic>,
+}
+
+impl Cx<'_> {
+    fn warn(
+        &mut self,
+        f: &naga::Function,
+        h: Handle<naga::Expression>,
+        code: &'static str,
+        msg: String,
+        label: &str,
+        note: &str,
+    ) {
+        let span = map_span(self.stage, span_of(f, h, 0));
+        // One warning per place: generated code can repeat an expression at one user span.
+        if self
+            .out
+            .iter()
+            .any(|d| d.code == code && d.primary_span() == Some(span))
+        {
+            return;
+        }
+        self.out
+            .push(Diagnostic::warning(code, msg).at(span, label).note(note));
+    }
+}
+
+/// `pow` expressions chosen only where their base is positive: `x > c ? pow(x, y) : ...`
+/// with `c >= 0`.
+fn guarded_pows(f: &naga::Function) -> Vec<Handle<naga::Expression>> {
+    let mut out = Vec::new();
+    // A ternary is lowered to an `If` storing into a local: pows emitted in its accept block.
+    fn pows_in(
+        f: &naga::Function,
+        block: &naga::Block,
+        base: Handle<naga::Expression>,
+        out: &mut Vec<Handle<naga::Expression>>,
+    ) {
+        for st in block.iter() {
+            match st {
+                naga::Statement::Emit(range) => {
+                    for h in range.clone() {
+                        if let E::Math {
+                            fun: M::Pow, arg, ..
+                        } = f.expressions[h]
+                        {
+                            if same_value(f, arg, base) {
+                                out.push(h);
+                            }
+                        }
+                    }
+                }
+                naga::Statement::Block(b) => pows_in(f, b, base, out),
+                naga::Statement::If { accept, reject, .. } => {
+                    pows_in(f, accept, base, out);
+                    pows_in(f, reject, base, out);
+                }
+                _ => {}
+            }
+        }
+    }
+    fn walk(f: &naga::Function, block: &naga::Block, out: &mut Vec<Handle<naga::Expression>>) {
+        for st in block.iter() {
+            match st {
+                naga::Statement::If {
+                    condition,
+                    accept,
+                    reject,
+                } => {
+                    if let E::Binary {
+                        op: B::Greater,
+                        left,
+                        right,
+                    } = f.expressions[*condition]
+                    {
+                        if literal(f, right).is_some_and(|c| c >= 0.0) {
+                            pows_in(f, accept, left, out);
+                        }
+                    }
+                    walk(f, accept, out);
+                    walk(f, reject, out);
+                }
+                naga::Statement::Block(b) => walk(f, b, out),
+                naga::Statement::Loop {
+                    body, continuing, ..
+                } => {
+                    walk(f, body, out);
+                    walk(f, continuing, out);
+                }
+                naga::Statement::Switch { cases, .. } => {
+                    for c in cases {
+                        walk(f, &c.body, out);
+                    }
+                }
+                _ => {}
+            }
+        }
+    }
+    walk(f, &f.body, &mut out);
+    for (_, e) in f.expressions.iter() {
+        let E::Select {
+            condition, accept, ..
+        } = e
+        else {
+            continue;
+        };
+        let E::Binary {
+            op: B::Greater,
+            left,
+            right,
+        } = f.expressions[*condition]
+        else {
+            continue;
+        };
+        if !literal(f, right).is_some_and(|c| c >= 0.0) {
+            continue;
+        }
+        if let E::Math {
+            fun: M::Pow, arg, ..
+        } = f.expressions[*accept]
+        {
+            if same_value(f, arg, left) {
+                out.push(*accept);
+            }
+        }
+    }
+    out
+}
+
+/// Whether `h`'s operands read component w (index 3) of a uniform member.
+fn reads_w(
+    module: &naga::Module,
+    f: &naga::Function,
+    h: Handle<naga::Expression>,
+    depth: u32,
+) -> bool {
+    if depth > 6 {
+        return false;
+    }
+    match &f.expressions[h] {
+        E::AccessIndex { base, index: 3 } if uniform_member(module, f, *base).is_some() => true,
+        E::Binary { left, right, .. } => {
+            reads_w(module, f, *left, depth + 1) || reads_w(module, f, *right, depth + 1)
+        }
+        E::Splat { value, .. } => reads_w(module, f, *value, depth + 1),
+        _ => false,
+    }
+}
+
+fn lint_function(
+    cx: &mut Cx,
+    module: &naga::Module,
+    f: &naga::Function,
+    info: &naga::valid::FunctionInfo,
+    vertex: bool,
+) {
+    let guarded = guarded_pows(f);
+    for (h, e) in f.expressions.iter() {
+        if info[h].ref_count == 0 {
+            continue;
+        }
+        match e {
+            E::Math { fun: M::Normalize, arg, .. } => {
+                if let E::Binary { op: B::Add | B::Subtract, .. } = f.expressions[*arg] {
+                    cx.warn(
+                        f, h, "W1001",
+                        "normalize of a sum or difference that can be zero".into(),
+                        "zero when the two vectors cancel",
+                        "normalize(0) is undefined on the GPU (NaN): the halfway vector L + E is zero with the light opposite the viewer, a difference of positions is zero at the light; check dot(v, v) > 1e-12 first or use a fallback",
+                    );
+                }
+            }
+            E::Math { fun: M::Pow, arg, arg1: Some(y), .. } => match non_negative(f, *arg) {
+                None => cx.warn(
+                    f, h, "W1002",
+                    "pow of a base that can be negative".into(),
+                    "the base is not clamped",
+                    "pow(x, y) is undefined on the GPU for x < 0 (NaN through exp2(y log2 x)); clamp the base: pow(max(x, 0.0), y)",
+                ),
+                Some(true) if !literal(f, *y).is_some_and(|v| v > 0.0) && !guarded.contains(&h) => cx.warn(
+                    f, h, "W1002",
+                    "pow(0, y) is undefined for y <= 0, and this exponent can be 0".into(),
+                    "the base can be 0 here",
+                    "pow(0, 0) is NaN on GPUs that compute pow as exp2(y log2 x); define it: y == 0.0 ? 1.0 : pow(x, y), or reject a shininess of 0 on the CPU",
+                ),
+                _ => {}
+            },
+            E::Binary { op: B::Multiply, left, right } => {
+                let lm = uniform_member(module, f, *left);
+                if let (Some((name, naga::TypeInner::Matrix { .. })), E::Compose { components, .. }) = (lm, &f.expressions[*right]) {
+                    let w0 = components.len() == 2 && literal(f, components[1]) == Some(0.0)
+                        || components.len() == 4 && literal(f, components[3]) == Some(0.0);
+                    if w0 && !name.to_ascii_lowercase().contains("normal") {
+                        cx.warn(
+                            f, h, "W1003",
+                            format!("a direction transformed by '{name}', which is not a normal matrix"),
+                            "wrong for normals under non-uniform scale",
+                            "normals transform by the inverse-transpose of the upper 3x3 (or its cofactor matrix, right even when singular); compute it on the CPU and upload a mat3 NormalMatrix",
+                        );
+                    }
+                }
+                if vertex {
+                    if let (Some((a, naga::TypeInner::Matrix { .. })), Some((b, naga::TypeInner::Matrix { .. }))) =
+                        (lm, uniform_member(module, f, *right))
+                    {
+                        cx.warn(
+                            f, h, "W1005",
+                            format!("'{a} * {b}' multiplies two uniform matrices for every vertex"),
+                            "the same for every vertex",
+                            "upload the product as one uniform (computed once on the CPU, in double precision) and multiply the vertex by it",
+                        );
+                    }
+                }
+            }
+            E::Binary { op: B::Subtract, left, right } if !reads_w(module, f, *right, 0) => {
+                if let E::Swizzle { size: naga::VectorSize::Tri, vector, .. } = f.expressions[*left] {
+                    if let Some((name, naga::TypeInner::Vector { size: naga::VectorSize::Quad, .. })) = uniform_member(module, f, vector) {
+                        if name.to_ascii_lowercase().contains("light") {
+                            cx.warn(
+                                f, h, "W1004",
+                                format!("the homogeneous position '{name}' used as a point without its w"),
+                                "wrong for a directional light (w = 0)",
+                                "use LightPosition.xyz - LightPosition.w * pos: right for points (w = 1) and directions (w = 0)",
+                            );
+                        }
+                    }
+                }
+            }
+            _ => {}
+        }
+    }
+}
+
+/// Globals of `space` that no function reads (naga adds a reference to every global to every
+/// function; only those something refers to count).
+fn unread_globals(
+    s: &CompiledStage,
+    space: naga::AddressSpace,
+) -> Vec<Handle<naga::GlobalVariable>> {
+    let module = &s.module;
+    module
+        .global_variables
+        .iter()
+        .filter(|(_, v)| v.space == space)
+        .filter(|(g, _)| {
+            !module.functions.iter().any(|(fh, f)| {
+                f.expressions.iter().any(|(h, e)| {
+                    matches!(e, E::GlobalVariable(x) if x == g) && s.info[fh][h].ref_count > 0
+                })
+            })
+        })
+        .map(|(g, _)| g)
+        .collect()
+}
+
+/// Lint warnings for a compiled program.
+pub fn lint(c: &Compiled) -> Vec<Diagnostic> {
+    let mut all = Vec::new();
+    for s in &c.stages {
+        let mut cx = Cx {
+            stage: &s.lowered,
+            out: Vec::new(),
+        };
+        let vertex = s.stage() == Stage::Vertex;
+        for (h, f) in s.module.functions.iter() {
+            lint_function(&mut cx, &s.module, f, &s.info[h], vertex);
+        }
+        // Vertex and fragment inputs no code reads.
+        let inputs: Vec<&glint_compat::Interface> = match s.stage() {
+            Stage::Vertex => c.program.vertex_inputs.iter().collect(),
+            Stage::Fragment => c.program.varyings.iter().collect(),
+            Stage::Compute => Vec::new(),
+        };
+        let unread = unread_globals(s, naga::AddressSpace::Private);
+        for i in inputs {
+            if unread
+                .iter()
+                .any(|g| s.module.global_variables[*g].name.as_deref() == Some(i.name.as_str()))
+            {
+                cx.out.push(
+                    Diagnostic::warning(
+                        "W1007",
+                        format!("input '{}' is declared and never read", i.name),
+                    )
+                    .at(i.span, "never read")
+                    .note("remove it, or read it: an unread input still takes a location"),
+                );
+            }
+        }
+        all.extend(cx.out);
+    }
+    // Uniforms no stage reads.
+    let r = crate::reflect::reflect(c);
+    if let Some(block) = r.uniform_blocks.iter().find(|b| b.default) {
+        for (m, u) in block.members.iter().zip(&c.program.uniforms) {
+            if m.stages.is_empty() {
+                all.push(
+                    Diagnostic::warning(
+                        "W1007",
+                        format!("uniform '{}' is declared and never read", u.name),
+                    )
+                    .at(u.span, "never read")
+                    .note(
+                        "it still takes space in the uniform block; remove it if nothing sets it",
+                    ),
+                );
+            }
+        }
+    }
+    all
+}

@@ -1,0 +1,184 @@
+//! Each lint fires where it should and nowhere else: a positive and a negative case per lint,
+//! the lecture's shaders (which carry every hazard) and glint's robust shader (which carries
+//! none).
+
+mod common;
+
+use common::{compile, root};
+use glint_core::{Files, Input, Options, Stage};
+
+/// (code, line) of every warning compiling `vert` (and `frag`) gives.
+fn lints(vert: &str, frag: &str) -> Vec<(&'static str, usize)> {
+    let mut files = Files::new();
+    let mut inputs = Vec::new();
+    if !vert.is_empty() {
+        let f = files.add("t.vert", vert);
+        inputs.push(Input {
+            file: f,
+            stage: Stage::Vertex,
+        });
+    }
+    if !frag.is_empty() {
+        let f = files.add("t.frag", frag);
+        inputs.push(Input {
+            file: f,
+            stage: Stage::Fragment,
+        });
+    }
+    let c = glint_core::compile_program(&files, &inputs, &Options::default()).unwrap_or_else(|d| {
+        panic!(
+            "{}",
+            glint_core::render(&files, &d, glint_core::MessageFormat::Human, false)
+        )
+    });
+    let mut out: Vec<(&'static str, usize)> = c
+        .warnings
+        .iter()
+        .filter(|d| d.code.starts_with("W1"))
+        .map(|d| {
+            (
+                d.code,
+                glint_core::render::location(&files, d).map_or(0, |l| l.line),
+            )
+        })
+        .collect();
+    out.sort();
+    out
+}
+
+const FRAG: &str = "#version 150\nin vec4 c;\nout vec4 o;\nvoid main() { o = c; }\n";
+
+fn vert(body: &str, decls: &str) -> String {
+    format!("#version 150\nin vec4 p;\nin vec3 n;\nout vec4 c;\n{decls}\nvoid main() {{\n{body}\n    gl_Position = p;\n}}\n")
+}
+
+#[test]
+fn w1001_normalize_of_a_sum() {
+    let bad = vert(
+        "    vec3 h = normalize(n + p.xyz);\n    c = vec4(h, 1.0);",
+        "",
+    );
+    assert_eq!(lints(&bad, FRAG), [("W1001", 7)]);
+    let good = vert("    vec3 h = n + p.xyz;\n    if (dot(h, h) > 1e-12) h = h * inversesqrt(dot(h, h));\n    c = vec4(normalize(n), 1.0) + vec4(h, 0.0);", "");
+    assert_eq!(lints(&good, FRAG), []);
+}
+
+#[test]
+fn w1002_pow_of_an_unclamped_or_zero_base() {
+    let neg = vert("    c = vec4(pow(dot(n, p.xyz) - 0.5, 8.0));", "");
+    assert_eq!(lints(&neg, FRAG), [("W1002", 7)]);
+    let zero = vert("    c = vec4(pow(max(n.x, 0.0), s));", "uniform float s;");
+    assert_eq!(lints(&zero, FRAG), [("W1002", 7)]);
+    let good = vert(
+        "    c = vec4(pow(max(n.x, 0.0), 8.0) + pow(max(n.y, 0.001), s));",
+        "uniform float s;",
+    );
+    assert_eq!(lints(&good, FRAG), []);
+}
+
+#[test]
+fn w1003_normal_by_a_matrix_that_is_not_a_normal_matrix() {
+    let bad = vert("    c = M * vec4(n, 0.0);", "uniform mat4 M;");
+    assert_eq!(lints(&bad, FRAG), [("W1003", 7)]);
+    let good = vert(
+        "    c = vec4(NormalMatrix * n, 0.0) + M * p;",
+        "uniform mat4 M;\nuniform mat3 NormalMatrix;",
+    );
+    assert_eq!(lints(&good, FRAG), []);
+}
+
+#[test]
+fn w1004_homogeneous_light_without_w() {
+    let bad = vert(
+        "    c = vec4(LightPosition.xyz - p.xyz + n, 1.0);",
+        "uniform vec4 LightPosition;",
+    );
+    assert_eq!(lints(&bad, FRAG), [("W1004", 7)]);
+    let good = vert(
+        "    c = vec4(LightPosition.xyz - LightPosition.w * p.xyz + n, 1.0);",
+        "uniform vec4 LightPosition;",
+    );
+    assert_eq!(lints(&good, FRAG), []);
+}
+
+#[test]
+fn w1005_product_of_uniform_matrices_per_vertex() {
+    let bad = "#version 150\nin vec4 p;\nuniform mat4 P;\nuniform mat4 MV;\nvoid main() {\n    gl_Position = P * MV * p;\n}\n";
+    assert_eq!(lints(bad, ""), [("W1005", 6)]);
+    let good = "#version 150\nin vec4 p;\nuniform mat4 MVP;\nvoid main() {\n    gl_Position = MVP * p;\n}\n";
+    assert_eq!(lints(good, ""), []);
+}
+
+#[test]
+fn w1006_deprecated_constructs_with_their_modern_form() {
+    let v = "#version 150\nattribute vec4 p;\nvarying vec2 uv;\nvoid main() { uv = p.xy; gl_Position = p; }\n";
+    let f = "#version 150\nvarying vec2 uv;\nuniform sampler2D t;\nvoid main() { gl_FragColor = texture2D(t, uv); }\n";
+    assert_eq!(
+        lints(v, f),
+        [
+            ("W1006", 2),
+            ("W1006", 2),
+            ("W1006", 3),
+            ("W1006", 4),
+            ("W1006", 4)
+        ]
+    );
+    // GLSL 120 has no modern form: nothing is deprecated there.
+    let v = v.replace("#version 150", "#version 120");
+    let f = f.replace("#version 150", "#version 120");
+    assert_eq!(lints(&v, &f), []);
+}
+
+#[test]
+fn w1007_declared_and_never_read() {
+    let v = "#version 150\nin vec4 p;\nin vec3 unused;\nuniform vec4 used;\nuniform float never;\nvoid main() { gl_Position = p + used; }\n";
+    assert_eq!(lints(v, ""), [("W1007", 3), ("W1007", 5)]);
+}
+
+#[test]
+fn the_lecture_carries_every_hazard_and_the_robust_shader_none() {
+    let (_, r) = compile(&[
+        &root().join("shaders/glsl/lecture.vert"),
+        &root().join("shaders/glsl/lecture.frag"),
+    ]);
+    let c = r.expect("compiles");
+    let mut got: Vec<(&str, String, usize)> = c
+        .warnings
+        .iter()
+        .map(|d| {
+            let files_line = d.primary_span().map(|s| s.file.0).unwrap_or(9);
+            (
+                d.code,
+                if files_line == 0 {
+                    "vert".to_string()
+                } else {
+                    "frag".to_string()
+                },
+                d.labels[0].span.start as usize,
+            )
+        })
+        .collect();
+    got.sort();
+    let codes: Vec<&str> = got.iter().map(|g| g.0).collect();
+    // normalize(LightPosition.xyz - pos) and normalize(L + E); pow(max(dot(N, H), 0.0),
+    // Shininess); ModelView * vec4(vNormal, 0.0); LightPosition.xyz - pos; Projection *
+    // ModelView; gl_FragColor.
+    assert_eq!(
+        codes,
+        ["W1001", "W1001", "W1002", "W1003", "W1004", "W1005", "W1006"]
+    );
+    let (_, r) = compile(&[
+        &root().join("shaders/glsl/robust.vert"),
+        &root().join("shaders/glsl/lecture.frag"),
+    ]);
+    let c = r.expect("compiles");
+    // It keeps the lecture's `Projection * ModelView * vPosition` (W1005, a cost, not a
+    // hazard) and its gl_FragColor (W1006).
+    let hazards: Vec<&str> = c
+        .warnings
+        .iter()
+        .map(|d| d.code)
+        .filter(|c| !matches!(*c, "W1005" | "W1006"))
+        .collect();
+    assert_eq!(hazards, Vec::<&str>::new());
+}
