@@ -139,6 +139,10 @@ struct CommonArgs {
     /// Define a macro: NAME or NAME=VALUE.
     #[arg(short = 'D', value_name = "NAME[=VALUE]")]
     defines: Vec<String>,
+    /// A directory `#include "file"` may read from (besides each shader's own directory);
+    /// a name that resolves outside them is an error.
+    #[arg(short = 'I', value_name = "DIR")]
+    include_dirs: Vec<PathBuf>,
     /// Clip-space convention of the vertex shader's gl_Position.
     #[arg(long, value_enum)]
     clip_space: Option<ClipArg>,
@@ -437,6 +441,7 @@ fn check_or_compile(
                 Some(ClipArg::Native) => ClipSpace::Native,
                 None => ClipSpace::Auto,
             },
+            include_dirs: common.include_dirs.clone(),
         },
         spv_flip_y: compile.as_ref().is_some_and(|c| c.flip_y),
         verify_wgsl: true,
@@ -452,6 +457,12 @@ fn check_or_compile(
                 file,
                 stage: *stage,
             });
+        }
+        let include_errors = glint_core::load_includes(&mut files, &inputs, &options.lower);
+        if !include_errors.is_empty() {
+            print_diagnostics(&files, &include_errors, common.message_format);
+            status = status.max(1);
+            continue;
         }
         match compile_program(&files, &inputs, &options) {
             Err(diags) => {

@@ -484,3 +484,68 @@ fn fuzz_regressions_end_with_a_diagnostic() {
         assert_eq!(status.code(), Some(1), "{}", path.display());
     }
 }
+
+#[test]
+fn include_reads_only_inside_the_include_directories() {
+    let d = temp("include");
+    std::fs::create_dir_all(d.join("lib")).expect("dir");
+    std::fs::create_dir_all(d.join("shaders")).expect("dir");
+    std::fs::write(
+        d.join("lib/tint.glsl"),
+        "vec4 tint(vec4 c) { return c * 0.5; }\n",
+    )
+    .expect("write");
+    std::fs::write(d.join("shaders/near.glsl"), "#include \"tint.glsl\"\n").expect("write");
+    std::fs::write(d.join("secret.glsl"), "vec4 secret;\n").expect("write");
+    std::fs::write(d.join("shaders/self.glsl"), "#include \"self.glsl\"\n").expect("write");
+    let frag = d.join("shaders/a.frag");
+    let lib = d.join("lib");
+    let run = |body: &str, with_lib: bool| {
+        std::fs::write(
+            &frag,
+            format!(
+                "#version 150\n{body}\nin vec4 c;\nvoid main() {{ gl_FragColor = tint(c); }}\n"
+            ),
+        )
+        .expect("write");
+        let mut args = vec![
+            "check",
+            "--message-format",
+            "gcc",
+            "-A",
+            "warnings",
+            frag.to_str().expect("utf-8"),
+        ];
+        if with_lib {
+            args.extend(["-I", lib.to_str().expect("utf-8")]);
+        }
+        glint(&args)
+    };
+    // Beside the shader, and through it from an include directory.
+    let o = run("#include \"near.glsl\"", true);
+    assert_eq!(o.status.code(), Some(0), "{:?}", text(&o));
+    // Without -I the library is not found.
+    let o = run("#include \"near.glsl\"", false);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(
+        text(&o).1.contains("cannot include \"tint.glsl\""),
+        "{:?}",
+        text(&o)
+    );
+    // A path out of the include directories is an error, not a read.
+    let o = run("#include \"../secret.glsl\"\n#include \"near.glsl\"", true);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(
+        text(&o).1.contains("is outside the include directories"),
+        "{:?}",
+        text(&o)
+    );
+    // A file that includes itself stops at the depth limit.
+    let o = run("#include \"self.glsl\"\n#include \"near.glsl\"", true);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(
+        text(&o).1.contains("#include nested more than 32 deep"),
+        "{:?}",
+        text(&o)
+    );
+}

@@ -276,12 +276,44 @@ impl Builder {
                 files.push((f.clone(), path, text, stage));
             }
             files.sort_by_key(|f| f.3);
-            sources.push((p, files));
+            // The program as glint sees it, with what it includes.
+            let mut fs = Files::new();
+            let mut ins = Vec::new();
+            for (rel, _, text, stage) in &files {
+                let file = fs.add(rel.display().to_string(), text.clone());
+                ins.push(Input {
+                    file,
+                    stage: *stage,
+                });
+            }
+            let mut defines = self.defines.clone();
+            defines.extend(p.defines.iter().cloned());
+            // Includes resolve next to each shader and in the include directories.
+            let mut include_dirs: Vec<PathBuf> = files
+                .iter()
+                .filter_map(|f| f.1.parent().map(Path::to_path_buf))
+                .collect();
+            include_dirs.extend(self.include_dirs.iter().map(|d| self.resolve(d)));
+            let lower = LowerOptions {
+                defines,
+                clip_space: self.clip_space,
+                include_dirs,
+            };
+            let include_errors = glint_core::load_includes(&mut fs, &ins, &lower);
+            let mut included = Vec::new();
+            for (id, f) in fs.iter() {
+                if !ins.iter().any(|i| i.file == id) {
+                    f.name.hash(&mut hasher);
+                    f.text.hash(&mut hasher);
+                    included.push(PathBuf::from(&f.name));
+                }
+            }
+            sources.push((p, files, fs, ins, lower, include_errors, included));
         }
         let hash = format!("{:016x}\n", hasher.finish());
         let inputs: Vec<PathBuf> = sources
             .iter()
-            .flat_map(|(_, f)| f.iter().map(|x| x.1.clone()))
+            .flat_map(|s| s.1.iter().map(|x| x.1.clone()).chain(s.6.iter().cloned()))
             .collect();
         let dirs: Vec<PathBuf> = self.dirs.iter().map(|d| self.resolve(d)).collect();
         let module = out_dir.join(MODULE_FILE);
@@ -300,37 +332,27 @@ impl Builder {
         let mut warnings = String::new();
         let mut errors = String::new();
         let mut names: Vec<String> = Vec::new();
-        for (_, f) in &sources {
-            for x in f {
+        for s in &sources {
+            for x in &s.1 {
                 let n = x.0.display().to_string();
                 if !names.contains(&n) {
                     names.push(n);
                 }
             }
         }
-        for (p, files) in &sources {
-            let mut fs = Files::new();
-            let mut ins = Vec::new();
-            for (rel, _, text, stage) in files {
-                let file = fs.add(rel.display().to_string(), text.clone());
-                ins.push(Input {
-                    file,
-                    stage: *stage,
-                });
+        for (p, files, fs, ins, lower, include_errors, _) in &sources {
+            if !include_errors.is_empty() {
+                errors.push_str(&render(fs, include_errors, MessageFormat::Human, false));
+                continue;
             }
-            let mut defines = self.defines.clone();
-            defines.extend(p.defines.iter().cloned());
             let options = Options {
-                lower: LowerOptions {
-                    defines,
-                    clip_space: self.clip_space,
-                },
+                lower: lower.clone(),
                 ..Options::default()
             };
-            match compile_program(&fs, &ins, &options) {
-                Err(d) => errors.push_str(&render(&fs, &d, MessageFormat::Human, false)),
+            match compile_program(fs, ins, &options) {
+                Err(d) => errors.push_str(&render(fs, &d, MessageFormat::Human, false)),
                 Ok(c) => {
-                    warnings.push_str(&render(&fs, &c.warnings, MessageFormat::Human, false));
+                    warnings.push_str(&render(fs, &c.warnings, MessageFormat::Human, false));
                     for s in &c.stages {
                         let short = s.stage().short();
                         for (ext, bytes) in [

@@ -10,6 +10,8 @@ pub enum Kind {
     Int,
     Float,
     Punct,
+    /// `"file"` after `#include`, quotes included.
+    HeaderName,
 }
 
 #[derive(Clone, Debug)]
@@ -124,7 +126,7 @@ pub const MAX_CHAR_ERRORS: usize = 20;
 pub fn lex(file: FileId, text: &str, diags: &mut Vec<Diagnostic>) -> Vec<Token> {
     let bytes = text.as_bytes();
     // About one token per five bytes of real shaders; growing the vector costs more than this.
-    let mut tokens = Vec::with_capacity(text.len() / 5 + 16);
+    let mut tokens: Vec<Token> = Vec::with_capacity(text.len() / 5 + 16);
     let mut i = 0;
     let mut line = 0u32;
     let mut first = true;
@@ -184,7 +186,29 @@ pub fn lex(file: FileId, text: &str, diags: &mut Vec<Diagnostic>) -> Vec<Token> 
             }
             _ => {
                 let start = i;
-                let kind = if c.is_ascii_alphabetic() || c == b'_' {
+                // `#include "name"`: the only place GLSL has a quoted string.
+                let after_include = tokens.len() >= 2
+                    && tokens[tokens.len() - 1].line == line
+                    && tokens[tokens.len() - 2].line == line
+                    && tokens[tokens.len() - 2].first
+                    && tokens[tokens.len() - 2].is("#")
+                    && tokens[tokens.len() - 1].is("include");
+                let kind = if c == b'"' && after_include {
+                    i += 1;
+                    while i < bytes.len() && bytes[i] != b'"' && bytes[i] != b'\n' {
+                        i += 1;
+                    }
+                    if i < bytes.len() && bytes[i] == b'"' {
+                        i += 1;
+                        Some(Kind::HeaderName)
+                    } else {
+                        diags.push(
+                            Diagnostic::error("E0004", "unterminated file name in #include")
+                                .at(Span::new(file, start, i), "needs a closing '\"'"),
+                        );
+                        None
+                    }
+                } else if c.is_ascii_alphabetic() || c == b'_' {
                     while i < bytes.len() && (bytes[i].is_ascii_alphanumeric() || bytes[i] == b'_')
                     {
                         i += 1;
@@ -235,6 +259,7 @@ pub fn lex(file: FileId, text: &str, diags: &mut Vec<Diagnostic>) -> Vec<Token> 
                                 }
                             }
                         }
+                        Kind::HeaderName => Rc::from(t),
                         _ => names.intern(t),
                     };
                     tokens.push(Token {

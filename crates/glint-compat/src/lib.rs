@@ -32,8 +32,8 @@ pub mod version;
 
 pub use diag::{Diagnostic, Diagnostics, FileId, Files, Label, Severity, SourceFile, Span};
 pub use lower::{
-    lower_program, Block, ClipSpace, Input, Interface, LoweredStage, Options, Program, Sampler,
-    Uniform,
+    load_includes, lower_program, Block, ClipSpace, Input, Interface, LoweredStage, Options,
+    Program, Sampler, Uniform,
 };
 pub use srcmap::SourceMap;
 pub use types::{Scalar, Ty};

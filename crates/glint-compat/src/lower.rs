@@ -17,7 +17,7 @@ use std::collections::{HashMap, HashSet};
 use std::rc::Rc;
 
 use crate::diag::{Diagnostic, FileId, Files, Span};
-use crate::lex::{Kind, Token};
+use crate::lex::{lex, Kind, Token};
 use crate::parse::{self, ArrayDim, BlockDecl, Item, Storage, TypeSpec, VarDecl};
 use crate::pp::{self, parse_int};
 use crate::srcmap::{SourceMap, Writer};
@@ -44,6 +44,102 @@ pub struct Options {
     /// `-D NAME[=VALUE]`.
     pub defines: Vec<(String, String)>,
     pub clip_space: ClipSpace,
+    /// `-I DIR`: where `#include "name"` may read, besides the including program's own
+    /// directories. A name that resolves outside all of them is an error.
+    pub include_dirs: Vec<std::path::PathBuf>,
+}
+
+/// The directories `#include` may read from: each input's directory and the include dirs.
+fn include_roots(files: &Files, inputs: &[Input], options: &Options) -> Vec<std::path::PathBuf> {
+    let mut roots: Vec<std::path::PathBuf> = inputs
+        .iter()
+        .filter_map(|i| {
+            std::path::Path::new(&files.get(i.file).name)
+                .parent()
+                .map(|p| p.to_path_buf())
+        })
+        .chain(options.include_dirs.iter().cloned())
+        .map(|p| {
+            if p.as_os_str().is_empty() {
+                std::path::PathBuf::from(".")
+            } else {
+                p
+            }
+        })
+        .filter_map(|p| p.canonicalize().ok())
+        .collect();
+    roots.sort();
+    roots.dedup();
+    roots
+}
+
+/// The file `#include "name"` in `includer` means: the includer's directory first, then the
+/// include directories; it must lie inside one of `roots`.
+fn resolve_include(
+    files: &Files,
+    includer: FileId,
+    name: &str,
+    options: &Options,
+    roots: &[std::path::PathBuf],
+) -> Result<std::path::PathBuf, String> {
+    let here = std::path::Path::new(&files.get(includer).name)
+        .parent()
+        .map(|p| p.to_path_buf())
+        .unwrap_or_default();
+    let candidates = std::iter::once(here).chain(options.include_dirs.iter().cloned());
+    for dir in candidates {
+        let path = dir.join(name);
+        let Ok(canonical) = path.canonicalize() else {
+            continue;
+        };
+        if !roots.iter().any(|r| canonical.starts_with(r)) {
+            return Err(format!(
+                "{} is outside the include directories; glint reads only inside them (add one with -I)",
+                canonical.display()
+            ));
+        }
+        return Ok(path);
+    }
+    Err("no such file in the including file's directory or the include directories".into())
+}
+
+/// Reads every file the inputs `#include`, transitively, into `files`, confined to the include
+/// roots. Returns the problems found (the directive is reported again when lowering).
+pub fn load_includes(files: &mut Files, inputs: &[Input], options: &Options) -> Vec<Diagnostic> {
+    let roots = include_roots(files, inputs, options);
+    let mut pending: Vec<FileId> = inputs.iter().map(|i| i.file).collect();
+    let mut diags = Vec::new();
+    let mut seen = 0;
+    while let Some(f) = pending.pop() {
+        seen += 1;
+        if seen > 256 {
+            break;
+        }
+        let text = files.get(f).text.clone();
+        let mut d = Vec::new();
+        let toks = lex(f, &text, &mut d);
+        for (i, t) in toks.iter().enumerate() {
+            if t.kind != Kind::HeaderName || i < 2 {
+                continue;
+            }
+            let name = t.text.trim_matches('"');
+            let Ok(path) = resolve_include(files, f, name, options, &roots) else {
+                continue;
+            };
+            let shown = path.display().to_string();
+            if files.iter().any(|(_, sf)| sf.name == shown) {
+                continue;
+            }
+            match std::fs::read_to_string(&path) {
+                Ok(text) => pending.push(files.add(shown, text)),
+                Err(e) => diags.push(
+                    Diagnostic::error("E0122", format!("cannot read \"{name}\": {e}"))
+                        .at(t.span, "this file"),
+                ),
+            }
+        }
+    }
+    diags
 }
 
 /// One stage of the program to lower.
@@ -158,9 +254,29 @@ pub fn lower_program(
 ) -> Result<(Program, Vec<Diagnostic>), Vec<Diagnostic>> {
     let mut diags = Vec::new();
     let mut stages: Vec<StageCx> = Vec::new();
+    let roots = include_roots(files, inputs, options);
+    let resolver = |name: &str, includer: FileId| -> Result<(FileId, String), String> {
+        let path = resolve_include(files, includer, name, options, &roots)?;
+        let shown = path.display().to_string();
+        files
+            .iter()
+            .find(|(_, f)| f.name == shown)
+            .map(|(id, f)| (id, f.text.clone()))
+            .ok_or_else(|| {
+                "the file was not loaded (glint_compat::load_includes reads included files)"
+                    .to_string()
+            })
+    };
     for input in inputs {
         let text = &files.get(input.file).text;
-        let pre = pp::preprocess(input.file, text, input.stage, &options.defines, &mut diags);
+        let pre = pp::preprocess_with(
+            input.file,
+            text,
+            input.stage,
+            &options.defines,
+            &resolver,
+            &mut diags,
+        );
         let eof = Span::new(input.file, text.len(), text.len());
         let items = parse::parse(&pre.tokens, eof, &mut diags);
         stages.push(StageCx {

@@ -64,15 +64,46 @@ pub fn preprocess(
     defines: &[(String, String)],
     diags: &mut Vec<Diagnostic>,
 ) -> Preprocessed {
-    let tokens = lex(file, text, diags);
-    let mut lines: Vec<&[Token]> = Vec::new();
-    let mut start = 0;
-    for i in 1..=tokens.len() {
-        if i == tokens.len() || tokens[i].line != tokens[start].line {
-            lines.push(&tokens[start..i]);
-            start = i;
+    let no_includes = |_: &str, _: FileId| -> Result<(FileId, String), String> {
+        Err("#include needs an include directory (-I DIR)".into())
+    };
+    preprocess_with(file, text, stage, defines, &no_includes, diags)
+}
+
+/// How `#include "name"` in a file finds the included file: its id and text, or why not.
+pub type IncludeResolver<'a> = dyn Fn(&str, FileId) -> Result<(FileId, String), String> + 'a;
+
+/// Most files open inside one another.
+pub const MAX_INCLUDE_DEPTH: u32 = 32;
+
+/// Splits tokens into logical lines, moving them.
+fn split_lines(tokens: Vec<Token>, depth: u32) -> VecDeque<(u32, Vec<Token>)> {
+    let mut lines = VecDeque::new();
+    let mut cur: Vec<Token> = Vec::new();
+    for t in tokens {
+        if cur.first().is_some_and(|c| c.line != t.line) {
+            lines.push_back((depth, std::mem::take(&mut cur)));
         }
+        cur.push(t);
     }
+    if !cur.is_empty() {
+        lines.push_back((depth, cur));
+    }
+    lines
+}
+
+/// Preprocesses one file, `#include` resolved by `include` (GL_GOOGLE_include_directive
+/// style: the included file's text in place of the directive).
+pub fn preprocess_with(
+    file: FileId,
+    text: &str,
+    stage: Stage,
+    defines: &[(String, String)],
+    include: &IncludeResolver<'_>,
+    diags: &mut Vec<Diagnostic>,
+) -> Preprocessed {
+    let tokens = lex(file, text, diags);
+    let mut lines = split_lines(tokens, 0);
     let mut pp = Pp {
         file,
         stage,
@@ -84,11 +115,10 @@ pub fn preprocess(
         diags,
         empty: Rc::from(Vec::new()),
     };
-    let mut first_line = 0;
-    if let Some(line) = lines.first() {
+    if let Some((_, line)) = lines.front() {
         if line[0].is("#") && line.get(1).is_some_and(|t| t.is("version")) {
             pp.version = pp.parse_version(line);
-            first_line = 1;
+            lines.pop_front();
         }
     }
     pp.predefine();
@@ -109,7 +139,8 @@ pub fn preprocess(
     let mut chunk: Vec<Token> = Vec::new();
     let mut conds: Vec<Cond> = Vec::new();
     let mut extensions = Vec::new();
-    for line in &lines[first_line..] {
+    while let Some((depth, line)) = lines.pop_front() {
+        let line = &line[..];
         let active = conds.last().is_none_or(|c| c.active);
         if !(line[0].is("#") && line[0].first) {
             if active {
@@ -232,11 +263,35 @@ pub fn preprocess(
                 )
                 .at(dspan, "too late"),
             ),
-            "include" => pp.diags.push(
-                Diagnostic::error("E0122", "#include is not supported")
-                    .at(dspan, "here")
-                    .note("paste the included text into the shader, or use -D for configuration"),
-            ),
+            "include" => {
+                let Some(h) = args.first().filter(|t| t.kind == Kind::HeaderName) else {
+                    pp.diags.push(
+                        Diagnostic::error("E0122", "#include needs a file name in quotes")
+                            .at(dspan, "expected #include \"file\""),
+                    );
+                    continue;
+                };
+                if depth >= MAX_INCLUDE_DEPTH {
+                    pp.diags.push(
+                        Diagnostic::error("E0123", format!("#include nested more than {MAX_INCLUDE_DEPTH} deep (does a file include itself?)"))
+                            .at(dspan, "too deep"),
+                    );
+                    continue;
+                }
+                let name = h.text.trim_matches('"');
+                match include(name, h.span.file) {
+                    Ok((id, text)) => {
+                        let toks = lex(id, &text, pp.diags);
+                        for l in split_lines(toks, depth + 1).into_iter().rev() {
+                            lines.push_front(l);
+                        }
+                    }
+                    Err(why) => pp.diags.push(
+                        Diagnostic::error("E0122", format!("cannot include \"{name}\": {why}"))
+                            .at(h.span, "this file"),
+                    ),
+                }
+            }
             other => pp.diags.push(
                 Diagnostic::error("E0100", format!("unknown preprocessor directive '#{other}'"))
                     .at(name.span, "unknown directive"),
