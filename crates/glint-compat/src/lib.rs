@@ -16,7 +16,8 @@
 //!     Input { file: frag, stage: Stage::Fragment },
 //! ];
 //! let (program, warnings) = lower_program(&files, &inputs, &Options::default()).unwrap();
-//! assert!(warnings.is_empty());
+//! // gl_FragColor is deprecated since GLSL 130: glint says so, and lowers it.
+//! assert_eq!(warnings[0].code, "W1006");
 //! assert!(program.stages[0].source.contains("layout(std140, set = 0, binding = 0) uniform Uniforms {"));
 //! assert!(program.stages[1].source.contains("layout(location = 0) out vec4 fragColor;"));
 //! ```
