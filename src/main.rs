@@ -445,6 +445,7 @@ fn check_or_compile(
         },
         spv_flip_y: compile.as_ref().is_some_and(|c| c.flip_y),
         verify_wgsl: true,
+        lints: true,
     };
     let mut status = 0u8;
     for p in &programs {

@@ -57,7 +57,14 @@ fn bench(c: &mut Criterion) {
         };
         b.iter(|| compile_program(&files, &inputs, &options).expect("compiles"))
     });
-    group.bench_function("glint + WGSL re-validation", |b| {
+    group.bench_function("glint + lints", |b| {
+        let options = Options {
+            verify_wgsl: false,
+            ..Options::default()
+        };
+        b.iter(|| compile_program(&files, &inputs, &options).expect("compiles"))
+    });
+    group.bench_function("glint + lints + WGSL re-validation", |b| {
         b.iter(|| compile_program(&files, &inputs, &Options::default()).expect("compiles"))
     });
     group.bench_function("glint lowering only", |b| {

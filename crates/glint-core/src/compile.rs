@@ -17,6 +17,8 @@ pub struct Options {
     /// Parse and validate the WGSL naga wrote and check its buffer layouts against the
     /// module's (on by default; it costs about as much as the WGSL writer's input again).
     pub verify_wgsl: bool,
+    /// Run the numerical-hazard lints (`crate::lint`; on by default).
+    pub lints: bool,
 }
 
 impl Default for Options {
@@ -25,6 +27,7 @@ impl Default for Options {
             lower: glint_compat::Options::default(),
             spv_flip_y: false,
             verify_wgsl: true,
+            lints: true,
         }
     }
 }
@@ -134,8 +137,10 @@ pub fn compile_program(
         stages,
         warnings,
     };
-    let lints = crate::lint::lint(&compiled);
-    compiled.warnings.extend(lints);
+    if options.lints {
+        let lints = crate::lint::lint(&compiled);
+        compiled.warnings.extend(lints);
+    }
     Ok(compiled)
 }
 
