@@ -23,7 +23,7 @@ LINTS (warnings; -A CODE silences one, -W CODE reports it again, --deny warnings
     W1004  a homogeneous light position used as a point without its w (L.xyz - pos)
     W1005  the product of two uniform matrices computed per vertex
     W1006  a deprecated construct (attribute, varying, gl_FragColor, texture2D) and its modern form
-    W1007  a uniform or input declared and never read
+    W1007  a uniform or input never read, or a vertex output never written
 
 EXIT STATUS:
     0  success (warnings allowed)

@@ -133,6 +133,10 @@ fn w1006_deprecated_constructs_with_their_modern_form() {
 fn w1007_declared_and_never_read() {
     let v = "#version 150\nin vec4 p;\nin vec3 unused;\nuniform vec4 used;\nuniform float never;\nvoid main() { gl_Position = p + used; }\n";
     assert_eq!(lints(v, ""), [("W1007", 3), ("W1007", 5)]);
+    // Varyings: a vertex output never written, a fragment input never read.
+    let v = "#version 150\nin vec4 p;\nout vec4 a;\nout vec4 b;\nvoid set(out vec4 x) { x = p; }\nvoid main() { set(a); gl_Position = p; }\n";
+    let f = "#version 150\nin vec4 a;\nin vec4 b;\nout vec4 o;\nvoid main() { o = a; }\n";
+    assert_eq!(lints(v, f), [("W1007", 3), ("W1007", 4)]);
 }
 
 #[test]

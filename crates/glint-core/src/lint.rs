@@ -8,7 +8,7 @@
 //! | `W1003` | a normal transformed by a matrix that is not a normal matrix (`M * vec4(n, 0.0)`) |
 //! | `W1004` | a homogeneous light position used as a point without its w (`L.xyz - pos`) |
 //! | `W1005` | the product of two uniform matrices computed per vertex |
-//! | `W1007` | a uniform, vertex input or fragment input declared and never read |
+//! | `W1007` | a uniform, vertex input or fragment input never read; a vertex output never written |
 //!
 //! The deprecated constructs (`W1006`) are reported by the front end, where the source's words
 //! are.
@@ -463,6 +463,55 @@ fn unread_globals(
         .collect()
 }
 
+/// Private globals some user function stores to (directly or through a member or element).
+fn written_globals(s: &CompiledStage) -> Vec<Handle<naga::GlobalVariable>> {
+    fn root(
+        f: &naga::Function,
+        mut h: Handle<naga::Expression>,
+    ) -> Option<Handle<naga::GlobalVariable>> {
+        loop {
+            match f.expressions[h] {
+                E::GlobalVariable(g) => return Some(g),
+                E::AccessIndex { base, .. } | E::Access { base, .. } => h = base,
+                _ => return None,
+            }
+        }
+    }
+    fn walk(f: &naga::Function, block: &naga::Block, out: &mut Vec<Handle<naga::GlobalVariable>>) {
+        for st in block.iter() {
+            match st {
+                naga::Statement::Store { pointer, .. } => out.extend(root(f, *pointer)),
+                naga::Statement::Block(b) => walk(f, b, out),
+                naga::Statement::If { accept, reject, .. } => {
+                    walk(f, accept, out);
+                    walk(f, reject, out);
+                }
+                naga::Statement::Loop {
+                    body, continuing, ..
+                } => {
+                    walk(f, body, out);
+                    walk(f, continuing, out);
+                }
+                naga::Statement::Switch { cases, .. } => {
+                    for c in cases {
+                        walk(f, &c.body, out);
+                    }
+                }
+                naga::Statement::Call { arguments, .. } => {
+                    // An `out` argument: a pointer handed to the callee counts as a write.
+                    out.extend(arguments.iter().filter_map(|a| root(f, *a)));
+                }
+                _ => {}
+            }
+        }
+    }
+    let mut out = Vec::new();
+    for (_, f) in s.module.functions.iter() {
+        walk(f, &f.body, &mut out);
+    }
+    out
+}
+
 /// Lint warnings for a compiled program.
 pub fn lint(c: &Compiled) -> Vec<Diagnostic> {
     let mut all = Vec::new();
@@ -483,18 +532,45 @@ pub fn lint(c: &Compiled) -> Vec<Diagnostic> {
         };
         let unread = unread_globals(s, naga::AddressSpace::Private);
         for i in inputs {
-            if unread
+            let hit = unread
                 .iter()
-                .any(|g| s.module.global_variables[*g].name.as_deref() == Some(i.name.as_str()))
-            {
+                .find(|g| s.module.global_variables[**g].name.as_deref() == Some(i.name.as_str()));
+            if let Some(g) = hit {
+                // Point at this stage's own declaration: a varying's recorded span is the
+                // first stage that declared it.
+                let own = map_span(&s.lowered, s.module.global_variables.get_span(*g));
+                let span = if own.end > own.start && own.file == s.lowered.file {
+                    own
+                } else {
+                    i.span
+                };
                 cx.out.push(
                     Diagnostic::warning(
                         "W1007",
                         format!("input '{}' is declared and never read", i.name),
                     )
-                    .at(i.span, "never read")
+                    .at(span, "never read")
                     .note("remove it, or read it: an unread input still takes a location"),
                 );
+            }
+        }
+        // Vertex outputs no code writes.
+        if s.stage() == Stage::Vertex {
+            let written = written_globals(s);
+            for o in &c.program.varyings {
+                let declared = s.module.global_variables.iter().find(|(_, v)| {
+                    v.space == naga::AddressSpace::Private
+                        && v.name.as_deref() == Some(o.name.as_str())
+                });
+                if let Some((g, _)) = declared {
+                    if !written.contains(&g) {
+                        cx.out.push(
+                            Diagnostic::warning("W1007", format!("output '{}' is declared and never written", o.name))
+                                .at(o.span, "never written")
+                                .note("the next stage reads whatever the GPU leaves there; write it or remove it"),
+                        );
+                    }
+                }
             }
         }
         all.extend(cx.out);
