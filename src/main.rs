@@ -14,6 +14,7 @@ use glint_core::{
 };
 
 mod lecture;
+mod report;
 
 const EXIT_STATUS: &str = "\
 LINTS (warnings; -A CODE silences one, -W CODE reports it again, --deny warnings fails on any):
@@ -52,6 +53,17 @@ enum Command {
     },
     /// Check a program: lower, link, compile and validate every stage; write nothing.
     Check(CommonArgs),
+    /// Measure every scene shading variant of the lecture's scene against the exact sphere
+    /// (ray-cast in f64): time, error, convergence order, Pareto front; writes report.md,
+    /// report.json and PNGs.
+    Report {
+        /// Where to write the report.
+        #[arg(short = 'o', long, default_value = "target/glint-report")]
+        out_dir: PathBuf,
+        /// One resolution (128x128), N_lat 8-64, alpha 100: under a minute without a GPU.
+        #[arg(long)]
+        quick: bool,
+    },
     /// Render a scene file (see scenes/README.md) to a PNG through glint's scene shaders.
     Render {
         /// The scene, TOML.
@@ -228,6 +240,10 @@ fn run(cli: Cli) -> u8 {
     let result = match cli.command.unwrap_or(Command::Lecture { out_dir: None }) {
         Command::Lecture { out_dir } => lecture::run(out_dir.as_deref()),
         Command::Check(common) => check_or_compile(&common, None, None),
+        Command::Report { out_dir, quick } => {
+            let command: Vec<String> = std::env::args().collect();
+            report::run(&out_dir, quick, &command.join(" "))
+        }
         Command::Render {
             scene,
             out,

@@ -549,3 +549,43 @@ fn include_reads_only_inside_the_include_directories() {
         text(&o)
     );
 }
+
+#[test]
+fn quick_report_measures_second_order_convergence_per_fragment() {
+    let d = temp("report");
+    let o = glint(&["report", "--quick", "-o", d.to_str().expect("utf-8")]);
+    let (stdout, stderr) = text(&o);
+    if o.status.code() == Some(2) && stderr.contains("no GPU adapter") && !require_gpu() {
+        eprintln!("skipping: {stderr}");
+        return;
+    }
+    assert_eq!(o.status.code(), Some(0), "{stderr}");
+    assert!(stdout.contains("Pareto front"), "{stdout}");
+    let md = std::fs::read_to_string(d.join("report.md")).expect("report.md");
+    assert!(md.contains("| fragment-blinn | 64 |"), "{md}");
+    assert!(md.contains("fastest with RMSE <= 1e-2"), "{md}");
+    let j: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(d.join("report.json")).expect("json"))
+            .expect("valid JSON");
+    let rows = j["rows"].as_array().expect("rows");
+    assert_eq!(rows.len(), 4 * 4);
+    // Per-fragment lighting interpolates the normal linearly: the error falls as h^2, so each
+    // doubling of N_lat divides the RMSE by about 4 (NUMERICS.md section 5).
+    for r in rows.iter().filter(|r| {
+        r["variant"]
+            .as_str()
+            .is_some_and(|v| v.starts_with("fragment"))
+    }) {
+        if let Some(order) = r["order"].as_f64() {
+            assert!((1.6..2.6).contains(&order), "{r}");
+        }
+    }
+    for png in [
+        "truth.png",
+        "vertex-phong-8.png",
+        "fragment-blinn-32-error.png",
+    ] {
+        let bytes = std::fs::read(d.join(png)).expect(png);
+        assert_eq!(&bytes[1..4], b"PNG");
+    }
+}

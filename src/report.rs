@@ -1,0 +1,427 @@
+//! `glint report`: every scene shading variant against the exact sphere, speed against error.
+//!
+//! The ground truth is the analytic sphere ray-cast in f64 through each pixel centre and shaded
+//! with the same model in f64 (`glint_runtime::reference::ground_truth_spheres`); the error is
+//! taken on the interior mask of NUMERICS.md section 5 (`image_error`). Times are wall-clock
+//! medians of whole renders (pipeline, upload, draw, read back) after a warm-up: glint does not
+//! use timestamp queries yet.
+
+use std::fmt::Write as _;
+use std::path::Path;
+use std::time::Instant;
+
+use glint_runtime::reference::{ground_truth_spheres, image_error, ImageError};
+use glint_runtime::scene::{render_scene, Frequency, Model, Scene};
+use glint_runtime::Frame;
+use serde_json::json;
+
+use crate::{Outcome, UsageError};
+
+const LECTURE_SCENE: &str = include_str!("../scenes/lecture.toml");
+
+/// One measured variant.
+#[derive(Clone, Debug)]
+struct Row {
+    size: u32,
+    /// The Phong exponent alpha; Blinn-Phong runs with beta = 4 alpha.
+    alpha: f64,
+    lighting: &'static str,
+    n_lat: u32,
+    vertices: usize,
+    triangles: usize,
+    ms: f64,
+    error: ImageError,
+    /// log2 of the RMSE ratio to the previous (half as fine) level.
+    order: Option<f64>,
+}
+
+impl Row {
+    fn name(&self) -> String {
+        format!("{} {}", self.lighting, self.n_lat)
+    }
+}
+
+/// The sweep: resolutions, latitude counts, Phong exponents, frames timed per variant.
+struct Sweep {
+    sizes: &'static [u32],
+    n_lats: &'static [u32],
+    alphas: &'static [f64],
+    frames: usize,
+}
+
+const FULL: Sweep = Sweep {
+    sizes: &[256, 1024],
+    n_lats: &[8, 16, 32, 64, 128, 256],
+    alphas: &[10.0, 100.0, 1000.0],
+    frames: 5,
+};
+
+const QUICK: Sweep = Sweep {
+    sizes: &[128],
+    n_lats: &[8, 16, 32, 64],
+    alphas: &[100.0],
+    frames: 3,
+};
+
+const LIGHTING: [(&str, Frequency, Model); 4] = [
+    ("vertex-phong", Frequency::Vertex, Model::Phong),
+    ("vertex-blinn", Frequency::Vertex, Model::BlinnPhong),
+    ("fragment-phong", Frequency::Fragment, Model::Phong),
+    ("fragment-blinn", Frequency::Fragment, Model::BlinnPhong),
+];
+
+fn err(e: impl std::fmt::Display) -> UsageError {
+    UsageError(e.to_string())
+}
+
+pub fn run(out_dir: &Path, quick: bool, command: &str) -> Result<Outcome, UsageError> {
+    let sweep = if quick { &QUICK } else { &FULL };
+    let base = Scene::from_str(LECTURE_SCENE, Path::new("scenes/lecture.toml")).map_err(err)?;
+    let gpu = glint_runtime::Gpu::new(wgpu::Backends::VULKAN | wgpu::Backends::GL).map_err(err)?;
+    let format = wgpu::TextureFormat::Rgba32Float;
+    if !gpu.can_render_to(format) {
+        return Err(UsageError(format!(
+            "{}: cannot render Rgba32Float, which the comparison needs",
+            gpu.describe()
+        )));
+    }
+    std::fs::create_dir_all(out_dir).map_err(|e| err(format!("{}: {e}", out_dir.display())))?;
+
+    let total = sweep.sizes.len() * sweep.alphas.len() * LIGHTING.len() * sweep.n_lats.len();
+    let bar = indicatif::ProgressBar::new(total as u64);
+    bar.set_style(
+        indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} {msg} [{elapsed}]")
+            .map_err(err)?,
+    );
+    let mut rows = Vec::new();
+    for &size in sweep.sizes {
+        for &alpha in sweep.alphas {
+            let mut scene = base.clone();
+            scene.output.width = size;
+            scene.output.height = size;
+            scene.output.background = [0.0; 4];
+            for (lighting, frequency, model) in LIGHTING {
+                let mut s = scene.clone();
+                s.shading.frequency = frequency;
+                s.shading.model = model;
+                let beta = if model == Model::BlinnPhong {
+                    4.0 * alpha
+                } else {
+                    alpha
+                };
+                for m in s.materials.values_mut() {
+                    m.shininess = beta;
+                }
+                let truth = ground_truth_spheres(&s);
+                let mut previous: Option<f64> = None;
+                for &n_lat in sweep.n_lats {
+                    bar.set_message(format!("{size}px alpha {alpha} {lighting} {n_lat}"));
+                    s.objects[0].segments = vec![n_lat, 2 * n_lat];
+                    let mesh = s.mesh(&s.objects[0]).map_err(err)?;
+                    let (ms, frame) = time_render(&gpu, &s, format, sweep.frames)?;
+                    let error = image_error(&frame, &truth);
+                    let order = previous.map(|p| (p / error.rmse).log2());
+                    previous = Some(error.rmse);
+                    if size == sweep.sizes[0] && alpha == 100.0 && (n_lat == 8 || n_lat == 32) {
+                        write_images(out_dir, lighting, n_lat, &frame, &truth)?;
+                    }
+                    rows.push(Row {
+                        size,
+                        alpha,
+                        lighting,
+                        n_lat,
+                        vertices: mesh.positions.len(),
+                        triangles: mesh.indices.len() / 3,
+                        ms,
+                        error,
+                        order,
+                    });
+                    bar.inc(1);
+                }
+                if size == sweep.sizes[0] && alpha == 100.0 && lighting == "vertex-phong" {
+                    write_truth(out_dir, &truth, size)?;
+                }
+            }
+        }
+    }
+    bar.finish_and_clear();
+
+    let adapter = gpu.describe();
+    let md = markdown(&rows, sweep, &adapter, command, quick);
+    let md_path = out_dir.join("report.md");
+    std::fs::write(&md_path, md).map_err(|e| err(format!("{}: {e}", md_path.display())))?;
+    let json_path = out_dir.join("report.json");
+    let j = serde_json::to_string_pretty(&to_json(&rows, &adapter, command)).map_err(err)?;
+    std::fs::write(&json_path, j).map_err(|e| err(format!("{}: {e}", json_path.display())))?;
+    println!("report: {} variants on {adapter}", rows.len());
+    for (size, alpha, front) in fronts(&rows, sweep) {
+        println!(
+            "  {size}x{size}, alpha {alpha}: Pareto front {}",
+            front.join(", ")
+        );
+    }
+    println!("  wrote {} and {}", md_path.display(), json_path.display());
+    Ok(Outcome { status: 0 })
+}
+
+/// Median wall time of `frames` renders after one warm-up, and the last frame.
+fn time_render(
+    gpu: &glint_runtime::Gpu,
+    s: &Scene,
+    format: wgpu::TextureFormat,
+    frames: usize,
+) -> Result<(f64, Frame), UsageError> {
+    let mut last = render_scene(gpu, s, format).map_err(err)?.frame;
+    let mut times = Vec::with_capacity(frames);
+    for _ in 0..frames {
+        let t = Instant::now();
+        last = render_scene(gpu, s, format).map_err(err)?.frame;
+        times.push(t.elapsed().as_secs_f64() * 1e3);
+    }
+    times.sort_by(f64::total_cmp);
+    Ok((times[times.len() / 2], last))
+}
+
+/// The Pareto front of each (resolution, alpha): no other variant both faster and with a
+/// lower RMSE; ordered by time.
+fn fronts(rows: &[Row], sweep: &Sweep) -> Vec<(u32, f64, Vec<String>)> {
+    let mut out = Vec::new();
+    for &size in sweep.sizes {
+        for &alpha in sweep.alphas {
+            let group: Vec<&Row> = rows
+                .iter()
+                .filter(|r| r.size == size && r.alpha == alpha)
+                .collect();
+            let mut front: Vec<&Row> = group
+                .iter()
+                .copied()
+                .filter(|p| {
+                    !group
+                        .iter()
+                        .any(|q| q.ms < p.ms && q.error.rmse < p.error.rmse)
+                })
+                .collect();
+            front.sort_by(|a, b| a.ms.total_cmp(&b.ms));
+            out.push((size, alpha, front.iter().map(|r| r.name()).collect()));
+        }
+    }
+    out
+}
+
+fn markdown(rows: &[Row], sweep: &Sweep, adapter: &str, command: &str, quick: bool) -> String {
+    let mut s = String::new();
+    let _ = writeln!(s, "# glint report: speed against error\n");
+    let _ = writeln!(s, "- adapter: {adapter}");
+    let _ = writeln!(s, "- target format: Rgba32Float (linear), compared on the interior mask (true n.v > 0.2); silhouette pixels excluded and counted");
+    let _ = writeln!(
+        s,
+        "- command: `{command}`{}",
+        if quick { " (quick)" } else { "" }
+    );
+    let _ = writeln!(s, "- date: {}", utc_date());
+    let _ = writeln!(s, "- scene: scenes/lecture.toml (one point light, the lecture's material, a UV sphere with N_lat rings and 2 N_lat segments)");
+    let _ = writeln!(s, "- ground truth: the analytic sphere ray-cast in f64 through each pixel centre, shaded with the same model in f64");
+    let _ = writeln!(s, "- time: median wall time of {} whole renders (pipeline, upload, draw, read back) after one warm-up; no timestamp queries", sweep.frames);
+    let _ = writeln!(s, "- Blinn-Phong runs with beta = 4 alpha, and each variant is compared with the exact image of its own model; the order column is log2(RMSE(N/2) / RMSE(N))");
+    let _ = writeln!(s, "- not measured yet: flat shading, the hard cases (see the lighting crate's tests), plots\n");
+    let front = fronts(rows, sweep);
+    for (size, alpha, names) in &front {
+        let _ = writeln!(s, "## {size}x{size}, alpha = {alpha}\n");
+        let _ = writeln!(
+            s,
+            "| variant | N_lat | vertices | triangles | ms | RMSE | max | PSNR (sRGB) | order | interior | coverage diff |"
+        );
+        let _ = writeln!(s, "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
+        for r in rows.iter().filter(|r| r.size == *size && r.alpha == *alpha) {
+            let _ = writeln!(
+                s,
+                "| {} | {} | {} | {} | {:.2} | {:.2e} | {:.2e} | {:.1} | {} | {} | {} |",
+                r.lighting,
+                r.n_lat,
+                r.vertices,
+                r.triangles,
+                r.ms,
+                r.error.rmse,
+                r.error.max,
+                r.error.psnr_srgb,
+                r.order.map_or("-".to_string(), |o| format!("{o:.2}")),
+                r.error.interior,
+                r.error.coverage_differences
+            );
+        }
+        let _ = writeln!(s, "\nPareto front (by time): {}\n", names.join(", "));
+        for target in [1e-2, 1e-3, 1e-4] {
+            let best = rows
+                .iter()
+                .filter(|r| r.size == *size && r.alpha == *alpha && r.error.rmse <= target)
+                .min_by(|a, b| a.ms.total_cmp(&b.ms));
+            let _ = writeln!(
+                s,
+                "- fastest with RMSE <= {target:.0e}: {}",
+                best.map_or("none in this sweep".to_string(), |r| format!(
+                    "{} ({:.2} ms, RMSE {:.2e})",
+                    r.name(),
+                    r.ms,
+                    r.error.rmse
+                ))
+            );
+        }
+        let _ = writeln!(s);
+    }
+    let _ = writeln!(s, "## Images\n");
+    let _ = writeln!(s, "`truth.png` is the ground truth at the first resolution (alpha 100); `VARIANT-N.png` the render and `VARIANT-N-error.png` its error, |GPU - truth| per channel scaled so 0.05 is white, for N_lat 8 and 32.");
+    s
+}
+
+fn to_json(rows: &[Row], adapter: &str, command: &str) -> serde_json::Value {
+    json!({
+        "adapter": adapter,
+        "command": command,
+        "date": utc_date(),
+        "target_format": "Rgba32Float",
+        "time": "median wall time of whole renders after a warm-up, ms",
+        "rows": rows.iter().map(|r| json!({
+            "size": r.size,
+            "alpha": r.alpha,
+            "variant": r.lighting,
+            "n_lat": r.n_lat,
+            "vertices": r.vertices,
+            "triangles": r.triangles,
+            "ms": r.ms,
+            "rmse": r.error.rmse,
+            "max": r.error.max,
+            "psnr_srgb": if r.error.psnr_srgb.is_finite() { json!(r.error.psnr_srgb) } else { json!(null) },
+            "order": r.order,
+            "interior": r.error.interior,
+            "coverage_differences": r.error.coverage_differences,
+        })).collect::<Vec<_>>(),
+    })
+}
+
+fn srgb8(c: f64) -> u8 {
+    (glint_lighting::srgb_encode(c.clamp(0.0, 1.0)) * 255.0).round() as u8
+}
+
+fn save(img: &image::RgbaImage, path: &Path) -> Result<(), UsageError> {
+    img.save(path)
+        .map_err(|e| err(format!("{}: {e}", path.display())))
+}
+
+fn write_truth(
+    out_dir: &Path,
+    truth: &[Option<([f64; 3], f64)>],
+    size: u32,
+) -> Result<(), UsageError> {
+    let mut img = image::RgbaImage::new(size, size);
+    for (i, t) in truth.iter().enumerate() {
+        let p = t.map_or([0, 0, 0, 255], |(c, _)| {
+            [srgb8(c[0]), srgb8(c[1]), srgb8(c[2]), 255]
+        });
+        img.put_pixel(i as u32 % size, i as u32 / size, image::Rgba(p));
+    }
+    save(&img, &out_dir.join("truth.png"))
+}
+
+fn write_images(
+    out_dir: &Path,
+    lighting: &str,
+    n_lat: u32,
+    frame: &Frame,
+    truth: &[Option<([f64; 3], f64)>],
+) -> Result<(), UsageError> {
+    let (w, h) = (frame.width, frame.height);
+    let mut render = image::RgbaImage::new(w, h);
+    let mut heat = image::RgbaImage::new(w, h);
+    for (i, p) in frame.pixels.iter().enumerate() {
+        let (x, y) = (i as u32 % w, i as u32 / w);
+        render.put_pixel(
+            x,
+            y,
+            image::Rgba([
+                srgb8(p[0] as f64),
+                srgb8(p[1] as f64),
+                srgb8(p[2] as f64),
+                255,
+            ]),
+        );
+        let e = match truth[i] {
+            Some((c, _)) if p[3] > 0.5 => {
+                let e = |k: usize| ((p[k] as f64 - c[k]).abs() / 0.05).min(1.0);
+                [e(0), e(1), e(2)].map(|v| (v * 255.0).round() as u8)
+            }
+            // One side covers the pixel and the other does not: marked blue.
+            Some(_) => [0, 0, 255],
+            None if p[3] > 0.5 => [0, 0, 255],
+            None => [0, 0, 0],
+        };
+        heat.put_pixel(x, y, image::Rgba([e[0], e[1], e[2], 255]));
+    }
+    save(&render, &out_dir.join(format!("{lighting}-{n_lat}.png")))?;
+    save(
+        &heat,
+        &out_dir.join(format!("{lighting}-{n_lat}-error.png")),
+    )
+}
+
+/// Today's date, UTC, as YYYY-MM-DD.
+fn utc_date() -> String {
+    civil_date(
+        std::time::SystemTime::now()
+            .duration_since(std::time::UNIX_EPOCH)
+            .map_or(0, |d| d.as_secs()),
+    )
+}
+
+/// Seconds since the Unix epoch as a UTC YYYY-MM-DD (the civil-from-days algorithm).
+fn civil_date(secs: u64) -> String {
+    let z = (secs / 86_400) as i64 + 719_468;
+    let era = z.div_euclid(146_097);
+    let doe = z - era * 146_097;
+    let yoe = (doe - doe / 1460 + doe / 36_524 - doe / 146_096) / 365;
+    let doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
+    let mp = (5 * doy + 2) / 153;
+    let d = doy - (153 * mp + 2) / 5 + 1;
+    let m = if mp < 10 { mp + 3 } else { mp - 9 };
+    let y = yoe + era * 400 + i64::from(m <= 2);
+    format!("{y:04}-{m:02}-{d:02}")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn pareto_front_drops_dominated_variants() {
+        let row = |lighting, ms, rmse| Row {
+            size: 64,
+            alpha: 100.0,
+            lighting,
+            n_lat: 8,
+            vertices: 0,
+            triangles: 0,
+            ms,
+            error: ImageError {
+                rmse,
+                ..ImageError::default()
+            },
+            order: None,
+        };
+        let rows = [row("a", 1.0, 0.1), row("b", 2.0, 0.2), row("c", 3.0, 0.01)];
+        let sweep = Sweep {
+            sizes: &[64],
+            n_lats: &[8],
+            alphas: &[100.0],
+            frames: 1,
+        };
+        let f = fronts(&rows, &sweep);
+        assert_eq!(f[0].2, ["a 8", "c 8"]);
+    }
+
+    #[test]
+    fn civil_dates_match_date_u() {
+        // Checked with `date -u -d @SECS +%F`.
+        assert_eq!(civil_date(0), "1970-01-01");
+        assert_eq!(civil_date(951_782_400), "2000-02-29");
+        assert_eq!(civil_date(1_796_947_200), "2026-12-11");
+    }
+}
