@@ -10,8 +10,8 @@ use std::fmt::Write as _;
 use std::path::Path;
 use std::time::Instant;
 
-use glint_runtime::reference::{ground_truth_spheres, image_error, ImageError};
-use glint_runtime::scene::{render_scene, Frequency, Model, Scene};
+use glint_runtime::reference::{compare, ground_truth_spheres, image_error, reference, ImageError};
+use glint_runtime::scene::{render_scene, Frequency, Model, Program, Scene};
 use glint_runtime::Frame;
 use serde_json::json;
 
@@ -39,6 +39,100 @@ impl Row {
     fn name(&self) -> String {
         format!("{} {}", self.lighting, self.n_lat)
     }
+}
+
+/// One hard case drawn by one program, against the f64 robust model of the same mesh.
+#[derive(Clone, Debug)]
+struct HardRow {
+    case: &'static str,
+    program: &'static str,
+    /// The largest per-channel error over the compared pixels, linear units.
+    max_error: f64,
+    /// That error as a fraction of NUMERICS.md's GPU-against-f64 tolerance (above 1 fails).
+    worst: f64,
+    compared: usize,
+    /// Pixels excluded as ill-conditioned or at edges (compare's exclusions).
+    excluded: usize,
+    /// GPU pixels with a NaN or infinite channel.
+    non_finite: usize,
+}
+
+/// The hard cases of NUMERICS.md section 3 that the lecture's scene can show, each a change
+/// to the scene.
+fn hard_case_scenes(base: &Scene) -> Vec<(&'static str, Scene)> {
+    let mut cases = vec![("the lecture's scene", base.clone())];
+    let mut add = |name, f: &dyn Fn(&mut Scene)| {
+        let mut s = base.clone();
+        f(&mut s);
+        cases.push((name, s));
+    };
+    add("light opposite the viewer", &|s| {
+        s.light.position = [0.0, -5.0, -30.0, 1.0]
+    });
+    add("shininess 0", &|s| {
+        s.materials.values_mut().for_each(|m| m.shininess = 0.0)
+    });
+    add("shininess 1e4", &|s| {
+        s.materials.values_mut().for_each(|m| m.shininess = 1e4)
+    });
+    add("grazing light (terminator across the sphere)", &|s| {
+        s.light.position = [10.0, 0.0, 0.0, 1.0]
+    });
+    add(
+        "non-uniform scale (1, 1, 0.1), rotated 60 degrees about y",
+        &|s| {
+            s.objects[0].scale = [1.0, 1.0, 0.1];
+            s.objects[0].rotate = Some([0.0, 1.0, 0.0, 60.0]);
+        },
+    );
+    add("directional light (w = 0)", &|s| {
+        s.light.position = [1.0, 2.0, 3.0, 0.0]
+    });
+    add("object and camera 1e6 from the origin", &|s| {
+        s.objects[0].translate = [1e6, 0.0, 0.0];
+        s.camera.eye[0] += 1e6;
+        s.camera.at[0] += 1e6;
+        s.light.position[0] += 1e6;
+    });
+    cases
+}
+
+fn hard_cases(
+    gpu: &glint_runtime::Gpu,
+    base: &Scene,
+    size: u32,
+) -> Result<Vec<HardRow>, UsageError> {
+    let mut rows = Vec::new();
+    for (case, mut scene) in hard_case_scenes(base) {
+        scene.output.width = size;
+        scene.output.height = size;
+        scene.output.background = [0.0; 4];
+        scene.shading.frequency = Frequency::Vertex;
+        scene.shading.model = Model::BlinnPhong;
+        let want = reference(&scene).map_err(err)?;
+        for (program, which) in [("lecture", Program::Lecture), ("robust", Program::Robust)] {
+            scene.shading.program = which;
+            let frame = render_scene(gpu, &scene, wgpu::TextureFormat::Rgba32Float)
+                .map_err(err)?
+                .frame;
+            let non_finite = frame
+                .pixels
+                .iter()
+                .filter(|p| p.iter().any(|c| !c.is_finite()))
+                .count();
+            let c = compare(&frame, &want);
+            rows.push(HardRow {
+                case,
+                program,
+                max_error: c.max_error,
+                worst: c.worst,
+                compared: c.compared,
+                excluded: c.edge + c.ill_conditioned + c.silhouette_band,
+                non_finite,
+            });
+        }
+    }
+    Ok(rows)
 }
 
 /// The sweep: resolutions, latitude counts, Phong exponents, frames timed per variant.
@@ -144,14 +238,16 @@ pub fn run(out_dir: &Path, quick: bool, command: &str) -> Result<Outcome, UsageE
             }
         }
     }
+    bar.set_message("hard cases");
+    let hard = hard_cases(&gpu, &base, sweep.sizes[0])?;
     bar.finish_and_clear();
 
     let adapter = gpu.describe();
-    let md = markdown(&rows, sweep, &adapter, command, quick);
+    let md = markdown(&rows, &hard, sweep, &adapter, command, quick);
     let md_path = out_dir.join("report.md");
     std::fs::write(&md_path, md).map_err(|e| err(format!("{}: {e}", md_path.display())))?;
     let json_path = out_dir.join("report.json");
-    let j = serde_json::to_string_pretty(&to_json(&rows, &adapter, command)).map_err(err)?;
+    let j = serde_json::to_string_pretty(&to_json(&rows, &hard, &adapter, command)).map_err(err)?;
     std::fs::write(&json_path, j).map_err(|e| err(format!("{}: {e}", json_path.display())))?;
     println!("report: {} variants on {adapter}", rows.len());
     for (size, alpha, front) in fronts(&rows, sweep) {
@@ -159,6 +255,14 @@ pub fn run(out_dir: &Path, quick: bool, command: &str) -> Result<Outcome, UsageE
             "  {size}x{size}, alpha {alpha}: Pareto front {}",
             front.join(", ")
         );
+    }
+    for h in &hard {
+        if h.non_finite > 0 || h.worst > 1.0 {
+            println!(
+                "  hard case '{}', {} program: max error {:.2e} ({:.1}x the tolerance), {} NaN/Inf pixels",
+                h.case, h.program, h.max_error, h.worst, h.non_finite
+            );
+        }
     }
     println!("  wrote {} and {}", md_path.display(), json_path.display());
     Ok(Outcome { status: 0 })
@@ -208,7 +312,14 @@ fn fronts(rows: &[Row], sweep: &Sweep) -> Vec<(u32, f64, Vec<String>)> {
     out
 }
 
-fn markdown(rows: &[Row], sweep: &Sweep, adapter: &str, command: &str, quick: bool) -> String {
+fn markdown(
+    rows: &[Row],
+    hard: &[HardRow],
+    sweep: &Sweep,
+    adapter: &str,
+    command: &str,
+    quick: bool,
+) -> String {
     let mut s = String::new();
     let _ = writeln!(s, "# glint report: speed against error\n");
     let _ = writeln!(s, "- adapter: {adapter}");
@@ -223,7 +334,10 @@ fn markdown(rows: &[Row], sweep: &Sweep, adapter: &str, command: &str, quick: bo
     let _ = writeln!(s, "- ground truth: the analytic sphere ray-cast in f64 through each pixel centre, shaded with the same model in f64");
     let _ = writeln!(s, "- time: median wall time of {} whole renders (pipeline, upload, draw, read back) after one warm-up; no timestamp queries", sweep.frames);
     let _ = writeln!(s, "- Blinn-Phong runs with beta = 4 alpha, and each variant is compared with the exact image of its own model; the order column is log2(RMSE(N/2) / RMSE(N))");
-    let _ = writeln!(s, "- not measured yet: flat shading, the hard cases (see the lighting crate's tests), plots\n");
+    let _ = writeln!(
+        s,
+        "- not measured yet: flat shading, the spotlight hard cases, plots\n"
+    );
     let front = fronts(rows, sweep);
     for (size, alpha, names) in &front {
         let _ = writeln!(s, "## {size}x{size}, alpha = {alpha}\n");
@@ -268,13 +382,41 @@ fn markdown(rows: &[Row], sweep: &Sweep, adapter: &str, command: &str, quick: bo
         }
         let _ = writeln!(s);
     }
+    let _ = writeln!(
+        s,
+        "## Hard cases ({0}x{0}, per-vertex Blinn-Phong, N_lat 32)\n",
+        sweep.sizes[0]
+    );
+    let _ = writeln!(s, "Each program against the f64 robust model of the same mesh, interpolated per vertex; `tolerance` is the largest error as a fraction of the GPU-against-f64 tolerance of NUMERICS.md section 2 (above 1 fails); excluded pixels are at triangle edges, ill-conditioned or in the silhouette band.\n");
+    let _ = writeln!(
+        s,
+        "| case | program | max error | tolerance | compared | excluded | NaN/Inf pixels |"
+    );
+    let _ = writeln!(s, "|---|---|---:|---:|---:|---:|---:|");
+    for h in hard {
+        let _ = writeln!(
+            s,
+            "| {} | {} | {:.2e} | {:.2} | {} | {} | {} |",
+            h.case, h.program, h.max_error, h.worst, h.compared, h.excluded, h.non_finite
+        );
+    }
+    let _ = writeln!(s);
     let _ = writeln!(s, "## Images\n");
     let _ = writeln!(s, "`truth.png` is the ground truth at the first resolution (alpha 100); `VARIANT-N.png` the render and `VARIANT-N-error.png` its error, |GPU - truth| per channel scaled so 0.05 is white, for N_lat 8 and 32.");
     s
 }
 
-fn to_json(rows: &[Row], adapter: &str, command: &str) -> serde_json::Value {
+fn to_json(rows: &[Row], hard: &[HardRow], adapter: &str, command: &str) -> serde_json::Value {
     json!({
+        "hard_cases": hard.iter().map(|h| json!({
+            "case": h.case,
+            "program": h.program,
+            "max_error": h.max_error,
+            "tolerance_fraction": h.worst,
+            "compared": h.compared,
+            "excluded": h.excluded,
+            "non_finite": h.non_finite,
+        })).collect::<Vec<_>>(),
         "adapter": adapter,
         "command": command,
         "date": utc_date(),

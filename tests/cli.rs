@@ -435,6 +435,16 @@ fn bad_scene_files_name_the_file_line_and_key() {
             "objects[0].material: no material named 'gold'",
             Some(27),
         ),
+        (
+            "lecture_program_per_fragment",
+            good.replace(
+                "model = \"blinn-phong\"",
+                "model = \"blinn-phong\"\nprogram = \"lecture\"",
+            )
+            .replace("frequency = \"vertex\"", "frequency = \"fragment\""),
+            "shading.program: the lecture and robust programs light per vertex",
+            Some(32),
+        ),
     ];
     for (name, scene, want, line) in cases {
         let f = d.join(format!("{name}.toml"));

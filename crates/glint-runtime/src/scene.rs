@@ -130,6 +130,19 @@ pub enum Model {
     BlinnPhong,
 }
 
+/// Which shaders draw the scene.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize, Default)]
+#[serde(rename_all = "kebab-case")]
+pub enum Program {
+    /// glint's scene shaders: the variant `frequency`, `model` and the light pick.
+    #[default]
+    Scene,
+    /// The lecture's own per-vertex Blinn-Phong program, as the lecture writes it.
+    Lecture,
+    /// The per-vertex Blinn-Phong program written for the hard cases (`robust.vert`).
+    Robust,
+}
+
 #[derive(Clone, Debug, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Shading {
@@ -137,6 +150,8 @@ pub struct Shading {
     pub frequency: Frequency,
     #[serde(default)]
     pub model: Model,
+    #[serde(default)]
+    pub program: Program,
 }
 
 #[derive(Clone, Debug, Deserialize)]
@@ -444,6 +459,19 @@ impl Scene {
                 "the scene has no objects".into(),
             ));
         }
+        if scene.shading.program != Program::Scene
+            && (scene.shading.frequency != Frequency::Vertex
+                || scene.shading.model != Model::BlinnPhong
+                || scene.light.spot.is_some())
+        {
+            return Err(err(
+                "shading",
+                None,
+                "program",
+                "shading.program".into(),
+                "the lecture and robust programs light per vertex with Blinn-Phong and no spotlight: set frequency = \"vertex\", model = \"blinn-phong\" and remove light.spot".into(),
+            ));
+        }
         Ok(scene)
     }
 
@@ -615,6 +643,19 @@ fn f4(v: V4<f64>) -> glam::Vec4 {
 /// Fills a scene variant's generated uniform struct by member name (so the order of the block,
 /// which differs between variants, does not matter), padding zeroed.
 macro_rules! uniforms {
+    ($m:ident, $u:expr, lecture) => {{
+        let u = &$u;
+        shaders::$m::Uniforms {
+            model_view: u.model_view,
+            projection: u.projection,
+            light_position: u.light_position,
+            ambient_product: u.products[0],
+            diffuse_product: u.products[1],
+            specular_product: u.products[2],
+            shininess: u.shininess,
+            ..bytemuck::Zeroable::zeroed()
+        }
+    }};
     ($m:ident, $u:expr, spot) => {{
         let u = &$u;
         let (dir, cos_cutoff, exponent) = u.spot.expect("a spot variant has a spot");
@@ -709,8 +750,14 @@ pub fn render_scene(
             },
         ));
     }
-    let variant = scene.variant();
-    let (frame, uniform_size) = match variant.name().as_str() {
+    let name = match scene.shading.program {
+        Program::Scene => scene.variant().name(),
+        Program::Lecture => "lecture".to_string(),
+        Program::Robust => "robust".to_string(),
+    };
+    let (frame, uniform_size) = match name.as_str() {
+        "lecture" => render_variant!(gpu, scene, &objects, format, lecture, lecture),
+        "robust" => render_variant!(gpu, scene, &objects, format, robust),
         "scene_vertex_blinn" => render_variant!(gpu, scene, &objects, format, scene_vertex_blinn),
         "scene_vertex_phong" => render_variant!(gpu, scene, &objects, format, scene_vertex_phong),
         "scene_vertex_blinn_spot" => {
@@ -744,7 +791,7 @@ pub fn render_scene(
     };
     Ok(Rendered {
         frame,
-        variant: variant.name(),
+        variant: name,
         uniform_size,
         adapter: gpu.describe(),
     })
