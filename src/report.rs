@@ -249,6 +249,11 @@ pub fn run(out_dir: &Path, quick: bool, command: &str) -> Result<Outcome, UsageE
     let json_path = out_dir.join("report.json");
     let j = serde_json::to_string_pretty(&to_json(&rows, &hard, &adapter, command)).map_err(err)?;
     std::fs::write(&json_path, j).map_err(|e| err(format!("{}: {e}", json_path.display())))?;
+    for &size in sweep.sizes {
+        for &alpha in sweep.alphas {
+            plot(out_dir, &rows, size, alpha)?;
+        }
+    }
     println!("report: {} variants on {adapter}", rows.len());
     for (size, alpha, front) in fronts(&rows, sweep) {
         println!(
@@ -266,6 +271,88 @@ pub fn run(out_dir: &Path, quick: bool, command: &str) -> Result<Outcome, UsageE
     }
     println!("  wrote {} and {}", md_path.display(), json_path.display());
     Ok(Outcome { status: 0 })
+}
+
+/// `speed-vs-error-SIZE-ALPHA.svg`: time against RMSE, log-log, one line per lighting variant
+/// through its N_lat levels, and the Pareto front.
+fn plot(out_dir: &Path, rows: &[Row], size: u32, alpha: f64) -> Result<(), UsageError> {
+    use plotters::prelude::*;
+    let path = out_dir.join(format!("speed-vs-error-{size}-{alpha}.svg"));
+    let group: Vec<&Row> = rows
+        .iter()
+        .filter(|r| r.size == size && r.alpha == alpha && r.error.rmse > 0.0)
+        .collect();
+    let (mut t0, mut t1, mut e0, mut e1) = (f64::MAX, 0.0f64, f64::MAX, 0.0f64);
+    for r in &group {
+        t0 = t0.min(r.ms);
+        t1 = t1.max(r.ms);
+        e0 = e0.min(r.error.rmse);
+        e1 = e1.max(r.error.rmse);
+    }
+    if group.is_empty() {
+        return Ok(());
+    }
+    let plot_err = |e: &dyn std::fmt::Display| err(format!("{}: {e}", path.display()));
+    let root = SVGBackend::new(&path, (720, 480)).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| plot_err(&e))?;
+    let mut chart = ChartBuilder::on(&root)
+        .caption(
+            format!("time against RMSE, {size}x{size}, alpha {alpha} (Blinn-Phong beta = 4 alpha)"),
+            ("sans-serif", 18),
+        )
+        .margin(12)
+        .x_label_area_size(40)
+        .y_label_area_size(70)
+        .build_cartesian_2d(
+            (t0 * 0.9..t1 * 1.1).log_scale(),
+            (e0 * 0.5..e1 * 2.0).log_scale(),
+        )
+        .map_err(|e| plot_err(&e))?;
+    chart
+        .configure_mesh()
+        .x_desc("ms per render (median)")
+        .y_desc("RMSE against the exact sphere")
+        .y_label_formatter(&|v| format!("{v:.0e}"))
+        .draw()
+        .map_err(|e| plot_err(&e))?;
+    let colours = [RED, BLUE, GREEN, MAGENTA];
+    for ((lighting, _, _), colour) in LIGHTING.iter().zip(colours) {
+        let points: Vec<(f64, f64)> = group
+            .iter()
+            .filter(|r| r.lighting == *lighting)
+            .map(|r| (r.ms, r.error.rmse))
+            .collect();
+        chart
+            .draw_series(LineSeries::new(points.clone(), colour))
+            .map_err(|e| plot_err(&e))?
+            .label(*lighting)
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour));
+        chart
+            .draw_series(points.iter().map(|p| Circle::new(*p, 3, colour.filled())))
+            .map_err(|e| plot_err(&e))?;
+    }
+    let mut front: Vec<(f64, f64)> = group
+        .iter()
+        .filter(|p| {
+            !group
+                .iter()
+                .any(|q| q.ms < p.ms && q.error.rmse < p.error.rmse)
+        })
+        .map(|r| (r.ms, r.error.rmse))
+        .collect();
+    front.sort_by(|a, b| a.0.total_cmp(&b.0));
+    chart
+        .draw_series(LineSeries::new(front, BLACK.stroke_width(2)))
+        .map_err(|e| plot_err(&e))?
+        .label("Pareto front")
+        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK.stroke_width(2)));
+    chart
+        .configure_series_labels()
+        .background_style(WHITE)
+        .border_style(BLACK)
+        .draw()
+        .map_err(|e| plot_err(&e))?;
+    root.present().map_err(|e| plot_err(&e))
 }
 
 /// Median wall time of `frames` renders after one warm-up, and the last frame.
@@ -364,6 +451,10 @@ fn markdown(
             );
         }
         let _ = writeln!(s, "\nPareto front (by time): {}\n", names.join(", "));
+        let _ = writeln!(
+            s,
+            "![time against RMSE](speed-vs-error-{size}-{alpha}.svg)\n"
+        );
         for target in [1e-2, 1e-3, 1e-4] {
             let best = rows
                 .iter()
