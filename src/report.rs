@@ -157,11 +157,18 @@ const QUICK: Sweep = Sweep {
     frames: 3,
 };
 
-const LIGHTING: [(&str, Frequency, Model); 4] = [
-    ("vertex-phong", Frequency::Vertex, Model::Phong),
-    ("vertex-blinn", Frequency::Vertex, Model::BlinnPhong),
-    ("fragment-phong", Frequency::Fragment, Model::Phong),
-    ("fragment-blinn", Frequency::Fragment, Model::BlinnPhong),
+/// The lighting variants: name, frequency, model, one normal per triangle.
+const LIGHTING: [(&str, Frequency, Model, bool); 5] = [
+    ("faceted-blinn", Frequency::Vertex, Model::BlinnPhong, true),
+    ("vertex-phong", Frequency::Vertex, Model::Phong, false),
+    ("vertex-blinn", Frequency::Vertex, Model::BlinnPhong, false),
+    ("fragment-phong", Frequency::Fragment, Model::Phong, false),
+    (
+        "fragment-blinn",
+        Frequency::Fragment,
+        Model::BlinnPhong,
+        false,
+    ),
 ];
 
 fn err(e: impl std::fmt::Display) -> UsageError {
@@ -194,10 +201,11 @@ pub fn run(out_dir: &Path, quick: bool, command: &str) -> Result<Outcome, UsageE
             scene.output.width = size;
             scene.output.height = size;
             scene.output.background = [0.0; 4];
-            for (lighting, frequency, model) in LIGHTING {
+            for (lighting, frequency, model, faceted) in LIGHTING {
                 let mut s = scene.clone();
                 s.shading.frequency = frequency;
                 s.shading.model = model;
+                s.shading.faceted = faceted;
                 let beta = if model == Model::BlinnPhong {
                     4.0 * alpha
                 } else {
@@ -315,8 +323,14 @@ fn plot(out_dir: &Path, rows: &[Row], size: u32, alpha: f64) -> Result<(), Usage
         .y_label_formatter(&|v| format!("{v:.0e}"))
         .draw()
         .map_err(|e| plot_err(&e))?;
-    let colours = [RED, BLUE, GREEN, MAGENTA];
-    for ((lighting, _, _), colour) in LIGHTING.iter().zip(colours) {
+    let colours = [
+        BLACK.mix(0.5),
+        RED.mix(1.0),
+        BLUE.mix(1.0),
+        GREEN.mix(1.0),
+        MAGENTA.mix(1.0),
+    ];
+    for ((lighting, ..), colour) in LIGHTING.iter().zip(colours) {
         let points: Vec<(f64, f64)> = group
             .iter()
             .filter(|r| r.lighting == *lighting)

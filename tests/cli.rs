@@ -578,7 +578,7 @@ fn quick_report_measures_second_order_convergence_per_fragment() {
         serde_json::from_str(&std::fs::read_to_string(d.join("report.json")).expect("json"))
             .expect("valid JSON");
     let rows = j["rows"].as_array().expect("rows");
-    assert_eq!(rows.len(), 4 * 4);
+    assert_eq!(rows.len(), 5 * 4);
     // Per-fragment lighting interpolates the normal linearly: the error falls as h^2, so each
     // doubling of N_lat divides the RMSE by about 4 (NUMERICS.md section 5).
     for r in rows.iter().filter(|r| {

@@ -8,6 +8,29 @@ pub struct MeshData {
     pub indices: Vec<u32>,
 }
 
+/// The same surface with one normal per triangle (Newell's method, in f64) and no shared
+/// vertices: the faceted baseline whose normal error falls as O(h). A degenerate triangle keeps
+/// its first vertex's normal.
+pub fn faceted(m: &MeshData) -> MeshData {
+    use glint_lighting::{linalg::v3, newell::newell_normal};
+    let mut out = MeshData::default();
+    for t in m.indices.chunks_exact(3) {
+        let p = |i: u32| {
+            let v = m.positions[i as usize];
+            v3(f64::from(v[0]), f64::from(v[1]), f64::from(v[2]))
+        };
+        let n = newell_normal(&[p(t[0]), p(t[1]), p(t[2])]).map_or(m.normals[t[0] as usize], |n| {
+            [n.x as f32, n.y as f32, n.z as f32]
+        });
+        for &i in t {
+            out.indices.push(out.positions.len() as u32);
+            out.positions.push(m.positions[i as usize]);
+            out.normals.push(n);
+        }
+    }
+    out
+}
+
 /// A unit UV sphere: `lat` rings of latitude, `lon` segments of longitude, the poles shared.
 pub fn uv_sphere(lat: u32, lon: u32) -> MeshData {
     let lat = lat.max(2);
@@ -276,6 +299,26 @@ pub fn load_obj(path: &std::path::Path) -> Result<MeshData, String> {
 #[cfg(test)]
 mod more_tests {
     use super::*;
+
+    #[test]
+    fn faceted_normals_are_perpendicular_to_their_triangle_and_outward() {
+        let m = faceted(&uv_sphere(6, 10));
+        assert_eq!(m.positions.len(), m.indices.len());
+        assert_eq!(m.indices.len(), uv_sphere(6, 10).indices.len());
+        for t in m.indices.chunks_exact(3) {
+            let p = |i: u32| {
+                let v = m.positions[i as usize];
+                glam::Vec3::new(v[0], v[1], v[2])
+            };
+            let n = glam::Vec3::from(m.normals[t[0] as usize]);
+            assert_eq!(m.normals[t[1] as usize], m.normals[t[0] as usize]);
+            assert_eq!(m.normals[t[2] as usize], m.normals[t[0] as usize]);
+            assert!((n.length() - 1.0).abs() < 1e-5);
+            let (a, b, c) = (p(t[0]), p(t[1]), p(t[2]));
+            assert!(n.dot(b - a).abs() < 1e-5 && n.dot(c - a).abs() < 1e-5);
+            assert!(n.dot(a + b + c) > 0.0, "points inward");
+        }
+    }
 
     fn outward(m: &MeshData) -> bool {
         m.indices.chunks_exact(3).all(|t| {

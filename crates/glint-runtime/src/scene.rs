@@ -152,6 +152,9 @@ pub struct Shading {
     pub model: Model,
     #[serde(default)]
     pub program: Program,
+    /// One normal per triangle (Newell's method) instead of the mesh's vertex normals.
+    #[serde(default)]
+    pub faceted: bool,
 }
 
 #[derive(Clone, Debug, Deserialize)]
@@ -551,7 +554,7 @@ impl Scene {
     /// An OBJ file that does not load.
     pub fn mesh(&self, o: &ObjectSpec) -> Result<MeshData, SceneError> {
         let s = |i: usize, d: u32| o.segments.get(i).copied().unwrap_or(d);
-        Ok(match o.mesh {
+        let data = match o.mesh {
             MeshKind::UvSphere => mesh::uv_sphere(s(0, 32), s(1, 48)),
             MeshKind::Icosphere => mesh::icosphere(s(0, 3)),
             MeshKind::Torus => mesh::torus(0.7, 0.3, s(0, 48), s(1, 24)),
@@ -573,6 +576,11 @@ impl Scene {
                     message,
                 })?
             }
+        };
+        Ok(if self.shading.faceted {
+            mesh::faceted(&data)
+        } else {
+            data
         })
     }
 }

@@ -116,6 +116,22 @@ fn every_variant_matches_the_reference() {
 }
 
 #[test]
+fn faceted_scenes_and_the_lecture_and_robust_programs_match_the_reference() {
+    let Some(gpu) = gpu() else { return };
+    for shading in [
+        "faceted = true",
+        "frequency = \"fragment\"\nfaceted = true",
+        "program = \"lecture\"",
+        "program = \"robust\"",
+    ] {
+        let text = format!(
+            "[camera]\neye = [0.0, 0.3, 3.2]\nat = [0.0, 0.0, 0.0]\n{LIGHT}\n[[objects]]\nmesh = \"uv-sphere\"\nsegments = [24, 36]\nmaterial = \"m\"\n[shading]\n{shading}\n[output]\nwidth = 128\nheight = 128\n"
+        );
+        check(&gpu, scene(&text), shading, 3_000);
+    }
+}
+
+#[test]
 fn the_near_object_hides_the_far_one() {
     // Two spheres overlapping on screen, GL-style projection: depth works only if the vertex
     // shader's clip-space remap does.
