@@ -1,0 +1,52 @@
+//! The GLSL program glint compiled and the same lighting written by hand in WGSL draw the same
+//! frame (the baseline of the frame-time benchmark is a fair one). With `CI=true` a missing
+//! adapter fails the test.
+
+#![allow(clippy::print_stderr)]
+
+mod support;
+
+use glint_runtime::{render, time_frames, Draw, Gpu};
+use support::lecture_frames::setup;
+
+fn required() -> bool {
+    std::env::var("CI").is_ok_and(|v| v == "true" || v == "1")
+        || std::env::var("GLINT_REQUIRE_GPU").is_ok_and(|v| v == "1")
+}
+
+#[test]
+fn glsl_compiled_and_handwritten_wgsl_draw_the_same_frame() {
+    let gpu = match Gpu::new(wgpu::Backends::VULKAN) {
+        Ok(g) => g,
+        Err(e) => {
+            assert!(!required(), "{e}");
+            eprintln!("skipping: {e}");
+            return;
+        }
+    };
+    let format = wgpu::TextureFormat::Rgba32Float;
+    let (w, h) = (96, 96);
+    let mut frames = Vec::new();
+    for handwritten in [false, true] {
+        let (pipeline, mesh, binding) = setup(&gpu, handwritten, 24, format, w, h);
+        let draw = Draw {
+            pipeline: &pipeline,
+            mesh: &mesh,
+            binding: &binding,
+        };
+        let times = time_frames(&gpu, &[draw], format, w, h, 3).expect("frames");
+        assert_eq!(times.len(), 3);
+        assert!(times.iter().all(|t| t.is_finite() && *t >= 0.0));
+        frames.push(render(&gpu, &[draw], format, w, h, [0.0; 4]).expect("a frame"));
+    }
+    let covered = frames[0].pixels.iter().filter(|p| p[3] > 0.5).count();
+    assert!(covered > 2_000, "{covered} pixels covered");
+    let mut worst = 0.0f32;
+    for (a, b) in frames[0].pixels.iter().zip(&frames[1].pixels) {
+        for c in 0..4 {
+            worst = worst.max((a[c] - b[c]).abs());
+        }
+    }
+    // The same operations in the same order: equal up to the last bits of f32 rounding.
+    assert!(worst < 1e-5, "frames differ by up to {worst}");
+}
