@@ -3,15 +3,14 @@
 //! The ground truth is the analytic sphere ray-cast in f64 through each pixel centre and shaded
 //! with the same model in f64 (`glint_runtime::reference::ground_truth_spheres`); the error is
 //! taken on the interior mask of NUMERICS.md section 5 (`image_error`). Times are wall-clock
-//! medians of whole renders (pipeline, upload, draw, read back) after a warm-up: glint does not
-//! use timestamp queries yet.
+//! medians of frames drawn into reused targets (encode, submit, wait; no read back) after a
+//! warm-up frame: glint does not use timestamp queries yet.
 
 use std::fmt::Write as _;
 use std::path::Path;
-use std::time::Instant;
 
 use glint_runtime::reference::{compare, ground_truth_spheres, image_error, reference, ImageError};
-use glint_runtime::scene::{render_scene, Frequency, Model, Program, Scene};
+use glint_runtime::scene::{render_scene, render_scene_timed, Frequency, Model, Program, Scene};
 use glint_runtime::Frame;
 use serde_json::json;
 
@@ -147,14 +146,14 @@ const FULL: Sweep = Sweep {
     sizes: &[256, 1024],
     n_lats: &[8, 16, 32, 64, 128, 256],
     alphas: &[10.0, 100.0, 1000.0],
-    frames: 5,
+    frames: 15,
 };
 
 const QUICK: Sweep = Sweep {
     sizes: &[128],
     n_lats: &[8, 16, 32, 64],
     alphas: &[100.0],
-    frames: 3,
+    frames: 7,
 };
 
 /// The lighting variants: name, frequency, model, one normal per triangle.
@@ -369,22 +368,16 @@ fn plot(out_dir: &Path, rows: &[Row], size: u32, alpha: f64) -> Result<(), Usage
     root.present().map_err(|e| plot_err(&e))
 }
 
-/// Median wall time of `frames` renders after one warm-up, and the last frame.
+/// The median frame time (draw only, after a warm-up frame) and the frame.
 fn time_render(
     gpu: &glint_runtime::Gpu,
     s: &Scene,
     format: wgpu::TextureFormat,
     frames: usize,
 ) -> Result<(f64, Frame), UsageError> {
-    let mut last = render_scene(gpu, s, format).map_err(err)?.frame;
-    let mut times = Vec::with_capacity(frames);
-    for _ in 0..frames {
-        let t = Instant::now();
-        last = render_scene(gpu, s, format).map_err(err)?.frame;
-        times.push(t.elapsed().as_secs_f64() * 1e3);
-    }
+    let (r, mut times) = render_scene_timed(gpu, s, format, frames).map_err(err)?;
     times.sort_by(f64::total_cmp);
-    Ok((times[times.len() / 2], last))
+    Ok((times[times.len() / 2], r.frame))
 }
 
 /// The Pareto front of each (resolution, alpha): no other variant both faster and with a
@@ -433,7 +426,7 @@ fn markdown(
     let _ = writeln!(s, "- date: {}", utc_date());
     let _ = writeln!(s, "- scene: scenes/lecture.toml (one point light, the lecture's material, a UV sphere with N_lat rings and 2 N_lat segments)");
     let _ = writeln!(s, "- ground truth: the analytic sphere ray-cast in f64 through each pixel centre, shaded with the same model in f64");
-    let _ = writeln!(s, "- time: median wall time of {} whole renders (pipeline, upload, draw, read back) after one warm-up; no timestamp queries", sweep.frames);
+    let _ = writeln!(s, "- time: median wall time of {} frames (encode, submit, wait for the GPU; no read back) into reused targets after one warm-up frame; no timestamp queries", sweep.frames);
     let _ = writeln!(s, "- Blinn-Phong runs with beta = 4 alpha, and each variant is compared with the exact image of its own model; the order column is log2(RMSE(N/2) / RMSE(N))");
     let _ = writeln!(
         s,
@@ -526,7 +519,7 @@ fn to_json(rows: &[Row], hard: &[HardRow], adapter: &str, command: &str) -> serd
         "command": command,
         "date": utc_date(),
         "target_format": "Rgba32Float",
-        "time": "median wall time of whole renders after a warm-up, ms",
+        "time": "median wall time per frame (encode, submit, wait; no read back) after a warm-up frame, ms",
         "rows": rows.iter().map(|r| json!({
             "size": r.size,
             "alpha": r.alpha,

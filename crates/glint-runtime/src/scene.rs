@@ -694,7 +694,7 @@ macro_rules! uniforms {
 
 /// Builds the draws of a variant and renders them.
 macro_rules! render_variant {
-    ($gpu:expr, $scene:expr, $objects:expr, $format:expr, $m:ident $(, $spot:ident)?) => {{
+    ($gpu:expr, $scene:expr, $objects:expr, $format:expr, $frames:expr, $m:ident $(, $spot:ident)?) => {{
         let desc = program!(shaders::$m, Uniforms);
         let pipeline = Pipeline::new($gpu, &desc, $format)?;
         let mut meshes = Vec::new();
@@ -715,7 +715,12 @@ macro_rules! render_variant {
             .map(|(mesh, binding)| Draw { pipeline: &pipeline, mesh, binding })
             .collect();
         let o = &$scene.output;
-        (render($gpu, &draws, $format, o.width, o.height, o.background)?, desc.uniform_size)
+        let times = if $frames > 0 {
+            crate::time_frames($gpu, &draws, $format, o.width, o.height, $frames)?
+        } else {
+            Vec::new()
+        };
+        (render($gpu, &draws, $format, o.width, o.height, o.background)?, desc.uniform_size, times)
     }};
 }
 
@@ -728,6 +733,20 @@ pub fn render_scene(
     scene: &Scene,
     format: wgpu::TextureFormat,
 ) -> Result<Rendered, RenderError> {
+    render_scene_timed(gpu, scene, format, 0).map(|(r, _)| r)
+}
+
+/// Renders a scene as [`render_scene`] does, after timing `frames` frames of the same draws
+/// with [`crate::time_frames`] (milliseconds each; draw only, after a warm-up frame).
+///
+/// # Errors
+/// As [`render_scene`].
+pub fn render_scene_timed(
+    gpu: &Gpu,
+    scene: &Scene,
+    format: wgpu::TextureFormat,
+    frames: usize,
+) -> Result<(Rendered, Vec<f64>), RenderError> {
     let view = scene.view();
     let proj = scene.projection();
     let light = scene.eye_light();
@@ -763,28 +782,49 @@ pub fn render_scene(
         Program::Lecture => "lecture".to_string(),
         Program::Robust => "robust".to_string(),
     };
-    let (frame, uniform_size) = match name.as_str() {
-        "lecture" => render_variant!(gpu, scene, &objects, format, lecture, lecture),
-        "robust" => render_variant!(gpu, scene, &objects, format, robust),
-        "scene_vertex_blinn" => render_variant!(gpu, scene, &objects, format, scene_vertex_blinn),
-        "scene_vertex_phong" => render_variant!(gpu, scene, &objects, format, scene_vertex_phong),
+    let (frame, uniform_size, times) = match name.as_str() {
+        "lecture" => render_variant!(gpu, scene, &objects, format, frames, lecture, lecture),
+        "robust" => render_variant!(gpu, scene, &objects, format, frames, robust),
+        "scene_vertex_blinn" => {
+            render_variant!(gpu, scene, &objects, format, frames, scene_vertex_blinn)
+        }
+        "scene_vertex_phong" => {
+            render_variant!(gpu, scene, &objects, format, frames, scene_vertex_phong)
+        }
         "scene_vertex_blinn_spot" => {
-            render_variant!(gpu, scene, &objects, format, scene_vertex_blinn_spot, spot)
+            render_variant!(
+                gpu,
+                scene,
+                &objects,
+                format,
+                frames,
+                scene_vertex_blinn_spot,
+                spot
+            )
         }
         "scene_vertex_phong_spot" => {
-            render_variant!(gpu, scene, &objects, format, scene_vertex_phong_spot, spot)
+            render_variant!(
+                gpu,
+                scene,
+                &objects,
+                format,
+                frames,
+                scene_vertex_phong_spot,
+                spot
+            )
         }
         "scene_fragment_blinn" => {
-            render_variant!(gpu, scene, &objects, format, scene_fragment_blinn)
+            render_variant!(gpu, scene, &objects, format, frames, scene_fragment_blinn)
         }
         "scene_fragment_phong" => {
-            render_variant!(gpu, scene, &objects, format, scene_fragment_phong)
+            render_variant!(gpu, scene, &objects, format, frames, scene_fragment_phong)
         }
         "scene_fragment_blinn_spot" => render_variant!(
             gpu,
             scene,
             &objects,
             format,
+            frames,
             scene_fragment_blinn_spot,
             spot
         ),
@@ -793,16 +833,20 @@ pub fn render_scene(
             scene,
             &objects,
             format,
+            frames,
             scene_fragment_phong_spot,
             spot
         ),
     };
-    Ok(Rendered {
-        frame,
-        variant: name,
-        uniform_size,
-        adapter: gpu.describe(),
-    })
+    Ok((
+        Rendered {
+            frame,
+            variant: name,
+            uniform_size,
+            adapter: gpu.describe(),
+        },
+        times,
+    ))
 }
 
 /// A scene that could not be rendered.
