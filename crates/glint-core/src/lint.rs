@@ -57,43 +57,42 @@ fn literal(f: &naga::Function, h: Handle<naga::Expression>) -> Option<f64> {
     }
 }
 
-/// The values stored to local variable `lv` (its initializer and every `Store`).
-fn stores(f: &naga::Function, lv: Handle<naga::LocalVariable>) -> Vec<Handle<naga::Expression>> {
-    fn walk(
-        f: &naga::Function,
-        block: &naga::Block,
-        lv: Handle<naga::LocalVariable>,
-        out: &mut Vec<Handle<naga::Expression>>,
-    ) {
-        for st in block.iter() {
-            match st {
-                naga::Statement::Store { pointer, value } => {
-                    if matches!(f.expressions[*pointer], E::LocalVariable(l) if l == lv) {
-                        out.push(*value);
-                    }
-                }
-                naga::Statement::Block(b) => walk(f, b, lv, out),
-                naga::Statement::If { accept, reject, .. } => {
-                    walk(f, accept, lv, out);
-                    walk(f, reject, lv, out);
-                }
-                naga::Statement::Loop {
-                    body, continuing, ..
-                } => {
-                    walk(f, body, lv, out);
-                    walk(f, continuing, lv, out);
-                }
-                naga::Statement::Switch { cases, .. } => {
-                    for c in cases {
-                        walk(f, &c.body, lv, out);
-                    }
-                }
-                _ => {}
+/// Calls `visit` on every statement of `block` and of the blocks nested in it, outer first.
+fn each_statement(block: &naga::Block, visit: &mut impl FnMut(&naga::Statement)) {
+    for st in block.iter() {
+        visit(st);
+        match st {
+            naga::Statement::Block(b) => each_statement(b, visit),
+            naga::Statement::If { accept, reject, .. } => {
+                each_statement(accept, visit);
+                each_statement(reject, visit);
             }
+            naga::Statement::Loop {
+                body, continuing, ..
+            } => {
+                each_statement(body, visit);
+                each_statement(continuing, visit);
+            }
+            naga::Statement::Switch { cases, .. } => {
+                for c in cases {
+                    each_statement(&c.body, visit);
+                }
+            }
+            _ => {}
         }
     }
+}
+
+/// The values stored to local variable `lv` (its initializer and every `Store`).
+fn stores(f: &naga::Function, lv: Handle<naga::LocalVariable>) -> Vec<Handle<naga::Expression>> {
     let mut out: Vec<_> = f.local_variables[lv].init.into_iter().collect();
-    walk(f, &f.body, lv, &mut out);
+    each_statement(&f.body, &mut |st| {
+        if let naga::Statement::Store { pointer, value } = st {
+            if matches!(f.expressions[*pointer], E::LocalVariable(l) if l == lv) {
+                out.push(*value);
+            }
+        }
+    });
     out
 }
 
@@ -269,44 +268,23 @@ fn guarded_pows(f: &naga::Function) -> Vec<Handle<naga::Expression>> {
             }
         }
     }
-    fn walk(f: &naga::Function, block: &naga::Block, out: &mut Vec<Handle<naga::Expression>>) {
-        for st in block.iter() {
-            match st {
-                naga::Statement::If {
-                    condition,
-                    accept,
-                    reject,
-                } => {
-                    if let E::Binary {
-                        op: B::Greater,
-                        left,
-                        right,
-                    } = f.expressions[*condition]
-                    {
-                        if literal(f, right).is_some_and(|c| c >= 0.0) {
-                            pows_in(f, accept, left, out);
-                        }
-                    }
-                    walk(f, accept, out);
-                    walk(f, reject, out);
+    each_statement(&f.body, &mut |st| {
+        if let naga::Statement::If {
+            condition, accept, ..
+        } = st
+        {
+            if let E::Binary {
+                op: B::Greater,
+                left,
+                right,
+            } = f.expressions[*condition]
+            {
+                if literal(f, right).is_some_and(|c| c >= 0.0) {
+                    pows_in(f, accept, left, &mut out);
                 }
-                naga::Statement::Block(b) => walk(f, b, out),
-                naga::Statement::Loop {
-                    body, continuing, ..
-                } => {
-                    walk(f, body, out);
-                    walk(f, continuing, out);
-                }
-                naga::Statement::Switch { cases, .. } => {
-                    for c in cases {
-                        walk(f, &c.body, out);
-                    }
-                }
-                _ => {}
             }
         }
-    }
-    walk(f, &f.body, &mut out);
+    });
     for (_, e) in f.expressions.iter() {
         let E::Select {
             condition, accept, ..
@@ -477,37 +455,16 @@ fn written_globals(s: &CompiledStage) -> Vec<Handle<naga::GlobalVariable>> {
             }
         }
     }
-    fn walk(f: &naga::Function, block: &naga::Block, out: &mut Vec<Handle<naga::GlobalVariable>>) {
-        for st in block.iter() {
-            match st {
-                naga::Statement::Store { pointer, .. } => out.extend(root(f, *pointer)),
-                naga::Statement::Block(b) => walk(f, b, out),
-                naga::Statement::If { accept, reject, .. } => {
-                    walk(f, accept, out);
-                    walk(f, reject, out);
-                }
-                naga::Statement::Loop {
-                    body, continuing, ..
-                } => {
-                    walk(f, body, out);
-                    walk(f, continuing, out);
-                }
-                naga::Statement::Switch { cases, .. } => {
-                    for c in cases {
-                        walk(f, &c.body, out);
-                    }
-                }
-                naga::Statement::Call { arguments, .. } => {
-                    // An `out` argument: a pointer handed to the callee counts as a write.
-                    out.extend(arguments.iter().filter_map(|a| root(f, *a)));
-                }
-                _ => {}
-            }
-        }
-    }
     let mut out = Vec::new();
     for (_, f) in s.module.functions.iter() {
-        walk(f, &f.body, &mut out);
+        each_statement(&f.body, &mut |st| match st {
+            naga::Statement::Store { pointer, .. } => out.extend(root(f, *pointer)),
+            // An `out` argument: a pointer handed to the callee counts as a write.
+            naga::Statement::Call { arguments, .. } => {
+                out.extend(arguments.iter().filter_map(|a| root(f, *a)));
+            }
+            _ => {}
+        });
     }
     out
 }

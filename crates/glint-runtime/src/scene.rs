@@ -675,19 +675,11 @@ macro_rules! uniforms {
         }
     }};
     ($m:ident, $u:expr) => {{
-        let u = &$u;
-        let c = u.normal_matrix;
+        let c = $u.normal_matrix;
         let col = |v: glam::Vec3| [v.x, v.y, v.z, 0.0];
         shaders::$m::Uniforms {
-            model_view: u.model_view,
-            projection: u.projection,
             normal_matrix: [col(c.x_axis), col(c.y_axis), col(c.z_axis)],
-            light_position: u.light_position,
-            ambient_product: u.products[0],
-            diffuse_product: u.products[1],
-            specular_product: u.products[2],
-            shininess: u.shininess,
-            ..bytemuck::Zeroable::zeroed()
+            ..uniforms!($m, $u, lecture)
         }
     }};
 }

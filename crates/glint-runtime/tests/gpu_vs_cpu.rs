@@ -12,6 +12,8 @@ use glint_runtime::mesh::uv_sphere;
 use glint_runtime::{program, render, Draw, Gpu, Mesh, Pipeline};
 use shaders::lecture as prog;
 
+mod support;
+
 fn required() -> bool {
     std::env::var("CI").is_ok_and(|v| v == "true" || v == "1")
         || std::env::var("GLINT_REQUIRE_GPU").is_ok_and(|v| v == "1")
@@ -97,15 +99,7 @@ fn lecture_against_models(gpu: &Gpu, model: M4<f64>) -> (Vec<String>, Vec<String
     };
 
     let sphere = uv_sphere(24, 32);
-    let vertices: Vec<prog::Vertex> = sphere
-        .positions
-        .iter()
-        .zip(&sphere.normals)
-        .map(|(p, n)| prog::Vertex {
-            v_position: *p,
-            v_normal: *n,
-        })
-        .collect();
+    let vertices = support::lecture_frames::vertices(&sphere);
     let pipeline = Pipeline::new(
         gpu,
         &program!(shaders::lecture, Uniforms),

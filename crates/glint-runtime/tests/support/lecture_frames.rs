@@ -2,10 +2,12 @@
 //! written by hand in WGSL (`lecture_handwritten.wgsl`): shared by the test that proves the two
 //! draw the same picture and the frame-time benchmark.
 
-use glint_lighting::camera::{look_at, perspective};
-use glint_lighting::linalg::{v3, v4};
-use glint_lighting::{Light, Material, Products};
-use glint_runtime::mesh::uv_sphere;
+#![allow(dead_code)] // each test crate that includes this uses part of it
+
+use glint_lighting::camera::perspective;
+use glint_lighting::scene::lecture_scene;
+use glint_lighting::Products;
+use glint_runtime::mesh::{uv_sphere, MeshData};
 use glint_runtime::{program, Binding, Gpu, Mesh, Pipeline, ProgramDesc};
 use shaders::lecture as prog;
 
@@ -28,7 +30,7 @@ pub fn desc(handwritten: bool) -> ProgramDesc<'static> {
 }
 
 /// A pipeline, the lecture's sphere with `n_lat` rings and `2 n_lat` segments, and its uniforms
-/// (the lecture's light and material, camera at (0, 0.4, 3)) for a `width x height` target.
+/// (`glint_lighting::scene::lecture_scene` at shininess 100) for a `width x height` target.
 pub fn setup(
     gpu: &Gpu,
     handwritten: bool,
@@ -37,24 +39,9 @@ pub fn setup(
     width: u32,
     height: u32,
 ) -> (Pipeline, Mesh, Binding) {
-    let light = Light {
-        ambient: v4(0.2, 0.2, 0.2, 1.0),
-        diffuse: v4(1.0, 1.0, 1.0, 1.0),
-        specular: v4(1.0, 1.0, 1.0, 1.0),
-        position: v4(1.0, 2.0, 3.0, 1.0),
-        spot: None,
-        attenuation: None,
-    };
     let shininess = 100.0;
-    let material = Material::new(
-        v4(1.0, 0.0, 1.0, 1.0),
-        v4(1.0, 0.8, 0.0, 1.0),
-        v4(1.0, 1.0, 1.0, 1.0),
-        shininess,
-    )
-    .expect("a valid material");
+    let (light, material, mv, _) = lecture_scene(shininess);
     let p = Products::of(&light, &material);
-    let mv = look_at(v3(0.0, 0.4, 3.0), v3(0.0, 0.0, 0.0), v3(0.0, 1.0, 0.0));
     let proj = perspective(45.0, f64::from(width) / f64::from(height), 0.5, 10.0);
     let vec = |v| glam::DVec4::from(v).as_vec4();
     let uniforms = prog::Uniforms::new(
@@ -67,17 +54,21 @@ pub fn setup(
         shininess as f32,
     );
     let sphere = uv_sphere(n_lat, 2 * n_lat);
-    let vertices: Vec<prog::Vertex> = sphere
-        .positions
-        .iter()
-        .zip(&sphere.normals)
-        .map(|(p, n)| prog::Vertex {
-            v_position: *p,
-            v_normal: *n,
-        })
-        .collect();
+    let vertices = vertices(&sphere);
     let pipeline = Pipeline::new(gpu, &desc(handwritten), format).expect("a pipeline");
     let binding = pipeline.bind(gpu, &uniforms);
     let mesh = Mesh::new(gpu, &vertices, &sphere.indices);
     (pipeline, mesh, binding)
+}
+
+/// The lecture program's vertices for a mesh.
+pub fn vertices(m: &MeshData) -> Vec<prog::Vertex> {
+    m.positions
+        .iter()
+        .zip(&m.normals)
+        .map(|(p, n)| prog::Vertex {
+            v_position: *p,
+            v_normal: *n,
+        })
+        .collect()
 }
