@@ -774,61 +774,23 @@ pub fn render_scene_timed(
         Program::Lecture => "lecture".to_string(),
         Program::Robust => "robust".to_string(),
     };
+    // Every arm names a generated module: the variants' uniform structs differ.
+    macro_rules! draw {
+        ($($variant:tt)*) => {
+            render_variant!(gpu, scene, &objects, format, frames, $($variant)*)
+        };
+    }
     let (frame, uniform_size, times) = match name.as_str() {
-        "lecture" => render_variant!(gpu, scene, &objects, format, frames, lecture, lecture),
-        "robust" => render_variant!(gpu, scene, &objects, format, frames, robust),
-        "scene_vertex_blinn" => {
-            render_variant!(gpu, scene, &objects, format, frames, scene_vertex_blinn)
-        }
-        "scene_vertex_phong" => {
-            render_variant!(gpu, scene, &objects, format, frames, scene_vertex_phong)
-        }
-        "scene_vertex_blinn_spot" => {
-            render_variant!(
-                gpu,
-                scene,
-                &objects,
-                format,
-                frames,
-                scene_vertex_blinn_spot,
-                spot
-            )
-        }
-        "scene_vertex_phong_spot" => {
-            render_variant!(
-                gpu,
-                scene,
-                &objects,
-                format,
-                frames,
-                scene_vertex_phong_spot,
-                spot
-            )
-        }
-        "scene_fragment_blinn" => {
-            render_variant!(gpu, scene, &objects, format, frames, scene_fragment_blinn)
-        }
-        "scene_fragment_phong" => {
-            render_variant!(gpu, scene, &objects, format, frames, scene_fragment_phong)
-        }
-        "scene_fragment_blinn_spot" => render_variant!(
-            gpu,
-            scene,
-            &objects,
-            format,
-            frames,
-            scene_fragment_blinn_spot,
-            spot
-        ),
-        _ => render_variant!(
-            gpu,
-            scene,
-            &objects,
-            format,
-            frames,
-            scene_fragment_phong_spot,
-            spot
-        ),
+        "lecture" => draw!(lecture, lecture),
+        "robust" => draw!(robust),
+        "scene_vertex_blinn" => draw!(scene_vertex_blinn),
+        "scene_vertex_blinn_spot" => draw!(scene_vertex_blinn_spot, spot),
+        "scene_vertex_phong" => draw!(scene_vertex_phong),
+        "scene_vertex_phong_spot" => draw!(scene_vertex_phong_spot, spot),
+        "scene_fragment_blinn" => draw!(scene_fragment_blinn),
+        "scene_fragment_blinn_spot" => draw!(scene_fragment_blinn_spot, spot),
+        "scene_fragment_phong" => draw!(scene_fragment_phong),
+        _ => draw!(scene_fragment_phong_spot, spot),
     };
     Ok((
         Rendered {
