@@ -19,6 +19,7 @@ fuzz_target!(|data: &[u8]| {
     let options = glint_compat::Options {
         defines: if first & 2 != 0 { vec![("SPOT".into(), "1".into())] } else { Vec::new() },
         clip_space: glint_compat::ClipSpace::Auto,
+        ..Default::default()
     };
     let _ = glint_compat::lower_program(&files, &inputs, &options);
 });
