@@ -2,16 +2,16 @@
 //!
 //! The ground truth is the analytic sphere ray-cast in f64 through each pixel centre and shaded
 //! with the same model in f64 (`glint_runtime::reference::ground_truth_spheres`); the error is
-//! taken on the interior mask of NUMERICS.md section 5 (`image_error`). Times are wall-clock
-//! medians of frames drawn into reused targets (encode, submit, wait; no read back) after a
-//! warm-up frame: glint does not use timestamp queries yet.
+//! taken on the interior mask of NUMERICS.md section 5 (`image_error`). Times are medians of
+//! frames drawn into reused targets (no read back) after a warm-up frame, by GPU timestamp
+//! queries where the adapter has them and by wall time otherwise (the report says which).
 
 use std::fmt::Write as _;
 use std::path::Path;
 
 use glint_runtime::reference::{compare, ground_truth_spheres, image_error, reference, ImageError};
 use glint_runtime::scene::{render_scene, render_scene_timed, Frequency, Model, Program, Scene};
-use glint_runtime::Frame;
+use glint_runtime::{Clock, Frame};
 use serde_json::json;
 
 use crate::{Outcome, UsageError};
@@ -194,6 +194,7 @@ pub fn run(out_dir: &Path, quick: bool, command: &str) -> Result<Outcome, UsageE
             .map_err(err)?,
     );
     let mut rows = Vec::new();
+    let mut clock = Clock::Wall;
     for &size in sweep.sizes {
         for &alpha in sweep.alphas {
             let mut scene = base.clone();
@@ -219,7 +220,8 @@ pub fn run(out_dir: &Path, quick: bool, command: &str) -> Result<Outcome, UsageE
                     bar.set_message(format!("{size}px alpha {alpha} {lighting} {n_lat}"));
                     s.objects[0].segments = vec![n_lat, 2 * n_lat];
                     let mesh = s.mesh(&s.objects[0]).map_err(err)?;
-                    let (ms, frame) = time_render(&gpu, &s, format, sweep.frames)?;
+                    let (ms, frame, c) = time_render(&gpu, &s, format, sweep.frames)?;
+                    clock = c;
                     let error = image_error(&frame, &truth);
                     let order = previous.map(|p| (p / error.rmse).log2());
                     previous = Some(error.rmse);
@@ -250,11 +252,12 @@ pub fn run(out_dir: &Path, quick: bool, command: &str) -> Result<Outcome, UsageE
     bar.finish_and_clear();
 
     let adapter = gpu.describe();
-    let md = markdown(&rows, &hard, sweep, &adapter, command, quick);
+    let md = markdown(&rows, &hard, sweep, &adapter, clock, command, quick);
     let md_path = out_dir.join("report.md");
     std::fs::write(&md_path, md).map_err(|e| err(format!("{}: {e}", md_path.display())))?;
     let json_path = out_dir.join("report.json");
-    let j = serde_json::to_string_pretty(&to_json(&rows, &hard, &adapter, command)).map_err(err)?;
+    let j = serde_json::to_string_pretty(&to_json(&rows, &hard, &adapter, clock, command))
+        .map_err(err)?;
     std::fs::write(&json_path, j).map_err(|e| err(format!("{}: {e}", json_path.display())))?;
     for &size in sweep.sizes {
         for &alpha in sweep.alphas {
@@ -368,16 +371,16 @@ fn plot(out_dir: &Path, rows: &[Row], size: u32, alpha: f64) -> Result<(), Usage
     root.present().map_err(|e| plot_err(&e))
 }
 
-/// The median frame time (draw only, after a warm-up frame) and the frame.
+/// The median frame time (draw only, after a warm-up frame), the frame, and the clock.
 fn time_render(
     gpu: &glint_runtime::Gpu,
     s: &Scene,
     format: wgpu::TextureFormat,
     frames: usize,
-) -> Result<(f64, Frame), UsageError> {
-    let (r, mut times) = render_scene_timed(gpu, s, format, frames).map_err(err)?;
+) -> Result<(f64, Frame, Clock), UsageError> {
+    let (r, mut times, clock) = render_scene_timed(gpu, s, format, frames).map_err(err)?;
     times.sort_by(f64::total_cmp);
-    Ok((times[times.len() / 2], r.frame))
+    Ok((times[times.len() / 2], r.frame, clock))
 }
 
 /// The Pareto front of each (resolution, alpha): no other variant both faster and with a
@@ -411,6 +414,7 @@ fn markdown(
     hard: &[HardRow],
     sweep: &Sweep,
     adapter: &str,
+    clock: Clock,
     command: &str,
     quick: bool,
 ) -> String {
@@ -426,7 +430,7 @@ fn markdown(
     let _ = writeln!(s, "- date: {}", utc_date());
     let _ = writeln!(s, "- scene: scenes/lecture.toml (one point light, the lecture's material, a UV sphere with N_lat rings and 2 N_lat segments)");
     let _ = writeln!(s, "- ground truth: the analytic sphere ray-cast in f64 through each pixel centre, shaded with the same model in f64");
-    let _ = writeln!(s, "- time: median wall time of {} frames (encode, submit, wait for the GPU; no read back) into reused targets after one warm-up frame; no timestamp queries", sweep.frames);
+    let _ = writeln!(s, "- time: the median of {} frames drawn into reused targets after one warm-up frame (no read back), measured by {clock}", sweep.frames);
     let _ = writeln!(s, "- Blinn-Phong runs with beta = 4 alpha, and each variant is compared with the exact image of its own model; the order column is log2(RMSE(N/2) / RMSE(N))");
     let _ = writeln!(
         s,
@@ -504,7 +508,13 @@ fn markdown(
     s
 }
 
-fn to_json(rows: &[Row], hard: &[HardRow], adapter: &str, command: &str) -> serde_json::Value {
+fn to_json(
+    rows: &[Row],
+    hard: &[HardRow],
+    adapter: &str,
+    clock: Clock,
+    command: &str,
+) -> serde_json::Value {
     json!({
         "hard_cases": hard.iter().map(|h| json!({
             "case": h.case,
@@ -519,7 +529,7 @@ fn to_json(rows: &[Row], hard: &[HardRow], adapter: &str, command: &str) -> serd
         "command": command,
         "date": utc_date(),
         "target_format": "Rgba32Float",
-        "time": "median wall time per frame (encode, submit, wait; no read back) after a warm-up frame, ms",
+        "time": format!("median ms per frame after a warm-up frame, no read back, by {clock}"),
         "rows": rows.iter().map(|r| json!({
             "size": r.size,
             "alpha": r.alpha,

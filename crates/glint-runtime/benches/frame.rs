@@ -1,6 +1,7 @@
 //! Frame time of the lecture's program as glint compiled it from GLSL against the same lighting
-//! written by hand in WGSL, on the same adapter in the same run: encode, submit, wait; no read
-//! back. `cargo bench -p glint-runtime --bench frame`.
+//! written by hand in WGSL, on the same adapter in the same run: one render pass into reused
+//! targets, no read back, timed by GPU timestamps where the adapter has them.
+//! `cargo bench -p glint-runtime --bench frame`.
 
 #![allow(clippy::print_stderr)]
 
@@ -20,7 +21,19 @@ fn frames(c: &mut Criterion) {
             return;
         }
     };
-    eprintln!("adapter: {}", gpu.describe());
+    eprintln!(
+        "adapter: {}; frame time by {}",
+        gpu.describe(),
+        if gpu
+            .device
+            .features()
+            .contains(wgpu::Features::TIMESTAMP_QUERY)
+        {
+            glint_runtime::Clock::Timestamps
+        } else {
+            glint_runtime::Clock::Wall
+        }
+    );
     let format = wgpu::TextureFormat::Rgba8Unorm;
     let (w, h) = (512, 512);
     let mut group = c.benchmark_group("lecture frame 512x512");
@@ -35,7 +48,7 @@ fn frames(c: &mut Criterion) {
             };
             group.bench_with_input(BenchmarkId::new(name, n_lat), &n_lat, |b, _| {
                 b.iter_custom(|iters| {
-                    let times =
+                    let (times, _) =
                         time_frames(&gpu, &[draw], format, w, h, iters as usize).expect("frames");
                     Duration::from_secs_f64(times.iter().sum::<f64>() / 1e3)
                 });

@@ -77,9 +77,12 @@ impl Gpu {
             pollster::block_on(instance.request_adapter(&wgpu::RequestAdapterOptions::default()))
                 .map_err(|e| Error::NoAdapter(e.to_string()))?;
         let info = adapter.get_info();
-        let (device, queue) =
-            pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor::default()))
-                .map_err(|e| Error::Device(e.to_string()))?;
+        // Timestamp queries, where the adapter has them, time frames on the GPU itself.
+        let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
+            required_features: adapter.features() & wgpu::Features::TIMESTAMP_QUERY,
+            ..Default::default()
+        }))
+        .map_err(|e| Error::Device(e.to_string()))?;
         Ok(Gpu {
             adapter,
             device,
@@ -338,7 +341,7 @@ pub fn render(
         mapped_at_creation: false,
     });
     let mut encoder = device.create_command_encoder(&Default::default());
-    encode_pass(&mut encoder, &color_view, &depth_view, clear, draws);
+    encode_pass(&mut encoder, &color_view, &depth_view, clear, draws, None);
     encoder.copy_texture_to_buffer(
         wgpu::TexelCopyTextureInfo {
             texture: &color,
@@ -400,6 +403,7 @@ fn encode_pass(
     depth_view: &wgpu::TextureView,
     clear: [f64; 4],
     draws: &[Draw<'_>],
+    timestamps: Option<&wgpu::QuerySet>,
 ) {
     let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
         label: Some("frame"),
@@ -425,7 +429,11 @@ fn encode_pass(
             }),
             stencil_ops: None,
         }),
-        timestamp_writes: None,
+        timestamp_writes: timestamps.map(|query_set| wgpu::RenderPassTimestampWrites {
+            query_set,
+            beginning_of_pass_write_index: Some(0),
+            end_of_pass_write_index: Some(1),
+        }),
         occlusion_query_set: None,
         multiview_mask: None,
     });
@@ -438,12 +446,32 @@ fn encode_pass(
     }
 }
 
-/// Wall time, in milliseconds, of each of `frames` frames drawn into one pair of targets: encode,
-/// submit, and wait for the GPU to finish; no read back. The first frame is a warm-up and is
-/// not returned.
+/// How [`time_frames`] measured.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Clock {
+    /// GPU timestamps at the start and end of the render pass.
+    Timestamps,
+    /// Wall time of encode, submit and wait for the device, where the adapter has no
+    /// timestamp queries.
+    Wall,
+}
+
+impl fmt::Display for Clock {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            Clock::Timestamps => "GPU timestamp queries around the render pass",
+            Clock::Wall => {
+                "wall time of encode, submit and wait (the adapter has no timestamp queries)"
+            }
+        })
+    }
+}
+
+/// The time, in milliseconds, of each of `frames` frames drawn into one pair of targets, no read
+/// back, and how it was measured. The first frame is a warm-up and is not returned.
 ///
 /// # Errors
-/// [`Error::Readback`] when waiting for the device fails.
+/// [`Error::Readback`] when waiting for the device or reading the timestamps fails.
 pub fn time_frames(
     gpu: &Gpu,
     draws: &[Draw<'_>],
@@ -451,24 +479,92 @@ pub fn time_frames(
     width: u32,
     height: u32,
     frames: usize,
-) -> Result<Vec<f64>, Error> {
+) -> Result<(Vec<f64>, Clock), Error> {
     let (color, depth) = targets(gpu, format, width, height);
     let color_view = color.create_view(&Default::default());
     let depth_view = depth.create_view(&Default::default());
+    let device = &gpu.device;
+    let queries = device
+        .features()
+        .contains(wgpu::Features::TIMESTAMP_QUERY)
+        .then(|| {
+            let set = device.create_query_set(&wgpu::QuerySetDescriptor {
+                label: Some("frame time"),
+                ty: wgpu::QueryType::Timestamp,
+                count: 2,
+            });
+            let buffer = |usage| {
+                device.create_buffer(&wgpu::BufferDescriptor {
+                    label: Some("timestamps"),
+                    size: 16,
+                    usage,
+                    mapped_at_creation: false,
+                })
+            };
+            let resolve = buffer(wgpu::BufferUsages::QUERY_RESOLVE | wgpu::BufferUsages::COPY_SRC);
+            let read = buffer(wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST);
+            (set, resolve, read)
+        });
+    let wait = || {
+        device
+            .poll(wgpu::PollType::wait_indefinitely())
+            .map(|_| ())
+            .map_err(|e| Error::Readback(e.to_string()))
+    };
     let mut times = Vec::with_capacity(frames);
     for i in 0..=frames {
         let t = std::time::Instant::now();
-        let mut encoder = gpu.device.create_command_encoder(&Default::default());
-        encode_pass(&mut encoder, &color_view, &depth_view, [0.0; 4], draws);
+        let mut encoder = device.create_command_encoder(&Default::default());
+        encode_pass(
+            &mut encoder,
+            &color_view,
+            &depth_view,
+            [0.0; 4],
+            draws,
+            queries.as_ref().map(|q| &q.0),
+        );
+        if let Some((set, resolve, read)) = &queries {
+            encoder.resolve_query_set(set, 0..2, resolve, 0);
+            encoder.copy_buffer_to_buffer(resolve, 0, read, 0, 16);
+        }
         gpu.queue.submit([encoder.finish()]);
-        gpu.device
-            .poll(wgpu::PollType::wait_indefinitely())
-            .map_err(|e| Error::Readback(e.to_string()))?;
+        wait()?;
+        let wall = t.elapsed().as_secs_f64() * 1e3;
+        let ms = match &queries {
+            Some((_, _, read)) => {
+                let slice = read.slice(..);
+                let (tx, rx) = std::sync::mpsc::channel();
+                slice.map_async(wgpu::MapMode::Read, move |r| {
+                    let _ = tx.send(r);
+                });
+                wait()?;
+                rx.recv()
+                    .map_err(|e| Error::Readback(e.to_string()))?
+                    .map_err(|e| Error::Readback(e.to_string()))?;
+                let ticks: [u64; 2] = {
+                    let view = slice
+                        .get_mapped_range()
+                        .map_err(|e| Error::Readback(format!("{e:?}")))?;
+                    let t: &[u64] = bytemuck::cast_slice(&view);
+                    [t[0], t[1]]
+                };
+                read.unmap();
+                ticks[1].saturating_sub(ticks[0]) as f64
+                    * f64::from(gpu.queue.get_timestamp_period())
+                    / 1e6
+            }
+            None => wall,
+        };
         if i > 0 {
-            times.push(t.elapsed().as_secs_f64() * 1e3);
+            times.push(ms);
         }
     }
-    Ok(times)
+    let clock = if queries.is_some() {
+        Clock::Timestamps
+    } else {
+        Clock::Wall
+    };
+    Ok((times, clock))
 }
 
 /// A colour target (renderable, copyable) and a depth target of one size.

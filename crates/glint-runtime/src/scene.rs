@@ -710,7 +710,7 @@ macro_rules! render_variant {
         let times = if $frames > 0 {
             crate::time_frames($gpu, &draws, $format, o.width, o.height, $frames)?
         } else {
-            Vec::new()
+            (Vec::new(), crate::Clock::Wall)
         };
         (render($gpu, &draws, $format, o.width, o.height, o.background)?, desc.uniform_size, times)
     }};
@@ -725,11 +725,12 @@ pub fn render_scene(
     scene: &Scene,
     format: wgpu::TextureFormat,
 ) -> Result<Rendered, RenderError> {
-    render_scene_timed(gpu, scene, format, 0).map(|(r, _)| r)
+    render_scene_timed(gpu, scene, format, 0).map(|(r, ..)| r)
 }
 
 /// Renders a scene as [`render_scene`] does, after timing `frames` frames of the same draws
-/// with [`crate::time_frames`] (milliseconds each; draw only, after a warm-up frame).
+/// with [`crate::time_frames`] (milliseconds each, draw only, after a warm-up frame, and the
+/// clock that measured them).
 ///
 /// # Errors
 /// As [`render_scene`].
@@ -738,7 +739,7 @@ pub fn render_scene_timed(
     scene: &Scene,
     format: wgpu::TextureFormat,
     frames: usize,
-) -> Result<(Rendered, Vec<f64>), RenderError> {
+) -> Result<(Rendered, Vec<f64>, crate::Clock), RenderError> {
     let view = scene.view();
     let proj = scene.projection();
     let light = scene.eye_light();
@@ -780,7 +781,7 @@ pub fn render_scene_timed(
             render_variant!(gpu, scene, &objects, format, frames, $($variant)*)
         };
     }
-    let (frame, uniform_size, times) = match name.as_str() {
+    let (frame, uniform_size, (times, clock)) = match name.as_str() {
         "lecture" => draw!(lecture, lecture),
         "robust" => draw!(robust),
         "scene_vertex_blinn" => draw!(scene_vertex_blinn),
@@ -800,6 +801,7 @@ pub fn render_scene_timed(
             adapter: gpu.describe(),
         },
         times,
+        clock,
     ))
 }
 

@@ -34,9 +34,12 @@ fn glsl_compiled_and_handwritten_wgsl_draw_the_same_frame() {
             mesh: &mesh,
             binding: &binding,
         };
-        let times = time_frames(&gpu, &[draw], format, w, h, 3).expect("frames");
+        let (times, clock) = time_frames(&gpu, &[draw], format, w, h, 3).expect("frames");
         assert_eq!(times.len(), 3);
-        assert!(times.iter().all(|t| t.is_finite() && *t >= 0.0));
+        assert!(
+            times.iter().all(|t| t.is_finite() && *t > 0.0),
+            "{times:?} by {clock}"
+        );
         frames.push(render(&gpu, &[draw], format, w, h, [0.0; 4]).expect("a frame"));
     }
     let covered = frames[0].pixels.iter().filter(|p| p[3] > 0.5).count();
