@@ -29,7 +29,7 @@ const LECTURE_SCENE: &str = include_str!("../scenes/lecture.toml");
 /// reference, and prints a short speed-against-error table against the exact sphere.
 fn render_lecture(out_dir: &Path) -> Result<(), UsageError> {
     use glint_runtime::reference::{compare, ground_truth_spheres, image_error, reference};
-    use glint_runtime::scene::{render_scene, save_png, Frequency, Scene};
+    use glint_runtime::scene::{render_scene, render_scene_timed, save_png, Frequency, Scene};
     let scene = Scene::from_str(LECTURE_SCENE, Path::new("scenes/lecture.toml"))
         .map_err(|e| UsageError(e.to_string()))?;
     let gpu = match glint_runtime::Gpu::new(wgpu::Backends::VULKAN | wgpu::Backends::GL) {
@@ -70,29 +70,28 @@ fn render_lecture(out_dir: &Path) -> Result<(), UsageError> {
     );
     // Speed against error: the exact sphere as ground truth.
     let truth = ground_truth_spheres(&float_scene);
-    println!("  speed against error (shininess {}, {}x{}; time per render: pipeline, upload, draw, read back):", scene.materials["lecture"].shininess, scene.output.width, scene.output.height);
+    println!(
+        "  speed against error (shininess {}, {}x{}; the median of 9 frames):",
+        scene.materials["lecture"].shininess, scene.output.width, scene.output.height
+    );
     println!(
         "    {:<12} {:>6} {:>10} {:>10} {:>10}",
         "lighting", "N_lat", "ms", "RMSE", "max"
     );
     let mut points = Vec::new();
+    let mut clock = glint_runtime::Clock::Wall;
     for frequency in [Frequency::Vertex, Frequency::Fragment] {
         for n_lat in [8u32, 16, 32, 64, 128] {
             let mut s = float_scene.clone();
             s.shading.frequency = frequency;
             s.objects[0].segments = vec![n_lat, 2 * n_lat];
-            let mut times = Vec::new();
-            let mut last = None;
-            for _ in 0..5 {
-                let t = std::time::Instant::now();
-                let r = render_scene(&gpu, &s, wgpu::TextureFormat::Rgba32Float)
+            let (r, mut times, c) =
+                render_scene_timed(&gpu, &s, wgpu::TextureFormat::Rgba32Float, 9)
                     .map_err(|e| UsageError(e.to_string()))?;
-                times.push(t.elapsed().as_secs_f64() * 1e3);
-                last = Some(r.frame);
-            }
+            clock = c;
             times.sort_by(f64::total_cmp);
             let ms = times[times.len() / 2];
-            let e = image_error(&last.expect("rendered"), &truth);
+            let e = image_error(&r.frame, &truth);
             let name = match frequency {
                 Frequency::Vertex => "per-vertex",
                 Frequency::Fragment => "per-fragment",
@@ -113,6 +112,7 @@ fn render_lecture(out_dir: &Path) -> Result<(), UsageError> {
         "    Pareto front (no variant both faster and more accurate): {}",
         front.join(", ")
     );
+    println!("    times by {clock}; `glint report` measures every variant");
     Ok(())
 }
 
