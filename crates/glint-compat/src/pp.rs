@@ -578,6 +578,7 @@ impl Pp<'_> {
                 let toks = self.expand(toks);
                 let mut eval = Eval {
                     toks: &toks,
+                    directive: span,
                     pos: 0,
                     es: self.version.is_es(),
                     depth: 0,
@@ -789,6 +790,8 @@ fn paste(body: &[Token], file: FileId, diags: &mut Vec<Diagnostic>) -> Vec<Token
 
 struct Eval<'a> {
     toks: &'a [Token],
+    /// Where errors point when the expansion left no tokens (`#if F(` with `F` function-like).
+    directive: Span,
     pos: usize,
     es: bool,
     depth: usize,
@@ -802,8 +805,7 @@ impl Eval<'_> {
                 .toks
                 .get(self.pos)
                 .or(self.toks.last())
-                .map(|t| t.span)
-                .expect("the expression is not empty");
+                .map_or(self.directive, |t| t.span);
             self.error = Some((span, msg));
         }
         0
@@ -975,6 +977,14 @@ mod tests {
         );
         assert!(d.is_empty(), "{d:?}");
         assert_eq!(t, "float a [ 4 ] ; float b = ( ( 4 + 1 ) * ( 4 + 1 ) ) ;");
+    }
+
+    #[test]
+    fn if_with_a_macro_call_left_open_is_an_error_not_a_panic() {
+        // Found by fuzzing: the expansion leaves no tokens for the #if expression.
+        let (_, d) = pp("#define SQ(x) ((x)*(x))\n#if SQ(\nx) > 1\n#endif\n", &[]);
+        let codes: Vec<&str> = d.iter().map(|d| d.code).collect();
+        assert_eq!(codes, ["E0108", "E0114"], "{d:?}");
     }
 
     #[test]
