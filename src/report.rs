@@ -505,7 +505,7 @@ fn markdown(
     }
     let _ = writeln!(s);
     let _ = writeln!(s, "## Images\n");
-    let _ = writeln!(s, "`truth.png` is the ground truth at the first resolution (alpha 100); `VARIANT-N.png` the render and `VARIANT-N-error.png` its error, |GPU - truth| per channel scaled so 0.05 is white, for N_lat 8 and 32.");
+    let _ = writeln!(s, "`truth.png` is the ground truth of the Phong model at the first resolution (alpha 100); `VARIANT-N.png` the render and `VARIANT-N-error.png` its error, |GPU - truth| per channel scaled so 0.05 is white, for N_lat 8 and 32.");
     s
 }
 
