@@ -87,6 +87,18 @@ fn hard_case_scenes(base: &Scene) -> Vec<(&'static str, Scene)> {
     add("directional light (w = 0)", &|s| {
         s.light.position = [1.0, 2.0, 3.0, 0.0]
     });
+    for (name, cutoff) in [
+        ("spotlight, 2 degree cutoff, per fragment", 2.0),
+        ("spotlight, 0.01 degree cutoff, per fragment", 0.01),
+    ] {
+        add(name, &|s| {
+            s.light.spot = Some(glint_runtime::scene::SpotSpec {
+                direction: [-1.0, -2.0, -3.0],
+                cutoff,
+                exponent: 2.0,
+            });
+        });
+    }
     add("object and camera 1e6 from the origin", &|s| {
         s.objects[0].translate = [1e6, 0.0, 0.0];
         s.camera.eye[0] += 1e6;
@@ -106,10 +118,21 @@ fn hard_cases(
         scene.output.width = size;
         scene.output.height = size;
         scene.output.background = [0.0; 4];
-        scene.shading.frequency = Frequency::Vertex;
+        // Per vertex, but a spotlight's cone is narrower than a triangle: per fragment.
+        scene.shading.frequency = if scene.light.spot.is_some() {
+            Frequency::Fragment
+        } else {
+            Frequency::Vertex
+        };
         scene.shading.model = Model::BlinnPhong;
         let want = reference(&scene).map_err(err)?;
-        for (program, which) in [("lecture", Program::Lecture), ("robust", Program::Robust)] {
+        // The lecture's and the robust program have no spotlight: glint's spot variant draws it.
+        let programs: &[(&'static str, Program)] = if scene.light.spot.is_some() {
+            &[("scene (spot variant, per fragment)", Program::Scene)]
+        } else {
+            &[("lecture", Program::Lecture), ("robust", Program::Robust)]
+        };
+        for &(program, which) in programs {
             scene.shading.program = which;
             let frame = render_scene(gpu, &scene, wgpu::TextureFormat::Rgba32Float)
                 .map_err(err)?
@@ -433,10 +456,7 @@ fn markdown(
     let _ = writeln!(s, "- time: the median of {} frames drawn into reused targets after one warm-up frame (no read back), measured by {clock}", sweep.frames);
     let _ = writeln!(s, "- Blinn-Phong runs with beta = 4 alpha, and each variant is compared with the exact image of its own model; the order column is log2(RMSE(N/2) / RMSE(N))");
     let _ = writeln!(s, "- faceted-blinn is the O(h) baseline: one Newell normal per triangle, no shared vertices, lit per vertex (the colour still varies with the light and view vectors across a face)");
-    let _ = writeln!(
-        s,
-        "- not measured: the spotlight hard cases (the scene's ground truth is the sphere alone)\n"
-    );
+    let _ = writeln!(s, "- the spotlight hard cases are drawn by glint's spot variant: the lecture's and the robust programs have no spotlight\n");
     let front = fronts(rows, sweep);
     for (size, alpha, names) in &front {
         let _ = writeln!(s, "## {size}x{size}, alpha = {alpha}\n");
@@ -487,7 +507,7 @@ fn markdown(
     }
     let _ = writeln!(
         s,
-        "## Hard cases ({0}x{0}, per-vertex Blinn-Phong, N_lat 32)\n",
+        "## Hard cases ({0}x{0}, per-vertex Blinn-Phong, N_lat 32; the spotlight cases per fragment)\n",
         sweep.sizes[0]
     );
     let _ = writeln!(s, "Each program against the f64 robust model of the same mesh, interpolated per vertex; `tolerance` is the largest error as a fraction of the GPU-against-f64 tolerance of NUMERICS.md section 2 (above 1 fails); excluded pixels are at triangle edges, ill-conditioned or in the silhouette band.\n");
