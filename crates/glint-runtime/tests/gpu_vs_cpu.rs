@@ -14,22 +14,6 @@ use shaders::lecture as prog;
 
 mod support;
 
-fn required() -> bool {
-    std::env::var("CI").is_ok_and(|v| v == "true" || v == "1")
-        || std::env::var("GLINT_REQUIRE_GPU").is_ok_and(|v| v == "1")
-}
-
-fn gpu() -> Option<Gpu> {
-    match Gpu::new(wgpu::Backends::VULKAN) {
-        Ok(g) => Some(g),
-        Err(e) => {
-            assert!(!required(), "{e}");
-            eprintln!("skipping: {e}");
-            None
-        }
-    }
-}
-
 fn mat(m: &M4<f64>) -> glam::Mat4 {
     glam::DMat4::from(*m).as_mat4()
 }
@@ -43,7 +27,7 @@ type Hit = (f64, [f64; 3], [u32; 3], f64);
 
 #[test]
 fn lecture_per_vertex_sphere_matches_the_f64_model() {
-    let Some(gpu) = gpu() else { return };
+    let Some(gpu) = support::vulkan() else { return };
     eprintln!("adapter: {}", gpu.describe());
     let (lecture, _) = lecture_against_models(&gpu, M4::rotation(v3(0.0, 1.0, 0.0), 0.3));
     assert!(lecture.is_empty(), "{}", lecture.join("\n"));
@@ -54,7 +38,7 @@ fn non_uniform_scale_breaks_the_lectures_normals_and_not_the_robust_model() {
     // The lecture's shader transforms normals by ModelView: under scale (1, 1, 0.3) the GPU
     // still computes the lecture's model exactly, but that model is not the robust (normal
     // matrix) one: most lit pixels differ by far more than the tolerance.
-    let Some(gpu) = gpu() else { return };
+    let Some(gpu) = support::vulkan() else { return };
     let model = M4::rotation(v3(0.0, 1.0, 0.0), 0.3) * M4::scale(v3(1.0, 1.0, 0.3));
     let (lecture, robust_failures) = lecture_against_models(&gpu, model);
     assert!(lecture.is_empty(), "{}", lecture.join("\n"));

@@ -6,24 +6,12 @@
 
 mod support;
 
-use glint_runtime::{render, time_frames, Draw, Gpu};
+use glint_runtime::{render, time_frames, Draw};
 use support::lecture_frames::setup;
-
-fn required() -> bool {
-    std::env::var("CI").is_ok_and(|v| v == "true" || v == "1")
-        || std::env::var("GLINT_REQUIRE_GPU").is_ok_and(|v| v == "1")
-}
 
 #[test]
 fn glsl_compiled_and_handwritten_wgsl_draw_the_same_frame() {
-    let gpu = match Gpu::new(wgpu::Backends::VULKAN) {
-        Ok(g) => g,
-        Err(e) => {
-            assert!(!required(), "{e}");
-            eprintln!("skipping: {e}");
-            return;
-        }
-    };
+    let Some(gpu) = support::vulkan() else { return };
     let format = wgpu::TextureFormat::Rgba32Float;
     let (w, h) = (96, 96);
     let mut frames = Vec::new();

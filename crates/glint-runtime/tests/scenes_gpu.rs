@@ -10,21 +10,7 @@ use glint_runtime::reference::{compare, reference};
 use glint_runtime::scene::{render_scene, Scene};
 use glint_runtime::Gpu;
 
-fn required() -> bool {
-    std::env::var("CI").is_ok_and(|v| v == "true" || v == "1")
-        || std::env::var("GLINT_REQUIRE_GPU").is_ok_and(|v| v == "1")
-}
-
-fn gpu() -> Option<Gpu> {
-    match Gpu::new(wgpu::Backends::VULKAN) {
-        Ok(g) => Some(g),
-        Err(e) => {
-            assert!(!required(), "{e}");
-            eprintln!("skipping: {e}");
-            None
-        }
-    }
-}
+mod support;
 
 fn scenes_dir() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../scenes")
@@ -52,7 +38,7 @@ fn check(gpu: &Gpu, mut scene: Scene, name: &str, min_compared: usize) {
 
 #[test]
 fn bundled_scenes_match_the_f64_reference() {
-    let Some(gpu) = gpu() else { return };
+    let Some(gpu) = support::vulkan() else { return };
     eprintln!("adapter: {}", gpu.describe());
     for name in [
         "lecture",
@@ -87,7 +73,7 @@ shininess = 60.0
 
 #[test]
 fn every_variant_matches_the_reference() {
-    let Some(gpu) = gpu() else { return };
+    let Some(gpu) = support::vulkan() else { return };
     for frequency in ["vertex", "fragment"] {
         for model in ["phong", "blinn-phong"] {
             for spot in [false, true] {
@@ -117,7 +103,7 @@ fn every_variant_matches_the_reference() {
 
 #[test]
 fn faceted_scenes_and_the_lecture_and_robust_programs_match_the_reference() {
-    let Some(gpu) = gpu() else { return };
+    let Some(gpu) = support::vulkan() else { return };
     for shading in [
         "faceted = true",
         "frequency = \"fragment\"\nfaceted = true",
@@ -135,7 +121,7 @@ fn faceted_scenes_and_the_lecture_and_robust_programs_match_the_reference() {
 fn the_near_object_hides_the_far_one() {
     // Two spheres overlapping on screen, GL-style projection: depth works only if the vertex
     // shader's clip-space remap does.
-    let Some(gpu) = gpu() else { return };
+    let Some(gpu) = support::vulkan() else { return };
     let text = format!(
         "[camera]\neye = [0.0, 0.0, 5.0]\nat = [0.0, 0.0, 0.0]\n{LIGHT}\n[[objects]]\nmesh = \"uv-sphere\"\ntranslate = [0.4, 0.0, -1.5]\nmaterial = \"m\"\n[[objects]]\nmesh = \"icosphere\"\nsegments = [4]\nscale = [0.6, 0.6, 0.6]\ntranslate = [-0.3, 0.0, 0.5]\nmaterial = \"m\"\n[output]\nwidth = 160\nheight = 120\n"
     );
@@ -146,7 +132,7 @@ fn the_near_object_hides_the_far_one() {
 fn per_fragment_lighting_converges_to_the_exact_sphere() {
     // Against the ray-cast ground truth the per-fragment error falls like h^2: halving the
     // triangles' size quarters it.
-    let Some(gpu) = gpu() else { return };
+    let Some(gpu) = support::vulkan() else { return };
     let mut errors = Vec::new();
     for n_lat in [8u32, 16, 32, 64] {
         let text = format!(
