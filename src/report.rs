@@ -306,11 +306,31 @@ pub fn run(out_dir: &Path, quick: bool, command: &str) -> Result<Outcome, UsageE
     Ok(Outcome { status: 0 })
 }
 
-/// `speed-vs-error-SIZE-ALPHA.svg`: time against RMSE, log-log, one line per lighting variant
+/// DejaVu Sans (Bitstream Vera licence, `src/assets/DejaVuSans.LICENSE`): the plots' text.
+static PLOT_FONT: &[u8] = include_bytes!("assets/DejaVuSans.ttf");
+
+/// Registers [`PLOT_FONT`] as plotters' "sans-serif" (once per process).
+fn register_plot_font() -> Result<(), UsageError> {
+    static REGISTERED: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
+    let ok = *REGISTERED.get_or_init(|| {
+        plotters::style::register_font("sans-serif", plotters::style::FontStyle::Normal, PLOT_FONT)
+            .is_ok()
+    });
+    if ok {
+        Ok(())
+    } else {
+        Err(err("the bundled plot font does not parse"))
+    }
+}
+
+const PLOT_SIZE: (u32, u32) = (960, 640);
+
+/// `speed-vs-error-SIZE-ALPHA.png`: time against RMSE, log-log, one line per lighting variant
 /// through its N_lat levels, and the Pareto front.
 fn plot(out_dir: &Path, rows: &[Row], size: u32, alpha: f64) -> Result<(), UsageError> {
     use plotters::prelude::*;
-    let path = out_dir.join(format!("speed-vs-error-{size}-{alpha}.svg"));
+    register_plot_font()?;
+    let path = out_dir.join(format!("speed-vs-error-{size}-{alpha}.png"));
     let group: Vec<&Row> = rows
         .iter()
         .filter(|r| r.size == size && r.alpha == alpha && r.error.rmse > 0.0)
@@ -326,72 +346,84 @@ fn plot(out_dir: &Path, rows: &[Row], size: u32, alpha: f64) -> Result<(), Usage
         return Ok(());
     }
     let plot_err = |e: &dyn std::fmt::Display| err(format!("{}: {e}", path.display()));
-    let root = SVGBackend::new(&path, (720, 480)).into_drawing_area();
-    root.fill(&WHITE).map_err(|e| plot_err(&e))?;
-    let mut chart = ChartBuilder::on(&root)
-        .caption(
-            format!("time against RMSE, {size}x{size}, alpha {alpha} (Blinn-Phong beta = 4 alpha)"),
-            ("sans-serif", 18),
-        )
-        .margin(12)
-        .x_label_area_size(40)
-        .y_label_area_size(70)
-        .build_cartesian_2d(
-            (t0 * 0.9..t1 * 1.1).log_scale(),
-            (e0 * 0.5..e1 * 2.0).log_scale(),
-        )
-        .map_err(|e| plot_err(&e))?;
-    chart
-        .configure_mesh()
-        .x_desc("ms per render (median)")
-        .y_desc("RMSE against the exact sphere")
-        .y_label_formatter(&|v| format!("{v:.0e}"))
-        .draw()
-        .map_err(|e| plot_err(&e))?;
-    let colours = [
-        BLACK.mix(0.5),
-        RED.mix(1.0),
-        BLUE.mix(1.0),
-        GREEN.mix(1.0),
-        MAGENTA.mix(1.0),
-    ];
-    for ((lighting, ..), colour) in LIGHTING.iter().zip(colours) {
-        let points: Vec<(f64, f64)> = group
+    let mut pixels = vec![0u8; (PLOT_SIZE.0 * PLOT_SIZE.1 * 3) as usize];
+    {
+        let root = BitMapBackend::with_buffer(&mut pixels, PLOT_SIZE).into_drawing_area();
+        root.fill(&WHITE).map_err(|e| plot_err(&e))?;
+        let mut chart = ChartBuilder::on(&root)
+            .caption(
+                format!(
+                    "time against RMSE, {size}x{size}, alpha {alpha} (Blinn-Phong beta = 4 alpha)"
+                ),
+                ("sans-serif", 22),
+            )
+            .margin(12)
+            .x_label_area_size(40)
+            .y_label_area_size(70)
+            .build_cartesian_2d(
+                (t0 * 0.9..t1 * 1.1).log_scale(),
+                (e0 * 0.5..e1 * 2.0).log_scale(),
+            )
+            .map_err(|e| plot_err(&e))?;
+        chart
+            .configure_mesh()
+            .x_desc("ms per render (median)")
+            .y_desc("RMSE against the exact sphere")
+            .y_label_formatter(&|v| format!("{v:.0e}"))
+            .label_style(("sans-serif", 15))
+            .axis_desc_style(("sans-serif", 16))
+            .draw()
+            .map_err(|e| plot_err(&e))?;
+        let colours = [
+            BLACK.mix(0.5),
+            RED.mix(1.0),
+            BLUE.mix(1.0),
+            GREEN.mix(1.0),
+            MAGENTA.mix(1.0),
+        ];
+        for ((lighting, ..), colour) in LIGHTING.iter().zip(colours) {
+            let points: Vec<(f64, f64)> = group
+                .iter()
+                .filter(|r| r.lighting == *lighting)
+                .map(|r| (r.ms, r.error.rmse))
+                .collect();
+            chart
+                .draw_series(LineSeries::new(points.clone(), colour))
+                .map_err(|e| plot_err(&e))?
+                .label(*lighting)
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour));
+            chart
+                .draw_series(points.iter().map(|p| Circle::new(*p, 3, colour.filled())))
+                .map_err(|e| plot_err(&e))?;
+        }
+        let mut front: Vec<(f64, f64)> = group
             .iter()
-            .filter(|r| r.lighting == *lighting)
+            .filter(|p| {
+                !group
+                    .iter()
+                    .any(|q| q.ms < p.ms && q.error.rmse < p.error.rmse)
+            })
             .map(|r| (r.ms, r.error.rmse))
             .collect();
+        front.sort_by(|a, b| a.0.total_cmp(&b.0));
         chart
-            .draw_series(LineSeries::new(points.clone(), colour))
+            .draw_series(LineSeries::new(front, BLACK.stroke_width(2)))
             .map_err(|e| plot_err(&e))?
-            .label(*lighting)
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour));
+            .label("Pareto front")
+            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK.stroke_width(2)));
         chart
-            .draw_series(points.iter().map(|p| Circle::new(*p, 3, colour.filled())))
+            .configure_series_labels()
+            .background_style(WHITE)
+            .border_style(BLACK)
+            .label_font(("sans-serif", 15))
+            .draw()
             .map_err(|e| plot_err(&e))?;
+        root.present().map_err(|e| plot_err(&e))?;
     }
-    let mut front: Vec<(f64, f64)> = group
-        .iter()
-        .filter(|p| {
-            !group
-                .iter()
-                .any(|q| q.ms < p.ms && q.error.rmse < p.error.rmse)
-        })
-        .map(|r| (r.ms, r.error.rmse))
-        .collect();
-    front.sort_by(|a, b| a.0.total_cmp(&b.0));
-    chart
-        .draw_series(LineSeries::new(front, BLACK.stroke_width(2)))
-        .map_err(|e| plot_err(&e))?
-        .label("Pareto front")
-        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK.stroke_width(2)));
-    chart
-        .configure_series_labels()
-        .background_style(WHITE)
-        .border_style(BLACK)
-        .draw()
-        .map_err(|e| plot_err(&e))?;
-    root.present().map_err(|e| plot_err(&e))
+    image::RgbImage::from_raw(PLOT_SIZE.0, PLOT_SIZE.1, pixels)
+        .ok_or_else(|| plot_err(&"the plot buffer has the wrong size"))?
+        .save(&path)
+        .map_err(|e| plot_err(&e))
 }
 
 /// The median frame time (draw only, after a warm-up frame), the frame, and the clock.
@@ -485,7 +517,7 @@ fn markdown(
         let _ = writeln!(s, "\nPareto front (by time): {}\n", names.join(", "));
         let _ = writeln!(
             s,
-            "![time against RMSE](speed-vs-error-{size}-{alpha}.svg)\n"
+            "![time against RMSE](speed-vs-error-{size}-{alpha}.png)\n"
         );
         for target in [1e-2, 1e-3, 1e-4] {
             let best = rows

@@ -598,4 +598,13 @@ fn quick_report_measures_second_order_convergence_per_fragment() {
         let bytes = std::fs::read(d.join(png)).expect(png);
         assert_eq!(&bytes[1..4], b"PNG");
     }
+    // The plot is a PNG with the lines (red: vertex Phong) and the front (black) drawn on white.
+    let plot = image::open(d.join("speed-vs-error-128-100.png"))
+        .expect("the plot decodes")
+        .to_rgb8();
+    assert_eq!(plot.dimensions(), (960, 640));
+    let count = |c: [u8; 3]| plot.pixels().filter(|p| p.0 == c).count();
+    assert!(count([255, 0, 0]) > 50, "no red line in the plot");
+    assert!(count([0, 0, 0]) > 500, "no front, axes or text in the plot");
+    assert!(count([255, 255, 255]) > 960 * 640 / 2, "the plot is not mostly white");
 }

@@ -53,6 +53,7 @@ fn bench(c: &mut Criterion) {
     group.bench_function("glint (lower, naga, validate, spv, wgsl)", |b| {
         let options = Options {
             verify_wgsl: false,
+            lints: false,
             ..Options::default()
         };
         b.iter(|| compile_program(&files, &inputs, &options).expect("compiles"))
