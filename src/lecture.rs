@@ -28,7 +28,7 @@ const LECTURE_SCENE: &str = include_str!("../scenes/lecture.toml");
 /// Renders the lecture's scene to a PNG, compares the GPU's floating-point frame with the f64
 /// reference, and prints a short speed-against-error table against the exact sphere.
 fn render_lecture(out_dir: &Path) -> Result<(), UsageError> {
-    use glint_runtime::reference::{compare, ground_truth_spheres, image_error, reference};
+    use glint_runtime::reference::{compare, ground_truth, image_error, reference};
     use glint_runtime::scene::{render_scene, render_scene_timed, save_png, Frequency, Scene};
     let scene = Scene::from_str(LECTURE_SCENE, Path::new("scenes/lecture.toml"))
         .map_err(|e| UsageError(e.to_string()))?;
@@ -69,7 +69,9 @@ fn render_lecture(out_dir: &Path) -> Result<(), UsageError> {
         compare(&frame, &want)
     );
     // Speed against error: the exact sphere as ground truth.
-    let truth = ground_truth_spheres(&float_scene);
+    let truth = ground_truth(&float_scene).ok_or_else(|| {
+        UsageError("the lecture scene has an object with no exact form to ray-cast".into())
+    })?;
     println!(
         "  speed against error (shininess {}, {}x{}; the median of 9 frames):",
         scene.materials["lecture"].shininess, scene.output.width, scene.output.height

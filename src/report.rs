@@ -1,7 +1,7 @@
 //! `glint report`: every scene shading variant against the exact sphere, speed against error.
 //!
 //! The ground truth is the analytic sphere ray-cast in f64 through each pixel centre and shaded
-//! with the same model in f64 (`glint_runtime::reference::ground_truth_spheres`); the error is
+//! with the same model in f64 (`glint_runtime::reference::ground_truth`); the error is
 //! taken on the interior mask of NUMERICS.md section 5 (`image_error`). Times are medians of
 //! frames drawn into reused targets (no read back) after a warm-up frame, by GPU timestamp
 //! queries where the adapter has them and by wall time otherwise (the report says which).
@@ -9,8 +9,10 @@
 use std::fmt::Write as _;
 use std::path::Path;
 
-use glint_runtime::reference::{compare, ground_truth_spheres, image_error, reference, ImageError};
-use glint_runtime::scene::{render_scene, render_scene_timed, Frequency, Model, Program, Scene};
+use glint_runtime::reference::{compare, ground_truth, image_error, reference, ImageError};
+use glint_runtime::scene::{
+    render_scene, render_scene_timed, Frequency, MeshKind, Model, Program, Scene,
+};
 use glint_runtime::{Clock, Frame};
 use serde_json::json;
 
@@ -54,6 +56,9 @@ struct HardRow {
     excluded: usize,
     /// GPU pixels with a NaN or infinite channel.
     non_finite: usize,
+    /// Against the exact image (ray-cast sphere or plane), where the scene has one: the
+    /// tessellation's error included.
+    exact: Option<ImageError>,
 }
 
 /// The hard cases of NUMERICS.md section 3 that the lecture's scene can show, each a change
@@ -87,16 +92,32 @@ fn hard_case_scenes(base: &Scene) -> Vec<(&'static str, Scene)> {
     add("directional light (w = 0)", &|s| {
         s.light.position = [1.0, 2.0, 3.0, 0.0]
     });
-    for (name, cutoff) in [
-        ("spotlight, 2 degree cutoff, per fragment", 2.0),
-        ("spotlight, 0.01 degree cutoff, per fragment", 0.01),
+    // On a plane, which the ground truth ray-casts exactly: spotlights (the light straight
+    // above a point of the plane, far enough that even the 0.01 degree cone covers pixels)
+    // and light grazing the plane.
+    for (name, cutoff, height) in [
+        ("spotlight on a plane, 20 degree cutoff", 20.0, 4.0),
+        ("spotlight on a plane, 2 degree cutoff", 2.0, 20.0),
+        ("spotlight on a plane, 0.01 degree cutoff", 0.01, 2000.0),
     ] {
         add(name, &|s| {
+            on_plane(s);
+            let target = [0.3, 0.0, -0.5];
+            s.light.position = [target[0] + 0.2 * height, height, target[2], 1.0];
             s.light.spot = Some(glint_runtime::scene::SpotSpec {
-                direction: [-1.0, -2.0, -3.0],
+                direction: [-0.2 * height, -height, 0.0],
                 cutoff,
                 exponent: 2.0,
             });
+        });
+    }
+    for (name, height) in [
+        ("light grazing a plane (n.l about 1e-3)", 1.2e-2),
+        ("light grazing a plane (n.l about 1e-6)", 1.2e-5),
+    ] {
+        add(name, &|s| {
+            on_plane(s);
+            s.light.position = [0.0, height, -12.0, 1.0];
         });
     }
     add("object and camera 1e6 from the origin", &|s| {
@@ -106,6 +127,26 @@ fn hard_case_scenes(base: &Scene) -> Vec<(&'static str, Scene)> {
         s.light.position[0] += 1e6;
     });
     cases
+}
+
+/// Replaces the scene's objects with one 8x8 square in the plane y = 0 (facing +y), seen
+/// from above at an angle.
+fn on_plane(s: &mut Scene) {
+    let mut o = s.objects[0].clone();
+    o.mesh = MeshKind::Polygon;
+    o.points = vec![
+        [-4.0, 0.0, -4.0],
+        [-4.0, 0.0, 4.0],
+        [4.0, 0.0, 4.0],
+        [4.0, 0.0, -4.0],
+    ];
+    o.segments = Vec::new();
+    o.translate = [0.0; 3];
+    o.rotate = None;
+    o.scale = [1.0; 3];
+    s.objects = vec![o];
+    s.camera.eye = [0.0, 3.0, 6.0];
+    s.camera.at = [0.0, 0.0, -1.0];
 }
 
 fn hard_cases(
@@ -118,22 +159,34 @@ fn hard_cases(
         scene.output.width = size;
         scene.output.height = size;
         scene.output.background = [0.0; 4];
-        // Per vertex, but a spotlight's cone is narrower than a triangle: per fragment.
-        scene.shading.frequency = if scene.light.spot.is_some() {
-            Frequency::Fragment
-        } else {
-            Frequency::Vertex
-        };
         scene.shading.model = Model::BlinnPhong;
-        let want = reference(&scene).map_err(err)?;
-        // The lecture's and the robust program have no spotlight: glint's spot variant draws it.
-        let programs: &[(&'static str, Program)] = if scene.light.spot.is_some() {
-            &[("scene (spot variant, per fragment)", Program::Scene)]
+        let plane = scene.objects[0].mesh == MeshKind::Polygon;
+        // The lecture's and the robust program light per vertex and have no spotlight: glint's
+        // scene program draws spotlights (a cone narrower than a triangle: per fragment) and,
+        // on the plane, also the per-fragment lighting the plane's two triangles need.
+        let programs: &[(&'static str, Program, Frequency)] = if scene.light.spot.is_some() {
+            &[(
+                "scene (spot variant, per fragment)",
+                Program::Scene,
+                Frequency::Fragment,
+            )]
+        } else if plane {
+            &[
+                ("lecture", Program::Lecture, Frequency::Vertex),
+                ("robust", Program::Robust, Frequency::Vertex),
+                ("scene (per fragment)", Program::Scene, Frequency::Fragment),
+            ]
         } else {
-            &[("lecture", Program::Lecture), ("robust", Program::Robust)]
+            &[
+                ("lecture", Program::Lecture, Frequency::Vertex),
+                ("robust", Program::Robust, Frequency::Vertex),
+            ]
         };
-        for &(program, which) in programs {
+        let truth = ground_truth(&scene);
+        for &(program, which, frequency) in programs {
             scene.shading.program = which;
+            scene.shading.frequency = frequency;
+            let want = reference(&scene).map_err(err)?;
             let frame = render_scene(gpu, &scene, wgpu::TextureFormat::Rgba32Float)
                 .map_err(err)?
                 .frame;
@@ -151,6 +204,7 @@ fn hard_cases(
                 compared: c.compared,
                 excluded: c.edge + c.ill_conditioned + c.silhouette_band,
                 non_finite,
+                exact: truth.as_ref().map(|t| image_error(&frame, t)),
             });
         }
     }
@@ -237,7 +291,8 @@ pub fn run(out_dir: &Path, quick: bool, command: &str) -> Result<Outcome, UsageE
                 for m in s.materials.values_mut() {
                     m.shininess = beta;
                 }
-                let truth = ground_truth_spheres(&s);
+                let truth =
+                    ground_truth(&s).ok_or_else(|| err("the sweep's sphere has no exact form"))?;
                 let mut previous: Option<f64> = None;
                 for &n_lat in sweep.n_lats {
                     bar.set_message(format!("{size}px alpha {alpha} {lighting} {n_lat}"));
@@ -488,7 +543,7 @@ fn markdown(
     let _ = writeln!(s, "- time: the median of {} frames drawn into reused targets after one warm-up frame (no read back), measured by {clock}", sweep.frames);
     let _ = writeln!(s, "- Blinn-Phong runs with beta = 4 alpha, and each variant is compared with the exact image of its own model; the order column is log2(RMSE(N/2) / RMSE(N))");
     let _ = writeln!(s, "- faceted-blinn is the O(h) baseline: one Newell normal per triangle, no shared vertices, lit per vertex (the colour still varies with the light and view vectors across a face)");
-    let _ = writeln!(s, "- the spotlight hard cases are drawn by glint's spot variant: the lecture's and the robust programs have no spotlight\n");
+    let _ = writeln!(s, "- the spotlight hard cases are drawn by glint's spot variant: the lecture's and the robust programs have no spotlight; its cone test compares 1 - cos(phi) = |(-L) - D|^2 / 2 with 2 sin^2(cutoff / 2) from the CPU, so a 0.01 degree cone survives f32\n");
     let front = fronts(rows, sweep);
     for (size, alpha, names) in &front {
         let _ = writeln!(s, "## {size}x{size}, alpha = {alpha}\n");
@@ -539,19 +594,22 @@ fn markdown(
     }
     let _ = writeln!(
         s,
-        "## Hard cases ({0}x{0}, per-vertex Blinn-Phong, N_lat 32; the spotlight cases per fragment)\n",
+        "## Hard cases ({0}x{0}, Blinn-Phong; the sphere N_lat 32, the plane two triangles)\n",
         sweep.sizes[0]
     );
-    let _ = writeln!(s, "Each program against the f64 robust model of the same mesh, interpolated per vertex; `tolerance` is the largest error as a fraction of the GPU-against-f64 tolerance of NUMERICS.md section 2 (above 1 fails); excluded pixels are at triangle edges, ill-conditioned or in the silhouette band.\n");
+    let _ = writeln!(s, "Each program against the f64 robust model of the same mesh, interpolated as the program does (per vertex or per fragment): `tolerance` is the largest error as a fraction of the GPU-against-f64 tolerance of NUMERICS.md section 2 (above 1 fails); excluded pixels are at triangle edges, ill-conditioned (|n.l| < 1e-4, 1 + l.v < 1e-4, within 1 % of a spot's edge in 1 - cos) or in the silhouette band. Then against the exact image (the sphere or the plane ray-cast in f64; none for the scaled sphere, an ellipsoid), on the interior mask and with nothing excluded: there the per-vertex programs' tessellation error shows, and the ill-conditioned pixels count.\n");
     let _ = writeln!(
         s,
-        "| case | program | max error | tolerance | compared | excluded | NaN/Inf pixels |"
+        "| case | program | max error | tolerance | compared | excluded | NaN/Inf pixels | RMSE, exact | max, exact |"
     );
-    let _ = writeln!(s, "|---|---|---:|---:|---:|---:|---:|");
+    let _ = writeln!(s, "|---|---|---:|---:|---:|---:|---:|---:|---:|");
     for h in hard {
+        let (rmse, max) = h.exact.map_or(("-".to_string(), "-".to_string()), |e| {
+            (format!("{:.2e}", e.rmse), format!("{:.2e}", e.max))
+        });
         let _ = writeln!(
             s,
-            "| {} | {} | {:.2e} | {:.2} | {} | {} | {} |",
+            "| {} | {} | {:.2e} | {:.2} | {} | {} | {} | {rmse} | {max} |",
             h.case, h.program, h.max_error, h.worst, h.compared, h.excluded, h.non_finite
         );
     }
@@ -577,6 +635,12 @@ fn to_json(
             "compared": h.compared,
             "excluded": h.excluded,
             "non_finite": h.non_finite,
+            "exact": h.exact.map(|e| json!({
+                "rmse": e.rmse,
+                "max": e.max,
+                "interior": e.interior,
+                "coverage_differences": e.coverage_differences,
+            })),
         })).collect::<Vec<_>>(),
         "adapter": adapter,
         "command": command,

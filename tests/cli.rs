@@ -590,6 +590,32 @@ fn quick_report_measures_second_order_convergence_per_fragment() {
             assert!((1.6..2.6).contains(&order), "{r}");
         }
     }
+    // The hard cases: glint's programs never draw a NaN or Inf; on the plane (two triangles,
+    // ray-cast exactly) lighting per fragment is exact to f32 rounding, spotlights included,
+    // while per vertex it misses the grazing light's highlight.
+    let hard = j["hard_cases"].as_array().expect("hard cases");
+    assert!(hard.len() >= 20, "{hard:?}");
+    for h in hard {
+        let program = h["program"].as_str().expect("program");
+        if program != "lecture" {
+            assert_eq!(h["non_finite"], 0, "{h}");
+        }
+        let case = h["case"].as_str().expect("case");
+        if case.contains("plane") && program.starts_with("scene") {
+            assert!(h["exact"]["max"].as_f64().expect("exact max") < 1e-4, "{h}");
+            assert!(
+                h["exact"]["interior"].as_u64().expect("interior") > 5_000,
+                "{h}"
+            );
+        }
+        if case.contains("grazing a plane (n.l about 1e-3)") && program == "robust" {
+            assert!(h["exact"]["max"].as_f64().expect("exact max") > 0.1, "{h}");
+            assert!(
+                h["tolerance_fraction"].as_f64().expect("fraction") < 1.0,
+                "{h}"
+            );
+        }
+    }
     for png in [
         "truth.png",
         "vertex-phong-8.png",
@@ -606,5 +632,8 @@ fn quick_report_measures_second_order_convergence_per_fragment() {
     let count = |c: [u8; 3]| plot.pixels().filter(|p| p.0 == c).count();
     assert!(count([255, 0, 0]) > 50, "no red line in the plot");
     assert!(count([0, 0, 0]) > 500, "no front, axes or text in the plot");
-    assert!(count([255, 255, 255]) > 960 * 640 / 2, "the plot is not mostly white");
+    assert!(
+        count([255, 255, 255]) > 960 * 640 / 2,
+        "the plot is not mostly white"
+    );
 }

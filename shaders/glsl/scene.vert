@@ -23,7 +23,7 @@ uniform vec4 AmbientProduct, DiffuseProduct, SpecularProduct;
 uniform float Shininess;
 #ifdef SPOT
 uniform vec3 SpotDirection;
-uniform float SpotCosCutoff;
+uniform float SpotOneMinusCosCutoff; // 2 sin^2(cutoff / 2), from the CPU in f64
 uniform float SpotExponent;
 #endif
 vec3 safe_normalize(vec3 v, vec3 fallback)
@@ -46,8 +46,15 @@ vec4 shade(vec3 pos, vec3 normal)
     if (nl > 0.0) {
         float att = 1.0;
 #ifdef SPOT
-        float cos_phi = dot(-L, normalize(SpotDirection));
-        att = cos_phi >= SpotCosCutoff ? pow(max(cos_phi, 0.0), SpotExponent) : 0.0;
+        // Inside the cone when 1 - cos(phi) = |(-L) - D|^2 / 2 is at most 1 - cos(cutoff):
+        // no cancellation, so a cone of 0.01 degrees stays a cone in f32.
+        vec3 D = normalize(SpotDirection);
+        vec3 off = -L - D;
+        float cos_phi = max(dot(-L, D), 0.0);
+        if (0.5 * dot(off, off) <= SpotOneMinusCosCutoff)
+            att = SpotExponent == 0.0 ? 1.0 : (cos_phi > 0.0 ? pow(cos_phi, SpotExponent) : 0.0);
+        else
+            att = 0.0;
 #endif
         float s = 0.0;
         float nv = dot(N, E);

@@ -271,7 +271,8 @@ pub mod robust {
         pub n_dot_l: T,
         /// `1 + l.v`: 0 when the light is opposite the viewer.
         pub one_plus_l_dot_v: T,
-        /// `cos(phi) - cos(cutoff)`, `None` without a spotlight.
+        /// `(1 - cos(cutoff)) - (1 - cos(phi))` (positive inside the cone, computed without
+        /// cancellation), `None` without a spotlight.
         pub spot_margin: Option<T>,
     }
 
@@ -328,7 +329,8 @@ pub mod robust {
             one_plus_l_dot_v: T::ONE + l.dot(v),
             spot_margin: light.spot.map(|sp| {
                 let d = sp.direction.normalize_or(V3::splat(T::ZERO));
-                (-l).dot(d) - sp.cutoff.cos()
+                let s = (sp.cutoff * T::HALF).sin();
+                T::TWO * s * s - one_minus_cos(-l, d)
             }),
         }
     }

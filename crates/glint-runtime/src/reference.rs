@@ -18,7 +18,8 @@ pub struct RefPixel {
     pub color: [f64; 3],
     /// The smallest barycentric coordinate: near 0 the pixel centre is on a triangle edge.
     pub margin: f64,
-    /// The model is ill-conditioned here (|n.l|, |n.v| < 1e-4, 1 + l.v < 1e-4, the spot edge).
+    /// The model is ill-conditioned here (|n.l|, |n.v| < 1e-4, 1 + l.v < 1e-4, within 1 % of
+    /// the spot's edge in 1 - cos).
     pub ill: bool,
     /// The surface is seen nearly edge-on (n.v < 0.1): the silhouette band.
     pub grazing: bool,
@@ -69,7 +70,11 @@ pub fn reference(scene: &Scene) -> Result<Vec<Option<RefPixel>>, SceneError> {
             let ill = c.n_dot_l.abs() < 1e-4
                 || c.one_plus_l_dot_v < 1e-4
                 || nv.abs() < 1e-4
-                || c.spot_margin.is_some_and(|m| m.abs() < 1e-3);
+                || light.spot.zip(c.spot_margin).is_some_and(|(sp, m)| {
+                    // A band 1 % of the cone's 1 - cos(cutoff) wide: f32 resolves that much of
+                    // even a 0.01 degree cone.
+                    m.abs() < 1e-2 * 2.0 * (sp.cutoff / 2.0).sin().powi(2)
+                });
             ([t.color.x, t.color.y, t.color.z], t.specular, ill, nv)
         };
         let verts: Vec<Vtx> = data
@@ -273,12 +278,67 @@ pub fn compare(frame: &Frame, reference: &[Option<RefPixel>]) -> Comparison {
     c
 }
 
+/// One analytic surface in eye space.
+enum Analytic {
+    Sphere {
+        centre: V3<f64>,
+        radius: f64,
+    },
+    /// A flat polygon: its vertices (a fan from the first, as [`crate::mesh::polygon`]
+    /// triangulates it) and its unit normal by Newell's method.
+    Polygon {
+        points: Vec<V3<f64>>,
+        normal: V3<f64>,
+    },
+}
+
+impl Analytic {
+    /// The nearest hit `t > 0` of the ray `t d` (`|d| = 1`) and the unit normal there.
+    fn hit(&self, d: V3<f64>) -> Option<(f64, V3<f64>)> {
+        match self {
+            Analytic::Sphere { centre, radius } => {
+                // |t d - c|^2 = r^2.
+                let b = d.dot(*centre);
+                let disc = b * b - (centre.dot(*centre) - radius * radius);
+                if disc < 0.0 {
+                    return None;
+                }
+                let t = b - disc.sqrt();
+                (t > 0.0).then(|| (t, (d * t - *centre) * (1.0 / radius)))
+            }
+            Analytic::Polygon { points, normal } => {
+                let denom = normal.dot(d);
+                if denom == 0.0 {
+                    return None;
+                }
+                let t = normal.dot(points[0]) / denom;
+                if t <= 0.0 {
+                    return None;
+                }
+                let p = d * t;
+                // Inside one triangle of the fan: the three edge cross products point along
+                // the normal (on an edge counts as inside).
+                let inside = (1..points.len() - 1).any(|i| {
+                    let tri = [points[0], points[i], points[i + 1]];
+                    (0..3).all(|k| {
+                        let (a, b) = (tri[k], tri[(k + 1) % 3]);
+                        (b - a).cross(p - a).dot(*normal) >= 0.0
+                    })
+                });
+                inside.then_some((t, *normal))
+            }
+        }
+    }
+}
+
 /// The exact image of a scene whose objects are spheres (`uv-sphere` or `icosphere`, uniform
-/// scale): a ray through each pixel centre, intersected in f64 with the true sphere, shaded
-/// with the robust model at the exact hit point and normal. Returns per pixel the colour and
-/// the true `n.v` (for the interior mask); `None` for a miss. Objects that are not spheres are
-/// not in the image.
-pub fn ground_truth_spheres(scene: &Scene) -> Vec<Option<([f64; 3], f64)>> {
+/// scale) and flat polygons (`polygon`): a ray through each pixel centre, intersected in f64
+/// with the true surface, shaded with the robust model at the exact hit point and normal.
+/// Returns per pixel the colour and the true `n.v` (for the interior mask); `None` for a miss.
+/// `None` for the whole image when an object has no exact form here (a torus, a cube, an OBJ
+/// file, a sphere scaled non-uniformly).
+pub fn ground_truth(scene: &Scene) -> Option<Vec<Option<([f64; 3], f64)>>> {
+    use crate::scene::MeshKind;
     use glint_lighting::linalg::v3;
     let (w, h) = (scene.output.width, scene.output.height);
     let view = scene.view();
@@ -290,52 +350,51 @@ pub fn ground_truth_spheres(scene: &Scene) -> Vec<Option<([f64; 3], f64)>> {
     let c = &scene.camera;
     let tan = (c.fovy.to_radians() / 2.0).tan();
     let aspect = w as f64 / h as f64;
-    // Spheres in eye space: centre and radius.
-    let spheres: Vec<(V3<f64>, f64, Products<f64>, f64)> = scene
-        .objects
-        .iter()
-        .filter(|o| {
-            matches!(
-                o.mesh,
-                crate::scene::MeshKind::UvSphere | crate::scene::MeshKind::Icosphere
-            )
-        })
-        .map(|o| {
-            let m = view * scene.model(o);
-            let centre = (m * v4(0.0, 0.0, 0.0, 1.0)).xyz();
-            let radius = o.scale[0].abs();
-            let material = scene.material(&o.material);
-            (
-                centre,
-                radius,
-                Products::of(&light, &material),
-                material.shininess,
-            )
-        })
-        .collect();
+    let mut surfaces: Vec<(Analytic, Products<f64>, f64)> = Vec::new();
+    for o in &scene.objects {
+        let m = view * scene.model(o);
+        let shape = match o.mesh {
+            MeshKind::UvSphere | MeshKind::Icosphere => {
+                let [sx, sy, sz] = o.scale.map(f64::abs);
+                if sx != sy || sy != sz {
+                    return None;
+                }
+                Analytic::Sphere {
+                    centre: (m * v4(0.0, 0.0, 0.0, 1.0)).xyz(),
+                    radius: sx,
+                }
+            }
+            MeshKind::Polygon => {
+                let points: Vec<V3<f64>> = o
+                    .points
+                    .iter()
+                    .map(|p| (m * v4(p[0] as f64, p[1] as f64, p[2] as f64, 1.0)).xyz())
+                    .collect();
+                let normal = glint_lighting::newell_normal(&points)?.normalize();
+                Analytic::Polygon { points, normal }
+            }
+            MeshKind::Torus | MeshKind::Cube | MeshKind::Obj => return None,
+        };
+        let material = scene.material(&o.material);
+        surfaces.push((shape, Products::of(&light, &material), material.shininess));
+    }
     let mut out = Vec::with_capacity((w * h) as usize);
     for y in 0..h {
         for x in 0..w {
             let ndc_x = ((x as f64 + 0.5) / w as f64) * 2.0 - 1.0;
             let ndc_y = 1.0 - ((y as f64 + 0.5) / h as f64) * 2.0;
             let d = v3(ndc_x * tan * aspect, ndc_y * tan, -1.0).normalize();
-            let mut best: Option<(f64, usize)> = None;
-            for (k, (centre, radius, _, _)) in spheres.iter().enumerate() {
-                // |t d - c|^2 = r^2 with |d| = 1.
-                let b = d.dot(*centre);
-                let disc = b * b - (centre.dot(*centre) - radius * radius);
-                if disc < 0.0 {
-                    continue;
-                }
-                let t = b - disc.sqrt();
-                if t > 0.0 && best.is_none_or(|(bt, _)| t < bt) {
-                    best = Some((t, k));
+            let mut best: Option<(f64, V3<f64>, usize)> = None;
+            for (k, (shape, ..)) in surfaces.iter().enumerate() {
+                if let Some((t, n)) = shape.hit(d) {
+                    if best.is_none_or(|(bt, ..)| t < bt) {
+                        best = Some((t, n, k));
+                    }
                 }
             }
-            out.push(best.map(|(t, k)| {
-                let (centre, radius, products, shininess) = &spheres[k];
+            out.push(best.map(|(t, n, k)| {
+                let (_, products, shininess) = &surfaces[k];
                 let p = d * t;
-                let n = (p - *centre) * (1.0 / radius);
                 let s = robust::Surface {
                     position: p,
                     normal: n,
@@ -345,7 +404,7 @@ pub fn ground_truth_spheres(scene: &Scene) -> Vec<Option<([f64; 3], f64)>> {
             }));
         }
     }
-    out
+    Some(out)
 }
 
 /// Error of a frame against the exact image on the interior (true n.v > 0.2, covered in
@@ -396,5 +455,69 @@ pub fn image_error(frame: &Frame, truth: &[Option<([f64; 3], f64)>]) -> ImageErr
         },
         interior: n,
         coverage_differences: cov,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn plane_scene(frequency: &str, light: &str) -> Scene {
+        let text = format!(
+            "[camera]\neye = [0.5, 3.0, 6.0]\nat = [0.0, 0.0, -1.0]\n[light]\nambient = [0.2, 0.2, 0.2, 1.0]\ndiffuse = [1.0, 1.0, 1.0, 1.0]\nspecular = [1.0, 1.0, 1.0, 1.0]\n{light}\n[materials.m]\nambient = [1.0, 0.0, 1.0, 1.0]\ndiffuse = [1.0, 0.8, 0.0, 1.0]\nspecular = [1.0, 1.0, 1.0, 1.0]\nshininess = 30.0\n[[objects]]\nmesh = \"polygon\"\npoints = [[-4.0, 0.0, -4.0], [-4.0, 0.0, 4.0], [4.0, 0.0, 4.0], [4.0, 0.0, -4.0]]\nrotate = [1.0, 0.0, 0.5, 10.0]\ntranslate = [0.2, -0.3, 0.1]\nmaterial = \"m\"\n[shading]\nfrequency = \"{frequency}\"\n[output]\nwidth = 96\nheight = 96\n"
+        );
+        Scene::from_str(&text, std::path::Path::new("plane.toml")).expect("valid scene")
+    }
+
+    #[test]
+    fn the_ray_cast_plane_equals_the_rasterized_plane_per_fragment() {
+        // Two independent f64 paths: the ray-cast polygon, and the mesh rasterized with
+        // perspective-correct interpolation of position and normal. On a plane they must agree
+        // to rounding wherever both cover a pixel well inside a triangle.
+        for light in [
+            "position = [1.0, 2.0, 3.0, 1.0]",
+            "position = [0.3, 4.0, -0.5, 1.0]\nspot = { direction = [0.0, -1.0, 0.0], cutoff = 25.0, exponent = 3.0 }",
+        ] {
+            let s = plane_scene("fragment", light);
+            let truth = ground_truth(&s).expect("a polygon has an exact form");
+            let raster = reference(&s).expect("the mesh loads");
+            let mut both = 0;
+            for (t, r) in truth.iter().zip(&raster) {
+                let (Some((want, _)), Some(r)) = (t, r) else {
+                    continue;
+                };
+                if r.margin < 1e-6 || r.ill {
+                    continue;
+                }
+                for ch in 0..3 {
+                    assert!(
+                        (want[ch] - r.color[ch]).abs() < 1e-9,
+                        "{light}: ray cast {want:?}, raster {:?}",
+                        r.color
+                    );
+                }
+                both += 1;
+            }
+            assert!(both > 5_000, "only {both} pixels in both");
+            // And coverage agrees except along the polygon's outline.
+            let differ = truth
+                .iter()
+                .zip(&raster)
+                .filter(|(t, r)| t.is_some() != r.is_some())
+                .count();
+            assert!(differ < 200, "{differ} pixels covered by one side only");
+        }
+    }
+
+    #[test]
+    fn scenes_without_an_exact_form_have_no_ground_truth() {
+        let mut s = plane_scene("vertex", "position = [1.0, 2.0, 3.0, 1.0]");
+        s.objects[0].mesh = crate::scene::MeshKind::Torus;
+        assert!(ground_truth(&s).is_none());
+        s.objects[0].mesh = crate::scene::MeshKind::UvSphere;
+        s.objects[0].scale = [1.0, 1.0, 0.5];
+        assert!(ground_truth(&s).is_none());
+        s.objects[0].scale = [0.5; 3];
+        assert!(ground_truth(&s).is_some());
     }
 }

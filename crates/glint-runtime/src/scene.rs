@@ -637,6 +637,7 @@ struct ObjectUniforms {
     light_position: glam::Vec4,
     products: [glam::Vec4; 3],
     shininess: f32,
+    /// Direction, `1 - cos(cutoff)`, exponent.
     spot: Option<(glam::Vec3, f32, f32)>,
 }
 
@@ -666,10 +667,10 @@ macro_rules! uniforms {
     }};
     ($m:ident, $u:expr, spot) => {{
         let u = &$u;
-        let (dir, cos_cutoff, exponent) = u.spot.expect("a spot variant has a spot");
+        let (dir, one_minus_cos_cutoff, exponent) = u.spot.expect("a spot variant has a spot");
         shaders::$m::Uniforms {
             spot_direction: dir,
-            spot_cos_cutoff: cos_cutoff,
+            spot_one_minus_cos_cutoff: one_minus_cos_cutoff,
             spot_exponent: exponent,
             ..uniforms!($m, $u)
         }
@@ -753,7 +754,8 @@ pub fn render_scene_timed(
         let spot = light.spot.map(|s| {
             (
                 glam::DVec3::from(s.direction).as_vec3(),
-                s.cutoff.cos() as f32,
+                // 1 - cos(cutoff) without cancellation.
+                (2.0 * (s.cutoff / 2.0).sin().powi(2)) as f32,
                 s.exponent as f32,
             )
         });

@@ -143,7 +143,7 @@ fn per_fragment_lighting_converges_to_the_exact_sphere() {
         let r = render_scene(&gpu, &s, wgpu::TextureFormat::Rgba32Float).expect("renders");
         let e = glint_runtime::reference::image_error(
             &r.frame,
-            &glint_runtime::reference::ground_truth_spheres(&s),
+            &glint_runtime::reference::ground_truth(&s).expect("a sphere has an exact form"),
         );
         eprintln!(
             "N_lat {n_lat}: RMSE {:.3e}, max {:.3e}, PSNR {:.1} dB over {} interior pixels",
@@ -158,5 +158,55 @@ fn per_fragment_lighting_converges_to_the_exact_sphere() {
             order > 1.5,
             "observed order {order:.2} between tessellations: {errors:?}"
         );
+    }
+}
+
+/// An 8x8 floor lit by a spotlight `height` above the point (0.3, 0, -0.5), per fragment.
+fn spot_on_a_plane(cutoff: f64, height: f64) -> Scene {
+    let text = format!(
+        "[camera]\neye = [0.0, 3.0, 6.0]\nat = [0.0, 0.0, -1.0]\n[light]\nambient = [0.2, 0.2, 0.2, 1.0]\ndiffuse = [1.0, 1.0, 1.0, 1.0]\nspecular = [1.0, 1.0, 1.0, 1.0]\nposition = [{}, {height}, -0.5, 1.0]\nspot = {{ direction = [{}, {}, 0.0], cutoff = {cutoff}, exponent = 2.0 }}\n[materials.m]\nambient = [1.0, 0.0, 1.0, 1.0]\ndiffuse = [1.0, 0.8, 0.0, 1.0]\nspecular = [1.0, 1.0, 1.0, 1.0]\nshininess = 100.0\n[[objects]]\nmesh = \"polygon\"\npoints = [[-4.0, 0.0, -4.0], [-4.0, 0.0, 4.0], [4.0, 0.0, 4.0], [4.0, 0.0, -4.0]]\nmaterial = \"m\"\n[shading]\nfrequency = \"fragment\"\n[output]\nwidth = 160\nheight = 160\nbackground = [0.0, 0.0, 0.0, 0.0]\n",
+        0.3 + 0.2 * height,
+        -0.2 * height,
+        -height
+    );
+    scene(&text)
+}
+
+#[test]
+fn a_spotlight_of_a_hundredth_of_a_degree_lights_the_exact_plane() {
+    // cos(0.01 degrees) = 1 - 1.5e-8 is 1.0 in f32: a shader that compares cosines draws an
+    // empty cone. glint's compares 1 - cos without cancellation, and its cone on the plane
+    // covers the pixels the exact (ray-cast) plane does.
+    let Some(gpu) = support::vulkan() else { return };
+    for (cutoff, height) in [(20.0, 4.0), (0.01, 2000.0)] {
+        let s = spot_on_a_plane(cutoff, height);
+        let r = render_scene(&gpu, &s, wgpu::TextureFormat::Rgba32Float).expect("renders");
+        let truth = glint_runtime::reference::ground_truth(&s).expect("a plane has an exact form");
+        // Lit: well above the ambient term (0.2, 0, 0.2).
+        let lit = |c: [f64; 3]| c[1] > 0.1;
+        let lit_truth = truth.iter().flatten().filter(|(c, _)| lit(*c)).count();
+        let lit_gpu = r
+            .frame
+            .pixels
+            .iter()
+            .filter(|p| lit([p[0] as f64, p[1] as f64, p[2] as f64]))
+            .count();
+        let e = glint_runtime::reference::image_error(&r.frame, &truth);
+        eprintln!(
+            "cutoff {cutoff} degrees: {lit_truth} pixels lit exactly, {lit_gpu} on the GPU; RMSE {:.2e}, max {:.2e}",
+            e.rmse, e.max
+        );
+        assert!(lit_truth > 20, "the cone covers only {lit_truth} pixels");
+        assert!(
+            lit_gpu.abs_diff(lit_truth) * 20 <= lit_truth,
+            "{lit_gpu} pixels lit on the GPU, {lit_truth} exactly"
+        );
+        assert!(e.interior > 10_000);
+        assert!(
+            e.max < 1e-2,
+            "max error {:.3e} against the exact plane",
+            e.max
+        );
+        check(&gpu, s, "spot on a plane", 10_000);
     }
 }
