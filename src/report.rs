@@ -51,6 +51,8 @@ struct HardRow {
     max_error: f64,
     /// That error as a fraction of NUMERICS.md's GPU-against-f64 tolerance (above 1 fails).
     worst: f64,
+    /// The same with the rasterizer's interpolation precision added to the tolerance.
+    worst_raster: f64,
     compared: usize,
     /// Pixels excluded as ill-conditioned or at edges (compare's exclusions).
     excluded: usize,
@@ -201,6 +203,7 @@ fn hard_cases(
                 program,
                 max_error: c.max_error,
                 worst: c.worst,
+                worst_raster: c.worst_raster,
                 compared: c.compared,
                 excluded: c.edge + c.ill_conditioned + c.silhouette_band,
                 non_finite,
@@ -350,10 +353,10 @@ pub fn run(out_dir: &Path, quick: bool, command: &str) -> Result<Outcome, UsageE
         );
     }
     for h in &hard {
-        if h.non_finite > 0 || h.worst > 1.0 {
+        if h.non_finite > 0 || h.worst_raster > 1.0 {
             println!(
-                "  hard case '{}', {} program: max error {:.2e} ({:.1}x the tolerance), {} NaN/Inf pixels",
-                h.case, h.program, h.max_error, h.worst, h.non_finite
+                "  hard case '{}', {} program: max error {:.2e} ({:.1}x the tolerance with the rasterizer's precision), {} NaN/Inf pixels",
+                h.case, h.program, h.max_error, h.worst_raster, h.non_finite
             );
         }
     }
@@ -597,20 +600,27 @@ fn markdown(
         "## Hard cases ({0}x{0}, Blinn-Phong; the sphere N_lat 32, the plane two triangles)\n",
         sweep.sizes[0]
     );
-    let _ = writeln!(s, "Each program against the f64 robust model of the same mesh, interpolated as the program does (per vertex or per fragment): `tolerance` is the largest error as a fraction of the GPU-against-f64 tolerance of NUMERICS.md section 2 (above 1 fails); excluded pixels are at triangle edges, ill-conditioned (|n.l| < 1e-4, 1 + l.v < 1e-4, within 1 % of a spot's edge in 1 - cos) or in the silhouette band. Then against the exact image (the sphere or the plane ray-cast in f64; none for the scaled sphere, an ellipsoid), on the interior mask and with nothing excluded: there the per-vertex programs' tessellation error shows, and the ill-conditioned pixels count.\n");
+    let _ = writeln!(s, "Each program against the f64 robust model of the same mesh, interpolated as the program does (per vertex or per fragment): `tolerance` is the largest error as a fraction of the GPU-against-f64 tolerance of NUMERICS.md section 2 (above 1 fails); `with raster` adds to that tolerance, per pixel, how far the reference colour moves when the barycentric weights move by the rasterizer's precision (vertex positions snapped to 1/256 pixel): interpolating across a step (the specular switch at shininess 0, where the specular term jumps from 0 to ks at the terminator) or across a sliver triangle (the flattened sphere's rim) is ill-conditioned in the weights, and an error within `with raster` <= 1 is the rasterizer's, not the lighting's; excluded pixels are at triangle edges, ill-conditioned (|n.l| < 1e-4, 1 + l.v < 1e-4, within 1 % of a spot's edge in 1 - cos) or in the silhouette band. Then against the exact image (the sphere or the plane ray-cast in f64; none for the scaled sphere, an ellipsoid), on the interior mask and with nothing excluded: there the per-vertex programs' tessellation error shows, and the ill-conditioned pixels count.\n");
     let _ = writeln!(
         s,
-        "| case | program | max error | tolerance | compared | excluded | NaN/Inf pixels | RMSE, exact | max, exact |"
+        "| case | program | max error | tolerance | with raster | compared | excluded | NaN/Inf pixels | RMSE, exact | max, exact |"
     );
-    let _ = writeln!(s, "|---|---|---:|---:|---:|---:|---:|---:|---:|");
+    let _ = writeln!(s, "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|");
     for h in hard {
         let (rmse, max) = h.exact.map_or(("-".to_string(), "-".to_string()), |e| {
             (format!("{:.2e}", e.rmse), format!("{:.2e}", e.max))
         });
         let _ = writeln!(
             s,
-            "| {} | {} | {:.2e} | {:.2} | {} | {} | {} | {rmse} | {max} |",
-            h.case, h.program, h.max_error, h.worst, h.compared, h.excluded, h.non_finite
+            "| {} | {} | {:.2e} | {:.2} | {:.2} | {} | {} | {} | {rmse} | {max} |",
+            h.case,
+            h.program,
+            h.max_error,
+            h.worst,
+            h.worst_raster,
+            h.compared,
+            h.excluded,
+            h.non_finite
         );
     }
     let _ = writeln!(s);
@@ -632,6 +642,7 @@ fn to_json(
             "program": h.program,
             "max_error": h.max_error,
             "tolerance_fraction": h.worst,
+            "tolerance_fraction_with_raster": h.worst_raster,
             "compared": h.compared,
             "excluded": h.excluded,
             "non_finite": h.non_finite,

@@ -598,9 +598,24 @@ fn quick_report_measures_second_order_convergence_per_fragment() {
     for h in hard {
         let program = h["program"].as_str().expect("program");
         if program != "lecture" {
+            // glint's programs: no NaN, and within the GPU-against-f64 tolerance once the
+            // rasterizer's interpolation precision is allowed for.
             assert_eq!(h["non_finite"], 0, "{h}");
+            let f = h["tolerance_fraction_with_raster"]
+                .as_f64()
+                .expect("fraction");
+            assert!(f <= 1.0, "{h}");
         }
         let case = h["case"].as_str().expect("case");
+        // Only a step across triangles (shininess 0) and slivers (the flattened sphere) need
+        // that allowance; everywhere else glint's programs meet the plain tolerance.
+        if program != "lecture"
+            && !case.starts_with("shininess 0")
+            && !case.starts_with("non-uniform")
+        {
+            let f = h["tolerance_fraction"].as_f64().expect("fraction");
+            assert!(f <= 1.0, "{h}");
+        }
         if case.contains("plane") && program.starts_with("scene") {
             assert!(h["exact"]["max"].as_f64().expect("exact max") < 1e-4, "{h}");
             assert!(

@@ -26,7 +26,15 @@ pub struct RefPixel {
     /// The largest specular factor S involved, for the tolerance's beta term.
     pub specular: f64,
     pub shininess: f64,
+    /// Per channel, how far the colour moves when the barycentric weights move by the
+    /// rasterizer's precision ([`SUBPIXEL`]): the error interpolation alone can add, large
+    /// across a step (the specular switch at shininess 0) and on sliver triangles.
+    pub raster: [f64; 3],
 }
+
+/// The subpixel grid a rasterizer snaps vertex positions to, in pixels: 2^-8, as llvmpipe
+/// and most GPUs do (Vulkan requires at least 2^-4).
+pub const SUBPIXEL: f64 = 1.0 / 256.0;
 
 struct Vtx {
     screen: (f64, f64, f64, f64),
@@ -161,30 +169,55 @@ pub fn reference(scene: &Scene) -> Result<Vec<Option<RefPixel>>, SceneError> {
                     if slot.is_some_and(|s| s.0 <= z) {
                         continue;
                     }
-                    // Perspective-correct weights.
-                    let wts = [l[0] / sa.3, l[1] / sb.3, l[2] / sc.3];
-                    let sum = wts[0] + wts[1] + wts[2];
-                    let wts = wts.map(|v| v / sum);
                     let tri = [a, b, c];
                     let margin = l.iter().cloned().fold(f64::INFINITY, f64::min);
-                    let (color, specular, ill, grazing) = if per_fragment {
-                        let p = tri[0].eye * wts[0] + tri[1].eye * wts[1] + tri[2].eye * wts[2];
-                        let n = tri[0].normal * wts[0]
-                            + tri[1].normal * wts[1]
-                            + tri[2].normal * wts[2];
-                        let (c, s, ill, nv) = shade(p, n);
-                        (c, s, ill, nv < 0.1)
-                    } else {
-                        let c = [0, 1, 2].map(|ch| (0..3).map(|k| wts[k] * tri[k].color[ch]).sum());
-                        let s = tri.iter().map(|v| v.specular).fold(0.0, f64::max);
-                        let grazing = tri.iter().any(|v| {
-                            v.normal
-                                .normalize_or(V3::splat(0.0))
-                                .dot(robust::view_vector(v.eye))
-                                < 0.1
-                        });
-                        (c, s, tri.iter().any(|v| v.ill), grazing)
+                    // The pixel's colour from screen-space barycentrics (perspective-correct
+                    // weights), as the program interpolates.
+                    let eval = |l: [f64; 3]| {
+                        let wts = [l[0] / sa.3, l[1] / sb.3, l[2] / sc.3];
+                        let sum = wts[0] + wts[1] + wts[2];
+                        let wts = wts.map(|v| v / sum);
+                        if per_fragment {
+                            let p = tri[0].eye * wts[0] + tri[1].eye * wts[1] + tri[2].eye * wts[2];
+                            let n = tri[0].normal * wts[0]
+                                + tri[1].normal * wts[1]
+                                + tri[2].normal * wts[2];
+                            let (c, s, ill, nv) = shade(p, n);
+                            (c, s, ill, nv < 0.1)
+                        } else {
+                            let c =
+                                [0, 1, 2].map(|ch| (0..3).map(|k| wts[k] * tri[k].color[ch]).sum());
+                            let s = tri.iter().map(|v| v.specular).fold(0.0, f64::max);
+                            let grazing = tri.iter().any(|v| {
+                                v.normal
+                                    .normalize_or(V3::splat(0.0))
+                                    .dot(robust::view_vector(v.eye))
+                                    < 0.1
+                            });
+                            (c, s, tri.iter().any(|v| v.ill), grazing)
+                        }
                     };
+                    let (color, specular, ill, grazing) = eval(l);
+                    // The rasterizer computes the barycentrics from vertex positions snapped
+                    // to its subpixel grid: moving a vertex by d pixels moves each weight by
+                    // at most about 2 d L / |A| (L the longest edge, A twice the area). The
+                    // colour's change when the weights move that far, in any direction, is
+                    // what interpolation alone can add to the GPU's error.
+                    let longest = [(sa, sb), (sb, sc), (sc, sa)]
+                        .iter()
+                        .map(|(p, q)| (q.0 - p.0).hypot(q.1 - p.1))
+                        .fold(0.0, f64::max);
+                    let step = (4.0 * SUBPIXEL * longest / area.abs()).min(1.0);
+                    let mut raster = [0.0f64; 3];
+                    for (j, k) in [(0, 1), (1, 2), (2, 0), (1, 0), (2, 1), (0, 2)] {
+                        let mut moved = l;
+                        moved[j] += step;
+                        moved[k] -= step;
+                        let (c, ..) = eval(moved);
+                        for ch in 0..3 {
+                            raster[ch] = raster[ch].max((c[ch] - color[ch]).abs());
+                        }
+                    }
                     *slot = Some((
                         z,
                         RefPixel {
@@ -194,6 +227,7 @@ pub fn reference(scene: &Scene) -> Result<Vec<Option<RefPixel>>, SceneError> {
                             grazing,
                             specular,
                             shininess: material.shininess,
+                            raster,
                         },
                     ));
                 }
@@ -215,6 +249,9 @@ pub struct Comparison {
     pub coverage: usize,
     /// The largest error as a fraction of the tolerance.
     pub worst: f64,
+    /// The largest error as a fraction of the tolerance plus [`RefPixel::raster`]: at most 1
+    /// when the rest is what the rasterizer's interpolation precision allows.
+    pub worst_raster: f64,
     /// The largest error, linear units.
     pub max_error: f64,
     /// Up to 10 pixels beyond the tolerance.
@@ -225,8 +262,8 @@ impl std::fmt::Display for Comparison {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         write!(
             f,
-            "compared {} pixels (max error {:.2e}, {:.3} of the tolerance); excluded {} at triangle edges, {} ill-conditioned, {} in the silhouette band; {} coverage differences",
-            self.compared, self.max_error, self.worst, self.edge, self.ill_conditioned, self.silhouette_band, self.coverage
+            "compared {} pixels (max error {:.2e}, {:.3} of the tolerance, {:.3} with the rasterizer's precision); excluded {} at triangle edges, {} ill-conditioned, {} in the silhouette band; {} coverage differences",
+            self.compared, self.max_error, self.worst, self.worst_raster, self.edge, self.ill_conditioned, self.silhouette_band, self.coverage
         )
     }
 }
@@ -264,6 +301,7 @@ pub fn compare(frame: &Frame, reference: &[Option<RefPixel>]) -> Comparison {
             let err = (got as f64 - want).abs();
             let tol = 4e-6 + 2e-5 * want.abs() + r.specular * (2e-6 * r.shininess.max(1.0));
             c.worst = c.worst.max(err / tol);
+            c.worst_raster = c.worst_raster.max(err / (tol + r.raster[ch]));
             c.max_error = c.max_error.max(err);
             if err > tol && c.failures.len() < 10 {
                 let (x, y) = (i as u32 % frame.width, i as u32 / frame.width);
@@ -507,6 +545,39 @@ mod tests {
                 .count();
             assert!(differ < 200, "{differ} pixels covered by one side only");
         }
+    }
+
+    #[test]
+    fn the_raster_term_is_zero_where_the_colour_is_constant_and_large_across_a_step() {
+        // A directional light on a plane, per vertex, no specular colour: every vertex has
+        // the same colour, so moving the weights changes nothing.
+        let mut s = plane_scene("vertex", "position = [0.0, 1.0, 0.2, 0.0]");
+        s.materials.get_mut("m").expect("material").specular = [0.0; 4];
+        let flat = reference(&s).expect("the mesh loads");
+        let covered: Vec<&RefPixel> = flat.iter().flatten().collect();
+        assert!(covered.len() > 5_000);
+        assert!(covered.iter().all(|p| p.raster.iter().all(|&r| r < 1e-12)));
+        // Shininess 0 per vertex: the specular term jumps by ks = 1 at the terminator, and
+        // the triangles across it are the most sensitive to their weights.
+        let mut s = plane_scene("vertex", "position = [1.0, 2.0, 3.0, 1.0]");
+        s.objects[0].mesh = crate::scene::MeshKind::UvSphere;
+        s.objects[0].segments = vec![32, 64];
+        s.objects[0].rotate = None;
+        s.objects[0].translate = [0.0; 3];
+        s.camera.eye = [0.0, -2.0, 2.5];
+        s.camera.at = [0.0; 3];
+        let mut sensitivity = |shininess: f64| {
+            s.materials.get_mut("m").expect("material").shininess = shininess;
+            reference(&s)
+                .expect("the mesh loads")
+                .iter()
+                .flatten()
+                .filter(|p| !p.ill && !p.grazing)
+                .map(|p| p.raster[1])
+                .fold(0.0, f64::max)
+        };
+        let (smooth, step) = (sensitivity(1.0), sensitivity(0.0));
+        assert!(step > 3.0 * smooth, "step {step:e}, smooth {smooth:e}");
     }
 
     #[test]
