@@ -316,6 +316,10 @@ pub fn compare(frame: &Frame, reference: &[Option<RefPixel>]) -> Comparison {
     c
 }
 
+/// The exact image, row by row from the top: per pixel the linear RGB colour and the true
+/// `n.v`, `None` where the ray misses.
+pub type Truth = Vec<Option<([f64; 3], f64)>>;
+
 /// One analytic surface in eye space.
 enum Analytic {
     Sphere {
@@ -375,7 +379,7 @@ impl Analytic {
 /// Returns per pixel the colour and the true `n.v` (for the interior mask); `None` for a miss.
 /// `None` for the whole image when an object has no exact form here (a torus, a cube, an OBJ
 /// file, a sphere scaled non-uniformly).
-pub fn ground_truth(scene: &Scene) -> Option<Vec<Option<([f64; 3], f64)>>> {
+pub fn ground_truth(scene: &Scene) -> Option<Truth> {
     use crate::scene::MeshKind;
     use glint_lighting::linalg::v3;
     let (w, h) = (scene.output.width, scene.output.height);
