@@ -254,9 +254,11 @@ pub fn lower_program(
 ) -> Result<(Program, Vec<Diagnostic>), Vec<Diagnostic>> {
     let mut diags = Vec::new();
     let mut stages: Vec<StageCx> = Vec::new();
-    let roots = include_roots(files, inputs, options);
+    // Canonicalizing the roots costs system calls: only a program that includes pays them.
+    let roots = std::cell::OnceCell::new();
     let resolver = |name: &str, includer: FileId| -> Result<(FileId, String), String> {
-        let path = resolve_include(files, includer, name, options, &roots)?;
+        let roots = roots.get_or_init(|| include_roots(files, inputs, options));
+        let path = resolve_include(files, includer, name, options, roots)?;
         let shown = path.display().to_string();
         files
             .iter()
@@ -2225,6 +2227,14 @@ impl<'a> Rewriter<'a> {
     ) {
         let toks = &self.s.toks;
         let stage = self.s.input.stage;
+        let first_bytes = LEGACY_NAMES
+            .iter()
+            .copied()
+            .chain(self.interesting.iter().map(|n| &**n))
+            .chain(sampler_params.keys().map(|n| &**n))
+            .filter_map(|n| n.as_bytes().first())
+            .filter(|&&b| b < 128)
+            .fold(0u128, |m, &b| m | 1u128 << b);
         let mut scopes: Vec<Vec<Rc<str>>> = vec![params];
         let mut calls: Vec<bool> = Vec::new();
         let mut i = range.start;
@@ -2263,6 +2273,22 @@ impl<'a> Rewriter<'a> {
                 i += 1;
                 continue;
             }
+            // Only names that may need a rewrite matter, declared or used: a local that
+            // nobody rewrites can shadow nothing that is rewritten. Most names fail on their
+            // first byte.
+            let name = &*t.text;
+            let first = name.as_bytes()[0];
+            if (first >= 128 || first_bytes & (1u128 << first) == 0)
+                || (!sampler_params.contains_key(name)
+                    && LEGACY_NAMES.binary_search(&name).is_err()
+                    && self
+                        .interesting
+                        .binary_search_by(|x| (**x).cmp(name))
+                        .is_err())
+            {
+                i += 1;
+                continue;
+            }
             let declares = prev.is_some_and(|p| {
                 p.is_ident() && (is_builtin_type(&p.text) || self.struct_names.contains(&p.text))
             });
@@ -2274,17 +2300,6 @@ impl<'a> Rewriter<'a> {
                 continue;
             }
             if scopes.iter().any(|s| s.contains(&t.text)) {
-                i += 1;
-                continue;
-            }
-            let name = &*t.text;
-            if !sampler_params.contains_key(name)
-                && LEGACY_NAMES.binary_search(&name).is_err()
-                && self
-                    .interesting
-                    .binary_search_by(|x| (**x).cmp(name))
-                    .is_err()
-            {
                 i += 1;
                 continue;
             }

@@ -76,18 +76,42 @@ pub type IncludeResolver<'a> = dyn Fn(&str, FileId) -> Result<(FileId, String), 
 /// Most files open inside one another.
 pub const MAX_INCLUDE_DEPTH: u32 = 32;
 
-/// Splits tokens into logical lines, moving them.
-fn split_lines(tokens: Vec<Token>, depth: u32) -> VecDeque<(u32, Vec<Token>)> {
-    let mut lines = VecDeque::new();
-    let mut cur: Vec<Token> = Vec::new();
-    for t in tokens {
-        if cur.first().is_some_and(|c| c.line != t.line) {
-            lines.push_back((depth, std::mem::take(&mut cur)));
-        }
-        cur.push(t);
+/// Appends `more` to `out`, taking its allocation when `out` is empty.
+fn append(out: &mut Vec<Token>, more: Vec<Token>) {
+    if out.is_empty() {
+        *out = more;
+    } else {
+        out.extend(more);
     }
-    if !cur.is_empty() {
-        lines.push_back((depth, cur));
+}
+
+/// A logical line: a range of one file's tokens, and how deep in `#include`s the file is.
+struct Line {
+    depth: u32,
+    tokens: Rc<Vec<Token>>,
+    range: std::ops::Range<usize>,
+}
+
+impl Line {
+    fn tokens(&self) -> &[Token] {
+        &self.tokens[self.range.clone()]
+    }
+}
+
+/// Splits tokens into logical lines, sharing one allocation for all of them.
+fn split_lines(tokens: Vec<Token>, depth: u32) -> VecDeque<Line> {
+    let tokens = Rc::new(tokens);
+    let mut lines = VecDeque::with_capacity(tokens.last().map_or(0, |t| t.line as usize + 1));
+    let mut start = 0;
+    for i in 1..=tokens.len() {
+        if i == tokens.len() || tokens[i].line != tokens[start].line {
+            lines.push_back(Line {
+                depth,
+                tokens: tokens.clone(),
+                range: start..i,
+            });
+            start = i;
+        }
     }
     lines
 }
@@ -103,6 +127,7 @@ pub fn preprocess_with(
     diags: &mut Vec<Diagnostic>,
 ) -> Preprocessed {
     let tokens = lex(file, text, diags);
+    let count = tokens.len();
     let mut lines = split_lines(tokens, 0);
     let mut pp = Pp {
         file,
@@ -115,7 +140,7 @@ pub fn preprocess_with(
         diags,
         empty: Rc::from(Vec::new()),
     };
-    if let Some((_, line)) = lines.front() {
+    if let Some(line) = lines.front().map(Line::tokens) {
         if line[0].is("#") && line.get(1).is_some_and(|t| t.is("version")) {
             pp.version = pp.parse_version(line);
             lines.pop_front();
@@ -135,12 +160,14 @@ pub fn preprocess_with(
         pp.define_builtin(name, body);
     }
 
-    let mut out = Vec::new();
-    let mut chunk: Vec<Token> = Vec::new();
+    let mut out: Vec<Token> = Vec::new();
+    // Text between directives is expanded a chunk at a time; most files are one chunk.
+    let mut chunk: Vec<Token> = Vec::with_capacity(count);
     let mut conds: Vec<Cond> = Vec::new();
     let mut extensions = Vec::new();
-    while let Some((depth, line)) = lines.pop_front() {
-        let line = &line[..];
+    while let Some(l) = lines.pop_front() {
+        let depth = l.depth;
+        let line = l.tokens();
         let active = conds.last().is_none_or(|c| c.active);
         if !(line[0].is("#") && line[0].first) {
             if active {
@@ -151,7 +178,7 @@ pub fn preprocess_with(
         // A directive ends the text before it: expand that first (macros it defines apply after).
         if !chunk.is_empty() {
             let c = std::mem::take(&mut chunk);
-            out.extend(pp.expand(c));
+            append(&mut out, pp.expand(c));
         }
         let hash = &line[0];
         let Some(name) = line.get(1) else { continue };
@@ -299,7 +326,7 @@ pub fn preprocess_with(
         }
     }
     if !chunk.is_empty() {
-        out.extend(pp.expand(chunk));
+        append(&mut out, pp.expand(chunk));
     }
     let eof = Span::new(file, text.len(), text.len());
     for c in conds {

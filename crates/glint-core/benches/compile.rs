@@ -4,51 +4,15 @@
 //! `cargo bench -p glint-core --bench compile`
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use glint_core::{compile_program, Files, Input, Options, Stage};
-use naga::valid::{Capabilities, ValidationFlags, Validator};
+use glint_core::{compile_program, Options};
 
-const VERT: &str = include_str!("../../../shaders/glsl/lecture.vert");
-const FRAG: &str = include_str!("../../../shaders/glsl/lecture.frag");
-const VERT450: &str = include_str!("lecture450/lecture.vert");
-const FRAG450: &str = include_str!("lecture450/lecture.frag");
+#[path = "support/mod.rs"]
+mod support;
 
-fn naga_alone(src: &str, stage: naga::ShaderStage) -> (Vec<u32>, String) {
-    let module = naga::front::glsl::Frontend::default()
-        .parse(&naga::front::glsl::Options::from(stage), src)
-        .expect("the port parses");
-    let info = Validator::new(ValidationFlags::all(), Capabilities::default())
-        .validate(&module)
-        .expect("the port validates");
-    let options = naga::back::spv::Options {
-        flags: naga::back::spv::WriterFlags::LABEL_VARYINGS,
-        fake_missing_bindings: true,
-        ..naga::back::spv::Options::default()
-    };
-    let pipeline = naga::back::spv::PipelineOptions {
-        shader_stage: stage,
-        entry_point: "main".into(),
-    };
-    let spv = naga::back::spv::write_vec(&module, &info, &options, Some(&pipeline)).expect("spv");
-    let wgsl =
-        naga::back::wgsl::write_string(&module, &info, naga::back::wgsl::WriterFlags::empty())
-            .expect("wgsl");
-    (spv, wgsl)
-}
+use support::{lecture, naga_alone, naga_port};
 
 fn bench(c: &mut Criterion) {
-    let mut files = Files::new();
-    let v = files.add("lecture.vert", VERT);
-    let f = files.add("lecture.frag", FRAG);
-    let inputs = [
-        Input {
-            file: v,
-            stage: Stage::Vertex,
-        },
-        Input {
-            file: f,
-            stage: Stage::Fragment,
-        },
-    ];
+    let (files, inputs) = lecture();
     let mut group = c.benchmark_group("lecture");
     group.bench_function("glint (lower, naga, validate, spv, wgsl)", |b| {
         let options = Options {
@@ -96,14 +60,7 @@ fn bench(c: &mut Criterion) {
             )
         })
     });
-    group.bench_function("naga alone on the GLSL 450 port", |b| {
-        b.iter(|| {
-            (
-                naga_alone(VERT450, naga::ShaderStage::Vertex),
-                naga_alone(FRAG450, naga::ShaderStage::Fragment),
-            )
-        })
-    });
+    group.bench_function("naga alone on the GLSL 450 port", |b| b.iter(naga_port));
     group.finish();
 }
 

@@ -1,0 +1,160 @@
+//! glint's pipeline on the lecture's program (lowering, naga's front end, validation, SPIR-V
+//! and WGSL writers) against naga alone on a hand-written GLSL 450 port of it, timed in
+//! interleaved rounds so that drift in the machine's speed falls on both alike: each round
+//! times a batch of one, then a batch of the other (the order alternating from round to round)
+//! and keeps the ratio of the two batches' medians. Prints the median ratio with a
+//! distribution-free 95 % interval, and the same for lowering alone against naga alone.
+//!
+//! In a loop each side runs with the processor's caches and branch predictors trained on its
+//! own code alone, which no real compile has. So it also times the first compile in a fresh
+//! process (the way `glint compile` runs): it starts itself with `--once glint` or
+//! `--once naga`, alternating, and compares the medians.
+//!
+//! `cargo run --release -p glint-core --example compile_ab [-- ROUNDS]`
+
+#![allow(clippy::print_stdout)]
+
+use std::hint::black_box;
+use std::time::Instant;
+
+use glint_core::{compile_program, Options};
+
+#[path = "../benches/support/mod.rs"]
+mod support;
+
+/// The median of `batch` timed calls of `f`, in microseconds.
+fn batch_median(batch: usize, f: &mut dyn FnMut()) -> f64 {
+    let mut t: Vec<f64> = (0..batch)
+        .map(|_| {
+            let start = Instant::now();
+            f();
+            start.elapsed().as_secs_f64() * 1e6
+        })
+        .collect();
+    t.sort_by(f64::total_cmp);
+    t[batch / 2]
+}
+
+/// Median and distribution-free 95 % interval (order statistics, normal approximation to the
+/// binomial) of `v`.
+fn median_interval(v: &mut [f64]) -> (f64, f64, f64) {
+    v.sort_by(f64::total_cmp);
+    let n = v.len() as f64;
+    let half = 1.96 * n.sqrt() / 2.0;
+    let lo = (n / 2.0 - half).floor().max(0.0) as usize;
+    let hi = ((n / 2.0 + half).ceil() as usize).min(v.len() - 1);
+    (v[v.len() / 2], v[lo], v[hi])
+}
+
+/// Interleaved rounds of `a` against `b`: (median a, median b, ratio, interval).
+fn ab(rounds: usize, batch: usize, a: &mut dyn FnMut(), b: &mut dyn FnMut()) -> [f64; 5] {
+    for _ in 0..batch {
+        a();
+        b();
+    }
+    let (mut ta, mut tb, mut ratios) = (Vec::new(), Vec::new(), Vec::new());
+    for r in 0..rounds {
+        let (x, y) = if r % 2 == 0 {
+            let x = batch_median(batch, a);
+            (x, batch_median(batch, b))
+        } else {
+            let y = batch_median(batch, b);
+            (batch_median(batch, a), y)
+        };
+        ta.push(x);
+        tb.push(y);
+        ratios.push(x / y);
+    }
+    let (ma, ..) = median_interval(&mut ta);
+    let (mb, ..) = median_interval(&mut tb);
+    let (m, lo, hi) = median_interval(&mut ratios);
+    [ma, mb, m, lo, hi]
+}
+
+/// Times one call of glint's pipeline or of naga alone, the first in this process.
+fn once(what: &str) {
+    let (files, inputs) = support::lecture();
+    let options = Options {
+        verify_wgsl: false,
+        lints: false,
+        ..Options::default()
+    };
+    let start = Instant::now();
+    if what == "glint" {
+        black_box(compile_program(&files, &inputs, &options).expect("compiles"));
+    } else {
+        black_box(support::naga_port());
+    }
+    println!("{}", start.elapsed().as_secs_f64() * 1e6);
+}
+
+/// The first call in `n` fresh processes of each side, alternating: (glint, naga) medians.
+fn cold(n: usize) -> (f64, f64, f64, f64, f64) {
+    let exe = std::env::current_exe().expect("the example's path");
+    let run = |what: &str| -> f64 {
+        let out = std::process::Command::new(&exe)
+            .args(["--once", what])
+            .output()
+            .expect("the example runs");
+        String::from_utf8_lossy(&out.stdout)
+            .trim()
+            .parse()
+            .expect("a time")
+    };
+    let (mut g, mut k, mut ratios) = (Vec::new(), Vec::new(), Vec::new());
+    for i in 0..n {
+        let (a, b) = if i % 2 == 0 {
+            let a = run("glint");
+            (a, run("naga"))
+        } else {
+            let b = run("naga");
+            (run("glint"), b)
+        };
+        g.push(a);
+        k.push(b);
+        ratios.push(a / b);
+    }
+    let (mg, ..) = median_interval(&mut g);
+    let (mk, ..) = median_interval(&mut k);
+    let (m, lo, hi) = median_interval(&mut ratios);
+    (mg, mk, m, lo, hi)
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    if args.len() > 2 && args[1] == "--once" {
+        once(&args[2]);
+        return;
+    }
+    let rounds: usize = args.get(1).and_then(|a| a.parse().ok()).unwrap_or(200);
+    let batch = 50;
+    let (files, inputs) = support::lecture();
+    let options = Options {
+        verify_wgsl: false,
+        lints: false,
+        ..Options::default()
+    };
+    let lower = glint_compat::Options::default();
+    println!("{rounds} interleaved rounds of {batch} calls each; times are medians in us");
+    println!("| what | time | naga alone on the port | ratio | 95 % interval |");
+    println!("|---|---:|---:|---:|---|");
+    let rows: [(&str, &mut dyn FnMut()); 2] = [
+        ("glint: lower, naga, validate, spv, wgsl", &mut || {
+            black_box(compile_program(&files, &inputs, &options).expect("compiles"));
+        }),
+        ("glint's lowering alone", &mut || {
+            black_box(glint_compat::lower_program(&files, &inputs, &lower).expect("lowers"));
+        }),
+    ];
+    for (name, f) in rows {
+        let [a, b, m, lo, hi] = ab(rounds, batch, f, &mut || {
+            black_box(support::naga_port());
+        });
+        println!("| {name} | {a:.1} | {b:.1} | {m:.3} | [{lo:.3}, {hi:.3}] |");
+    }
+    let (a, b, m, lo, hi) = cold(rounds / 2);
+    println!(
+        "| glint, first compile in a fresh process ({} processes a side) | {a:.1} | {b:.1} | {m:.3} | [{lo:.3}, {hi:.3}] |",
+        rounds / 2
+    );
+}
