@@ -631,6 +631,22 @@ impl Pp<'_> {
     /// Expands every macro in `input`, rescanning results (Prosser's algorithm, with hide sets
     /// taken from the macro's name).
     fn expand(&mut self, input: Vec<Token>) -> Vec<Token> {
+        // Most text uses no macro: then it is its own expansion, and is not copied.
+        let expands = |t: &Token| {
+            t.is_ident() && {
+                let first = t.text.as_bytes()[0];
+                t.is("__LINE__")
+                    || (first < 128
+                        && self.first_bytes & (1u128 << first) != 0
+                        && self
+                            .macros
+                            .get(&t.text)
+                            .is_some_and(|m| !t.hide.contains(&m.id)))
+            }
+        };
+        if !input.iter().any(expands) {
+            return input;
+        }
         let mut input: VecDeque<Token> = input.into();
         let mut out = Vec::with_capacity(input.len());
         while let Some(tok) = input.pop_front() {
