@@ -542,7 +542,7 @@ fn markdown(
     );
     let _ = writeln!(s, "- date: {}", utc_date());
     let _ = writeln!(s, "- scene: scenes/lecture.toml (one point light, the lecture's material, a UV sphere with N_lat rings and 2 N_lat segments)");
-    let _ = writeln!(s, "- ground truth: the analytic sphere ray-cast in f64 through each pixel centre, shaded with the same model in f64");
+    let _ = writeln!(s, "- ground truth: the analytic sphere ray-cast in f64 through each pixel centre, shaded with the same model in f64 (for the hard cases on a plane, the plane ray-cast the same way)");
     let _ = writeln!(s, "- time: the median of {} frames drawn into reused targets after one warm-up frame (no read back), measured by {clock}", sweep.frames);
     let _ = writeln!(s, "- Blinn-Phong runs with beta = 4 alpha, and each variant is compared with the exact image of its own model; the order column is log2(RMSE(N/2) / RMSE(N))");
     let _ = writeln!(s, "- faceted-blinn is the O(h) baseline: one Newell normal per triangle, no shared vertices, lit per vertex (the colour still varies with the light and view vectors across a face)");
