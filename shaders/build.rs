@@ -21,6 +21,10 @@ fn main() -> Result<(), glint_build::Error> {
         .program("robust", ["glsl/robust.vert", "glsl/lecture.frag"])
         .program("layout", ["glsl/layout.vert", "glsl/layout.frag"])
         .program("defaults", ["glsl/defaults.vert", "glsl/layout.frag"])
+        .program(
+            "mat2_structs",
+            ["glsl/mat2_structs.vert", "glsl/layout.frag"],
+        )
         // The scene variants: per vertex or per fragment, Phong or Blinn-Phong, with or
         // without a spotlight; each uniform struct holds only what its variant uses.
         .variant("scene_vertex_blinn", SCENE, &[])

@@ -7,6 +7,7 @@
 #![allow(clippy::print_stderr)] // the test says why it skips
 
 use shaders::layout::{Inner, Outer, Uniforms};
+use shaders::mat2_structs as m2;
 
 fn required() -> bool {
     std::env::var("CI").is_ok_and(|v| v == "true" || v == "1")
@@ -42,8 +43,12 @@ fn device() -> Option<(wgpu::Device, wgpu::Queue, wgpu::AdapterInfo)> {
 
 /// The uniforms of `glsl/layout.vert`: its text up to `in vec4 vPosition;`.
 fn declarations() -> String {
-    let src = include_str!("../glsl/layout.vert");
-    let start = src.find("struct Inner").expect("the structs");
+    declarations_of(include_str!("../glsl/layout.vert"), "struct Inner")
+}
+
+/// A vertex shader's structs (from `first`) and uniform declarations.
+fn declarations_of(src: &str, first: &str) -> String {
+    let start = src.find(first).expect("the structs");
     let end = src.find("in vec4 vPosition;").expect("the input");
     let uniforms: String = src[end..]
         .lines()
@@ -159,13 +164,33 @@ fn the_gpu_reads_every_member_where_the_struct_wrote_it() {
     );
     let (u, want) = values();
     assert_eq!(LEAVES.len(), want.len());
-    // The compute shader: the same declarations, then a copy of each component.
-    let mut glsl = format!(
-        "#version 430\nlayout(local_size_x = 1) in;\n{}",
-        declarations()
+    let got = read_back(
+        &device,
+        &queue,
+        &declarations(),
+        "",
+        LEAVES,
+        bytemuck::bytes_of(&u),
     );
+    for (k, (g, w)) in got.iter().zip(&want).enumerate() {
+        assert_eq!(g, w, "{} read {g}, the struct wrote {w}", LEAVES[k]);
+    }
+}
+
+/// Compiles with glint a compute shader of `declarations`, then `statements`, then a copy of
+/// each of `leaves` into a storage buffer; runs it once on `uniforms` and reads the buffer back.
+fn read_back(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    declarations: &str,
+    statements: &str,
+    leaves: &[&str],
+    uniforms: &[u8],
+) -> Vec<f32> {
+    let mut glsl = format!("#version 430\nlayout(local_size_x = 1) in;\n{declarations}");
     glsl.push_str("layout(std430, binding = 1) buffer Out { float data[]; };\nvoid main() {\n");
-    for (k, leaf) in LEAVES.iter().enumerate() {
+    glsl.push_str(statements);
+    for (k, leaf) in leaves.iter().enumerate() {
         glsl.push_str(&format!("    data[{k}] = {leaf};\n"));
     }
     glsl.push_str("}\n");
@@ -200,12 +225,12 @@ fn the_gpu_reads_every_member_where_the_struct_wrote_it() {
     });
     let uniform = device.create_buffer(&wgpu::BufferDescriptor {
         label: Some("uniforms"),
-        size: Uniforms::SIZE,
+        size: uniforms.len() as u64,
         usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
         mapped_at_creation: false,
     });
-    queue.write_buffer(&uniform, 0, bytemuck::bytes_of(&u));
-    let out_size = (want.len() * 4) as u64;
+    queue.write_buffer(&uniform, 0, uniforms);
+    let out_size = (leaves.len() * 4) as u64;
     let storage = device.create_buffer(&wgpu::BufferDescriptor {
         label: Some("out"),
         size: out_size,
@@ -247,8 +272,122 @@ fn the_gpu_reads_every_member_where_the_struct_wrote_it() {
         .poll(wgpu::PollType::wait_indefinitely())
         .expect("the GPU finishes");
     let view = slice.get_mapped_range().expect("mapped");
-    let got: Vec<f32> = bytemuck::cast_slice(&view).to_vec();
-    for (k, (g, w)) in got.iter().zip(&want).enumerate() {
-        assert_eq!(g, w, "{} read {g}, the struct wrote {w}", LEAVES[k]);
+    bytemuck::cast_slice(&view).to_vec()
+}
+
+/// The matCx2 struct members of `glsl/mat2_structs.vert`, which glint declares matCx3: read
+/// from the uniforms, and through local copies written whole, by column and by component,
+/// built by a constructor and returned by a function.
+const MAT2_STATEMENTS: &str = "
+    Frame2 l = frames[0];
+    l.rot[1] = vec2(300.0, 301.0);
+    l.rot[0][1] += 1.0;
+    l.pair[1] = l.rot;
+    l.pair[0][1].x = 7.0;
+    l.skew = l.skew * 2.0;
+    l.t *= 0.5;
+    Pair2 c = Pair2(pair.a * loose, pair.s + 1.0, pair.b);
+    Frame2 l2 = frames[1], l3 = frames[0];
+";
+
+const MAT2_MOVED: &str = "
+Frame2 moved(Frame2 f, vec2 by)
+{
+    f.t += by;
+    f.rot[1] = f.rot[1] + by;
+    return f;
+}
+";
+
+/// Each leaf and its value, worked out by hand from [`mat2_values`] (GLSL's m[column][row]).
+const MAT2_LEAVES: &[(&str, f32)] = &[
+    ("frames[0].rot[0][0]", 1.0),
+    ("frames[0].rot[0][1]", 2.0),
+    ("frames[0].rot[1][0]", 3.0),
+    ("frames[0].rot[1][1]", 4.0),
+    ("frames[0].rot[1].y", 4.0),
+    ("frames[1].t.y", 106.0),
+    ("frames[1].skew[2][1]", 112.0),
+    ("frames[1].pair[1][0][1]", 118.0),
+    ("(frames[1].rot * vec2(1.0, 2.0)).x", 307.0),
+    ("(frames[0].skew * vec3(1.0)).y", 30.0),
+    ("pair.a[1][0]", 203.0),
+    ("pair.s", 205.0),
+    ("pair.b[3][1]", 213.0),
+    ("(pair.b * vec4(1.0, 0.0, 0.0, 1.0)).x", 418.0),
+    ("loose[1][1]", 2.0),
+    ("l.rot[0][0]", 1.0),
+    ("l.rot[0][1]", 3.0),
+    ("l.rot[1][0]", 300.0),
+    ("l.rot[1][1]", 301.0),
+    ("l.pair[1][0][1]", 3.0),
+    ("l.pair[1][1][1]", 301.0),
+    ("l.pair[0][1][0]", 7.0),
+    ("l.pair[0][1][1]", 16.0),
+    ("l.skew[2][0]", 22.0),
+    ("l.t.x", 2.5),
+    ("c.a[0][0]", 151.25),
+    ("c.a[1][1]", 206.0),
+    ("(c.a * vec2(0.0, 1.0)).y", 206.0),
+    ("c.s", 206.0),
+    ("c.b[2][0]", 210.0),
+    ("l2.rot[1][0]", 103.0),
+    ("(l3.rot * vec2(1.0, 0.0)).y", 2.0),
+    ("moved(frames[1], vec2(1.0, 2.0)).rot[1][1]", 106.0),
+    ("moved(frames[1], vec2(1.0, 2.0)).t.x", 106.0),
+];
+
+fn mat2_values() -> m2::Uniforms {
+    let frame = |b: f32| {
+        let m =
+            |k: f32| glam::Mat2::from_cols_array(&[b + k, b + k + 1.0, b + k + 2.0, b + k + 3.0]);
+        m2::Frame2::new(
+            m(1.0),
+            glam::Vec2::new(b + 5.0, b + 6.0),
+            [
+                [b + 7.0, b + 8.0],
+                [b + 9.0, b + 10.0],
+                [b + 11.0, b + 12.0],
+            ],
+            [m(13.0), m(17.0)],
+        )
+    };
+    m2::Uniforms::new(
+        [frame(0.0), frame(100.0)],
+        m2::Pair2::new(
+            glam::Mat2::from_cols_array(&[201.0, 202.0, 203.0, 204.0]),
+            205.0,
+            [
+                [206.0, 207.0],
+                [208.0, 209.0],
+                [210.0, 211.0],
+                [212.0, 213.0],
+            ],
+        ),
+        glam::Mat2::from_cols_array(&[0.5, 0.25, -1.0, 2.0]),
+    )
+}
+
+#[test]
+fn matcx2_struct_members_read_and_write_as_the_user_wrote_them() {
+    let Some((device, queue, _)) = device() else {
+        return;
+    };
+    let declarations = format!(
+        "{}{MAT2_MOVED}",
+        declarations_of(include_str!("../glsl/mat2_structs.vert"), "struct Frame2")
+    );
+    let leaves: Vec<&str> = MAT2_LEAVES.iter().map(|l| l.0).collect();
+    let u = mat2_values();
+    let got = read_back(
+        &device,
+        &queue,
+        &declarations,
+        MAT2_STATEMENTS,
+        &leaves,
+        bytemuck::bytes_of(&u),
+    );
+    for ((leaf, want), g) in MAT2_LEAVES.iter().zip(&got) {
+        assert_eq!(g, want, "{leaf}");
     }
 }

@@ -23,7 +23,7 @@ use crate::pp::{self, parse_int};
 use crate::srcmap::{SourceMap, Writer};
 use crate::types::{
     is_builtin_type, load_element, load_expr, load_fn_name, needs_std140_lowering, split_sampler,
-    std140_storage, std140_struct_name, Scalar, Structs, Ty,
+    std140_storage, std140_struct_name, widened_member, Scalar, Structs, Ty,
 };
 use crate::version::{Stage, Version};
 
@@ -1649,19 +1649,23 @@ impl ProgramCx {
             // Member by member: naga gives arrays inside structs the std140 stride, so a
             // constructor's `float[2](...)` would not have the member's type.
             let mut body = Vec::new();
+            // A widened member (matCx2 declared matCx3) takes its value converted.
+            let widen = |t: &Ty, e: String| match widened_member(t) {
+                Some(w) => format!("{w}({e})"),
+                None => e,
+            };
             for (m, t) in members {
                 match t {
                     Ty::Array(e, n) if needs_std140_lowering(t, &self.structs) => {
                         for i in 0..*n {
-                            body.push(format!(
-                                "    r.{m}[{i}] = {};",
-                                load_element(e, &format!("v.{m}"), &i.to_string(), &self.structs)
-                            ));
+                            let load =
+                                load_element(e, &format!("v.{m}"), &i.to_string(), &self.structs);
+                            body.push(format!("    r.{m}[{i}] = {};", widen(e, load)));
                         }
                     }
                     _ => body.push(format!(
                         "    r.{m} = {};",
-                        load_expr(t, &format!("v.{m}"), &self.structs)
+                        widen(t, load_expr(t, &format!("v.{m}"), &self.structs))
                     )),
                 }
             }
@@ -1704,7 +1708,9 @@ impl ProgramCx {
                 let members = &self.structs[name];
                 let body: Vec<String> = members
                     .iter()
-                    .map(|(m, t)| format!("    {};", t.declare(m)))
+                    .map(|(m, t)| {
+                        format!("    {};", widened_member(t).unwrap_or(t.clone()).declare(m))
+                    })
                     .collect();
                 w.gen_lines(&format!("struct {name} {{\n{}\n}};", body.join("\n")), span);
             }
@@ -1918,6 +1924,8 @@ fn at_fn_name(uniform: &str) -> String {
 struct Edits {
     replace: Vec<Option<String>>,
     append: Vec<Option<String>>,
+    /// Wrappers opened before a token, each with the token it closes after.
+    prepend: Vec<Vec<(usize, String)>>,
 }
 
 impl Edits {
@@ -1925,7 +1933,15 @@ impl Edits {
         Edits {
             replace: vec![None; n],
             append: vec![None; n],
+            prepend: vec![Vec::new(); n],
         }
+    }
+
+    /// Wraps tokens `i..=end`: `open` before `i`, `close` after `end`. Of the wrappers opened
+    /// at one token the one reaching furthest is outermost (the first, among equals).
+    fn wrap(&mut self, i: usize, end: usize, open: &str, close: &str) {
+        self.prepend[i].push((end, open.to_string()));
+        self.after(end, close);
     }
 
     fn set(&mut self, i: usize, text: impl Into<String>) {
@@ -1939,8 +1955,56 @@ impl Edits {
     }
 }
 
+/// What a value of type `ty` holds for member accesses: a struct, or an array of one.
+fn struct_holder(ty: &Ty) -> Option<Holder> {
+    match ty {
+        Ty::Struct(s) => Some(Holder::Struct(s.clone())),
+        Ty::Array(e, _) => struct_holder(e),
+        _ => None,
+    }
+}
+
+/// The index of a one-component swizzle (`y`, `g`, `t`: 1).
+fn component(swizzle: &str) -> Option<usize> {
+    let c = swizzle.chars().next().filter(|_| swizzle.len() == 1)?;
+    ["xyzw", "rgba", "stpq"].iter().find_map(|set| set.find(c))
+}
+
+/// The first token of the postfix expression that ends at `toks[last]` (`a.b[i].c(x)`):
+/// names, member accesses, indexing, calls, or one parenthesized expression.
+fn chain_start(toks: &[Token], matching: &[usize], last: usize) -> usize {
+    let mut j = last;
+    loop {
+        let t = &toks[j];
+        if t.is("]") || t.is(")") {
+            let open = matching[j];
+            if open == usize::MAX || open == 0 {
+                return j;
+            }
+            if t.is(")") && !toks[open - 1].is_ident() {
+                return open;
+            }
+            j = open - 1;
+            if t.is("]") {
+                continue;
+            }
+        }
+        if j >= 2 && toks[j - 1].is(".") {
+            j -= 2;
+            continue;
+        }
+        return j;
+    }
+}
+
 fn emit_range(w: &mut Writer, toks: &[Token], r: std::ops::Range<usize>, edits: &Edits) {
     for i in r {
+        if !edits.prepend[i].is_empty() {
+            let mut p: Vec<&(usize, String)> = edits.prepend[i].iter().collect();
+            p.sort_by_key(|x| std::cmp::Reverse(x.0));
+            let text: String = p.iter().map(|x| x.1.as_str()).collect();
+            w.gen(&text, toks[i].span);
+        }
         match &edits.replace[i] {
             Some(t) => w.replace(&toks[i], t),
             None => w.token(&toks[i]),
@@ -1999,6 +2063,23 @@ struct Rewriter<'a> {
     struct_names: HashSet<Rc<str>>,
     /// Sorted names that may need a rewrite; every other identifier is left as it is.
     interesting: Vec<Rc<str>>,
+    /// Structs with a matCx2 member (or an array of them), which glint declares as matCx3
+    /// ([`widened_member`]): per member, its declared type when widened.
+    widened_structs: HashMap<Rc<str>, Vec<Option<Ty>>>,
+    /// What the names outside functions hold, where it is a struct or a block instance:
+    /// for telling `s.m` of a struct with widened members from a swizzle.
+    global_types: HashMap<Rc<str>, Holder>,
+    /// Functions returning a struct: name -> struct.
+    returns: HashMap<Rc<str>, Rc<str>>,
+}
+
+/// What a name holds, as far as member accesses need to know.
+#[derive(Clone, Debug, PartialEq)]
+enum Holder {
+    /// A struct (or an array of it: indexing keeps the struct).
+    Struct(Rc<str>),
+    /// A uniform block's instance: block index in the stage's blocks.
+    Block(usize),
 }
 
 impl<'a> Rewriter<'a> {
@@ -2035,6 +2116,49 @@ impl<'a> Rewriter<'a> {
         }
         interesting.sort_unstable();
         interesting.dedup();
+        let mut widened_structs = HashMap::new();
+        for (name, members) in &cx.structs {
+            let wide: Vec<Option<Ty>> = members.iter().map(|(_, t)| widened_member(t)).collect();
+            if wide.iter().any(Option::is_some) {
+                widened_structs.insert(name.clone(), wide);
+            }
+        }
+        let mut global_types = HashMap::new();
+        let mut returns = HashMap::new();
+        if !widened_structs.is_empty() {
+            for u in &cx.uniforms {
+                if let Some(h) = struct_holder(&u.ty) {
+                    global_types.insert(Rc::from(u.name.as_str()), h);
+                }
+            }
+            for (k, (_, instance, members)) in s.info.blocks.iter().enumerate() {
+                match instance {
+                    Some(i) => {
+                        global_types.insert(i.clone(), Holder::Block(k));
+                    }
+                    None => {
+                        for (m, t, _) in members {
+                            if let Some(h) = struct_holder(t) {
+                                global_types.insert(m.clone(), h);
+                            }
+                        }
+                    }
+                }
+            }
+            for item in &s.items {
+                match item {
+                    Item::Var(v) if cx.structs.contains_key(&v.ty.name) => {
+                        for d in &v.decls {
+                            global_types.insert(d.name.clone(), Holder::Struct(v.ty.name.clone()));
+                        }
+                    }
+                    Item::Function(f) if cx.structs.contains_key(&f.ret.name) => {
+                        returns.insert(f.name.clone(), f.ret.name.clone());
+                    }
+                    _ => {}
+                }
+            }
+        }
         Rewriter {
             cx,
             s,
@@ -2043,10 +2167,258 @@ impl<'a> Rewriter<'a> {
             matching,
             struct_names,
             interesting,
+            widened_structs,
+            global_types,
+            returns,
+        }
+    }
+
+    /// The user's struct declarations: a matCx2 member is declared matCx3.
+    fn widen_struct_members(&mut self) {
+        let s: &'a StageCx = self.s;
+        let mut defs: Vec<&parse::StructDef> = Vec::new();
+        for item in &s.items {
+            match item {
+                Item::Struct(d) => defs.push(d),
+                Item::Var(v) => defs.extend(v.ty.def.as_deref()),
+                _ => {}
+            }
+        }
+        for def in defs {
+            for m in &def.members {
+                if let Some(Ty::Matrix(c, 2)) = Ty::from_name(&m.ty.name, |_| false) {
+                    self.edits.set(m.ty.name_tok, Ty::Matrix(c, 3).name());
+                }
+            }
+        }
+    }
+
+    /// The widened member `toks[m]` names, after its `.`, if the expression before the `.`
+    /// is a struct that has it: that member's user type.
+    fn widened_member_at(&self, m: usize, scopes: &[HashMap<Rc<str>, Rc<str>>]) -> Option<Ty> {
+        let toks = &self.s.toks;
+        let last = m.checked_sub(2)?;
+        let start = chain_start(toks, &self.matching, last);
+        let mut j = start;
+        let t = &toks[j];
+        let mut holder = if toks.get(j + 1).is_some_and(|n| n.is("(")) && t.is_ident() {
+            j = self.matching[j + 1].checked_add(1)?;
+            if self.cx.structs.contains_key(&t.text) {
+                Holder::Struct(t.text.clone())
+            } else {
+                Holder::Struct(self.returns.get(&t.text)?.clone())
+            }
+        } else if t.is_ident() {
+            j += 1;
+            match scopes.iter().rev().find_map(|sc| sc.get(&t.text)) {
+                Some(st) => Holder::Struct(st.clone()),
+                None => self.global_types.get(&t.text)?.clone(),
+            }
+        } else {
+            return None;
+        };
+        // Member accesses and indexing up to the `.` before `m`.
+        while j < m - 1 {
+            let x = &toks[j];
+            if x.is("[") {
+                j = self.matching[j].checked_add(1)?;
+            } else if x.is(".") {
+                let name = &toks.get(j + 1)?.text;
+                let ty = match &holder {
+                    Holder::Struct(st) => self
+                        .cx
+                        .structs
+                        .get(st)?
+                        .iter()
+                        .find(|(n, _)| n == name)?
+                        .1
+                        .clone(),
+                    Holder::Block(k) => self.s.info.blocks[*k]
+                        .2
+                        .iter()
+                        .find(|(n, ..)| n == name)?
+                        .1
+                        .clone(),
+                };
+                holder = struct_holder(&ty)?;
+                j += 2;
+            } else {
+                return None;
+            }
+        }
+        let Holder::Struct(st) = holder else {
+            return None;
+        };
+        let (_, ty) = self
+            .cx
+            .structs
+            .get(&st)?
+            .iter()
+            .find(|(n, _)| *n == toks[m].text)?;
+        widened_member(ty).map(|_| ty.clone())
+    }
+
+    /// A use of a widened member `toks[m]` (after its `.`): reads convert back to the user's
+    /// matCx2, whole writes convert the value to matCx3, a column is its `.xy`.
+    fn widened_access(&mut self, m: usize, ty: Ty) {
+        let s: &'a StageCx = self.s;
+        let toks = &s.toks;
+        let t = &toks[m];
+        let (cols, array) = match &ty {
+            Ty::Matrix(c, _) => (*c, false),
+            Ty::Array(e, _) => match **e {
+                Ty::Matrix(c, _) => (c, true),
+                _ => return,
+            },
+            _ => return,
+        };
+        let user = Ty::Matrix(cols, 2).name();
+        let wide = Ty::Matrix(cols, 3).name();
+        let unsupported = |what: &str| {
+            Diagnostic::error("E0341", format!("{what} of the {user} struct member '{}' is not supported", t.text))
+                .at(t.span, "here")
+                .note("glint stores matCx2 struct members as matCx3 (naga cannot lay out matCx2 in a struct)")
+        };
+        // The end of the matrix value: the member, or its `[i]`.
+        let mut end = m;
+        if array {
+            match toks.get(m + 1) {
+                Some(n) if n.is("[") && self.matching[m + 1] != usize::MAX => {
+                    end = self.matching[m + 1];
+                }
+                Some(n) if n.is(".") => return, // `.length()`
+                _ => {
+                    let d = unsupported("reading or writing the whole array");
+                    self.diags.push(d.note("index it: a[i]"));
+                    return;
+                }
+            }
+        }
+        let is_op =
+            |i: usize, ops: &[&str]| toks.get(i).is_some_and(|n| ops.iter().any(|o| n.is(o)));
+        let start = chain_start(toks, &self.matching, m.saturating_sub(2));
+        if is_op(end + 1, &["+=", "-=", "*=", "/=", "++", "--"])
+            || (start > 0 && is_op(start - 1, &["++", "--"]))
+        {
+            let d = unsupported("a compound assignment");
+            self.diags.push(d.note("write it out: s.m = s.m * x"));
+            return;
+        }
+        // The right-hand side of an assignment whose operator is toks[op]: its last token.
+        let rhs_end = |op: usize| {
+            let mut j = op + 1;
+            while j < toks.len() {
+                let x = &toks[j];
+                if x.is("(") || x.is("[") || x.is("{") {
+                    match self.matching[j] {
+                        usize::MAX => break,
+                        c => j = c + 1,
+                    }
+                    continue;
+                }
+                if x.is(";") || x.is(",") || x.is(")") || x.is("]") || x.is("}") {
+                    break;
+                }
+                j += 1;
+            }
+            (j > op + 1).then(|| j - 1)
+        };
+        if is_op(end + 1, &["["]) {
+            // A column: a vec3 holding the user's vec2 (its third component kept 0, or 1
+            // under * and /, so nothing divides 0 by 0).
+            let close = self.matching[end + 1];
+            if close == usize::MAX {
+                return;
+            }
+            if is_op(close + 1, &["=", "+=", "-="]) {
+                if let Some(last) = rhs_end(close + 1) {
+                    self.edits.wrap(close + 2, last, "vec3(vec2(", "), 0.0)");
+                }
+            } else if is_op(close + 1, &["*=", "/="]) {
+                if let Some(last) = rhs_end(close + 1) {
+                    self.edits.wrap(close + 2, last, "vec3(vec2(", "), 1.0)");
+                }
+            } else if is_op(close + 1, &["."]) {
+                // naga cannot assign through a swizzle of a matrix column: one component is
+                // an index instead.
+                let assigned = is_op(close + 3, &["=", "+=", "-=", "*=", "/=", "++", "--"])
+                    || is_op(start.wrapping_sub(1), &["++", "--"]);
+                if let Some(sw) = toks.get(close + 2).filter(|_| assigned) {
+                    match component(&sw.text) {
+                        Some(k) => {
+                            self.edits.set(close + 1, "");
+                            self.edits.set(close + 2, format!("[{k}]"));
+                        }
+                        None => {
+                            let d = unsupported("assigning through a swizzle of a column");
+                            self.diags
+                                .push(d.note("assign the components one at a time: m[i][0] = v.x"));
+                        }
+                    }
+                }
+            } else if !is_op(close + 1, &["["]) {
+                self.edits.after(close, ".xy");
+            }
+            return;
+        }
+        if is_op(end + 1, &["="]) {
+            if let Some(last) = rhs_end(end + 1) {
+                self.edits.wrap(end + 2, last, &format!("{wide}("), ")");
+            }
+            return;
+        }
+        self.edits.wrap(start, end, &format!("{user}("), ")");
+    }
+
+    /// `S(...)` for a struct with widened members: those arguments convert to matCx3.
+    fn widened_constructor(&mut self, name: usize, members: &[Option<Ty>]) {
+        let s: &'a StageCx = self.s;
+        let toks = &s.toks;
+        let open = name + 1;
+        let close = self.matching[open];
+        if close == usize::MAX {
+            return;
+        }
+        let mut args = Vec::new();
+        let (mut j, mut first) = (open + 1, open + 1);
+        while j < close {
+            let x = &toks[j];
+            if (x.is("(") || x.is("[") || x.is("{")) && self.matching[j] != usize::MAX {
+                j = self.matching[j] + 1;
+                continue;
+            }
+            if x.is(",") {
+                args.push(first..j);
+                first = j + 1;
+            }
+            j += 1;
+        }
+        if first < close {
+            args.push(first..close);
+        }
+        if args.len() != members.len() {
+            return; // naga reports the count
+        }
+        for (r, w) in args.iter().zip(members) {
+            match w {
+                Some(w @ Ty::Matrix(..)) if !r.is_empty() => {
+                    self.edits.wrap(r.start, r.end - 1, &format!("{w}("), ")");
+                }
+                Some(_) => self.diags.push(
+                    Diagnostic::error(
+                        "E0341",
+                        "constructing a struct with an array of matCx2 member is not supported",
+                    )
+                    .at(toks[name].span, "here")
+                    .note("glint stores matCx2 struct members as matCx3 (naga cannot lay out matCx2 in a struct): declare the struct variable and assign the array's elements one by one"),
+                ),
+                None => {}
+            }
         }
     }
 
     fn plan(&mut self) {
+        self.widen_struct_members();
         let toks = &self.s.toks;
         // Precision qualifiers go everywhere; naga has none.
         for (i, t) in toks.iter().enumerate() {
@@ -2236,6 +2608,28 @@ impl<'a> Rewriter<'a> {
             .filter(|&&b| b < 128)
             .fold(0u128, |m, &b| m | 1u128 << b);
         let mut scopes: Vec<Vec<Rc<str>>> = vec![params];
+        // Struct-typed locals and parameters, by scope, for member accesses.
+        let mut struct_vars: Vec<HashMap<Rc<str>, Rc<str>>> = vec![HashMap::new()];
+        // The struct a declaration statement declares, and the call depth it started at.
+        let mut declaring: Option<(Rc<str>, usize)> = None;
+        if !self.widened_structs.is_empty() {
+            for item in &self.s.items {
+                if let Item::Function(f) = item {
+                    if f.body
+                        .as_ref()
+                        .is_some_and(|b| b.start <= range.start && range.end <= b.end)
+                    {
+                        for p in &f.params {
+                            if let (Some((n, _)), true) =
+                                (&p.name, self.cx.structs.contains_key(&p.ty.name))
+                            {
+                                struct_vars[0].insert(n.clone(), p.ty.name.clone());
+                            }
+                        }
+                    }
+                }
+            }
+        }
         let mut calls: Vec<bool> = Vec::new();
         let mut i = range.start;
         while i < range.end {
@@ -2247,10 +2641,38 @@ impl<'a> Rewriter<'a> {
             } else {
                 0
             };
+            if !self.widened_structs.is_empty() && t.is_ident() {
+                if let Some(p) = prev.filter(|p| p.is_ident() || p.is(",")) {
+                    let ty = if p.is(",") {
+                        declaring
+                            .as_ref()
+                            .filter(|(_, depth)| *depth == calls.len())
+                            .map(|d| d.0.clone())
+                    } else {
+                        self.cx
+                            .structs
+                            .contains_key(&p.text)
+                            .then(|| p.text.clone())
+                    };
+                    if let Some(ty) = ty {
+                        if p.is_ident() {
+                            declaring = Some((ty.clone(), calls.len()));
+                        }
+                        if let Some(sc) = struct_vars.last_mut() {
+                            sc.insert(t.text.clone(), ty);
+                        }
+                    }
+                }
+            }
             match single {
-                b'{' => scopes.push(Vec::new()),
+                b';' => declaring = None,
+                b'{' => {
+                    scopes.push(Vec::new());
+                    struct_vars.push(HashMap::new());
+                }
                 b'}' => {
                     scopes.pop();
+                    struct_vars.pop();
                 }
                 b'(' => calls.push(
                     prev.is_some_and(|p| p.is_ident() && self.s.info.functions.contains(&p.text)),
@@ -2268,6 +2690,17 @@ impl<'a> Rewriter<'a> {
                     }
                 }
                 _ => {}
+            }
+            if t.is_ident() && !self.widened_structs.is_empty() {
+                if prev.is_some_and(|p| p.is(".")) {
+                    if let Some(w) = self.widened_member_at(i, &struct_vars) {
+                        self.widened_access(i, w);
+                    }
+                } else if next.is_some_and(|n| n.is("(")) {
+                    if let Some(members) = self.widened_structs.get(&t.text).cloned() {
+                        self.widened_constructor(i, &members);
+                    }
+                }
             }
             if !t.is_ident() || prev.is_some_and(|p| p.is(".")) {
                 i += 1;

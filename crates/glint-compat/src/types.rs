@@ -228,6 +228,18 @@ pub fn needs_std140_lowering(ty: &Ty, structs: &Structs) -> bool {
     }
 }
 
+/// The type glint declares for a struct member of type `ty` in the user's own struct: naga
+/// lays out every struct with std140 and rejects matCx2 there, so a matCx2 member (or an
+/// array of them) becomes matCx3: the same std140 bytes (columns 16 bytes apart), and a type
+/// naga takes; every use converts. `None` for a member that stays as it is.
+pub fn widened_member(ty: &Ty) -> Option<Ty> {
+    match ty {
+        Ty::Matrix(c, 2) => Some(Ty::Matrix(*c, 3)),
+        Ty::Array(e, n) => widened_member(e).map(|w| Ty::Array(Box::new(w), *n)),
+        _ => None,
+    }
+}
+
 /// The name of the layout-identical struct glint declares for a struct that needs lowering.
 pub fn std140_struct_name(s: &str) -> String {
     format!("glint_std140_{s}")

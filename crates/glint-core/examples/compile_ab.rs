@@ -46,20 +46,17 @@ fn median_interval(v: &mut [f64]) -> (f64, f64, f64) {
     (v[v.len() / 2], v[lo], v[hi])
 }
 
-/// Interleaved rounds of `a` against `b`: (median a, median b, ratio, interval).
-fn ab(rounds: usize, batch: usize, a: &mut dyn FnMut(), b: &mut dyn FnMut()) -> [f64; 5] {
-    for _ in 0..batch {
-        a();
-        b();
-    }
+/// Rounds of `a` against `b`, the order alternating: the medians of each side's times, and
+/// the median ratio with its interval.
+fn interleave(rounds: usize, a: &mut dyn FnMut() -> f64, b: &mut dyn FnMut() -> f64) -> [f64; 5] {
     let (mut ta, mut tb, mut ratios) = (Vec::new(), Vec::new(), Vec::new());
     for r in 0..rounds {
         let (x, y) = if r % 2 == 0 {
-            let x = batch_median(batch, a);
-            (x, batch_median(batch, b))
+            let x = a();
+            (x, b())
         } else {
-            let y = batch_median(batch, b);
-            (batch_median(batch, a), y)
+            let y = b();
+            (a(), y)
         };
         ta.push(x);
         tb.push(y);
@@ -69,6 +66,17 @@ fn ab(rounds: usize, batch: usize, a: &mut dyn FnMut(), b: &mut dyn FnMut()) -> 
     let (mb, ..) = median_interval(&mut tb);
     let (m, lo, hi) = median_interval(&mut ratios);
     [ma, mb, m, lo, hi]
+}
+
+/// Interleaved batches of `a` against `b`, after a warm-up.
+fn ab(rounds: usize, batch: usize, a: &mut dyn FnMut(), b: &mut dyn FnMut()) -> [f64; 5] {
+    for _ in 0..batch {
+        a();
+        b();
+    }
+    interleave(rounds, &mut || batch_median(batch, a), &mut || {
+        batch_median(batch, b)
+    })
 }
 
 /// Times one call of glint's pipeline or of naga alone, the first in this process.
@@ -88,8 +96,8 @@ fn once(what: &str) {
     println!("{}", start.elapsed().as_secs_f64() * 1e6);
 }
 
-/// The first call in `n` fresh processes of each side, alternating: (glint, naga) medians.
-fn cold(n: usize) -> (f64, f64, f64, f64, f64) {
+/// The first call in `n` fresh processes of each side, alternating.
+fn cold(n: usize) -> [f64; 5] {
     let exe = std::env::current_exe().expect("the example's path");
     let run = |what: &str| -> f64 {
         let out = std::process::Command::new(&exe)
@@ -101,23 +109,7 @@ fn cold(n: usize) -> (f64, f64, f64, f64, f64) {
             .parse()
             .expect("a time")
     };
-    let (mut g, mut k, mut ratios) = (Vec::new(), Vec::new(), Vec::new());
-    for i in 0..n {
-        let (a, b) = if i % 2 == 0 {
-            let a = run("glint");
-            (a, run("naga"))
-        } else {
-            let b = run("naga");
-            (run("glint"), b)
-        };
-        g.push(a);
-        k.push(b);
-        ratios.push(a / b);
-    }
-    let (mg, ..) = median_interval(&mut g);
-    let (mk, ..) = median_interval(&mut k);
-    let (m, lo, hi) = median_interval(&mut ratios);
-    (mg, mk, m, lo, hi)
+    interleave(n, &mut || run("glint"), &mut || run("naga"))
 }
 
 fn main() {
@@ -152,7 +144,7 @@ fn main() {
         });
         println!("| {name} | {a:.1} | {b:.1} | {m:.3} | [{lo:.3}, {hi:.3}] |");
     }
-    let (a, b, m, lo, hi) = cold(rounds / 2);
+    let [a, b, m, lo, hi] = cold(rounds / 2);
     println!(
         "| glint, first compile in a fresh process ({} processes a side) | {a:.1} | {b:.1} | {m:.3} | [{lo:.3}, {hi:.3}] |",
         rounds / 2

@@ -199,3 +199,53 @@ fn uniform_in_disabled_ifdef_does_not_exist() {
 fn legacy_names_are_sorted_for_binary_search() {
     assert!(LEGACY_NAMES.windows(2).all(|w| w[0] < w[1]));
 }
+
+const MAT2_STRUCT: &str = "#version 150\nstruct F { mat2 m; vec2 xy; };\nuniform F u;\n";
+
+#[test]
+fn matcx2_struct_members_are_declared_matcx3_and_converted_at_each_use() {
+    let p = lower(
+        &format!("{MAT2_STRUCT}in vec4 v;\nvoid main() {{\n    F f = u;\n    f.m = f.m * mat2(2.0);\n    f.m[1] = f.xy;\n    f.m[0].y = 1.0;\n    vec2 c = f.m[1];\n    F g = F(f.m, f.m[0]);\n    gl_Position = vec4(g.m * v.xy + c, f.xy.x, 1.0);\n}}\n"),
+        "",
+    )
+    .expect("lowers");
+    let src = &p.stages[0].source;
+    for want in [
+        "struct F { mat2x3 m; vec2 xy; };",
+        "f.m =mat2x3(mat2( f.m) * mat2(2.0));",
+        "f.m[1] =vec3(vec2( f.xy), 0.0);",
+        "f.m[0][1] = 1.0;",
+        "vec2 c = f.m[1].xy;",
+        "F g = F(mat2x3(mat2(f.m)), f.m[0].xy);",
+        "mat2(g.m) * v.xy",
+        // A swizzle of a vec2 member is left alone.
+        "f.xy.x",
+    ] {
+        assert!(src.contains(want), "no {want:?} in\n{src}");
+    }
+}
+
+#[test]
+fn matcx2_struct_members_that_cannot_be_converted_are_errors() {
+    for (body, want) in [
+        ("F f = u; f.m *= mat2(2.0);", "a compound assignment"),
+        (
+            "F f = u; f.m[0].xy = vec2(1.0);",
+            "assigning through a swizzle",
+        ),
+    ] {
+        let m = messages(lower(
+            &format!("{MAT2_STRUCT}void main() {{ {body} gl_Position = vec4(0.0); }}\n"),
+            "",
+        ));
+        assert!(m.iter().any(|m| m.contains(want)), "{body}: {m:?}");
+    }
+    let m = messages(lower(
+        "#version 150\nstruct A { mat2 m[2]; };\nuniform A a;\nvoid main() { A b = a; A c = A(b.m); gl_Position = vec4(0.0); }\n",
+        "",
+    ));
+    assert!(
+        m.iter().any(|m| m.contains("whole array")) && m.iter().any(|m| m.contains("constructing")),
+        "{m:?}"
+    );
+}
