@@ -625,7 +625,16 @@ fn markdown(
     }
     let _ = writeln!(s);
     let _ = writeln!(s, "## Images\n");
-    let _ = writeln!(s, "`truth.png` is the ground truth of the Phong model at the first resolution (alpha 100); `VARIANT-N.png` the render and `VARIANT-N-error.png` its error, |GPU - truth| per channel scaled so 0.05 is white, for N_lat 8 and 32.");
+    let _ = writeln!(s, "`truth.png` is the ground truth of the Phong model at the first resolution (alpha 100); `VARIANT-N.png` the render and `VARIANT-N-error.png` its error against the exact image of its own model, |GPU - truth| per channel scaled so 0.05 is white, for N_lat 8 and 32.\n");
+    let _ = writeln!(s, "| | N_lat 8 | error | N_lat 32 | error |");
+    let _ = writeln!(s, "|---|---|---|---|---|");
+    let _ = writeln!(s, "| ground truth (Phong) | ![truth](truth.png) | | | |");
+    for (lighting, ..) in LIGHTING {
+        let _ = writeln!(
+            s,
+            "| {lighting} | ![{lighting} 8]({lighting}-8.png) | ![{lighting} 8 error]({lighting}-8-error.png) | ![{lighting} 32]({lighting}-32.png) | ![{lighting} 32 error]({lighting}-32-error.png) |"
+        );
+    }
     s
 }
 

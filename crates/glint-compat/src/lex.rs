@@ -26,8 +26,9 @@ pub struct Token {
     pub first: bool,
     /// Whitespace or a comment before the token.
     pub space: bool,
-    /// Macros that must not expand this token again (the preprocessor's hide set).
-    pub hide: Rc<[u32]>,
+    /// Macros that must not expand this token again: an index into the preprocessor's table
+    /// of hide sets, 0 the empty set.
+    pub hide: u32,
 }
 
 impl Token {
@@ -131,7 +132,6 @@ pub fn lex(file: FileId, text: &str, diags: &mut Vec<Diagnostic>) -> Vec<Token> 
     let mut line = 0u32;
     let mut first = true;
     let mut space = false;
-    let empty: Rc<[u32]> = Rc::from(Vec::new());
     let mut bad = 0;
     let mut punct: Vec<(u32, Rc<str>)> = Vec::new();
     let mut names = Interner::default();
@@ -269,7 +269,7 @@ pub fn lex(file: FileId, text: &str, diags: &mut Vec<Diagnostic>) -> Vec<Token> 
                         line,
                         first,
                         space,
-                        hide: empty.clone(),
+                        hide: 0,
                     });
                 }
                 first = false;

@@ -53,7 +53,8 @@ struct Pp<'a> {
     next_id: u32,
     expanded: usize,
     diags: &'a mut Vec<Diagnostic>,
-    empty: Rc<[u32]>,
+    /// The hide sets tokens name by index ([`Token::hide`]); the first is empty.
+    hides: Vec<Vec<u32>>,
 }
 
 /// Preprocesses one file. `defines` are `-D NAME[=VALUE]` from the command line.
@@ -138,7 +139,7 @@ pub fn preprocess_with(
         next_id: 0,
         expanded: 0,
         diags,
-        empty: Rc::from(Vec::new()),
+        hides: vec![Vec::new()],
     };
     if let Some(line) = lines.front().map(Line::tokens) {
         if line[0].is("#") && line.get(1).is_some_and(|t| t.is("version")) {
@@ -447,7 +448,7 @@ impl Pp<'_> {
             line: 0,
             first: false,
             space: false,
-            hide: self.empty.clone(),
+            hide: 0,
         };
         self.define_builtin(name, vec![tok]);
     }
@@ -641,7 +642,7 @@ impl Pp<'_> {
                         && self
                             .macros
                             .get(&t.text)
-                            .is_some_and(|m| !t.hide.contains(&m.id)))
+                            .is_some_and(|m| !self.hides[t.hide as usize].contains(&m.id)))
             }
         };
         if !input.iter().any(expands) {
@@ -672,15 +673,14 @@ impl Pp<'_> {
                 out.push(tok);
                 continue;
             };
-            if tok.hide.contains(&m.id) {
+            if self.hides[tok.hide as usize].contains(&m.id) {
                 out.push(tok);
                 continue;
             }
             let m = m.clone();
             let mut span = tok.span;
-            let mut hide: Vec<u32> = tok.hide.to_vec();
+            let mut hide: Vec<u32> = self.hides[tok.hide as usize].clone();
             hide.push(m.id);
-            let hide: Rc<[u32]> = Rc::from(hide);
             let body = match &m.params {
                 None => paste(&m.body, self.file, self.diags),
                 Some(params) => {
@@ -750,9 +750,10 @@ impl Pp<'_> {
                 t.line = tok.line;
                 t.first = k == 0 && tok.first;
                 t.space = if k == 0 { tok.space } else { t.space };
-                let mut h = t.hide.to_vec();
+                let mut h = self.hides[t.hide as usize].clone();
                 h.extend(hide.iter().copied());
-                t.hide = Rc::from(h);
+                t.hide = self.hides.len() as u32;
+                self.hides.push(h);
                 input.push_front(t);
             }
         }
