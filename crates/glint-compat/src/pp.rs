@@ -102,7 +102,9 @@ impl Line {
 /// Splits tokens into logical lines, sharing one allocation for all of them.
 fn split_lines(tokens: Vec<Token>, depth: u32) -> VecDeque<Line> {
     let tokens = Rc::new(tokens);
-    let mut lines = VecDeque::with_capacity(tokens.last().map_or(0, |t| t.line as usize + 1));
+    // At most one line a token, however many empty lines the file has.
+    let lines_at_most = tokens.last().map_or(0, |t| t.line as usize + 1);
+    let mut lines = VecDeque::with_capacity(lines_at_most.min(tokens.len()));
     let mut start = 0;
     for i in 1..=tokens.len() {
         if i == tokens.len() || tokens[i].line != tokens[start].line {
