@@ -94,9 +94,9 @@ fn hard_case_scenes(base: &Scene) -> Vec<(&'static str, Scene)> {
     add("directional light (w = 0)", &|s| {
         s.light.position = [1.0, 2.0, 3.0, 0.0]
     });
-    // On a plane, which the ground truth ray-casts exactly: spotlights (the light straight
-    // above a point of the plane, far enough that even the 0.01 degree cone covers pixels)
-    // and light grazing the plane.
+    // On a plane, which the ground truth ray-casts exactly: spotlights (the light above the
+    // plane, a little to the side, pointing at (0.3, 0, -0.5); far enough that even the
+    // 0.01 degree cone covers pixels) and light grazing the plane.
     for (name, cutoff, height) in [
         ("spotlight on a plane, 20 degree cutoff", 20.0, 4.0),
         ("spotlight on a plane, 2 degree cutoff", 2.0, 20.0),
