@@ -734,7 +734,11 @@ pub fn program_module(name: &str, files: &[String], c: &Compiled) -> String {
     // Bind group layout entries, in binding order.
     let mut entries: Vec<(u32, String)> = Vec::new();
     for b in &r.uniform_blocks {
-        let stages: Vec<String> = program.stages.iter().map(|s| s.stage.to_string()).collect();
+        let stages: Vec<String> = c
+            .stages
+            .iter()
+            .map(|s| s.lowered.stage.to_string())
+            .collect();
         entries.push((
             b.binding,
             format!(

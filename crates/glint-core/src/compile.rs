@@ -56,6 +56,7 @@ impl CompiledStage {
 /// A compiled program: the lowering's decisions and each stage's outputs.
 #[derive(Debug)]
 pub struct Compiled {
+    /// The lowering's decisions; its `stages` are moved into [`CompiledStage::lowered`].
     pub program: Program,
     pub stages: Vec<CompiledStage>,
     /// Warnings (compilation succeeded).
@@ -111,13 +112,14 @@ pub fn compile_program(
     inputs: &[Input],
     options: &Options,
 ) -> Result<Compiled, Vec<Diagnostic>> {
-    let (program, mut warnings) = lower_program(files, inputs, &options.lower)?;
+    let (mut program, mut warnings) = lower_program(files, inputs, &options.lower)?;
+    // Each stage's lowered source moves into its compiled stage.
+    let lowered = std::mem::take(&mut program.stages);
     let block = program
         .uniform_binding
         .map(|b| (b, program.uniform_instance_name.as_str()));
-    let results: Vec<Result<CompiledStage, Vec<Diagnostic>>> = program
-        .stages
-        .iter()
+    let results: Vec<Result<CompiledStage, Vec<Diagnostic>>> = lowered
+        .into_iter()
         .map(|lowered| compile_stage(files, block, lowered, options))
         .collect();
     let mut stages = Vec::new();
@@ -147,9 +149,11 @@ pub fn compile_program(
 fn compile_stage(
     files: &Files,
     block: Option<(u32, &str)>,
-    lowered: &LoweredStage,
+    lowered: LoweredStage,
     options: &Options,
 ) -> Result<CompiledStage, Vec<Diagnostic>> {
+    let lowered_stage = lowered;
+    let lowered = &lowered_stage;
     let naga_stage = match lowered.stage {
         Stage::Vertex => naga::ShaderStage::Vertex,
         Stage::Fragment => naga::ShaderStage::Fragment,
@@ -208,7 +212,7 @@ fn compile_stage(
         check_wgsl(files, lowered, &module, &wgsl)?;
     }
     Ok(CompiledStage {
-        lowered: lowered.clone(),
+        lowered: lowered_stage,
         module,
         info,
         spirv,
