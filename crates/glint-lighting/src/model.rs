@@ -17,6 +17,15 @@ pub struct Spot<T> {
     pub exponent: T,
 }
 
+impl<T: Real> Spot<T> {
+    /// `1 - cos(cutoff)`, without cancellation: `2 sin^2(cutoff / 2)`, what the cone test
+    /// compares `1 - cos(phi)` with.
+    pub fn one_minus_cos_cutoff(&self) -> T {
+        let s = (self.cutoff * T::HALF).sin();
+        T::TWO * s * s
+    }
+}
+
 /// A light as the lecture specifies it: RGBA components and a homogeneous position in eye
 /// coordinates (w = 1 a point light, w = 0 a directional light shining from `xyz`).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -300,8 +309,7 @@ pub mod robust {
 
     fn spot_factor<T: Real>(spot: &Spot<T>, l: V3<T>) -> T {
         let d = spot.direction.normalize_or(V3::splat(T::ZERO));
-        let s = (spot.cutoff * T::HALF).sin();
-        let inside = one_minus_cos(-l, d) <= T::TWO * s * s;
+        let inside = one_minus_cos(-l, d) <= spot.one_minus_cos_cutoff();
         if !inside {
             return T::ZERO;
         }
@@ -329,8 +337,7 @@ pub mod robust {
             one_plus_l_dot_v: T::ONE + l.dot(v),
             spot_margin: light.spot.map(|sp| {
                 let d = sp.direction.normalize_or(V3::splat(T::ZERO));
-                let s = (sp.cutoff * T::HALF).sin();
-                T::TWO * s * s - one_minus_cos(-l, d)
+                sp.one_minus_cos_cutoff() - one_minus_cos(-l, d)
             }),
         }
     }

@@ -66,6 +66,9 @@ pub fn reference(scene: &Scene) -> Result<Vec<Option<RefPixel>>, SceneError> {
         let nm = robust::normal_matrix(&mv);
         let material = scene.material(&o.material);
         let products = Products::of(&light, &material);
+        // A band 1 % of the cone's 1 - cos(cutoff) wide: f32 resolves that much of even a
+        // 0.01 degree cone.
+        let spot_band = light.spot.map(|sp| 1e-2 * sp.one_minus_cos_cutoff());
         let shade = |p: V3<f64>, n: V3<f64>| {
             let s = robust::Surface {
                 position: p,
@@ -78,11 +81,9 @@ pub fn reference(scene: &Scene) -> Result<Vec<Option<RefPixel>>, SceneError> {
             let ill = c.n_dot_l.abs() < 1e-4
                 || c.one_plus_l_dot_v < 1e-4
                 || nv.abs() < 1e-4
-                || light.spot.zip(c.spot_margin).is_some_and(|(sp, m)| {
-                    // A band 1 % of the cone's 1 - cos(cutoff) wide: f32 resolves that much of
-                    // even a 0.01 degree cone.
-                    m.abs() < 1e-2 * 2.0 * (sp.cutoff / 2.0).sin().powi(2)
-                });
+                || spot_band
+                    .zip(c.spot_margin)
+                    .is_some_and(|(band, m)| m.abs() < band);
             ([t.color.x, t.color.y, t.color.z], t.specular, ill, nv)
         };
         let verts: Vec<Vtx> = data

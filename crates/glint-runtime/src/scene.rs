@@ -754,8 +754,7 @@ pub fn render_scene_timed(
         let spot = light.spot.map(|s| {
             (
                 glam::DVec3::from(s.direction).as_vec3(),
-                // 1 - cos(cutoff) without cancellation.
-                (2.0 * (s.cutoff / 2.0).sin().powi(2)) as f32,
+                s.one_minus_cos_cutoff() as f32,
                 s.exponent as f32,
             )
         });
