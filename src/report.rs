@@ -185,10 +185,15 @@ fn hard_cases(
             ]
         };
         let truth = ground_truth(&scene);
+        // The f64 model depends on the frequency, not on the program: one per frequency.
+        let mut want: Option<(Frequency, Vec<_>)> = None;
         for &(program, which, frequency) in programs {
             scene.shading.program = which;
             scene.shading.frequency = frequency;
-            let want = reference(&scene).map_err(err)?;
+            if want.as_ref().is_none_or(|w| w.0 != frequency) {
+                want = Some((frequency, reference(&scene).map_err(err)?));
+            }
+            let want = &want.as_ref().expect("computed above").1;
             let frame = render_scene(gpu, &scene, wgpu::TextureFormat::Rgba32Float)
                 .map_err(err)?
                 .frame;
@@ -197,7 +202,7 @@ fn hard_cases(
                 .iter()
                 .filter(|p| p.iter().any(|c| !c.is_finite()))
                 .count();
-            let c = compare(&frame, &want);
+            let c = compare(&frame, want);
             rows.push(HardRow {
                 case,
                 program,
