@@ -12,7 +12,7 @@
 //!
 //! `cargo run --release -p glint-core --example compile_ab [-- ROUNDS]`
 
-#![allow(clippy::print_stdout)]
+#![allow(clippy::print_stdout, clippy::print_stderr)]
 
 use std::hint::black_box;
 use std::time::Instant;
@@ -21,6 +21,11 @@ use glint_core::{compile_program, Options};
 
 #[path = "../benches/support/mod.rs"]
 mod support;
+
+#[path = "support/interleave.rs"]
+mod interleave;
+
+use interleave::interleave;
 
 /// The median of `batch` timed calls of `f`, in microseconds.
 fn batch_median(batch: usize, f: &mut dyn FnMut()) -> f64 {
@@ -35,48 +40,19 @@ fn batch_median(batch: usize, f: &mut dyn FnMut()) -> f64 {
     t[batch / 2]
 }
 
-/// Median and distribution-free 95 % interval (order statistics, normal approximation to the
-/// binomial) of `v`.
-fn median_interval(v: &mut [f64]) -> (f64, f64, f64) {
-    v.sort_by(f64::total_cmp);
-    let n = v.len() as f64;
-    let half = 1.96 * n.sqrt() / 2.0;
-    let lo = (n / 2.0 - half).floor().max(0.0) as usize;
-    let hi = ((n / 2.0 + half).ceil() as usize).min(v.len() - 1);
-    (v[v.len() / 2], v[lo], v[hi])
-}
-
-/// Rounds of `a` against `b`, the order alternating: the medians of each side's times, and
-/// the median ratio with its interval.
-fn interleave(rounds: usize, a: &mut dyn FnMut() -> f64, b: &mut dyn FnMut() -> f64) -> [f64; 5] {
-    let (mut ta, mut tb, mut ratios) = (Vec::new(), Vec::new(), Vec::new());
-    for r in 0..rounds {
-        let (x, y) = if r % 2 == 0 {
-            let x = a();
-            (x, b())
-        } else {
-            let y = b();
-            (a(), y)
-        };
-        ta.push(x);
-        tb.push(y);
-        ratios.push(x / y);
-    }
-    let (ma, ..) = median_interval(&mut ta);
-    let (mb, ..) = median_interval(&mut tb);
-    let (m, lo, hi) = median_interval(&mut ratios);
-    [ma, mb, m, lo, hi]
-}
-
 /// Interleaved batches of `a` against `b`, after a warm-up.
 fn ab(rounds: usize, batch: usize, a: &mut dyn FnMut(), b: &mut dyn FnMut()) -> [f64; 5] {
     for _ in 0..batch {
         a();
         b();
     }
-    interleave(rounds, &mut || batch_median(batch, a), &mut || {
-        batch_median(batch, b)
-    })
+    let result: Result<_, std::convert::Infallible> =
+        interleave(rounds, &mut || Ok(batch_median(batch, a)), &mut || {
+            Ok(batch_median(batch, b))
+        });
+    match result {
+        Ok(r) => r,
+    }
 }
 
 /// Times one call of glint's pipeline or of naga alone, the first in this process.
@@ -97,17 +73,17 @@ fn once(what: &str) {
 }
 
 /// The first call in `n` fresh processes of each side, alternating.
-fn cold(n: usize) -> [f64; 5] {
-    let exe = std::env::current_exe().expect("the example's path");
-    let run = |what: &str| -> f64 {
+fn cold(n: usize) -> Result<[f64; 5], String> {
+    let exe = std::env::current_exe().map_err(|e| format!("the example's path: {e}"))?;
+    let run = |what: &str| -> Result<f64, String> {
         let out = std::process::Command::new(&exe)
             .args(["--once", what])
             .output()
-            .expect("the example runs");
-        String::from_utf8_lossy(&out.stdout)
-            .trim()
+            .map_err(|e| format!("{}: {e}", exe.display()))?;
+        let text = String::from_utf8_lossy(&out.stdout);
+        text.trim()
             .parse()
-            .expect("a time")
+            .map_err(|e| format!("--once {what} printed {text:?}: {e}"))
     };
     interleave(n, &mut || run("glint"), &mut || run("naga"))
 }
@@ -144,9 +120,14 @@ fn main() {
         });
         println!("| {name} | {a:.1} | {b:.1} | {m:.3} | [{lo:.3}, {hi:.3}] |");
     }
-    let [a, b, m, lo, hi] = cold(rounds / 2);
-    println!(
-        "| glint, first compile in a fresh process ({} processes a side) | {a:.1} | {b:.1} | {m:.3} | [{lo:.3}, {hi:.3}] |",
-        rounds / 2
-    );
+    match cold(rounds / 2) {
+        Ok([a, b, m, lo, hi]) => println!(
+            "| glint, first compile in a fresh process ({} processes a side) | {a:.1} | {b:.1} | {m:.3} | [{lo:.3}, {hi:.3}] |",
+            rounds / 2
+        ),
+        Err(e) => {
+            eprintln!("compile_ab: {e}");
+            std::process::exit(1);
+        }
+    }
 }

@@ -17,18 +17,13 @@ use glint_runtime::{time_frames, Draw, Gpu};
 #[path = "../tests/support/lecture_frames.rs"]
 mod lecture_frames;
 
-fn median(v: &mut [f64]) -> f64 {
+#[path = "../../glint-core/examples/support/interleave.rs"]
+mod interleave;
+
+/// The median of one batch's frame times.
+fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(f64::total_cmp);
     v[v.len() / 2]
-}
-
-/// Ranks (0-based) of the order statistics around the median that hold it with at least 95 %
-/// confidence, by the normal approximation to the binomial.
-fn median_interval(n: usize) -> (usize, usize) {
-    let half = 1.96 * (n as f64).sqrt() / 2.0;
-    let lo = ((n as f64) / 2.0 - half).floor().max(0.0) as usize;
-    let hi = (((n as f64) / 2.0 + half).ceil() as usize).min(n - 1);
-    (lo, hi)
 }
 
 type Setup = (
@@ -77,46 +72,31 @@ fn main() -> ExitCode {
                 return ExitCode::from(1);
             }
         }
-        let (mut ratios, mut ta, mut tb) = (Vec::new(), Vec::new(), Vec::new());
-        let mut clock = glint_runtime::Clock::Wall;
-        for r in 0..rounds {
-            let order: [&[Draw<'_>]; 2] = if r % 2 == 0 { [&a, &b] } else { [&b, &a] };
-            let mut medians = [0.0; 2];
-            for (k, d) in order.iter().enumerate() {
-                match run(d) {
-                    Ok((mut times, c)) => {
-                        clock = c;
-                        medians[k] = median(&mut times);
-                    }
-                    Err(e) => {
-                        eprintln!("frame_ab: {e}");
-                        return ExitCode::from(1);
-                    }
-                }
+        // Which clock timed the frames (the same for every batch).
+        let clock = std::cell::Cell::new(glint_runtime::Clock::Wall);
+        let batch_of = |d: &[Draw<'_>]| {
+            run(d).map(|(times, c)| {
+                clock.set(c);
+                median(times)
+            })
+        };
+        let timed = interleave::interleave(rounds, &mut || batch_of(&a), &mut || batch_of(&b));
+        let [ta, tb, m, lo, hi] = match timed {
+            Ok(t) => t,
+            Err(e) => {
+                eprintln!("frame_ab: {e}");
+                return ExitCode::from(1);
             }
-            let (ma, mb) = if r % 2 == 0 {
-                (medians[0], medians[1])
-            } else {
-                (medians[1], medians[0])
-            };
-            ta.push(ma);
-            tb.push(mb);
-            ratios.push(ma / mb);
-        }
-        let (lo, hi) = median_interval(rounds);
-        let m = median(&mut ratios);
+        };
         println!(
-            "| N_lat {n_lat} | {batch} | {:.3} | {:.3} | {m:.3} | [{:.3}, {:.3}] | {clock} |",
-            median(&mut ta),
-            median(&mut tb),
-            ratios[lo],
-            ratios[hi],
+            "| N_lat {n_lat} | {batch} | {ta:.3} | {tb:.3} | {m:.3} | [{lo:.3}, {hi:.3}] | {} |",
+            clock.get()
         );
-        let verdict = if ratios[hi] <= 1.05 && ratios[lo] >= 0.95 {
+        let verdict = if hi <= 1.05 && lo >= 0.95 {
             "within 5 %"
-        } else if ratios[lo] > 1.05 {
+        } else if lo > 1.05 {
             "slower by more than 5 %"
-        } else if ratios[hi] <= 1.05 {
+        } else if hi <= 1.05 {
             "not slower by more than 5 %"
         } else {
             "undecided"
