@@ -2194,8 +2194,12 @@ impl<'a> Rewriter<'a> {
     }
 
     /// The widened member `toks[m]` names, after its `.`, if the expression before the `.`
-    /// is a struct that has it: that member's user type.
-    fn widened_member_at(&self, m: usize, scopes: &[HashMap<Rc<str>, Rc<str>>]) -> Option<Ty> {
+    /// is a struct that has it: that member's user type, and where that expression starts.
+    fn widened_member_at(
+        &self,
+        m: usize,
+        scopes: &[HashMap<Rc<str>, Rc<str>>],
+    ) -> Option<(Ty, usize)> {
         let toks = &self.s.toks;
         let last = m.checked_sub(2)?;
         let start = chain_start(toks, &self.matching, last);
@@ -2255,12 +2259,13 @@ impl<'a> Rewriter<'a> {
             .get(&st)?
             .iter()
             .find(|(n, _)| *n == toks[m].text)?;
-        widened_member(ty).map(|_| ty.clone())
+        widened_member(ty).map(|_| (ty.clone(), start))
     }
 
     /// A use of a widened member `toks[m]` (after its `.`): reads convert back to the user's
-    /// matCx2, whole writes convert the value to matCx3, a column is its `.xy`.
-    fn widened_access(&mut self, m: usize, ty: Ty) {
+    /// matCx2, whole writes convert the value to matCx3, a column is its `.xy`. `start` is where
+    /// the expression before the `.` begins.
+    fn widened_access(&mut self, m: usize, ty: Ty, start: usize) {
         let s: &'a StageCx = self.s;
         let toks = &s.toks;
         let t = &toks[m];
@@ -2296,7 +2301,6 @@ impl<'a> Rewriter<'a> {
         }
         let is_op =
             |i: usize, ops: &[&str]| toks.get(i).is_some_and(|n| ops.iter().any(|o| n.is(o)));
-        let start = chain_start(toks, &self.matching, m.saturating_sub(2));
         if is_op(end + 1, &["+=", "-=", "*=", "/=", "++", "--"])
             || (start > 0 && is_op(start - 1, &["++", "--"]))
         {
@@ -2431,9 +2435,14 @@ impl<'a> Rewriter<'a> {
                 Item::Function(f) => {
                     let mut params: HashMap<Rc<str>, Rc<str>> = HashMap::new();
                     let mut shadow: Vec<Rc<str>> = Vec::new();
+                    // Struct-typed parameters, for the member accesses of widened structs.
+                    let mut struct_params: HashMap<Rc<str>, Rc<str>> = HashMap::new();
                     for p in &f.params {
                         let is_sampler = split_sampler(&p.ty.name).is_some();
                         if let Some((name, _)) = &p.name {
+                            if self.cx.structs.contains_key(&p.ty.name) {
+                                struct_params.insert(name.clone(), p.ty.name.clone());
+                            }
                             if is_sampler {
                                 params.insert(name.clone(), p.ty.name.clone());
                             } else {
@@ -2466,13 +2475,13 @@ impl<'a> Rewriter<'a> {
                         }
                     }
                     if let Some(body) = &f.body {
-                        self.body(body.clone(), &params, shadow);
+                        self.body(body.clone(), &params, shadow, struct_params);
                     }
                 }
                 Item::Var(v) if v.quals.storage() != Some(Storage::Uniform) => {
                     for d in &v.decls {
                         if let Some(init) = &d.init {
-                            self.body(init.clone(), &HashMap::new(), Vec::new());
+                            self.body(init.clone(), &HashMap::new(), Vec::new(), HashMap::new());
                         }
                     }
                 }
@@ -2596,6 +2605,7 @@ impl<'a> Rewriter<'a> {
         range: std::ops::Range<usize>,
         sampler_params: &HashMap<Rc<str>, Rc<str>>,
         params: Vec<Rc<str>>,
+        struct_params: HashMap<Rc<str>, Rc<str>>,
     ) {
         let toks = &self.s.toks;
         let stage = self.s.input.stage;
@@ -2609,27 +2619,9 @@ impl<'a> Rewriter<'a> {
             .fold(0u128, |m, &b| m | 1u128 << b);
         let mut scopes: Vec<Vec<Rc<str>>> = vec![params];
         // Struct-typed locals and parameters, by scope, for member accesses.
-        let mut struct_vars: Vec<HashMap<Rc<str>, Rc<str>>> = vec![HashMap::new()];
+        let mut struct_vars: Vec<HashMap<Rc<str>, Rc<str>>> = vec![struct_params];
         // The struct a declaration statement declares, and the call depth it started at.
         let mut declaring: Option<(Rc<str>, usize)> = None;
-        if !self.widened_structs.is_empty() {
-            for item in &self.s.items {
-                if let Item::Function(f) = item {
-                    if f.body
-                        .as_ref()
-                        .is_some_and(|b| b.start <= range.start && range.end <= b.end)
-                    {
-                        for p in &f.params {
-                            if let (Some((n, _)), true) =
-                                (&p.name, self.cx.structs.contains_key(&p.ty.name))
-                            {
-                                struct_vars[0].insert(n.clone(), p.ty.name.clone());
-                            }
-                        }
-                    }
-                }
-            }
-        }
         let mut calls: Vec<bool> = Vec::new();
         let mut i = range.start;
         while i < range.end {
@@ -2693,8 +2685,8 @@ impl<'a> Rewriter<'a> {
             }
             if t.is_ident() && !self.widened_structs.is_empty() {
                 if prev.is_some_and(|p| p.is(".")) {
-                    if let Some(w) = self.widened_member_at(i, &struct_vars) {
-                        self.widened_access(i, w);
+                    if let Some((w, start)) = self.widened_member_at(i, &struct_vars) {
+                        self.widened_access(i, w, start);
                     }
                 } else if next.is_some_and(|n| n.is("(")) {
                     if let Some(members) = self.widened_structs.get(&t.text).cloned() {

@@ -149,11 +149,10 @@ pub fn compile_program(
 fn compile_stage(
     files: &Files,
     block: Option<(u32, &str)>,
-    lowered: LoweredStage,
+    stage: LoweredStage,
     options: &Options,
 ) -> Result<CompiledStage, Vec<Diagnostic>> {
-    let lowered_stage = lowered;
-    let lowered = &lowered_stage;
+    let lowered = &stage;
     let naga_stage = match lowered.stage {
         Stage::Vertex => naga::ShaderStage::Vertex,
         Stage::Fragment => naga::ShaderStage::Fragment,
@@ -212,7 +211,7 @@ fn compile_stage(
         check_wgsl(files, lowered, &module, &wgsl)?;
     }
     Ok(CompiledStage {
-        lowered: lowered_stage,
+        lowered: stage,
         module,
         info,
         spirv,
