@@ -633,30 +633,29 @@ impl Pp<'_> {
 
     /// Expands every macro in `input`, rescanning results (Prosser's algorithm, with hide sets
     /// taken from the macro's name).
+    /// The macro `tok` names, if it may expand here: most names fail on their first byte,
+    /// before the lookup; a macro in the token's hide set does not expand again.
+    fn active_macro(&self, tok: &Token) -> Option<&Macro> {
+        let first = *tok.text.as_bytes().first()?;
+        if !tok.is_ident() || first >= 128 || self.first_bytes & (1u128 << first) == 0 {
+            return None;
+        }
+        self.macros
+            .get(&tok.text)
+            .filter(|m| !self.hides[tok.hide as usize].contains(&m.id))
+    }
+
     fn expand(&mut self, input: Vec<Token>) -> Vec<Token> {
         // Most text uses no macro: then it is its own expansion, and is not copied.
-        let expands = |t: &Token| {
-            t.is_ident() && {
-                let first = t.text.as_bytes()[0];
-                t.is("__LINE__")
-                    || (first < 128
-                        && self.first_bytes & (1u128 << first) != 0
-                        && self
-                            .macros
-                            .get(&t.text)
-                            .is_some_and(|m| !self.hides[t.hide as usize].contains(&m.id)))
-            }
-        };
-        if !input.iter().any(expands) {
+        if !input
+            .iter()
+            .any(|t| t.is("__LINE__") || self.active_macro(t).is_some())
+        {
             return input;
         }
         let mut input: VecDeque<Token> = input.into();
         let mut out = Vec::with_capacity(input.len());
         while let Some(tok) = input.pop_front() {
-            if !tok.is_ident() {
-                out.push(tok);
-                continue;
-            }
             if tok.is("__LINE__") {
                 let mut t = tok.clone();
                 t.kind = Kind::Int;
@@ -664,21 +663,10 @@ impl Pp<'_> {
                 out.push(t);
                 continue;
             }
-            // Most names cannot be macros: skip the lookup unless a macro starts with the
-            // same byte.
-            let first = tok.text.as_bytes()[0];
-            if first >= 128 || self.first_bytes & (1u128 << first) == 0 {
-                out.push(tok);
-                continue;
-            }
-            let Some(m) = self.macros.get(&tok.text) else {
+            let Some(m) = self.active_macro(&tok) else {
                 out.push(tok);
                 continue;
             };
-            if self.hides[tok.hide as usize].contains(&m.id) {
-                out.push(tok);
-                continue;
-            }
             let m = m.clone();
             let mut span = tok.span;
             let mut hide: Vec<u32> = self.hides[tok.hide as usize].clone();
