@@ -1725,7 +1725,7 @@ impl ProgramCx {
             self.uniforms.first().map_or(fallback, |u| u.span),
         );
         for u in &self.uniforms {
-            w.gen_lines(&format!("    {};", u.storage.declare(&u.name)), u.span);
+            w.gen_line("    ", &[&u.storage.declare(&u.name), ";"], u.span);
         }
         w.gen_lines("};", self.uniforms.first().map_or(fallback, |u| u.span));
         for u in &self.uniforms {
@@ -1777,21 +1777,22 @@ impl ProgramCx {
                 for io in s.info.io.iter().filter(|d| d.item == idx) {
                     let d = &var.decls[io.decl];
                     let l = self.locations[si].get(&io.name).copied().unwrap_or(0);
-                    let mut layout: Vec<String> = var
-                        .quals
-                        .layout
-                        .iter()
-                        .filter(|(k, _, _)| &**k != "location")
-                        .map(|(k, v, _)| match v {
-                            Some(r) => format!(
-                                "{k} = {}",
-                                toks[r.clone()].iter().map(|t| &*t.text).collect::<String>()
-                            ),
-                            None => k.to_string(),
-                        })
-                        .collect();
-                    layout.insert(0, format!("location = {l}"));
-                    let mut quals = format!("layout({})", layout.join(", "));
+                    let mut quals = String::from("layout(location = ");
+                    quals.push_str(&l.to_string());
+                    for (k, v, _) in &var.quals.layout {
+                        if &**k == "location" {
+                            continue;
+                        }
+                        quals.push_str(", ");
+                        quals.push_str(k);
+                        if let Some(r) = v {
+                            quals.push_str(" = ");
+                            for t in &toks[r.clone()] {
+                                quals.push_str(&t.text);
+                            }
+                        }
+                    }
+                    quals.push(')');
                     if let Some((i, _)) = &var.quals.interpolation {
                         quals.push(' ');
                         quals.push_str(i);
@@ -1800,13 +1801,13 @@ impl ProgramCx {
                         quals.push(' ');
                         quals.push_str(&toks[o].text);
                     }
-                    quals.push_str(if io.output { " out" } else { " in" });
+                    quals.push_str(if io.output { " out " } else { " in " });
+                    let mut decl = io.ty.declare(&d.name);
+                    decl.push(';');
                     let decl_start = toks[var.range.start].span;
                     w.gen_lines("", decl_start);
                     w.gen(&quals, decl_start);
-                    w.gen(" ", decl_start);
-                    w.gen(&io.ty.declare(&d.name), io.span);
-                    w.gen(";", io.span);
+                    w.gen(&decl, io.span);
                     w.gen_lines("", io.span);
                 }
             }
@@ -1922,34 +1923,57 @@ fn at_fn_name(uniform: &str) -> String {
 
 /// Per-token rewrites: replacement text (empty deletes) and text appended after.
 struct Edits {
-    replace: Vec<Option<String>>,
-    append: Vec<Option<String>>,
-    /// Wrappers opened before a token, each with the token it closes after.
-    prepend: Vec<Vec<(usize, String)>>,
+    /// Per token: 1 + the index of its entry in `edits`, 0 for a token left as it is (most
+    /// tokens; a zeroed vector costs next to nothing).
+    slot: Vec<u32>,
+    edits: Vec<TokenEdit>,
+}
+
+#[derive(Default)]
+struct TokenEdit {
+    replace: Option<String>,
+    append: Option<String>,
+    /// Wrappers opened before the token, each with the token it closes after.
+    prepend: Vec<(usize, String)>,
 }
 
 impl Edits {
     fn new(n: usize) -> Self {
         Edits {
-            replace: vec![None; n],
-            append: vec![None; n],
-            prepend: vec![Vec::new(); n],
+            slot: vec![0; n],
+            edits: Vec::new(),
+        }
+    }
+
+    fn at(&mut self, i: usize) -> &mut TokenEdit {
+        if self.slot[i] == 0 {
+            self.edits.push(TokenEdit::default());
+            self.slot[i] = self.edits.len() as u32;
+        }
+        &mut self.edits[self.slot[i] as usize - 1]
+    }
+
+    fn get(&self, i: usize) -> Option<&TokenEdit> {
+        match self.slot[i] {
+            0 => None,
+            k => Some(&self.edits[k as usize - 1]),
         }
     }
 
     /// Wraps tokens `i..=end`: `open` before `i`, `close` after `end`. Of the wrappers opened
     /// at one token the one reaching furthest is outermost (the first, among equals).
     fn wrap(&mut self, i: usize, end: usize, open: &str, close: &str) {
-        self.prepend[i].push((end, open.to_string()));
+        self.at(i).prepend.push((end, open.to_string()));
         self.after(end, close);
     }
 
     fn set(&mut self, i: usize, text: impl Into<String>) {
-        self.replace[i] = Some(text.into());
+        self.at(i).replace = Some(text.into());
     }
 
     fn after(&mut self, i: usize, text: &str) {
-        self.append[i]
+        self.at(i)
+            .append
             .get_or_insert_with(String::new)
             .push_str(text);
     }
@@ -1999,17 +2023,21 @@ fn chain_start(toks: &[Token], matching: &[usize], last: usize) -> usize {
 
 fn emit_range(w: &mut Writer, toks: &[Token], r: std::ops::Range<usize>, edits: &Edits) {
     for i in r {
-        if !edits.prepend[i].is_empty() {
-            let mut p: Vec<&(usize, String)> = edits.prepend[i].iter().collect();
+        let Some(e) = edits.get(i) else {
+            w.token(&toks[i]);
+            continue;
+        };
+        if !e.prepend.is_empty() {
+            let mut p: Vec<&(usize, String)> = e.prepend.iter().collect();
             p.sort_by_key(|x| std::cmp::Reverse(x.0));
             let text: String = p.iter().map(|x| x.1.as_str()).collect();
             w.gen(&text, toks[i].span);
         }
-        match &edits.replace[i] {
+        match &e.replace {
             Some(t) => w.replace(&toks[i], t),
             None => w.token(&toks[i]),
         }
-        if let Some(a) = &edits.append[i] {
+        if let Some(a) = &e.append {
             w.gen(a, toks[i].span);
         }
     }

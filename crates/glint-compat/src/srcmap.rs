@@ -174,6 +174,26 @@ impl<'a> Writer<'a> {
         }
     }
 
+    /// One generated line: `indent`, then `parts` (without line breaks) as one entry.
+    pub fn gen_line(&mut self, indent: &str, parts: &[&str], span: Span) {
+        if !self.text.is_empty() && !self.text.ends_with('\n') {
+            self.text.push('\n');
+        }
+        self.text.push_str(indent);
+        let out = self.text.len() as u32;
+        for p in parts {
+            self.text.push_str(p);
+        }
+        self.map.entries.push(Entry {
+            out,
+            len: self.text.len() as u32 - out,
+            span,
+            exact: false,
+        });
+        self.last = Some(span);
+        self.text.push('\n');
+    }
+
     /// Generated text on lines of its own.
     pub fn gen_lines(&mut self, text: &str, span: Span) {
         if !self.text.is_empty() && !self.text.ends_with('\n') {

@@ -138,36 +138,68 @@ impl Ty {
 
     /// The declaration of `name` with this type: `float w[4]`, `vec4 m[2][3]`.
     pub fn declare(&self, name: &str) -> String {
-        let mut dims = String::new();
+        let mut out = String::with_capacity(name.len() + 16);
         let mut t = self;
-        while let Ty::Array(e, n) = t {
-            dims.push_str(&format!("[{n}]"));
+        while let Ty::Array(e, _) = t {
             t = e;
         }
-        format!("{t} {name}{dims}")
+        t.write_base(&mut out);
+        out.push(' ');
+        out.push_str(name);
+        write_dims(self, &mut out);
+        out
+    }
+
+    /// The spelling of a type that is not an array, appended to `out` (formatting machinery
+    /// costs more than the lowering of a small shader's declarations).
+    fn write_base(&self, out: &mut String) {
+        const DIGIT: [&str; 5] = ["0", "1", "2", "3", "4"];
+        let digit = |n: u8| DIGIT.get(n as usize).copied().unwrap_or("?");
+        match self {
+            Ty::Scalar(s) => out.push_str(s.name()),
+            Ty::Vector(s, n) => {
+                out.push_str(s.prefix());
+                out.push_str("vec");
+                out.push_str(digit(*n));
+            }
+            Ty::Matrix(c, r) => {
+                out.push_str("mat");
+                out.push_str(digit(*c));
+                if c != r {
+                    out.push('x');
+                    out.push_str(digit(*r));
+                }
+            }
+            Ty::Struct(n) | Ty::Opaque(n) => out.push_str(n),
+            Ty::Array(..) => write_dims(self, out),
+            Ty::Void => out.push_str("void"),
+        }
+    }
+}
+
+/// `[4][2]` for the array dimensions of `ty` (outermost first; `[]` for an unsized one).
+fn write_dims(ty: &Ty, out: &mut String) {
+    let mut t = ty;
+    while let Ty::Array(e, n) = t {
+        out.push('[');
+        if *n != 0 {
+            out.push_str(&n.to_string());
+        }
+        out.push(']');
+        t = e;
     }
 }
 
 impl fmt::Display for Ty {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Ty::Scalar(s) => f.write_str(s.name()),
-            Ty::Vector(s, n) => write!(f, "{}vec{n}", s.prefix()),
-            Ty::Matrix(c, r) if c == r => write!(f, "mat{c}"),
-            Ty::Matrix(c, r) => write!(f, "mat{c}x{r}"),
-            Ty::Struct(n) | Ty::Opaque(n) => f.write_str(n),
-            Ty::Array(e, 0) => write!(f, "{e}[]"),
-            Ty::Array(e, n) => {
-                let mut dims = format!("[{n}]");
-                let mut t = &**e;
-                while let Ty::Array(e, n) = t {
-                    dims.push_str(&format!("[{n}]"));
-                    t = e;
-                }
-                write!(f, "{t}{dims}")
-            }
-            Ty::Void => f.write_str("void"),
+        let mut t = self;
+        while let Ty::Array(e, _) = t {
+            t = e;
         }
+        let mut out = String::new();
+        t.write_base(&mut out);
+        write_dims(self, &mut out);
+        f.write_str(&out)
     }
 }
 
