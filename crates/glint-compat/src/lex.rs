@@ -4,6 +4,141 @@ use std::rc::Rc;
 
 use crate::diag::{Diagnostic, FileId, Span};
 
+/// A token's spelling, or a name taken from one: a range of its file's text (the tokens of a
+/// file share one allocation of it), or text of its own (a macro's paste, a generated name).
+/// Compares, hashes and orders as the `str` it derefs to.
+#[derive(Clone)]
+pub struct Text {
+    src: Rc<str>,
+    start: u32,
+    end: u32,
+}
+
+impl Text {
+    /// `src[start..end]`, sharing `src`.
+    pub fn slice(src: &Rc<str>, start: usize, end: usize) -> Self {
+        Text {
+            src: src.clone(),
+            start: start as u32,
+            end: end as u32,
+        }
+    }
+
+    pub fn as_str(&self) -> &str {
+        &self.src[self.start as usize..self.end as usize]
+    }
+
+    /// The bytes, without `as_str`'s check that the range falls on character boundaries.
+    pub fn as_bytes(&self) -> &[u8] {
+        &self.src.as_bytes()[self.start as usize..self.end as usize]
+    }
+
+    /// Where the text lies in the text it was taken from.
+    pub fn offsets(&self) -> (u32, u32) {
+        (self.start, self.end)
+    }
+
+    pub fn len(&self) -> usize {
+        (self.end - self.start) as usize
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.end == self.start
+    }
+}
+
+impl std::ops::Deref for Text {
+    type Target = str;
+    fn deref(&self) -> &str {
+        self.as_str()
+    }
+}
+
+impl AsRef<str> for Text {
+    fn as_ref(&self) -> &str {
+        self.as_str()
+    }
+}
+
+impl std::borrow::Borrow<str> for Text {
+    fn borrow(&self) -> &str {
+        self.as_str()
+    }
+}
+
+impl From<&str> for Text {
+    fn from(s: &str) -> Self {
+        Text {
+            src: Rc::from(s),
+            start: 0,
+            end: s.len() as u32,
+        }
+    }
+}
+
+impl From<String> for Text {
+    fn from(s: String) -> Self {
+        let end = s.len() as u32;
+        Text {
+            src: Rc::from(s),
+            start: 0,
+            end,
+        }
+    }
+}
+
+impl PartialEq for Text {
+    fn eq(&self, other: &Self) -> bool {
+        self.as_bytes() == other.as_bytes()
+    }
+}
+
+impl Eq for Text {}
+
+impl PartialEq<str> for Text {
+    fn eq(&self, other: &str) -> bool {
+        self.as_bytes() == other.as_bytes()
+    }
+}
+
+impl PartialEq<&str> for Text {
+    fn eq(&self, other: &&str) -> bool {
+        self.as_bytes() == other.as_bytes()
+    }
+}
+
+impl PartialOrd for Text {
+    fn partial_cmp(&self, other: &Self) -> Option<std::cmp::Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+impl Ord for Text {
+    fn cmp(&self, other: &Self) -> std::cmp::Ordering {
+        self.as_bytes().cmp(other.as_bytes())
+    }
+}
+
+impl std::hash::Hash for Text {
+    fn hash<H: std::hash::Hasher>(&self, state: &mut H) {
+        // As `str` hashes, so that maps keyed by `Text` can be searched with a `&str`.
+        state.write(self.as_bytes());
+        state.write_u8(0xff);
+    }
+}
+
+impl std::fmt::Debug for Text {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        std::fmt::Debug::fmt(self.as_str(), f)
+    }
+}
+
+impl std::fmt::Display for Text {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Kind {
     Ident,
@@ -17,7 +152,7 @@ pub enum Kind {
 #[derive(Clone, Debug)]
 pub struct Token {
     pub kind: Kind,
-    pub text: Rc<str>,
+    pub text: Text,
     /// Where the token is in the user's file; for a token a macro produced, the macro's use.
     pub span: Span,
     /// Logical line (backslash-newline joins lines) on which the token starts, zero-based.
@@ -34,66 +169,16 @@ pub struct Token {
 impl Token {
     pub fn is(&self, text: &str) -> bool {
         // Most comparisons fail on the length or the first byte; only then call memcmp.
-        let (a, b) = (self.text.as_bytes(), text.as_bytes());
-        a.len() == b.len() && a.first() == b.first() && a == b
+        let b = text.as_bytes();
+        if self.text.len() != b.len() {
+            return false;
+        }
+        let a = self.text.as_bytes();
+        a.first() == b.first() && a == b
     }
 
     pub fn is_ident(&self) -> bool {
         self.kind == Kind::Ident
-    }
-}
-
-/// Shares one allocation among the tokens of a file that spell the same name or number: a
-/// small open-addressing table with an FNV hash (names repeat; hashing them with SipHash
-/// costs more than the allocation it saves).
-#[derive(Default)]
-struct Interner {
-    slots: Vec<Option<Rc<str>>>,
-    len: usize,
-}
-
-impl Interner {
-    fn hash(s: &str) -> usize {
-        let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-        for b in s.bytes() {
-            h = (h ^ b as u64).wrapping_mul(0x0100_0000_01b3);
-        }
-        h as usize
-    }
-
-    fn intern(&mut self, s: &str) -> Rc<str> {
-        if self.len * 2 >= self.slots.len() {
-            let old = std::mem::take(&mut self.slots);
-            self.slots = vec![None; (old.len() * 2).max(64)];
-            self.len = 0;
-            for v in old.into_iter().flatten() {
-                self.insert(v);
-            }
-        }
-        let mask = self.slots.len() - 1;
-        let mut i = Self::hash(s) & mask;
-        loop {
-            match &self.slots[i] {
-                Some(v) if &**v == s => return v.clone(),
-                Some(_) => i = (i + 1) & mask,
-                None => {
-                    let v: Rc<str> = Rc::from(s);
-                    self.slots[i] = Some(v.clone());
-                    self.len += 1;
-                    return v;
-                }
-            }
-        }
-    }
-
-    fn insert(&mut self, v: Rc<str>) {
-        let mask = self.slots.len() - 1;
-        let mut i = Self::hash(&v) & mask;
-        while self.slots[i].is_some() {
-            i = (i + 1) & mask;
-        }
-        self.slots[i] = Some(v);
-        self.len += 1;
     }
 }
 
@@ -133,8 +218,7 @@ pub fn lex(file: FileId, text: &str, diags: &mut Vec<Diagnostic>) -> Vec<Token> 
     let mut first = true;
     let mut space = false;
     let mut bad = 0;
-    let mut punct: Vec<(u32, Rc<str>)> = Vec::new();
-    let mut names = Interner::default();
+    let src: Rc<str> = Rc::from(text);
     while i < bytes.len() {
         let c = bytes[i];
         match c {
@@ -245,23 +329,7 @@ pub fn lex(file: FileId, text: &str, diags: &mut Vec<Diagnostic>) -> Vec<Token> 
                     None
                 };
                 if let Some(kind) = kind {
-                    let t = &text[start..i];
-                    // Punctuation shares one allocation per kind; names and numbers get their own.
-                    let text = match kind {
-                        Kind::Punct => {
-                            let code = t.bytes().fold(0u32, |a, b| a << 8 | b as u32);
-                            match punct.iter().find(|p| p.0 == code) {
-                                Some(p) => p.1.clone(),
-                                None => {
-                                    let p: Rc<str> = Rc::from(t);
-                                    punct.push((code, p.clone()));
-                                    p
-                                }
-                            }
-                        }
-                        Kind::HeaderName => Rc::from(t),
-                        _ => names.intern(t),
-                    };
+                    let text = Text::slice(&src, start, i);
                     tokens.push(Token {
                         kind,
                         text,

@@ -14,10 +14,9 @@
 //! - in `ClipSpace::Gl`, the vertex shader remaps depth from GL's [-w, w] to [0, w].
 
 use std::collections::{HashMap, HashSet};
-use std::rc::Rc;
 
 use crate::diag::{Diagnostic, FileId, Files, Span};
-use crate::lex::{lex, Kind, Token};
+use crate::lex::{lex, Kind, Text, Token};
 use crate::parse::{self, ArrayDim, BlockDecl, Item, Storage, TypeSpec, VarDecl};
 use crate::pp::{self, parse_int};
 use crate::srcmap::{SourceMap, Writer};
@@ -349,30 +348,30 @@ struct StageCx {
 
 #[derive(Default)]
 struct StageInfo {
-    consts: HashMap<Rc<str>, i64>,
+    consts: HashMap<Text, i64>,
     /// Struct name -> (members, item index, span of the name).
     structs: Vec<StructInfo>,
     uniforms: Vec<UniformDecl>,
     samplers: Vec<SamplerDecl>,
     io: Vec<IoDecl>,
-    functions: Vec<Rc<str>>,
+    functions: Vec<Text>,
     /// Uniform blocks: name, instance, members (name, type, span).
     blocks: Vec<BlockInfo>,
     frag_color: Option<Span>,
     frag_data: Vec<(u32, Span)>,
     writes_position: bool,
     /// Every identifier token's text, for choosing names no user identifier has.
-    idents: Vec<Rc<str>>,
+    idents: Vec<Text>,
 }
 
 /// A struct definition: name, members, item index, the name's span.
-type StructInfo = (Rc<str>, Vec<(Rc<str>, Ty)>, usize, Span);
+type StructInfo = (Text, Vec<(Text, Ty)>, usize, Span);
 
 /// A uniform block: name, instance, members (name, type, span).
-type BlockInfo = (Rc<str>, Option<Rc<str>>, Vec<(Rc<str>, Ty, Span)>);
+type BlockInfo = (Text, Option<Text>, Vec<(Text, Ty, Span)>);
 
 struct UniformDecl {
-    name: Rc<str>,
+    name: Text,
     ty: Ty,
     span: Span,
     init: Option<String>,
@@ -380,18 +379,18 @@ struct UniformDecl {
 }
 
 struct SamplerDecl {
-    name: Rc<str>,
-    ty: Rc<str>,
+    name: Text,
+    ty: Text,
     binding: Option<u32>,
     span: Span,
 }
 
 #[derive(Clone)]
 struct IoDecl {
-    name: Rc<str>,
+    name: Text,
     ty: Ty,
     output: bool,
-    interpolation: Option<Rc<str>>,
+    interpolation: Option<Text>,
     location: Option<u32>,
     span: Span,
     /// The declaration's item and declarator index.
@@ -1004,7 +1003,7 @@ impl StageCx {
 struct ConstEval<'a> {
     toks: &'a [Token],
     pos: usize,
-    consts: &'a HashMap<Rc<str>, i64>,
+    consts: &'a HashMap<Text, i64>,
 }
 
 impl ConstEval<'_> {
@@ -1061,9 +1060,9 @@ struct UserBlock {
 
 /// A member of a user's uniform block stored in a lowered form.
 struct BlockMember {
-    block: Rc<str>,
-    instance: Option<Rc<str>>,
-    name: Rc<str>,
+    block: Text,
+    instance: Option<Text>,
+    name: Text,
     ty: Ty,
 }
 
@@ -1093,24 +1092,24 @@ struct ProgramCx {
     varyings: Vec<Interface>,
     fragment_outputs: Vec<Interface>,
     /// Location of every interface declaration, per stage: (name) -> location.
-    locations: Vec<HashMap<Rc<str>, u32>>,
+    locations: Vec<HashMap<Text, u32>>,
     /// Members of the user's uniform blocks whose types need lowering.
     block_members: Vec<BlockMember>,
     structs: Structs,
     /// Where each struct is defined: stage index, members' declaration span.
-    struct_home: HashMap<Rc<str>, (usize, Span)>,
+    struct_home: HashMap<Text, (usize, Span)>,
     frag_color_name: String,
     frag_data_names: Vec<(u32, String)>,
     clip_remap: bool,
     /// User identifiers of every stage and the names glint has generated.
-    user_idents: Vec<Rc<str>>,
+    user_idents: Vec<Text>,
     generated: Vec<String>,
     sampler_param_suffix: String,
 }
 
 impl ProgramCx {
     fn new(stages: &[StageCx], options: &Options) -> Self {
-        let user_idents: Vec<Rc<str>> = stages
+        let user_idents: Vec<Text> = stages
             .iter()
             .flat_map(|s| s.info.idents.iter().cloned())
             .collect();
@@ -1502,7 +1501,7 @@ impl ProgramCx {
     }
 
     /// Structs the block needs, inner ones first.
-    fn struct_order(&self, ty: &Ty, out: &mut Vec<Rc<str>>) {
+    fn struct_order(&self, ty: &Ty, out: &mut Vec<Text>) {
         match ty {
             Ty::Struct(s) => {
                 if out.contains(s) {
@@ -1530,7 +1529,12 @@ impl ProgramCx {
         let s = &stages[si];
         let stage = s.input.stage;
         let toks = &s.toks;
-        let mut w = Writer::new(files);
+        // The lowered text is about the user's, with the uniform block and locations added.
+        let mut w = Writer::with_capacity(
+            files,
+            files.get(s.input.file).text.len() * 5 / 4 + 1024,
+            toks.len() + 64,
+        );
         let file_start = Span::new(s.input.file, 0, 0);
         w.gen_lines("#version 450", s.version.span.unwrap_or(file_start));
 
@@ -1557,8 +1561,8 @@ impl ProgramCx {
         let has_uniforms = !s.info.uniforms.is_empty();
         let first_uniform_item = s.info.uniforms.iter().map(|u| u.item).min();
         // Structs emitted with the uniform block, so their own definitions later are dropped.
-        let mut injected: HashSet<Rc<str>> = HashSet::new();
-        let mut emitted: HashSet<Rc<str>> = HashSet::new();
+        let mut injected: HashSet<Text> = HashSet::new();
+        let mut emitted: HashSet<Text> = HashSet::new();
         let mut needed = Vec::new();
         if has_uniforms {
             for u in &self.uniforms {
@@ -1626,8 +1630,8 @@ impl ProgramCx {
     fn emit_std140_structs(
         &self,
         w: &mut Writer,
-        needed: &[Rc<str>],
-        emitted: &mut HashSet<Rc<str>>,
+        needed: &[Text],
+        emitted: &mut HashSet<Text>,
         fallback: Span,
     ) {
         for name in needed {
@@ -1696,9 +1700,9 @@ impl ProgramCx {
     fn emit_uniform_section(
         &self,
         w: &mut Writer,
-        needed: &[Rc<str>],
-        injected: &HashSet<Rc<str>>,
-        emitted: &mut HashSet<Rc<str>>,
+        needed: &[Text],
+        injected: &HashSet<Text>,
+        emitted: &mut HashSet<Text>,
         fallback: Span,
     ) {
         // User structs the block needs but this stage has not defined yet.
@@ -1742,7 +1746,7 @@ impl ProgramCx {
         idx: usize,
         var: &VarDecl,
         edits: &Edits,
-        injected: &HashSet<Rc<str>>,
+        injected: &HashSet<Text>,
     ) {
         let toks = &s.toks;
         match var.quals.storage() {
@@ -1821,7 +1825,7 @@ impl ProgramCx {
         s: &StageCx,
         b: &BlockDecl,
         edits: &Edits,
-        emitted: &mut HashSet<Rc<str>>,
+        emitted: &mut HashSet<Text>,
     ) {
         let toks = &s.toks;
         if &*b.name == "gl_PerVertex" {
@@ -2088,24 +2092,24 @@ struct Rewriter<'a> {
     edits: &'a mut Edits,
     diags: &'a mut Vec<Diagnostic>,
     matching: Vec<usize>,
-    struct_names: HashSet<Rc<str>>,
+    struct_names: HashSet<Text>,
     /// Sorted names that may need a rewrite; every other identifier is left as it is.
-    interesting: Vec<Rc<str>>,
+    interesting: Vec<Text>,
     /// Structs with a matCx2 member (or an array of them), which glint declares as matCx3
     /// ([`widened_member`]): per member, its declared type when widened.
-    widened_structs: HashMap<Rc<str>, Vec<Option<Ty>>>,
+    widened_structs: HashMap<Text, Vec<Option<Ty>>>,
     /// What the names outside functions hold, where it is a struct or a block instance:
     /// for telling `s.m` of a struct with widened members from a swizzle.
-    global_types: HashMap<Rc<str>, Holder>,
+    global_types: HashMap<Text, Holder>,
     /// Functions returning a struct: name -> struct.
-    returns: HashMap<Rc<str>, Rc<str>>,
+    returns: HashMap<Text, Text>,
 }
 
 /// What a name holds, as far as member accesses need to know.
 #[derive(Clone, Debug, PartialEq)]
 enum Holder {
     /// A struct (or an array of it: indexing keeps the struct).
-    Struct(Rc<str>),
+    Struct(Text),
     /// A uniform block's instance: block index in the stage's blocks.
     Block(usize),
 }
@@ -2136,9 +2140,9 @@ impl<'a> Rewriter<'a> {
             }
         }
         let struct_names = s.info.structs.iter().map(|x| x.0.clone()).collect();
-        let mut interesting: Vec<Rc<str>> = Vec::new();
-        interesting.extend(cx.uniforms.iter().map(|u| Rc::from(u.name.as_str())));
-        interesting.extend(cx.samplers.iter().map(|u| Rc::from(u.name.as_str())));
+        let mut interesting: Vec<Text> = Vec::new();
+        interesting.extend(cx.uniforms.iter().map(|u| Text::from(u.name.as_str())));
+        interesting.extend(cx.samplers.iter().map(|u| Text::from(u.name.as_str())));
         for m in &cx.block_members {
             interesting.push(m.instance.clone().unwrap_or_else(|| m.name.clone()));
         }
@@ -2156,7 +2160,7 @@ impl<'a> Rewriter<'a> {
         if !widened_structs.is_empty() {
             for u in &cx.uniforms {
                 if let Some(h) = struct_holder(&u.ty) {
-                    global_types.insert(Rc::from(u.name.as_str()), h);
+                    global_types.insert(Text::from(u.name.as_str()), h);
                 }
             }
             for (k, (_, instance, members)) in s.info.blocks.iter().enumerate() {
@@ -2223,11 +2227,7 @@ impl<'a> Rewriter<'a> {
 
     /// The widened member `toks[m]` names, after its `.`, if the expression before the `.`
     /// is a struct that has it: that member's user type, and where that expression starts.
-    fn widened_member_at(
-        &self,
-        m: usize,
-        scopes: &[HashMap<Rc<str>, Rc<str>>],
-    ) -> Option<(Ty, usize)> {
+    fn widened_member_at(&self, m: usize, scopes: &[HashMap<Text, Text>]) -> Option<(Ty, usize)> {
         let toks = &self.s.toks;
         let last = m.checked_sub(2)?;
         let start = chain_start(toks, &self.matching, last);
@@ -2461,10 +2461,10 @@ impl<'a> Rewriter<'a> {
         for item in &self.s.items {
             match item {
                 Item::Function(f) => {
-                    let mut params: HashMap<Rc<str>, Rc<str>> = HashMap::new();
-                    let mut shadow: Vec<Rc<str>> = Vec::new();
+                    let mut params: HashMap<Text, Text> = HashMap::new();
+                    let mut shadow: Vec<Text> = Vec::new();
                     // Struct-typed parameters, for the member accesses of widened structs.
-                    let mut struct_params: HashMap<Rc<str>, Rc<str>> = HashMap::new();
+                    let mut struct_params: HashMap<Text, Text> = HashMap::new();
                     for p in &f.params {
                         let is_sampler = split_sampler(&p.ty.name).is_some();
                         if let Some((name, _)) = &p.name {
@@ -2631,9 +2631,9 @@ impl<'a> Rewriter<'a> {
     fn body(
         &mut self,
         range: std::ops::Range<usize>,
-        sampler_params: &HashMap<Rc<str>, Rc<str>>,
-        params: Vec<Rc<str>>,
-        struct_params: HashMap<Rc<str>, Rc<str>>,
+        sampler_params: &HashMap<Text, Text>,
+        params: Vec<Text>,
+        struct_params: HashMap<Text, Text>,
     ) {
         let toks = &self.s.toks;
         let stage = self.s.input.stage;
@@ -2645,11 +2645,11 @@ impl<'a> Rewriter<'a> {
             .filter_map(|n| n.as_bytes().first())
             .filter(|&&b| b < 128)
             .fold(0u128, |m, &b| m | 1u128 << b);
-        let mut scopes: Vec<Vec<Rc<str>>> = vec![params];
+        let mut scopes: Vec<Vec<Text>> = vec![params];
         // Struct-typed locals and parameters, by scope, for member accesses.
-        let mut struct_vars: Vec<HashMap<Rc<str>, Rc<str>>> = vec![struct_params];
+        let mut struct_vars: Vec<HashMap<Text, Text>> = vec![struct_params];
         // The struct a declaration statement declares, and the call depth it started at.
-        let mut declaring: Option<(Rc<str>, usize)> = None;
+        let mut declaring: Option<(Text, usize)> = None;
         let mut calls: Vec<bool> = Vec::new();
         let mut i = range.start;
         while i < range.end {

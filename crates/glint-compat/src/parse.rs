@@ -3,10 +3,9 @@
 //! token ranges: lowering rewrites names in them, naga parses them.
 
 use std::ops::Range;
-use std::rc::Rc;
 
 use crate::diag::{Diagnostic, Span};
-use crate::lex::{Kind, Token};
+use crate::lex::{Kind, Text, Token};
 
 /// Deepest bracket nesting accepted; beyond this the input is rejected before naga sees it.
 pub const MAX_NESTING: usize = 512;
@@ -32,12 +31,12 @@ pub enum Storage {
 #[derive(Clone, Debug, Default)]
 pub struct Qualifiers {
     /// `layout(...)` qualifiers: name, optional value tokens, the name's token index.
-    pub layout: Vec<(Rc<str>, Option<Range<usize>>, usize)>,
+    pub layout: Vec<(Text, Option<Range<usize>>, usize)>,
     /// Token range of every `layout(...)` (to drop or rewrite).
     pub layout_ranges: Vec<Range<usize>>,
     pub storage: Option<(Storage, usize)>,
     /// `flat`, `smooth`, `noperspective` and its token.
-    pub interpolation: Option<(Rc<str>, usize)>,
+    pub interpolation: Option<(Text, usize)>,
     /// `highp`, `mediump`, `lowp` tokens.
     pub precision: Vec<usize>,
     /// Every other qualifier token (`centroid`, `invariant`, memory qualifiers, ...).
@@ -71,7 +70,7 @@ pub struct ArrayDim {
 
 #[derive(Clone, Debug)]
 pub struct TypeSpec {
-    pub name: Rc<str>,
+    pub name: Text,
     pub name_tok: usize,
     pub array: Vec<ArrayDim>,
     /// A `struct` defined in place (`uniform struct S { ... } s;`).
@@ -81,7 +80,7 @@ pub struct TypeSpec {
 
 #[derive(Clone, Debug)]
 pub struct Declarator {
-    pub name: Rc<str>,
+    pub name: Text,
     pub name_tok: usize,
     pub array: Vec<ArrayDim>,
     /// The initializer's tokens after `=`.
@@ -100,7 +99,7 @@ pub struct VarDecl {
 
 #[derive(Clone, Debug)]
 pub struct StructDef {
-    pub name: Option<(Rc<str>, usize)>,
+    pub name: Option<(Text, usize)>,
     pub members: Vec<VarDecl>,
     pub range: Range<usize>,
 }
@@ -108,7 +107,7 @@ pub struct StructDef {
 #[derive(Clone, Debug)]
 pub struct BlockDecl {
     pub quals: Qualifiers,
-    pub name: Rc<str>,
+    pub name: Text,
     pub name_tok: usize,
     pub members: Vec<VarDecl>,
     pub instance: Option<Declarator>,
@@ -119,7 +118,7 @@ pub struct BlockDecl {
 pub struct Param {
     pub quals: Qualifiers,
     pub ty: TypeSpec,
-    pub name: Option<(Rc<str>, usize)>,
+    pub name: Option<(Text, usize)>,
     pub array: Vec<ArrayDim>,
     pub range: Range<usize>,
 }
@@ -128,7 +127,7 @@ pub struct Param {
 pub struct FunctionDecl {
     pub quals: Qualifiers,
     pub ret: TypeSpec,
-    pub name: Rc<str>,
+    pub name: Text,
     pub name_tok: usize,
     pub params: Vec<Param>,
     /// Token range of `( ... )`.
@@ -339,7 +338,7 @@ impl<'a> Parser<'a> {
         }
     }
 
-    fn ident(&mut self, what: &str) -> PResult<(Rc<str>, usize)> {
+    fn ident(&mut self, what: &str) -> PResult<(Text, usize)> {
         match self.peek() {
             Some(t) if t.is_ident() => {
                 self.pos += 1;
@@ -470,7 +469,7 @@ impl<'a> Parser<'a> {
         let start = self.pos;
         if self.peek_is("struct") {
             let def = self.struct_def()?;
-            let name = def.name.clone().unwrap_or((Rc::from(""), start));
+            let name = def.name.clone().unwrap_or((Text::from(""), start));
             let array = self.array_dims()?;
             return Ok(TypeSpec {
                 name: name.0,

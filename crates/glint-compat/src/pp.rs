@@ -7,7 +7,7 @@ use std::collections::{HashMap, VecDeque};
 use std::rc::Rc;
 
 use crate::diag::{Diagnostic, FileId, Span};
-use crate::lex::{lex, Kind, Token};
+use crate::lex::{lex, Kind, Text, Token};
 use crate::version::{Profile, Stage, Version, DESKTOP_VERSIONS, ES_VERSIONS};
 
 /// Limits that keep hostile input from exhausting time or memory.
@@ -18,7 +18,7 @@ pub const MAX_EXPR_DEPTH: usize = 256;
 #[derive(Clone, Debug)]
 struct Macro {
     id: u32,
-    params: Option<Vec<Rc<str>>>,
+    params: Option<Vec<Text>>,
     body: Vec<Token>,
     span: Span,
 }
@@ -47,7 +47,7 @@ struct Pp<'a> {
     file: FileId,
     stage: Stage,
     version: Version,
-    macros: HashMap<Rc<str>, Macro>,
+    macros: HashMap<Text, Macro>,
     /// Bit `b` is set when some macro's name starts with byte `b`.
     first_bytes: u128,
     next_id: u32,
@@ -445,7 +445,7 @@ impl Pp<'_> {
     fn define_int(&mut self, name: &str, value: i64) {
         let tok = Token {
             kind: Kind::Int,
-            text: Rc::from(value.to_string()),
+            text: Text::from(value.to_string()),
             span: Span::new(self.file, 0, 0),
             line: 0,
             first: false,
@@ -460,7 +460,7 @@ impl Pp<'_> {
         self.next_id += 1;
         self.first_bytes |= first_byte_bit(name);
         self.macros.insert(
-            Rc::from(name),
+            Text::from(name),
             Macro {
                 id,
                 params: None,
@@ -593,7 +593,7 @@ impl Pp<'_> {
                         };
                         let mut one = t.clone();
                         one.kind = Kind::Int;
-                        one.text = Rc::from(if self.macros.contains_key(&name.text) {
+                        one.text = Text::from(if self.macros.contains_key(&name.text) {
                             "1"
                         } else {
                             "0"
@@ -659,7 +659,7 @@ impl Pp<'_> {
             if tok.is("__LINE__") {
                 let mut t = tok.clone();
                 t.kind = Kind::Int;
-                t.text = Rc::from((tok.line + 1).to_string());
+                t.text = Text::from((tok.line + 1).to_string());
                 out.push(t);
                 continue;
             }
@@ -796,7 +796,7 @@ fn paste(body: &[Token], file: FileId, diags: &mut Vec<Diagnostic>) -> Vec<Token
             if toks.len() == 1 && d.is_empty() {
                 let mut t = left.clone();
                 t.kind = toks[0].kind;
-                t.text = Rc::from(text);
+                t.text = Text::from(text);
                 out.push(t);
             } else {
                 diags.push(

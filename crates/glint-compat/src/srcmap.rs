@@ -75,10 +75,18 @@ pub struct Writer<'a> {
 
 impl<'a> Writer<'a> {
     pub fn new(files: &'a Files) -> Self {
+        Self::with_capacity(files, 0, 0)
+    }
+
+    /// A writer with room for `bytes` of text and `entries` map entries (about one a token),
+    /// so that writing does not grow them again and again.
+    pub fn with_capacity(files: &'a Files, bytes: usize, entries: usize) -> Self {
         Writer {
             files,
-            text: String::new(),
-            map: SourceMap::default(),
+            text: String::with_capacity(bytes),
+            map: SourceMap {
+                entries: Vec::with_capacity(entries),
+            },
             last: None,
             last_line: 0,
         }
@@ -106,33 +114,40 @@ impl<'a> Writer<'a> {
     /// White space before `tok`, as the user wrote it: line breaks (at most one blank line)
     /// with the line's indentation, or one space.
     fn space_before(&mut self, tok: &Token) {
-        let at_line_start = self.text.is_empty() || self.text.ends_with('\n');
-        if tok.first && !at_line_start {
+        // The lowered text is ASCII (the lexer rejects anything else outside comments), so
+        // its last byte is its last character.
+        let mut prev = self.text.as_bytes().last().copied();
+        if tok.first && !matches!(prev, None | Some(b'\n')) {
             let lines = tok.line.saturating_sub(self.last_line).clamp(1, 2);
             for _ in 0..lines {
                 self.text.push('\n');
             }
+            prev = Some(b'\n');
         }
-        if self.text.is_empty() || self.text.ends_with('\n') {
-            let file = self.files.get(tok.span.file);
-            let start = tok.span.start as usize;
-            let line_start = file.text[..start.min(file.text.len())]
-                .rfind('\n')
-                .map_or(0, |i| i + 1);
+        if matches!(prev, None | Some(b'\n')) {
             if tok.first {
-                let line = &file.text[line_start..start.min(file.text.len())];
-                let n = line.len() - line.trim_start_matches([' ', '\t']).len();
-                self.text.push_str(&line[..n]);
+                let file = self.files.get(tok.span.file);
+                let start = (tok.span.start as usize).min(file.text.len());
+                let before = &file.text.as_bytes()[..start];
+                let line_start = before
+                    .iter()
+                    .rposition(|&b| b == b'\n')
+                    .map_or(0, |i| i + 1);
+                let n = before[line_start..]
+                    .iter()
+                    .take_while(|&&b| b == b' ' || b == b'\t')
+                    .count();
+                self.text.push_str(&file.text[line_start..line_start + n]);
             }
         } else {
+            let prev = prev.unwrap_or(b' ');
             let adjacent = self
                 .last
                 .is_some_and(|l| l.file == tok.span.file && l.end == tok.span.start);
-            let prev = self.text.chars().next_back().unwrap_or(' ');
-            let next = tok.text.chars().next().unwrap_or(' ');
-            let word = |c: char| c.is_ascii_alphanumeric() || c == '_';
+            let next = tok.text.as_bytes().first().copied().unwrap_or(b' ');
+            let word = |c: u8| c.is_ascii_alphanumeric() || c == b'_';
             let glue = (word(prev) && word(next)) || (!adjacent && !word(prev) && !word(next));
-            if (tok.space || glue) && !prev.is_whitespace() {
+            if (tok.space || glue) && !prev.is_ascii_whitespace() {
                 self.text.push(' ');
             }
         }
@@ -142,9 +157,14 @@ impl<'a> Writer<'a> {
     /// The user's token, as written.
     pub fn token(&mut self, tok: &Token) {
         self.space_before(tok);
-        let exact = {
+        // A token lexed from the user's file at its own place is the user's text (a token a
+        // macro produced carries its definition's text and its use's span).
+        let exact = tok.text.offsets() == (tok.span.start, tok.span.end) && {
             let f = self.files.get(tok.span.file);
-            f.text.get(tok.span.start as usize..tok.span.end as usize) == Some(&*tok.text)
+            f.text
+                .as_bytes()
+                .get(tok.span.start as usize..tok.span.end as usize)
+                == Some(tok.text.as_bytes())
         };
         self.record(&tok.text, tok.span, exact);
     }
@@ -163,10 +183,10 @@ impl<'a> Writer<'a> {
     /// Generated text, reported at `span` if naga complains about it.
     pub fn gen(&mut self, text: &str, span: Span) {
         if !text.is_empty() {
-            let prev = self.text.chars().next_back().unwrap_or('\n');
-            let next = text.chars().next().unwrap_or(' ');
-            if (prev.is_ascii_alphanumeric() || prev == '_')
-                && (next.is_ascii_alphanumeric() || next == '_')
+            let prev = self.text.as_bytes().last().copied().unwrap_or(b'\n');
+            let next = text.as_bytes().first().copied().unwrap_or(b' ');
+            if (prev.is_ascii_alphanumeric() || prev == b'_')
+                && (next.is_ascii_alphanumeric() || next == b'_')
             {
                 self.text.push(' ');
             }

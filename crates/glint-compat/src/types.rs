@@ -1,9 +1,9 @@
 //! GLSL types of global declarations, and how each is laid out in a std140 block that naga
 //! accepts for both SPIR-V and WGSL.
 
+use crate::lex::Text;
 use std::collections::HashMap;
 use std::fmt;
-use std::rc::Rc;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Scalar {
@@ -43,10 +43,10 @@ pub enum Ty {
     Vector(Scalar, u8),
     /// `matCxR`: columns, rows (float only; `dmat` is rejected before this).
     Matrix(u8, u8),
-    Struct(Rc<str>),
+    Struct(Text),
     Array(Box<Ty>, u32),
     /// A sampler, image or other opaque type, by its GLSL name.
-    Opaque(Rc<str>),
+    Opaque(Text),
     Void,
 }
 
@@ -95,10 +95,10 @@ impl Ty {
             return None;
         }
         if is_opaque_name(name) {
-            return Some(Ty::Opaque(Rc::from(name)));
+            return Some(Ty::Opaque(Text::from(name)));
         }
         if is_struct(name) {
-            return Some(Ty::Struct(Rc::from(name)));
+            return Some(Ty::Struct(Text::from(name)));
         }
         None
     }
@@ -239,7 +239,7 @@ pub fn split_sampler(name: &str) -> Option<(String, bool)> {
 }
 
 /// Every struct of a program by name: members in order.
-pub type Structs = HashMap<Rc<str>, Vec<(Rc<str>, Ty)>>;
+pub type Structs = HashMap<Text, Vec<(Text, Ty)>>;
 
 /// Whether naga cannot hold `ty` in a std140 uniform block as it is: bool (not host-shareable,
 /// and forbidden in WGSL uniforms), matCx2 (naga rejects the 8-byte column stride), arrays of
@@ -295,7 +295,7 @@ pub fn std140_storage(ty: &Ty, structs: &Structs) -> Ty {
         Ty::Scalar(s) => Ty::Scalar(storage_scalar(*s)),
         Ty::Vector(s, n) => Ty::Vector(storage_scalar(*s), *n),
         Ty::Matrix(c, _) => Ty::Array(Box::new(Ty::Vector(Scalar::Float, 4)), *c as u32),
-        Ty::Struct(s) => Ty::Struct(Rc::from(std140_struct_name(s))),
+        Ty::Struct(s) => Ty::Struct(Text::from(std140_struct_name(s))),
         Ty::Array(e, n) => match &**e {
             Ty::Scalar(s) | Ty::Vector(s, _) => {
                 Ty::Array(Box::new(Ty::Vector(storage_scalar(*s), 4)), *n)
@@ -393,15 +393,15 @@ mod tests {
     fn structs() -> Structs {
         let mut s = Structs::new();
         s.insert(
-            Rc::from("L"),
+            Text::from("L"),
             vec![
-                (Rc::from("pos"), Ty::Vector(Scalar::Float, 3)),
-                (Rc::from("on"), Ty::Scalar(Scalar::Bool)),
+                (Text::from("pos"), Ty::Vector(Scalar::Float, 3)),
+                (Text::from("on"), Ty::Scalar(Scalar::Bool)),
             ],
         );
         s.insert(
-            Rc::from("P"),
-            vec![(Rc::from("c"), Ty::Vector(Scalar::Float, 4))],
+            Text::from("P"),
+            vec![(Text::from("c"), Ty::Vector(Scalar::Float, 4))],
         );
         s
     }
@@ -432,8 +432,8 @@ mod tests {
         ));
         assert!(needs_std140_lowering(&Ty::Matrix(3, 2), &s));
         assert!(!needs_std140_lowering(&Ty::Matrix(2, 3), &s));
-        assert!(needs_std140_lowering(&Ty::Struct(Rc::from("L")), &s));
-        assert!(!needs_std140_lowering(&Ty::Struct(Rc::from("P")), &s));
+        assert!(needs_std140_lowering(&Ty::Struct(Text::from("L")), &s));
+        assert!(!needs_std140_lowering(&Ty::Struct(Text::from("P")), &s));
     }
 
     #[test]
@@ -450,10 +450,10 @@ mod tests {
         );
         let b = Ty::Vector(Scalar::Bool, 3);
         assert_eq!(load_expr(&b, "b", &s), "notEqual(b, uvec3(0u))");
-        let l = Ty::Array(Box::new(Ty::Struct(Rc::from("L"))), 2);
+        let l = Ty::Array(Box::new(Ty::Struct(Text::from("L"))), 2);
         assert_eq!(std140_storage(&l, &s).declare("ls"), "glint_std140_L ls[2]");
         assert_eq!(
-            load_element(&Ty::Struct(Rc::from("L")), "ls", "i", &s),
+            load_element(&Ty::Struct(Text::from("L")), "ls", "i", &s),
             "glint_load_L(ls[i])"
         );
     }
