@@ -360,8 +360,6 @@ struct StageInfo {
     frag_color: Option<Span>,
     frag_data: Vec<(u32, Span)>,
     writes_position: bool,
-    /// Every identifier token's text, for choosing names no user identifier has.
-    idents: Vec<Text>,
 }
 
 /// A struct definition: name, members, item index, the name's span.
@@ -541,11 +539,6 @@ impl StageCx {
     fn collect(&mut self, diags: &mut Vec<Diagnostic>) {
         let stage = self.input.stage;
         let v = self.version;
-        for t in &self.toks {
-            if t.is_ident() {
-                self.info.idents.push(t.text.clone());
-            }
-        }
         let items = std::mem::take(&mut self.items);
         for (idx, item) in items.iter().enumerate() {
             match item {
@@ -580,23 +573,26 @@ impl StageCx {
         let mut precision_float = false;
         let mut checked_precision = !(v.is_es() && stage == Stage::Fragment);
         for (i, t) in self.toks.iter().enumerate() {
-            if t.is("precision") && self.toks.get(i + 2).is_some_and(|t| t.is("float")) {
-                precision_float = true;
-            }
-            let qualified = i > 0
-                && (parse::is_precision(&self.toks[i - 1].text)
-                    || self.toks[i - 1].is("precision"));
-            let float_type = || {
-                matches!(Ty::from_name(&t.text, |_| false),
-                    Some(ty) if ty.scalar() == Some(Scalar::Float) && !ty.is_opaque())
-            };
-            if !checked_precision && !precision_float && !qualified && float_type() {
-                checked_precision = true;
-                diags.push(
-                    Diagnostic::error("E0307", format!("'{}' has no precision: a GLSL ES fragment shader needs a default precision for float", t.text))
-                        .at(t.span, "no precision qualifier")
-                        .note("add 'precision mediump float;' (or highp) at the top of the shader"),
-                );
+            // Only a GLSL ES fragment shader needs a default float precision.
+            if !checked_precision && !precision_float {
+                if t.is("precision") && self.toks.get(i + 2).is_some_and(|t| t.is("float")) {
+                    precision_float = true;
+                }
+                let qualified = i > 0
+                    && (parse::is_precision(&self.toks[i - 1].text)
+                        || self.toks[i - 1].is("precision"));
+                let float_type = || {
+                    matches!(Ty::from_name(&t.text, |_| false),
+                        Some(ty) if ty.scalar() == Some(Scalar::Float) && !ty.is_opaque())
+                };
+                if !precision_float && !qualified && float_type() {
+                    checked_precision = true;
+                    diags.push(
+                        Diagnostic::error("E0307", format!("'{}' has no precision: a GLSL ES fragment shader needs a default precision for float", t.text))
+                            .at(t.span, "no precision qualifier")
+                            .note("add 'precision mediump float;' (or highp) at the top of the shader"),
+                    );
+                }
             }
             if !t.is_ident() || (i > 0 && self.toks[i - 1].is(".")) {
                 continue;
@@ -1101,18 +1097,13 @@ struct ProgramCx {
     frag_color_name: String,
     frag_data_names: Vec<(u32, String)>,
     clip_remap: bool,
-    /// User identifiers of every stage and the names glint has generated.
-    user_idents: Vec<Text>,
+    /// The names glint has generated.
     generated: Vec<String>,
     sampler_param_suffix: String,
 }
 
 impl ProgramCx {
     fn new(stages: &[StageCx], options: &Options) -> Self {
-        let user_idents: Vec<Text> = stages
-            .iter()
-            .flat_map(|s| s.info.idents.iter().cloned())
-            .collect();
         let vertex = stages.iter().find(|s| s.input.stage == Stage::Vertex);
         let clip_remap = vertex.is_some_and(|v| match options.clip_space {
             ClipSpace::Gl => true,
@@ -1136,30 +1127,32 @@ impl ProgramCx {
             frag_color_name: String::new(),
             frag_data_names: Vec::new(),
             clip_remap,
-            user_idents,
             generated: Vec::new(),
             sampler_param_suffix: String::new(),
         };
-        cx.block_name = cx.fresh("Uniforms");
-        cx.instance_name = cx.fresh("uniforms");
-        cx.frag_color_name = cx.fresh("fragColor");
+        cx.block_name = cx.fresh(stages, "Uniforms");
+        cx.instance_name = cx.fresh(stages, "uniforms");
+        cx.frag_color_name = cx.fresh(stages, "fragColor");
         cx.sampler_param_suffix = "_sampler".into();
         cx
     }
 
     /// `base`, or `base_`, `base__`, ... : a name no user identifier and no earlier generated
     /// name has.
-    fn fresh(&mut self, base: &str) -> String {
+    fn fresh(&mut self, stages: &[StageCx], base: &str) -> String {
         let mut name = base.to_string();
-        while self.is_taken(&name) {
+        while self.is_taken(stages, &name) {
             name.push('_');
         }
         self.generated.push(name.clone());
         name
     }
 
-    fn is_taken(&self, name: &str) -> bool {
-        self.generated.iter().any(|g| g == name) || self.user_idents.iter().any(|i| **i == *name)
+    fn is_taken(&self, stages: &[StageCx], name: &str) -> bool {
+        self.generated.iter().any(|g| g == name)
+            || stages
+                .iter()
+                .any(|s| s.toks.iter().any(|t| t.is_ident() && t.is(name)))
     }
 
     fn link(&mut self, stages: &[StageCx], diags: &mut Vec<Diagnostic>) {
@@ -1340,7 +1333,7 @@ impl ProgramCx {
                 let texture_binding = smp.binding.unwrap_or_else(|| take(&mut used));
                 let sampler_binding = take(&mut used);
                 let sampler_name = format!("{}{}", smp.name, self.sampler_param_suffix);
-                let sampler_name = self.fresh(&sampler_name);
+                let sampler_name = self.fresh(stages, &sampler_name);
                 self.samplers.push(Sampler {
                     name: smp.name.to_string(),
                     ty: smp.ty.to_string(),
@@ -1376,7 +1369,7 @@ impl ProgramCx {
         indices.sort_unstable();
         indices.dedup();
         for k in indices {
-            let n = self.fresh(&format!("fragData{k}"));
+            let n = self.fresh(stages, &format!("fragData{k}"));
             self.frag_data_names.push((k, n));
         }
     }
