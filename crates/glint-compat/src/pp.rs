@@ -131,7 +131,17 @@ pub fn preprocess_with(
 ) -> Preprocessed {
     let tokens = lex(file, text, diags);
     let count = tokens.len();
-    let mut lines = split_lines(tokens, 0);
+    let version_line = (tokens.first().is_some_and(|t| t.is("#"))
+        && tokens.get(1).is_some_and(|t| t.is("version")))
+    .then(|| tokens.iter().take_while(|t| t.line == tokens[0].line).count());
+    // Most files have no directive but #version: their text goes to macro expansion in one
+    // piece, without being split into lines and copied.
+    let directives = tokens.iter().filter(|t| t.first && t.is("#")).count();
+    let (mut lines, plain) = if directives == usize::from(version_line.is_some()) {
+        (VecDeque::new(), Some(tokens))
+    } else {
+        (split_lines(tokens, 0), None)
+    };
     let mut pp = Pp {
         file,
         stage,
@@ -143,7 +153,9 @@ pub fn preprocess_with(
         diags,
         hides: vec![Vec::new()],
     };
-    if let Some(line) = lines.front().map(Line::tokens) {
+    if let (Some(toks), Some(n)) = (&plain, version_line) {
+        pp.version = pp.parse_version(&toks[..n]);
+    } else if let Some(line) = lines.front().map(Line::tokens) {
         if line[0].is("#") && line.get(1).is_some_and(|t| t.is("version")) {
             pp.version = pp.parse_version(line);
             lines.pop_front();
@@ -164,8 +176,14 @@ pub fn preprocess_with(
     }
 
     let mut out: Vec<Token> = Vec::new();
+    if let Some(mut toks) = plain {
+        toks.drain(..version_line.unwrap_or(0));
+        if !toks.is_empty() {
+            out = pp.expand(toks);
+        }
+    }
     // Text between directives is expanded a chunk at a time; most files are one chunk.
-    let mut chunk: Vec<Token> = Vec::with_capacity(count);
+    let mut chunk: Vec<Token> = Vec::with_capacity(if lines.is_empty() { 0 } else { count });
     let mut conds: Vec<Cond> = Vec::new();
     let mut extensions = Vec::new();
     while let Some(l) = lines.pop_front() {
