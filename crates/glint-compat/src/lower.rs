@@ -21,8 +21,8 @@ use crate::parse::{self, ArrayDim, BlockDecl, Item, Storage, TypeSpec, VarDecl};
 use crate::pp::{self, parse_int};
 use crate::srcmap::{SourceMap, Writer};
 use crate::types::{
-    is_builtin_type, load_element, load_expr, load_fn_name, needs_std140_lowering, split_sampler,
-    std140_storage, std140_struct_name, widened_member, Scalar, Structs, Ty,
+    is_builtin_type, load_element, load_expr, load_fn_name, needs_std140_lowering, push_u32,
+    split_sampler, std140_storage, std140_struct_name, widened_member, Scalar, Structs, Ty,
 };
 use crate::version::{Stage, Version};
 
@@ -1721,8 +1721,12 @@ impl ProgramCx {
             ),
             self.uniforms.first().map_or(fallback, |u| u.span),
         );
+        let mut line = String::new();
         for u in &self.uniforms {
-            w.gen_line("    ", &[&u.storage.declare(&u.name), ";"], u.span);
+            line.clear();
+            u.storage.declare_into(&u.name, &mut line);
+            line.push(';');
+            w.gen_line("    ", &[&line], u.span);
         }
         w.gen_lines("};", self.uniforms.first().map_or(fallback, |u| u.span));
         for u in &self.uniforms {
@@ -1774,8 +1778,9 @@ impl ProgramCx {
                 for io in s.info.io.iter().filter(|d| d.item == idx) {
                     let d = &var.decls[io.decl];
                     let l = self.locations[si].get(&io.name).copied().unwrap_or(0);
-                    let mut quals = String::from("layout(location = ");
-                    quals.push_str(&l.to_string());
+                    let mut quals = String::with_capacity(64);
+                    quals.push_str("layout(location = ");
+                    push_u32(&mut quals, l);
                     for (k, v, _) in &var.quals.layout {
                         if &**k == "location" {
                             continue;
@@ -1799,12 +1804,13 @@ impl ProgramCx {
                         quals.push_str(&toks[o].text);
                     }
                     quals.push_str(if io.output { " out " } else { " in " });
-                    let mut decl = io.ty.declare(&d.name);
-                    decl.push(';');
+                    let qualifiers = quals.len();
+                    io.ty.declare_into(&d.name, &mut quals);
+                    quals.push(';');
                     let decl_start = toks[var.range.start].span;
                     w.gen_lines("", decl_start);
-                    w.gen(&quals, decl_start);
-                    w.gen(&decl, io.span);
+                    w.gen(&quals[..qualifiers], decl_start);
+                    w.gen(&quals[qualifiers..], io.span);
                     w.gen_lines("", io.span);
                 }
             }
@@ -2087,7 +2093,7 @@ struct Rewriter<'a> {
     matching: Vec<usize>,
     struct_names: HashSet<Text>,
     /// Sorted names that may need a rewrite; every other identifier is left as it is.
-    interesting: Vec<Text>,
+    interesting: Vec<&'a str>,
     /// Structs with a matCx2 member (or an array of them), which glint declares as matCx3
     /// ([`widened_member`]): per member, its declared type when widened.
     widened_structs: HashMap<Text, Vec<Option<Ty>>>,
@@ -2133,11 +2139,11 @@ impl<'a> Rewriter<'a> {
             }
         }
         let struct_names = s.info.structs.iter().map(|x| x.0.clone()).collect();
-        let mut interesting: Vec<Text> = Vec::new();
-        interesting.extend(cx.uniforms.iter().map(|u| Text::from(u.name.as_str())));
-        interesting.extend(cx.samplers.iter().map(|u| Text::from(u.name.as_str())));
+        let mut interesting: Vec<&str> = Vec::new();
+        interesting.extend(cx.uniforms.iter().map(|u| u.name.as_str()));
+        interesting.extend(cx.samplers.iter().map(|u| u.name.as_str()));
         for m in &cx.block_members {
-            interesting.push(m.instance.clone().unwrap_or_else(|| m.name.clone()));
+            interesting.push(m.instance.as_ref().unwrap_or(&m.name));
         }
         interesting.sort_unstable();
         interesting.dedup();
@@ -2633,7 +2639,7 @@ impl<'a> Rewriter<'a> {
         let first_bytes = LEGACY_NAMES
             .iter()
             .copied()
-            .chain(self.interesting.iter().map(|n| &**n))
+            .chain(self.interesting.iter().copied())
             .chain(sampler_params.keys().map(|n| &**n))
             .filter_map(|n| n.as_bytes().first())
             .filter(|&&b| b < 128)
@@ -2727,10 +2733,7 @@ impl<'a> Rewriter<'a> {
             if (first >= 128 || first_bytes & (1u128 << first) == 0)
                 || (!sampler_params.contains_key(name)
                     && LEGACY_NAMES.binary_search(&name).is_err()
-                    && self
-                        .interesting
-                        .binary_search_by(|x| (**x).cmp(name))
-                        .is_err())
+                    && self.interesting.binary_search(&name).is_err())
             {
                 i += 1;
                 continue;

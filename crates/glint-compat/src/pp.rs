@@ -133,7 +133,12 @@ pub fn preprocess_with(
     let count = tokens.len();
     let version_line = (tokens.first().is_some_and(|t| t.is("#"))
         && tokens.get(1).is_some_and(|t| t.is("version")))
-    .then(|| tokens.iter().take_while(|t| t.line == tokens[0].line).count());
+    .then(|| {
+        tokens
+            .iter()
+            .take_while(|t| t.line == tokens[0].line)
+            .count()
+    });
     // Most files have no directive but #version: their text goes to macro expansion in one
     // piece, without being split into lines and copied.
     let directives = tokens.iter().filter(|t| t.first && t.is("#")).count();
@@ -172,7 +177,7 @@ pub fn preprocess_with(
                 t
             })
             .collect();
-        pp.define_builtin(name, body);
+        pp.define_builtin(Text::from(name.as_str()), body);
     }
 
     let mut out: Vec<Token> = Vec::new();
@@ -445,40 +450,49 @@ impl Pp<'_> {
 
     fn predefine(&mut self) {
         let v = self.version;
-        self.define_int("__VERSION__", v.number as i64);
-        self.define_int("__FILE__", 0);
+        let mut ints: Vec<(&str, u32)> = vec![("__VERSION__", v.number), ("__FILE__", 0)];
         if v.is_es() {
-            self.define_int("GL_ES", 1);
+            ints.push(("GL_ES", 1));
             if self.stage == Stage::Fragment {
-                self.define_int("GL_FRAGMENT_PRECISION_HIGH", 1);
+                ints.push(("GL_FRAGMENT_PRECISION_HIGH", 1));
             }
         } else {
-            self.define_int("GL_core_profile", 1);
+            ints.push(("GL_core_profile", 1));
             if v.profile == Profile::Compatibility && v.number >= 150 {
-                self.define_int("GL_compatibility_profile", 1);
+                ints.push(("GL_compatibility_profile", 1));
             }
+        }
+        // The names and values share one allocation.
+        let mut text = String::new();
+        let mut ranges = Vec::with_capacity(ints.len());
+        for (name, value) in &ints {
+            let start = text.len();
+            text.push_str(name);
+            let middle = text.len();
+            crate::types::push_u32(&mut text, *value);
+            ranges.push((start, middle, text.len()));
+        }
+        let text: Rc<str> = Rc::from(text);
+        for (start, middle, end) in ranges {
+            let tok = Token {
+                kind: Kind::Int,
+                text: Text::slice(&text, middle, end),
+                span: Span::new(self.file, 0, 0),
+                line: 0,
+                first: false,
+                space: false,
+                hide: 0,
+            };
+            self.define_builtin(Text::slice(&text, start, middle), vec![tok]);
         }
     }
 
-    fn define_int(&mut self, name: &str, value: i64) {
-        let tok = Token {
-            kind: Kind::Int,
-            text: Text::from(value.to_string()),
-            span: Span::new(self.file, 0, 0),
-            line: 0,
-            first: false,
-            space: false,
-            hide: 0,
-        };
-        self.define_builtin(name, vec![tok]);
-    }
-
-    fn define_builtin(&mut self, name: &str, body: Vec<Token>) {
+    fn define_builtin(&mut self, name: Text, body: Vec<Token>) {
         let id = self.next_id;
         self.next_id += 1;
-        self.first_bytes |= first_byte_bit(name);
+        self.first_bytes |= first_byte_bit(&name);
         self.macros.insert(
-            Text::from(name),
+            name,
             Macro {
                 id,
                 params: None,

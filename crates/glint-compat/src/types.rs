@@ -139,15 +139,20 @@ impl Ty {
     /// The declaration of `name` with this type: `float w[4]`, `vec4 m[2][3]`.
     pub fn declare(&self, name: &str) -> String {
         let mut out = String::with_capacity(name.len() + 16);
+        self.declare_into(name, &mut out);
+        out
+    }
+
+    /// [`Ty::declare`], appended to `out`.
+    pub fn declare_into(&self, name: &str, out: &mut String) {
         let mut t = self;
         while let Ty::Array(e, _) = t {
             t = e;
         }
-        t.write_base(&mut out);
+        t.write_base(out);
         out.push(' ');
         out.push_str(name);
-        write_dims(self, &mut out);
-        out
+        write_dims(self, out);
     }
 
     /// The spelling of a type that is not an array, appended to `out` (formatting machinery
@@ -177,13 +182,21 @@ impl Ty {
     }
 }
 
+/// Appends `n` in decimal.
+pub fn push_u32(out: &mut String, n: u32) {
+    if n >= 10 {
+        push_u32(out, n / 10);
+    }
+    out.push(char::from(b'0' + (n % 10) as u8));
+}
+
 /// `[4][2]` for the array dimensions of `ty` (outermost first; `[]` for an unsized one).
 fn write_dims(ty: &Ty, out: &mut String) {
     let mut t = ty;
     while let Ty::Array(e, n) = t {
         out.push('[');
         if *n != 0 {
-            out.push_str(&n.to_string());
+            push_u32(out, *n);
         }
         out.push(']');
         t = e;
