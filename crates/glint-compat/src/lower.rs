@@ -2025,9 +2025,17 @@ fn chain_start(toks: &[Token], matching: &[usize], last: usize) -> usize {
 }
 
 fn emit_range(w: &mut Writer, toks: &[Token], r: std::ops::Range<usize>, edits: &Edits) {
-    for i in r {
+    let mut i = r.start;
+    while i < r.end {
         let Some(e) = edits.get(i) else {
-            w.token(&toks[i]);
+            // A run of tokens left as they are.
+            let mut j = i + 1;
+            while j < r.end && edits.get(j).is_none() {
+                j += 1;
+            }
+            while i < j {
+                i += w.tokens(&toks[i..j]);
+            }
             continue;
         };
         if !e.prepend.is_empty() {
@@ -2043,6 +2051,7 @@ fn emit_range(w: &mut Writer, toks: &[Token], r: std::ops::Range<usize>, edits: 
         if let Some(a) = &e.append {
             w.gen(a, toks[i].span);
         }
+        i += 1;
     }
 }
 

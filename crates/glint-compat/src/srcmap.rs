@@ -3,7 +3,7 @@
 use crate::diag::{Files, Span};
 use crate::lex::Token;
 
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 struct Entry {
     out: u32,
     len: u32,
@@ -157,16 +157,67 @@ impl<'a> Writer<'a> {
     /// The user's token, as written.
     pub fn token(&mut self, tok: &Token) {
         self.space_before(tok);
-        // A token lexed from the user's file at its own place is the user's text (a token a
-        // macro produced carries its definition's text and its use's span).
-        let exact = tok.text.offsets() == (tok.span.start, tok.span.end) && {
+        let exact = self.is_exact(tok);
+        self.record(&tok.text, tok.span, exact);
+    }
+
+    /// A token lexed from the user's file at its own place is the user's text (a token a macro
+    /// produced carries its definition's text and its use's span).
+    fn is_exact(&self, tok: &Token) -> bool {
+        tok.text.offsets() == (tok.span.start, tok.span.end) && {
             let f = self.files.get(tok.span.file);
             f.text
                 .as_bytes()
                 .get(tok.span.start as usize..tok.span.end as usize)
                 == Some(tok.text.as_bytes())
+        }
+    }
+
+    /// Writes tokens that follow one another, as [`Writer::token`] would one by one, and
+    /// returns how many it wrote (at least one). Where the user's text between two of them is
+    /// white space that `token` would lay out the same way, that text is copied whole instead
+    /// of token by token; the map still has one entry a token.
+    pub fn tokens(&mut self, toks: &[Token]) -> usize {
+        let Some(first) = toks.first() else {
+            return 0;
         };
-        self.record(&tok.text, tok.span, exact);
+        self.token(first);
+        if !self.map.entries.last().is_some_and(|e| e.exact) {
+            return 1;
+        }
+        let file = self.files.get(first.span.file);
+        let src = file.text.as_bytes();
+        let mut n = 1;
+        while let Some(b) = toks.get(n) {
+            let a = &toks[n - 1];
+            let kept = b.span.file == a.span.file
+                && src
+                    .get(a.span.end as usize..b.span.start as usize)
+                    .is_some_and(|gap| layout_kept(gap, &a.text, &b.text));
+            if !kept || !self.is_exact(b) {
+                break;
+            }
+            n += 1;
+        }
+        if n == 1 {
+            return 1;
+        }
+        let last = &toks[n - 1];
+        // Output offset of the first token's end.
+        let base = self.text.len() as u32;
+        self.text
+            .push_str(&file.text[first.span.end as usize..last.span.end as usize]);
+        for t in &toks[1..n] {
+            self.map.entries.push(Entry {
+                out: base + (t.span.start - first.span.end),
+                len: t.span.end - t.span.start,
+                span: t.span,
+                exact: true,
+            });
+        }
+        self.last = Some(last.span);
+        self.last_line = last.line;
+        n
     }
 
     /// Text that takes the place of `tok`, laid out where `tok` would be.
@@ -225,5 +276,73 @@ impl<'a> Writer<'a> {
             self.record(line.trim_start(), span, false);
             self.text.push('\n');
         }
+    }
+}
+
+/// Whether `space_before` writes the white space `gap` between tokens `a` and `b` as it is:
+/// nothing, one space, or one or two line breaks and the next line's indentation.
+fn layout_kept(gap: &[u8], a: &str, b: &str) -> bool {
+    let word = |c: Option<&u8>| c.is_some_and(|&c| c.is_ascii_alphanumeric() || c == b'_');
+    match gap {
+        [] => !(word(a.as_bytes().last()) && word(b.as_bytes().first())),
+        [b' '] => true,
+        [b'\n', rest @ ..] => rest
+            .strip_prefix(b"\n")
+            .unwrap_or(rest)
+            .iter()
+            .all(|&c| c == b' ' || c == b'\t'),
+        _ => false,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::pp::preprocess;
+    use crate::version::Stage;
+
+    /// Writing runs of tokens gives the text and the map that writing them one by one does.
+    #[test]
+    fn runs_are_laid_out_as_single_tokens() {
+        let src = "#version 150\n#define TWO 2.0\n#define F(x) (x * TWO)\nuniform float a;\n\n\n\
+                   void main()  {\n\tfloat b=a+1.0; // note\n    float c = F(b) /* x */ + b;\n\
+                   #ifdef GL_ES\n    c = 0.0;\n#endif\n  \n    gl_Position = vec4(c, \\\n b, 0.0, 1.0);\n}\n";
+        let mut files = Files::new();
+        let file = files.add("t.vert", src);
+        let mut diags = Vec::new();
+        let pp = preprocess(file, src, Stage::Vertex, &[], &mut diags);
+        assert!(diags.is_empty(), "{diags:?}");
+        let toks = &pp.tokens;
+        let mut one = Writer::new(&files);
+        for t in toks {
+            one.token(t);
+        }
+        // Every split of the tokens into runs.
+        let mut calls = 0;
+        for split in [1, 2, 3, 5, 8, toks.len()] {
+            let mut runs = Writer::new(&files);
+            calls = 0;
+            for chunk in toks.chunks(split) {
+                let mut i = 0;
+                while i < chunk.len() {
+                    i += runs.tokens(&chunk[i..]);
+                    calls += 1;
+                }
+            }
+            assert_eq!(runs.text, one.text, "runs of at most {split}");
+            assert_eq!(runs.map.entries, one.map.entries, "runs of at most {split}");
+        }
+        // Most tokens went out in runs; the double space, the comments, the macro's
+        // expansion, the three line breaks and the continued line each end one.
+        assert!(
+            calls * 3 < toks.len(),
+            "{calls} runs for {} tokens",
+            toks.len()
+        );
+        assert!(
+            one.text.contains("void main() {\n\tfloat b=a+1.0;"),
+            "{}",
+            one.text
+        );
     }
 }
