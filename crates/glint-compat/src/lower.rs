@@ -1223,7 +1223,7 @@ impl ProgramCx {
                     continue;
                 }
                 self.uniforms.push(Uniform {
-                    name: u.name.to_string(),
+                    name: u.name.as_str().to_owned(),
                     storage: std140_storage(&u.ty, &self.structs),
                     ty: u.ty.clone(),
                     default: u.init.clone(),
@@ -1266,14 +1266,14 @@ impl ProgramCx {
                         .find(|x| x.0 == b.name)
                         .map(|x| {
                             x.2.iter()
-                                .map(|(n, t, _)| (n.to_string(), t.clone()))
+                                .map(|(n, t, _)| (n.as_str().to_owned(), t.clone()))
                                 .collect()
                         })
                         .unwrap_or_default();
                     self.blocks.push(UserBlock {
                         info: Block {
-                            name: b.name.to_string(),
-                            instance: b.instance.as_ref().map(|i| i.name.to_string()),
+                            name: b.name.as_str().to_owned(),
+                            instance: b.instance.as_ref().map(|i| i.name.as_str().to_owned()),
                             members,
                             binding: explicit.unwrap_or(0),
                             buffer: b.quals.storage() == Some(Storage::Buffer),
@@ -1335,11 +1335,11 @@ impl ProgramCx {
                 let sampler_name = format!("{}{}", smp.name, self.sampler_param_suffix);
                 let sampler_name = self.fresh(stages, &sampler_name);
                 self.samplers.push(Sampler {
-                    name: smp.name.to_string(),
-                    ty: smp.ty.to_string(),
+                    name: smp.name.as_str().to_owned(),
+                    ty: smp.ty.as_str().to_owned(),
                     texture_binding,
                     sampler_binding,
-                    texture_name: smp.name.to_string(),
+                    texture_name: smp.name.as_str().to_owned(),
                     sampler_name,
                     comparison,
                     stages: vec![s.input.stage],
@@ -1678,11 +1678,19 @@ impl ProgramCx {
     }
 
     /// `ElemTy at(int i)` for a lowered array, so `a[i]` reads one element.
-    fn emit_at_fn(&self, w: &mut Writer, ty: &Ty, base: &str, name: &str, span: Span) {
+    fn emit_at_fn(
+        &self,
+        w: &mut Writer,
+        ty: &Ty,
+        base: &str,
+        name: impl FnOnce() -> String,
+        span: Span,
+    ) {
         if let (true, Ty::Array(e, _)) = (needs_std140_lowering(ty, &self.structs), ty) {
             w.gen_lines(
                 &format!(
-                    "{e} {name}(int i) {{\n    return {};\n}}",
+                    "{e} {}(int i) {{\n    return {};\n}}",
+                    name(),
                     load_element(e, base, "i", &self.structs)
                 ),
                 span,
@@ -1730,7 +1738,7 @@ impl ProgramCx {
         }
         w.gen_lines("};", self.uniforms.first().map_or(fallback, |u| u.span));
         for u in &self.uniforms {
-            self.emit_at_fn(w, &u.ty, &u.name, &at_fn_name(&u.name), u.span);
+            self.emit_at_fn(w, &u.ty, &u.name, || at_fn_name(&u.name), u.span);
         }
     }
 
@@ -1915,7 +1923,7 @@ impl ProgramCx {
             .map_or(b.range.end - 2, |i| i.range.start - 1);
         emit_range(w, toks, close..b.range.end, edits);
         for x in self.block_members.iter().filter(|x| *x.block == *b.name) {
-            self.emit_at_fn(w, &x.ty, &x.base(), &x.at_fn(), span);
+            self.emit_at_fn(w, &x.ty, &x.base(), || x.at_fn(), span);
         }
     }
 }
