@@ -276,13 +276,15 @@ pub fn lex(file: FileId, text: &str, diags: &mut Vec<Diagnostic>) -> Vec<Token> 
             _ => {
                 let start = i;
                 // `#include "name"`: the only place GLSL has a quoted string.
-                let after_include = tokens.len() >= 2
-                    && tokens[tokens.len() - 1].line == line
-                    && tokens[tokens.len() - 2].line == line
-                    && tokens[tokens.len() - 2].first
-                    && tokens[tokens.len() - 2].is("#")
-                    && tokens[tokens.len() - 1].is("include");
-                let kind = if c == b'"' && after_include {
+                let after_include = || {
+                    tokens.len() >= 2
+                        && tokens[tokens.len() - 1].line == line
+                        && tokens[tokens.len() - 2].line == line
+                        && tokens[tokens.len() - 2].first
+                        && tokens[tokens.len() - 2].is("#")
+                        && tokens[tokens.len() - 1].is("include")
+                };
+                let kind = if c == b'"' && after_include() {
                     i += 1;
                     while i < bytes.len() && bytes[i] != b'"' && bytes[i] != b'\n' {
                         i += 1;
