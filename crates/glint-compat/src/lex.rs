@@ -180,6 +180,14 @@ impl Token {
     pub fn is_ident(&self) -> bool {
         self.kind == Kind::Ident
     }
+
+    /// The byte of a one-byte punctuator (`(`, `;`, ...), 0 for any other token.
+    pub fn single(&self) -> u8 {
+        match (self.kind, self.text.as_bytes()) {
+            (Kind::Punct, [b]) => *b,
+            _ => 0,
+        }
+    }
 }
 
 /// Length of the punctuator at the start of `b` (longest match), if there is one.

@@ -2141,12 +2141,9 @@ impl<'a> Rewriter<'a> {
         let mut matching = vec![usize::MAX; toks.len()];
         let mut stack = Vec::new();
         for (i, t) in toks.iter().enumerate() {
-            if t.kind != Kind::Punct {
-                continue;
-            }
-            match &*t.text {
-                "(" | "[" | "{" => stack.push(i),
-                ")" | "]" | "}" => {
+            match t.single() {
+                b'(' | b'[' | b'{' => stack.push(i),
+                b')' | b']' | b'}' => {
                     if let Some(o) = stack.pop() {
                         matching[o] = i;
                         matching[i] = o;
@@ -2672,11 +2669,7 @@ impl<'a> Rewriter<'a> {
             let t = &toks[i];
             let prev = i.checked_sub(1).map(|p| &toks[p]);
             let next = toks.get(i + 1);
-            let single = if t.text.len() == 1 {
-                t.text.as_bytes()[0]
-            } else {
-                0
-            };
+            let single = t.single();
             if !self.widened_structs.is_empty() && t.is_ident() {
                 if let Some(p) = prev.filter(|p| p.is_ident() || p.is(",")) {
                     let ty = if p.is(",") {

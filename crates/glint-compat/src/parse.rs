@@ -5,7 +5,7 @@
 use std::ops::Range;
 
 use crate::diag::{Diagnostic, Span};
-use crate::lex::{Kind, Text, Token};
+use crate::lex::{Text, Token};
 
 /// Deepest bracket nesting accepted; beyond this the input is rejected before naga sees it.
 pub const MAX_NESTING: usize = 512;
@@ -249,11 +249,8 @@ pub fn parse(toks: &[Token], eof: Span, diags: &mut Vec<Diagnostic>) -> Vec<Item
 fn check_nesting(toks: &[Token], eof: Span) -> PResult<()> {
     let mut stack: Vec<&Token> = Vec::new();
     for t in toks {
-        if t.kind != Kind::Punct {
-            continue;
-        }
-        match &*t.text {
-            "(" | "[" | "{" => {
+        match t.single() {
+            b'(' | b'[' | b'{' => {
                 stack.push(t);
                 if stack.len() > MAX_NESTING {
                     return Err(Diagnostic::error(
@@ -263,7 +260,7 @@ fn check_nesting(toks: &[Token], eof: Span) -> PResult<()> {
                     .at(t.span, "too deep here"));
                 }
             }
-            ")" | "]" | "}" => {
+            b')' | b']' | b'}' => {
                 let want = match &*t.text {
                     ")" => "(",
                     "]" => "[",
@@ -375,9 +372,9 @@ impl<'a> Parser<'a> {
         let mut depth = 0usize;
         while let Some(t) = self.peek() {
             self.pos += 1;
-            match &*t.text {
-                "(" | "[" | "{" => depth += 1,
-                ")" | "]" | "}" => {
+            match t.single() {
+                b'(' | b'[' | b'{' => depth += 1,
+                b')' | b']' | b'}' => {
                     depth -= 1;
                     if depth == 0 {
                         return Ok(self.pos);

@@ -190,11 +190,16 @@ impl<'a> Writer<'a> {
         let mut n = 1;
         while let Some(b) = toks.get(n) {
             let a = &toks[n - 1];
+            // `b` is the user's text (as `is_exact` finds, in `a`'s file) after white space
+            // that `space_before` would write unchanged.
+            let (start, end) = (b.span.start as usize, b.span.end as usize);
             let kept = b.span.file == a.span.file
+                && b.text.offsets() == (b.span.start, b.span.end)
                 && src
-                    .get(a.span.end as usize..b.span.start as usize)
-                    .is_some_and(|gap| layout_kept(gap, &a.text, &b.text));
-            if !kept || !self.is_exact(b) {
+                    .get(a.span.end as usize..start)
+                    .is_some_and(|gap| layout_kept(gap, a, b))
+                && src.get(start..end) == Some(b.text.as_bytes());
+            if !kept {
                 break;
             }
             n += 1;
@@ -281,10 +286,10 @@ impl<'a> Writer<'a> {
 
 /// Whether `space_before` writes the white space `gap` between tokens `a` and `b` as it is:
 /// nothing, one space, or one or two line breaks and the next line's indentation.
-fn layout_kept(gap: &[u8], a: &str, b: &str) -> bool {
+fn layout_kept(gap: &[u8], a: &Token, b: &Token) -> bool {
     let word = |c: Option<&u8>| c.is_some_and(|&c| c.is_ascii_alphanumeric() || c == b'_');
     match gap {
-        [] => !(word(a.as_bytes().last()) && word(b.as_bytes().first())),
+        [] => !(word(a.text.as_bytes().last()) && word(b.text.as_bytes().first())),
         [b' '] => true,
         [b'\n', rest @ ..] => rest
             .strip_prefix(b"\n")
