@@ -141,7 +141,17 @@ pub fn preprocess_with(
     });
     // Most files have no directive but #version: their text goes to macro expansion in one
     // piece, without being split into lines and copied.
-    let directives = tokens.iter().filter(|t| t.first && t.is("#")).count();
+    let mut directives = 0;
+    // The first bytes of the names the file uses: where no macro name starts with one of
+    // them, no macro can expand.
+    let mut name_bytes = 0u128;
+    for t in &tokens {
+        if t.is_ident() {
+            name_bytes |= first_byte_bit(&t.text);
+        } else if t.first && t.is("#") {
+            directives += 1;
+        }
+    }
     let (mut lines, plain) = if directives == usize::from(version_line.is_some()) {
         (VecDeque::new(), Some(tokens))
     } else {
@@ -183,9 +193,11 @@ pub fn preprocess_with(
     let mut out: Vec<Token> = Vec::new();
     if let Some(mut toks) = plain {
         toks.drain(..version_line.unwrap_or(0));
-        if !toks.is_empty() {
-            out = pp.expand(toks);
-        }
+        out = if name_bytes & (pp.first_bytes | first_byte_bit("__LINE__")) == 0 {
+            toks
+        } else {
+            pp.expand(toks)
+        };
     }
     // Text between directives is expanded a chunk at a time; most files are one chunk.
     let mut chunk: Vec<Token> = Vec::with_capacity(if lines.is_empty() { 0 } else { count });
@@ -1043,6 +1055,17 @@ mod tests {
         );
         assert!(d.is_empty(), "{d:?}");
         assert_eq!(t, "float a [ 4 ] ; float b = ( ( 4 + 1 ) * ( 4 + 1 ) ) ;");
+    }
+
+    #[test]
+    fn a_file_without_directives_still_expands_predefined_and_command_line_macros() {
+        let src = "#version 150\nfloat v = float(__VERSION__) * SCALE;\nint l = __LINE__ + GL_core_profile;";
+        let (t, d) = pp(src, &[("SCALE", "2.0")]);
+        assert!(d.is_empty(), "{d:?}");
+        assert_eq!(t, "float v = float ( 150 ) * 2.0 ; int l = 3 + 1 ;");
+        // And one whose names no macro can start leaves its tokens as they are.
+        let (t, _) = pp("#version 150\nfloat x = y;", &[]);
+        assert_eq!(t, "float x = y ;");
     }
 
     #[test]
