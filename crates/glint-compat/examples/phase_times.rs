@@ -1,4 +1,6 @@
 //! Times each stage of lowering on the lecture's program: `cargo run --release -p glint-compat --example phase_times`.
+//! `-- --lower-only N` times N calls of `lower_program` alone (after N / 10 to warm up); under
+//! `valgrind --tool=callgrind` that counts instructions, (Ir - 0.3 M) / (1.1 N) a lowering.
 
 #![allow(clippy::print_stdout)]
 
@@ -38,8 +40,12 @@ fn main() {
         },
     ];
     let n = 20_000;
-    if std::env::args().any(|a| a == "--lower-only") {
-        time("lower_program (everything)", n * 5, || {
+    let args: Vec<String> = std::env::args().collect();
+    if args.get(1).is_some_and(|a| a == "--lower-only") {
+        // `--lower-only N`: N timed calls (after N / 10 to warm up), for counting instructions
+        // under valgrind.
+        let calls = args.get(2).and_then(|a| a.parse().ok()).unwrap_or(n * 5);
+        time("lower_program (everything)", calls, || {
             std::hint::black_box(
                 lower_program(&files, &inputs, &Options::default()).expect("lowers"),
             );
