@@ -121,9 +121,8 @@ impl Ord for Text {
 
 impl std::hash::Hash for Text {
     fn hash<H: std::hash::Hasher>(&self, state: &mut H) {
-        // As `str` hashes, so that maps keyed by `Text` can be searched with a `&str`.
-        state.write(self.as_bytes());
-        state.write_u8(0xff);
+        // As the `str`, so that maps keyed by `Text` can be searched with a `&str`.
+        self.as_str().hash(state);
     }
 }
 
@@ -393,6 +392,20 @@ fn lex_number(bytes: &[u8], i: &mut usize) -> Kind {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn text_is_its_str_in_comparisons_hashes_and_maps() {
+        let src: Rc<str> = Rc::from("uniform vec4 color;");
+        let name = Text::slice(&src, 13, 18);
+        assert_eq!(name.as_str(), "color");
+        assert_eq!(name, Text::from("color"));
+        assert!(name < Text::from("colour") && name > Text::from("co"));
+        let mut map = std::collections::HashMap::new();
+        map.insert(name, 1);
+        assert_eq!(map.get("color"), Some(&1));
+        assert_eq!(map.get(&Text::from(String::from("color"))), Some(&1));
+        assert_eq!(map.get("vec4"), None);
+    }
 
     fn texts(src: &str) -> Vec<String> {
         let mut d = Vec::new();
