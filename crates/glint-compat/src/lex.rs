@@ -399,7 +399,8 @@ mod tests {
         let name = Text::slice(&src, 13, 18);
         assert_eq!(name.as_str(), "color");
         assert_eq!(name, Text::from("color"));
-        assert!(name < Text::from("colour") && name > Text::from("co"));
+        let (colour, co) = (Text::from("colour"), Text::from("co"));
+        assert!(name < colour && name > co);
         let mut map = std::collections::HashMap::new();
         map.insert(name, 1);
         assert_eq!(map.get("color"), Some(&1));
