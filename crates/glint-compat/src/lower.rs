@@ -2650,14 +2650,17 @@ impl<'a> Rewriter<'a> {
     ) {
         let toks = &self.s.toks;
         let stage = self.s.input.stage;
-        let first_bytes = LEGACY_NAMES
+        // The first bytes and the lengths (up to 63) of the names that may need a rewrite.
+        let (first_bytes, lengths) = LEGACY_NAMES
             .iter()
             .copied()
             .chain(self.interesting.iter().copied())
             .chain(sampler_params.keys().map(|n| &**n))
-            .filter_map(|n| n.as_bytes().first())
-            .filter(|&&b| b < 128)
-            .fold(0u128, |m, &b| m | 1u128 << b);
+            .filter_map(|n| Some((*n.as_bytes().first()?, n.len())))
+            .filter(|&(b, _)| b < 128)
+            .fold((0u128, 0u64), |(m, l), (b, n)| {
+                (m | 1u128 << b, l | 1u64 << n.min(63))
+            });
         let mut scopes: Vec<Vec<Text>> = vec![params];
         // Struct-typed locals and parameters, by scope, for member accesses.
         let mut struct_vars: Vec<HashMap<Text, Text>> = vec![struct_params];
@@ -2740,7 +2743,9 @@ impl<'a> Rewriter<'a> {
             // first byte.
             let name = &*t.text;
             let first = name.as_bytes()[0];
-            if (first >= 128 || first_bytes & (1u128 << first) == 0)
+            if (first >= 128
+                || first_bytes & (1u128 << first) == 0
+                || lengths & (1u64 << name.len().min(63)) == 0)
                 || (!sampler_params.contains_key(name)
                     && LEGACY_NAMES.binary_search(&name).is_err()
                     && self.interesting.binary_search(&name).is_err())
