@@ -2,7 +2,7 @@
 
 use std::path::Path;
 
-use glint_core::{compile_program, Files, Input, MessageFormat, Options, Stage};
+use glint_core::{compile_program, Files, MessageFormat, Options, Stage};
 
 use crate::{failure_status, print_diagnostics, summary, Outcome, UsageError};
 
@@ -122,17 +122,9 @@ fn compile_lecture(out_dir: Option<&Path>) -> Result<u8, UsageError> {
     let mut status = 0;
     for (name, vert, frag) in PROGRAMS {
         let mut files = Files::new();
-        let v = files.add(format!("shaders/glsl/{name}.vert"), *vert);
-        let f = files.add(format!("shaders/glsl/{name}.frag"), *frag);
         let inputs = [
-            Input {
-                file: v,
-                stage: Stage::Vertex,
-            },
-            Input {
-                file: f,
-                stage: Stage::Fragment,
-            },
+            files.add_stage(format!("shaders/glsl/{name}.vert"), *vert, Stage::Vertex),
+            files.add_stage(format!("shaders/glsl/{name}.frag"), *frag, Stage::Fragment),
         ];
         let compiled = match compile_program(&files, &inputs, &Options::default()) {
             Ok(c) => c,

@@ -9,8 +9,8 @@ use std::process::ExitCode;
 
 use clap::{Args, Parser, Subcommand};
 use glint_core::{
-    compile_program, is_internal, render, ClipSpace, Compiled, Diagnostic, Files, Input,
-    MessageFormat, Options, Severity, Stage,
+    compile_program, is_internal, render, ClipSpace, Compiled, Diagnostic, Files, MessageFormat,
+    Options, Severity, Stage,
 };
 
 mod lecture;
@@ -469,11 +469,7 @@ fn check_or_compile(
         let mut inputs = Vec::new();
         for (path, stage) in &p.files {
             let text = read_source(path)?;
-            let file = files.add(path.display().to_string(), text);
-            inputs.push(Input {
-                file,
-                stage: *stage,
-            });
+            inputs.push(files.add_stage(path.display().to_string(), text, *stage));
         }
         let include_errors = glint_core::load_includes(&mut files, &inputs, &options.lower);
         if !include_errors.is_empty() {

@@ -5,25 +5,17 @@
 mod common;
 
 use common::{compile, root};
-use glint_core::{Files, Input, Options, Stage};
+use glint_core::{Files, Options, Stage};
 
 /// (code, line) of every warning compiling `vert` (and `frag`) gives.
 fn lints(vert: &str, frag: &str) -> Vec<(&'static str, usize)> {
     let mut files = Files::new();
     let mut inputs = Vec::new();
     if !vert.is_empty() {
-        let f = files.add("t.vert", vert);
-        inputs.push(Input {
-            file: f,
-            stage: Stage::Vertex,
-        });
+        inputs.push(files.add_stage("t.vert", vert, Stage::Vertex));
     }
     if !frag.is_empty() {
-        let f = files.add("t.frag", frag);
-        inputs.push(Input {
-            file: f,
-            stage: Stage::Fragment,
-        });
+        inputs.push(files.add_stage("t.frag", frag, Stage::Fragment));
     }
     let c = glint_core::compile_program(&files, &inputs, &Options::default()).unwrap_or_else(|d| {
         panic!(

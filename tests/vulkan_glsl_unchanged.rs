@@ -70,10 +70,10 @@ proptest! {
         let direct = naga_wgsl(&src);
         prop_assume!(direct.is_ok());
         let mut files = glint_core::Files::new();
-        let file = files.add("p.vert", src.clone());
+        let input = files.add_stage("p.vert", src.clone(), glint_core::Stage::Vertex);
         let c = glint_core::compile_program(
             &files,
-            &[glint_core::Input { file, stage: glint_core::Stage::Vertex }],
+            &[input],
             &glint_core::Options::default(),
         )
         .map_err(|d| TestCaseError::fail(glint_core::render(&files, &d, glint_core::MessageFormat::Human, false)))?;

@@ -195,21 +195,14 @@ fn read_back(
     }
     glsl.push_str("}\n");
     let mut files = glint_core::Files::new();
-    let file = files.add("roundtrip.comp", glsl);
-    let compiled = glint_core::compile_program(
-        &files,
-        &[glint_core::Input {
-            file,
-            stage: glint_core::Stage::Compute,
-        }],
-        &glint_core::Options::default(),
-    )
-    .unwrap_or_else(|d| {
-        panic!(
-            "{}",
-            glint_core::render(&files, &d, glint_core::MessageFormat::Human, false)
-        )
-    });
+    let input = files.add_stage("roundtrip.comp", glsl, glint_core::Stage::Compute);
+    let compiled = glint_core::compile_program(&files, &[input], &glint_core::Options::default())
+        .unwrap_or_else(|d| {
+            panic!(
+                "{}",
+                glint_core::render(&files, &d, glint_core::MessageFormat::Human, false)
+            )
+        });
     assert_eq!(compiled.program.uniform_binding, Some(0));
     let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
         label: Some("roundtrip"),

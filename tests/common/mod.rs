@@ -72,9 +72,8 @@ pub fn load(paths: &[&Path]) -> (Files, Vec<Input>) {
     for p in paths {
         let text = std::fs::read_to_string(p).expect("readable test input");
         let rel = p.strip_prefix(root()).unwrap_or(p).display().to_string();
-        let file = files.add(rel, text);
         let stage = Stage::from_path(&p.to_string_lossy()).expect("stage from extension");
-        inputs.push(Input { file, stage });
+        inputs.push(files.add_stage(rel, text, stage));
     }
     (files, inputs)
 }

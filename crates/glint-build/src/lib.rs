@@ -26,7 +26,7 @@ use std::hash::{Hash, Hasher};
 use std::path::{Path, PathBuf};
 
 use glint_core::{
-    compile_program, render, ClipSpace, Files, Input, LowerOptions, MessageFormat, Options, Stage,
+    compile_program, render, ClipSpace, Files, LowerOptions, MessageFormat, Options, Stage,
 };
 
 pub mod codegen;
@@ -280,11 +280,7 @@ impl Builder {
             let mut fs = Files::new();
             let mut ins = Vec::new();
             for (rel, _, text, stage) in &files {
-                let file = fs.add(rel.display().to_string(), text.clone());
-                ins.push(Input {
-                    file,
-                    stage: *stage,
-                });
+                ins.push(fs.add_stage(rel.display().to_string(), text.clone(), *stage));
             }
             let mut defines = self.defines.clone();
             defines.extend(p.defines.iter().cloned());

@@ -6,7 +6,7 @@
 
 use std::time::Instant;
 
-use glint_compat::{lex, lower_program, parse, pp, Files, Input, Options, Span, Stage};
+use glint_compat::{lex, lower_program, parse, pp, Files, Options, Span, Stage};
 
 const VERT: &str = include_str!("../../../shaders/glsl/lecture.vert");
 const FRAG: &str = include_str!("../../../shaders/glsl/lecture.frag");
@@ -27,18 +27,11 @@ fn time(name: &str, n: u32, mut f: impl FnMut()) {
 
 fn main() {
     let mut files = Files::new();
-    let v = files.add("lecture.vert", VERT);
-    let f = files.add("lecture.frag", FRAG);
     let inputs = [
-        Input {
-            file: v,
-            stage: Stage::Vertex,
-        },
-        Input {
-            file: f,
-            stage: Stage::Fragment,
-        },
+        files.add_stage("lecture.vert", VERT, Stage::Vertex),
+        files.add_stage("lecture.frag", FRAG, Stage::Fragment),
     ];
+    let (v, f) = (inputs[0].file, inputs[1].file);
     let n = 20_000;
     let args: Vec<String> = std::env::args().collect();
     if args.get(1).is_some_and(|a| a == "--lower-only") {

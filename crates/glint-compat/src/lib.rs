@@ -6,14 +6,13 @@
 //! use glint_compat::{lower_program, Files, Input, Options, Stage};
 //!
 //! let mut files = Files::new();
-//! let vert = files.add(
-//!     "shader.vert",
-//!     "#version 150\nin vec4 vPosition;\nuniform mat4 ModelView;\nvoid main() { gl_Position = ModelView * vPosition; }\n",
-//! );
-//! let frag = files.add("shader.frag", "#version 150\nvoid main() { gl_FragColor = vec4(1.0); }\n");
 //! let inputs = [
-//!     Input { file: vert, stage: Stage::Vertex },
-//!     Input { file: frag, stage: Stage::Fragment },
+//!     files.add_stage(
+//!         "shader.vert",
+//!         "#version 150\nin vec4 vPosition;\nuniform mat4 ModelView;\nvoid main() { gl_Position = ModelView * vPosition; }\n",
+//!         Stage::Vertex,
+//!     ),
+//!     files.add_stage("shader.frag", "#version 150\nvoid main() { gl_FragColor = vec4(1.0); }\n", Stage::Fragment),
 //! ];
 //! let (program, warnings) = lower_program(&files, &inputs, &Options::default()).unwrap();
 //! // gl_FragColor is deprecated since GLSL 130: glint says so, and lowers it.

@@ -148,6 +148,21 @@ pub struct Input {
     pub stage: Stage,
 }
 
+impl Files {
+    /// Adds a shader's text under `name` and returns the input that compiles it as `stage`.
+    pub fn add_stage(
+        &mut self,
+        name: impl Into<String>,
+        text: impl Into<String>,
+        stage: Stage,
+    ) -> Input {
+        Input {
+            file: self.add(name, text),
+            stage,
+        }
+    }
+}
+
 /// A member of the default uniform block, as the user declared it.
 #[derive(Clone, Debug)]
 pub struct Uniform {

@@ -3,14 +3,15 @@
 //! [`Diagnostic`]s in the user's own files, and renders them.
 //!
 //! ```
-//! use glint_core::{compile_program, Files, Input, Options, Stage};
+//! use glint_core::{compile_program, Files, Options, Stage};
 //!
 //! let mut files = Files::new();
-//! let vert = files.add(
+//! let vert = files.add_stage(
 //!     "lecture.vert",
 //!     "#version 150\nin vec4 vPosition;\nuniform mat4 ModelView;\nvoid main() { gl_Position = ModelView * vPosition; }\n",
+//!     Stage::Vertex,
 //! );
-//! let compiled = compile_program(&files, &[Input { file: vert, stage: Stage::Vertex }], &Options::default()).unwrap();
+//! let compiled = compile_program(&files, &[vert], &Options::default()).unwrap();
 //! assert_eq!(compiled.stages[0].spirv[0], 0x0723_0203); // the SPIR-V magic number
 //! assert!(compiled.stages[0].wgsl.contains("var<uniform> uniforms: Uniforms;"));
 //! ```

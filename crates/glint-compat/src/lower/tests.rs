@@ -4,18 +4,10 @@ fn lower(vert: &str, frag: &str) -> Result<Program, Vec<Diagnostic>> {
     let mut files = Files::new();
     let mut inputs = Vec::new();
     if !vert.is_empty() {
-        let v = files.add("t.vert", vert);
-        inputs.push(Input {
-            file: v,
-            stage: Stage::Vertex,
-        });
+        inputs.push(files.add_stage("t.vert", vert, Stage::Vertex));
     }
     if !frag.is_empty() {
-        let f = files.add("t.frag", frag);
-        inputs.push(Input {
-            file: f,
-            stage: Stage::Fragment,
-        });
+        inputs.push(files.add_stage("t.frag", frag, Stage::Fragment));
     }
     lower_program(&files, &inputs, &Options::default()).map(|(p, _)| p)
 }

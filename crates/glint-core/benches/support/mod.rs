@@ -46,17 +46,9 @@ pub fn naga_port() -> [(Vec<u32>, String); 2] {
 /// The lecture's two files and the inputs that name them.
 pub fn lecture() -> (Files, [Input; 2]) {
     let mut files = Files::new();
-    let v = files.add("lecture.vert", VERT);
-    let f = files.add("lecture.frag", FRAG);
     let inputs = [
-        Input {
-            file: v,
-            stage: Stage::Vertex,
-        },
-        Input {
-            file: f,
-            stage: Stage::Fragment,
-        },
+        files.add_stage("lecture.vert", VERT, Stage::Vertex),
+        files.add_stage("lecture.frag", FRAG, Stage::Fragment),
     ];
     (files, inputs)
 }
