@@ -176,7 +176,11 @@ pub fn preprocess_with(
             lines.pop_front();
         }
     }
-    pp.predefine();
+    // The predefined macros (`__VERSION__`, `GL_ES`, ...) start with `_` or `G`: a file
+    // without directives that uses no such name cannot see them.
+    if plain.is_none() || name_bytes & (first_byte_bit("_") | first_byte_bit("G")) != 0 {
+        pp.predefine();
+    }
     for (name, value) in defines {
         let mut d = Vec::new();
         let body = lex(file, value, &mut d);
@@ -474,6 +478,7 @@ impl Pp<'_> {
                 ints.push(("GL_compatibility_profile", 1));
             }
         }
+        debug_assert!(ints.iter().all(|(n, _)| n.starts_with(['_', 'G'])));
         // The names and values share one allocation.
         let mut text = String::new();
         let mut ranges = Vec::with_capacity(ints.len());
