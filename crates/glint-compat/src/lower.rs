@@ -369,6 +369,8 @@ struct StageInfo {
     uniforms: Vec<UniformDecl>,
     samplers: Vec<SamplerDecl>,
     io: Vec<IoDecl>,
+    /// Interface blocks of stage inputs or outputs, their members flattened into `io`.
+    io_blocks: Vec<IoBlock>,
     functions: Vec<Text>,
     /// Uniform blocks: name, instance, members (name, type, span).
     blocks: Vec<BlockInfo>,
@@ -398,9 +400,29 @@ struct SamplerDecl {
     span: Span,
 }
 
+/// An `in`/`out` interface block: naga takes no such blocks, so each member becomes a
+/// variable of its own, named `Block__member` (two underscores: GLSL reserves such names for
+/// the implementation, so no user variable has one), matched by that name between the stages
+/// as GLSL matches blocks by their name and members by theirs.
+struct IoBlock {
+    name: Text,
+    span: Span,
+    instance: Option<Text>,
+    /// Member name, the variable it becomes, its type.
+    members: Vec<(Text, Text, Ty)>,
+}
+
+impl IoDecl {
+    fn shown(&self) -> &str {
+        self.shown.as_deref().unwrap_or(&self.name)
+    }
+}
+
 #[derive(Clone)]
 struct IoDecl {
     name: Text,
+    /// How the user writes it where that is not `name`: `Block.member`.
+    shown: Option<String>,
     ty: Ty,
     output: bool,
     interpolation: Option<Text>,
@@ -477,6 +499,39 @@ fn literal_constructor_overflow(name: &str, toks: &[Token], open: usize) -> bool
         }
         i += 1;
     }
+    false
+}
+
+/// Whether `io` can be a stage input or output of `stage` (reported where not).
+fn io_ok(io: &IoDecl, stage: Stage, diags: &mut Vec<Diagnostic>) -> bool {
+    let (name, ty, span) = (io.shown(), &io.ty, io.span);
+    let interpolation = io.interpolation.as_deref();
+    let output = io.output;
+    let integer = matches!(ty.scalar(), Some(Scalar::Int | Scalar::Uint));
+    let problem = if matches!(ty, Ty::Struct(_) | Ty::Opaque(_))
+        || matches!(ty, Ty::Array(e, _) if matches!(**e, Ty::Struct(_)))
+    {
+        (
+            "E0319",
+            format!("'{name}': stage inputs and outputs of type '{ty}' are not supported"),
+            "struct or opaque interface variable",
+        )
+    } else if ty.scalar() == Some(Scalar::Bool) {
+        (
+            "E0320",
+            format!("'{name}': stage inputs and outputs cannot be bool"),
+            "bool interface variable",
+        )
+    } else if integer && stage == Stage::Fragment && !output && interpolation != Some("flat") {
+        (
+            "E0321",
+            format!("integer fragment input '{name}' must be qualified 'flat'"),
+            "integers are not interpolated",
+        )
+    } else {
+        return true;
+    };
+    diags.push(Diagnostic::error(problem.0, problem.1).at(span, problem.2));
     false
 }
 
@@ -579,7 +634,7 @@ impl StageCx {
                         );
                     }
                 }
-                Item::Block(b) => self.collect_block(b, diags),
+                Item::Block(b) => self.collect_block(b, idx, diags),
                 _ => {}
             }
         }
@@ -748,20 +803,11 @@ impl StageCx {
         }
     }
 
-    fn collect_block(&mut self, b: &BlockDecl, diags: &mut Vec<Diagnostic>) {
+    fn collect_block(&mut self, b: &BlockDecl, idx: usize, diags: &mut Vec<Diagnostic>) {
         let storage = b.quals.storage();
         if matches!(storage, Some(Storage::In | Storage::Out)) && &*b.name != "gl_PerVertex" {
-            diags.push(
-                Diagnostic::error(
-                    "E0313",
-                    format!(
-                        "interface block '{}' for stage inputs or outputs is not supported",
-                        b.name
-                    ),
-                )
-                .at(self.toks[b.name_tok].span, "in/out block")
-                .note("declare each member as its own 'in'/'out' variable"),
-            );
+            self.collect_io_block(b, idx, storage == Some(Storage::Out), diags);
+            return;
         }
         let mut members = Vec::new();
         let last = b.members.len().saturating_sub(1);
@@ -795,6 +841,103 @@ impl StageCx {
                 members,
             ));
         }
+    }
+
+    /// An `in`/`out` block: its members become stage inputs or outputs of their own.
+    fn collect_io_block(
+        &mut self,
+        b: &BlockDecl,
+        idx: usize,
+        output: bool,
+        diags: &mut Vec<Diagnostic>,
+    ) {
+        let stage = self.input.stage;
+        let v = self.version;
+        let span = self.toks[b.name_tok].span;
+        let error = |message: String, label: &str| {
+            Diagnostic::error("E0313", message).at(span, label.to_string())
+        };
+        if v.is_es() || v.number < 150 {
+            diags.push(error(
+                format!("interface blocks for stage inputs and outputs are not available in {v}"),
+                "needs desktop GLSL 150 or later",
+            ));
+            return;
+        }
+        if (stage == Stage::Vertex) != output {
+            diags.push(error(
+                format!(
+                    "'{}' block in a {stage} shader: vertex inputs and fragment outputs cannot be blocks",
+                    if output { "out" } else { "in" }
+                ),
+                "not allowed here",
+            ));
+            return;
+        }
+        if b.instance.as_ref().is_some_and(|i| !i.array.is_empty()) {
+            diags.push(error(
+                format!("arrays of interface block '{}' are not supported", b.name),
+                "array of blocks",
+            ));
+            return;
+        }
+        if let Some((q, tok)) = &b.quals.interpolation {
+            diags.push(
+                Diagnostic::error(
+                    "E0313",
+                    format!("'{q}' cannot qualify an interface block, only its members"),
+                )
+                .at(self.toks[*tok].span, "on the block"),
+            );
+            return;
+        }
+        let mut location = b
+            .quals
+            .layout_value("location")
+            .and_then(|r| self.const_eval(r))
+            .map(|l| l as u32);
+        let mut members = Vec::new();
+        for m in &b.members {
+            let interpolation = m.quals.interpolation.as_ref().map(|i| i.0.clone());
+            if let Some(l) = m.quals.layout_value("location") {
+                location = self.const_eval(l).map(|l| l as u32);
+            }
+            for d in &m.decls {
+                let ty = match self.resolve(&m.ty, &d.array) {
+                    Ok(t) => t,
+                    Err(e) => {
+                        diags.push(e);
+                        continue;
+                    }
+                };
+                let name = Text::from(format!("{}__{}", b.name, d.name));
+                // Members after one with a location take the locations that follow.
+                let next = location.map(|l| l + ty.location_count());
+                let io = IoDecl {
+                    name: name.clone(),
+                    shown: Some(format!("{}.{}", b.name, d.name)),
+                    ty: ty.clone(),
+                    output,
+                    interpolation: interpolation.clone(),
+                    location,
+                    span: self.toks[d.name_tok].span,
+                    item: idx,
+                    decl: members.len(),
+                };
+                if !io_ok(&io, stage, diags) {
+                    continue;
+                }
+                members.push((d.name.clone(), name, ty));
+                self.info.io.push(io);
+                location = next;
+            }
+        }
+        self.info.io_blocks.push(IoBlock {
+            name: b.name.clone(),
+            span,
+            instance: b.instance.as_ref().map(|i| i.name.clone()),
+            members,
+        });
     }
 
     fn collect_var(&mut self, var: &VarDecl, idx: usize, diags: &mut Vec<Diagnostic>) {
@@ -955,43 +1098,9 @@ impl StageCx {
                             continue;
                         }
                     };
-                    let span = self.toks[d.name_tok].span;
-                    if matches!(ty, Ty::Struct(_) | Ty::Opaque(_))
-                        || matches!(&ty, Ty::Array(e, _) if matches!(**e, Ty::Struct(_)))
-                    {
-                        diags.push(
-                            Diagnostic::error("E0319", format!("'{}': stage inputs and outputs of type '{ty}' are not supported", d.name))
-                                .at(span, "struct or opaque interface variable"),
-                        );
-                        continue;
-                    }
-                    if ty.scalar() == Some(Scalar::Bool) {
-                        diags.push(
-                            Diagnostic::error(
-                                "E0320",
-                                format!("'{}': stage inputs and outputs cannot be bool", d.name),
-                            )
-                            .at(span, "bool interface variable"),
-                        );
-                        continue;
-                    }
-                    let integer = matches!(ty.scalar(), Some(Scalar::Int | Scalar::Uint));
-                    let is_varying_in = stage == Stage::Fragment && !output;
-                    if integer && is_varying_in && interpolation.as_deref() != Some("flat") {
-                        diags.push(
-                            Diagnostic::error(
-                                "E0321",
-                                format!(
-                                    "integer fragment input '{}' must be qualified 'flat'",
-                                    d.name
-                                ),
-                            )
-                            .at(span, "integers are not interpolated"),
-                        );
-                        continue;
-                    }
-                    self.info.io.push(IoDecl {
+                    let io = IoDecl {
                         name: d.name.clone(),
+                        shown: None,
                         ty,
                         output,
                         interpolation: interpolation.clone(),
@@ -1000,10 +1109,13 @@ impl StageCx {
                         } else {
                             location.map(|l| l + k as u32)
                         },
-                        span,
+                        span: self.toks[d.name_tok].span,
                         item: idx,
                         decl: k,
-                    });
+                    };
+                    if io_ok(&io, stage, diags) {
+                        self.info.io.push(io);
+                    }
                 }
             }
             _ => {}
@@ -1254,7 +1366,11 @@ impl ProgramCx {
             let s = &stages[si];
             for item in &s.items {
                 if let Item::Block(b) = item {
-                    if &*b.name == "gl_PerVertex" {
+                    // Only uniform and buffer blocks take bindings (stage input and output
+                    // blocks became variables of their own).
+                    if &*b.name == "gl_PerVertex"
+                        || !matches!(b.quals.storage(), Some(Storage::Uniform | Storage::Buffer))
+                    {
                         continue;
                     }
                     let explicit = b
@@ -1439,6 +1555,34 @@ impl ProgramCx {
             let io = &stages[fi].info.io;
             let inputs: Vec<&IoDecl> = io.iter().filter(|d| !d.output).collect();
             if let Some(vi) = vert {
+                // A block matches the other stage's block of its name member by member.
+                for fb in &stages[fi].info.io_blocks {
+                    let Some(vb) = stages[vi].info.io_blocks.iter().find(|b| b.name == fb.name)
+                    else {
+                        continue;
+                    };
+                    let same = |a: &IoBlock, b: &IoBlock| {
+                        a.members.len() == b.members.len()
+                            && a.members
+                                .iter()
+                                .zip(&b.members)
+                                .all(|(x, y)| x.0 == y.0 && x.2 == y.2)
+                    };
+                    if !same(fb, vb) {
+                        diags.push(
+                            Diagnostic::error(
+                                "E0406",
+                                format!(
+                                    "interface block '{}' has different members in the two stages",
+                                    fb.name
+                                ),
+                            )
+                            .at(fb.span, "fragment input block")
+                            .also(vb.span, "vertex output block")
+                            .note("both stages need the same members, of the same types, in the same order"),
+                        );
+                    }
+                }
                 let vouts: Vec<&IoDecl> = stages[vi].info.io.iter().filter(|d| d.output).collect();
                 for d in &inputs {
                     match vouts.iter().find(|v| v.name == d.name) {
@@ -1447,13 +1591,13 @@ impl ProgramCx {
                                 "E0403",
                                 format!(
                                     "fragment input '{}' has no matching vertex output",
-                                    d.name
+                                    d.shown()
                                 ),
                             )
                             .at(d.span, "read here")
                             .note(format!(
                                 "the vertex shader declares no output named '{}'",
-                                d.name
+                                d.shown()
                             )),
                         ),
                         Some(v) if v.ty != d.ty => diags.push(
@@ -1461,7 +1605,9 @@ impl ProgramCx {
                                 "E0404",
                                 format!(
                                     "fragment input '{}' is {} but the vertex output is {}",
-                                    d.name, d.ty, v.ty
+                                    d.shown(),
+                                    d.ty,
+                                    v.ty
                                 ),
                             )
                             .at(d.span, format!("declared {} here", d.ty))
@@ -1471,7 +1617,7 @@ impl ProgramCx {
                             let l = self.locations[vi][&v.name];
                             if let Some(explicit) = d.location.filter(|e| *e != l) {
                                 diags.push(
-                                    Diagnostic::error("E0405", format!("fragment input '{}' is at location {explicit} but the vertex output is at location {l}", d.name))
+                                    Diagnostic::error("E0405", format!("fragment input '{}' is at location {explicit} but the vertex output is at location {l}", d.shown()))
                                         .at(d.span, "here")
                                         .also(v.span, "vertex output"),
                                 );
@@ -1487,7 +1633,7 @@ impl ProgramCx {
                                 "W0401",
                                 format!(
                                     "vertex output '{}' is not read by the fragment shader",
-                                    v.name
+                                    v.shown()
                                 ),
                             )
                             .at(v.span, "written but never read"),
@@ -1614,7 +1760,7 @@ impl ProgramCx {
                     }
                 }
                 Item::Var(var) => self.emit_var(&mut w, s, si, idx, var, &edits, &injected),
-                Item::Block(b) => self.emit_block(&mut w, s, b, &edits, &mut emitted),
+                Item::Block(b) => self.emit_block(&mut w, s, si, idx, b, &edits, &mut emitted),
                 Item::Function(f) => {
                     emit_range(&mut w, toks, f.range.clone(), &edits);
                 }
@@ -1798,59 +1944,93 @@ impl ProgramCx {
                 }
             }
             Some(Storage::Attribute | Storage::Varying | Storage::In | Storage::Out) => {
+                let start = toks[var.range.start].span;
                 for io in s.info.io.iter().filter(|d| d.item == idx) {
-                    let d = &var.decls[io.decl];
-                    let l = self.locations[si].get(&io.name).copied().unwrap_or(0);
-                    let mut quals = String::with_capacity(64);
-                    quals.push_str("layout(location = ");
-                    push_u32(&mut quals, l);
-                    for (k, v, _) in &var.quals.layout {
-                        if &**k == "location" {
-                            continue;
-                        }
-                        quals.push_str(", ");
-                        quals.push_str(k);
-                        if let Some(r) = v {
-                            quals.push_str(" = ");
-                            for t in &toks[r.clone()] {
-                                quals.push_str(&t.text);
-                            }
-                        }
-                    }
-                    quals.push(')');
-                    if let Some((i, _)) = &var.quals.interpolation {
-                        quals.push(' ');
-                        quals.push_str(i);
-                    }
-                    for &o in &var.quals.other {
-                        quals.push(' ');
-                        quals.push_str(&toks[o].text);
-                    }
-                    quals.push_str(if io.output { " out " } else { " in " });
-                    let qualifiers = quals.len();
-                    io.ty.declare_into(&d.name, &mut quals);
-                    quals.push(';');
-                    let decl_start = toks[var.range.start].span;
-                    w.gen_lines("", decl_start);
-                    w.gen(&quals[..qualifiers], decl_start);
-                    w.gen(&quals[qualifiers..], io.span);
-                    w.gen_lines("", io.span);
+                    self.emit_io(w, s, si, io, &var.quals, &[], start);
                 }
             }
             _ => emit_range(w, toks, var.range.clone(), edits),
         }
     }
 
+    /// A stage input or output on its own line: `layout(location = 2) flat out vec3 n;`, with
+    /// the qualifiers of `quals` and `more` (an interface block's and its member's).
+    #[allow(clippy::too_many_arguments)]
+    fn emit_io(
+        &self,
+        w: &mut Writer,
+        s: &StageCx,
+        si: usize,
+        io: &IoDecl,
+        quals: &parse::Qualifiers,
+        more: &[&parse::Qualifiers],
+        decl_start: Span,
+    ) {
+        let toks = &s.toks;
+        let l = self.locations[si].get(&io.name).copied().unwrap_or(0);
+        let mut text = String::with_capacity(64);
+        text.push_str("layout(location = ");
+        push_u32(&mut text, l);
+        let all = std::iter::once(quals).chain(more.iter().copied());
+        for (k, v, _) in all.clone().flat_map(|q| &q.layout) {
+            if &**k == "location" {
+                continue;
+            }
+            text.push_str(", ");
+            text.push_str(k);
+            if let Some(r) = v {
+                text.push_str(" = ");
+                for t in &toks[r.clone()] {
+                    text.push_str(&t.text);
+                }
+            }
+        }
+        text.push(')');
+        if let Some(i) = &io.interpolation {
+            text.push(' ');
+            text.push_str(i);
+        }
+        for &o in all.flat_map(|q| &q.other) {
+            text.push(' ');
+            text.push_str(&toks[o].text);
+        }
+        text.push_str(if io.output { " out " } else { " in " });
+        let qualifiers = text.len();
+        io.ty.declare_into(&io.name, &mut text);
+        text.push(';');
+        w.gen_lines("", decl_start);
+        w.gen(&text[..qualifiers], decl_start);
+        w.gen(&text[qualifiers..], io.span);
+        w.gen_lines("", io.span);
+    }
+
+    #[allow(clippy::too_many_arguments)]
     fn emit_block(
         &self,
         w: &mut Writer,
         s: &StageCx,
+        si: usize,
+        idx: usize,
         b: &BlockDecl,
         edits: &Edits,
         emitted: &mut HashSet<Text>,
     ) {
         let toks = &s.toks;
         if &*b.name == "gl_PerVertex" {
+            return;
+        }
+        if matches!(b.quals.storage(), Some(Storage::In | Storage::Out)) {
+            // Each member on its own, in the order collect_io_block numbered them.
+            let start = toks[b.range.start].span;
+            let decls = b
+                .members
+                .iter()
+                .flat_map(|m| m.decls.iter().map(move |_| m));
+            for (k, m) in decls.enumerate() {
+                if let Some(io) = s.info.io.iter().find(|d| d.item == idx && d.decl == k) {
+                    self.emit_io(w, s, si, io, &b.quals, &[&m.quals], start);
+                }
+            }
             return;
         }
         let mut needed = Vec::new();
@@ -2173,6 +2353,12 @@ impl<'a> Rewriter<'a> {
         interesting.extend(cx.samplers.iter().map(|u| u.name.as_str()));
         for m in &cx.block_members {
             interesting.push(m.instance.as_ref().unwrap_or(&m.name));
+        }
+        for b in &s.info.io_blocks {
+            match &b.instance {
+                Some(i) => interesting.push(i),
+                None => interesting.extend(b.members.iter().map(|m| m.0.as_str())),
+            }
         }
         interesting.sort_unstable();
         interesting.dedup();
@@ -2652,6 +2838,27 @@ impl<'a> Rewriter<'a> {
         })
     }
 
+    /// The variable an interface block's member at `toks[i]` (`inst.member`, or `member` of a
+    /// block without an instance name) becomes, and how many tokens after `i` the access
+    /// takes.
+    fn io_member(&self, i: usize) -> Option<(&'a Text, usize)> {
+        let toks = &self.s.toks;
+        let t = &toks[i];
+        self.s
+            .info
+            .io_blocks
+            .iter()
+            .find_map(|b| match &b.instance {
+                Some(inst) if *inst == t.text && toks.get(i + 1).is_some_and(|d| d.is(".")) => {
+                    let m = toks.get(i + 2)?;
+                    let (_, var, _) = b.members.iter().find(|x| x.0 == m.text)?;
+                    Some((var, 2))
+                }
+                Some(_) => None,
+                None => b.members.iter().find(|x| x.0 == t.text).map(|x| (&x.1, 0)),
+            })
+    }
+
     fn uniform(&self, name: &str) -> Option<&'a Uniform> {
         self.cx.uniforms.iter().find(|u| u.name == name)
     }
@@ -2825,6 +3032,11 @@ impl<'a> Rewriter<'a> {
                         i,
                         format!("({})", load_expr(&u.ty, &u.name, &self.cx.structs)),
                     );
+                }
+            } else if let Some((var, skip)) = self.io_member(i) {
+                self.edits.set(i, var.as_str());
+                for k in 1..=skip {
+                    self.edits.set(i + k, "");
                 }
             } else if let Some(x) = self.block_member(i) {
                 let skip = if x.instance.is_some() { 2 } else { 0 };

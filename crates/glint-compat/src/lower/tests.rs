@@ -241,3 +241,65 @@ fn matcx2_struct_members_that_cannot_be_converted_are_errors() {
         "{m:?}"
     );
 }
+
+#[test]
+fn io_block_members_become_variables_matched_by_block_and_member_name() {
+    // The fragment stage's instance name differs, and it declares its own `n` locally.
+    let p = lower(
+        "#version 330\nin vec4 p;\nout V { vec3 n; flat int k; } vo;\nout W { float w; };\n\
+         void main() { vo.n = p.xyz; vo.k = 1; w = p.w; gl_Position = p; }",
+        "#version 330\nin W { float w; };\nin V { vec3 n; flat int k; } fi;\nout vec4 c;\n\
+         void main() { vec3 n = fi.n; { float w = 2.0; c = vec4(n, w); } c.w += w + float(fi.k); }",
+    )
+    .expect("lowers");
+    let varyings: Vec<_> = p
+        .varyings
+        .iter()
+        .map(|v| (v.name.as_str(), v.location, v.interpolation.as_deref()))
+        .collect();
+    assert_eq!(
+        varyings,
+        [
+            ("V__n", 0, None),
+            ("V__k", 1, Some("flat")),
+            ("W__w", 2, None)
+        ]
+    );
+    let (vert, frag) = (&p.stages[0].source, &p.stages[1].source);
+    assert!(
+        vert.contains("layout(location = 1) flat out int V__k;"),
+        "{vert}"
+    );
+    assert!(
+        vert.contains("V__n = p.xyz; V__k = 1; W__w = p.w;"),
+        "{vert}"
+    );
+    // Declared in the fragment stage's own order, at the vertex stage's locations.
+    assert!(
+        frag.contains("layout(location = 2) in float W__w;\nlayout(location = 0) in vec3 V__n;"),
+        "{frag}"
+    );
+    assert!(
+        frag.contains(
+            "vec3 n = V__n; { float w = 2.0; c = vec4(n, w); } c.w += W__w + float(V__k);"
+        ),
+        "{frag}"
+    );
+    assert!(!p.blocks.iter().any(|b| b.name == "V" || b.name == "W"));
+}
+
+#[test]
+fn io_blocks_that_differ_between_the_stages_do_not_link() {
+    let vert = "#version 330\nout V { vec3 n; vec2 t; } vo;\nvoid main() { vo.n = vec3(0.0); vo.t = vec2(0.0); gl_Position = vec4(0.0); }";
+    let swapped = "#version 330\nin V { vec2 t; vec3 n; } fi;\nout vec4 c;\nvoid main() { c = vec4(fi.n, fi.t.x); }";
+    assert_eq!(
+        messages(lower(vert, swapped)),
+        ["interface block 'V' has different members in the two stages"]
+    );
+    let arrayed =
+        "#version 330\nout V { vec3 n; } vo[2];\nvoid main() { gl_Position = vec4(0.0); }";
+    assert_eq!(
+        messages(lower(arrayed, "")),
+        ["arrays of interface block 'V' are not supported"]
+    );
+}
