@@ -178,3 +178,28 @@ fn the_lecture_carries_every_hazard_and_the_robust_shader_none() {
         .collect();
     assert_eq!(hazards, Vec::<&str>::new());
 }
+
+#[test]
+fn an_interface_block_member_is_named_as_the_user_writes_it() {
+    let vert = "#version 330\nin vec4 p;\nout V { vec3 n; vec2 t; } vo;\nvoid main() {\n    vo.n = p.xyz;\n    gl_Position = p;\n}\n";
+    let frag = "#version 330\nin V { vec3 n; vec2 t; } fi;\nout vec4 o;\nvoid main() { o = vec4(fi.n, 1.0); }\n";
+    let mut files = Files::new();
+    let inputs = [
+        files.add_stage("t.vert", vert, Stage::Vertex),
+        files.add_stage("t.frag", frag, Stage::Fragment),
+    ];
+    let c = glint_core::compile_program(&files, &inputs, &Options::default()).expect("compiles");
+    let messages: Vec<&str> = c
+        .warnings
+        .iter()
+        .filter(|d| d.code == "W1007")
+        .map(|d| d.message.as_str())
+        .collect();
+    assert_eq!(
+        messages,
+        [
+            "output 'V.t' is declared and never written",
+            "input 'V.t' is declared and never read"
+        ]
+    );
+}

@@ -210,7 +210,11 @@ pub struct Sampler {
 /// A vertex input, varying or fragment output.
 #[derive(Clone, Debug)]
 pub struct Interface {
+    /// The variable's name in the lowered source.
     pub name: String,
+    /// The name as the user writes it: `name`, or `Block.member` for a member of an
+    /// interface block.
+    pub shown: String,
     pub location: u32,
     pub ty: Ty,
     pub interpolation: Option<String>,
@@ -1486,6 +1490,7 @@ impl ProgramCx {
         {
             self.fragment_outputs.push(Interface {
                 name: "gl_FragColor".into(),
+                shown: "gl_FragColor".into(),
                 location: 0,
                 ty: Ty::Vector(Scalar::Float, 4),
                 interpolation: None,
@@ -1535,6 +1540,7 @@ impl ProgramCx {
         };
         let iface = |d: &IoDecl, l: u32| Interface {
             name: d.name.to_string(),
+            shown: d.shown().to_owned(),
             location: l,
             ty: d.ty.clone(),
             interpolation: d.interpolation.as_ref().map(|i| i.to_string()),

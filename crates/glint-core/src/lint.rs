@@ -504,7 +504,7 @@ pub fn lint(c: &Compiled) -> Vec<Diagnostic> {
                 cx.out.push(
                     Diagnostic::warning(
                         "W1007",
-                        format!("input '{}' is declared and never read", i.name),
+                        format!("input '{}' is declared and never read", i.shown),
                     )
                     .at(span, "never read")
                     .note("remove it, or read it: an unread input still takes a location"),
@@ -522,7 +522,7 @@ pub fn lint(c: &Compiled) -> Vec<Diagnostic> {
                 if let Some((g, _)) = declared {
                     if !written.contains(&g) {
                         cx.out.push(
-                            Diagnostic::warning("W1007", format!("output '{}' is declared and never written", o.name))
+                            Diagnostic::warning("W1007", format!("output '{}' is declared and never written", o.shown))
                                 .at(o.span, "never written")
                                 .note("the next stage reads whatever the GPU leaves there; write it or remove it"),
                         );
