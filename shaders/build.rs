@@ -25,6 +25,10 @@ fn main() -> Result<(), glint_build::Error> {
             "mat2_structs",
             ["glsl/mat2_structs.vert", "glsl/layout.frag"],
         )
+        .program(
+            "lecture_io_block",
+            ["glsl/lecture_io_block.vert", "glsl/lecture_io_block.frag"],
+        )
         // The scene variants: per vertex or per fragment, Phong or Blinn-Phong, with or
         // without a spotlight; each uniform struct holds only what its variant uses.
         .variant("scene_vertex_blinn", SCENE, &[])

@@ -6,8 +6,8 @@
 
 mod support;
 
-use glint_runtime::{render, time_frames, Draw};
-use support::lecture_frames::setup;
+use glint_runtime::{program, render, time_frames, Draw};
+use support::lecture_frames::{setup, setup_program};
 
 #[test]
 fn glsl_compiled_and_handwritten_wgsl_draw_the_same_frame() {
@@ -40,4 +40,33 @@ fn glsl_compiled_and_handwritten_wgsl_draw_the_same_frame() {
     }
     // The same operations in the same order: equal up to the last bits of f32 rounding.
     assert!(worst < 1e-5, "frames differ by up to {worst}");
+}
+
+#[test]
+fn an_interface_block_carries_the_colour_as_the_plain_varying_does() {
+    // shaders/glsl/lecture_io_block.*: the lecture's program with its colour in an
+    // `out Shading { vec4 color; } vs_out;` block.
+    let Some(gpu) = support::vulkan() else { return };
+    let format = wgpu::TextureFormat::Rgba32Float;
+    let (w, h) = (96, 96);
+    let descs = [
+        program!(shaders::lecture, Uniforms),
+        program!(shaders::lecture_io_block, Uniforms),
+    ];
+    let frames: Vec<_> = descs
+        .iter()
+        .map(|desc| {
+            let (pipeline, mesh, binding) = setup_program(&gpu, desc, 24, format, w, h);
+            let draw = Draw {
+                pipeline: &pipeline,
+                mesh: &mesh,
+                binding: &binding,
+            };
+            render(&gpu, &[draw], format, w, h, [0.0; 4]).expect("a frame")
+        })
+        .collect();
+    let covered = frames[0].pixels.iter().filter(|p| p[3] > 0.5).count();
+    assert!(covered > 2_000, "{covered} pixels covered");
+    // The same shader code apart from the variable's name: the same bits.
+    assert!(frames[0].pixels == frames[1].pixels, "the frames differ");
 }

@@ -39,6 +39,18 @@ pub fn setup(
     width: u32,
     height: u32,
 ) -> (Pipeline, Mesh, Binding) {
+    setup_program(gpu, &desc(handwritten), n_lat, format, width, height)
+}
+
+/// [`setup`] for another program with the lecture's vertex inputs and uniform layout.
+pub fn setup_program(
+    gpu: &Gpu,
+    desc: &ProgramDesc<'_>,
+    n_lat: u32,
+    format: wgpu::TextureFormat,
+    width: u32,
+    height: u32,
+) -> (Pipeline, Mesh, Binding) {
     let shininess = 100.0;
     let (light, material, mv, _) = lecture_scene(shininess);
     let p = Products::of(&light, &material);
@@ -55,7 +67,7 @@ pub fn setup(
     );
     let sphere = uv_sphere(n_lat, 2 * n_lat);
     let vertices = vertices(&sphere);
-    let pipeline = Pipeline::new(gpu, &desc(handwritten), format).expect("a pipeline");
+    let pipeline = Pipeline::new(gpu, desc, format).expect("a pipeline");
     let binding = pipeline.bind(gpu, &uniforms);
     let mesh = Mesh::new(gpu, &vertices, &sphere.indices);
     (pipeline, mesh, binding)
