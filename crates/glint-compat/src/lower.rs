@@ -1901,7 +1901,7 @@ impl ProgramCx {
             line.clear();
             u.storage.declare_into(&u.name, &mut line);
             line.push(';');
-            w.gen_line("    ", &[&line], u.span);
+            w.gen_line("    ", &line, u.span);
         }
         w.gen_lines("};", self.uniforms.first().map_or(fallback, |u| u.span));
         for u in &self.uniforms {
@@ -2188,6 +2188,19 @@ impl Edits {
             .append
             .get_or_insert_with(String::new)
             .push_str(text);
+    }
+}
+
+/// Whether `toks[i]` starts a use of a block's `member`: `instance.member` (the tokens after
+/// `i` it takes: 2) or, for a block without an instance name, `member` itself (0).
+fn member_access(toks: &[Token], i: usize, instance: Option<&str>, member: &str) -> Option<usize> {
+    let t = &toks[i];
+    match instance {
+        None => t.is(member).then_some(0),
+        Some(inst) => (t.is(inst)
+            && toks.get(i + 1).is_some_and(|d| d.is("."))
+            && toks.get(i + 2).is_some_and(|m| m.is(member)))
+        .then_some(2),
     }
 }
 
@@ -2833,15 +2846,10 @@ impl<'a> Rewriter<'a> {
     /// The lowered block member named at `i`: `m` for a block without an instance, `inst.m`.
     fn block_member(&self, i: usize) -> Option<&'a BlockMember> {
         let toks = &self.s.toks;
-        let t = &toks[i];
-        self.cx.block_members.iter().find(|x| match &x.instance {
-            None => *x.name == *t.text,
-            Some(inst) => {
-                **inst == *t.text
-                    && toks.get(i + 1).is_some_and(|d| d.is("."))
-                    && toks.get(i + 2).is_some_and(|m| *m.text == *x.name)
-            }
-        })
+        self.cx
+            .block_members
+            .iter()
+            .find(|x| member_access(toks, i, x.instance.as_deref(), &x.name).is_some())
     }
 
     /// The variable an interface block's member at `toks[i]` (`inst.member`, or `member` of a
@@ -2849,20 +2857,11 @@ impl<'a> Rewriter<'a> {
     /// takes.
     fn io_member(&self, i: usize) -> Option<(&'a Text, usize)> {
         let toks = &self.s.toks;
-        let t = &toks[i];
-        self.s
-            .info
-            .io_blocks
-            .iter()
-            .find_map(|b| match &b.instance {
-                Some(inst) if *inst == t.text && toks.get(i + 1).is_some_and(|d| d.is(".")) => {
-                    let m = toks.get(i + 2)?;
-                    let (_, var, _) = b.members.iter().find(|x| x.0 == m.text)?;
-                    Some((var, 2))
-                }
-                Some(_) => None,
-                None => b.members.iter().find(|x| x.0 == t.text).map(|x| (&x.1, 0)),
+        self.s.info.io_blocks.iter().find_map(|b| {
+            b.members.iter().find_map(|(member, var, _)| {
+                member_access(toks, i, b.instance.as_deref(), member).map(|skip| (var, skip))
             })
+        })
     }
 
     fn uniform(&self, name: &str) -> Option<&'a Uniform> {
@@ -3045,7 +3044,7 @@ impl<'a> Rewriter<'a> {
                     self.edits.set(i + k, "");
                 }
             } else if let Some(x) = self.block_member(i) {
-                let skip = if x.instance.is_some() { 2 } else { 0 };
+                let skip = member_access(toks, i, x.instance.as_deref(), &x.name).unwrap_or(0);
                 for k in 1..=skip {
                     self.edits.set(i + k, "");
                 }

@@ -164,13 +164,7 @@ impl<'a> Writer<'a> {
     /// A token lexed from the user's file at its own place is the user's text (a token a macro
     /// produced carries its definition's text and its use's span).
     fn is_exact(&self, tok: &Token) -> bool {
-        tok.text.offsets() == (tok.span.start, tok.span.end) && {
-            let f = self.files.get(tok.span.file);
-            f.text
-                .as_bytes()
-                .get(tok.span.start as usize..tok.span.end as usize)
-                == Some(tok.text.as_bytes())
-        }
+        at_its_place(tok, self.files.get(tok.span.file).text.as_bytes())
     }
 
     /// Writes tokens that follow one another, as [`Writer::token`] would one by one, and
@@ -190,15 +184,13 @@ impl<'a> Writer<'a> {
         let mut n = 1;
         while let Some(b) = toks.get(n) {
             let a = &toks[n - 1];
-            // `b` is the user's text (as `is_exact` finds, in `a`'s file) after white space
+            // `b` is the user's text at its own place in `a`'s file, after white space
             // that `space_before` would write unchanged.
-            let (start, end) = (b.span.start as usize, b.span.end as usize);
             let kept = b.span.file == a.span.file
-                && b.text.offsets() == (b.span.start, b.span.end)
                 && src
-                    .get(a.span.end as usize..start)
+                    .get(a.span.end as usize..b.span.start as usize)
                     .is_some_and(|gap| layout_kept(gap, a, b))
-                && src.get(start..end) == Some(b.text.as_bytes());
+                && at_its_place(b, src);
             if !kept {
                 break;
             }
@@ -250,38 +242,35 @@ impl<'a> Writer<'a> {
         }
     }
 
-    /// One generated line: `indent`, then `parts` (without line breaks) as one entry.
-    pub fn gen_line(&mut self, indent: &str, parts: &[&str], span: Span) {
-        if !self.text.is_empty() && !self.text.ends_with('\n') {
-            self.text.push('\n');
+    /// Generated text on lines of its own.
+    pub fn gen_lines(&mut self, text: &str, span: Span) {
+        self.end_line();
+        for line in text.lines() {
+            let code = line.trim_start();
+            self.gen_line(&line[..line.len() - code.len()], code, span);
         }
+    }
+
+    /// One generated line: `indent`, then `code` (without line breaks).
+    pub fn gen_line(&mut self, indent: &str, code: &str, span: Span) {
+        self.end_line();
         self.text.push_str(indent);
-        let out = self.text.len() as u32;
-        for p in parts {
-            self.text.push_str(p);
-        }
-        self.map.entries.push(Entry {
-            out,
-            len: self.text.len() as u32 - out,
-            span,
-            exact: false,
-        });
-        self.last = Some(span);
+        self.record(code, span, false);
         self.text.push('\n');
     }
 
-    /// Generated text on lines of its own.
-    pub fn gen_lines(&mut self, text: &str, span: Span) {
+    /// Ends the line the text is on, unless it is at the start of one.
+    fn end_line(&mut self) {
         if !self.text.is_empty() && !self.text.ends_with('\n') {
             self.text.push('\n');
         }
-        for line in text.lines() {
-            let indent = line.len() - line.trim_start().len();
-            self.text.push_str(&line[..indent]);
-            self.record(line.trim_start(), span, false);
-            self.text.push('\n');
-        }
     }
+}
+
+/// Whether `tok`, in the file whose text is `src`, was lexed there at its own place.
+fn at_its_place(tok: &Token, src: &[u8]) -> bool {
+    tok.text.offsets() == (tok.span.start, tok.span.end)
+        && src.get(tok.span.start as usize..tok.span.end as usize) == Some(tok.text.as_bytes())
 }
 
 /// Whether `space_before` writes the white space `gap` between tokens `a` and `b` as it is:
