@@ -249,6 +249,7 @@ fn glslang_block_layout(spvasm: &str, block_name: &str, out: &mut HashMap<String
                 if cx.structs.contains_key(elem) {
                     let stride = cx.strides.get(ty).copied().unwrap_or(0);
                     for i in 0..cx.constants.get(len).copied().unwrap_or(0) {
+                        out.insert(format!("{name}[{i}]"), off + i * stride);
                         walk(cx, elem, off + i * stride, &format!("{name}[{i}]."), out);
                     }
                     walk(cx, elem, off, &format!("{name}."), out);

@@ -6,7 +6,7 @@
 
 #![allow(clippy::print_stderr)] // the test says why it skips
 
-use shaders::layout::{Inner, Outer, Uniforms};
+use shaders::layout::{Inner, Lone, Outer, Uniforms};
 use shaders::mat2_structs as m2;
 
 fn required() -> bool {
@@ -119,6 +119,11 @@ const LEAVES: &[&str] = &[
     "nested.inner.uv.y",
     "nested.inner.w",
     "nested.tail",
+    "beforeLone",
+    "lone.s",
+    "afterLone",
+    "lones[0].s",
+    "lones[1].s",
 ];
 
 fn values() -> (Uniforms, Vec<f32>) {
@@ -143,12 +148,17 @@ fn values() -> (Uniforms, Vec<f32>) {
         glam::IVec2::new(-1, -2),
         7,
         Outer::new(glam::Vec3::new(50.0, 50.5, 50.75), inner(51.0), 52.0),
+        53.0,
+        Lone::new(54.0),
+        55.0,
+        [Lone::new(56.0), Lone::new(57.0)],
     );
     let want = vec![
         1.0, 2.0, 3.0, 4.0, 5.0, 5.5, 5.75, 6.0, 6.5, 6.75, 7.0, 8.0, 9.0, 10.0, 11.0, 12.0, 13.0,
         14.0, 15.0, 16.0, 17.0, 18.0, 19.0, 20.0, 21.0, 22.0, 23.0, 24.0, 25.0, 26.0, 27.0, 28.0,
         29.0, 30.0, 31.0, 32.0, 33.0, 34.0, 35.0, 36.0, 36.5, 36.25, 40.0, 40.5, 40.25, 44.0, 44.5,
-        44.25, 1.0, -1.0, -2.0, 7.0, 50.0, 50.5, 50.75, 51.0, 51.5, 51.25, 52.0,
+        44.25, 1.0, -1.0, -2.0, 7.0, 50.0, 50.5, 50.75, 51.0, 51.5, 51.25, 52.0, 53.0, 54.0, 55.0,
+        56.0, 57.0,
     ];
     (u, want)
 }

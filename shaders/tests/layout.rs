@@ -4,7 +4,7 @@
 
 use core::mem::{offset_of, size_of};
 
-use shaders::layout::{Inner, Outer, Uniforms};
+use shaders::layout::{Inner, Lone, Outer, Uniforms};
 
 /// (GLSL member, std140 offset), by the rules: scalars align to 4, vec2 to 8, vec3 and vec4
 /// to 16; arrays and matrix columns to 16 with a 16-byte stride; structs to 16, their size
@@ -25,6 +25,10 @@ const TABLE: &[(&str, usize)] = &[
     ("iv2", 344),  // ivec2 aligns to 8
     ("u1", 352),
     ("nested", 368), // struct Outer { vec3; Inner; float } is 48 bytes
+    ("beforeLone", 416),
+    ("lone", 432), // struct Lone { float } aligns to 16 and is 16 bytes
+    ("afterLone", 448),
+    ("lones", 464), // Lone[2]: stride 16
 ];
 
 #[test]
@@ -45,10 +49,15 @@ fn generated_struct_matches_the_std140_table() {
         ("iv2", offset_of!(Uniforms, iv2)),
         ("u1", offset_of!(Uniforms, u1)),
         ("nested", offset_of!(Uniforms, nested)),
+        ("beforeLone", offset_of!(Uniforms, before_lone)),
+        ("lone", offset_of!(Uniforms, lone)),
+        ("afterLone", offset_of!(Uniforms, after_lone)),
+        ("lones", offset_of!(Uniforms, lones)),
     ];
     assert_eq!(got.as_slice(), TABLE);
-    assert_eq!(size_of::<Uniforms>(), 416);
-    assert_eq!(Uniforms::SIZE, 416);
+    assert_eq!(size_of::<Uniforms>(), 496);
+    assert_eq!(Uniforms::SIZE, 496);
+    assert_eq!((offset_of!(Lone, s), size_of::<Lone>()), (0, 16));
     // Nested structs: Inner { vec2 uv @0; float w @8 } in 16; Outer { vec3 p @0; Inner @16;
     // float tail @32 } in 48.
     assert_eq!(
@@ -97,9 +106,13 @@ fn constructor_writes_each_value_where_std140_puts_it() {
         glam::IVec2::new(-1, -2),
         7,
         Outer::new(glam::Vec3::splat(50.0), inner(51.0), 52.0),
+        53.0,
+        Lone::new(54.0),
+        55.0,
+        [Lone::new(56.0), Lone::new(57.0)],
     );
     let b = bytemuck::bytes_of(&u);
-    assert_eq!(b.len(), 416);
+    assert_eq!(b.len(), 496);
     let want: &[(usize, f32)] = &[
         (0, 1.0),
         (8, 3.0),
@@ -140,6 +153,11 @@ fn constructor_writes_each_value_where_std140_puts_it() {
         (388, 51.5),
         (392, 51.25),
         (400, 52.0), // nested
+        (416, 53.0),
+        (432, 54.0),
+        (448, 55.0),
+        (464, 56.0),
+        (480, 57.0), // lones[i] at 464 + 16 i
     ];
     for &(o, v) in want {
         assert_eq!(f32_at(b, o), v, "offset {o}");
@@ -154,6 +172,8 @@ fn constructor_writes_each_value_where_std140_puts_it() {
     assert_eq!(u32::from_le_bytes(b[352..356].try_into().expect("4")), 7);
     // Padding is zero: the bytes between w4's elements, for one.
     assert_eq!(&b[52..64], &[0u8; 12]);
+    assert_eq!(&b[420..432], &[0u8; 12], "before a struct: padding to 16");
+    assert_eq!(&b[436..448], &[0u8; 12], "inside Lone: padding to 16");
 }
 
 #[test]

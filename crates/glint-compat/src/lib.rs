@@ -36,5 +36,5 @@ pub use lower::{
     Program, Sampler, Uniform,
 };
 pub use srcmap::SourceMap;
-pub use types::{Scalar, Ty};
+pub use types::{is_std140_padding, Scalar, Ty};
 pub use version::{Profile, Stage, Version};

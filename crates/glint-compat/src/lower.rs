@@ -22,7 +22,8 @@ use crate::pp::{self, parse_int};
 use crate::srcmap::{SourceMap, Writer};
 use crate::types::{
     is_builtin_type, load_element, load_expr, load_fn_name, needs_std140_lowering, push_u32,
-    split_sampler, std140_storage, std140_struct_name, widened_member, Scalar, Structs, Ty,
+    split_sampler, std140_padding, std140_storage, std140_struct_name, widened_member, Scalar,
+    Structs, Ty,
 };
 use crate::version::{Stage, Version};
 
@@ -1802,14 +1803,21 @@ impl ProgramCx {
             }
             let members = &self.structs[name];
             let shadow = std140_struct_name(name);
-            let body: Vec<String> = members
-                .iter()
-                .map(|(m, t)| format!("    {};", std140_storage(t, &self.structs).declare(m)))
-                .collect();
-            w.gen_lines(
-                &format!("struct {shadow} {{\n{}\n}};", body.join("\n")),
-                span,
-            );
+            let pad = std140_padding(members.iter().map(|(_, t)| t), &self.structs);
+            let mut next_pad = 0;
+            let mut body = String::new();
+            for (k, (m, t)) in members.iter().enumerate() {
+                body.push_str("    ");
+                pad.declare(k, &mut next_pad, &mut body);
+                std140_storage(t, &self.structs).declare_into(m, &mut body);
+                body.push_str(";\n");
+            }
+            if pad.after > 0 {
+                body.push_str("    ");
+                pad.declare(members.len(), &mut next_pad, &mut body);
+                body.push('\n');
+            }
+            w.gen_lines(&format!("struct {shadow} {{\n{body}}};"), span);
             // Member by member: naga gives arrays inside structs the std140 stride, so a
             // constructor's `float[2](...)` would not have the member's type.
             let mut body = Vec::new();
@@ -1897,8 +1905,11 @@ impl ProgramCx {
             self.uniforms.first().map_or(fallback, |u| u.span),
         );
         let mut line = String::new();
-        for u in &self.uniforms {
+        let pad = std140_padding(self.uniforms.iter().map(|u| &u.ty), &self.structs);
+        let mut next_pad = 0;
+        for (k, u) in self.uniforms.iter().enumerate() {
             line.clear();
+            pad.declare(k, &mut next_pad, &mut line);
             u.storage.declare_into(&u.name, &mut line);
             line.push(';');
             w.gen_line("    ", &line, u.span);
@@ -2097,18 +2108,27 @@ impl ProgramCx {
         }
         w.token(&toks[b.name_tok]);
         w.gen(" {", span);
+        let pad = std140_padding(info.members.iter().map(|(_, t)| t), &self.structs);
+        let mut next_pad = 0;
+        let mut k = 0;
         for m in &b.members {
             for d in &m.decls {
                 let dspan = toks[d.name_tok].span;
+                let mut padding = String::new();
+                pad.declare(k, &mut next_pad, &mut padding);
+                k += 1;
                 match lowered(&d.name) {
                     Some(x) => {
                         let decl = std140_storage(&x.ty, &self.structs).declare(&x.name);
-                        w.gen_lines(&format!("    {decl};"), dspan);
+                        w.gen_lines(&format!("    {padding}{decl};"), dspan);
                     }
                     None => {
                         w.gen_lines("", dspan);
                         if !toks[m.range.start].first {
                             w.gen("    ", dspan);
+                        }
+                        if !padding.is_empty() {
+                            w.gen(&padding, dspan);
                         }
                         emit_range(w, toks, m.quals.range.start..m.ty.range.end, edits);
                         emit_range(w, toks, d.range.clone(), edits);

@@ -256,8 +256,10 @@ pub type Structs = HashMap<Text, Vec<(Text, Ty)>>;
 
 /// Whether naga cannot hold `ty` in a std140 uniform block as it is: bool (not host-shareable,
 /// and forbidden in WGSL uniforms), matCx2 (naga rejects the 8-byte column stride), arrays of
-/// scalars and 2-vectors (naga's WGSL drops the 16-byte std140 array stride), and structs and
-/// arrays holding any of them.
+/// scalars and 2-vectors (naga's WGSL drops the 16-byte std140 array stride), structs whose
+/// members all align to less than 16 bytes (std140 rule 9 aligns and pads every struct to 16;
+/// naga's GLSL front end and WGSL's layout do neither), and structs and arrays holding any of
+/// them.
 pub fn needs_std140_lowering(ty: &Ty, structs: &Structs) -> bool {
     match ty {
         Ty::Scalar(Scalar::Bool) | Ty::Vector(Scalar::Bool, _) => true,
@@ -266,11 +268,136 @@ pub fn needs_std140_lowering(ty: &Ty, structs: &Structs) -> bool {
             Ty::Scalar(_) | Ty::Vector(_, 2) => true,
             other => needs_std140_lowering(other, structs),
         },
-        Ty::Struct(s) => structs
-            .get(s)
-            .is_some_and(|m| m.iter().any(|(_, t)| needs_std140_lowering(t, structs))),
+        Ty::Struct(s) => structs.get(s).is_some_and(|m| {
+            m.iter().any(|(_, t)| needs_std140_lowering(t, structs))
+                || stored_natural_align(ty, structs) < STD140_STRUCT_ALIGN
+        }),
         _ => false,
     }
+}
+
+/// std140's alignment of structs, arrays and matrices (rules 4, 5 and 9: a vec4's).
+const STD140_STRUCT_ALIGN: u32 = 16;
+
+fn round_up(align: u32, n: u32) -> u32 {
+    n.div_ceil(align) * align
+}
+
+/// The std140 base alignment and size of a value of `ty` in a uniform block (OpenGL 4.6,
+/// section 7.6.2.2). glint's statement of the std140 rules: the storage types glint declares
+/// are laid out to these offsets, and [`std140_padding`] makes naga and WGSL agree with them.
+pub fn std140_align_size(ty: &Ty, structs: &Structs) -> (u32, u32) {
+    let width = |s: &Scalar| if *s == Scalar::Double { 8 } else { 4 };
+    match ty {
+        Ty::Scalar(s) => (width(s), width(s)),
+        Ty::Vector(s, n) => {
+            let w = width(s);
+            let align = if *n == 2 { 2 * w } else { 4 * w };
+            (align, w * u32::from(*n))
+        }
+        // Rule 5: C columns, each an array element of rule 4 (stride 16 for float columns).
+        Ty::Matrix(c, _) => (STD140_STRUCT_ALIGN, STD140_STRUCT_ALIGN * u32::from(*c)),
+        Ty::Array(e, n) => {
+            let (ea, es) = std140_align_size(e, structs);
+            let align = ea.max(STD140_STRUCT_ALIGN);
+            let stride = round_up(align, es);
+            (align, stride.saturating_mul((*n).max(1)))
+        }
+        Ty::Struct(s) => {
+            let mut end = 0;
+            let mut align = STD140_STRUCT_ALIGN;
+            for (_, t) in structs.get(s).into_iter().flatten() {
+                let (a, sz) = std140_align_size(t, structs);
+                align = align.max(a);
+                end = round_up(a, end).saturating_add(sz);
+            }
+            (align, round_up(align, end))
+        }
+        Ty::Opaque(_) | Ty::Void => (1, 0),
+    }
+}
+
+/// The alignment WGSL's own layout (and naga's, for a struct) gives the type glint stores for
+/// `ty` ([`std140_storage`]): a struct's is its largest member's, not 16.
+fn stored_natural_align(ty: &Ty, structs: &Structs) -> u32 {
+    match ty {
+        Ty::Array(e, _) => match &**e {
+            // Stored as vec4s (and matCx2 columns likewise).
+            Ty::Scalar(_) | Ty::Vector(..) | Ty::Matrix(..) => STD140_STRUCT_ALIGN,
+            other => stored_natural_align(other, structs),
+        },
+        Ty::Struct(s) => structs
+            .get(s)
+            .into_iter()
+            .flatten()
+            .map(|(_, t)| stored_natural_align(t, structs))
+            .max()
+            .unwrap_or(4),
+        other => std140_align_size(other, structs).0,
+    }
+}
+
+/// Padding glint declares among the members of a std140 block or struct it writes, so that
+/// naga's GLSL front end and WGSL's layout both put every member at its std140 offset.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct Std140Padding {
+    /// Bytes of padding before each member (a multiple of 4).
+    pub before: Vec<u32>,
+    /// Bytes after the last member, for a struct (its std140 size is a multiple of 16).
+    pub after: u32,
+}
+
+impl Std140Padding {
+    /// The padding members to declare before member `k` (or after the last, for
+    /// `k == before.len()`), numbered from `*next`: `float glint_pad0; float glint_pad1; `.
+    pub fn declare(&self, k: usize, next: &mut u32, out: &mut String) {
+        let bytes = self.before.get(k).copied().unwrap_or(self.after);
+        for _ in 0..bytes / 4 {
+            out.push_str("float ");
+            out.push_str(PADDING_PREFIX);
+            push_u32(out, *next);
+            out.push_str("; ");
+            *next += 1;
+        }
+    }
+}
+
+const PADDING_PREFIX: &str = "glint_pad";
+
+/// Whether a block or struct member is padding glint declared ([`std140_padding`]).
+pub fn is_std140_padding(name: &str) -> bool {
+    name.strip_prefix(PADDING_PREFIX)
+        .is_some_and(|n| !n.is_empty() && n.bytes().all(|b| b.is_ascii_digit()))
+}
+
+/// The padding a block or struct whose members have the user's types `members` needs (see
+/// [`Std140Padding`]). A member is padded to where std140 puts it when the alignment of its
+/// stored type in WGSL's layout would put it earlier; naga's GLSL front end aligns at least as
+/// WGSL does and at most as std140 does, so both then agree.
+pub fn std140_padding<'a>(
+    members: impl IntoIterator<Item = &'a Ty>,
+    structs: &Structs,
+) -> Std140Padding {
+    let mut pad = Std140Padding::default();
+    let mut end = 0u32;
+    let mut natural = 4;
+    for ty in members {
+        let (align, size) = std140_align_size(ty, structs);
+        let at = round_up(align, end);
+        let nat = stored_natural_align(ty, structs);
+        natural = natural.max(nat);
+        pad.before.push(if round_up(nat, end) == at {
+            0
+        } else {
+            at - end
+        });
+        end = at.saturating_add(size);
+    }
+    let std140_end = round_up(STD140_STRUCT_ALIGN, end);
+    if round_up(natural, end) != std140_end {
+        pad.after = std140_end - end;
+    }
+    pad
 }
 
 /// The type glint declares for a struct member of type `ty` in the user's own struct: naga
@@ -469,5 +596,32 @@ mod tests {
             load_element(&Ty::Struct(Text::from("L")), "ls", "i", &s),
             "glint_load_L(ls[i])"
         );
+    }
+
+    #[test]
+    fn std140_rule_9_pads_structs_of_small_members() {
+        let mut s = structs();
+        s.insert(
+            Text::from("S"),
+            vec![(Text::from("a"), Ty::Scalar(Scalar::Float))],
+        );
+        let f = Ty::Scalar(Scalar::Float);
+        let st = Ty::Struct(Text::from("S"));
+        assert_eq!(std140_align_size(&st, &s), (16, 16));
+        assert_eq!(
+            std140_align_size(&Ty::Array(Box::new(st.clone()), 3), &s),
+            (16, 48)
+        );
+        assert!(needs_std140_lowering(&st, &s));
+        // vec3 v; S s; float x: s at 16 (4 bytes of padding after v's 12), x at 32.
+        let pad = std140_padding([&Ty::Vector(Scalar::Float, 3), &st, &f], &s);
+        assert_eq!(pad.before, [0, 4, 0]);
+        // Inside S: 12 bytes after a.
+        let inner = std140_padding([&f], &s);
+        assert_eq!((inner.before.as_slice(), inner.after), (&[0][..], 12));
+        // A struct of vec4s needs none.
+        let p = std140_padding([&f, &Ty::Struct(Text::from("P")), &f], &s);
+        assert_eq!((p.before, p.after), (vec![0, 0, 0], 0));
+        assert!(is_std140_padding("glint_pad12") && !is_std140_padding("glint_pad"));
     }
 }

@@ -52,7 +52,7 @@ pub fn user_blocks(c: &Compiled) -> Vec<BlockLayout> {
         };
         let mut list = Vec::new();
         let mut end = 0;
-        for m in members {
+        for (_, m) in user_members(members) {
             let size = type_size(module, m.ty);
             end = end.max(m.offset + size);
             let user = user_member_type(module, m.ty);
@@ -98,7 +98,7 @@ pub fn default_block(c: &Compiled) -> Option<BlockLayout> {
     };
     let mut out = Vec::new();
     let mut end = 0;
-    for (m, u) in members.iter().zip(&c.program.uniforms) {
+    for ((_, m), u) in user_members(members).zip(&c.program.uniforms) {
         let size = type_size(module, m.ty);
         end = end.max(m.offset + size);
         walk(module, m.ty, &u.ty, &u.name, m.offset, &mut out);
@@ -133,7 +133,7 @@ fn walk(
     };
     match (&module.types[ty].inner, user) {
         (naga::TypeInner::Struct { members, .. }, Ty::Struct(_)) => {
-            for m in members {
+            for (_, m) in user_members(members) {
                 let mname = m.name.clone().unwrap_or_default();
                 let mty = user_member_type(module, m.ty);
                 walk(
@@ -166,7 +166,7 @@ fn walk(
                     out,
                 );
             }
-            for m in members_of(*base).unwrap_or_default() {
+            for (_, m) in user_members(&members_of(*base).unwrap_or_default()) {
                 let mname = m.name.clone().unwrap_or_default();
                 let mty = user_member_type(module, m.ty);
                 walk(
@@ -181,6 +181,18 @@ fn walk(
         }
         _ => {}
     }
+}
+
+/// The members of a block or struct that the user declared, with their index in naga's struct:
+/// all but the padding glint adds for std140 (`glint_compat::is_std140_padding`).
+pub(crate) fn user_members(
+    members: &[naga::StructMember],
+) -> impl Iterator<Item = (u32, &naga::StructMember)> {
+    (0u32..).zip(members).filter(|(_, m)| {
+        !m.name
+            .as_deref()
+            .is_some_and(glint_compat::is_std140_padding)
+    })
 }
 
 /// The user's type of a struct member as naga holds it (lowered members print as stored).
@@ -435,7 +447,7 @@ fn member_of(
         if let (naga::TypeInner::Struct { members: nm, .. }, Some(um)) =
             (&module.types[sty].inner, program.struct_members(&sname))
         {
-            for (k, inner) in nm.iter().enumerate() {
+            for (k, (_, inner)) in user_members(nm).enumerate() {
                 let Some((uname, uty)) = um.get(k) else {
                     continue;
                 };
@@ -546,7 +558,7 @@ pub fn reflect(c: &Compiled) -> Reflection {
         };
         let mut members = Vec::new();
         let mut end = 0;
-        for (k, m) in nm.iter().enumerate() {
+        for (k, (index, m)) in user_members(nm).enumerate() {
             let Some((uname, uty, udefault)) = users.get(k) else {
                 continue;
             };
@@ -556,7 +568,7 @@ pub fn reflect(c: &Compiled) -> Reflection {
             let stages: Vec<String> = c
                 .stages
                 .iter()
-                .filter(|s| used_members(s, binding).contains(&(k as u32)))
+                .filter(|s| used_members(s, binding).contains(&index))
                 .map(|s| stage_name(s.stage()))
                 .collect();
             set_stages(&mut member, &stages);

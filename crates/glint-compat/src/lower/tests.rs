@@ -303,3 +303,18 @@ fn io_blocks_that_differ_between_the_stages_do_not_link() {
         ["arrays of interface block 'V' are not supported"]
     );
 }
+
+#[test]
+fn scalar_structs_are_padded_to_std140() {
+    let p = lower(
+        "#version 150\nstruct S { float a; };\nuniform vec3 v;\nuniform S s;\nuniform float x;\nin vec4 p;\nvoid main() { gl_Position = p * (v.x + s.a + x); }",
+        "",
+    )
+    .expect("lowers");
+    let src = &p.stages[0].source;
+    assert!(src.contains("struct glint_std140_S {\n    float a;\n    float glint_pad0; float glint_pad1; float glint_pad2; \n};"), "{src}");
+    assert!(
+        src.contains("    vec3 v;\n    float glint_pad0; glint_std140_S s;\n    float x;\n"),
+        "{src}"
+    );
+}
