@@ -4,6 +4,17 @@ const SCENE: [&str; 2] = ["glsl/scene.vert", "glsl/scene.frag"];
 
 fn main() -> Result<(), glint_build::Error> {
     glint_build::Builder::new()
+        // The lecture's programs are the lecture's text verbatim, and the others are written in
+        // its style on purpose: their numerical hazards (W1001-W1005) and legacy constructs
+        // (W1006) are what glint's lints report and the report measures, and tests/lints.rs
+        // checks each of those warnings on these files. Here they would only repeat on every
+        // build of the workspace, so this crate's build allows exactly these codes.
+        .allow("W1001")
+        .allow("W1002")
+        .allow("W1003")
+        .allow("W1004")
+        .allow("W1005")
+        .allow("W1006")
         .program("lecture", ["glsl/lecture.vert", "glsl/lecture.frag"])
         .program(
             "phong_vertex",

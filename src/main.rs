@@ -175,20 +175,12 @@ struct CommonArgs {
 impl CommonArgs {
     /// Applies -A, -W and --deny to a run's diagnostics.
     fn filter(&self, diags: Vec<Diagnostic>) -> Vec<Diagnostic> {
-        diags
-            .into_iter()
-            .filter(|d| {
-                d.severity != Severity::Warning
-                    || self.warn.iter().any(|w| w == d.code)
-                    || !self.allow.iter().any(|a| a == d.code || a == "warnings")
-            })
-            .map(|mut d| {
-                if self.deny.is_some() && d.severity == Severity::Warning {
-                    d.severity = Severity::Error;
-                }
-                d
-            })
-            .collect()
+        glint_core::lint::LintLevels {
+            allow: self.allow.clone(),
+            warn: self.warn.clone(),
+            deny_warnings: self.deny.is_some(),
+        }
+        .apply(diags)
     }
 }
 

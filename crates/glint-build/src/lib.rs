@@ -21,8 +21,12 @@
 //! it reads and warnings as `cargo::warning=`; its error, returned from `main`, shows the full
 //! diagnostic.
 
+/// The README's Rust examples, compiled as doc tests so they cannot go stale.
+#[cfg(doctest)]
+#[doc = include_str!("../../../README.md")]
+pub struct ReadmeExamples;
+
 use std::fmt;
-use std::hash::{Hash, Hasher};
 use std::path::{Path, PathBuf};
 
 use glint_core::{
@@ -43,9 +47,10 @@ pub struct Output {
     pub inputs: Vec<PathBuf>,
     /// Directories scanned for programs.
     pub dirs: Vec<PathBuf>,
-    /// Rendered warnings (empty when there are none).
+    /// The warnings reported, one line each (`file:line:col: warning[W1001]: message`);
+    /// empty when there are none.
     pub warnings: String,
-    /// Nothing changed since the last build: the outputs were kept.
+    /// Every output already held what this build made: nothing was written.
     pub up_to_date: bool,
 }
 
@@ -106,6 +111,9 @@ pub struct Builder {
     clip_space: ClipSpace,
     out_dir: Option<PathBuf>,
     base: Option<PathBuf>,
+    levels: glint_core::lint::LintLevels,
+    /// (program, code) pairs of [`Builder::allow_in`].
+    program_levels: Vec<(String, String)>,
 }
 
 impl Builder {
@@ -163,8 +171,7 @@ impl Builder {
         self
     }
 
-    /// A directory `#include` may read from. glint does not take `#include` yet; a shader that
-    /// uses one gets an error naming the directive.
+    /// A directory `#include "file"` may read from, besides each shader's own directory.
     pub fn include_dir(mut self, path: impl AsRef<Path>) -> Self {
         self.include_dirs.push(path.as_ref().to_path_buf());
         self
@@ -238,13 +245,69 @@ impl Builder {
         Ok(out)
     }
 
+    /// Warnings with this code (`W1005`), or every warning (`warnings`), are not reported.
+    pub fn allow(mut self, code: &str) -> Self {
+        self.levels.allow.push(code.to_string());
+        self
+    }
+
+    /// Warnings with this code are reported even where [`Builder::allow`] silenced them.
+    pub fn warn(mut self, code: &str) -> Self {
+        self.levels.warn.push(code.to_string());
+        self
+    }
+
+    /// Every reported warning fails the build, as an error.
+    pub fn deny_warnings(mut self) -> Self {
+        self.levels.deny_warnings = true;
+        self
+    }
+
+    /// [`Builder::allow`] for one program only (by its name).
+    pub fn allow_in(mut self, program: &str, code: &str) -> Self {
+        self.program_levels
+            .push((program.to_string(), code.to_string()));
+        self
+    }
+
+    /// The lint levels of one program: the builder's, then its own.
+    fn levels_of(&self, program: &str) -> glint_core::lint::LintLevels {
+        let own = glint_core::lint::LintLevels {
+            allow: self
+                .program_levels
+                .iter()
+                .filter(|(p, _)| p == program)
+                .map(|(_, c)| c.clone())
+                .collect(),
+            ..Default::default()
+        };
+        self.levels.and(&own)
+    }
+
     /// Compiles every program and writes the generated module and the shaders into the output
-    /// directory; prints nothing. Skips the work when the inputs, the options and glint's
-    /// version are those of the last build there.
+    /// directory; prints nothing. Each output is written only when its bytes change (so cargo
+    /// recompiles nothing after a rebuild that changed nothing), through a temporary file
+    /// renamed into place (so parallel builds never see half a file). There is no up-to-date
+    /// stamp: cargo reruns a build script when a file it was told of changes and when the
+    /// build script or glint itself is rebuilt, and every rerun compiles again, so a newer glint
+    /// always writes its own output and warnings are reported on every run.
     ///
     /// # Errors
     /// Shader errors (rendered), unreadable files, no output directory.
     pub fn try_compile(&self) -> Result<Output, Error> {
+        self.build().1
+    }
+
+    /// [`Builder::try_compile`], also returning every file it read or tried to read, when it
+    /// fails too.
+    #[allow(clippy::too_many_lines)]
+    fn build(&self) -> (Vec<PathBuf>, Result<Output, Error>) {
+        let mut inputs: Vec<PathBuf> = Vec::new();
+        let result = self.build_into(&mut inputs);
+        (inputs, result)
+    }
+
+    fn build_into(&self, inputs: &mut Vec<PathBuf>) -> Result<Output, Error> {
         let out_dir = match &self.out_dir {
             Some(d) => d.clone(),
             None => std::env::var_os("OUT_DIR")
@@ -252,25 +315,16 @@ impl Builder {
                 .ok_or(Error::NoOutDir)?,
         };
         let programs = self.all_programs()?;
-        // Read everything first: the hash covers the inputs' contents.
         let mut sources = Vec::new();
-        let mut hasher = std::hash::DefaultHasher::new();
-        env!("CARGO_PKG_VERSION").hash(&mut hasher);
-        format!(
-            "{:?}{:?}{:?}",
-            self.defines, self.clip_space, self.include_dirs
-        )
-        .hash(&mut hasher);
         for p in &programs {
-            p.name.hash(&mut hasher);
-            p.defines.hash(&mut hasher);
             let mut files = Vec::new();
             for f in &p.files {
                 let path = self.resolve(f);
+                if !inputs.contains(&path) {
+                    inputs.push(path.clone());
+                }
                 let text =
                     std::fs::read_to_string(&path).map_err(|e| Error::Io(path.clone(), e))?;
-                f.hash(&mut hasher);
-                text.hash(&mut hasher);
                 let stage = Stage::from_path(&path.to_string_lossy())
                     .ok_or_else(|| Error::Stage(path.clone()))?;
                 files.push((f.clone(), path, text, stage));
@@ -296,36 +350,21 @@ impl Builder {
                 include_dirs,
             };
             let include_errors = glint_core::load_includes(&mut fs, &ins, &lower);
-            let mut included = Vec::new();
             for (id, f) in fs.iter() {
                 if !ins.iter().any(|i| i.file == id) {
-                    f.name.hash(&mut hasher);
-                    f.text.hash(&mut hasher);
-                    included.push(PathBuf::from(&f.name));
+                    let path = PathBuf::from(&f.name);
+                    if !inputs.contains(&path) {
+                        inputs.push(path);
+                    }
                 }
             }
-            sources.push((p, files, fs, ins, lower, include_errors, included));
+            sources.push((p, files, fs, ins, lower, include_errors));
         }
-        let hash = format!("{:016x}\n", hasher.finish());
-        let inputs: Vec<PathBuf> = sources
-            .iter()
-            .flat_map(|s| s.1.iter().map(|x| x.1.clone()).chain(s.6.iter().cloned()))
-            .collect();
         let dirs: Vec<PathBuf> = self.dirs.iter().map(|d| self.resolve(d)).collect();
         let module = out_dir.join(MODULE_FILE);
-        let stamp = out_dir.join("glint-build.hash");
-        if module.is_file() && std::fs::read_to_string(&stamp).is_ok_and(|h| h == hash) {
-            return Ok(Output {
-                module,
-                inputs,
-                dirs,
-                warnings: String::new(),
-                up_to_date: true,
-            });
-        }
         std::fs::create_dir_all(&out_dir).map_err(|e| Error::Io(out_dir.clone(), e))?;
         let mut generated = String::new();
-        let mut warnings = String::new();
+        let mut warnings = Vec::new();
         let mut errors = String::new();
         let mut names: Vec<String> = Vec::new();
         for s in &sources {
@@ -336,7 +375,8 @@ impl Builder {
                 }
             }
         }
-        for (p, files, fs, ins, lower, include_errors, _) in &sources {
+        let mut shaders = Vec::new();
+        for (p, files, fs, ins, lower, include_errors) in &sources {
             if !include_errors.is_empty() {
                 errors.push_str(&render(fs, include_errors, MessageFormat::Human, false));
                 continue;
@@ -345,19 +385,27 @@ impl Builder {
                 lower: lower.clone(),
                 ..Options::default()
             };
+            let levels = self.levels_of(&p.name);
             match compile_program(fs, ins, &options) {
-                Err(d) => errors.push_str(&render(fs, &d, MessageFormat::Human, false)),
+                Err(d) => {
+                    errors.push_str(&render(fs, &levels.apply(d), MessageFormat::Human, false))
+                }
                 Ok(c) => {
-                    warnings.push_str(&render(fs, &c.warnings, MessageFormat::Human, false));
+                    let reported = levels.apply(c.warnings.clone());
+                    let (denied, warned): (Vec<_>, Vec<_>) = reported
+                        .into_iter()
+                        .partition(glint_core::Diagnostic::is_error);
+                    if !denied.is_empty() {
+                        errors.push_str(&render(fs, &denied, MessageFormat::Human, false));
+                    }
+                    warnings.extend(warned.iter().map(|d| glint_core::render::one_line(fs, d)));
                     for s in &c.stages {
                         let short = s.stage().short();
-                        for (ext, bytes) in [
-                            ("spv", s.spirv_bytes()),
-                            ("wgsl", s.wgsl.clone().into_bytes()),
-                        ] {
-                            let path = out_dir.join(format!("{}.{short}.{ext}", p.name));
-                            std::fs::write(&path, bytes).map_err(|e| Error::Io(path, e))?;
-                        }
+                        shaders.push((format!("{}.{short}.spv", p.name), s.spirv_bytes()));
+                        shaders.push((
+                            format!("{}.{short}.wgsl", p.name),
+                            s.wgsl.clone().into_bytes(),
+                        ));
                     }
                     let file_names: Vec<String> =
                         files.iter().map(|f| f.0.display().to_string()).collect();
@@ -366,7 +414,6 @@ impl Builder {
             }
         }
         if !errors.is_empty() {
-            let _ = std::fs::remove_file(&stamp);
             return Err(Error::Shader(errors));
         }
         let header = format!(
@@ -374,44 +421,73 @@ impl Builder {
             names.join(", ")
         );
         let body = codegen::format(&generated).map_err(Error::Internal)?;
-        std::fs::write(&module, header + &body).map_err(|e| Error::Io(module.clone(), e))?;
-        std::fs::write(&stamp, hash).map_err(|e| Error::Io(stamp.clone(), e))?;
+        let mut written = false;
+        for (name, bytes) in shaders {
+            written |= write_if_changed(&out_dir.join(name), &bytes)?;
+        }
+        written |= write_if_changed(&module, (header + &body).as_bytes())?;
+        // The stamp earlier versions kept would only mislead a reader of the directory.
+        let _ = std::fs::remove_file(out_dir.join("glint-build.hash"));
         Ok(Output {
             module,
-            inputs,
+            inputs: inputs.clone(),
             dirs,
-            warnings,
-            up_to_date: false,
+            warnings: warnings.join("\n"),
+            up_to_date: !written,
         })
     }
 
-    /// For `build.rs`: [`Builder::try_compile`], telling cargo every file it reads
-    /// (`cargo::rerun-if-changed`) and every warning (`cargo::warning=`). Return its error from
-    /// `main` and cargo shows the full diagnostic (an [`Error`]'s `Debug` is its message) and
-    /// fails the build, with no panic.
+    /// For `build.rs`: [`Builder::try_compile`], telling cargo every file it reads, the files
+    /// the shaders `#include` among them (`cargo::rerun-if-changed`), and every warning, one
+    /// line each (`cargo::warning=file:line:col: warning[W1001]: message`). Return its error
+    /// from `main` and cargo shows the full diagnostic (an [`Error`]'s `Debug` is its message)
+    /// and fails the build, with no panic.
     ///
     /// # Errors
     /// As [`Builder::try_compile`].
     #[allow(clippy::print_stdout)] // cargo reads a build script's standard output
     pub fn compile(&self) -> Result<Output, Error> {
-        // Rerun on any change to what would be read, even when reading fails.
+        for d in &self.dirs {
+            println!("cargo::rerun-if-changed={}", self.resolve(d).display());
+        }
+        // Rerun on any change to what was read or tried, even when reading failed.
+        let (inputs, result) = self.build();
+        let mut seen = inputs;
         if let Ok(programs) = self.all_programs() {
-            let mut seen = Vec::new();
             for f in programs.iter().flat_map(|p| &p.files) {
                 let path = self.resolve(f);
                 if !seen.contains(&path) {
-                    println!("cargo::rerun-if-changed={}", path.display());
                     seen.push(path);
                 }
             }
         }
-        for d in &self.dirs {
-            println!("cargo::rerun-if-changed={}", self.resolve(d).display());
+        for path in &seen {
+            println!("cargo::rerun-if-changed={}", path.display());
         }
-        let out = self.try_compile()?;
-        for line in out.warnings.lines().filter(|l| !l.trim().is_empty()) {
+        let out = result?;
+        for line in out.warnings.lines() {
             println!("cargo::warning={line}");
         }
         Ok(out)
     }
+}
+
+/// Writes `bytes` to `path` unless it holds them already: into a temporary file beside it,
+/// renamed over it, so a reader (or a parallel build) sees the old file or the new one, never
+/// part of either. Returns whether it wrote.
+fn write_if_changed(path: &Path, bytes: &[u8]) -> Result<bool, Error> {
+    if std::fs::read(path).is_ok_and(|old| old == bytes) {
+        return Ok(false);
+    }
+    let name = path
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    let tmp = path.with_file_name(format!(".{name}.{}.tmp", std::process::id()));
+    std::fs::write(&tmp, bytes).map_err(|e| Error::Io(tmp.clone(), e))?;
+    std::fs::rename(&tmp, path).map_err(|e| {
+        let _ = std::fs::remove_file(&tmp);
+        Error::Io(path.to_path_buf(), e)
+    })?;
+    Ok(true)
 }

@@ -62,15 +62,122 @@ fn output_is_deterministic_and_rebuilds_only_on_change() {
             "{f}"
         );
     }
-    // Same inputs and options: nothing to do.
+    // Same inputs and options: the same bytes, nothing written (cargo recompiles nothing).
     assert!(lecture(&a).try_compile().expect("compiles").up_to_date);
-    // A define changes the options: a rebuild.
+    // Another clip space changes the vertex shader: written again.
     assert!(
         !lecture(&a)
-            .define("UNUSED", "1")
+            .clip_space(glint_core::ClipSpace::Native)
             .try_compile()
             .expect("compiles")
             .up_to_date
+    );
+}
+
+/// What an older glint left in the output directory (its module, its stamp of matching
+/// inputs) is replaced by what this glint generates: nothing but the bytes decides.
+#[test]
+fn output_an_older_glint_wrote_is_replaced() {
+    let out = temp("stale");
+    let fresh = lecture(&out).try_compile().expect("compiles");
+    let want = std::fs::read(&fresh.module).expect("module");
+    std::fs::write(&fresh.module, "// an older glint's module\n").expect("write");
+    std::fs::write(out.join("lecture.frag.wgsl"), "old").expect("write");
+    std::fs::write(out.join("glint-build.hash"), "0000000000000000\n").expect("write");
+    let again = lecture(&out).try_compile().expect("compiles");
+    assert!(!again.up_to_date);
+    assert_eq!(std::fs::read(&again.module).expect("module"), want);
+    assert_ne!(
+        std::fs::read(out.join("lecture.frag.wgsl")).expect("wgsl"),
+        b"old"
+    );
+    assert!(!out.join("glint-build.hash").exists());
+    // No temporary file is left beside the outputs.
+    let stray: Vec<_> = std::fs::read_dir(&out)
+        .expect("dir")
+        .filter_map(|e| e.ok())
+        .filter(|e| e.file_name().to_string_lossy().ends_with(".tmp"))
+        .collect();
+    assert!(stray.is_empty(), "{stray:?}");
+}
+
+#[test]
+fn warnings_are_one_line_each_and_follow_the_lint_levels() {
+    let out = temp("levels");
+    let o = lecture(&out).try_compile().expect("compiles");
+    let lines: Vec<&str> = o.warnings.lines().collect();
+    assert!(
+        lines.contains(&"glsl/lecture.vert:19:38: warning[W1004]: the homogeneous position 'LightPosition' used as a point without its w"),
+        "{}",
+        o.warnings
+    );
+    assert!(
+        lines.iter().all(|l| l.contains(": warning[W10")),
+        "{}",
+        o.warnings
+    );
+    // Every warning is reported again on a build that writes nothing.
+    let again = lecture(&out).try_compile().expect("compiles");
+    assert!(again.up_to_date);
+    assert_eq!(again.warnings, o.warnings);
+    let some = lecture(&out)
+        .allow("W1001")
+        .allow("W1006")
+        .try_compile()
+        .expect("compiles");
+    assert!(!some.warnings.contains("W1001") && !some.warnings.contains("W1006"));
+    assert!(some.warnings.contains("W1004"));
+    let back = lecture(&out)
+        .allow("warnings")
+        .warn("W1002")
+        .try_compile()
+        .expect("compiles");
+    assert!(
+        back.warnings.lines().all(|l| l.contains("warning[W1002]")),
+        "{}",
+        back.warnings
+    );
+    assert!(!back.warnings.is_empty());
+    let per_program = lecture(&out)
+        .allow_in("lecture", "warnings")
+        .try_compile()
+        .expect("compiles");
+    assert_eq!(per_program.warnings, "");
+    let other = lecture(&out)
+        .allow_in("other", "warnings")
+        .try_compile()
+        .expect("compiles");
+    assert_eq!(other.warnings, o.warnings);
+    let Err(Error::Shader(text)) = lecture(&out).deny_warnings().try_compile() else {
+        panic!("deny_warnings fails the build");
+    };
+    assert!(text.contains("error[W1004]"), "{text}");
+}
+
+#[test]
+fn included_files_are_inputs() {
+    let dir = temp("include");
+    std::fs::write(
+        dir.join("common.glsl"),
+        "vec4 tint(vec4 c) { return c * 0.5; }\n",
+    )
+    .expect("write");
+    std::fs::write(
+        dir.join("t.vert"),
+        "#version 150\nin vec4 p;\nvoid main() { gl_Position = p; }\n",
+    )
+    .expect("write");
+    std::fs::write(dir.join("t.frag"), "#version 150\n#include \"common.glsl\"\nout vec4 c;\nvoid main() { c = tint(vec4(1.0)); }\n").expect("write");
+    let o = Builder::new()
+        .base_dir(&dir)
+        .program("t", ["t.vert", "t.frag"])
+        .out_dir(dir.join("out"))
+        .try_compile()
+        .expect("compiles");
+    assert!(
+        o.inputs.iter().any(|p| p.ends_with("common.glsl")),
+        "{:?}",
+        o.inputs
     );
 }
 
@@ -139,9 +246,19 @@ fn an_application_crate_gets_its_structs() {
     let app = temp("app");
     std::fs::create_dir_all(app.join("src")).expect("dir");
     std::fs::create_dir_all(app.join("glsl")).expect("dir");
-    for f in ["lecture.vert", "lecture.frag"] {
-        std::fs::copy(root.join("shaders/glsl").join(f), app.join("glsl").join(f)).expect("copy");
-    }
+    std::fs::copy(
+        root.join("shaders/glsl/lecture.vert"),
+        app.join("glsl/lecture.vert"),
+    )
+    .expect("copy");
+    // The fragment stage takes its tint from an included file.
+    std::fs::write(
+        app.join("glsl/lecture.frag"),
+        "#version 150\n#include \"common.glsl\"\nin vec4 color;\nvoid main() { gl_FragColor = tint(color); }\n",
+    )
+    .expect("frag");
+    let common = app.join("glsl/common.glsl");
+    std::fs::write(&common, "vec4 tint(vec4 c) { return c * 0.25; }\n").expect("include");
     let manifest = format!(
         r#"[package]
 name = "glint-app-test"
@@ -168,23 +285,32 @@ glint-build = {{ path = "{}" }}
     .expect("build.rs");
     std::fs::write(
         app.join("src/main.rs"),
-        "include!(concat!(env!(\"OUT_DIR\"), \"/glint_shaders.rs\"));\nfn main() {\n    let u = lecture::Uniforms { shininess: 5.0, ..bytemuck::Zeroable::zeroed() };\n    println!(\"{} {} {}\", core::mem::size_of::<lecture::Uniforms>(), u.shininess, lecture::VERTEX_BUFFER_LAYOUT.array_stride);\n}\n",
+        "include!(concat!(env!(\"OUT_DIR\"), \"/glint_shaders.rs\"));\nfn main() {\n    let u = lecture::Uniforms { shininess: 5.0, ..bytemuck::Zeroable::zeroed() };\n    println!(\"{} {} {} {}\", core::mem::size_of::<lecture::Uniforms>(), u.shininess, lecture::VERTEX_BUFFER_LAYOUT.array_stride, lecture::FRAGMENT_WGSL.contains(\"0.75\"));\n}\n",
     )
     .expect("main.rs");
     // Share the workspace's lock file (same versions, no network) and its target directory.
     std::fs::copy(root.join("Cargo.lock"), app.join("Cargo.lock")).expect("lock");
-    let out = Command::new(env!("CARGO"))
-        .args(["run", "--quiet", "--offline"])
-        .env("CARGO_TARGET_DIR", root.join("target/app-test"))
-        .current_dir(&app)
-        .output()
-        .expect("cargo runs");
-    let stdout = String::from_utf8_lossy(&out.stdout);
+    let run = || {
+        let out = Command::new(env!("CARGO"))
+            .args(["run", "--offline"])
+            .env("CARGO_TARGET_DIR", root.join("target/app-test"))
+            .current_dir(&app)
+            .output()
+            .expect("cargo runs");
+        let stdout = String::from_utf8_lossy(&out.stdout).into_owned();
+        let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
+        assert!(out.status.success(), "{stdout}\n{stderr}");
+        (stdout.trim().to_string(), stderr)
+    };
+    let (first, stderr) = run();
+    assert_eq!(first, "208 5 28 false");
+    // Warnings reach cargo one line each, with the file, line and code.
     assert!(
-        out.status.success(),
-        "{}\n{}",
-        stdout,
-        String::from_utf8_lossy(&out.stderr)
+        stderr.contains("glsl/lecture.vert:19:38: warning[W1004]"),
+        "{stderr}"
     );
-    assert_eq!(stdout.trim(), "208 5 28");
+    // An edit to the included file alone reaches the app.
+    std::fs::write(&common, "vec4 tint(vec4 c) { return c * 0.75; }\n").expect("include");
+    let (second, _) = run();
+    assert_eq!(second, "208 5 28 true");
 }

@@ -13,7 +13,7 @@
 //! The deprecated constructs (`W1006`) are reported by the front end, where the source's words
 //! are.
 
-use glint_compat::{Diagnostic, LoweredStage, Stage};
+use glint_compat::{Diagnostic, LoweredStage, Severity, Stage};
 use naga::{BinaryOperator as B, Expression as E, Handle, MathFunction as M};
 
 use crate::compile::{Compiled, CompiledStage};
@@ -551,4 +551,47 @@ pub fn lint(c: &Compiled) -> Vec<Diagnostic> {
         }
     }
     all
+}
+
+/// What a user said about warnings: `-A CODE` (or `warnings`), `-W CODE`, `--deny warnings`.
+/// The one statement of how they combine, for the CLI and the build helper.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct LintLevels {
+    /// Codes silenced (`warnings` silences all).
+    pub allow: Vec<String>,
+    /// Codes reported even where `allow` silences them.
+    pub warn: Vec<String>,
+    /// Every reported warning becomes an error.
+    pub deny_warnings: bool,
+}
+
+impl LintLevels {
+    /// Drops the silenced warnings and, with `deny_warnings`, makes the rest errors; errors
+    /// and notes pass unchanged.
+    pub fn apply(&self, diags: Vec<Diagnostic>) -> Vec<Diagnostic> {
+        diags
+            .into_iter()
+            .filter(|d| {
+                d.severity != Severity::Warning
+                    || self.warn.iter().any(|w| w == d.code)
+                    || !self.allow.iter().any(|a| a == d.code || a == "warnings")
+            })
+            .map(|mut d| {
+                if self.deny_warnings && d.severity == Severity::Warning {
+                    d.severity = Severity::Error;
+                }
+                d
+            })
+            .collect()
+    }
+
+    /// These levels with `other`'s added (a program's own on top of a build's).
+    #[must_use]
+    pub fn and(&self, other: &LintLevels) -> LintLevels {
+        let mut out = self.clone();
+        out.allow.extend(other.allow.iter().cloned());
+        out.warn.extend(other.warn.iter().cloned());
+        out.deny_warnings |= other.deny_warnings;
+        out
+    }
 }

@@ -73,6 +73,18 @@ struct JsonDiagnostic<'a> {
     notes: &'a [String],
 }
 
+/// One line for a diagnostic, as rustc's short form and cargo's build-script warnings want it:
+/// `file:line:col: warning[W1001]: message` (no file for one without a place).
+pub fn one_line(files: &Files, d: &Diagnostic) -> String {
+    match location(files, d) {
+        Some(l) => format!(
+            "{}:{}:{}: {}[{}]: {}",
+            l.file, l.line, l.column, d.severity, d.code, d.message
+        ),
+        None => format!("{}[{}]: {}", d.severity, d.code, d.message),
+    }
+}
+
 /// Renders `diags` in `format`; `color` adds ANSI colours to the human format.
 pub fn render(files: &Files, diags: &[Diagnostic], format: MessageFormat, color: bool) -> String {
     match format {
