@@ -17,7 +17,7 @@ use std::collections::{HashMap, HashSet};
 
 use crate::diag::{Diagnostic, FileId, Files, Span};
 use crate::lex::{lex, Kind, Text, Token};
-use crate::parse::{self, ArrayDim, BlockDecl, Item, Storage, TypeSpec, VarDecl};
+use crate::parse::{self, ArrayDim, BlockDecl, Item, Qualifiers, Storage, TypeSpec, VarDecl};
 use crate::pp::{self, parse_int};
 use crate::srcmap::{SourceMap, Writer};
 use crate::types::{
@@ -510,6 +510,20 @@ fn literal_constructor_overflow(name: &str, toks: &[Token], open: usize) -> bool
 /// Whether `io` can be a stage input or output of `stage` (reported where not).
 fn io_ok(io: &IoDecl, stage: Stage, diags: &mut Vec<Diagnostic>) -> bool {
     let (name, ty, span) = (io.shown(), &io.ty, io.span);
+    let first = io.location.unwrap_or(0);
+    if u64::from(first) + u64::from(ty.location_count()) > u64::from(MAX_LOCATION) + 1 {
+        diags.push(
+            Diagnostic::error(
+                "E0327",
+                format!(
+                    "'{name}' of type {ty} takes {} locations from location {first}; glint takes locations 0 to {MAX_LOCATION}",
+                    ty.location_count()
+                ),
+            )
+            .at(span, "too many locations"),
+        );
+        return false;
+    }
     let interpolation = io.interpolation.as_deref();
     let output = io.output;
     let integer = matches!(ty.scalar(), Some(Scalar::Int | Scalar::Uint));
@@ -557,9 +571,37 @@ impl StageCx {
             toks,
             pos: 0,
             consts: &self.info.consts,
+            depth: 0,
         };
         let v = e.expr(0)?;
         (e.pos == toks.len()).then_some(v)
+    }
+
+    /// The value of `layout(key = N)` in `quals`, range-checked: `Ok(None)` when there is no
+    /// such qualifier, an error at the value when it is not a constant integer in `0..=max`.
+    fn layout_u32(
+        &self,
+        quals: &Qualifiers,
+        key: &str,
+        max: u32,
+    ) -> Result<Option<u32>, Diagnostic> {
+        let Some(r) = quals.layout_value(key) else {
+            return Ok(None);
+        };
+        let span = tok_span(&self.toks, r);
+        match self.const_eval(r) {
+            Some(v) if (0..=i64::from(max)).contains(&v) => Ok(Some(v as u32)),
+            Some(v) => Err(Diagnostic::error(
+                "E0327",
+                format!("layout({key} = {v}) is out of range: it must be from 0 to {max}"),
+            )
+            .at(span, "out of range")),
+            None => Err(Diagnostic::error(
+                "E0328",
+                format!("layout({key} = ...) must be a constant integer expression"),
+            )
+            .at(span, "not a constant integer")),
+        }
     }
 
     fn array_len(&self, dim: &ArrayDim) -> Result<u32, Diagnostic> {
@@ -896,16 +938,20 @@ impl StageCx {
             );
             return;
         }
-        let mut location = b
-            .quals
-            .layout_value("location")
-            .and_then(|r| self.const_eval(r))
-            .map(|l| l as u32);
+        let mut location = match self.layout_u32(&b.quals, "location", MAX_LOCATION) {
+            Ok(l) => l,
+            Err(e) => {
+                diags.push(e);
+                None
+            }
+        };
         let mut members = Vec::new();
         for m in &b.members {
             let interpolation = m.quals.interpolation.as_ref().map(|i| i.0.clone());
-            if let Some(l) = m.quals.layout_value("location") {
-                location = self.const_eval(l).map(|l| l as u32);
+            match self.layout_u32(&m.quals, "location", MAX_LOCATION) {
+                Ok(Some(l)) => location = Some(l),
+                Ok(None) => {}
+                Err(e) => diags.push(e),
             }
             for d in &m.decls {
                 let ty = match self.resolve(&m.ty, &d.array) {
@@ -917,7 +963,7 @@ impl StageCx {
                 };
                 let name = Text::from(format!("{}__{}", b.name, d.name));
                 // Members after one with a location take the locations that follow.
-                let next = location.map(|l| l + ty.location_count());
+                let next = location.map(|l| l.saturating_add(ty.location_count()));
                 let io = IoDecl {
                     name: name.clone(),
                     shown: Some(format!("{}.{}", b.name, d.name)),
@@ -1002,11 +1048,13 @@ impl StageCx {
                             );
                             continue;
                         }
-                        let binding = var
-                            .quals
-                            .layout_value("binding")
-                            .and_then(|r| self.const_eval(r))
-                            .map(|b| b as u32);
+                        let binding = match self.layout_u32(&var.quals, "binding", MAX_BINDING) {
+                            Ok(b) => b,
+                            Err(e) => {
+                                diags.push(e);
+                                None
+                            }
+                        };
                         self.info.samplers.push(SamplerDecl {
                             name: d.name.clone(),
                             ty: var.ty.name.clone(),
@@ -1089,11 +1137,13 @@ impl StageCx {
                     Storage::Varying => stage == Stage::Vertex,
                     _ => false,
                 };
-                let location = var
-                    .quals
-                    .layout_value("location")
-                    .and_then(|r| self.const_eval(r))
-                    .map(|l| l as u32);
+                let location = match self.layout_u32(&var.quals, "location", MAX_LOCATION) {
+                    Ok(l) => l,
+                    Err(e) => {
+                        diags.push(e);
+                        None
+                    }
+                };
                 let interpolation = var.quals.interpolation.as_ref().map(|i| i.0.clone());
                 for (k, d) in var.decls.iter().enumerate() {
                     let ty = match self.resolve(&var.ty, &d.array) {
@@ -1128,14 +1178,36 @@ impl StageCx {
     }
 }
 
+/// The largest `layout(location = N)` glint takes (GL's and WebGPU's limits are far lower; a
+/// larger number is a typo or an attack, and location arithmetic stays far from overflow).
+const MAX_LOCATION: u32 = 1023;
+/// The largest `layout(binding = N)` glint takes.
+const MAX_BINDING: u32 = 65535;
+
 struct ConstEval<'a> {
     toks: &'a [Token],
     pos: usize,
     consts: &'a HashMap<Text, i64>,
+    /// Nesting so far: parentheses, unary operators and operands of higher precedence.
+    depth: u32,
 }
+
+/// Deeper constant expressions are not evaluated (as the preprocessor's `#if` limits its own),
+/// so a long chain of `-` or `(` cannot exhaust a caller's stack.
+const CONST_EVAL_DEPTH: u32 = 256;
 
 impl ConstEval<'_> {
     fn expr(&mut self, min: u8) -> Option<i64> {
+        self.depth += 1;
+        if self.depth > CONST_EVAL_DEPTH {
+            return None;
+        }
+        let v = self.binary(min);
+        self.depth -= 1;
+        v
+    }
+
+    fn binary(&mut self, min: u8) -> Option<i64> {
         let mut lhs = self.atom()?;
         while let Some(op) = self.toks.get(self.pos) {
             let prec = match &*op.text {
@@ -1174,10 +1246,20 @@ impl ConstEval<'_> {
                 (self.toks.get(self.pos)?.is(")")).then(|| self.pos += 1)?;
                 Some(v)
             }
-            _ if t.is("-") => self.atom().map(|v| -v),
-            _ if t.is("+") => self.atom(),
+            _ if t.is("-") => self.unary()?.checked_neg(),
+            _ if t.is("+") => self.unary(),
             _ => None,
         }
+    }
+
+    fn unary(&mut self) -> Option<i64> {
+        self.depth += 1;
+        if self.depth > CONST_EVAL_DEPTH {
+            return None;
+        }
+        let v = self.atom();
+        self.depth -= 1;
+        v
     }
 }
 
@@ -1378,11 +1460,13 @@ impl ProgramCx {
                     {
                         continue;
                     }
-                    let explicit = b
-                        .quals
-                        .layout_value("binding")
-                        .and_then(|r| s.const_eval(r))
-                        .map(|v| v as u32);
+                    let explicit = match s.layout_u32(&b.quals, "binding", MAX_BINDING) {
+                        Ok(v) => v,
+                        Err(e) => {
+                            diags.push(e);
+                            None
+                        }
+                    };
                     if let Some(e) = self.blocks.iter_mut().find(|e| e.info.name == *b.name) {
                         if !e.info.stages.contains(&s.input.stage) {
                             e.info.stages.push(s.input.stage);
@@ -1518,7 +1602,7 @@ impl ProgramCx {
             let mut used: HashSet<u32> = HashSet::new();
             for d in &decls {
                 if let Some(l) = d.location {
-                    used.extend(l..l + d.ty.location_count());
+                    used.extend(l..l.saturating_add(d.ty.location_count()));
                 }
             }
             let mut next = 0;

@@ -125,7 +125,7 @@ impl Ty {
     pub fn location_count(&self) -> u32 {
         match self {
             Ty::Matrix(c, _) => *c as u32,
-            Ty::Array(e, n) => e.location_count() * n,
+            Ty::Array(e, n) => e.location_count().saturating_mul(*n),
             Ty::Vector(Scalar::Double, 3 | 4) => 2,
             _ => 1,
         }

@@ -112,6 +112,39 @@ pub fn compile_program(
     inputs: &[Input],
     options: &Options,
 ) -> Result<Compiled, Vec<Diagnostic>> {
+    // A bug anywhere in glint (the lowering, the lints, the reflection) is an internal error
+    // naming the file, not a panic in the caller's build script or editor.
+    match catch_unwind(AssertUnwindSafe(|| {
+        compile_unguarded(files, inputs, options)
+    })) {
+        Ok(r) => r,
+        Err(p) => {
+            // Looked up without indexing: the panic may have come from a bad file id.
+            let file = inputs
+                .first()
+                .map(|i| i.file)
+                .filter(|f| files.iter().any(|(id, _)| id == *f));
+            let name = file
+                .and_then(|f| files.iter().find(|(id, _)| *id == f))
+                .map_or_else(|| "the program".to_string(), |(_, sf)| sf.name.clone());
+            let mut d = Diagnostic::error(
+                "E9000",
+                format!("internal error in glint while compiling {name}: {}", panic_message(&*p)),
+            )
+            .note("this is a bug in glint, not in the shader; please report it with the shader attached");
+            if let Some(f) = file {
+                d = d.at(Span::new(f, 0, 0), "in this file");
+            }
+            Err(vec![d])
+        }
+    }
+}
+
+fn compile_unguarded(
+    files: &Files,
+    inputs: &[Input],
+    options: &Options,
+) -> Result<Compiled, Vec<Diagnostic>> {
     let (mut program, mut warnings) = lower_program(files, inputs, &options.lower)?;
     // Each stage's lowered source moves into its compiled stage.
     let lowered = std::mem::take(&mut program.stages);
@@ -379,5 +412,39 @@ fn flatten(
         T::Vector { size, .. } => out.push((base, *size as u32)),
         T::Scalar(_) | T::Atomic(_) => out.push((base, 1)),
         _ => out.push((base, 0)),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A panic inside glint's own code (here: a file id that `files` does not hold, which the
+    /// lowering indexes with) is an internal error, not a panic in the caller.
+    #[test]
+    fn a_panic_in_the_lowering_is_an_internal_error() {
+        let mut files = Files::new();
+        let good = files.add_stage(
+            "a.vert",
+            "#version 150\nvoid main() { gl_Position = vec4(0.0); }\n",
+            Stage::Vertex,
+        );
+        let bad = Input {
+            file: glint_compat::FileId(7),
+            stage: good.stage,
+        };
+        let hook = std::panic::take_hook();
+        std::panic::set_hook(Box::new(|_| {}));
+        let r = compile_program(&files, &[bad], &Options::default());
+        std::panic::set_hook(hook);
+        let d = r.err().expect("an error");
+        assert_eq!(d.len(), 1);
+        assert!(is_internal(&d[0]), "{:?}", d[0]);
+        assert!(
+            d[0].message
+                .starts_with("internal error in glint while compiling the program"),
+            "{}",
+            d[0].message
+        );
     }
 }
