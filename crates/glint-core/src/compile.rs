@@ -437,7 +437,9 @@ mod tests {
         std::panic::set_hook(Box::new(|_| {}));
         let r = compile_program(&files, &[bad], &Options::default());
         std::panic::set_hook(hook);
-        let d = r.err().expect("an error");
+        let Err(d) = r else {
+            panic!("an internal error")
+        };
         assert_eq!(d.len(), 1);
         assert!(is_internal(&d[0]), "{:?}", d[0]);
         assert!(
