@@ -184,9 +184,6 @@ impl CommonArgs {
     }
 }
 
-/// Files past this size are rejected before any parsing.
-const MAX_FILE_BYTES: u64 = 4 << 20;
-
 /// A problem outside the shaders: exit status 2.
 struct UsageError(String);
 
@@ -390,25 +387,10 @@ fn parse_defines(defines: &[String]) -> Result<Vec<(String, String)>, UsageError
         .collect()
 }
 
-/// Reads a shader file; problems with the file itself are diagnostics on that file.
+/// Reads a shader file (glint_compat::source: regular files only, at most 4 MiB, UTF-8).
 pub(crate) fn read_source(path: &Path) -> Result<String, UsageError> {
-    let meta =
-        std::fs::metadata(path).map_err(|e| UsageError(format!("{}: {e}", path.display())))?;
-    if meta.len() > MAX_FILE_BYTES {
-        return Err(UsageError(format!(
-            "{}: file is {} bytes; glint reads shader files of at most {MAX_FILE_BYTES} bytes",
-            path.display(),
-            meta.len()
-        )));
-    }
-    let bytes = std::fs::read(path).map_err(|e| UsageError(format!("{}: {e}", path.display())))?;
-    String::from_utf8(bytes).map_err(|e| {
-        UsageError(format!(
-            "{}: not UTF-8 text (invalid byte at offset {}); is this a shader source file?",
-            path.display(),
-            e.utf8_error().valid_up_to()
-        ))
-    })
+    glint_core::source::read_source(path)
+        .map_err(|e| UsageError(format!("{}: {e}", path.display())))
 }
 
 fn color_for(format: MessageFormat) -> bool {

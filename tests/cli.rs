@@ -652,3 +652,99 @@ fn quick_report_measures_second_order_convergence_per_fragment() {
         "the plot is not mostly white"
     );
 }
+
+/// Runs glint with a time limit: a hang is a failure, not a stuck test run.
+fn glint_within(args: &[&str], seconds: u64) -> Output {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_glint"))
+        .args(args)
+        .current_dir(root())
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("glint runs");
+    let start = std::time::Instant::now();
+    while child.try_wait().expect("wait").is_none() {
+        if start.elapsed().as_secs() >= seconds {
+            let _ = child.kill();
+            panic!("glint {args:?} ran past {seconds} s");
+        }
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    child.wait_with_output().expect("output")
+}
+
+#[cfg(unix)]
+#[test]
+fn inputs_that_are_not_regular_files_are_refused_without_reading() {
+    let d = temp("special");
+    let fifo = d.join("pipe.frag");
+    let made = Command::new("mkfifo").arg(&fifo).status();
+    assert!(made.is_ok_and(|s| s.success()), "mkfifo");
+    let zero = d.join("zero.frag");
+    std::os::unix::fs::symlink("/dev/zero", &zero).expect("symlink");
+    for (f, kind) in [(&fifo, "is a FIFO"), (&zero, "is a device")] {
+        let o = glint_within(&["check", f.to_str().expect("utf-8")], 20);
+        assert_clean_failure(&o, 2);
+        assert!(text(&o).1.contains(kind), "{:?}", text(&o));
+    }
+    // As an include: a FIFO beside the shader is refused at its directive.
+    std::fs::write(
+        d.join("a.frag"),
+        "#version 150\n#include \"pipe.frag\"\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n",
+    )
+    .expect("write");
+    let o = glint_within(
+        &[
+            "check",
+            "--message-format",
+            "gcc",
+            d.join("a.frag").to_str().expect("utf-8"),
+        ],
+        20,
+    );
+    assert_clean_failure(&o, 1);
+    assert!(
+        text(&o)
+            .1
+            .contains("a.frag:2:10: error: cannot include \"pipe.frag\": is a FIFO"),
+        "{:?}",
+        text(&o)
+    );
+}
+
+#[test]
+fn includes_inside_disabled_blocks_are_not_read() {
+    let d = temp("dead-include");
+    std::fs::write(d.join("big.glsl"), vec![b' '; (4 << 20) + 1]).expect("write");
+    std::fs::write(
+        d.join("a.frag"),
+        "#version 150\n#if 0\n#include \"missing.glsl\"\n#include \"big.glsl\"\n#endif\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n",
+    )
+    .expect("write");
+    let f = d.join("a.frag");
+    let o = glint_within(&["check", f.to_str().expect("utf-8")], 20);
+    assert_eq!(o.status.code(), Some(0), "{:?}", text(&o));
+    // Live, the oversized include is refused at its directive.
+    std::fs::write(
+        &f,
+        "#version 150\n#include \"big.glsl\"\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n",
+    )
+    .expect("write");
+    let o = glint_within(
+        &[
+            "check",
+            "--message-format",
+            "gcc",
+            f.to_str().expect("utf-8"),
+        ],
+        20,
+    );
+    assert_clean_failure(&o, 1);
+    assert!(
+        text(&o).1.contains(
+            "a.frag:2:10: error: cannot include \"big.glsl\": file is over 4194304 bytes"
+        ),
+        "{:?}",
+        text(&o)
+    );
+}

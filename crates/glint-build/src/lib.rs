@@ -323,8 +323,8 @@ impl Builder {
                 if !inputs.contains(&path) {
                     inputs.push(path.clone());
                 }
-                let text =
-                    std::fs::read_to_string(&path).map_err(|e| Error::Io(path.clone(), e))?;
+                let text = glint_core::source::read_source(&path)
+                    .map_err(|e| Error::Io(path.clone(), std::io::Error::other(e)))?;
                 let stage = Stage::from_path(&path.to_string_lossy())
                     .ok_or_else(|| Error::Stage(path.clone()))?;
                 files.push((f.clone(), path, text, stage));

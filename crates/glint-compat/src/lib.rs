@@ -26,6 +26,7 @@ pub mod lex;
 pub mod lower;
 pub mod parse;
 pub mod pp;
+pub mod source;
 pub mod srcmap;
 pub mod types;
 pub mod version;

@@ -16,9 +16,10 @@
 use std::collections::{HashMap, HashSet};
 
 use crate::diag::{Diagnostic, FileId, Files, Span};
-use crate::lex::{lex, Kind, Text, Token};
+use crate::lex::{Kind, Text, Token};
 use crate::parse::{self, ArrayDim, BlockDecl, Item, Qualifiers, Storage, TypeSpec, VarDecl};
 use crate::pp::{self, parse_int};
+use crate::source;
 use crate::srcmap::{SourceMap, Writer};
 use crate::types::{
     is_builtin_type, load_element, load_expr, load_fn_name, needs_std140_lowering, push_u32,
@@ -103,43 +104,88 @@ fn resolve_include(
     Err("no such file in the including file's directory or the include directories".into())
 }
 
-/// Reads every file the inputs `#include`, transitively, into `files`, confined to the include
-/// roots. Returns the problems found (the directive is reported again when lowering).
+/// Reads every file the inputs `#include` from a live directive (one the preprocessor
+/// reaches: not inside `#if 0`), transitively, into `files`, confined to the include roots and
+/// under [`source`]'s limits: each file at most `MAX_SOURCE_BYTES`, the program's included
+/// files together at most `MAX_INCLUDED_BYTES` and `MAX_INCLUDED_FILES`. Returns the
+/// problems found, each at its directive.
+///
+/// It preprocesses the inputs with the files read so far, reads what the live directives then
+/// name, and repeats until no directive names a file it has not read (once per level of
+/// nesting); a program without `#include` costs one text search.
 pub fn load_includes(files: &mut Files, inputs: &[Input], options: &Options) -> Vec<Diagnostic> {
+    if !inputs
+        .iter()
+        .any(|i| files.get(i.file).text.contains("include"))
+    {
+        return Vec::new();
+    }
     let roots = include_roots(files, inputs, options);
-    let mut pending: Vec<FileId> = inputs.iter().map(|i| i.file).collect();
-    let mut diags = Vec::new();
-    let mut seen = 0;
-    while let Some(f) = pending.pop() {
-        seen += 1;
-        if seen > 256 {
-            break;
-        }
-        let text = files.get(f).text.clone();
-        let mut d = Vec::new();
-        let toks = lex(f, &text, &mut d);
-        for (i, t) in toks.iter().enumerate() {
-            if t.kind != Kind::HeaderName || i < 2 {
-                continue;
-            }
-            let name = t.text.trim_matches('"');
-            let Ok(path) = resolve_include(files, f, name, options, &roots) else {
-                continue;
-            };
+    let mut failed: HashMap<String, String> = HashMap::new();
+    let mut total: u64 = 0;
+    let mut count = 0;
+    loop {
+        let wanted: std::cell::RefCell<Vec<String>> = std::cell::RefCell::new(Vec::new());
+        let resolver = |name: &str, includer: FileId| -> Result<(FileId, String), String> {
+            let path = resolve_include(files, includer, name, options, &roots)?;
             let shown = path.display().to_string();
-            if files.iter().any(|(_, sf)| sf.name == shown) {
-                continue;
+            if let Some((id, f)) = files.iter().find(|(_, f)| f.name == shown) {
+                return Ok((id, f.text.clone()));
             }
-            match std::fs::read_to_string(&path) {
-                Ok(text) => pending.push(files.add(shown, text)),
-                Err(e) => diags.push(
-                    Diagnostic::error("E0122", format!("cannot read \"{name}\": {e}"))
-                        .at(t.span, "this file"),
-                ),
+            if let Some(why) = failed.get(&shown) {
+                return Err(why.clone());
+            }
+            let mut w = wanted.borrow_mut();
+            if !w.contains(&shown) {
+                w.push(shown);
+            }
+            Err("not read yet".into())
+        };
+        let mut diags = Vec::new();
+        for input in inputs {
+            pp::preprocess_with(
+                input.file,
+                &files.get(input.file).text,
+                input.stage,
+                &options.defines,
+                &resolver,
+                &mut diags,
+            );
+        }
+        let wanted = wanted.into_inner();
+        if wanted.is_empty() {
+            // Only the include problems: the lowering reports everything else.
+            diags.retain(|d| matches!(d.code, "E0122" | "E0123"));
+            return diags;
+        }
+        for shown in wanted {
+            let why = if count >= source::MAX_INCLUDED_FILES {
+                Some(format!(
+                    "the program includes more than {} files",
+                    source::MAX_INCLUDED_FILES
+                ))
+            } else {
+                match source::read_source(std::path::Path::new(&shown)) {
+                    Ok(text) if total + text.len() as u64 > source::MAX_INCLUDED_BYTES => {
+                        Some(format!(
+                            "the program's included files come to over {} bytes",
+                            source::MAX_INCLUDED_BYTES
+                        ))
+                    }
+                    Ok(text) => {
+                        total += text.len() as u64;
+                        count += 1;
+                        files.add(shown.clone(), text);
+                        None
+                    }
+                    Err(e) => Some(e.to_string()),
+                }
+            };
+            if let Some(why) = why {
+                failed.insert(shown, why);
             }
         }
     }
-    diags
 }
 
 /// One stage of the program to lower.
