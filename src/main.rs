@@ -375,13 +375,8 @@ fn parse_defines(defines: &[String]) -> Result<Vec<(String, String)>, UsageError
         .iter()
         .map(|d| {
             let (name, value) = d.split_once('=').unwrap_or((d, "1"));
-            let ok = name
-                .chars()
-                .enumerate()
-                .all(|(i, c)| c == '_' || c.is_ascii_alphabetic() || (i > 0 && c.is_ascii_digit()));
-            if name.is_empty() || !ok {
-                return Err(UsageError(format!("-D {d}: '{name}' is not a macro name")));
-            }
+            glint_core::check_macro_name(name)
+                .map_err(|why| UsageError(format!("-D {d}: {why}")))?;
             Ok((name.to_string(), value.to_string()))
         })
         .collect()
@@ -570,6 +565,13 @@ fn write_outputs(
     c: &Compiled,
 ) -> Result<(), UsageError> {
     let name = args.name.as_deref().unwrap_or(default_name);
+    if let Some(n) = &args.name {
+        if n.is_empty() || n.starts_with('.') || n.contains(['/', '\\', '\0']) {
+            return Err(UsageError(format!(
+                "--name '{n}': a program name is a file name without '/', '\\' or a leading '.' (outputs are NAME.vert.spv and so on, inside -o)"
+            )));
+        }
+    }
     let Some(dir) = &args.out_dir else {
         if args.emit.contains(&Emit::Glsl450) {
             for s in &c.stages {
@@ -605,7 +607,7 @@ fn write_outputs(
             ));
         }
         for (path, bytes) in outputs {
-            std::fs::write(&path, bytes)
+            glint_core::source::write_atomic(&path, &bytes)
                 .map_err(|e| UsageError(format!("{}: {e}", path.display())))?;
             written.push(path);
         }
@@ -618,7 +620,8 @@ fn write_outputs(
             .collect();
         let deps: Vec<String> = files.iter().map(|(_, f)| escape(&f.name)).collect();
         let text = format!("{}: {}\n", targets.join(" "), deps.join(" "));
-        std::fs::write(dep, text).map_err(|e| UsageError(format!("{}: {e}", dep.display())))?;
+        glint_core::source::write_atomic(dep, text.as_bytes())
+            .map_err(|e| UsageError(format!("{}: {e}", dep.display())))?;
     }
     Ok(())
 }

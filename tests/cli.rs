@@ -748,3 +748,98 @@ fn includes_inside_disabled_blocks_are_not_read() {
         text(&o)
     );
 }
+
+/// Build systems run compiles in parallel: eight runs of two variants into one directory leave
+/// every file whole, equal to one variant's output.
+#[test]
+fn parallel_compiles_into_one_directory_never_tear_a_file() {
+    let d = temp("parallel");
+    let files = ["shaders/glsl/lecture.vert", "shaders/glsl/lecture.frag"];
+    let variant = |k: usize| if k % 2 == 0 { "gl" } else { "native" };
+    let compile = |out: &Path, k: usize| {
+        let mut c = Command::new(env!("CARGO_BIN_EXE_glint"));
+        c.args([
+            "compile",
+            "-A",
+            "warnings",
+            "--clip-space",
+            variant(k),
+            "-o",
+        ])
+        .arg(out)
+        .args(files)
+        .current_dir(root());
+        c
+    };
+    let names = [
+        "lecture.vert.spv",
+        "lecture.vert.wgsl",
+        "lecture.frag.spv",
+        "lecture.frag.wgsl",
+    ];
+    let mut want: Vec<Vec<Vec<u8>>> = Vec::new();
+    for k in 0..2 {
+        let out = d.join(format!("want{k}"));
+        assert!(compile(&out, k).status().expect("runs").success());
+        want.push(
+            names
+                .iter()
+                .map(|n| std::fs::read(out.join(n)).expect("output"))
+                .collect(),
+        );
+    }
+    assert_ne!(
+        want[0][0], want[1][0],
+        "the variants differ in the vertex stage"
+    );
+    let shared = d.join("shared");
+    for round in 0..20 {
+        let children: Vec<_> = (0..8)
+            .map(|k| compile(&shared, k + round).spawn().expect("spawn"))
+            .collect();
+        for mut c in children {
+            assert!(c.wait().expect("wait").success());
+        }
+        for (i, n) in names.iter().enumerate() {
+            let got = std::fs::read(shared.join(n)).expect("output");
+            assert!(
+                got == want[0][i] || got == want[1][i],
+                "round {round}: {n} is neither variant's output ({} bytes)",
+                got.len()
+            );
+        }
+        let stray: Vec<_> = std::fs::read_dir(&shared)
+            .expect("dir")
+            .filter_map(|e| e.ok())
+            .map(|e| e.file_name().to_string_lossy().into_owned())
+            .filter(|n| n.ends_with(".tmp"))
+            .collect();
+        assert!(stray.is_empty(), "{stray:?}");
+    }
+}
+
+#[test]
+fn output_names_and_defines_follow_the_source_rules() {
+    let out = temp("names");
+    let o = out.to_str().expect("utf-8");
+    for name in ["../x", "", ".hidden", "a/b"] {
+        let r = glint(&[
+            "compile",
+            "shaders/glsl/lecture.vert",
+            "-A",
+            "warnings",
+            "-o",
+            o,
+            "--name",
+            name,
+        ]);
+        assert_clean_failure(&r, 2);
+        assert!(text(&r).1.contains("--name"), "{:?}", text(&r));
+    }
+    assert!(!out.parent().expect("parent").join("x.vert.spv").exists());
+    for d in ["GL_ES", "__LINE__=5", "=1", "A__B"] {
+        let r = glint(&["check", "-D", d, "shaders/glsl/lecture.vert"]);
+        assert_clean_failure(&r, 2);
+        assert!(text(&r).1.contains(&format!("-D {d}:")), "{:?}", text(&r));
+    }
+}

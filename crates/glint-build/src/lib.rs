@@ -64,6 +64,9 @@ pub enum Error {
     Shader(String),
     /// glint generated Rust that does not parse: a bug in glint.
     Internal(String),
+    /// A [`Builder::define`] or variant define whose name GLSL reserves or that is not an
+    /// identifier: the same rule as `#define`.
+    Define(String),
 }
 
 impl fmt::Display for Error {
@@ -80,6 +83,7 @@ impl fmt::Display for Error {
             ),
             Error::Shader(s) => f.write_str(s.trim_end()),
             Error::Internal(s) => write!(f, "internal error in glint-build: {s}"),
+            Error::Define(s) => write!(f, "define {s}"),
         }
     }
 }
@@ -315,6 +319,14 @@ impl Builder {
                 .ok_or(Error::NoOutDir)?,
         };
         let programs = self.all_programs()?;
+        for (name, _) in self
+            .defines
+            .iter()
+            .chain(programs.iter().flat_map(|p| &p.defines))
+        {
+            glint_core::check_macro_name(name)
+                .map_err(|why| Error::Define(format!("{name}: {why}")))?;
+        }
         let mut sources = Vec::new();
         for p in &programs {
             let mut files = Vec::new();
@@ -479,15 +491,6 @@ fn write_if_changed(path: &Path, bytes: &[u8]) -> Result<bool, Error> {
     if std::fs::read(path).is_ok_and(|old| old == bytes) {
         return Ok(false);
     }
-    let name = path
-        .file_name()
-        .map(|n| n.to_string_lossy().into_owned())
-        .unwrap_or_default();
-    let tmp = path.with_file_name(format!(".{name}.{}.tmp", std::process::id()));
-    std::fs::write(&tmp, bytes).map_err(|e| Error::Io(tmp.clone(), e))?;
-    std::fs::rename(&tmp, path).map_err(|e| {
-        let _ = std::fs::remove_file(&tmp);
-        Error::Io(path.to_path_buf(), e)
-    })?;
+    glint_core::source::write_atomic(path, bytes).map_err(|e| Error::Io(path.to_path_buf(), e))?;
     Ok(true)
 }

@@ -36,6 +36,7 @@ pub use lower::{
     load_includes, lower_program, Block, ClipSpace, Input, Interface, LoweredStage, Options,
     Program, Sampler, Uniform,
 };
+pub use pp::check_macro_name;
 pub use srcmap::SourceMap;
 pub use types::{is_std140_padding, Scalar, Ty};
 pub use version::{Profile, Stage, Version};

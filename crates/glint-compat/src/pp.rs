@@ -71,6 +71,25 @@ pub fn preprocess(
     preprocess_with(file, text, stage, defines, &no_includes, diags)
 }
 
+/// Whether `name` may be defined as a macro, by `#define` or by `-D` alike: an identifier that
+/// neither begins with `GL_` nor contains `__` (GLSL reserves those, and the predefined
+/// macros `GL_ES`, `__LINE__`, `__VERSION__` are among them). The error says why not.
+pub fn check_macro_name(name: &str) -> Result<(), String> {
+    let ident = name
+        .bytes()
+        .enumerate()
+        .all(|(i, c)| c == b'_' || c.is_ascii_alphabetic() || (i > 0 && c.is_ascii_digit()));
+    if name.is_empty() || !ident {
+        return Err(format!("'{name}' is not a macro name"));
+    }
+    if name.starts_with("GL_") || name.contains("__") {
+        return Err(format!(
+            "macro names beginning with 'GL_' or containing '__' are reserved (found '{name}')"
+        ));
+    }
+    Ok(())
+}
+
 /// How `#include "name"` in a file finds the included file: its id and text, or why not.
 pub type IncludeResolver<'a> = dyn Fn(&str, FileId) -> Result<(FileId, String), String> + 'a;
 
@@ -532,14 +551,9 @@ impl Pp<'_> {
                 .push(Diagnostic::error("E0101", "#define needs a macro name").at(span, "here"));
             return;
         };
-        if name.text.starts_with("GL_") || name.text.contains("__") {
-            self.diags.push(
-                Diagnostic::error(
-                    "E0102",
-                    format!("macro names beginning with 'GL_' or containing '__' are reserved (found '{}')", name.text),
-                )
-                .at(name.span, "reserved name"),
-            );
+        if let Err(why) = check_macro_name(&name.text) {
+            self.diags
+                .push(Diagnostic::error("E0102", why).at(name.span, "reserved name"));
             return;
         }
         let mut rest = &args[1..];

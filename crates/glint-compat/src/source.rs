@@ -1,5 +1,6 @@
-//! Reading shader files: the one place glint's front end opens a file, for the inputs of the
-//! CLI and the build helper and for every `#include`d file, under one set of limits.
+//! Reading shader files and writing outputs: the one place glint opens a file, for the inputs
+//! of the CLI and the build helper and for every `#include`d file, under one set of limits,
+//! and for every file glint writes, whole or not at all.
 
 use std::fmt;
 use std::io::Read as _;
@@ -98,6 +99,31 @@ pub fn read_source(path: &Path) -> Result<String, ReadError> {
         return Err(ReadError::Utf16);
     }
     String::from_utf8(bytes).map_err(|e| ReadError::NotUtf8(e.utf8_error().valid_up_to()))
+}
+
+/// Writes `bytes` to `path` through a temporary file in the same directory, renamed over it:
+/// a reader, or a parallel build writing the same file, sees the old file or a new one whole,
+/// never part of one.
+///
+/// # Errors
+/// The I/O error of the write or the rename (the temporary file is removed).
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
+    use std::sync::atomic::{AtomicU64, Ordering};
+    static NEXT: AtomicU64 = AtomicU64::new(0);
+    let name = path
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    let tmp = path.with_file_name(format!(
+        ".{name}.{}.{}.tmp",
+        std::process::id(),
+        NEXT.fetch_add(1, Ordering::Relaxed)
+    ));
+    let done = std::fs::write(&tmp, bytes).and_then(|()| std::fs::rename(&tmp, path));
+    if done.is_err() {
+        let _ = std::fs::remove_file(&tmp);
+    }
+    done
 }
 
 #[cfg(test)]

@@ -23,7 +23,7 @@ pub mod reflect;
 pub mod render;
 
 pub use compile::{compile_program, is_internal, Compiled, CompiledStage, Options};
-pub use glint_compat::{load_includes, source, Options as LowerOptions};
+pub use glint_compat::{check_macro_name, load_includes, source, Options as LowerOptions};
 pub use glint_compat::{
     ClipSpace, Diagnostic, FileId, Files, Input, Program, Scalar, Severity, Span, Stage, Ty,
 };
