@@ -755,7 +755,7 @@ fn includes_inside_disabled_blocks_are_not_read() {
 fn parallel_compiles_into_one_directory_never_tear_a_file() {
     let d = temp("parallel");
     let files = ["shaders/glsl/lecture.vert", "shaders/glsl/lecture.frag"];
-    let variant = |k: usize| if k % 2 == 0 { "gl" } else { "native" };
+    let variant = |k: usize| if k.is_multiple_of(2) { "gl" } else { "native" };
     let compile = |out: &Path, k: usize| {
         let mut c = Command::new(env!("CARGO_BIN_EXE_glint"));
         c.args([
