@@ -31,7 +31,7 @@ fn render_lecture(out_dir: &Path) -> Result<(), UsageError> {
     use glint_runtime::reference::{compare, ground_truth, image_error, reference};
     use glint_runtime::scene::{render_scene, render_scene_timed, save_png, Frequency, Scene};
     let scene = Scene::from_str(LECTURE_SCENE, Path::new("scenes/lecture.toml"))
-        .map_err(|e| UsageError(e.to_string()))?;
+        .map_err(|e| UsageError::new(e.to_string()))?;
     let gpu = match glint_runtime::Gpu::new(wgpu::Backends::VULKAN | wgpu::Backends::GL) {
         Ok(g) => g,
         Err(e) => {
@@ -40,12 +40,11 @@ fn render_lecture(out_dir: &Path) -> Result<(), UsageError> {
         }
     };
     println!("render: {}", gpu.describe());
-    std::fs::create_dir_all(out_dir)
-        .map_err(|e| UsageError(format!("{}: {e}", out_dir.display())))?;
+    std::fs::create_dir_all(out_dir).map_err(|e| UsageError::at(&out_dir, e))?;
     let png = out_dir.join("lecture.png");
     let picture = render_scene(&gpu, &scene, wgpu::TextureFormat::Rgba8UnormSrgb)
-        .map_err(|e| UsageError(e.to_string()))?;
-    save_png(&picture.frame, &png).map_err(UsageError)?;
+        .map_err(|e| UsageError::new(e.to_string()))?;
+    save_png(&picture.frame, &png).map_err(UsageError::new)?;
     println!(
         "  scenes/lecture.toml -> {} ({}x{}, shader variant {}, uniform block {} bytes)",
         png.display(),
@@ -61,16 +60,16 @@ fn render_lecture(out_dir: &Path) -> Result<(), UsageError> {
     let mut float_scene = scene.clone();
     float_scene.output.background = [0.0; 4];
     let frame = render_scene(&gpu, &float_scene, wgpu::TextureFormat::Rgba32Float)
-        .map_err(|e| UsageError(e.to_string()))?
+        .map_err(|e| UsageError::new(e.to_string()))?
         .frame;
-    let want = reference(&float_scene).map_err(|e| UsageError(e.to_string()))?;
+    let want = reference(&float_scene).map_err(|e| UsageError::new(e.to_string()))?;
     println!(
         "  GPU against the f64 model of the same mesh: {}",
         compare(&frame, &want)
     );
     // Speed against error: the exact sphere as ground truth.
     let truth = ground_truth(&float_scene).ok_or_else(|| {
-        UsageError("the lecture scene has an object with no exact form to ray-cast".into())
+        UsageError::new("the lecture scene has an object with no exact form to ray-cast")
     })?;
     println!(
         "  speed against error (shininess {}, {}x{}; the median of 9 frames):",
@@ -89,7 +88,7 @@ fn render_lecture(out_dir: &Path) -> Result<(), UsageError> {
             s.objects[0].segments = vec![n_lat, 2 * n_lat];
             let (r, mut times, c) =
                 render_scene_timed(&gpu, &s, wgpu::TextureFormat::Rgba32Float, 9)
-                    .map_err(|e| UsageError(e.to_string()))?;
+                    .map_err(|e| UsageError::new(e.to_string()))?;
             clock = c;
             times.sort_by(f64::total_cmp);
             let ms = times[times.len() / 2];
@@ -172,16 +171,14 @@ fn compile_lecture(out_dir: Option<&Path>) -> Result<u8, UsageError> {
                 s.wgsl.lines().count()
             );
             if let Some(dir) = out_dir {
-                std::fs::create_dir_all(dir)
-                    .map_err(|e| UsageError(format!("{}: {e}", dir.display())))?;
+                std::fs::create_dir_all(dir).map_err(|e| UsageError::at(&dir, e))?;
                 let short = s.stage().short();
                 for (ext, bytes) in [
                     ("spv", s.spirv_bytes()),
                     ("wgsl", s.wgsl.clone().into_bytes()),
                 ] {
                     let path = dir.join(format!("{name}.{short}.{ext}"));
-                    std::fs::write(&path, bytes)
-                        .map_err(|e| UsageError(format!("{}: {e}", path.display())))?;
+                    std::fs::write(&path, bytes).map_err(|e| UsageError::at(&path, e))?;
                 }
             }
         }

@@ -184,8 +184,30 @@ impl CommonArgs {
     }
 }
 
-/// A problem outside the shaders: exit status 2.
-struct UsageError(String);
+/// A problem outside the shaders (a missing file, a bad option): exit status 2, printed in the
+/// chosen message format like any diagnostic.
+struct UsageError {
+    message: String,
+    /// The file it is about, where there is one.
+    file: Option<String>,
+}
+
+impl UsageError {
+    fn new(message: impl std::fmt::Display) -> Self {
+        UsageError {
+            message: message.to_string(),
+            file: None,
+        }
+    }
+
+    /// A problem with `path`: `message` says what.
+    fn at(path: &Path, message: impl std::fmt::Display) -> Self {
+        UsageError {
+            message: message.to_string(),
+            file: Some(path.display().to_string()),
+        }
+    }
+}
 
 /// What one run produced: diagnostics to print and the worst thing that happened.
 struct Outcome {
@@ -199,14 +221,32 @@ fn main() -> ExitCode {
     let cli = match Cli::try_parse() {
         Ok(c) => c,
         Err(e) => {
+            let format = requested_format();
+            if e.use_stderr() && format != MessageFormat::Human {
+                // A tool that asked for JSON (or gcc, glslang) gets its format for a bad
+                // command line too: clap's first line, without its "error: ".
+                let text = e.render().to_string();
+                let first = text.lines().next().unwrap_or("");
+                let msg = first.strip_prefix("error: ").unwrap_or(first);
+                eprint!("{}", glint_core::render::usage_error(format, None, msg));
+                return ExitCode::from(2);
+            }
             let _ = e.print();
             return ExitCode::from(if e.use_stderr() { 2 } else { 0 });
         }
     };
+    let format = match &cli.command {
+        Some(
+            Command::Check(c)
+            | Command::Reflect { common: c, .. }
+            | Command::Compile { common: c, .. },
+        ) => c.message_format,
+        _ => MessageFormat::Human,
+    };
     // naga's parsers recurse; give them a deep stack rather than trusting the main thread's.
     let worker = std::thread::Builder::new()
         .stack_size(256 << 20)
-        .spawn(move || std::panic::catch_unwind(move || run(cli)));
+        .spawn(move || std::panic::catch_unwind(move || run(cli, format)));
     match worker.map(|h| h.join()) {
         Ok(Ok(Ok(code))) => ExitCode::from(code),
         Ok(Ok(Err(p))) | Ok(Err(p)) => {
@@ -215,7 +255,11 @@ fn main() -> ExitCode {
                 .map(|s| s.to_string())
                 .or_else(|| p.downcast_ref::<String>().cloned())
                 .unwrap_or_else(|| "unknown panic".into());
-            eprintln!("glint: internal error: {msg}");
+            let text = format!("internal error: {msg}");
+            match format {
+                MessageFormat::Human => eprintln!("glint: {text}"),
+                other => eprint!("{}", glint_core::render::usage_error(other, None, &text)),
+            }
             ExitCode::from(3)
         }
         Err(e) => {
@@ -225,7 +269,23 @@ fn main() -> ExitCode {
     }
 }
 
-fn run(cli: Cli) -> u8 {
+/// The `--message-format` on the command line, read without clap (for a command line clap
+/// refuses); human when there is none or it is unknown.
+fn requested_format() -> MessageFormat {
+    let args: Vec<String> = std::env::args().collect();
+    let value = args.iter().enumerate().find_map(|(i, a)| {
+        a.strip_prefix("--message-format=")
+            .map(str::to_string)
+            .or_else(|| {
+                (a == "--message-format")
+                    .then(|| args.get(i + 1).cloned())
+                    .flatten()
+            })
+    });
+    value.and_then(|v| v.parse().ok()).unwrap_or_default()
+}
+
+fn run(cli: Cli, format: MessageFormat) -> u8 {
     let result = match cli.command.unwrap_or(Command::Lecture { out_dir: None }) {
         Command::Lecture { out_dir } => lecture::run(out_dir.as_deref()),
         Command::Check(common) => check_or_compile(&common, None, None),
@@ -261,8 +321,11 @@ fn run(cli: Cli) -> u8 {
     };
     match result {
         Ok(o) => o.status,
-        Err(UsageError(msg)) => {
-            eprintln!("glint: error: {msg}");
+        Err(e) => {
+            eprint!(
+                "{}",
+                glint_core::render::usage_error(format, e.file.as_deref(), &e.message)
+            );
             2
         }
     }
@@ -289,7 +352,7 @@ fn stage_of(path: &Path, forced: Option<Stage>) -> Option<Stage> {
 fn gather(common: &CommonArgs) -> Result<Vec<ProgramFiles>, UsageError> {
     let forced = match &common.stage {
         Some(s) => Some(Stage::from_name(s).ok_or_else(|| {
-            UsageError(format!("unknown stage '{s}' (expected vert, frag or comp)"))
+            UsageError::new(format!("unknown stage '{s}' (expected vert, frag or comp)"))
         })?),
         None => None,
     };
@@ -298,7 +361,7 @@ fn gather(common: &CommonArgs) -> Result<Vec<ProgramFiles>, UsageError> {
     for path in &common.files {
         if path.is_dir() {
             let mut entries: Vec<PathBuf> = std::fs::read_dir(path)
-                .map_err(|e| UsageError(format!("{}: {e}", path.display())))?
+                .map_err(|e| UsageError::at(&path, e))?
                 .filter_map(|e| e.ok().map(|e| e.path()))
                 .filter(|p| p.is_file() && stage_of(p, forced).is_some())
                 .collect();
@@ -316,18 +379,18 @@ fn gather(common: &CommonArgs) -> Result<Vec<ProgramFiles>, UsageError> {
                 }
             }
             if by_name.is_empty() {
-                return Err(UsageError(format!(
-                    "{}: no shader files (.vert, .frag, .vs, .fs, .vsh, .fsh, .comp) in this directory",
-                    path.display()
-                )));
+                return Err(UsageError::at(
+                    path,
+                    "no shader files (.vert, .frag, .vs, .fs, .vsh, .fsh, .comp) in this directory",
+                ));
             }
             programs.extend(by_name);
         } else {
             let stage = stage_of(path, forced).ok_or_else(|| {
-                UsageError(format!(
-                    "{}: cannot tell the stage from the file name; name it .vert or .frag, or pass -S vert|frag",
-                    path.display()
-                ))
+                UsageError::at(
+                    path,
+                    "cannot tell the stage from the file name; name it .vert or .frag, or pass -S vert|frag",
+                )
             })?;
             loose.push((path.clone(), stage));
         }
@@ -348,7 +411,7 @@ fn gather(common: &CommonArgs) -> Result<Vec<ProgramFiles>, UsageError> {
         let mut stages: Vec<Stage> = p.files.iter().map(|f| f.1).collect();
         stages.sort();
         if stages.windows(2).any(|w| w[0] == w[1]) {
-            return Err(UsageError(format!(
+            return Err(UsageError::new(format!(
                 "program '{}' has two files for the same stage; give one file per stage",
                 p.name
             )));
@@ -376,7 +439,7 @@ fn parse_defines(defines: &[String]) -> Result<Vec<(String, String)>, UsageError
         .map(|d| {
             let (name, value) = d.split_once('=').unwrap_or((d, "1"));
             glint_core::check_macro_name(name)
-                .map_err(|why| UsageError(format!("-D {d}: {why}")))?;
+                .map_err(|why| UsageError::new(format!("-D {d}: {why}")))?;
             Ok((name.to_string(), value.to_string()))
         })
         .collect()
@@ -384,8 +447,7 @@ fn parse_defines(defines: &[String]) -> Result<Vec<(String, String)>, UsageError
 
 /// Reads a shader file (glint_compat::source: regular files only, at most 4 MiB, UTF-8).
 pub(crate) fn read_source(path: &Path) -> Result<String, UsageError> {
-    glint_core::source::read_source(path)
-        .map_err(|e| UsageError(format!("{}: {e}", path.display())))
+    glint_core::source::read_source(path).map_err(|e| UsageError::at(&path, e))
 }
 
 fn color_for(format: MessageFormat) -> bool {
@@ -503,16 +565,16 @@ fn render_scene(
         BackendArg::Gl => wgpu::Backends::GL,
         BackendArg::Any => wgpu::Backends::VULKAN | wgpu::Backends::GL,
     };
-    let gpu = glint_runtime::Gpu::new(backends).map_err(|e| UsageError(e.to_string()))?;
+    let gpu = glint_runtime::Gpu::new(backends).map_err(|e| UsageError::new(e.to_string()))?;
     let rendered = match render_scene(&gpu, &scene, wgpu::TextureFormat::Rgba8UnormSrgb) {
         Ok(r) => r,
         Err(glint_runtime::scene::RenderError::Scene(e)) => {
             eprintln!("{e}");
             return Ok(Outcome { status: 1 });
         }
-        Err(e) => return Err(UsageError(e.to_string())),
+        Err(e) => return Err(UsageError::new(e.to_string())),
     };
-    save_png(&rendered.frame, out).map_err(UsageError)?;
+    save_png(&rendered.frame, out).map_err(UsageError::new)?;
     if verbose {
         println!("adapter: {}", rendered.adapter);
         println!(
@@ -567,7 +629,7 @@ fn write_outputs(
     let name = args.name.as_deref().unwrap_or(default_name);
     if let Some(n) = &args.name {
         if n.is_empty() || n.starts_with('.') || n.contains(['/', '\\', '\0']) {
-            return Err(UsageError(format!(
+            return Err(UsageError::new(format!(
                 "--name '{n}': a program name is a file name without '/', '\\' or a leading '.' (outputs are NAME.vert.spv and so on, inside -o)"
             )));
         }
@@ -584,9 +646,9 @@ fn write_outputs(
             }
             return Ok(());
         }
-        return Err(UsageError("compile needs an output directory (-o DIR), or --emit glsl450 to print the lowered source".into()));
+        return Err(UsageError::new("compile needs an output directory (-o DIR), or --emit glsl450 to print the lowered source"));
     };
-    std::fs::create_dir_all(dir).map_err(|e| UsageError(format!("{}: {e}", dir.display())))?;
+    std::fs::create_dir_all(dir).map_err(|e| UsageError::at(&dir, e))?;
     let mut written = Vec::new();
     for s in &c.stages {
         let stage = s.stage().short();
@@ -608,7 +670,7 @@ fn write_outputs(
         }
         for (path, bytes) in outputs {
             glint_core::source::write_atomic(&path, &bytes)
-                .map_err(|e| UsageError(format!("{}: {e}", path.display())))?;
+                .map_err(|e| UsageError::at(&path, e))?;
             written.push(path);
         }
     }
@@ -621,7 +683,7 @@ fn write_outputs(
         let deps: Vec<String> = files.iter().map(|(_, f)| escape(&f.name)).collect();
         let text = format!("{}: {}\n", targets.join(" "), deps.join(" "));
         glint_core::source::write_atomic(dep, text.as_bytes())
-            .map_err(|e| UsageError(format!("{}: {e}", dep.display())))?;
+            .map_err(|e| UsageError::at(&dep, e))?;
     }
     Ok(())
 }

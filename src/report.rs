@@ -256,7 +256,7 @@ const LIGHTING: [(&str, Frequency, Model, bool); 5] = [
 ];
 
 fn err(e: impl std::fmt::Display) -> UsageError {
-    UsageError(e.to_string())
+    UsageError::new(e.to_string())
 }
 
 pub fn run(out_dir: &Path, quick: bool, command: &str) -> Result<Outcome, UsageError> {
@@ -265,7 +265,7 @@ pub fn run(out_dir: &Path, quick: bool, command: &str) -> Result<Outcome, UsageE
     let gpu = glint_runtime::Gpu::new(wgpu::Backends::VULKAN | wgpu::Backends::GL).map_err(err)?;
     let format = wgpu::TextureFormat::Rgba32Float;
     if !gpu.can_render_to(format) {
-        return Err(UsageError(format!(
+        return Err(UsageError::new(format!(
             "{}: cannot render Rgba32Float, which the comparison needs",
             gpu.describe()
         )));

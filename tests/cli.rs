@@ -843,3 +843,85 @@ fn output_names_and_defines_follow_the_source_rules() {
         assert!(text(&r).1.contains(&format!("-D {d}:")), "{:?}", text(&r));
     }
 }
+
+/// Every exit-2 path speaks the chosen message format: one JSON object per problem for a tool
+/// reading JSON, with the file where there is one.
+#[test]
+fn usage_errors_speak_the_chosen_format() {
+    let d = temp("usage-format");
+    let empty = d.join("empty");
+    std::fs::create_dir_all(&empty).expect("dir");
+    let utf16 = d.join("u16.frag");
+    std::fs::write(&utf16, [0xFF, 0xFE, b'#', 0]).expect("write");
+    let e = empty.to_str().expect("utf-8");
+    let u = utf16.to_str().expect("utf-8");
+    let cases: Vec<(Vec<&str>, Option<&str>)> = vec![
+        (vec!["check", "no/such.vert"], Some("no/such.vert")),
+        (vec!["check", "README.md"], Some("README.md")),
+        (vec!["check", e], Some(e)),
+        (vec!["check", u], Some(u)),
+        (vec!["check", "-D", "=1", "shaders/glsl/lecture.vert"], None),
+        (vec!["check", "--bogus", "shaders/glsl/lecture.vert"], None),
+        (
+            vec![
+                "check",
+                "shaders/glsl/lecture.vert",
+                "shaders/glsl/lecture.vert",
+            ],
+            None,
+        ),
+    ];
+    for (args, file) in &cases {
+        let mut json = args.clone();
+        json.extend(["--message-format", "json"]);
+        let o = glint(&json);
+        assert_clean_failure(&o, 2);
+        let err = text(&o).1;
+        let lines: Vec<&str> = err.lines().collect();
+        assert_eq!(lines.len(), 1, "{args:?}: {err}");
+        let v: serde_json::Value = serde_json::from_str(lines[0]).expect("one JSON object");
+        assert_eq!(v["severity"], "error", "{args:?}");
+        assert_eq!(v["code"], "usage", "{args:?}");
+        assert_eq!(v["file"].as_str(), *file, "{args:?}: {err}");
+        assert!(!v["message"].as_str().unwrap_or("").is_empty());
+        let mut gcc = args.clone();
+        gcc.extend(["--message-format", "gcc"]);
+        let g = text(&glint(&gcc)).1;
+        match file {
+            Some(f) => assert!(g.starts_with(&format!("{f}: error: ")), "{g}"),
+            None => assert!(g.starts_with("glint: error: "), "{g}"),
+        }
+        let mut glslang = args.clone();
+        glslang.extend(["--message-format", "glslang"]);
+        assert!(text(&glint(&glslang)).1.starts_with("ERROR: "));
+    }
+}
+
+/// A diagnostic on a megabyte-long line shows a window of it, not the line.
+#[test]
+fn diagnostics_on_very_long_lines_stay_short() {
+    let d = temp("long-line");
+    let f = d.join("a.frag");
+    let mut src =
+        String::from("#version 150\nout vec4 c;\nvoid main() { c = vec4(1.0); float x = 1.0");
+    src.push_str(&" + 1.0".repeat(150_000));
+    src.push_str(" + undeclared; }\n");
+    std::fs::write(&f, &src).expect("write");
+    let o = glint_within(&["check", f.to_str().expect("utf-8")], 60);
+    assert_clean_failure(&o, 1);
+    let err = text(&o).1;
+    assert!(err.len() < 4000, "{} bytes of stderr", err.len());
+    let e = d.join("e.frag");
+    std::fs::write(
+        &e,
+        format!("#version 150\n#error {}\n", "z".repeat(1 << 20)),
+    )
+    .expect("write");
+    let o = glint_within(&["check", e.to_str().expect("utf-8")], 60);
+    assert_clean_failure(&o, 1);
+    assert!(
+        text(&o).1.len() < 4000,
+        "{} bytes of stderr",
+        text(&o).1.len()
+    );
+}

@@ -73,6 +73,52 @@ struct JsonDiagnostic<'a> {
     notes: &'a [String],
 }
 
+/// A problem outside the shaders (exit status 2: a missing file, a bad option), in `format`:
+/// `glint: error: file: message` for people, `file: error: message` (gcc), `ERROR: file:
+/// message` (glslang), and for `json` one object with the diagnostics' keys, `code` "usage",
+/// no line. Ends with a newline.
+pub fn usage_error(format: MessageFormat, file: Option<&str>, message: &str) -> String {
+    let message = capped(message);
+    let at = file.map_or_else(String::new, |f| format!("{f}: "));
+    match format {
+        MessageFormat::Human => format!("glint: error: {at}{message}\n"),
+        MessageFormat::Gcc => match file {
+            Some(f) => format!("{f}: error: {message}\n"),
+            None => format!("glint: error: {message}\n"),
+        },
+        MessageFormat::Glslang => format!("ERROR: {at}{message}\n"),
+        MessageFormat::Json => {
+            let j = JsonDiagnostic {
+                file,
+                line: None,
+                column: None,
+                end_line: None,
+                end_column: None,
+                severity: "error".into(),
+                code: "usage",
+                message: &message,
+                notes: &[],
+            };
+            format!("{}\n", serde_json::to_string(&j).unwrap_or_default())
+        }
+    }
+}
+
+/// Messages and notes longer than this are cut (an `#error` line can be megabytes long).
+const MAX_MESSAGE_CHARS: usize = 1000;
+
+/// `text`, cut to [`MAX_MESSAGE_CHARS`] with a note of how much was left out.
+fn capped(text: &str) -> std::borrow::Cow<'_, str> {
+    match text.char_indices().nth(MAX_MESSAGE_CHARS) {
+        None => std::borrow::Cow::Borrowed(text),
+        Some((at, _)) => std::borrow::Cow::Owned(format!(
+            "{}... ({} more bytes)",
+            &text[..at],
+            text.len() - at
+        )),
+    }
+}
+
 /// One line for a diagnostic, as rustc's short form and cargo's build-script warnings want it:
 /// `file:line:col: warning[W1001]: message` (no file for one without a place).
 pub fn one_line(files: &Files, d: &Diagnostic) -> String {
@@ -85,8 +131,41 @@ pub fn one_line(files: &Files, d: &Diagnostic) -> String {
     }
 }
 
-/// Renders `diags` in `format`; `color` adds ANSI colours to the human format.
+/// `d` with its message, label messages and notes cut to [`MAX_MESSAGE_CHARS`].
+fn capped_diagnostic(d: &Diagnostic) -> Diagnostic {
+    let mut d = d.clone();
+    d.message = capped(&d.message).into_owned();
+    for l in &mut d.labels {
+        l.message = capped(&l.message).into_owned();
+    }
+    for n in &mut d.notes {
+        *n = capped(n).into_owned();
+    }
+    d
+}
+
+/// Renders `diags` in `format`; `color` adds ANSI colours to the human format. Messages and
+/// notes are cut to 1000 characters, and a source line longer than 240 to a window around
+/// the column, as rustc does.
 pub fn render(files: &Files, diags: &[Diagnostic], format: MessageFormat, color: bool) -> String {
+    let long = |d: &Diagnostic| {
+        d.message.len() > MAX_MESSAGE_CHARS
+            || d.notes.iter().any(|n| n.len() > MAX_MESSAGE_CHARS)
+            || d.labels.iter().any(|l| l.message.len() > MAX_MESSAGE_CHARS)
+    };
+    if diags.iter().any(long) {
+        let cut: Vec<Diagnostic> = diags.iter().map(capped_diagnostic).collect();
+        return render_capped(files, &cut, format, color);
+    }
+    render_capped(files, diags, format, color)
+}
+
+fn render_capped(
+    files: &Files,
+    diags: &[Diagnostic],
+    format: MessageFormat,
+    color: bool,
+) -> String {
     match format {
         MessageFormat::Human => render_human(files, diags, color),
         MessageFormat::Gcc => {
@@ -168,7 +247,90 @@ pub fn render(files: &Files, diags: &[Diagnostic], format: MessageFormat, color:
     }
 }
 
+/// Source lines longer than this are shown as a window around the label.
+const MAX_SNIPPET_CHARS: usize = 240;
+
+/// The line of `files` that a label's start is on, as (its text, its byte offset in the file).
+fn label_line<'f>(files: &'f Files, l: &glint_compat::Label) -> (&'f str, usize) {
+    let text = &files.get(l.span.file).text;
+    let at = (l.span.start as usize).min(text.len());
+    let start = text[..at].rfind('\n').map_or(0, |i| i + 1);
+    let end = text[at..].find('\n').map_or(text.len(), |i| at + i);
+    (&text[start..end], start)
+}
+
+/// A diagnostic whose primary label is on a very long line, by hand in codespan's layout:
+/// the line cut to a window of [`MAX_SNIPPET_CHARS`] around the label, with `...` where it was
+/// cut, the column the user's.
+fn render_windowed(files: &Files, d: &Diagnostic, out: &mut String) {
+    let Some(l) = d.labels.iter().find(|l| l.primary) else {
+        return;
+    };
+    let (line_text, line_start) = label_line(files, l);
+    let f = files.get(l.span.file);
+    let (line, column) = f.line_col(l.span.start as usize);
+    let gutter = line.to_string().len();
+    let pad = " ".repeat(gutter);
+    let _ = writeln!(out, "{}[{}]: {}", d.severity, d.code, d.message);
+    let _ = writeln!(out, "{pad} ┌─ {}:{line}:{column}", f.name);
+    let _ = writeln!(out, "{pad} │");
+    // The window, in bytes of the line, on character boundaries.
+    let at = (l.span.start as usize - line_start).min(line_text.len());
+    let width = ((l.span.end - l.span.start) as usize).clamp(1, MAX_SNIPPET_CHARS / 2);
+    let floor = |mut i: usize| {
+        while !line_text.is_char_boundary(i) {
+            i -= 1;
+        }
+        i
+    };
+    let from = floor(at.saturating_sub(MAX_SNIPPET_CHARS / 4));
+    let to = floor((at + width + MAX_SNIPPET_CHARS / 2).min(line_text.len()));
+    let (lead, tail) = (
+        if from > 0 { "..." } else { "" },
+        if to < line_text.len() { "..." } else { "" },
+    );
+    let _ = writeln!(out, "{line} │ {lead}{}{tail}", &line_text[from..to]);
+    let caret_at = lead.len() + line_text[from..at].chars().count();
+    let carets = line_text[at..floor((at + width).min(line_text.len()))]
+        .chars()
+        .count()
+        .max(1);
+    let _ = writeln!(
+        out,
+        "{pad} │ {}{} {}",
+        " ".repeat(caret_at),
+        "^".repeat(carets),
+        l.message
+    );
+    for other in d.labels.iter().filter(|o| !o.primary) {
+        let of = files.get(other.span.file);
+        let (ol, oc) = of.line_col(other.span.start as usize);
+        let _ = writeln!(out, "{pad} = {}:{ol}:{oc}: {}", of.name, other.message);
+    }
+    for n in &d.notes {
+        let _ = writeln!(out, "{pad} = {n}");
+    }
+    out.push('\n');
+}
+
 fn render_human(files: &Files, diags: &[Diagnostic], color: bool) -> String {
+    let windowed = |d: &Diagnostic| {
+        d.labels
+            .iter()
+            .any(|l| label_line(files, l).0.len() > MAX_SNIPPET_CHARS)
+    };
+    if diags.iter().any(windowed) {
+        // One at a time, in order: the long-line ones by hand, the others by codespan.
+        let mut out = String::new();
+        for d in diags {
+            if windowed(d) {
+                render_windowed(files, d, &mut out);
+            } else {
+                out.push_str(&render_human(files, std::slice::from_ref(d), color));
+            }
+        }
+        return out;
+    }
     let mut sf = SimpleFiles::new();
     let ids: Vec<usize> = files
         .iter()
@@ -270,5 +432,30 @@ mod tests {
         assert!(s.contains("┌─ a.frag:2:3"), "{s}");
         assert!(s.contains("  x = 1.0;"), "{s}");
         assert!(s.contains("^ here"), "{s}");
+    }
+
+    #[test]
+    fn long_lines_and_messages_are_cut() {
+        let mut files = Files::new();
+        let mut text = "x".repeat(1 << 20);
+        text.push_str(" bad ");
+        text.push_str(&"y".repeat(1 << 20));
+        let f = files.add("long.frag", text);
+        let at = (1 << 20) + 1;
+        let d =
+            Diagnostic::error("E1001", "m".repeat(1 << 20)).at(Span::new(f, at, at + 3), "here");
+        let s = render(&files, &[d], MessageFormat::Human, false);
+        assert!(s.len() < 3000, "{} bytes", s.len());
+        assert!(s.contains("┌─ long.frag:1:1048578"), "{s}");
+        assert!(
+            s.contains("1 │ ...xxxx") && s.contains("xxxx bad yyyy") && s.contains("yyyy...\n"),
+            "{s}"
+        );
+        assert!(s.contains("^^^ here"), "{s}");
+        assert!(s.contains("... (1047576 more bytes)"), "{s}");
+        // The caret stands under the label.
+        let snippet = s.lines().find(|l| l.contains(" bad ")).expect("snippet");
+        let caret = s.lines().find(|l| l.contains("^^^")).expect("caret");
+        assert_eq!(snippet.find(" bad ").map(|i| i + 1), caret.find('^'));
     }
 }
