@@ -40,7 +40,7 @@ fn render_lecture(out_dir: &Path) -> Result<(), UsageError> {
         }
     };
     println!("render: {}", gpu.describe());
-    std::fs::create_dir_all(out_dir).map_err(|e| UsageError::at(&out_dir, e))?;
+    std::fs::create_dir_all(out_dir).map_err(|e| UsageError::at(out_dir, e))?;
     let png = out_dir.join("lecture.png");
     let picture = render_scene(&gpu, &scene, wgpu::TextureFormat::Rgba8UnormSrgb)
         .map_err(|e| UsageError::new(e.to_string()))?;
@@ -171,7 +171,7 @@ fn compile_lecture(out_dir: Option<&Path>) -> Result<u8, UsageError> {
                 s.wgsl.lines().count()
             );
             if let Some(dir) = out_dir {
-                std::fs::create_dir_all(dir).map_err(|e| UsageError::at(&dir, e))?;
+                std::fs::create_dir_all(dir).map_err(|e| UsageError::at(dir, e))?;
                 let short = s.stage().short();
                 for (ext, bytes) in [
                     ("spv", s.spirv_bytes()),

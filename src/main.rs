@@ -361,7 +361,7 @@ fn gather(common: &CommonArgs) -> Result<Vec<ProgramFiles>, UsageError> {
     for path in &common.files {
         if path.is_dir() {
             let mut entries: Vec<PathBuf> = std::fs::read_dir(path)
-                .map_err(|e| UsageError::at(&path, e))?
+                .map_err(|e| UsageError::at(path, e))?
                 .filter_map(|e| e.ok().map(|e| e.path()))
                 .filter(|p| p.is_file() && stage_of(p, forced).is_some())
                 .collect();
@@ -447,7 +447,7 @@ fn parse_defines(defines: &[String]) -> Result<Vec<(String, String)>, UsageError
 
 /// Reads a shader file (glint_compat::source: regular files only, at most 4 MiB, UTF-8).
 pub(crate) fn read_source(path: &Path) -> Result<String, UsageError> {
-    glint_core::source::read_source(path).map_err(|e| UsageError::at(&path, e))
+    glint_core::source::read_source(path).map_err(|e| UsageError::at(path, e))
 }
 
 fn color_for(format: MessageFormat) -> bool {
@@ -648,7 +648,7 @@ fn write_outputs(
         }
         return Err(UsageError::new("compile needs an output directory (-o DIR), or --emit glsl450 to print the lowered source"));
     };
-    std::fs::create_dir_all(dir).map_err(|e| UsageError::at(&dir, e))?;
+    std::fs::create_dir_all(dir).map_err(|e| UsageError::at(dir, e))?;
     let mut written = Vec::new();
     for s in &c.stages {
         let stage = s.stage().short();
@@ -683,7 +683,7 @@ fn write_outputs(
         let deps: Vec<String> = files.iter().map(|(_, f)| escape(&f.name)).collect();
         let text = format!("{}: {}\n", targets.join(" "), deps.join(" "));
         glint_core::source::write_atomic(dep, text.as_bytes())
-            .map_err(|e| UsageError::at(&dep, e))?;
+            .map_err(|e| UsageError::at(dep, e))?;
     }
     Ok(())
 }
