@@ -53,9 +53,23 @@ struct Pp<'a> {
     next_id: u32,
     expanded: usize,
     diags: &'a mut Vec<Diagnostic>,
-    /// The hide sets tokens name by index ([`Token::hide`]); the first is empty.
+    /// The hide sets tokens name by index ([`Token::hide`]): sorted macro ids without
+    /// repeats, each distinct set once; the first is empty.
     hides: Vec<Vec<u32>>,
+    /// Each hide set's index, so that a set made again is not stored again.
+    hide_index: HashMap<Vec<u32>, u32>,
+    /// Unions already made: (hide set, hide set) to their union.
+    unions: HashMap<(u32, u32), u32>,
+    /// Macro ids stored in `hides`, all sets together: bounded by [`MAX_HIDE_IDS`].
+    hide_ids: usize,
+    /// An expansion went over a budget: it was reported once, and nothing expands any more.
+    exhausted: bool,
 }
+
+/// The hide sets of one file hold at most this many macro ids together (with the token budget,
+/// this bounds the memory an expansion takes whatever the macros: a chain of 1000 nested
+/// function-like macros needs about half a million).
+pub const MAX_HIDE_IDS: usize = 4_000_000;
 
 /// Preprocesses one file. `defines` are `-D NAME[=VALUE]` from the command line.
 pub fn preprocess(
@@ -186,6 +200,10 @@ pub fn preprocess_with(
         expanded: 0,
         diags,
         hides: vec![Vec::new()],
+        hide_index: HashMap::from([(Vec::new(), 0)]),
+        unions: HashMap::new(),
+        hide_ids: 0,
+        exhausted: false,
     };
     if let (Some(toks), Some(n)) = (&plain, version_line) {
         pp.version = pp.parse_version(&toks[..n]);
@@ -705,10 +723,13 @@ impl Pp<'_> {
         }
         self.macros
             .get(&tok.text)
-            .filter(|m| !self.hides[tok.hide as usize].contains(&m.id))
+            .filter(|m| self.hides[tok.hide as usize].binary_search(&m.id).is_err())
     }
 
     fn expand(&mut self, input: Vec<Token>) -> Vec<Token> {
+        if self.exhausted {
+            return Vec::new();
+        }
         // Most text uses no macro: then it is its own expansion, and is not copied.
         if !input
             .iter()
@@ -732,8 +753,7 @@ impl Pp<'_> {
             };
             let m = m.clone();
             let mut span = tok.span;
-            let mut hide: Vec<u32> = self.hides[tok.hide as usize].clone();
-            hide.push(m.id);
+            let hide = self.hide_union(tok.hide, &[m.id]);
             let body = match &m.params {
                 None => paste(&m.body, self.file, self.diags),
                 Some(params) => {
@@ -773,6 +793,12 @@ impl Pp<'_> {
                         );
                         continue;
                     }
+                    // Each argument is expanded on its own first: its tokens count against the
+                    // budget, so nested calls (P(P(P(...)))) cannot copy without bound.
+                    self.expanded += args.iter().map(Vec::len).sum::<usize>();
+                    if self.over_budget(&tok) {
+                        return out;
+                    }
                     let expanded: Vec<Vec<Token>> =
                         args.iter().map(|a| self.expand(a.clone())).collect();
                     let mut body = Vec::new();
@@ -789,28 +815,101 @@ impl Pp<'_> {
                 }
             };
             self.expanded += body.len();
-            if self.expanded > MAX_EXPANDED_TOKENS {
-                self.diags.push(
-                    Diagnostic::error("E0115", "macro expansion is too large").at(
-                        tok.span,
-                        format!("expanding this exceeds {MAX_EXPANDED_TOKENS} tokens"),
-                    ),
-                );
+            if self.over_budget(&tok) {
                 return out;
             }
+            let hide_set = self.hides[hide as usize].clone();
             for (k, mut t) in body.into_iter().enumerate().rev() {
                 t.span = span;
                 t.line = tok.line;
                 t.first = k == 0 && tok.first;
                 t.space = if k == 0 { tok.space } else { t.space };
-                let mut h = self.hides[t.hide as usize].clone();
-                h.extend(hide.iter().copied());
-                t.hide = self.hides.len() as u32;
-                self.hides.push(h);
+                t.hide = self.hide_union(t.hide, &hide_set);
                 input.push_front(t);
+            }
+            if self.hide_ids > MAX_HIDE_IDS && !self.exhausted {
+                self.exhausted = true;
+                self.diags.push(
+                    Diagnostic::error("E0115", "macro expansion is too large").at(
+                        tok.span,
+                        format!("expanding this nests macros too deeply (over {MAX_HIDE_IDS} macro ids in hide sets)"),
+                    ),
+                );
+                return out;
             }
         }
         out
+    }
+
+    /// Whether the expansion has produced more tokens than [`MAX_EXPANDED_TOKENS`] (said once,
+    /// at `tok`).
+    fn over_budget(&mut self, tok: &Token) -> bool {
+        if self.exhausted {
+            return true;
+        }
+        if self.expanded <= MAX_EXPANDED_TOKENS {
+            return false;
+        }
+        self.exhausted = true;
+        self.diags.push(
+            Diagnostic::error("E0115", "macro expansion is too large").at(
+                tok.span,
+                format!("expanding this exceeds {MAX_EXPANDED_TOKENS} tokens"),
+            ),
+        );
+        true
+    }
+
+    /// The index of the hide set `hides[a]` with the (sorted, distinct) ids `more` added:
+    /// made once per pair of sets, stored once per distinct set.
+    fn hide_union(&mut self, a: u32, more: &[u32]) -> u32 {
+        if more.is_empty() {
+            return a;
+        }
+        let b = self.intern_hide(more.to_vec());
+        if a == 0 || a == b {
+            return b;
+        }
+        if let Some(&u) = self.unions.get(&(a, b)) {
+            return u;
+        }
+        let (x, y) = (&self.hides[a as usize], &self.hides[b as usize]);
+        let mut merged = Vec::with_capacity(x.len() + y.len());
+        let (mut i, mut j) = (0, 0);
+        while i < x.len() && j < y.len() {
+            match x[i].cmp(&y[j]) {
+                std::cmp::Ordering::Less => {
+                    merged.push(x[i]);
+                    i += 1;
+                }
+                std::cmp::Ordering::Greater => {
+                    merged.push(y[j]);
+                    j += 1;
+                }
+                std::cmp::Ordering::Equal => {
+                    merged.push(x[i]);
+                    i += 1;
+                    j += 1;
+                }
+            }
+        }
+        merged.extend_from_slice(&x[i..]);
+        merged.extend_from_slice(&y[j..]);
+        let u = self.intern_hide(merged);
+        self.unions.insert((a, b), u);
+        u
+    }
+
+    /// The index of the hide set `set` (sorted, distinct), stored when new.
+    fn intern_hide(&mut self, set: Vec<u32>) -> u32 {
+        if let Some(&u) = self.hide_index.get(&set) {
+            return u;
+        }
+        let u = self.hides.len() as u32;
+        self.hide_ids += set.len();
+        self.hides.push(set.clone());
+        self.hide_index.insert(set, u);
+        u
     }
 }
 
@@ -1156,5 +1255,31 @@ mod tests {
         let (_, d) = pp(&src, &[]);
         assert_eq!(d.len(), 1);
         assert_eq!(d[0].message, "macro expansion is too large");
+    }
+
+    /// 2000 nested function-like macros (F1(x) is F0(x), ...): each hide set is stored once
+    /// and without repeats, so this takes a few MB (it took gigabytes, growing with the cube
+    /// of the depth).
+    #[test]
+    fn deep_macro_chains_expand_in_bounded_memory() {
+        let mut src = String::from("#define F0(x) x\n");
+        for i in 1..2000 {
+            src.push_str(&format!("#define F{i}(x) F{}(x)\n", i - 1));
+        }
+        src.push_str("F1999(1.0) F1999(2.0)");
+        let (text, d) = pp(&src, &[]);
+        assert!(d.is_empty(), "{d:?}");
+        assert_eq!(text, "1.0 2.0");
+    }
+
+    /// P(P(P(...))) 10 000 deep copies each argument once per level: the copies count against
+    /// the token budget, so it stops with one error, early.
+    #[test]
+    fn deeply_nested_calls_stop_at_the_budget_with_one_error() {
+        let n = 10_000;
+        let src = format!("#define P(x) (x)\n{}1.0{}", "P(".repeat(n), ")".repeat(n));
+        let (_, d) = pp(&src, &[]);
+        assert_eq!(d.len(), 1, "{d:?}");
+        assert_eq!(d[0].code, "E0115");
     }
 }
