@@ -53,18 +53,32 @@ fn render_lecture(out_dir: &Path) -> Result<(), UsageError> {
         picture.variant,
         picture.uniform_size
     );
-    if !gpu.can_render_to(wgpu::TextureFormat::Rgba32Float) {
-        println!("  this adapter cannot render Rgba32Float: no comparison with the f64 model");
+    // The GPU's f32 results read back exactly; an adapter that cannot render Rgba32Float (GL on
+    // llvmpipe) stores them as halves, and the comparison allows what that loses.
+    let float_format = [
+        wgpu::TextureFormat::Rgba32Float,
+        wgpu::TextureFormat::Rgba16Float,
+    ]
+    .into_iter()
+    .find(|f| gpu.can_render_to(*f));
+    let Some(float_format) = float_format else {
+        println!("  this adapter renders neither Rgba32Float nor Rgba16Float: no comparison with the f64 model");
         return Ok(());
-    }
+    };
     let mut float_scene = scene.clone();
     float_scene.output.background = [0.0; 4];
-    let frame = render_scene(&gpu, &float_scene, wgpu::TextureFormat::Rgba32Float)
+    let frame = render_scene(&gpu, &float_scene, float_format)
         .map_err(|e| UsageError::new(e.to_string()))?
         .frame;
     let want = reference(&float_scene).map_err(|e| UsageError::new(e.to_string()))?;
+    let (rel, _) = glint_runtime::reference::storage_tolerance(float_format);
+    let read_back = if rel > 0.0 {
+        format!("{float_format:?}, so the tolerance adds 2^-10 of each value, a half's last place")
+    } else {
+        format!("{float_format:?}, exact")
+    };
     println!(
-        "  GPU against the f64 model of the same mesh: {}",
+        "  GPU against the f64 model of the same mesh (read back as {read_back}): {}",
         compare(&frame, &want)
     );
     // Speed against error: the exact sphere as ground truth.
@@ -86,9 +100,8 @@ fn render_lecture(out_dir: &Path) -> Result<(), UsageError> {
             let mut s = float_scene.clone();
             s.shading.frequency = frequency;
             s.objects[0].segments = vec![n_lat, 2 * n_lat];
-            let (r, mut times, c) =
-                render_scene_timed(&gpu, &s, wgpu::TextureFormat::Rgba32Float, 9)
-                    .map_err(|e| UsageError::new(e.to_string()))?;
+            let (r, mut times, c) = render_scene_timed(&gpu, &s, float_format, 9)
+                .map_err(|e| UsageError::new(e.to_string()))?;
             clock = c;
             times.sort_by(f64::total_cmp);
             let ms = times[times.len() / 2];

@@ -218,6 +218,13 @@ fn main() -> ExitCode {
     // Panics are caught and reported as internal errors; the default hook's message would
     // only duplicate that.
     std::panic::set_hook(Box::new(|_| {}));
+    // Mesa's Vulkan device-select layer looks for a display session to choose a GPU and
+    // prints "XDG_RUNTIME_DIR is invalid" twice on a headless machine; glint picks its adapter
+    // itself, so the layer is turned off (unless the user set the variable), before any thread
+    // starts.
+    if std::env::var_os("NODEVICE_SELECT").is_none() {
+        std::env::set_var("NODEVICE_SELECT", "1");
+    }
     let cli = match Cli::try_parse() {
         Ok(c) => c,
         Err(e) => {

@@ -32,6 +32,47 @@ fn temp(name: &str) -> std::path::PathBuf {
     d
 }
 
+/// The main job's comparison with the f64 model: the fraction of the tolerance (with the
+/// rasterizer's precision) it reached, or `None` when it made none.
+fn lecture_comparison(out: &str) -> Option<f64> {
+    let line = out
+        .lines()
+        .find(|l| l.contains("GPU against the f64 model"))?;
+    let before = line.split(" with the rasterizer's precision").next()?;
+    before.rsplit(", ").next()?.trim().parse().ok()
+}
+
+/// The main job on either backend: no noise from Mesa on a headless machine, and the accuracy
+/// check made whatever the adapter can render (Rgba16Float where GL cannot render Rgba32Float).
+#[test]
+fn the_main_job_compares_with_the_f64_model_on_vulkan_and_on_gl() {
+    for (backend, icd) in [("vulkan", None), ("gl", Some("/nonexistent"))] {
+        let mut c = Command::new(env!("CARGO_BIN_EXE_glint"));
+        c.current_dir(root()).env_remove("NODEVICE_SELECT");
+        if let Some(icd) = icd {
+            // No Vulkan driver to be found: wgpu falls back to GL.
+            c.env("VK_ICD_FILENAMES", icd).env("VK_DRIVER_FILES", icd);
+        }
+        let o = c.output().expect("glint runs");
+        let (out, err) = text(&o);
+        assert_eq!(o.status.code(), Some(0), "{backend}: {err}");
+        assert!(
+            !err.contains("XDG_RUNTIME_DIR") && !out.contains("XDG_RUNTIME_DIR"),
+            "{backend}: {err}"
+        );
+        if out.contains("render: skipped") && !require_gpu() {
+            eprintln!("skipping the {backend} render: {out}");
+            continue;
+        }
+        let worst =
+            lecture_comparison(&out).unwrap_or_else(|| panic!("{backend}: no comparison: {out}"));
+        assert!(worst <= 1.0, "{backend}: {worst} of the tolerance: {out}");
+        if backend == "gl" && out.contains("(Gl,") {
+            assert!(out.contains("read back as Rgba16Float"), "{out}");
+        }
+    }
+}
+
 #[test]
 fn no_command_runs_the_lecture() {
     let o = glint(&[]);

@@ -69,13 +69,37 @@ impl Gpu {
     /// # Errors
     /// [`Error::NoAdapter`] says what to install; [`Error::Device`].
     pub fn new(backends: wgpu::Backends) -> Result<Self, Error> {
-        let instance = wgpu::Instance::new(wgpu::InstanceDescriptor {
-            backends,
-            ..wgpu::InstanceDescriptor::new_without_display_handle_from_env()
-        });
-        let adapter =
-            pollster::block_on(instance.request_adapter(&wgpu::RequestAdapterOptions::default()))
-                .map_err(|e| Error::NoAdapter(e.to_string()))?;
+        // One backend at a time, Vulkan first: only a machine without a Vulkan adapter pays for
+        // (and hears from) the GL probe, whose EGL platform search makes Mesa print
+        // "XDG_RUNTIME_DIR is invalid" on a headless machine.
+        let mut last = None;
+        for one in [
+            wgpu::Backends::VULKAN,
+            wgpu::Backends::METAL,
+            wgpu::Backends::DX12,
+            wgpu::Backends::GL,
+        ] {
+            let b = backends & one;
+            if b.is_empty() {
+                continue;
+            }
+            let instance = wgpu::Instance::new(wgpu::InstanceDescriptor {
+                backends: b,
+                ..wgpu::InstanceDescriptor::new_without_display_handle_from_env()
+            });
+            match pollster::block_on(
+                instance.request_adapter(&wgpu::RequestAdapterOptions::default()),
+            ) {
+                Ok(adapter) => return Self::on(adapter),
+                Err(e) => last = Some(e.to_string()),
+            }
+        }
+        Err(Error::NoAdapter(
+            last.unwrap_or_else(|| "no backend asked for".into()),
+        ))
+    }
+
+    fn on(adapter: wgpu::Adapter) -> Result<Self, Error> {
         let info = adapter.get_info();
         // Timestamp queries, where the adapter has them, time frames on the GPU itself.
         let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
@@ -381,6 +405,13 @@ pub fn render(
             wgpu::TextureFormat::Rgba32Float => {
                 let f: &[f32] = bytemuck::cast_slice(line);
                 pixels.extend(f.chunks_exact(4).map(|c| [c[0], c[1], c[2], c[3]]));
+            }
+            wgpu::TextureFormat::Rgba16Float => {
+                let h = |b: &[u8]| half::f16::from_bits(u16::from_le_bytes([b[0], b[1]])).to_f32();
+                pixels.extend(
+                    line.chunks_exact(8)
+                        .map(|c| [h(&c[0..2]), h(&c[2..4]), h(&c[4..6]), h(&c[6..8])]),
+                );
             }
             _ => pixels.extend(
                 line.chunks_exact(4)

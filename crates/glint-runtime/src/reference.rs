@@ -269,9 +269,24 @@ impl std::fmt::Display for Comparison {
     }
 }
 
-/// Compares an `Rgba32Float` frame (alpha 0 where the clear colour is) with the reference,
-/// per channel within `4e-6 + 2e-5 |I| + S (2e-6 beta)` (NUMERICS.md section 2, ks Is <= 1).
+/// What storing a channel in `format` adds to the tolerance, as (relative, absolute): nothing
+/// for `Rgba32Float` (the GPU's own f32 result is read back); for `Rgba16Float`, for adapters
+/// (wgpu's GL backend on Mesa) that cannot render `Rgba32Float`, one unit in the last place of
+/// a half (2^-10 of the value: llvmpipe's conversion truncates rather than rounds, measured
+/// at up to 1.9 times the f32 tolerance with half an ulp) and the smallest subnormal (2^-24).
+pub fn storage_tolerance(format: wgpu::TextureFormat) -> (f64, f64) {
+    match format {
+        wgpu::TextureFormat::Rgba16Float => (2f64.powi(-10), 2f64.powi(-24)),
+        _ => (0.0, 0.0),
+    }
+}
+
+/// Compares a floating-point frame (`Rgba32Float`, or `Rgba16Float` where the adapter cannot
+/// render that; alpha 0 where the clear colour is) with the reference, per channel within
+/// `4e-6 + 2e-5 |I| + S (2e-6 beta)` (NUMERICS.md section 2, ks Is <= 1), plus what the
+/// frame's format loses in storing the value ([`storage_tolerance`]).
 pub fn compare(frame: &Frame, reference: &[Option<RefPixel>]) -> Comparison {
+    let (rel, abs) = storage_tolerance(frame.format);
     let mut c = Comparison::default();
     for (i, r) in reference.iter().enumerate() {
         let g = frame.pixels[i];
@@ -300,7 +315,11 @@ pub fn compare(frame: &Frame, reference: &[Option<RefPixel>]) -> Comparison {
         }
         for (ch, (&got, &want)) in g.iter().zip(&r.color).enumerate() {
             let err = (got as f64 - want).abs();
-            let tol = 4e-6 + 2e-5 * want.abs() + r.specular * (2e-6 * r.shininess.max(1.0));
+            let tol = 4e-6
+                + 2e-5 * want.abs()
+                + r.specular * (2e-6 * r.shininess.max(1.0))
+                + rel * want.abs()
+                + abs;
             c.worst = c.worst.max(err / tol);
             c.worst_raster = c.worst_raster.max(err / (tol + r.raster[ch]));
             c.max_error = c.max_error.max(err);
