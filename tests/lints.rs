@@ -203,3 +203,50 @@ fn an_interface_block_member_is_named_as_the_user_writes_it() {
         ]
     );
 }
+
+#[test]
+fn w1008_webgpu_default_limits() {
+    // A 160 KB uniform block: over maxUniformBufferBindingSize (64 KiB), named at the member
+    // that passes it.
+    let big = vert(
+        "    c = big[0] + big[9999] + small + vec4(n, 0.0);",
+        "uniform vec4 small;\nuniform vec4 big[10000];",
+    );
+    assert_eq!(lints(&big, FRAG), [("W1008", 6)]);
+    // 17 locations between the stages: over maxInterStageShaderVariables (16).
+    let decls: String = (0..16).map(|i| format!("out float v{i};\n")).collect();
+    let writes: String = (0..16).map(|i| format!("    v{i} = 1.0;\n")).collect();
+    let many = vert(&format!("{writes}    c = p + vec4(n, 0.0);"), &decls);
+    assert_eq!(lints(&many, FRAG), [("W1008", 20)]);
+    // Within every default: nothing.
+    assert_eq!(lints(&vert("    c = p + vec4(n, 0.0);", ""), FRAG), []);
+}
+
+/// More inputs than a WGSL entry point can take is an error at the input past the limit.
+#[test]
+fn e1201_more_inputs_than_wgsl_parameters() {
+    let decls: String = (0..300).map(|i| format!("in float v{i};\n")).collect();
+    let sum: Vec<String> = (0..300).map(|i| format!("v{i}")).collect();
+    let frag = format!(
+        "#version 150\n{decls}out vec4 o;\nvoid main() {{ o = vec4({}); }}\n",
+        sum.join(" + ")
+    );
+    let outs: String = (0..300).map(|i| format!("out float v{i};\n")).collect();
+    let writes: String = (0..300).map(|i| format!(" v{i} = p.x;")).collect();
+    let vert =
+        format!("#version 150\nin vec4 p;\n{outs}void main() {{ gl_Position = p;{writes} }}\n");
+    let mut files = Files::new();
+    let inputs = [
+        files.add_stage("t.vert", vert, Stage::Vertex),
+        files.add_stage("t.frag", frag, Stage::Fragment),
+    ];
+    let Err(d) = glint_core::compile_program(&files, &inputs, &Options::default()) else {
+        panic!("accepted");
+    };
+    let e = d.iter().find(|d| d.is_error()).expect("an error");
+    assert_eq!(e.code, "E1201", "{}", e.message);
+    assert_eq!(
+        glint_core::render::location(&files, e).map(|l| l.line),
+        Some(258)
+    );
+}

@@ -113,10 +113,21 @@ pub fn compile_program(
     options: &Options,
 ) -> Result<Compiled, Vec<Diagnostic>> {
     // A bug anywhere in glint (the lowering, the lints, the reflection) is an internal error
-    // naming the file, not a panic in the caller's build script or editor.
-    match catch_unwind(AssertUnwindSafe(|| {
-        compile_unguarded(files, inputs, options)
-    })) {
+    // naming the file, not a panic in the caller's build script or editor. naga's parsers
+    // recurse once per level of an expression: the compile runs on a stack of its own, sized
+    // for the nesting the front end lets through, whatever thread calls it (a test thread has
+    // 2 MB, a build script 8 MB).
+    let guarded = || {
+        catch_unwind(AssertUnwindSafe(|| {
+            compile_unguarded(files, inputs, options)
+        }))
+    };
+    let result = if stacker::remaining_stack().is_some_and(|r| r >= COMPILE_STACK) {
+        guarded()
+    } else {
+        stacker::grow(COMPILE_STACK, guarded)
+    };
+    match result {
         Ok(r) => r,
         Err(p) => {
             // Looked up without indexing: the panic may have come from a bad file id.
@@ -139,6 +150,9 @@ pub fn compile_program(
         }
     }
 }
+
+/// The stack a compile runs on (mapped on demand: only what it touches is memory).
+const COMPILE_STACK: usize = 256 << 20;
 
 fn compile_unguarded(
     files: &Files,
@@ -172,6 +186,13 @@ fn compile_unguarded(
         stages,
         warnings,
     };
+    let limits = crate::limits::check(&compiled);
+    if limits.iter().any(Diagnostic::is_error) {
+        let mut all = compiled.warnings;
+        all.extend(limits);
+        return Err(all);
+    }
+    compiled.warnings.extend(limits);
     if options.lints {
         let lints = crate::lint::lint(&compiled);
         compiled.warnings.extend(lints);
@@ -237,6 +258,11 @@ fn compile_stage(
     let spirv = guarded(files, lowered, "naga's SPIR-V writer", || {
         naga::back::spv::write_vec(&module, &info, &spv_options, Some(&pipeline))
     })?;
+    // WGSL readers limit how deeply an expression nests (naga's parser at 200 levels, so a
+    // sum of 200 terms could not be read back); naming every 32nd level keeps each statement
+    // shallow. The SPIR-V is written first and does not change.
+    let mut module = module;
+    name_deep_expressions(&mut module, &info);
     let wgsl = guarded(files, lowered, "naga's WGSL writer", || {
         naga::back::wgsl::write_string(&module, &info, naga::back::wgsl::WriterFlags::empty())
     })?;
@@ -250,6 +276,86 @@ fn compile_stage(
         spirv,
         wgsl,
     })
+}
+
+/// Expressions nest at most this deep in the WGSL glint writes.
+const MAX_EXPRESSION_DEPTH: u32 = 32;
+
+/// Gives a name to every expression that would otherwise nest [`MAX_EXPRESSION_DEPTH`] levels
+/// deep in a statement, so that naga's writers declare it with its own `let` where it is
+/// evaluated (its `Emit`), which is where the IR evaluates it anyway: the meaning is the same.
+/// Only emitted, non-pointer values are named.
+fn name_deep_expressions(module: &mut naga::Module, info: &ModuleInfo) {
+    let handles: Vec<naga::Handle<naga::Function>> =
+        module.functions.iter().map(|(h, _)| h).collect();
+    for h in handles {
+        let fi = &info[h];
+        name_deep_in(&mut module.functions[h], fi, &module.types);
+    }
+    for (i, ep) in module.entry_points.iter_mut().enumerate() {
+        let fi = info.get_entry_point(i);
+        name_deep_in(&mut ep.function, fi, &module.types);
+    }
+}
+
+fn name_deep_in(
+    f: &mut naga::Function,
+    info: &naga::valid::FunctionInfo,
+    types: &naga::UniqueArena<naga::Type>,
+) {
+    use naga::Expression as E;
+    let mut depth: Vec<u32> = Vec::with_capacity(f.expressions.len());
+    let mut name = Vec::new();
+    for (h, e) in f.expressions.iter() {
+        let d = |x: &naga::Handle<naga::Expression>| depth.get(x.index()).copied().unwrap_or(1);
+        let children = match e {
+            E::Binary { left, right, .. } => d(left).max(d(right)),
+            E::Unary { expr, .. }
+            | E::As { expr, .. }
+            | E::Derivative { expr, .. }
+            | E::Splat { value: expr, .. }
+            | E::Swizzle { vector: expr, .. }
+            | E::AccessIndex { base: expr, .. }
+            | E::Load { pointer: expr }
+            | E::Relational { argument: expr, .. } => d(expr),
+            E::Access { base, index } => d(base).max(d(index)),
+            E::Select {
+                condition,
+                accept,
+                reject,
+            } => d(condition).max(d(accept)).max(d(reject)),
+            E::Math {
+                arg,
+                arg1,
+                arg2,
+                arg3,
+                ..
+            } => [Some(arg), arg1.as_ref(), arg2.as_ref(), arg3.as_ref()]
+                .into_iter()
+                .flatten()
+                .map(d)
+                .max()
+                .unwrap_or(0),
+            E::Compose { components, .. } => components.iter().map(d).max().unwrap_or(0),
+            _ => 0,
+        };
+        let mut here = children + 1;
+        let value = !matches!(
+            info[h].ty.inner_with(types),
+            naga::TypeInner::Pointer { .. } | naga::TypeInner::ValuePointer { .. }
+        );
+        if here >= MAX_EXPRESSION_DEPTH && value && !e.needs_pre_emit() {
+            if !f.named_expressions.contains_key(&h) {
+                name.push(h);
+            }
+            here = 1;
+        }
+        depth.push(here);
+    }
+    for h in name {
+        f.named_expressions
+            .insert(h, format!("glint_t{}", h.index()));
+    }
 }
 
 fn validate(

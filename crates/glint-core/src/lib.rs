@@ -18,6 +18,7 @@
 
 pub mod compile;
 pub mod errors;
+pub mod limits;
 pub mod lint;
 pub mod reflect;
 pub mod render;

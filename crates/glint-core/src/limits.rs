@@ -1,0 +1,224 @@
+//! WebGPU's limits on a compiled program: a warning (`W1008`) where the program needs more
+//! than WebGPU's default limits (a device may allow more, if the app asks for it), and an
+//! error (`E1201`) where the WGSL would be invalid on any device.
+//!
+//! The defaults are those of the WebGPU specification (section "Limits"); every warning names
+//! the limit, the program's value and the declaration that goes past it.
+
+use glint_compat::{Diagnostic, Span, Stage};
+
+use crate::compile::Compiled;
+
+/// WebGPU's default `maxUniformBufferBindingSize`, bytes.
+pub const MAX_UNIFORM_BUFFER_BINDING_SIZE: u32 = 65536;
+/// `maxInterStageShaderVariables`: locations between the vertex and fragment stages.
+pub const MAX_INTER_STAGE_SHADER_VARIABLES: u32 = 16;
+/// `maxVertexAttributes`.
+pub const MAX_VERTEX_ATTRIBUTES: u32 = 16;
+/// `maxColorAttachments`.
+pub const MAX_COLOR_ATTACHMENTS: u32 = 8;
+/// `maxSampledTexturesPerShaderStage` and `maxSamplersPerShaderStage`.
+pub const MAX_TEXTURES_PER_STAGE: usize = 16;
+/// `maxUniformBuffersPerShaderStage`.
+pub const MAX_UNIFORM_BUFFERS_PER_STAGE: usize = 12;
+/// `maxBindingsPerBindGroup`: binding numbers are below it.
+pub const MAX_BINDINGS_PER_BIND_GROUP: u32 = 1000;
+/// WGSL's limit on a function's parameters (an entry point takes one per input).
+pub const MAX_FUNCTION_PARAMETERS: usize = 255;
+
+fn exceeds(
+    limit: &str,
+    value: impl std::fmt::Display,
+    max: impl std::fmt::Display,
+    span: Span,
+    what: &str,
+) -> Diagnostic {
+    Diagnostic::warning(
+        "W1008",
+        format!("{what} exceeds WebGPU's default {limit} ({value}, the default is {max})"),
+    )
+    .at(span, "past the limit here")
+    .note(format!(
+        "a WebGPU device that allows more must be asked for it (wgpu::Limits::{}); within the default every device takes it",
+        snake(limit)
+    ))
+}
+
+fn snake(limit: &str) -> String {
+    let mut out = String::new();
+    for c in limit.chars() {
+        if c.is_ascii_uppercase() {
+            out.push('_');
+            out.push(c.to_ascii_lowercase());
+        } else {
+            out.push(c);
+        }
+    }
+    out
+}
+
+/// The diagnostics of WebGPU's limits for `c`.
+pub fn check(c: &Compiled) -> Vec<Diagnostic> {
+    let mut out = Vec::new();
+    let p = &c.program;
+    let reflection = crate::reflect::reflect(c);
+    for b in &reflection.uniform_blocks {
+        if b.size > MAX_UNIFORM_BUFFER_BINDING_SIZE {
+            let span = if b.default {
+                p.uniforms
+                    .iter()
+                    .find(|u| {
+                        reflection.uniform_blocks[0].members.iter().any(|m| {
+                            m.name == u.name && m.offset + m.size > MAX_UNIFORM_BUFFER_BINDING_SIZE
+                        })
+                    })
+                    .or(p.uniforms.first())
+                    .map(|u| u.span)
+            } else {
+                p.blocks.iter().find(|x| x.name == b.name).map(|x| x.span)
+            };
+            if let Some(span) = span {
+                out.push(exceeds(
+                    "maxUniformBufferBindingSize",
+                    format!("{} bytes", b.size),
+                    format!("{MAX_UNIFORM_BUFFER_BINDING_SIZE} bytes"),
+                    span,
+                    &format!("uniform block '{}'", b.name),
+                ));
+            }
+        }
+    }
+    fn past(list: &[glint_compat::Interface], max: u32) -> Option<(&glint_compat::Interface, u32)> {
+        let end = |v: &glint_compat::Interface| v.location.saturating_add(v.ty.location_count());
+        let first = list.iter().find(|v| end(v) > max)?;
+        Some((first, list.iter().map(end).max().unwrap_or(0)))
+    }
+    if let Some((v, n)) = past(&p.varyings, MAX_INTER_STAGE_SHADER_VARIABLES) {
+        out.push(exceeds(
+            "maxInterStageShaderVariables",
+            format!("{n} locations"),
+            MAX_INTER_STAGE_SHADER_VARIABLES,
+            v.span,
+            &format!("varying '{}'", v.shown),
+        ));
+    }
+    if let Some((v, n)) = past(&p.vertex_inputs, MAX_VERTEX_ATTRIBUTES) {
+        out.push(exceeds(
+            "maxVertexAttributes",
+            format!("{n} locations"),
+            MAX_VERTEX_ATTRIBUTES,
+            v.span,
+            &format!("vertex input '{}'", v.shown),
+        ));
+    }
+    if let Some((v, n)) = past(&p.fragment_outputs, MAX_COLOR_ATTACHMENTS) {
+        out.push(exceeds(
+            "maxColorAttachments",
+            format!("{n} outputs"),
+            MAX_COLOR_ATTACHMENTS,
+            v.span,
+            &format!("fragment output '{}'", v.shown),
+        ));
+    }
+    for stage in [Stage::Vertex, Stage::Fragment, Stage::Compute] {
+        let samplers: Vec<_> = p
+            .samplers
+            .iter()
+            .filter(|s| s.stages.contains(&stage))
+            .collect();
+        if let Some(s) = samplers.get(MAX_TEXTURES_PER_STAGE) {
+            out.push(exceeds(
+                "maxSampledTexturesPerShaderStage",
+                format!("{} in the {stage} stage", samplers.len()),
+                MAX_TEXTURES_PER_STAGE,
+                s.span,
+                &format!("sampler '{}'", s.name),
+            ));
+            out.push(exceeds(
+                "maxSamplersPerShaderStage",
+                format!("{} in the {stage} stage", samplers.len()),
+                MAX_TEXTURES_PER_STAGE,
+                s.span,
+                &format!("sampler '{}'", s.name),
+            ));
+        }
+        let blocks: Vec<Span> = p
+            .uniforms
+            .iter()
+            .filter(|u| u.stages.contains(&stage))
+            .take(1)
+            .map(|u| u.span)
+            .chain(
+                p.blocks
+                    .iter()
+                    .filter(|b| !b.buffer && b.stages.contains(&stage))
+                    .map(|b| b.span),
+            )
+            .collect();
+        if let Some(span) = blocks.get(MAX_UNIFORM_BUFFERS_PER_STAGE) {
+            out.push(exceeds(
+                "maxUniformBuffersPerShaderStage",
+                format!("{} in the {stage} stage", blocks.len()),
+                MAX_UNIFORM_BUFFERS_PER_STAGE,
+                *span,
+                "uniform block",
+            ));
+        }
+    }
+    let bindings = p
+        .samplers
+        .iter()
+        .map(|s| {
+            (
+                s.texture_binding.max(s.sampler_binding),
+                s.span,
+                s.name.as_str(),
+            )
+        })
+        .chain(
+            p.blocks
+                .iter()
+                .map(|b| (b.binding, b.span, b.name.as_str())),
+        );
+    if let Some((b, span, name)) = bindings
+        .filter(|b| b.0 >= MAX_BINDINGS_PER_BIND_GROUP)
+        .min_by_key(|b| b.0)
+    {
+        out.push(exceeds(
+            "maxBindingsPerBindGroup",
+            format!("binding {b}"),
+            format!("bindings below {MAX_BINDINGS_PER_BIND_GROUP}"),
+            span,
+            &format!("'{name}'"),
+        ));
+    }
+    // Invalid WGSL on any device: an entry point takes one parameter per input.
+    for s in &c.stages {
+        for ep in &s.module.entry_points {
+            let n = ep.function.arguments.len();
+            if n <= MAX_FUNCTION_PARAMETERS {
+                continue;
+            }
+            let inputs = match s.stage() {
+                Stage::Vertex => &p.vertex_inputs,
+                _ => &p.varyings,
+            };
+            let span = inputs
+                .get(MAX_FUNCTION_PARAMETERS)
+                .or(inputs.last())
+                .map_or(Span::new(s.lowered.file, 0, 0), |v| v.span);
+            out.push(
+                Diagnostic::error(
+                    "E1201",
+                    format!(
+                        "the {} stage takes {n} inputs; a WGSL entry point takes at most {MAX_FUNCTION_PARAMETERS} parameters",
+                        s.stage()
+                    ),
+                )
+                .at(span, "one too many from here")
+                .note("pack the values into vectors (four floats to a vec4) or arrays"),
+            );
+        }
+    }
+    out
+}
