@@ -1,44 +1,29 @@
 //! Uniform layout, level 4: the GPU reads the generated struct. The struct is written with
 //! distinct values into a uniform buffer; a compute shader declaring the same uniforms (copied
 //! from `glsl/layout.vert`, compiled by glint) copies every member's components into a storage
-//! buffer; the test reads it back and compares. Runs on any wgpu adapter (lavapipe in CI); with
-//! `CI=true` or `GLINT_REQUIRE_GPU=1` a missing adapter fails the test.
+//! buffer; the test reads it back and compares. Runs on any wgpu adapter (lavapipe in CI);
+//! without one the tests show as ignored, and with `CI=true` they fail.
 
 #![allow(clippy::print_stderr)] // the test says why it skips
 
 use shaders::layout::{Inner, Lone, Outer, Uniforms};
 use shaders::mat2_structs as m2;
 
-fn required() -> bool {
-    std::env::var("CI").is_ok_and(|v| v == "true" || v == "1")
-        || std::env::var("GLINT_REQUIRE_GPU").is_ok_and(|v| v == "1")
-}
-
-/// A device on Vulkan (lavapipe, or a real GPU) or GL, or `None` after saying why.
-fn device() -> Option<(wgpu::Device, wgpu::Queue, wgpu::AdapterInfo)> {
+/// A device on Vulkan (lavapipe, or a real GPU) or GL: the harness runs these tests only where
+/// one exists (they show as ignored elsewhere, and fail with `CI=true`).
+fn device() -> (wgpu::Device, wgpu::Queue, wgpu::AdapterInfo) {
     let instance = wgpu::Instance::new(wgpu::InstanceDescriptor {
         backends: wgpu::Backends::VULKAN | wgpu::Backends::GL,
         ..wgpu::InstanceDescriptor::new_without_display_handle_from_env()
     });
     let adapter =
-        match pollster::block_on(instance.request_adapter(&wgpu::RequestAdapterOptions::default()))
-        {
-            Ok(a) => a,
-            Err(e) => {
-                let msg = format!(
-                    "no wgpu adapter ({e}); install mesa-vulkan-drivers \
-                 and libvulkan1 for lavapipe"
-                );
-                assert!(!required(), "{msg}");
-                eprintln!("skipping: {msg}");
-                return None;
-            }
-        };
+        pollster::block_on(instance.request_adapter(&wgpu::RequestAdapterOptions::default()))
+            .expect("the harness found an adapter");
     let info = adapter.get_info();
     let (device, queue) =
         pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor::default()))
             .unwrap_or_else(|e| panic!("{} ({:?}) gives no device: {e}", info.name, info.backend));
-    Some((device, queue, info))
+    (device, queue, info)
 }
 
 /// The uniforms of `glsl/layout.vert`: its text up to `in vec4 vPosition;`.
@@ -163,11 +148,8 @@ fn values() -> (Uniforms, Vec<f32>) {
     (u, want)
 }
 
-#[test]
 fn the_gpu_reads_every_member_where_the_struct_wrote_it() {
-    let Some((device, queue, info)) = device() else {
-        return;
-    };
+    let (device, queue, info) = device();
     eprintln!(
         "adapter: {} ({:?}, driver {} {})",
         info.name, info.backend, info.driver, info.driver_info
@@ -371,11 +353,8 @@ fn mat2_values() -> m2::Uniforms {
     )
 }
 
-#[test]
 fn matcx2_struct_members_read_and_write_as_the_user_wrote_them() {
-    let Some((device, queue, _)) = device() else {
-        return;
-    };
+    let (device, queue, _) = device();
     let declarations = format!(
         "{}{MAT2_MOVED}",
         declarations_of(include_str!("../glsl/mat2_structs.vert"), "struct Frame2")
@@ -393,4 +372,9 @@ fn matcx2_struct_members_read_and_write_as_the_user_wrote_them() {
     for ((leaf, want), g) in MAT2_LEAVES.iter().zip(&got) {
         assert_eq!(g, want, "{leaf}");
     }
+}
+
+glint_testkit::harness! {
+    #[needs(glint_testkit::GPU)] the_gpu_reads_every_member_where_the_struct_wrote_it,
+    #[needs(glint_testkit::GPU)] matcx2_struct_members_read_and_write_as_the_user_wrote_them,
 }

@@ -11,25 +11,13 @@ use std::path::PathBuf;
 use glint_runtime::scene::{render_scene, save_png, Scene};
 use glint_runtime::{Frame, Gpu};
 
-fn required() -> bool {
-    std::env::var("CI").is_ok_and(|v| v == "true" || v == "1")
-        || std::env::var("GLINT_REQUIRE_GPU").is_ok_and(|v| v == "1")
-}
-
 fn load(path: &std::path::Path) -> Option<image::RgbaImage> {
     image::open(path).ok().map(|i| i.to_rgba8())
 }
 
-#[test]
 fn bundled_scenes_match_their_golden_images() {
-    let gpu = match Gpu::new(wgpu::Backends::VULKAN | wgpu::Backends::GL) {
-        Ok(g) => g,
-        Err(e) => {
-            assert!(!required(), "{e}");
-            eprintln!("skipping: {e}");
-            return;
-        }
-    };
+    let gpu = Gpu::new(wgpu::Backends::VULKAN | wgpu::Backends::GL)
+        .expect("the harness found an adapter");
     let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../scenes");
     let bless = std::env::var("GLINT_BLESS").is_ok_and(|v| v == "1");
     let mut failures = Vec::new();
@@ -103,4 +91,8 @@ fn diff_image(a: &image::RgbaImage, b: &image::RgbaImage) -> image::RgbaImage {
         let d = (0..3).map(|k| p[k].abs_diff(q[k])).max().unwrap_or(0);
         image::Rgba([d.saturating_mul(32), 0, 0, 255])
     })
+}
+
+glint_testkit::harness! {
+    #[needs(glint_testkit::GPU)] bundled_scenes_match_their_golden_images,
 }

@@ -25,20 +25,18 @@ fn vec(v: V4<f64>) -> glam::Vec4 {
 /// The nearest triangle at a pixel: depth, screen barycentrics, vertices, smallest barycentric.
 type Hit = (f64, [f64; 3], [u32; 3], f64);
 
-#[test]
 fn lecture_per_vertex_sphere_matches_the_f64_model() {
-    let Some(gpu) = support::vulkan() else { return };
+    let gpu = support::gpu();
     eprintln!("adapter: {}", gpu.describe());
     let (lecture, _) = lecture_against_models(&gpu, M4::rotation(v3(0.0, 1.0, 0.0), 0.3));
     assert!(lecture.is_empty(), "{}", lecture.join("\n"));
 }
 
-#[test]
 fn non_uniform_scale_breaks_the_lectures_normals_and_not_the_robust_model() {
     // The lecture's shader transforms normals by ModelView: under scale (1, 1, 0.3) the GPU
     // still computes the lecture's model exactly, but that model is not the robust (normal
     // matrix) one: most lit pixels differ by far more than the tolerance.
-    let Some(gpu) = support::vulkan() else { return };
+    let gpu = support::gpu();
     let model = M4::rotation(v3(0.0, 1.0, 0.0), 0.3) * M4::scale(v3(1.0, 1.0, 0.3));
     let (lecture, robust_failures) = lecture_against_models(&gpu, model);
     assert!(lecture.is_empty(), "{}", lecture.join("\n"));
@@ -87,9 +85,9 @@ fn lecture_against_models(gpu: &Gpu, model: M4<f64>) -> (Vec<String>, Vec<String
     let pipeline = Pipeline::new(
         gpu,
         &program!(shaders::lecture, Uniforms),
-        wgpu::TextureFormat::Rgba32Float,
+        support::float_format(gpu),
     )
-    .expect("Rgba32Float on Vulkan");
+    .expect("renders");
     let binding = pipeline.bind(
         gpu,
         &prog::Uniforms::new(
@@ -111,7 +109,7 @@ fn lecture_against_models(gpu: &Gpu, model: M4<f64>) -> (Vec<String>, Vec<String
     let frame = render(
         gpu,
         &[draw],
-        wgpu::TextureFormat::Rgba32Float,
+        support::float_format(gpu),
         w,
         h,
         [0.0, 0.0, 0.0, 0.0],
@@ -233,7 +231,10 @@ fn lecture_against_models(gpu: &Gpu, model: M4<f64>) -> (Vec<String>, Vec<String
                     robust_failures.push(format!("pixel ({x}, {y})"));
                 }
                 let got = got as f64;
-                let tol = 4e-6 + 2e-5 * want.abs() + s_max * (2e-6 * shininess);
+                // What the frame's format loses in storing the value (nothing for Rgba32Float).
+                let (rel, abs) = glint_runtime::reference::storage_tolerance(frame.format);
+                let tol =
+                    4e-6 + 2e-5 * want.abs() + s_max * (2e-6 * shininess) + rel * want.abs() + abs;
                 worst = worst.max((got - want).abs() / tol);
                 if (got - want).abs() > tol && failures.len() < 10 {
                     failures.push(format!(
@@ -251,4 +252,9 @@ fn lecture_against_models(gpu: &Gpu, model: M4<f64>) -> (Vec<String>, Vec<String
     assert!(coverage < 200, "{coverage} coverage differences");
     robust_failures.dedup();
     (failures, robust_failures)
+}
+
+glint_testkit::harness! {
+    #[needs(glint_testkit::GPU)] lecture_per_vertex_sphere_matches_the_f64_model,
+    #[needs(glint_testkit::GPU)] non_uniform_scale_breaks_the_lectures_normals_and_not_the_robust_model,
 }

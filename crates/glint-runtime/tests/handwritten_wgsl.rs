@@ -9,10 +9,9 @@ mod support;
 use glint_runtime::{program, render, time_frames, Draw};
 use support::lecture_frames::{setup, setup_program};
 
-#[test]
 fn glsl_compiled_and_handwritten_wgsl_draw_the_same_frame() {
-    let Some(gpu) = support::vulkan() else { return };
-    let format = wgpu::TextureFormat::Rgba32Float;
+    let gpu = support::gpu();
+    let format = support::float_format(&gpu);
     let (w, h) = (96, 96);
     let mut frames = Vec::new();
     for handwritten in [false, true] {
@@ -42,12 +41,11 @@ fn glsl_compiled_and_handwritten_wgsl_draw_the_same_frame() {
     assert!(worst < 1e-5, "frames differ by up to {worst}");
 }
 
-#[test]
 fn an_interface_block_carries_the_colour_as_the_plain_varying_does() {
     // shaders/glsl/lecture_io_block.*: the lecture's program with its colour in an
     // `out Shading { vec4 color; } vs_out;` block.
-    let Some(gpu) = support::vulkan() else { return };
-    let format = wgpu::TextureFormat::Rgba32Float;
+    let gpu = support::gpu();
+    let format = support::float_format(&gpu);
     let (w, h) = (96, 96);
     let descs = [
         program!(shaders::lecture, Uniforms),
@@ -69,4 +67,9 @@ fn an_interface_block_carries_the_colour_as_the_plain_varying_does() {
     assert!(covered > 2_000, "{covered} pixels covered");
     // The same shader code apart from the variable's name: the same bits.
     assert!(frames[0].pixels == frames[1].pixels, "the frames differ");
+}
+
+glint_testkit::harness! {
+    #[needs(glint_testkit::GPU)] glsl_compiled_and_handwritten_wgsl_draw_the_same_frame,
+    #[needs(glint_testkit::GPU)] an_interface_block_carries_the_colour_as_the_plain_varying_does,
 }

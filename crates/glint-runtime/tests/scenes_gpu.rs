@@ -19,7 +19,7 @@ fn scenes_dir() -> PathBuf {
 fn check(gpu: &Gpu, mut scene: Scene, name: &str, min_compared: usize) {
     // Alpha 0 where nothing is drawn, so coverage can be read back.
     scene.output.background = [0.0; 4];
-    let r = render_scene(gpu, &scene, wgpu::TextureFormat::Rgba32Float).expect("renders");
+    let r = render_scene(gpu, &scene, support::float_format(gpu)).expect("renders");
     let want = reference(&scene).expect("reference");
     let c = compare(&r.frame, &want);
     eprintln!("{name} ({}): {c}", r.variant);
@@ -36,9 +36,8 @@ fn check(gpu: &Gpu, mut scene: Scene, name: &str, min_compared: usize) {
     assert!(c.failures.is_empty(), "{name}:\n{}", c.failures.join("\n"));
 }
 
-#[test]
 fn bundled_scenes_match_the_f64_reference() {
-    let Some(gpu) = support::vulkan() else { return };
+    let gpu = support::gpu();
     eprintln!("adapter: {}", gpu.describe());
     for name in [
         "lecture",
@@ -71,9 +70,8 @@ specular = [1.0, 1.0, 1.0, 1.0]
 shininess = 60.0
 "#;
 
-#[test]
 fn every_variant_matches_the_reference() {
-    let Some(gpu) = support::vulkan() else { return };
+    let gpu = support::gpu();
     for frequency in ["vertex", "fragment"] {
         for model in ["phong", "blinn-phong"] {
             for spot in [false, true] {
@@ -101,9 +99,8 @@ fn every_variant_matches_the_reference() {
     }
 }
 
-#[test]
 fn faceted_scenes_and_the_lecture_and_robust_programs_match_the_reference() {
-    let Some(gpu) = support::vulkan() else { return };
+    let gpu = support::gpu();
     for shading in [
         "faceted = true",
         "frequency = \"fragment\"\nfaceted = true",
@@ -117,30 +114,37 @@ fn faceted_scenes_and_the_lecture_and_robust_programs_match_the_reference() {
     }
 }
 
-#[test]
 fn the_near_object_hides_the_far_one() {
     // Two spheres overlapping on screen, GL-style projection: depth works only if the vertex
     // shader's clip-space remap does.
-    let Some(gpu) = support::vulkan() else { return };
+    let gpu = support::gpu();
     let text = format!(
         "[camera]\neye = [0.0, 0.0, 5.0]\nat = [0.0, 0.0, 0.0]\n{LIGHT}\n[[objects]]\nmesh = \"uv-sphere\"\ntranslate = [0.4, 0.0, -1.5]\nmaterial = \"m\"\n[[objects]]\nmesh = \"icosphere\"\nsegments = [4]\nscale = [0.6, 0.6, 0.6]\ntranslate = [-0.3, 0.0, 0.5]\nmaterial = \"m\"\n[output]\nwidth = 160\nheight = 120\n"
     );
     check(&gpu, scene(&text), "depth", 1_500);
 }
 
-#[test]
 fn per_fragment_lighting_converges_to_the_exact_sphere() {
     // Against the ray-cast ground truth the per-fragment error falls like h^2: halving the
     // triangles' size quarters it.
-    let Some(gpu) = support::vulkan() else { return };
+    let gpu = support::gpu();
+    let format = support::float_format(&gpu);
+    // Halves (Rgba16Float, where the adapter cannot render Rgba32Float) resolve about 2^-11 of
+    // a value: N_lat 64's error (3e-4 in f32) is at that floor, so the order is measured
+    // where the error lies above it.
+    let levels: &[u32] = if format == wgpu::TextureFormat::Rgba32Float {
+        &[8, 16, 32, 64]
+    } else {
+        &[8, 16, 32]
+    };
     let mut errors = Vec::new();
-    for n_lat in [8u32, 16, 32, 64] {
+    for &n_lat in levels {
         let text = format!(
             "[camera]\neye = [0.0, 0.3, 3.2]\nat = [0.0, 0.0, 0.0]\n{LIGHT}\n[[objects]]\nmesh = \"uv-sphere\"\nsegments = [{n_lat}, {}]\nmaterial = \"m\"\n[shading]\nfrequency = \"fragment\"\n[output]\nwidth = 200\nheight = 200\nbackground = [0.0, 0.0, 0.0, 0.0]\n",
             2 * n_lat
         );
         let s = scene(&text);
-        let r = render_scene(&gpu, &s, wgpu::TextureFormat::Rgba32Float).expect("renders");
+        let r = render_scene(&gpu, &s, format).expect("renders");
         let e = glint_runtime::reference::image_error(
             &r.frame,
             &glint_runtime::reference::ground_truth(&s).expect("a sphere has an exact form"),
@@ -172,15 +176,14 @@ fn spot_on_a_plane(cutoff: f64, height: f64) -> Scene {
     scene(&text)
 }
 
-#[test]
 fn a_spotlight_of_a_hundredth_of_a_degree_lights_the_exact_plane() {
     // cos(0.01 degrees) = 1 - 1.5e-8 is 1.0 in f32: a shader that compares cosines draws an
     // empty cone. glint's compares 1 - cos without cancellation, and its cone on the plane
     // covers the pixels the exact (ray-cast) plane does.
-    let Some(gpu) = support::vulkan() else { return };
+    let gpu = support::gpu();
     for (cutoff, height) in [(20.0, 4.0), (0.01, 2000.0)] {
         let s = spot_on_a_plane(cutoff, height);
-        let r = render_scene(&gpu, &s, wgpu::TextureFormat::Rgba32Float).expect("renders");
+        let r = render_scene(&gpu, &s, support::float_format(&gpu)).expect("renders");
         let truth = glint_runtime::reference::ground_truth(&s).expect("a plane has an exact form");
         // Lit: well above the ambient term (0.2, 0, 0.2).
         let lit = |c: [f64; 3]| c[1] > 0.1;
@@ -209,4 +212,13 @@ fn a_spotlight_of_a_hundredth_of_a_degree_lights_the_exact_plane() {
         );
         check(&gpu, s, "spot on a plane", 10_000);
     }
+}
+
+glint_testkit::harness! {
+    #[needs(glint_testkit::GPU)] bundled_scenes_match_the_f64_reference,
+    #[needs(glint_testkit::GPU)] every_variant_matches_the_reference,
+    #[needs(glint_testkit::GPU)] faceted_scenes_and_the_lecture_and_robust_programs_match_the_reference,
+    #[needs(glint_testkit::GPU)] the_near_object_hides_the_far_one,
+    #[needs(glint_testkit::GPU)] per_fragment_lighting_converges_to_the_exact_sphere,
+    #[needs(glint_testkit::GPU)] a_spotlight_of_a_hundredth_of_a_degree_lights_the_exact_plane,
 }

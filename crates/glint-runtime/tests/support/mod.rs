@@ -4,21 +4,21 @@ pub mod lecture_frames;
 
 use glint_runtime::Gpu;
 
-/// With `CI=true` (or `GLINT_REQUIRE_GPU=1`) a missing adapter fails the test.
-pub fn required() -> bool {
-    std::env::var("CI").is_ok_and(|v| v == "true" || v == "1")
-        || std::env::var("GLINT_REQUIRE_GPU").is_ok_and(|v| v == "1")
+/// An adapter, Vulkan first, then GL: the harness (glint-testkit) runs the GPU tests only
+/// where one exists; without one they show as ignored, and with `CI=true` they fail.
+pub fn gpu() -> Gpu {
+    Gpu::new(wgpu::Backends::VULKAN | wgpu::Backends::GL).expect("the harness found an adapter")
 }
 
-/// A Vulkan adapter (Rgba32Float comparisons need one), or `None` after saying why, off CI.
-#[allow(clippy::print_stderr)]
-pub fn vulkan() -> Option<Gpu> {
-    match Gpu::new(wgpu::Backends::VULKAN) {
-        Ok(g) => Some(g),
-        Err(e) => {
-            assert!(!required(), "{e}");
-            eprintln!("skipping: {e}");
-            None
-        }
-    }
+/// The floating-point format the comparisons read back: `Rgba32Float`, or `Rgba16Float` where
+/// the adapter cannot render that (wgpu's GL backend on Mesa), whose rounding
+/// `glint_runtime::reference::compare` allows for.
+pub fn float_format(gpu: &Gpu) -> wgpu::TextureFormat {
+    [
+        wgpu::TextureFormat::Rgba32Float,
+        wgpu::TextureFormat::Rgba16Float,
+    ]
+    .into_iter()
+    .find(|f| gpu.can_render_to(*f))
+    .expect("the adapter renders Rgba32Float or Rgba16Float")
 }

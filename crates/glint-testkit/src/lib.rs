@@ -1,0 +1,189 @@
+//! glint's test harness for tests that need something Rust does not provide: an external
+//! validator on `PATH` (glslangValidator, spirv-val, spirv-dis, naga, tint) or a wgpu adapter.
+//!
+//! A test file sets `harness = false` and ends with [`harness!`], which lists its tests and
+//! what each needs. Where a need is missing, the test is reported as *ignored* in the summary
+//! (`test result: ok. 5 passed; 0 failed; 2 ignored`), and the reason is printed once before
+//! the tests run; it never passes without running. With `CI=true` (the one variable that
+//! decides it; `.ci/run` sets it) a missing need fails the test instead.
+//!
+//! ```ignore
+//! fn every_output_validates() { /* uses spirv-val */ }
+//! fn the_gpu_draws() { /* uses an adapter */ }
+//! glint_testkit::harness! {
+//!     #[needs(glint_testkit::tool("spirv-val"))] every_output_validates,
+//!     #[needs(glint_testkit::GPU)] the_gpu_draws,
+//! }
+//! ```
+
+#![allow(clippy::print_stderr)] // the harness says why it ignores a test
+
+use std::path::PathBuf;
+use std::sync::OnceLock;
+
+/// Whether a missing tool or adapter fails the tests that need it: `CI=true` (or `1`).
+pub fn required() -> bool {
+    std::env::var("CI").is_ok_and(|v| v == "true" || v == "1")
+}
+
+/// Something a test needs.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Need {
+    /// An executable on `PATH`.
+    Tool(&'static str),
+    /// A wgpu adapter on Vulkan or GL.
+    Gpu,
+}
+
+/// A wgpu adapter on Vulkan (lavapipe, or a real GPU) or GL (llvmpipe).
+pub const GPU: Need = Need::Gpu;
+
+/// An executable on `PATH`.
+pub const fn tool(name: &'static str) -> Need {
+    Need::Tool(name)
+}
+
+/// Where `name` is on `PATH`.
+pub fn tool_path(name: &str) -> Option<PathBuf> {
+    let path = std::env::var_os("PATH")?;
+    std::env::split_paths(&path)
+        .map(|d| d.join(name))
+        .find(|p| p.is_file())
+}
+
+/// The Debian package that brings a tool, for the message.
+fn package_of(tool: &str) -> &'static str {
+    match tool {
+        "glslangValidator" => "glslang-tools",
+        "spirv-val" | "spirv-dis" => "spirv-tools",
+        "spirv-cross" => "spirv-cross",
+        _ => "its package",
+    }
+}
+
+/// Why no adapter can be had, or `None` when one can (probed once per test binary).
+fn gpu_missing() -> Option<String> {
+    static PROBE: OnceLock<Option<String>> = OnceLock::new();
+    PROBE
+        .get_or_init(|| {
+            let instance = wgpu::Instance::new(wgpu::InstanceDescriptor {
+                backends: wgpu::Backends::VULKAN | wgpu::Backends::GL,
+                ..wgpu::InstanceDescriptor::new_without_display_handle_from_env()
+            });
+            match pollster::block_on(instance.request_adapter(&Default::default())) {
+                Ok(_) => None,
+                Err(e) => Some(format!(
+                    "no wgpu adapter ({e}); install libvulkan1 mesa-vulkan-drivers (lavapipe) or libegl1 libegl-mesa0 libgl1-mesa-dri (llvmpipe)"
+                )),
+            }
+        })
+        .clone()
+}
+
+impl Need {
+    /// Why this need is not met here, or `None`.
+    pub fn missing(self) -> Option<String> {
+        match self {
+            Need::Tool(t) => tool_path(t)
+                .is_none()
+                .then(|| format!("{t} is not on PATH (install {})", package_of(t))),
+            Need::Gpu => gpu_missing(),
+        }
+    }
+}
+
+/// One test: its name, what it needs, its body.
+pub struct Test {
+    name: &'static str,
+    needs: Vec<Need>,
+    body: Box<dyn FnOnce() + Send + std::panic::UnwindSafe>,
+}
+
+impl std::fmt::Debug for Test {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Test")
+            .field("name", &self.name)
+            .field("needs", &self.needs)
+            .finish_non_exhaustive()
+    }
+}
+
+impl Test {
+    pub fn new(name: &'static str, body: fn()) -> Self {
+        Test {
+            name,
+            needs: Vec::new(),
+            body: Box::new(body),
+        }
+    }
+
+    #[must_use]
+    pub fn needs(mut self, needs: &[Need]) -> Self {
+        self.needs.extend_from_slice(needs);
+        self
+    }
+}
+
+/// Runs `tests` as libtest does (filters, `--ignored`, `--list`, threads), each unmet need
+/// making its test ignored (or, with `CI=true`, failed); exits with the harness's status.
+pub fn run(tests: Vec<Test>) -> ! {
+    let args = libtest_mimic::Arguments::from_args();
+    let strict = required();
+    let mut skipped: Vec<(String, &'static str)> = Vec::new();
+    let trials: Vec<libtest_mimic::Trial> = tests
+        .into_iter()
+        .map(|t| {
+            let missing: Vec<String> = t.needs.iter().filter_map(|n| n.missing()).collect();
+            let name = t.name;
+            let body = t.body;
+            if missing.is_empty() {
+                return libtest_mimic::Trial::test(name, move || {
+                    std::panic::catch_unwind(body).map_err(|p| {
+                        let msg = p
+                            .downcast_ref::<String>()
+                            .cloned()
+                            .or_else(|| p.downcast_ref::<&str>().map(|s| (*s).to_string()))
+                            .unwrap_or_else(|| "panicked".into());
+                        libtest_mimic::Failed::from(msg)
+                    })
+                });
+            }
+            let why = missing.join("; ");
+            if strict {
+                return libtest_mimic::Trial::test(name, move || {
+                    Err(format!("required with CI=true: {why}").into())
+                });
+            }
+            skipped.push((why, name));
+            libtest_mimic::Trial::test(name, || Ok(())).with_ignored_flag(true)
+        })
+        .collect();
+    if !skipped.is_empty() {
+        skipped.sort();
+        let mut i = 0;
+        while i < skipped.len() {
+            let why = &skipped[i].0;
+            let names: Vec<&str> = skipped[i..]
+                .iter()
+                .take_while(|s| &s.0 == why)
+                .map(|s| s.1)
+                .collect();
+            i += names.len();
+            eprintln!("ignored ({why}): {}", names.join(", "));
+        }
+    }
+    libtest_mimic::run(&args, trials).exit()
+}
+
+/// Ends a `harness = false` test file: `main` runs the listed test functions, each with what
+/// it needs in `#[needs(...)]` (see the crate documentation).
+#[macro_export]
+macro_rules! harness {
+    ($($(#[needs($($need:expr),* $(,)?)])? $name:ident),* $(,)?) => {
+        fn main() {
+            $crate::run(vec![
+                $($crate::Test::new(stringify!($name), $name)$(.needs(&[$($need),*]))?),*
+            ]);
+        }
+    };
+}
