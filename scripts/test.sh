@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Runs glint's whole test suite on a fresh Debian 12 machine: installs the external oracles the
 # tests use (glslangValidator, spirv-val, spirv-dis) and the Mesa software drivers when they are
-# missing, then runs `cargo test --workspace`. With CI=true, tests that need an oracle fail
-# instead of skipping when it is missing.
+# missing, then runs `cargo test --workspace`. A test that needs a tool (glslangValidator,
+# spirv-val, spirv-dis, naga, tint) or a wgpu adapter that is missing shows as ignored in the
+# summary, with the reason printed above it (glint-testkit); with CI=true it fails instead.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export PATH="$HOME/.cargo/bin:$PATH"
@@ -15,7 +16,7 @@ if ! command -v glslangValidator >/dev/null || ! command -v spirv-val >/dev/null
         # shellcheck disable=SC2086
         DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends $packages >/dev/null
     else
-        echo "test.sh: glslangValidator/spirv-val missing and cannot install them (need root and apt-get); oracle tests will skip" >&2
+        echo "test.sh: glslangValidator/spirv-val missing and cannot install them (need root and apt-get); the tests that need them show as ignored" >&2
     fi
 fi
 

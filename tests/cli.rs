@@ -42,38 +42,39 @@ fn lecture_comparison(out: &str) -> Option<f64> {
     before.rsplit(", ").next()?.trim().parse().ok()
 }
 
-/// The main job on either backend: no noise from Mesa on a headless machine, and the accuracy
-/// check made whatever the adapter can render (Rgba16Float where GL cannot render Rgba32Float).
-#[test]
-fn the_main_job_compares_with_the_f64_model_on_vulkan_and_on_gl() {
-    for (backend, icd) in [("vulkan", None), ("gl", Some("/nonexistent"))] {
-        let mut c = Command::new(env!("CARGO_BIN_EXE_glint"));
-        c.current_dir(root()).env_remove("NODEVICE_SELECT");
-        if let Some(icd) = icd {
-            // No Vulkan driver to be found: wgpu falls back to GL.
-            c.env("VK_ICD_FILENAMES", icd).env("VK_DRIVER_FILES", icd);
-        }
-        let o = c.output().expect("glint runs");
-        let (out, err) = text(&o);
-        assert_eq!(o.status.code(), Some(0), "{backend}: {err}");
-        assert!(
-            !err.contains("XDG_RUNTIME_DIR") && !out.contains("XDG_RUNTIME_DIR"),
-            "{backend}: {err}"
-        );
-        if out.contains("render: skipped") && !require_gpu() {
-            eprintln!("skipping the {backend} render: {out}");
-            continue;
-        }
-        let worst =
-            lecture_comparison(&out).unwrap_or_else(|| panic!("{backend}: no comparison: {out}"));
-        assert!(worst <= 1.0, "{backend}: {worst} of the tolerance: {out}");
-        if backend == "gl" && out.contains("(Gl,") {
-            assert!(out.contains("read back as Rgba16Float"), "{out}");
-        }
+/// Runs the main job with no Vulkan driver to be found when `gl` (wgpu then falls back to GL),
+/// with Mesa's device-select variable unset: it must print no noise and make the accuracy
+/// check, within the tolerance, whatever the adapter can render.
+fn main_job_compares_with_the_f64_model(gl: bool) -> String {
+    let mut c = Command::new(env!("CARGO_BIN_EXE_glint"));
+    c.current_dir(root()).env_remove("NODEVICE_SELECT");
+    if gl {
+        c.env("VK_ICD_FILENAMES", "/nonexistent")
+            .env("VK_DRIVER_FILES", "/nonexistent");
     }
+    let o = c.output().expect("glint runs");
+    let (out, err) = text(&o);
+    assert_eq!(o.status.code(), Some(0), "{err}");
+    assert!(
+        !err.contains("XDG_RUNTIME_DIR") && !out.contains("XDG_RUNTIME_DIR"),
+        "{err}"
+    );
+    let worst = lecture_comparison(&out).unwrap_or_else(|| panic!("no comparison: {out}"));
+    assert!(worst <= 1.0, "{worst} of the tolerance: {out}");
+    out
 }
 
-#[test]
+fn the_main_job_compares_with_the_f64_model() {
+    main_job_compares_with_the_f64_model(false);
+}
+
+/// GL on llvmpipe cannot render Rgba32Float: the main job reads Rgba16Float back instead.
+fn the_main_job_compares_with_the_f64_model_on_gl() {
+    let out = main_job_compares_with_the_f64_model(true);
+    assert!(out.contains("(Gl,"), "{out}");
+    assert!(out.contains("read back as Rgba16Float"), "{out}");
+}
+
 fn no_command_runs_the_lecture() {
     let o = glint(&[]);
     let (out, err) = text(&o);
@@ -95,7 +96,6 @@ fn no_command_runs_the_lecture() {
     }
 }
 
-#[test]
 fn check_prints_a_summary_and_exits_0() {
     let o = glint(&[
         "check",
@@ -106,7 +106,6 @@ fn check_prints_a_summary_and_exits_0() {
     assert!(text(&o).0.contains("lecture: ok"));
 }
 
-#[test]
 fn check_takes_a_directory_of_programs() {
     let o = glint(&["check", "tests/in/programs"]);
     let (out, err) = text(&o);
@@ -117,7 +116,6 @@ fn check_takes_a_directory_of_programs() {
     );
 }
 
-#[test]
 fn compile_writes_the_four_files_and_a_depfile() {
     let d = temp("compile");
     let dep = d.join("lecture.d");
@@ -165,7 +163,6 @@ fn compile_writes_the_four_files_and_a_depfile() {
     assert_eq!(first, second);
 }
 
-#[test]
 fn emit_glsl450_prints_the_lowered_source() {
     let o = glint(&[
         "compile",
@@ -180,7 +177,6 @@ fn emit_glsl450_prints_the_lowered_source() {
     assert!(out.contains("layout(location = 0) out vec4 fragColor;"));
 }
 
-#[test]
 fn defines_from_the_command_line() {
     let d = temp("defines");
     let f = d.join("spot.vert");
@@ -202,7 +198,6 @@ fn defines_from_the_command_line() {
     assert_eq!(o.status.code(), Some(1), "LIGHTS undefined is an error");
 }
 
-#[test]
 fn message_formats() {
     let f = "tests/in/errors/undeclared_identifier.vert";
     let o = glint(&["check", "--message-format", "gcc", f]);
@@ -229,7 +224,6 @@ fn message_formats() {
     );
 }
 
-#[test]
 fn all_errors_of_a_run_are_reported() {
     let d = temp("many");
     let f = d.join("many.frag");
@@ -250,7 +244,6 @@ fn all_errors_of_a_run_are_reported() {
     );
 }
 
-#[test]
 fn usage_and_io_errors_exit_2() {
     assert_eq!(glint(&["check"]).status.code(), Some(2));
     assert_eq!(glint(&["frobnicate"]).status.code(), Some(2));
@@ -269,7 +262,6 @@ fn usage_and_io_errors_exit_2() {
     );
 }
 
-#[test]
 fn help_documents_exit_statuses() {
     let o = glint(&["--help"]);
     assert_eq!(o.status.code(), Some(0));
@@ -292,7 +284,6 @@ fn assert_clean_failure(o: &Output, code: i32) {
     );
 }
 
-#[test]
 fn binary_input_is_an_error_not_a_crash() {
     let bytes: Vec<u8> = (0..4096u32)
         .map(|i| (i.wrapping_mul(2654435761) >> 13) as u8)
@@ -314,7 +305,6 @@ fn binary_input_is_an_error_not_a_crash() {
     );
 }
 
-#[test]
 fn deep_nesting_is_an_error_not_a_stack_overflow() {
     let src = format!(
         "#version 150\nout vec4 o;\nvoid main() {{ o = vec4({}1.0{}); }}\n",
@@ -334,7 +324,6 @@ fn deep_nesting_is_an_error_not_a_stack_overflow() {
         .is_some_and(|c| c == 0 || c == 1));
 }
 
-#[test]
 fn large_files_are_refused_or_compiled_without_hanging() {
     let mut big = String::from("#version 150\nout vec4 o;\nvoid main() {\n    float x = 0.0;\n");
     while big.len() < 10 << 20 {
@@ -346,7 +335,6 @@ fn large_files_are_refused_or_compiled_without_hanging() {
     assert!(text(&o).1.contains("at most"), "{:?}", text(&o));
 }
 
-#[test]
 fn generated_names_do_not_leak_into_diagnostics() {
     for entry in std::fs::read_dir(root().join("tests/out/errors")).expect("snapshots") {
         let t = std::fs::read_to_string(entry.expect("entry").path()).expect("read");
@@ -357,7 +345,6 @@ fn generated_names_do_not_leak_into_diagnostics() {
     let _ = Path::new("");
 }
 
-#[test]
 fn huge_functions_are_refused_quickly() {
     // naga's front end is quadratic in a function's length; glint refuses before it.
     let mut src = String::from("#version 150\nout vec4 o;\nvoid main() {\n    float x = 0.0;\n");
@@ -382,7 +369,6 @@ fn huge_functions_are_refused_quickly() {
     let _ = start;
 }
 
-#[test]
 fn long_else_if_chains_are_an_input_error() {
     let mut src = String::from("#version 150\nout vec4 o;\nuniform float u;\nvoid main() {\n    float x = 0.0;\n    if (u < 0.0) x = 1.0;\n");
     for i in 0..200 {
@@ -394,11 +380,6 @@ fn long_else_if_chains_are_an_input_error() {
     assert!(text(&o).1.contains("too deeply for WGSL"), "{:?}", text(&o));
 }
 
-fn require_gpu() -> bool {
-    common::required() || std::env::var("GLINT_REQUIRE_GPU").is_ok_and(|v| v == "1")
-}
-
-#[test]
 fn render_every_bundled_scene() {
     let d = temp("render");
     let mut scenes: Vec<_> = std::fs::read_dir(root().join("scenes"))
@@ -421,10 +402,6 @@ fn render_every_bundled_scene() {
             "--verbose",
         ]);
         let (stdout, stderr) = text(&o);
-        if o.status.code() == Some(2) && stderr.contains("no GPU adapter") && !require_gpu() {
-            eprintln!("skipping: {stderr}");
-            return;
-        }
         assert_eq!(o.status.code(), Some(0), "{}: {stderr}", s.display());
         assert!(stdout.contains("variant: scene_"), "{stdout}");
         let png = std::fs::read(&out).expect("a PNG");
@@ -432,7 +409,6 @@ fn render_every_bundled_scene() {
     }
 }
 
-#[test]
 fn bad_scene_files_name_the_file_line_and_key() {
     let d = temp("bad-scenes");
     let good = std::fs::read_to_string(root().join("scenes/lecture.toml")).expect("scene");
@@ -510,7 +486,6 @@ fn bad_scene_files_name_the_file_line_and_key() {
 
 /// Inputs fuzzing found (each once a hang or a crash): every one ends, within seconds, with a
 /// diagnostic and exit status 1.
-#[test]
 fn fuzz_regressions_end_with_a_diagnostic() {
     for entry in std::fs::read_dir(root().join("tests/in/fuzz")).expect("fuzz inputs") {
         let path = entry.expect("entry").path();
@@ -536,7 +511,6 @@ fn fuzz_regressions_end_with_a_diagnostic() {
     }
 }
 
-#[test]
 fn include_reads_only_inside_the_include_directories() {
     let d = temp("include");
     std::fs::create_dir_all(d.join("lib")).expect("dir");
@@ -601,15 +575,10 @@ fn include_reads_only_inside_the_include_directories() {
     );
 }
 
-#[test]
 fn quick_report_measures_second_order_convergence_per_fragment() {
     let d = temp("report");
     let o = glint(&["report", "--quick", "-o", d.to_str().expect("utf-8")]);
     let (stdout, stderr) = text(&o);
-    if o.status.code() == Some(2) && stderr.contains("no GPU adapter") && !require_gpu() {
-        eprintln!("skipping: {stderr}");
-        return;
-    }
     assert_eq!(o.status.code(), Some(0), "{stderr}");
     assert!(stdout.contains("Pareto front"), "{stdout}");
     let md = std::fs::read_to_string(d.join("report.md")).expect("report.md");
@@ -622,6 +591,7 @@ fn quick_report_measures_second_order_convergence_per_fragment() {
     assert_eq!(rows.len(), 5 * 4);
     // Per-fragment lighting interpolates the normal linearly: the error falls as h^2, so each
     // doubling of N_lat divides the RMSE by about 4 (NUMERICS.md section 5).
+    let mut orders = 0;
     for r in rows.iter().filter(|r| {
         r["variant"]
             .as_str()
@@ -629,8 +599,14 @@ fn quick_report_measures_second_order_convergence_per_fragment() {
     }) {
         if let Some(order) = r["order"].as_f64() {
             assert!((1.6..2.6).contains(&order), "{r}");
+            orders += 1;
         }
     }
+    // Every level after the first has an order: 3 for each of the 2 per-fragment variants.
+    assert!(
+        orders >= 3 * 2,
+        "only {orders} convergence orders in the report"
+    );
     // The hard cases: glint's programs never draw a NaN or Inf; on the plane (two triangles,
     // ray-cast exactly) lighting per fragment is exact to f32 rounding, spotlights included,
     // while per vertex it misses the grazing light's highlight.
@@ -714,8 +690,6 @@ fn glint_within(args: &[&str], seconds: u64) -> Output {
     child.wait_with_output().expect("output")
 }
 
-#[cfg(unix)]
-#[test]
 fn inputs_that_are_not_regular_files_are_refused_without_reading() {
     let d = temp("special");
     let fifo = d.join("pipe.frag");
@@ -753,7 +727,6 @@ fn inputs_that_are_not_regular_files_are_refused_without_reading() {
     );
 }
 
-#[test]
 fn includes_inside_disabled_blocks_are_not_read() {
     let d = temp("dead-include");
     std::fs::write(d.join("big.glsl"), vec![b' '; (4 << 20) + 1]).expect("write");
@@ -792,7 +765,6 @@ fn includes_inside_disabled_blocks_are_not_read() {
 
 /// Build systems run compiles in parallel: eight runs of two variants into one directory leave
 /// every file whole, equal to one variant's output.
-#[test]
 fn parallel_compiles_into_one_directory_never_tear_a_file() {
     let d = temp("parallel");
     let files = ["shaders/glsl/lecture.vert", "shaders/glsl/lecture.frag"];
@@ -859,7 +831,6 @@ fn parallel_compiles_into_one_directory_never_tear_a_file() {
     }
 }
 
-#[test]
 fn output_names_and_defines_follow_the_source_rules() {
     let out = temp("names");
     let o = out.to_str().expect("utf-8");
@@ -887,7 +858,6 @@ fn output_names_and_defines_follow_the_source_rules() {
 
 /// Every exit-2 path speaks the chosen message format: one JSON object per problem for a tool
 /// reading JSON, with the file where there is one.
-#[test]
 fn usage_errors_speak_the_chosen_format() {
     let d = temp("usage-format");
     let empty = d.join("empty");
@@ -939,7 +909,6 @@ fn usage_errors_speak_the_chosen_format() {
 }
 
 /// A diagnostic on a megabyte-long line shows a window of it, not the line.
-#[test]
 fn diagnostics_on_very_long_lines_stay_short() {
     let d = temp("long-line");
     let f = d.join("a.frag");
@@ -965,4 +934,36 @@ fn diagnostics_on_very_long_lines_stay_short() {
         "{} bytes of stderr",
         text(&o).1.len()
     );
+}
+
+glint_testkit::harness! {
+    #[needs(glint_testkit::GPU)] the_main_job_compares_with_the_f64_model,
+    #[needs(glint_testkit::GL)] the_main_job_compares_with_the_f64_model_on_gl,
+    no_command_runs_the_lecture,
+    check_prints_a_summary_and_exits_0,
+    check_takes_a_directory_of_programs,
+    compile_writes_the_four_files_and_a_depfile,
+    emit_glsl450_prints_the_lowered_source,
+    defines_from_the_command_line,
+    message_formats,
+    all_errors_of_a_run_are_reported,
+    usage_and_io_errors_exit_2,
+    help_documents_exit_statuses,
+    binary_input_is_an_error_not_a_crash,
+    deep_nesting_is_an_error_not_a_stack_overflow,
+    large_files_are_refused_or_compiled_without_hanging,
+    generated_names_do_not_leak_into_diagnostics,
+    huge_functions_are_refused_quickly,
+    long_else_if_chains_are_an_input_error,
+    #[needs(glint_testkit::GPU)] render_every_bundled_scene,
+    bad_scene_files_name_the_file_line_and_key,
+    fuzz_regressions_end_with_a_diagnostic,
+    include_reads_only_inside_the_include_directories,
+    #[needs(glint_testkit::GPU)] quick_report_measures_second_order_convergence_per_fragment,
+    inputs_that_are_not_regular_files_are_refused_without_reading,
+    includes_inside_disabled_blocks_are_not_read,
+    parallel_compiles_into_one_directory_never_tear_a_file,
+    output_names_and_defines_follow_the_source_rules,
+    usage_errors_speak_the_chosen_format,
+    diagnostics_on_very_long_lines_stay_short,
 }

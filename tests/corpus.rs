@@ -54,15 +54,12 @@ fn reflection_text(c: &glint_core::Compiled) -> String {
     s
 }
 
-#[test]
 fn corpus_has_the_programs_the_front_end_promises() {
     assert!(corpus().len() >= 30, "at least 30 legacy programs");
 }
 
-#[test]
 fn corpus_compiles_and_matches_snapshots() {
     let mut failures = Vec::new();
-    let spirv_dis = tool("spirv-dis");
     for p in corpus() {
         let (files, r) = compile(&[&p.vert, &p.frag]);
         let c = match r {
@@ -105,32 +102,15 @@ fn corpus_compiles_and_matches_snapshots() {
                 &s.wgsl,
                 &mut failures,
             );
-            if let Some(dis) = &spirv_dis {
-                let dir = std::env::temp_dir().join(format!("glint-dis-{}", std::process::id()));
-                std::fs::create_dir_all(&dir).expect("temp dir");
-                let spv = dir.join(format!("{}.{stage}.spv", p.name));
-                std::fs::write(&spv, s.spirv_bytes()).expect("write");
-                let (ok, text) = run(Command::new(dis).arg("--raw-id").arg(&spv));
-                assert!(ok, "spirv-dis failed on {}: {text}", p.name);
-                snapshot(
-                    &format!("programs/{}.{stage}.spvasm", p.name),
-                    &text,
-                    &mut failures,
-                );
-            }
         }
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 
-#[test]
-fn corpus_outputs_pass_spirv_val_naga_and_tint() {
-    let Some(spirv_val) = tool("spirv-val") else {
-        return;
-    };
-    let naga_cli = tool_optional("naga");
-    let tint = tool_optional("tint");
-    let dir = std::env::temp_dir().join(format!("glint-val-{}", std::process::id()));
+/// The SPIR-V disassembly of every stage, against its snapshot (needs spirv-dis).
+fn corpus_spirv_matches_its_disassembly_snapshots() {
+    let dis = tool("spirv-dis");
+    let dir = std::env::temp_dir().join(format!("glint-dis-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("temp dir");
     let mut failures = Vec::new();
     let mut checked = 0;
@@ -141,28 +121,42 @@ fn corpus_outputs_pass_spirv_val_naga_and_tint() {
             let stage = s.stage().short();
             let spv = dir.join(format!("{}.{stage}.spv", p.name));
             std::fs::write(&spv, s.spirv_bytes()).expect("write");
-            let (ok, out) = run(Command::new(&spirv_val)
-                .arg("--target-env")
-                .arg("vulkan1.0")
-                .arg(&spv));
+            let (ok, text) = run(Command::new(&dis).arg("--raw-id").arg(&spv));
+            assert!(ok, "spirv-dis failed on {}: {text}", p.name);
+            snapshot(
+                &format!("programs/{}.{stage}.spvasm", p.name),
+                &text,
+                &mut failures,
+            );
+            checked += 1;
+        }
+    }
+    assert!(checked >= 60);
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+/// Runs `check` (the validator's command line, the file last) on every stage's output of
+/// every corpus program, written with `ext` from `bytes`.
+fn validate_corpus(
+    what: &str,
+    ext: &str,
+    bytes: impl Fn(&glint_core::CompiledStage) -> Vec<u8>,
+    check: impl Fn(&std::path::Path) -> Command,
+) {
+    let dir = std::env::temp_dir().join(format!("glint-val-{what}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let mut failures = Vec::new();
+    let mut checked = 0;
+    for p in corpus() {
+        let (_, r) = compile(&[&p.vert, &p.frag]);
+        let c = r.unwrap_or_else(|_| panic!("{} compiles (see the snapshot test)", p.name));
+        for s in &c.stages {
+            let stage = s.stage().short();
+            let file = dir.join(format!("{}.{stage}.{ext}", p.name));
+            std::fs::write(&file, bytes(s)).expect("write");
+            let (ok, out) = run(&mut check(&file));
             if !ok {
-                failures.push(format!("spirv-val {}.{stage}: {out}", p.name));
-            }
-            let wgsl = dir.join(format!("{}.{stage}.wgsl", p.name));
-            std::fs::write(&wgsl, &s.wgsl).expect("write");
-            if let Some(n) = &naga_cli {
-                let (ok, out) = run(Command::new(n).arg(&wgsl));
-                if !ok {
-                    failures.push(format!("naga {}.{stage}: {out}", p.name));
-                }
-            }
-            if let Some(t) = &tint {
-                let (ok, out) = run(Command::new(t)
-                    .args(["--format", "wgsl", "-o", "/dev/null"])
-                    .arg(&wgsl));
-                if !ok {
-                    failures.push(format!("tint {}.{stage}: {out}", p.name));
-                }
+                failures.push(format!("{what} {}.{stage}: {out}", p.name));
             }
             checked += 1;
         }
@@ -171,12 +165,48 @@ fn corpus_outputs_pass_spirv_val_naga_and_tint() {
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 
-/// naga's CLI and tint are used where installed; CI's Debian packages do not carry them.
-fn tool_optional(name: &str) -> Option<std::path::PathBuf> {
-    let path = std::env::var_os("PATH")?;
-    std::env::split_paths(&path)
-        .map(|d| d.join(name))
-        .find(|p| p.is_file())
+fn corpus_spirv_passes_spirv_val() {
+    let spirv_val = tool("spirv-val");
+    validate_corpus(
+        "spirv-val",
+        "spv",
+        |s| s.spirv_bytes(),
+        |f| {
+            let mut c = Command::new(&spirv_val);
+            c.args(["--target-env", "vulkan1.0"]).arg(f);
+            c
+        },
+    );
+}
+
+fn corpus_wgsl_passes_the_naga_cli() {
+    let naga_cli = tool("naga");
+    validate_corpus(
+        "naga",
+        "wgsl",
+        |s| s.wgsl.clone().into_bytes(),
+        |f| {
+            let mut c = Command::new(&naga_cli);
+            c.arg(f);
+            c
+        },
+    );
+}
+
+/// tint is what Chrome's WebGPU runs: it checks what naga does not (WGSL's uniformity rules,
+/// the 255-parameter limit).
+fn corpus_wgsl_passes_tint() {
+    let tint = tool("tint");
+    validate_corpus(
+        "tint",
+        "wgsl",
+        |s| s.wgsl.clone().into_bytes(),
+        |f| {
+            let mut c = Command::new(&tint);
+            c.args(["--format", "wgsl", "-o", "/dev/null"]).arg(f);
+            c
+        },
+    );
 }
 
 /// glslang's layout of `gl_DefaultUniformBlock`, read from the SPIR-V it writes (its `-q`
@@ -277,12 +307,9 @@ fn glslang_block_size(text: &str) -> Option<u32> {
         .and_then(|v| v.parse().ok())
 }
 
-#[test]
 fn uniform_offsets_equal_glslangs() {
-    let Some(glslang) = tool("glslangValidator") else {
-        return;
-    };
-    let Some(dis) = tool("spirv-dis") else { return };
+    let glslang = tool("glslangValidator");
+    let dis = tool("spirv-dis");
     let scratch = std::env::temp_dir().join(format!("glint-glslang-{}", std::process::id()));
     std::fs::create_dir_all(&scratch).expect("scratch");
     let mut failures = Vec::new();
@@ -394,7 +421,6 @@ fn uniform_offsets_equal_glslangs() {
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 
-#[test]
 fn reflection_json_has_the_documented_keys() {
     let (_, r) = compile(&[
         &common::root().join("tests/in/programs/v150_structs.vert"),
@@ -450,7 +476,6 @@ fn reflection_json_has_the_documented_keys() {
     assert_eq!(falloff["type"], "float[2]");
 }
 
-#[test]
 fn shader_crate_programs_are_found() {
     let names: Vec<String> = common::shader_crate_programs()
         .into_iter()
@@ -458,4 +483,16 @@ fn shader_crate_programs_are_found() {
         .collect();
     assert!(names.len() >= 7, "{names:?}");
     assert!(names.contains(&"shaders-layout".to_string()));
+}
+
+glint_testkit::harness! {
+    corpus_has_the_programs_the_front_end_promises,
+    corpus_compiles_and_matches_snapshots,
+    #[needs(glint_testkit::tool("spirv-dis"))] corpus_spirv_matches_its_disassembly_snapshots,
+    #[needs(glint_testkit::tool("spirv-val"))] corpus_spirv_passes_spirv_val,
+    #[needs(glint_testkit::tool("naga"))] corpus_wgsl_passes_the_naga_cli,
+    #[needs(glint_testkit::tool("tint"))] corpus_wgsl_passes_tint,
+    #[needs(glint_testkit::tool("glslangValidator"), glint_testkit::tool("spirv-dis"))] uniform_offsets_equal_glslangs,
+    reflection_json_has_the_documented_keys,
+    shader_crate_programs_are_found,
 }

@@ -35,6 +35,17 @@ fn cases() -> Vec<(String, Vec<PathBuf>)> {
     out
 }
 
+/// Cases glint refuses although glslangValidator accepts them, each for a reason: what glint
+/// cannot write as valid SPIR-V and WGSL, or what only glint checks.
+const STRICTER_THAN_GLSLANG: &[&str] = &[
+    // A fragment input no vertex output feeds: the GL specification makes it a link error,
+    // which glslang's -l does not check, and WebGPU refuses such a pipeline.
+    "link_missing_varying",
+    // 4294967295 locations for one output: glslang does not count them; glint range-checks
+    // every location (at most 1023) before any arithmetic on them.
+    "location_count_overflow",
+];
+
 /// The line of glslang's first `ERROR: file:LINE:` message, if it names one.
 fn glslang_first_error_line(out: &str) -> Option<(String, usize)> {
     let line = out.lines().find(|l| l.starts_with("ERROR: "))?;
@@ -45,12 +56,10 @@ fn glslang_first_error_line(out: &str) -> Option<(String, usize)> {
     Some((file, n))
 }
 
-#[test]
 fn there_are_enough_negative_cases() {
     assert!(cases().len() >= 30);
 }
 
-#[test]
 fn every_case_is_an_error_with_a_snapshot() {
     let mut failures = Vec::new();
     for (name, paths) in cases() {
@@ -75,13 +84,11 @@ fn every_case_is_an_error_with_a_snapshot() {
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 
-#[test]
 fn glint_rejects_what_glslang_rejects_at_the_same_line() {
-    let Some(glslang) = tool("glslangValidator") else {
-        return;
-    };
+    let glslang = tool("glslangValidator");
     let scratch = std::env::temp_dir().join(format!("glint-neg-{}", std::process::id()));
     let mut failures = Vec::new();
+    let mut stricter = Vec::new();
     let mut same_line = 0;
     for (name, paths) in cases() {
         let refs: Vec<&std::path::Path> = paths.iter().map(|p| p.as_path()).collect();
@@ -105,7 +112,13 @@ fn glint_rejects_what_glslang_rejects_at_the_same_line() {
             Err(d) => d,
         };
         if ok {
-            eprintln!("{name}: glint is stricter than glslang here");
+            // glint refuses what glslang takes: only where the case is listed as such.
+            if !STRICTER_THAN_GLSLANG.contains(&name.as_str()) {
+                failures.push(format!(
+                    "{name}: glslang accepts it; list it in STRICTER_THAN_GLSLANG with the reason, or fix glint"
+                ));
+            }
+            stricter.push(name);
             continue;
         }
         let Some((gfile, gline)) = glslang_first_error_line(&out) else {
@@ -132,5 +145,16 @@ fn glint_rejects_what_glslang_rejects_at_the_same_line() {
         }
     }
     assert!(same_line >= 25, "only {same_line} cases located by both");
+    for listed in STRICTER_THAN_GLSLANG {
+        if !stricter.iter().any(|n| n == listed) {
+            failures.push(format!("{listed}: listed as stricter than glslang, but glslang rejects it too (or the case is gone)"));
+        }
+    }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+glint_testkit::harness! {
+    there_are_enough_negative_cases,
+    every_case_is_an_error_with_a_snapshot,
+    #[needs(glint_testkit::tool("glslangValidator"))] glint_rejects_what_glslang_rejects_at_the_same_line,
 }

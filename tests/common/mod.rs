@@ -11,26 +11,11 @@ pub fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
-/// Tests that need an external tool fail without it on CI (`CI=true`) and skip elsewhere.
-pub fn required() -> bool {
-    std::env::var("CI").is_ok_and(|v| v == "true" || v == "1")
-        || std::env::var("GLINT_REQUIRE_TOOLS").is_ok_and(|v| v == "1")
-}
-
-/// The path of `tool` on PATH, or `None` (after saying why) when it is missing off CI.
-pub fn tool(name: &str) -> Option<PathBuf> {
-    let path = std::env::var_os("PATH")?;
-    for dir in std::env::split_paths(&path) {
-        let p = dir.join(name);
-        if p.is_file() {
-            return Some(p);
-        }
-    }
-    if required() {
-        panic!("{name} is required with CI=true but is not on PATH (install glslang-tools / spirv-tools)");
-    }
-    eprintln!("skipping: {name} is not on PATH");
-    None
+/// The path of `tool` on PATH. The harness (glint-testkit) runs a test that needs a tool only
+/// where it is (elsewhere the test shows as ignored; with `CI=true` it fails).
+pub fn tool(name: &str) -> PathBuf {
+    glint_testkit::tool_path(name)
+        .unwrap_or_else(|| panic!("{name} is not on PATH (the test should declare it needs it)"))
 }
 
 /// A program of the corpus: `tests/in/programs/NAME.vert` and `NAME.frag`.

@@ -7,7 +7,7 @@
 //! the tests run; it never passes without running. With `CI=true` (the one variable that
 //! decides it; `.ci/run` sets it) a missing need fails the test instead.
 //!
-//! ```ignore
+//! ```no_run
 //! fn every_output_validates() { /* uses spirv-val */ }
 //! fn the_gpu_draws() { /* uses an adapter */ }
 //! glint_testkit::harness! {
@@ -33,10 +33,15 @@ pub enum Need {
     Tool(&'static str),
     /// A wgpu adapter on Vulkan or GL.
     Gpu,
+    /// A wgpu adapter on GL (llvmpipe), for what must also work without Vulkan.
+    Gl,
 }
 
 /// A wgpu adapter on Vulkan (lavapipe, or a real GPU) or GL (llvmpipe).
 pub const GPU: Need = Need::Gpu;
+
+/// A wgpu adapter on GL (llvmpipe, or a real GPU's GL driver).
+pub const GL: Need = Need::Gl;
 
 /// An executable on `PATH`.
 pub const fn tool(name: &'static str) -> Need {
@@ -61,23 +66,31 @@ fn package_of(tool: &str) -> &'static str {
     }
 }
 
-/// Why no adapter can be had, or `None` when one can (probed once per test binary).
-fn gpu_missing() -> Option<String> {
-    static PROBE: OnceLock<Option<String>> = OnceLock::new();
-    PROBE
-        .get_or_init(|| {
-            let instance = wgpu::Instance::new(wgpu::InstanceDescriptor {
-                backends: wgpu::Backends::VULKAN | wgpu::Backends::GL,
-                ..wgpu::InstanceDescriptor::new_without_display_handle_from_env()
-            });
-            match pollster::block_on(instance.request_adapter(&Default::default())) {
-                Ok(_) => None,
-                Err(e) => Some(format!(
-                    "no wgpu adapter ({e}); install libvulkan1 mesa-vulkan-drivers (lavapipe) or libegl1 libegl-mesa0 libgl1-mesa-dri (llvmpipe)"
-                )),
-            }
-        })
-        .clone()
+/// Why no adapter of `backends` can be had, or `None` when one can.
+fn adapter_missing(backends: wgpu::Backends) -> Option<String> {
+    let instance = wgpu::Instance::new(wgpu::InstanceDescriptor {
+        backends,
+        ..wgpu::InstanceDescriptor::new_without_display_handle_from_env()
+    });
+    match pollster::block_on(instance.request_adapter(&Default::default())) {
+        Ok(_) => None,
+        Err(e) => Some(format!(
+            "no wgpu adapter on {backends:?} ({e}); install libvulkan1 mesa-vulkan-drivers (lavapipe) or libegl1 libegl-mesa0 libgl1-mesa-dri (llvmpipe)"
+        )),
+    }
+}
+
+/// [`adapter_missing`] for Vulkan or GL, and for GL alone, each probed once per test binary.
+fn gpu_missing(gl_only: bool) -> Option<String> {
+    static ANY: OnceLock<Option<String>> = OnceLock::new();
+    static GL: OnceLock<Option<String>> = OnceLock::new();
+    if gl_only {
+        GL.get_or_init(|| adapter_missing(wgpu::Backends::GL))
+            .clone()
+    } else {
+        ANY.get_or_init(|| adapter_missing(wgpu::Backends::VULKAN | wgpu::Backends::GL))
+            .clone()
+    }
 }
 
 impl Need {
@@ -87,7 +100,8 @@ impl Need {
             Need::Tool(t) => tool_path(t)
                 .is_none()
                 .then(|| format!("{t} is not on PATH (install {})", package_of(t))),
-            Need::Gpu => gpu_missing(),
+            Need::Gpu => gpu_missing(false),
+            Need::Gl => gpu_missing(true),
         }
     }
 }
