@@ -216,8 +216,19 @@ fn hard_cases(
             });
         }
     }
+    // A case that compares (almost) nothing proves nothing: each must compare enough pixels
+    // to stand for its scene.
+    if let Some(r) = rows.iter().find(|r| r.compared < MIN_COMPARED) {
+        return Err(UsageError::new(format!(
+            "hard case '{}' ({}) compared {} pixels with the f64 model, fewer than {MIN_COMPARED}: its scene or the exclusion rules leave too little to check",
+            r.case, r.program, r.compared
+        )));
+    }
     Ok(rows)
 }
+
+/// Each hard case compares at least this many pixels with the f64 model.
+const MIN_COMPARED: usize = 1000;
 
 /// The sweep: resolutions, latitude counts, Phong exponents, frames timed per variant.
 struct Sweep {

@@ -611,6 +611,12 @@ fn quick_report_measures_second_order_convergence_per_fragment() {
     // ray-cast exactly) lighting per fragment is exact to f32 rounding, spotlights included,
     // while per vertex it misses the grazing light's highlight.
     let hard = j["hard_cases"].as_array().expect("hard cases");
+    for h in hard {
+        assert!(
+            h["compared"].as_u64().is_some_and(|n| n >= 1000),
+            "a hard case compares too few pixels: {h}"
+        );
+    }
     assert!(hard.len() >= 20, "{hard:?}");
     for h in hard {
         let program = h["program"].as_str().expect("program");

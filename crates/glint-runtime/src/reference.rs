@@ -18,8 +18,8 @@ pub struct RefPixel {
     pub color: [f64; 3],
     /// The smallest barycentric coordinate: near 0 the pixel centre is on a triangle edge.
     pub margin: f64,
-    /// The model is ill-conditioned here (|n.l|, |n.v| < 1e-4, 1 + l.v < 1e-4, within 1 % of
-    /// the spot's edge in 1 - cos).
+    /// The model is ill-conditioned here (|n.l| < 1e-4 where the specular term switched there
+    /// is over 4e-7, |n.v| < 1e-4, 1 + l.v < 1e-4, within 1 % of the spot's edge in 1 - cos).
     pub ill: bool,
     /// The surface is seen nearly edge-on (n.v < 0.1): the silhouette band.
     pub grazing: bool,
@@ -77,8 +77,27 @@ pub fn reference(scene: &Scene) -> Result<Vec<Option<RefPixel>>, SceneError> {
             let t = robust::shade(model, &light, &products, material.shininess, s);
             let c = robust::conditioning(&light, s);
             let nn = n.normalize_or(V3::splat(0.0));
+            // At n.l = 0 the specular term is switched on or off: f32 may decide otherwise than
+            // f64 within 1e-4 of it, which matters only where the term it switches is more
+            // than a tenth of the tolerance's floor (4e-6). Bounded from above by either
+            // specular model with the smaller exponent, without the switch.
+            let switched = {
+                let l = robust::light_vector(&light, p).unwrap_or(V3::splat(0.0));
+                let v = robust::view_vector(p);
+                let h = (l + v).normalize_or(V3::splat(0.0));
+                let r = nn * (2.0 * nn.dot(l)) - l;
+                let e = material.shininess;
+                let bound =
+                    robust::pow01(nn.dot(h).max(0.0), e).max(robust::pow01(r.dot(v).max(0.0), e));
+                let ks = products
+                    .specular
+                    .x
+                    .max(products.specular.y)
+                    .max(products.specular.z);
+                bound * ks.abs() > 4e-7
+            };
             let nv = nn.dot(robust::view_vector(p));
-            let ill = c.n_dot_l.abs() < 1e-4
+            let ill = (c.n_dot_l.abs() < 1e-4 && switched)
                 || c.one_plus_l_dot_v < 1e-4
                 || nv.abs() < 1e-4
                 || spot_band
