@@ -18,4 +18,8 @@
 //! assert_eq!(lecture::VERTEX_BUFFER_LAYOUT.attributes.len(), 2);
 //! ```
 
+// The generated items are documented and pass pedantic clippy: this crate holds them to it.
+#![deny(missing_docs)]
+#![warn(clippy::pedantic)]
+
 include!(concat!(env!("OUT_DIR"), "/glint_shaders.rs"));

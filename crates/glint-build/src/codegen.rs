@@ -40,6 +40,78 @@ pub fn snake_case(name: &str) -> String {
 }
 
 /// `lecture` -> `Lecture`, `Light` -> `Light`.
+/// Items at the top of the generated file that name what a missing crate feature breaks: the
+/// generated structs are `bytemuck::Pod` with glam fields, so without glam's `bytemuck`
+/// feature the error (E0277, `Vec4: Pod` not satisfied) points here, at a function whose name
+/// says what to turn on.
+pub const FEATURE_CHECKS: &str = "const _: () = {
+    /// glint's generated structs need glam's `bytemuck` feature:
+    /// `glam = { version = \"0.34\", features = [\"bytemuck\"] }` in Cargo.toml.
+    const fn glam_needs_its_bytemuck_feature<T: bytemuck::Pod>() {}
+    glam_needs_its_bytemuck_feature::<glam::Vec4>();
+    glam_needs_its_bytemuck_feature::<glam::Mat4>();
+};
+";
+
+/// Why the program's names cannot become Rust, or `Ok`: the program's name must be a module
+/// name, and no two GLSL names of one struct may become the same field (`uColor` and
+/// `u_color` are both `u_color`). The message names the GLSL names and what to write instead.
+///
+/// # Errors
+/// The first problem found.
+pub fn check_names(program: &str, c: &Compiled) -> Result<(), String> {
+    let ident = !program.is_empty()
+        && program
+            .bytes()
+            .enumerate()
+            .all(|(i, b)| b == b'_' || b.is_ascii_alphabetic() || (i > 0 && b.is_ascii_digit()));
+    if !ident || is_keyword(program) {
+        let suggestion: String = program
+            .chars()
+            .map(|c| if c.is_ascii_alphanumeric() { c } else { '_' })
+            .collect();
+        return Err(format!(
+            "program name '{program}' cannot be a Rust module name: use letters, digits and '_' (for example '{suggestion}_program' or '{}')",
+            snake_case(&suggestion)
+        ));
+    }
+    let r = reflect::reflect(c);
+    let mut groups: Vec<(String, Vec<&str>)> = r
+        .uniform_blocks
+        .iter()
+        .map(|b| {
+            (
+                format!("{program}::{}", camel_case(&b.name)),
+                b.members.iter().map(|m| m.name.as_str()).collect(),
+            )
+        })
+        .collect();
+    for b in &r.uniform_blocks {
+        for m in b.members.iter().filter(|m| !m.members.is_empty()) {
+            let ty = m.ty.split('[').next().unwrap_or(&m.ty);
+            groups.push((
+                format!("{program}::{}", camel_case(ty)),
+                m.members.iter().map(|x| x.name.as_str()).collect(),
+            ));
+        }
+    }
+    groups.push((
+        format!("{program}::Vertex"),
+        r.vertex_inputs.iter().map(|v| v.name.as_str()).collect(),
+    ));
+    for (owner, names) in groups {
+        for (i, a) in names.iter().enumerate() {
+            if let Some(b) = names[..i].iter().find(|b| snake_case(b) == snake_case(a)) {
+                return Err(format!(
+                    "'{b}' and '{a}' both become the Rust field '{}' of {owner}: rename one of them in the GLSL",
+                    snake_case(a)
+                ));
+            }
+        }
+    }
+    Ok(())
+}
+
 pub fn camel_case(name: &str) -> String {
     let mut out = String::new();
     let mut up = true;
@@ -348,7 +420,9 @@ impl StructGen<'_> {
     fn write(&self, out: &mut String) {
         let name = &self.rust_name;
         let _ = writeln!(out, "#[doc = {:?}]", self.doc);
-        out.push_str("#[repr(C)]\n#[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]\n");
+        // Padding fields are public so that `Struct { field, ..Zeroable::zeroed() }` works
+        // outside the module; their names start with `_` so that no GLSL name collides.
+        out.push_str("#[repr(C)]\n#[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]\n#[allow(clippy::pub_underscore_fields)]\n");
         let _ = writeln!(out, "pub struct {name} {{");
         let mut cur = 0;
         let mut pad = 0;
@@ -385,7 +459,7 @@ impl StructGen<'_> {
         out.push_str("}\n");
         let _ = writeln!(
             out,
-            "const _: () = assert!(core::mem::size_of::<{name}>() == {}, \"{name} must be {} bytes, as the std140 block is\");",
+            "#[allow(clippy::manual_assert)] const _: () = if core::mem::size_of::<{name}>() != {} {{ panic!(\"{name} must be {} bytes, as the std140 block is\") }};",
             self.size, self.size
         );
         for (glsl, _, offset, _) in &fields {
@@ -401,7 +475,7 @@ impl StructGen<'_> {
             out,
             "/// Builds the block from its members; padding is zeroed."
         );
-        out.push_str("#[allow(clippy::too_many_arguments)]\n");
+        out.push_str("#[allow(clippy::too_many_arguments)]\n#[must_use]\n");
         let params: Vec<String> = fields
             .iter()
             .map(|(g, _, _, f)| format!("{}: {}", snake_case(g), f.param))
@@ -639,7 +713,14 @@ pub fn program_module(name: &str, files: &[String], c: &Compiled) -> String {
     let _ = writeln!(
         out,
         "#[doc = {:?}]",
-        format!(" The program `{name}`: {}.", files.join(", "))
+        format!(
+            " The program `{name}`: {}.",
+            files
+                .iter()
+                .map(|f| format!("`{f}`"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        )
     );
     let _ = writeln!(out, "pub mod {} {{", snake_case(name));
     // Structs used by blocks, then the blocks.
@@ -660,7 +741,7 @@ pub fn program_module(name: &str, files: &[String], c: &Compiled) -> String {
         let rust = camel_case(&b.name);
         let _ = writeln!(
             out,
-            "impl {rust} {{ pub const GROUP: u32 = {}; pub const BINDING: u32 = {}; pub const SIZE: u64 = {}; }}",
+            "impl {rust} {{ /// The bind group the block is in. \n pub const GROUP: u32 = {}; /// The block's binding in [`Self::GROUP`]. \n pub const BINDING: u32 = {}; /// The binding's size, bytes (the std140 block's, a multiple of 16). \n pub const SIZE: u64 = {}; }}",
             b.set, b.binding, b.size
         );
     }
@@ -717,7 +798,7 @@ pub fn program_module(name: &str, files: &[String], c: &Compiled) -> String {
             offset += 4 * n * i.location_count;
         }
         out.push_str("}\n");
-        let _ = writeln!(out, "const _: () = assert!(core::mem::size_of::<Vertex>() == {offset}, \"Vertex must be {offset} bytes\");");
+        let _ = writeln!(out, "#[allow(clippy::manual_assert)] const _: () = if core::mem::size_of::<Vertex>() != {offset} {{ panic!(\"Vertex must be {offset} bytes\") }};");
         for (f, o, g) in asserts {
             let _ = writeln!(out, "const _: () = assert!(core::mem::offset_of!(Vertex, {f}) == {o}, \"vertex input '{g}' must be at offset {o}\");");
         }

@@ -313,4 +313,67 @@ glint-build = {{ path = "{}" }}
     std::fs::write(&common, "vec4 tint(vec4 c) { return c * 0.75; }\n").expect("include");
     let (second, _) = run();
     assert_eq!(second, "208 5 28 true");
+    // Without glam's bytemuck feature the error names what to turn on.
+    let manifest = std::fs::read_to_string(app.join("Cargo.toml")).expect("manifest");
+    std::fs::write(
+        app.join("Cargo.toml"),
+        manifest.replace(
+            r#"glam = { version = "0.34", features = ["bytemuck"] }"#,
+            r#"glam = { version = "0.34" }"#,
+        ),
+    )
+    .expect("manifest");
+    let out = Command::new(env!("CARGO"))
+        .args(["build", "--offline"])
+        .env("CARGO_TARGET_DIR", root.join("target/app-test"))
+        .current_dir(&app)
+        .output()
+        .expect("cargo runs");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success());
+    assert!(
+        stderr.contains("glam_needs_its_bytemuck_feature"),
+        "{stderr}"
+    );
+}
+
+/// Names that cannot become Rust are errors that name the GLSL names, not generated code
+/// that does not parse.
+#[test]
+fn names_that_cannot_become_rust_are_clear_errors() {
+    let dir = temp("names");
+    std::fs::write(
+        dir.join("a.vert"),
+        "#version 150\nuniform vec4 uColor;\nuniform vec4 u_color;\nin vec4 p;\nvoid main() { gl_Position = p + uColor + u_color; }\n",
+    )
+    .expect("write");
+    std::fs::write(
+        dir.join("ok.vert"),
+        "#version 150\nin vec4 p;\nvoid main() { gl_Position = p; }\n",
+    )
+    .expect("write");
+    let build = |name: &str, file: &str| {
+        Builder::new()
+            .base_dir(&dir)
+            .program(name, [file])
+            .out_dir(dir.join("out"))
+            .try_compile()
+    };
+    let Err(Error::Shader(text)) = build("colors", "a.vert") else {
+        panic!("a collision is an error");
+    };
+    assert!(
+        text.contains(
+            "'uColor' and 'u_color' both become the Rust field 'u_color' of colors::Uniforms"
+        ),
+        "{text}"
+    );
+    let Err(Error::Shader(text)) = build("my-shade", "ok.vert") else {
+        panic!("a bad module name is an error");
+    };
+    assert!(
+        text.contains("program name 'my-shade' cannot be a Rust module name"),
+        "{text}"
+    );
+    assert!(build("my_shade", "ok.vert").is_ok());
 }
