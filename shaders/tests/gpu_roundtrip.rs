@@ -374,7 +374,77 @@ fn matcx2_struct_members_read_and_write_as_the_user_wrote_them() {
     }
 }
 
+/// The built-ins glint defines itself (`isnan`, `isinf`, `outerProduct`, `matrixCompMult`;
+/// naga has no WGSL for them) compute what GLSL defines, checked against Rust's f32 and glam.
+fn polyfilled_builtins_compute_what_glsl_defines() {
+    let (device, queue, _) = device();
+    let declarations = "uniform vec4 a;\nuniform vec4 b;\nuniform vec3 c;\n";
+    let statements = "    mat4 m = outerProduct(a, b);\n    mat3x4 o = outerProduct(a, c);\n    mat4 k = matrixCompMult(m, mat4(b, b, b, b));\n    bvec4 n = isnan(a);\n    bvec4 f = isinf(a);\n";
+    let mut leaves: Vec<String> = Vec::new();
+    for i in 0..4 {
+        leaves.push(format!("n[{i}] ? 1.0 : 0.0"));
+        leaves.push(format!("f[{i}] ? 1.0 : 0.0"));
+    }
+    leaves.push("isnan(a.x) ? 1.0 : 0.0".into());
+    leaves.push("isinf(a.y) ? 1.0 : 0.0".into());
+    // Finite products only (NaN and infinity in a, b are read through isnan and isinf).
+    for col in 0..4 {
+        for row in 2..4 {
+            leaves.push(format!("m[{col}][{row}]"));
+            leaves.push(format!("k[{col}][{row}]"));
+        }
+    }
+    for col in 0..3 {
+        for row in 2..4 {
+            leaves.push(format!("o[{col}][{row}]"));
+        }
+    }
+    let a = [f32::NAN, f32::INFINITY, 1.5, -2.0];
+    let b = [0.5, -3.0, 2.0, 4.0];
+    let c: [f32; 3] = [1.0, 2.0, -0.25];
+    let mut bytes = Vec::new();
+    for v in a.iter().chain(&b) {
+        bytes.extend_from_slice(&v.to_le_bytes());
+    }
+    for v in c.iter().chain(&[0.0f32]) {
+        bytes.extend_from_slice(&v.to_le_bytes());
+    }
+    let leaf_refs: Vec<&str> = leaves.iter().map(String::as_str).collect();
+    let got = read_back(
+        &device,
+        &queue,
+        declarations,
+        statements,
+        &leaf_refs,
+        &bytes,
+    );
+    let mut want: Vec<f32> = Vec::new();
+    for x in a {
+        want.push(if x.is_nan() { 1.0 } else { 0.0 });
+        want.push(if x.is_infinite() { 1.0 } else { 0.0 });
+    }
+    want.extend([1.0, 1.0]);
+    // outerProduct(a, b): column j is a * b[j]; matrixCompMult multiplies element by element.
+    let (ga, gb) = (glam::Vec4::from_array(a), glam::Vec4::from_array(b));
+    let outer = glam::Mat4::from_cols(ga * gb.x, ga * gb.y, ga * gb.z, ga * gb.w);
+    for col in 0..4 {
+        for row in 2..4 {
+            let m = outer.col(col)[row];
+            want.push(m);
+            // mat4(b, b, b, b): every column is b, so element [col][row] is b[row].
+            want.push(m * b[row]);
+        }
+    }
+    for (col, cj) in c.iter().enumerate() {
+        for row in 2..4 {
+            want.push(a[row] * cj);
+        }
+    }
+    assert_eq!(got, want, "{leaves:?}");
+}
+
 glint_testkit::harness! {
+    #[needs(glint_testkit::GPU)] polyfilled_builtins_compute_what_glsl_defines,
     #[needs(glint_testkit::GPU)] the_gpu_reads_every_member_where_the_struct_wrote_it,
     #[needs(glint_testkit::GPU)] matcx2_struct_members_read_and_write_as_the_user_wrote_them,
 }

@@ -25,6 +25,7 @@ pub mod diag;
 pub mod lex;
 pub mod lower;
 pub mod parse;
+pub mod polyfill;
 pub mod pp;
 pub mod source;
 pub mod srcmap;

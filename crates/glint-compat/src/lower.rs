@@ -18,6 +18,7 @@ use std::collections::{HashMap, HashSet};
 use crate::diag::{Diagnostic, FileId, Files, Span};
 use crate::lex::{Kind, Text, Token};
 use crate::parse::{self, ArrayDim, BlockDecl, Item, Qualifiers, Storage, TypeSpec, VarDecl};
+use crate::polyfill;
 use crate::pp::{self, parse_int};
 use crate::source;
 use crate::srcmap::{SourceMap, Writer};
@@ -1834,6 +1835,11 @@ impl ProgramCx {
         let mut rw = Rewriter::new(self, s, &mut edits, diags);
         rw.plan();
 
+        // Built-ins glint defines itself, before anything can call them.
+        for p in &rw.polyfills {
+            w.gen_lines(p.definition, file_start);
+        }
+
         // Fragment outputs for gl_FragColor / gl_FragData.
         if stage == Stage::Fragment {
             if let Some(span) = s.info.frag_color {
@@ -2483,6 +2489,8 @@ struct Rewriter<'a> {
     global_types: HashMap<Text, Holder>,
     /// Functions returning a struct: name -> struct.
     returns: HashMap<Text, Text>,
+    /// The built-ins called here that glint defines itself ([`polyfill`]), in first use order.
+    polyfills: Vec<&'static polyfill::Polyfill>,
 }
 
 /// What a name holds, as far as member accesses need to know.
@@ -2585,6 +2593,7 @@ impl<'a> Rewriter<'a> {
             widened_structs,
             global_types,
             returns,
+            polyfills: Vec::new(),
         }
     }
 
@@ -3033,6 +3042,7 @@ impl<'a> Rewriter<'a> {
             .copied()
             .chain(self.interesting.iter().copied())
             .chain(sampler_params.keys().map(|n| &**n))
+            .chain(polyfill::builtins().map(|n| n as &str))
             .filter_map(|n| Some((*n.as_bytes().first()?, n.len())))
             .filter(|&(b, _)| b < 128)
             .fold((0u128, 0u64), |(m, l), (b, n)| {
@@ -3125,8 +3135,17 @@ impl<'a> Rewriter<'a> {
                 || lengths & (1u64 << name.len().min(63)) == 0)
                 || (!sampler_params.contains_key(name)
                     && LEGACY_NAMES.binary_search(&name).is_err()
+                    && polyfill::of(name).is_none()
                     && self.interesting.binary_search(&name).is_err())
             {
+                i += 1;
+                continue;
+            }
+            if let Some(p) = polyfill::of(name).filter(|_| next.is_some_and(|n| n.is("("))) {
+                self.edits.set(i, p.name);
+                if !self.polyfills.iter().any(|q| q.name == p.name) {
+                    self.polyfills.push(p);
+                }
                 i += 1;
                 continue;
             }

@@ -1,0 +1,86 @@
+//! Built-in functions GLSL has and naga cannot take (its GLSL front end knows no
+//! `matrixCompMult`; its WGSL writer has no `isnan`, `isinf`): glint renames each call to a
+//! function of its own with GLSL's meaning, written into the lowered source where a stage uses
+//! it. The one table of them; the rewriter asks it.
+
+/// A polyfilled built-in: the name glint calls instead, and the overloads it defines.
+#[derive(Clone, Copy, Debug)]
+pub struct Polyfill {
+    pub builtin: &'static str,
+    pub name: &'static str,
+    pub definition: &'static str,
+}
+
+/// Sorted by `builtin`.
+const POLYFILLS: &[Polyfill] = &[
+    // NaN and infinity by their bits: a comparison (x != x) is what fast-math compilers fold.
+    Polyfill {
+        builtin: "isinf",
+        name: "glint_isinf",
+        definition: "bool glint_isinf(float x) { return (floatBitsToUint(x) & 0x7FFFFFFFu) == 0x7F800000u; }
+bvec2 glint_isinf(vec2 x) { return equal(floatBitsToUint(x) & uvec2(0x7FFFFFFFu), uvec2(0x7F800000u)); }
+bvec3 glint_isinf(vec3 x) { return equal(floatBitsToUint(x) & uvec3(0x7FFFFFFFu), uvec3(0x7F800000u)); }
+bvec4 glint_isinf(vec4 x) { return equal(floatBitsToUint(x) & uvec4(0x7FFFFFFFu), uvec4(0x7F800000u)); }",
+    },
+    Polyfill {
+        builtin: "isnan",
+        name: "glint_isnan",
+        definition: "bool glint_isnan(float x) { return (floatBitsToUint(x) & 0x7FFFFFFFu) > 0x7F800000u; }
+bvec2 glint_isnan(vec2 x) { return greaterThan(floatBitsToUint(x) & uvec2(0x7FFFFFFFu), uvec2(0x7F800000u)); }
+bvec3 glint_isnan(vec3 x) { return greaterThan(floatBitsToUint(x) & uvec3(0x7FFFFFFFu), uvec3(0x7F800000u)); }
+bvec4 glint_isnan(vec4 x) { return greaterThan(floatBitsToUint(x) & uvec4(0x7FFFFFFFu), uvec4(0x7F800000u)); }",
+    },
+    Polyfill {
+        builtin: "matrixCompMult",
+        name: "glint_matrixCompMult",
+        definition: "mat2 glint_matrixCompMult(mat2 a, mat2 b) { return mat2(a[0] * b[0], a[1] * b[1]); }
+mat3 glint_matrixCompMult(mat3 a, mat3 b) { return mat3(a[0] * b[0], a[1] * b[1], a[2] * b[2]); }
+mat4 glint_matrixCompMult(mat4 a, mat4 b) { return mat4(a[0] * b[0], a[1] * b[1], a[2] * b[2], a[3] * b[3]); }
+mat2x3 glint_matrixCompMult(mat2x3 a, mat2x3 b) { return mat2x3(a[0] * b[0], a[1] * b[1]); }
+mat2x4 glint_matrixCompMult(mat2x4 a, mat2x4 b) { return mat2x4(a[0] * b[0], a[1] * b[1]); }
+mat3x2 glint_matrixCompMult(mat3x2 a, mat3x2 b) { return mat3x2(a[0] * b[0], a[1] * b[1], a[2] * b[2]); }
+mat3x4 glint_matrixCompMult(mat3x4 a, mat3x4 b) { return mat3x4(a[0] * b[0], a[1] * b[1], a[2] * b[2]); }
+mat4x2 glint_matrixCompMult(mat4x2 a, mat4x2 b) { return mat4x2(a[0] * b[0], a[1] * b[1], a[2] * b[2], a[3] * b[3]); }
+mat4x3 glint_matrixCompMult(mat4x3 a, mat4x3 b) { return mat4x3(a[0] * b[0], a[1] * b[1], a[2] * b[2], a[3] * b[3]); }",
+    },
+    // The first argument is a column, the second a row: column i of the result is c * r[i].
+    Polyfill {
+        builtin: "outerProduct",
+        name: "glint_outerProduct",
+        definition: "mat2 glint_outerProduct(vec2 c, vec2 r) { return mat2(c * r[0], c * r[1]); }
+mat3x2 glint_outerProduct(vec2 c, vec3 r) { return mat3x2(c * r[0], c * r[1], c * r[2]); }
+mat4x2 glint_outerProduct(vec2 c, vec4 r) { return mat4x2(c * r[0], c * r[1], c * r[2], c * r[3]); }
+mat2x3 glint_outerProduct(vec3 c, vec2 r) { return mat2x3(c * r[0], c * r[1]); }
+mat3 glint_outerProduct(vec3 c, vec3 r) { return mat3(c * r[0], c * r[1], c * r[2]); }
+mat4x3 glint_outerProduct(vec3 c, vec4 r) { return mat4x3(c * r[0], c * r[1], c * r[2], c * r[3]); }
+mat2x4 glint_outerProduct(vec4 c, vec2 r) { return mat2x4(c * r[0], c * r[1]); }
+mat3x4 glint_outerProduct(vec4 c, vec3 r) { return mat3x4(c * r[0], c * r[1], c * r[2]); }
+mat4 glint_outerProduct(vec4 c, vec4 r) { return mat4(c * r[0], c * r[1], c * r[2], c * r[3]); }",
+    },
+];
+
+/// The polyfill of the built-in `name`, if glint has one.
+pub fn of(name: &str) -> Option<&'static Polyfill> {
+    POLYFILLS
+        .binary_search_by(|p| p.builtin.cmp(name))
+        .ok()
+        .map(|i| &POLYFILLS[i])
+}
+
+/// Every polyfilled built-in's name.
+pub fn builtins() -> impl Iterator<Item = &'static str> {
+    POLYFILLS.iter().map(|p| p.builtin)
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn the_table_is_sorted_and_found() {
+        let names: Vec<&str> = super::builtins().collect();
+        let mut sorted = names.clone();
+        sorted.sort_unstable();
+        assert_eq!(names, sorted);
+        assert_eq!(super::of("isnan").map(|p| p.name), Some("glint_isnan"));
+        assert!(super::of("isnanx").is_none());
+    }
+}
