@@ -428,16 +428,16 @@ fn polyfilled_builtins_compute_what_glsl_defines() {
     let (ga, gb) = (glam::Vec4::from_array(a), glam::Vec4::from_array(b));
     let outer = glam::Mat4::from_cols(ga * gb.x, ga * gb.y, ga * gb.z, ga * gb.w);
     for col in 0..4 {
-        for row in 2..4 {
+        for (row, b_row) in b.iter().enumerate().skip(2) {
             let m = outer.col(col)[row];
             want.push(m);
             // mat4(b, b, b, b): every column is b, so element [col][row] is b[row].
-            want.push(m * b[row]);
+            want.push(m * b_row);
         }
     }
-    for (col, cj) in c.iter().enumerate() {
-        for row in 2..4 {
-            want.push(a[row] * cj);
+    for cj in c {
+        for a_row in &a[2..4] {
+            want.push(a_row * cj);
         }
     }
     assert_eq!(got, want, "{leaves:?}");
