@@ -263,9 +263,12 @@ fn compile_stage(
     // shallow. The SPIR-V is written first and does not change.
     let mut module = module;
     name_deep_expressions(&mut module, &info);
-    let wgsl = guarded(files, lowered, "naga's WGSL writer", || {
+    let mut wgsl = guarded(files, lowered, "naga's WGSL writer", || {
         naga::back::wgsl::write_string(&module, &info, naga::back::wgsl::WriterFlags::empty())
     })?;
+    if uses_derivatives(&module) {
+        wgsl.insert_str(0, DERIVATIVE_UNIFORMITY_OFF);
+    }
     if options.verify_wgsl {
         check_wgsl(files, lowered, &module, &wgsl)?;
     }
@@ -275,6 +278,31 @@ fn compile_stage(
         info,
         spirv,
         wgsl,
+    })
+}
+
+/// WGSL rejects implicit derivatives (`textureSample`, `dpdx`, ...) under control flow it
+/// cannot prove uniform; GLSL has no such rule, and legal GLSL does it (a parallax loop that
+/// samples, a `discard` before a lookup). glint turns the rule off for such a stage, which
+/// keeps GLSL's meaning: derivatives there are what the GPU computes, as in GL.
+const DERIVATIVE_UNIFORMITY_OFF: &str = "// GLSL has no uniformity rule for derivatives; this keeps its meaning.\ndiagnostic(off, derivative_uniformity);\n\n";
+
+/// Whether any function of `module` takes an implicit derivative: a derivative built-in, or a
+/// texture sample whose level the GPU derives.
+fn uses_derivatives(module: &naga::Module) -> bool {
+    let functions = module
+        .functions
+        .iter()
+        .map(|(_, f)| f)
+        .chain(module.entry_points.iter().map(|e| &e.function));
+    functions.into_iter().any(|f| {
+        f.expressions.iter().any(|(_, e)| match e {
+            naga::Expression::Derivative { .. } => true,
+            naga::Expression::ImageSample { level, .. } => {
+                matches!(level, naga::SampleLevel::Auto | naga::SampleLevel::Bias(_))
+            }
+            _ => false,
+        })
     })
 }
 

@@ -1,3 +1,6 @@
+// GLSL has no uniformity rule for derivatives; this keeps its meaning.
+diagnostic(off, derivative_uniformity);
+
 struct Uniforms {
     ModelView: mat4x4<f32>,
     Projection: mat4x4<f32>,

@@ -1,3 +1,6 @@
+// GLSL has no uniformity rule for derivatives; this keeps its meaning.
+diagnostic(off, derivative_uniformity);
+
 struct FragmentOutput {
     @location(0) fragColor: vec4<f32>,
 }
