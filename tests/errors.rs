@@ -44,6 +44,8 @@ const STRICTER_THAN_GLSLANG: &[&str] = &[
     // 4294967295 locations for one output: glslang does not count them; glint range-checks
     // every location (at most 1023) before any arithmetic on them.
     "location_count_overflow",
+    // WebGPU has no point sprites: gl_PointCoord has nothing to read in WGSL.
+    "point_coord_has_no_wgsl_form",
 ];
 
 /// The line of glslang's first `ERROR: file:LINE:` message, if it names one.

@@ -345,6 +345,15 @@ pub fn lower_program(
             &resolver,
             &mut diags,
         );
+        for t in pre.tokens.iter().filter(|t| t.kind == Kind::Int) {
+            if pp::int_literal_too_big(&t.text) {
+                diags.push(
+                    Diagnostic::error("E0117", format!("integer literal '{}' does not fit in 32 bits", t.text))
+                        .at(t.span, "too big")
+                        .note("GLSL's int and uint are 32 bits: 4294967295 (0xFFFFFFFF) is the largest literal; use a float for larger values"),
+                );
+            }
+        }
         let eof = Span::new(input.file, text.len(), text.len());
         let items = parse::parse(&pre.tokens, eof, &mut diags);
         stages.push(StageCx {
@@ -429,6 +438,8 @@ struct StageInfo {
     frag_color: Option<Span>,
     frag_data: Vec<(u32, Span)>,
     writes_position: bool,
+    /// The first use of `gl_PointSize` (vertex stage): kept in a private variable.
+    point_size: Option<Span>,
 }
 
 /// A struct definition: name, members, item index, the name's span.
@@ -806,6 +817,21 @@ impl StageCx {
                     );
                 }
                 "gl_Position" => self.info.writes_position = true,
+                "gl_PointSize" if stage == Stage::Vertex => {
+                    if self.info.point_size.is_none() {
+                        self.info.point_size = Some(t.span);
+                        diags.push(
+                            Diagnostic::warning("W0303", "gl_PointSize has no WGSL form: WebGPU draws every point one pixel wide")
+                                .at(t.span, "kept in a private variable, which nothing reads")
+                                .note("to draw larger points in WebGPU, draw each one as a quad (two triangles) of the size you want"),
+                        );
+                    }
+                }
+                "gl_PointCoord" if stage == Stage::Fragment => diags.push(
+                    Diagnostic::error("E0329", "gl_PointCoord has no WGSL form: WebGPU has no point sprites")
+                        .at(t.span, "a point's own coordinate")
+                        .note("draw each point as a quad and pass the corner's coordinate (0 to 1) as a varying; read that instead"),
+                ),
                 "gl_FragColor" | "gl_FragData" if stage == Stage::Fragment => {
                     if !v.has_legacy_builtins() {
                         diags.push(
@@ -1839,6 +1865,9 @@ impl ProgramCx {
         for p in &rw.polyfills {
             w.gen_lines(p.definition, file_start);
         }
+        if let Some(span) = s.info.point_size {
+            w.gen_lines(&format!("float {POINT_SIZE_VARIABLE} = 1.0;"), span);
+        }
 
         // Fragment outputs for gl_FragColor / gl_FragData.
         if stage == Stage::Fragment {
@@ -2433,11 +2462,15 @@ fn emit_range(w: &mut Writer, toks: &[Token], r: std::ops::Range<usize>, edits: 
     }
 }
 
+/// Where a vertex shader's writes to `gl_PointSize` go (WGSL has no point size).
+const POINT_SIZE_VARIABLE: &str = "glint_PointSize";
+
 /// Built-in names the rewriter changes (sorted, for binary search).
 const LEGACY_NAMES: &[&str] = &[
     "gl_FragColor",
     "gl_FragData",
     "gl_InstanceID",
+    "gl_PointSize",
     "gl_VertexID",
     "shadow1D",
     "shadow1DLod",
@@ -2887,6 +2920,21 @@ impl<'a> Rewriter<'a> {
                         }
                     }
                     if self.s.input.stage == Stage::Vertex
+                        && !self.s.info.writes_position
+                        && &*f.name == "main"
+                    {
+                        // GL leaves the position undefined; glslang takes such a shader, WGSL
+                        // needs one: the origin, said once.
+                        if let Some(body) = &f.body {
+                            self.edits.after(body.start, " gl_Position = vec4(0.0);");
+                            self.diags.push(
+                                Diagnostic::warning("W0304", "the vertex shader never writes gl_Position")
+                                    .at(self.s.toks[f.name_tok].span, "glint writes vec4(0.0) at the start of main")
+                                    .note("every vertex lands on the origin and nothing is drawn; write gl_Position"),
+                            );
+                        }
+                    }
+                    if self.s.input.stage == Stage::Vertex
                         && self.cx.clip_remap
                         && &*f.name == "main"
                     {
@@ -3243,6 +3291,8 @@ impl<'a> Rewriter<'a> {
                         self.edits.set(i + 3, "");
                     }
                 }
+            } else if name == "gl_PointSize" && self.s.input.stage == Stage::Vertex {
+                self.edits.set(i, POINT_SIZE_VARIABLE);
             } else if name == "gl_VertexID" {
                 self.edits.set(i, "int(gl_VertexIndex)");
             } else if name == "gl_InstanceID" {

@@ -1139,6 +1139,26 @@ impl Eval<'_> {
 }
 
 /// A GLSL integer literal: decimal, octal (`017`) or hexadecimal (`0x1F`), optional `u`.
+/// Whether an integer literal's value is over 32 bits (`4294967296`, `0x1FFFFFFFFu`): GLSL
+/// makes it an error (glslang: "numeric literal too big"). Digits the base does not take are
+/// not this check's business.
+pub fn int_literal_too_big(text: &str) -> bool {
+    let t = text.strip_suffix(['u', 'U']).unwrap_or(text);
+    let (digits, radix) = if let Some(h) = t.strip_prefix("0x").or_else(|| t.strip_prefix("0X")) {
+        (h, 16)
+    } else if t.len() > 1 && t.starts_with('0') {
+        (&t[1..], 8)
+    } else {
+        (t, 10)
+    };
+    let digits = digits.trim_start_matches('0');
+    if !digits.chars().all(|c| c.is_digit(radix)) {
+        return false;
+    }
+    // More digits than any 32-bit value has are too big whatever they are.
+    digits.len() > 11 || u64::from_str_radix(digits, radix).is_ok_and(|v| v > u64::from(u32::MAX))
+}
+
 pub fn parse_int(text: &str) -> Option<i64> {
     let t = text.strip_suffix(['u', 'U']).unwrap_or(text);
     if let Some(h) = t.strip_prefix("0x").or_else(|| t.strip_prefix("0X")) {
@@ -1281,5 +1301,27 @@ mod tests {
         let (_, d) = pp(&src, &[]);
         assert_eq!(d.len(), 1, "{d:?}");
         assert_eq!(d[0].code, "E0115");
+    }
+
+    #[test]
+    fn integer_literals_over_32_bits_are_found() {
+        for big in [
+            "4294967296",
+            "0x1FFFFFFFFu",
+            "040000000000",
+            "99999999999999999999999",
+        ] {
+            assert!(int_literal_too_big(big), "{big}");
+        }
+        for ok in [
+            "4294967295",
+            "0xFFFFFFFFu",
+            "037777777777",
+            "0",
+            "0u",
+            "000012",
+        ] {
+            assert!(!int_literal_too_big(ok), "{ok}");
+        }
     }
 }
