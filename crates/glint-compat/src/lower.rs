@@ -817,15 +817,13 @@ impl StageCx {
                     );
                 }
                 "gl_Position" => self.info.writes_position = true,
-                "gl_PointSize" if stage == Stage::Vertex => {
-                    if self.info.point_size.is_none() {
-                        self.info.point_size = Some(t.span);
-                        diags.push(
-                            Diagnostic::warning("W0303", "gl_PointSize has no WGSL form: WebGPU draws every point one pixel wide")
-                                .at(t.span, "kept in a private variable, which nothing reads")
-                                .note("to draw larger points in WebGPU, draw each one as a quad (two triangles) of the size you want"),
-                        );
-                    }
+                "gl_PointSize" if stage == Stage::Vertex && self.info.point_size.is_none() => {
+                    self.info.point_size = Some(t.span);
+                    diags.push(
+                        Diagnostic::warning("W0303", "gl_PointSize has no WGSL form: WebGPU draws every point one pixel wide")
+                            .at(t.span, "kept in a private variable, which nothing reads")
+                            .note("to draw larger points in WebGPU, draw each one as a quad (two triangles) of the size you want"),
+                    );
                 }
                 "gl_PointCoord" if stage == Stage::Fragment => diags.push(
                     Diagnostic::error("E0329", "gl_PointCoord has no WGSL form: WebGPU has no point sprites")
