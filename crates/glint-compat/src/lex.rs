@@ -146,6 +146,9 @@ pub enum Kind {
     Punct,
     /// `"file"` after `#include`, quotes included.
     HeaderName,
+    /// A character GLSL has no use for (`'`, `"`, `$`, `@`, non-ASCII): an error only where
+    /// the preprocessor keeps it, so text inside `#if 0` may hold any (glslang's rule).
+    Invalid,
 }
 
 #[derive(Clone, Debug)]
@@ -333,14 +336,7 @@ pub fn lex(file: FileId, text: &str, diags: &mut Vec<Diagnostic>) -> Vec<Token> 
                         );
                         return Vec::new();
                     }
-                    diags.push(
-                        Diagnostic::error(
-                            "E0002",
-                            format!("unexpected character {ch:?} in GLSL source"),
-                        )
-                        .at(Span::new(file, start, i), "not a GLSL character"),
-                    );
-                    None
+                    Some(Kind::Invalid)
                 };
                 if let Some(kind) = kind {
                     let text = Text::slice(&src, start, i);
@@ -455,10 +451,13 @@ mod tests {
     }
 
     #[test]
-    fn stray_character_is_reported_once() {
+    fn stray_characters_are_tokens_the_preprocessor_judges() {
+        // The lowering reports one where the preprocessor keeps it (not inside `#if 0`).
         let mut d = Vec::new();
         let t = lex(FileId(0), "a @ b", &mut d);
-        assert_eq!(t.len(), 2);
-        assert_eq!(d[0].message, "unexpected character '@' in GLSL source");
+        assert!(d.is_empty());
+        let kinds: Vec<Kind> = t.iter().map(|t| t.kind).collect();
+        assert_eq!(kinds, [Kind::Ident, Kind::Invalid, Kind::Ident]);
+        assert_eq!(&*t[1].text, "@");
     }
 }

@@ -345,6 +345,16 @@ pub fn lower_program(
             &resolver,
             &mut diags,
         );
+        for t in pre.tokens.iter().filter(|t| t.kind == Kind::Invalid) {
+            let ch = t.text.chars().next().unwrap_or('\u{fffd}');
+            diags.push(
+                Diagnostic::error(
+                    "E0002",
+                    format!("unexpected character {ch:?} in GLSL source"),
+                )
+                .at(t.span, "not a GLSL character"),
+            );
+        }
         for t in pre.tokens.iter().filter(|t| t.kind == Kind::Int) {
             if pp::int_literal_too_big(&t.text) {
                 diags.push(
