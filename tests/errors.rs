@@ -94,10 +94,9 @@ fn glint_rejects_what_glslang_rejects_at_the_same_line() {
     let mut same_line = 0;
     for (name, paths) in cases() {
         let refs: Vec<&std::path::Path> = paths.iter().map(|p| p.as_path()).collect();
+        // Linked, as a program is: a call of a function defined nowhere is a link error.
         let mut cmd = Command::new(&glslang);
-        if paths.len() > 1 {
-            cmd.arg("-l");
-        }
+        cmd.arg("-l");
         for p in &paths {
             cmd.arg(glslang_input(p, &scratch));
         }

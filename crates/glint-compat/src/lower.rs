@@ -633,6 +633,44 @@ impl StageCx {
         diags.push(d);
     }
 
+    /// A function declared and called but defined nowhere in the stage is a link error (as
+    /// glslang's "No function definition (body) found"), at the first call and the declaration.
+    fn check_undefined_functions(&self, diags: &mut Vec<Diagnostic>) {
+        let mut declared: Vec<(&Text, usize)> = Vec::new();
+        let mut defined: HashSet<&Text> = HashSet::new();
+        let mut bodies = Vec::new();
+        for item in &self.items {
+            if let Item::Function(f) = item {
+                match &f.body {
+                    Some(b) => {
+                        defined.insert(&f.name);
+                        bodies.push(b.clone());
+                    }
+                    None => declared.push((&f.name, f.name_tok)),
+                }
+            }
+        }
+        for (name, decl) in declared {
+            if defined.contains(name) {
+                continue;
+            }
+            let call = bodies.iter().flat_map(Clone::clone).find(|&i| {
+                self.toks[i].text == *name && self.toks.get(i + 1).is_some_and(|t| t.is("("))
+            });
+            if let Some(call) = call {
+                diags.push(
+                    Diagnostic::error(
+                        "E0407",
+                        format!("function '{name}' is called but never defined"),
+                    )
+                    .at(self.toks[call].span, "called here")
+                    .also(self.toks[decl].span, "declared here, without a body")
+                    .note("define it in this shader: glint links one file per stage"),
+                );
+            }
+        }
+    }
+
     fn const_eval(&self, range: &std::ops::Range<usize>) -> Option<i64> {
         let toks = &self.toks[range.clone()];
         let mut e = ConstEval {
@@ -754,6 +792,7 @@ impl StageCx {
             }
         }
         self.items = items;
+        self.check_undefined_functions(diags);
         // Built-ins used anywhere.
         let mut precision_float = false;
         let mut checked_precision = !(v.is_es() && stage == Stage::Fragment);
@@ -2470,6 +2509,24 @@ fn emit_range(w: &mut Writer, toks: &[Token], r: std::ops::Range<usize>, edits: 
     }
 }
 
+/// Whether the body's last statement is a `return` (so control cannot fall off the end).
+fn ends_with_return(toks: &[Token], body: &std::ops::Range<usize>) -> bool {
+    // The last `;` before the closing brace, and the statement it ends.
+    let inner = body.start + 1..body.end.saturating_sub(1);
+    if inner.is_empty() || !toks[inner.end - 1].is(";") {
+        return false;
+    }
+    let mut k = inner.end - 1;
+    while k > inner.start {
+        let t = &toks[k - 1];
+        if t.is(";") || t.is("{") || t.is("}") {
+            break;
+        }
+        k -= 1;
+    }
+    toks[k].is("return")
+}
+
 /// Where a vertex shader's writes to `gl_PointSize` go (WGSL has no point size).
 const POINT_SIZE_VARIABLE: &str = "glint_PointSize";
 
@@ -2894,6 +2951,26 @@ impl<'a> Rewriter<'a> {
         for item in &self.s.items {
             match item {
                 Item::Function(f) => {
+                    // naga takes no parameter without a name (`float f(vec4);`): name it.
+                    for (k, p) in f.params.iter().enumerate() {
+                        if p.name.is_none() && p.ty.name.as_str() != "void" {
+                            let last = p.ty.range.end.max(p.ty.name_tok + 1) - 1;
+                            self.edits.after(last, &format!(" glint_arg{k}"));
+                        }
+                    }
+                    // GLSL lets a non-void function fall off its end (the value is undefined);
+                    // naga does not: a return of a zero value ends it, as naga zeroes locals.
+                    if let Some(body) = f.body.as_ref().filter(|_| f.ret.name.as_str() != "void") {
+                        if !ends_with_return(&self.s.toks, body) {
+                            let ret = &self.s.toks[f.ret.range.clone()];
+                            let ty: String =
+                                ret.iter().map(|t| &*t.text).collect::<Vec<_>>().join(" ");
+                            self.edits.after(
+                                body.end - 2,
+                                &format!(" {{ {ty} glint_undefined; return glint_undefined; }}"),
+                            );
+                        }
+                    }
                     let mut params: HashMap<Text, Text> = HashMap::new();
                     let mut shadow: Vec<Text> = Vec::new();
                     // Struct-typed parameters, for the member accesses of widened structs.
