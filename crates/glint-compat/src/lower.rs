@@ -2224,6 +2224,32 @@ impl ProgramCx {
             text.push_str(&toks[o].text);
         }
         text.push_str(if io.output { " out " } else { " in " });
+        if let Ty::Matrix(c, r) = io.ty {
+            // naga takes no matrix between stages or from vertex buffers: one vector a column
+            // at consecutive locations, and the matrix a private variable copied from or to
+            // them in main ([`matrix_io_copies`]).
+            let close = text.find(')').unwrap_or(text.len());
+            let mut out = String::new();
+            for k in 0..u32::from(c) {
+                let mut one = text.clone();
+                let mut loc = String::new();
+                push_u32(&mut loc, l + k);
+                one.replace_range(
+                    ..close,
+                    &format!(
+                        "layout(location = {loc}{}",
+                        &text[text.find(',').filter(|&i| i < close).unwrap_or(close)..close]
+                    ),
+                );
+                one.push_str(&format!("vec{r} {}", matrix_column(&io.name, k)));
+                one.push_str(";\n");
+                out.push_str(&one);
+            }
+            io.ty.declare_into(&io.name, &mut out);
+            out.push(';');
+            w.gen_lines(&out, io.span);
+            return;
+        }
         let qualifiers = text.len();
         io.ty.declare_into(&io.name, &mut text);
         text.push(';');
@@ -2507,6 +2533,36 @@ fn emit_range(w: &mut Writer, toks: &[Token], r: std::ops::Range<usize>, edits: 
         }
         i += 1;
     }
+}
+
+/// The vector glint declares for column `k` of a matrix input or output: `m__c0`.
+fn matrix_column(name: &str, k: u32) -> String {
+    let mut s = String::with_capacity(name.len() + 5);
+    s.push_str(name);
+    s.push_str("__c");
+    push_u32(&mut s, k);
+    s
+}
+
+/// For the matrix inputs and outputs of a stage: the statements that fill each input matrix
+/// from its columns (at the start of main) and that copy each output matrix to its columns
+/// (at every exit of main).
+fn matrix_io_copies(io: &[IoDecl]) -> (String, String) {
+    let (mut enter, mut exit) = (String::new(), String::new());
+    for d in io {
+        let Ty::Matrix(c, _) = d.ty else { continue };
+        let cols: Vec<String> = (0..u32::from(c))
+            .map(|k| matrix_column(&d.name, k))
+            .collect();
+        if d.output {
+            for (k, col) in cols.iter().enumerate() {
+                exit.push_str(&format!("{col} = {}[{k}]; ", d.name));
+            }
+        } else {
+            enter.push_str(&format!(" {} = {}({});", d.name, d.ty, cols.join(", ")));
+        }
+    }
+    (enter, exit)
 }
 
 /// Whether the body's last statement is a `return` (so control cannot fall off the end).
@@ -3019,12 +3075,16 @@ impl<'a> Rewriter<'a> {
                             );
                         }
                     }
-                    if self.s.input.stage == Stage::Vertex
-                        && self.cx.clip_remap
-                        && &*f.name == "main"
-                    {
+                    if &*f.name == "main" {
                         if let Some(body) = &f.body {
-                            self.depth_remap(body.clone());
+                            let (enter, exit) = matrix_io_copies(&self.s.info.io);
+                            if !enter.is_empty() {
+                                self.edits.after(body.start, &enter);
+                            }
+                            let remap = self.s.input.stage == Stage::Vertex && self.cx.clip_remap;
+                            if remap || !exit.is_empty() {
+                                self.at_main_exits(body.clone(), &exit, remap);
+                            }
                         }
                     }
                     if let Some(body) = &f.body {
@@ -3081,10 +3141,12 @@ impl<'a> Rewriter<'a> {
         lod
     }
 
-    /// GL's clip-space depth [-w, w] to [0, w], before every `return` of `main` and at its end.
-    fn depth_remap(&mut self, body: std::ops::Range<usize>) {
+    /// Before every `return` of `main` and at its end: `exit` (the matrix outputs' copies to
+    /// their columns) and, with `remap`, GL's clip-space depth [-w, w] to [0, w].
+    fn at_main_exits(&mut self, body: std::ops::Range<usize>, exit: &str, remap: bool) {
         const REMAP: &str = "gl_Position.z = (gl_Position.z + gl_Position.w) * 0.5;";
         let toks = &self.s.toks;
+        let both = format!("{exit}{}", if remap { REMAP } else { "" });
         for i in body.clone() {
             if !toks[i].is("return") {
                 continue;
@@ -3092,14 +3154,21 @@ impl<'a> Rewriter<'a> {
             let Some(end) = (i..body.end).find(|&k| toks[k].is(";")) else {
                 continue;
             };
-            self.edits.set(i, format!("{{ {REMAP} return"));
+            self.edits.set(i, format!("{{ {both} return"));
             self.edits.after(end, " }");
         }
         // The last statement before `}`: after the token preceding it.
-        self.edits.after(
-            body.end - 2,
-            &format!("\n    // GL clip-space depth [-w, w] to [0, w]\n    {REMAP}\n"),
-        );
+        let mut tail = String::new();
+        if !exit.is_empty() {
+            tail.push_str(&format!("\n    {}", exit.trim_end()));
+        }
+        if remap {
+            tail.push_str(&format!(
+                "\n    // GL clip-space depth [-w, w] to [0, w]\n    {REMAP}"
+            ));
+        }
+        tail.push('\n');
+        self.edits.after(body.end - 2, &tail);
     }
 
     /// Whether the name at `i` (with any `.field` and `[index]` after it) is assigned to.

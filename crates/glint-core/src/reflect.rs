@@ -708,11 +708,23 @@ impl Reflection {
             );
         }
         for i in &self.vertex_inputs {
-            let _ = writeln!(
-                s,
-                "vertex input {} {} at location {} ({})",
-                i.ty, i.name, i.location, i.format
-            );
+            if i.location_count > 1 {
+                let _ = writeln!(
+                    s,
+                    "vertex input {} {} at locations {} to {} ({} each)",
+                    i.ty,
+                    i.name,
+                    i.location,
+                    i.location + i.location_count - 1,
+                    i.format
+                );
+            } else {
+                let _ = writeln!(
+                    s,
+                    "vertex input {} {} at location {} ({})",
+                    i.ty, i.name, i.location, i.format
+                );
+            }
         }
         for i in &self.varyings {
             let _ = writeln!(
