@@ -24,9 +24,11 @@
 pub mod diag;
 pub mod lex;
 pub mod lower;
+pub mod opaque_members;
 pub mod parse;
 pub mod polyfill;
 pub mod pp;
+pub mod reserved;
 pub mod source;
 pub mod srcmap;
 pub mod types;

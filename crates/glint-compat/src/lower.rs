@@ -17,9 +17,11 @@ use std::collections::{HashMap, HashSet};
 
 use crate::diag::{Diagnostic, FileId, Files, Span};
 use crate::lex::{Kind, Text, Token};
+use crate::opaque_members;
 use crate::parse::{self, ArrayDim, BlockDecl, Item, Qualifiers, Storage, TypeSpec, VarDecl};
 use crate::polyfill;
 use crate::pp::{self, parse_int};
+use crate::reserved;
 use crate::source;
 use crate::srcmap::{SourceMap, Writer};
 use crate::types::{
@@ -320,6 +322,8 @@ pub fn lower_program(
 ) -> Result<(Program, Vec<Diagnostic>), Vec<Diagnostic>> {
     let mut diags = Vec::new();
     let mut stages: Vec<StageCx> = Vec::new();
+    // Uniforms glint made of opaque struct members: generated name -> the GLSL name.
+    let mut shown_names: Vec<(String, String)> = Vec::new();
     // Canonicalizing the roots costs system calls: only a program that includes pays them.
     let roots = std::cell::OnceCell::new();
     let resolver = |name: &str, includer: FileId| -> Result<(FileId, String), String> {
@@ -364,12 +368,14 @@ pub fn lower_program(
                 );
             }
         }
+        let tokens = reserved::rename(pre.tokens, pre.version, &mut shown_names);
+        let tokens = opaque_members::split(tokens, &mut shown_names);
         let eof = Span::new(input.file, text.len(), text.len());
-        let items = parse::parse(&pre.tokens, eof, &mut diags);
+        let items = parse::parse(&tokens, eof, &mut diags);
         stages.push(StageCx {
             input: *input,
             version: pre.version,
-            toks: pre.tokens,
+            toks: tokens,
             items,
             info: StageInfo::default(),
         });
@@ -407,18 +413,40 @@ pub fn lower_program(
             }
         }
     }
+    // The names the user wrote, where glint renamed (opaque struct members, later keywords).
+    let show = |name: &mut String| {
+        if let Some((_, shown)) = shown_names.iter().find(|(n, _)| n == name) {
+            name.clone_from(shown);
+        }
+    };
+    let mut samplers = cx.samplers;
+    samplers.iter_mut().for_each(|s| show(&mut s.name));
+    let mut uniforms = cx.uniforms;
+    uniforms.iter_mut().for_each(|u| show(&mut u.name));
+    let (mut vertex_inputs, mut varyings, mut fragment_outputs) =
+        (cx.vertex_inputs, cx.varyings, cx.fragment_outputs);
+    for i in vertex_inputs
+        .iter_mut()
+        .chain(&mut varyings)
+        .chain(&mut fragment_outputs)
+    {
+        if shown_names.iter().any(|(n, _)| *n == i.name) {
+            show(&mut i.name);
+            show(&mut i.shown);
+        }
+    }
     let program = Program {
         structs,
         stages: lowered,
-        uniforms: cx.uniforms,
+        uniforms,
         uniform_binding: cx.uniform_binding,
         uniform_block_name: cx.block_name,
         uniform_instance_name: cx.instance_name,
         blocks: cx.blocks.into_iter().map(|b| b.info).collect(),
-        samplers: cx.samplers,
-        vertex_inputs: cx.vertex_inputs,
-        varyings: cx.varyings,
-        fragment_outputs: cx.fragment_outputs,
+        samplers,
+        vertex_inputs,
+        varyings,
+        fragment_outputs,
         clip_remap: cx.clip_remap,
     };
     Ok((program, diags))
@@ -3225,8 +3253,14 @@ impl<'a> Rewriter<'a> {
         })
     }
 
+    /// The loose uniform `name` of this stage: one only another stage declares is not in scope
+    /// here (the fragment shader may call its output what the vertex shader calls a uniform).
     fn uniform(&self, name: &str) -> Option<&'a Uniform> {
-        self.cx.uniforms.iter().find(|u| u.name == name)
+        let stage = self.s.input.stage;
+        self.cx
+            .uniforms
+            .iter()
+            .find(|u| u.name == name && u.stages.contains(&stage))
     }
 
     fn body(

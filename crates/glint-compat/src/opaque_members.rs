@@ -1,0 +1,276 @@
+//! Opaque members of uniform structs (LearnOpenGL's `struct Material { sampler2D diffuse;
+//! sampler2D specular; float shininess; }; uniform Material material;`), which neither naga
+//! nor WGSL can hold in a struct: each sampler member of a uniform of such a struct becomes a
+//! uniform of its own, `material__diffuse` (two underscores: a name GLSL keeps from users),
+//! shown and reflected as `material.diffuse`, as glslang reflects it; the struct keeps its
+//! other members, which stay in the default block with glslang's offsets for the struct
+//! without the samplers; every `material.diffuse` is rewritten to the new name.
+//!
+//! It works on the preprocessed tokens of one stage, before parsing. Not taken (each left to
+//! the later stages' errors): arrays of such structs, and passing such a uniform whole to a
+//! function.
+
+use std::collections::HashMap;
+
+use crate::lex::{Kind, Text, Token};
+use crate::types::is_opaque_name;
+
+/// A struct with opaque members: their types and names, and whether other members remain.
+struct Split {
+    opaque: Vec<(Text, Text)>,
+    rest: usize,
+}
+
+/// The name glint gives member `member` of uniform `instance` when it is opaque.
+pub fn member_name(instance: &str, member: &str) -> String {
+    format!("{instance}__{member}")
+}
+
+/// Rewrites `toks` (see the module documentation). `shown` receives (generated name, GLSL
+/// name) for each uniform it makes.
+pub fn split(toks: Vec<Token>, shown: &mut Vec<(String, String)>) -> Vec<Token> {
+    // Most programs have no struct with a sampler in it: one pass over the tokens says so.
+    let mut depth = 0usize;
+    let mut in_struct = false;
+    let mut any = false;
+    for (i, t) in toks.iter().enumerate() {
+        match t.single() {
+            b'{' => depth += 1,
+            b'}' => {
+                depth = depth.saturating_sub(1);
+                if depth == 0 {
+                    in_struct = false;
+                }
+            }
+            _ if depth == 0 && t.is("struct") => in_struct = true,
+            _ if in_struct && depth == 1 && t.is_ident() && is_opaque_name(&t.text) => {
+                any = toks.get(i + 1).is_some_and(Token::is_ident);
+            }
+            _ => {}
+        }
+        if any {
+            break;
+        }
+    }
+    if !any {
+        return toks;
+    }
+    let structs = find_structs(&toks);
+    if structs.is_empty() {
+        return toks;
+    }
+    // Uniforms of those structs, at global scope, not arrays: instance -> struct.
+    let mut instances: HashMap<Text, Text> = HashMap::new();
+    let mut depth = 0usize;
+    let mut uniform_decls: Vec<(usize, usize, Text, Text)> = Vec::new();
+    let mut i = 0;
+    while i < toks.len() {
+        let t = &toks[i];
+        match t.single() {
+            b'{' => depth += 1,
+            b'}' => depth = depth.saturating_sub(1),
+            _ => {}
+        }
+        if depth == 0 && t.is("uniform") {
+            // uniform [precision] S name ;
+            let mut k = i + 1;
+            while toks
+                .get(k)
+                .is_some_and(|x| x.is("lowp") || x.is("mediump") || x.is("highp") || x.is("const"))
+            {
+                k += 1;
+            }
+            if let (Some(ty), Some(name), Some(end)) =
+                (toks.get(k), toks.get(k + 1), toks.get(k + 2))
+            {
+                if structs.contains_key(&ty.text) && name.is_ident() && end.is(";") {
+                    instances.insert(name.text.clone(), ty.text.clone());
+                    uniform_decls.push((i, k + 2, name.text.clone(), ty.text.clone()));
+                }
+            }
+        }
+        i += 1;
+    }
+    if instances.is_empty() {
+        return toks;
+    }
+    let used: std::collections::HashSet<&Text> = instances.values().collect();
+    let mut out = Vec::with_capacity(toks.len() + 16);
+    let mut i = 0;
+    let mut depth = 0usize;
+    while i < toks.len() {
+        let t = &toks[i];
+        // A struct definition whose opaque members go: drop them (or the whole definition).
+        if depth == 0 && t.is("struct") {
+            if let Some(name) = toks.get(i + 1).filter(|n| used.contains(&n.text)) {
+                let s = &structs[&name.text];
+                let close = matching(&toks, i + 2);
+                if s.rest == 0 {
+                    // Nothing left: the definition goes with its `;`.
+                    i = close + 1;
+                    if toks.get(i).is_some_and(|x| x.is(";")) {
+                        i += 1;
+                    }
+                    continue;
+                }
+                let mut k = i;
+                while k <= close {
+                    let x = &toks[k];
+                    if k > i + 2
+                        && x.is_ident()
+                        && is_opaque_name(&x.text)
+                        && is_member_start(&toks, k)
+                    {
+                        while k < close && !toks[k].is(";") {
+                            k += 1;
+                        }
+                        k += 1;
+                        continue;
+                    }
+                    out.push(x.clone());
+                    k += 1;
+                }
+                i = close + 1;
+                continue;
+            }
+        }
+        if let Some((start, end, inst, ty)) = uniform_decls.iter().find(|d| d.0 == i) {
+            let s = &structs[ty];
+            if s.rest > 0 {
+                out.extend(toks[*start..=*end].iter().cloned());
+            }
+            let span = toks[*start].span.to(toks[*end].span);
+            for (mty, m) in &s.opaque {
+                let name = member_name(inst, m);
+                shown.push((name.clone(), format!("{inst}.{m}")));
+                for (text, kind) in [
+                    ("uniform", Kind::Ident),
+                    (mty.as_str(), Kind::Ident),
+                    (name.as_str(), Kind::Ident),
+                    (";", Kind::Punct),
+                ] {
+                    let mut tok = toks[*start].clone();
+                    tok.text = Text::from(text);
+                    tok.kind = kind;
+                    tok.span = span;
+                    tok.first = false;
+                    tok.space = true;
+                    out.push(tok);
+                }
+            }
+            i = end + 1;
+            continue;
+        }
+        match t.single() {
+            b'{' => depth += 1,
+            b'}' => depth = depth.saturating_sub(1),
+            _ => {}
+        }
+        // `material.diffuse` -> `material__diffuse`.
+        if t.is_ident() && !toks.get(i.wrapping_sub(1)).is_some_and(|p| p.is(".")) {
+            if let (Some(ty), Some(dot), Some(m)) =
+                (instances.get(&t.text), toks.get(i + 1), toks.get(i + 2))
+            {
+                if dot.is(".") && structs[ty].opaque.iter().any(|(_, n)| *n == m.text) {
+                    let mut tok = t.clone();
+                    tok.text = Text::from(member_name(&t.text, &m.text));
+                    tok.span = t.span.to(m.span);
+                    out.push(tok);
+                    i += 3;
+                    continue;
+                }
+            }
+        }
+        out.push(t.clone());
+        i += 1;
+    }
+    out
+}
+
+/// Whether the opaque type at `k` starts a member declaration (after `{` or `;`, or a
+/// precision qualifier that does).
+fn is_member_start(toks: &[Token], k: usize) -> bool {
+    let mut p = k;
+    while p > 0 {
+        let prev = &toks[p - 1];
+        if prev.is("lowp") || prev.is("mediump") || prev.is("highp") {
+            p -= 1;
+            continue;
+        }
+        return prev.is("{") || prev.is(";");
+    }
+    false
+}
+
+/// The index of the `}` that closes the `{` at `open` (or the last token).
+fn matching(toks: &[Token], open: usize) -> usize {
+    let mut depth = 0usize;
+    for (k, t) in toks.iter().enumerate().skip(open) {
+        match t.single() {
+            b'{' => depth += 1,
+            b'}' => {
+                depth -= 1;
+                if depth == 0 {
+                    return k;
+                }
+            }
+            _ => {}
+        }
+    }
+    toks.len().saturating_sub(1)
+}
+
+/// The global structs with opaque members.
+fn find_structs(toks: &[Token]) -> HashMap<Text, Split> {
+    let mut out = HashMap::new();
+    let mut depth = 0usize;
+    let mut i = 0;
+    while i < toks.len() {
+        let t = &toks[i];
+        if depth == 0 && t.is("struct") {
+            if let (Some(name), Some(open)) = (toks.get(i + 1), toks.get(i + 2)) {
+                if name.is_ident() && open.is("{") {
+                    let close = matching(toks, i + 2);
+                    let mut opaque = Vec::new();
+                    let mut rest = 0;
+                    let mut k = i + 3;
+                    while k < close {
+                        let x = &toks[k];
+                        if x.is_ident() && is_member_start(toks, k) {
+                            let opaque_ty = is_opaque_name(&x.text);
+                            // type name (, name)* ;
+                            let mut n = k + 1;
+                            while n < close && !toks[n].is(";") {
+                                if toks[n].is_ident()
+                                    && (toks[n - 1].is_ident() || toks[n - 1].is(","))
+                                {
+                                    if opaque_ty {
+                                        opaque.push((x.text.clone(), toks[n].text.clone()));
+                                    } else {
+                                        rest += 1;
+                                    }
+                                }
+                                n += 1;
+                            }
+                            k = n + 1;
+                            continue;
+                        }
+                        k += 1;
+                    }
+                    if !opaque.is_empty() {
+                        out.insert(name.text.clone(), Split { opaque, rest });
+                    }
+                    i = close + 1;
+                    continue;
+                }
+            }
+        }
+        match t.single() {
+            b'{' => depth += 1,
+            b'}' => depth = depth.saturating_sub(1),
+            _ => {}
+        }
+        i += 1;
+    }
+    out
+}
