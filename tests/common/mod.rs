@@ -2,6 +2,7 @@
 
 #![allow(dead_code, clippy::print_stderr)]
 
+use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -127,4 +128,102 @@ pub fn shader_crate_programs() -> Vec<CorpusProgram> {
         }
     }
     out
+}
+
+/// glslang's layout of `gl_DefaultUniformBlock`, read from the SPIR-V it writes (its `-q`
+/// reflection misreports strides of scalar arrays inside structs): member path -> offset, named
+/// as glint's reflection names them (`s.m`, `a[1].m`, and `a.m` for element 0).
+pub fn glslang_block_layout(spvasm: &str, block_name: &str, out: &mut HashMap<String, u32>) {
+    let mut names: HashMap<(String, u32), String> = HashMap::new();
+    let mut offsets: HashMap<(String, u32), u32> = HashMap::new();
+    let mut strides: HashMap<String, u32> = HashMap::new();
+    let mut structs: HashMap<String, Vec<String>> = HashMap::new();
+    let mut arrays: HashMap<String, (String, String)> = HashMap::new();
+    let mut constants: HashMap<String, u32> = HashMap::new();
+    let mut block = None;
+    for line in spvasm.lines() {
+        let words: Vec<&str> = line.split_whitespace().collect();
+        match words.as_slice() {
+            ["OpName", id, name] if name.trim_matches('"') == block_name => {
+                block = Some(id.to_string())
+            }
+            ["OpMemberName", id, idx, name] => {
+                names.insert(
+                    (id.to_string(), idx.parse().unwrap_or(0)),
+                    name.trim_matches('"').to_string(),
+                );
+            }
+            ["OpMemberDecorate", id, idx, "Offset", off] => {
+                offsets.insert(
+                    (id.to_string(), idx.parse().unwrap_or(0)),
+                    off.parse().unwrap_or(0),
+                );
+            }
+            ["OpDecorate", id, "ArrayStride", st] => {
+                strides.insert(id.to_string(), st.parse().unwrap_or(0));
+            }
+            [id, "=", "OpTypeStruct", members @ ..] => {
+                structs.insert(
+                    id.to_string(),
+                    members.iter().map(|m| m.to_string()).collect(),
+                );
+            }
+            [id, "=", "OpTypeArray", elem, len] => {
+                arrays.insert(id.to_string(), (elem.to_string(), len.to_string()));
+            }
+            [id, "=", "OpConstant", _, value] => {
+                constants.insert(id.to_string(), value.parse().unwrap_or(0));
+            }
+            _ => {}
+        }
+    }
+    struct Cx<'a> {
+        names: &'a HashMap<(String, u32), String>,
+        offsets: &'a HashMap<(String, u32), u32>,
+        strides: &'a HashMap<String, u32>,
+        structs: &'a HashMap<String, Vec<String>>,
+        arrays: &'a HashMap<String, (String, String)>,
+        constants: &'a HashMap<String, u32>,
+    }
+    fn walk(cx: &Cx, sid: &str, base: u32, prefix: &str, out: &mut HashMap<String, u32>) {
+        for (k, ty) in cx.structs[sid].iter().enumerate() {
+            let key = (sid.to_string(), k as u32);
+            let name = format!(
+                "{prefix}{}",
+                cx.names.get(&key).cloned().unwrap_or_default()
+            );
+            let off = base + cx.offsets.get(&key).copied().unwrap_or(0);
+            out.insert(name.clone(), off);
+            if cx.structs.contains_key(ty) {
+                walk(cx, ty, off, &format!("{name}."), out);
+            } else if let Some((elem, len)) = cx.arrays.get(ty) {
+                if cx.structs.contains_key(elem) {
+                    let stride = cx.strides.get(ty).copied().unwrap_or(0);
+                    for i in 0..cx.constants.get(len).copied().unwrap_or(0) {
+                        out.insert(format!("{name}[{i}]"), off + i * stride);
+                        walk(cx, elem, off + i * stride, &format!("{name}[{i}]."), out);
+                    }
+                    walk(cx, elem, off, &format!("{name}."), out);
+                }
+            }
+        }
+    }
+    let Some(block) = block else { return };
+    let cx = Cx {
+        names: &names,
+        offsets: &offsets,
+        strides: &strides,
+        structs: &structs,
+        arrays: &arrays,
+        constants: &constants,
+    };
+    walk(&cx, &block, 0, "", out);
+}
+
+/// The default block's size from `glslangValidator -q` reflection.
+pub fn glslang_block_size(text: &str) -> Option<u32> {
+    text.lines()
+        .find(|l| l.starts_with("gl_DefaultUniformBlock:"))
+        .and_then(|l| l.split(", ").find_map(|f| f.strip_prefix("size ")))
+        .and_then(|v| v.parse().ok())
 }

@@ -1190,9 +1190,20 @@ impl StageCx {
                             continue;
                         }
                         if split_sampler(&var.ty.name).is_none() {
+                            let note = match var.ty.name.as_str() {
+                                "sampler1DArray" | "isampler1DArray" | "usampler1DArray" => "WGSL has no 1D array textures: use a 2D array texture one texel high (sampler2DArray, coordinates (s, 0.5, layer))",
+                                "sampler1DShadow" | "sampler1DArrayShadow" => "WGSL has no 1D depth textures: use a 2D one, one texel high (sampler2DShadow, coordinates (s, 0.5, ref))",
+                                "sampler2DRect" | "sampler2DRectShadow" => "WGSL has no rectangle textures: use sampler2D and divide the coordinates by textureSize",
+                                "samplerBuffer" | "isamplerBuffer" | "usamplerBuffer" => "WGSL has no buffer textures: read a storage buffer instead",
+                                _ => "glint splits combined samplers of 1D, 2D, 3D, cube and 2D and cube array textures",
+                            };
                             diags.push(
-                                Diagnostic::error("E0315", format!("uniform type '{}' is not supported", var.ty.name))
-                                    .at(self.toks[var.ty.name_tok].span, "glint splits combined samplers of 1D, 2D, 3D, cube and array textures"),
+                                Diagnostic::error(
+                                    "E0315",
+                                    format!("uniform type '{}' is not supported", var.ty.name),
+                                )
+                                .at(self.toks[var.ty.name_tok].span, "no WGSL form")
+                                .note(note),
                             );
                             continue;
                         }

@@ -241,10 +241,11 @@ pub fn split_sampler(name: &str) -> Option<(String, bool)> {
         Some(d) => (d, true),
         None => (dim, false),
     };
+    // WGSL has no 1D array textures and no 1D depth textures.
     if !matches!(
         dim,
-        "1D" | "2D" | "3D" | "Cube" | "1DArray" | "2DArray" | "CubeArray" | "2DMS" | "2DMSArray"
-    ) || (shadow && !prefix.is_empty())
+        "1D" | "2D" | "3D" | "Cube" | "2DArray" | "CubeArray" | "2DMS" | "2DMSArray"
+    ) || (shadow && (!prefix.is_empty() || dim == "1D"))
     {
         return None;
     }

@@ -1,0 +1,231 @@
+//! Real programs nobody here wrote: `tests/in/real/*/` (each directory's `SOURCE.md` says
+//! where they come from and under what license, `MANIFEST.tsv` maps each file to its source).
+//! Every one must compile; its SPIR-V must pass spirv-val and its WGSL naga and tint; glslang
+//! must accept it too (so a refusal would be glint's alone) and lay out its loose uniforms as
+//! glint does. The counts are written in `docs/compatibility.md`, which this test checks.
+
+mod common;
+
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use common::{compile, glslang_block_layout, root, run, tool};
+use glint_core::{reflect, render, MessageFormat};
+
+/// (collection, program name, vertex file, fragment file).
+fn programs() -> Vec<(String, String, PathBuf, PathBuf)> {
+    let dir = root().join("tests/in/real");
+    let mut out = Vec::new();
+    let mut collections: Vec<PathBuf> = std::fs::read_dir(&dir)
+        .expect("tests/in/real")
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.is_dir())
+        .collect();
+    collections.sort();
+    for c in collections {
+        let name = c
+            .file_name()
+            .expect("a name")
+            .to_string_lossy()
+            .into_owned();
+        let manifest = std::fs::read_to_string(c.join("MANIFEST.tsv")).expect("MANIFEST.tsv");
+        assert!(c.join("SOURCE.md").is_file(), "{name}: no SOURCE.md");
+        for line in manifest.lines().skip(1) {
+            let program = line.split('\t').next().expect("a name");
+            let vert = c.join(format!("{program}.vert"));
+            let frag = c.join(format!("{program}.frag"));
+            assert!(
+                vert.is_file() && frag.is_file(),
+                "{name}/{program}: files missing"
+            );
+            out.push((name.clone(), program.to_string(), vert, frag));
+        }
+    }
+    out
+}
+
+/// Every file in a collection's directory is in its manifest.
+fn every_file_has_its_provenance() {
+    let dir = root().join("tests/in/real");
+    let listed: Vec<PathBuf> = programs()
+        .into_iter()
+        .flat_map(|(_, _, v, f)| [v, f])
+        .collect();
+    for c in std::fs::read_dir(&dir).expect("dir").filter_map(Result::ok) {
+        for f in std::fs::read_dir(c.path())
+            .expect("dir")
+            .filter_map(Result::ok)
+        {
+            let p = f.path();
+            let shader = p.extension().is_some_and(|e| e == "vert" || e == "frag");
+            assert!(
+                !shader || listed.contains(&p),
+                "{}: not in MANIFEST.tsv",
+                p.display()
+            );
+        }
+    }
+    assert!(listed.len() >= 2 * 130, "only {} files", listed.len());
+}
+
+/// The line of `docs/compatibility.md` that states the counts of `collection`.
+fn documented(collection: &str) -> Option<String> {
+    let doc = std::fs::read_to_string(root().join("docs/compatibility.md")).ok()?;
+    doc.lines()
+        .find(|l| l.starts_with(&format!("| {collection} |")))
+        .map(str::to_string)
+}
+
+fn every_real_program_compiles() {
+    let mut failures = Vec::new();
+    let mut counts: HashMap<String, (usize, usize)> = HashMap::new();
+    for (collection, name, vert, frag) in programs() {
+        let (files, r) = compile(&[&vert, &frag]);
+        let entry = counts.entry(collection.clone()).or_default();
+        entry.0 += 1;
+        match r {
+            Ok(_) => entry.1 += 1,
+            Err(d) => failures.push(format!(
+                "{collection}/{name}:\n{}",
+                render(&files, &d, MessageFormat::Human, false)
+            )),
+        }
+    }
+    for (collection, (all, ok)) in &counts {
+        let line = format!("| {collection} | {all} | {ok} | {} |", all - ok);
+        assert_eq!(
+            documented(collection).as_deref(),
+            Some(line.as_str()),
+            "docs/compatibility.md must state the measured counts"
+        );
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+/// Writes each stage's output of every real program with `ext`, runs `check` on it.
+fn validate(what: &str, ext: &str, check: impl Fn(&Path) -> Command) {
+    let dir = std::env::temp_dir().join(format!("glint-real-{what}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let mut failures = Vec::new();
+    let mut checked = 0;
+    for (collection, name, vert, frag) in programs() {
+        let (_, r) = compile(&[&vert, &frag]);
+        let Ok(c) = r else { continue };
+        for s in &c.stages {
+            let file = dir.join(format!("{collection}-{name}.{}.{ext}", s.stage().short()));
+            let bytes = if ext == "spv" {
+                s.spirv_bytes()
+            } else {
+                s.wgsl.clone().into_bytes()
+            };
+            std::fs::write(&file, bytes).expect("write");
+            let (ok, out) = run(&mut check(&file));
+            if !ok {
+                failures.push(format!("{what} {collection}/{name}: {out}"));
+            }
+            checked += 1;
+        }
+    }
+    assert!(checked >= 260, "only {checked} stages checked");
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+fn real_spirv_passes_spirv_val() {
+    let v = tool("spirv-val");
+    validate("spirv-val", "spv", |f| {
+        let mut c = Command::new(&v);
+        c.args(["--target-env", "vulkan1.0"]).arg(f);
+        c
+    });
+}
+
+fn real_wgsl_passes_the_naga_cli() {
+    let n = tool("naga");
+    validate("naga", "wgsl", |f| {
+        let mut c = Command::new(&n);
+        c.arg(f);
+        c
+    });
+}
+
+fn real_wgsl_passes_tint() {
+    let t = tool("tint");
+    validate("tint", "wgsl", |f| {
+        let mut c = Command::new(&t);
+        c.args(["--format", "wgsl", "-o", "/dev/null"]).arg(f);
+        c
+    });
+}
+
+/// glslang takes every program (linked, GL rules), and where it writes SPIR-V of one whose
+/// structs hold no sampler (glslang keeps those in the block, glint takes them out), its
+/// offsets of the loose uniforms are glint's.
+fn glslang_takes_them_and_agrees_on_the_layout() {
+    let glslang = tool("glslangValidator");
+    let dis = tool("spirv-dis");
+    let scratch = std::env::temp_dir().join(format!("glint-real-glslang-{}", std::process::id()));
+    let mut failures = Vec::new();
+    let mut compared = 0;
+    for (collection, name, vert, frag) in programs() {
+        let (ok, out) = run(Command::new(&glslang).arg("-l").arg(&vert).arg(&frag));
+        if !ok {
+            failures.push(format!("{collection}/{name}: glslang refuses it: {out}"));
+            continue;
+        }
+        let (_, r) = compile(&[&vert, &frag]);
+        let Ok(c) = r else { continue };
+        let sampler_in_struct = c.program.samplers.iter().any(|s| s.name.contains('.'));
+        let Some(block) = reflect::default_block(&c) else {
+            continue;
+        };
+        if sampler_in_struct {
+            continue;
+        }
+        let out_dir = scratch.join(format!("{collection}-{name}"));
+        std::fs::create_dir_all(&out_dir).expect("scratch");
+        let (ok, _) = run(Command::new(&glslang)
+            .args(["-V", "-R", "--aml", "--amb", "-l"])
+            .arg(&vert)
+            .arg(&frag)
+            .current_dir(&out_dir));
+        if !ok {
+            continue; // below GLSL 140 glslang writes no SPIR-V
+        }
+        let mut theirs = HashMap::new();
+        for stage in ["vert", "frag"] {
+            let (ok, text) = run(Command::new(&dis)
+                .arg("--raw-id")
+                .arg(out_dir.join(format!("{stage}.spv"))));
+            assert!(ok, "spirv-dis: {text}");
+            glslang_block_layout(&text, "gl_DefaultUniformBlock", &mut theirs);
+        }
+        for m in &block.members {
+            if let Some(o) = theirs.get(&m.name) {
+                if *o != m.offset {
+                    failures.push(format!(
+                        "{collection}/{name}: '{}' at {}, glslang says {o}",
+                        m.name, m.offset
+                    ));
+                }
+            }
+        }
+        for n in theirs.keys() {
+            if !block.members.iter().any(|m| m.name == *n) {
+                failures.push(format!("{collection}/{name}: glint has no '{n}'"));
+            }
+        }
+        compared += 1;
+    }
+    assert!(compared >= 80, "only {compared} layouts compared");
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+glint_testkit::harness! {
+    every_file_has_its_provenance,
+    every_real_program_compiles,
+    #[needs(glint_testkit::tool("spirv-val"))] real_spirv_passes_spirv_val,
+    #[needs(glint_testkit::tool("naga"))] real_wgsl_passes_the_naga_cli,
+    #[needs(glint_testkit::tool("tint"))] real_wgsl_passes_tint,
+    #[needs(glint_testkit::tool("glslangValidator"), glint_testkit::tool("spirv-dis"))] glslang_takes_them_and_agrees_on_the_layout,
+}
