@@ -1142,8 +1142,30 @@ impl StageCx {
     fn collect_var(&mut self, var: &VarDecl, idx: usize, diags: &mut Vec<Diagnostic>) {
         let stage = self.input.stage;
         let v = self.version;
+        if builtin_redeclaration(var, stage) {
+            // Dropped from the lowered source: naga knows the built-in as declared.
+            return;
+        }
         for d in &var.decls {
-            if d.name.starts_with("gl_") {
+            let note = match &*d.name {
+                "gl_FragCoord" => Some("glint keeps 'in vec4 gl_FragCoord;' with at most origin_upper_left: WebGPU's fragment coordinates have their origin at the top left and pixel centers at .5, so pixel_center_integer (and the GL default origin, bottom left) have no form here"),
+                "gl_FragDepth" => Some("glint keeps 'out float gl_FragDepth;', with or without a depth layout qualifier (depth_any, depth_greater, depth_less, depth_unchanged)"),
+                "gl_ClipDistance" | "gl_CullDistance" => Some("clip and cull distances need WGSL's clip_distances extension, which glint does not write yet"),
+                _ => None,
+            };
+            if let Some(note) = note {
+                diags.push(
+                    Diagnostic::error(
+                        "E0330",
+                        format!(
+                            "this redeclaration of the built-in '{}' is not supported",
+                            d.name
+                        ),
+                    )
+                    .at(self.toks[d.name_tok].span, "redeclared here")
+                    .note(note),
+                );
+            } else if d.name.starts_with("gl_") {
                 diags.push(
                     Diagnostic::error(
                         "E0306",
@@ -2182,6 +2204,9 @@ impl ProgramCx {
         edits: &Edits,
         injected: &HashSet<Text>,
     ) {
+        if builtin_redeclaration(var, s.input.stage) {
+            return;
+        }
         let toks = &s.toks;
         match var.quals.storage() {
             Some(Storage::Uniform) => {
@@ -2620,6 +2645,38 @@ fn ends_with_return(toks: &[Token], body: &std::ops::Range<usize>) -> bool {
         k -= 1;
     }
     toks[k].is("return")
+}
+
+/// Whether `var` redeclares a built-in in a way glint keeps the meaning of by dropping the
+/// declaration: `out float gl_FragDepth;` (with a depth layout qualifier, an optimization
+/// hint) and `in vec4 gl_FragCoord;` with at most `origin_upper_left`, WebGPU's own origin
+/// (with pixel centers at .5). Anything else stays the error it is.
+fn builtin_redeclaration(var: &VarDecl, stage: Stage) -> bool {
+    if stage != Stage::Fragment || var.decls.len() != 1 {
+        return false;
+    }
+    let name = &*var.decls[0].name;
+    let layout = |allowed: &[&str]| {
+        var.quals
+            .layout
+            .iter()
+            .all(|(k, _, _)| allowed.contains(&&**k))
+    };
+    match (name, var.quals.storage()) {
+        ("gl_FragDepth", Some(Storage::Out)) => {
+            &*var.ty.name == "float"
+                && layout(&[
+                    "depth_any",
+                    "depth_greater",
+                    "depth_less",
+                    "depth_unchanged",
+                ])
+        }
+        ("gl_FragCoord", Some(Storage::In)) => {
+            &*var.ty.name == "vec4" && layout(&["origin_upper_left"])
+        }
+        _ => false,
+    }
 }
 
 /// Where a vertex shader's writes to `gl_PointSize` go (WGSL has no point size).

@@ -15,6 +15,8 @@ const LATER_KEYWORDS: &[(&str, u32, u32)] = &[
     ("readonly", 420, 310),
     ("restrict", 420, 310),
     ("sample", 400, 320),
+    // A type in Vulkan's GLSL, which naga reads; desktop GLSL before 450 leaves it to users.
+    ("sampler", 450, 310),
     ("subroutine", 400, 0),
     ("volatile", 420, 310),
     ("writeonly", 420, 310),

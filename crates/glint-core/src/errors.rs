@@ -79,6 +79,17 @@ pub fn from_glsl(stage: &LoweredStage, e: &naga::front::glsl::Error) -> Diagnost
             format!("a struct member of type mat{columns}x2 is not supported: naga lays out every struct with std140, which it cannot do for matrices with two rows; store the columns as vec2 members"),
         ),
         ErrorKind::NotImplemented(what) => ("E1007", format!("not supported: {what}")),
+        // naga's type resolver words this as a Rust value dump: say it in GLSL.
+        ErrorKind::SemanticError(s) if s.contains("IncompatibleOperands") => {
+            let op = ["Equal", "NotEqual"]
+                .into_iter()
+                .find(|op| s.contains(&format!("\"{op}(")))
+                .map_or("this operator", |op| if op == "Equal" { "'=='" } else { "'!='" });
+            (
+                "E1011",
+                format!("{op} cannot take these operands here: structs and arrays cannot be compared whole in WGSL or SPIR-V; compare their members"),
+            )
+        }
         ErrorKind::SemanticError(s) => ("E1008", semantic(&user_words(&lower_first(&clean(s))))),
         other => ("E1009", user_words(&lower_first(&clean(&other.to_string())))),
     };
