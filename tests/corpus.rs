@@ -115,100 +115,49 @@ fn corpus_spirv_matches_its_disassembly_snapshots() {
     let dir = std::env::temp_dir().join(format!("glint-dis-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("temp dir");
     let mut failures = Vec::new();
-    let mut checked = 0;
-    for p in corpus() {
-        let (_, r) = compile(&[&p.vert, &p.frag]);
-        let c = r.unwrap_or_else(|_| panic!("{} compiles (see the snapshot test)", p.name));
-        for s in &c.stages {
-            let stage = s.stage().short();
-            let spv = dir.join(format!("{}.{stage}.spv", p.name));
-            std::fs::write(&spv, s.spirv_bytes()).expect("write");
-            let (ok, text) = run(Command::new(&dis).arg("--raw-id").arg(&spv));
-            assert!(ok, "spirv-dis failed on {}: {text}", p.name);
-            snapshot(
-                &format!("programs/{}.{stage}.spvasm", p.name),
-                &text,
-                &mut failures,
-            );
-            checked += 1;
-        }
-    }
-    assert!(checked >= 60);
-    assert!(failures.is_empty(), "{}", failures.join("\n"));
-}
-
-/// Runs `check` (the validator's command line, the file last) on every stage's output of
-/// every corpus program, written with `ext` from `bytes`.
-fn validate_corpus(
-    what: &str,
-    ext: &str,
-    bytes: impl Fn(&glint_core::CompiledStage) -> Vec<u8>,
-    check: impl Fn(&std::path::Path) -> Command,
-) {
-    let dir = std::env::temp_dir().join(format!("glint-val-{what}-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("temp dir");
-    let mut failures = Vec::new();
-    let mut checked = 0;
-    for p in corpus() {
-        let (_, r) = compile(&[&p.vert, &p.frag]);
-        let c = r.unwrap_or_else(|_| panic!("{} compiles (see the snapshot test)", p.name));
-        for s in &c.stages {
-            let stage = s.stage().short();
-            let file = dir.join(format!("{}.{stage}.{ext}", p.name));
-            std::fs::write(&file, bytes(s)).expect("write");
-            let (ok, out) = run(&mut check(&file));
-            if !ok {
-                failures.push(format!("{what} {}.{stage}: {out}", p.name));
-            }
-            checked += 1;
-        }
-    }
+    let checked = common::for_each_stage(&common::corpus_programs(), |name, s| {
+        let stage = s.stage().short();
+        let spv = dir.join(format!("{name}.{stage}.spv"));
+        std::fs::write(&spv, s.spirv_bytes()).expect("write");
+        let (ok, text) = run(Command::new(&dis).arg("--raw-id").arg(&spv));
+        assert!(ok, "spirv-dis failed on {name}: {text}");
+        snapshot(
+            &format!("programs/{name}.{stage}.spvasm"),
+            &text,
+            &mut failures,
+        );
+    });
     assert!(checked >= 60);
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 
 fn corpus_spirv_passes_spirv_val() {
     let spirv_val = tool("spirv-val");
-    validate_corpus(
-        "spirv-val",
-        "spv",
-        |s| s.spirv_bytes(),
-        |f| {
-            let mut c = Command::new(&spirv_val);
-            c.args(["--target-env", "vulkan1.0"]).arg(f);
-            c
-        },
-    );
+    common::validate_outputs("spirv-val", "spv", &common::corpus_programs(), 60, |f| {
+        let mut c = Command::new(&spirv_val);
+        c.args(["--target-env", "vulkan1.0"]).arg(f);
+        c
+    });
 }
 
 fn corpus_wgsl_passes_the_naga_cli() {
     let naga_cli = tool("naga");
-    validate_corpus(
-        "naga",
-        "wgsl",
-        |s| s.wgsl.clone().into_bytes(),
-        |f| {
-            let mut c = Command::new(&naga_cli);
-            c.arg(f);
-            c
-        },
-    );
+    common::validate_outputs("naga", "wgsl", &common::corpus_programs(), 60, |f| {
+        let mut c = Command::new(&naga_cli);
+        c.arg(f);
+        c
+    });
 }
 
 /// tint is what Chrome's WebGPU runs: it checks what naga does not (WGSL's uniformity rules,
 /// the 255-parameter limit).
 fn corpus_wgsl_passes_tint() {
     let tint = tool("tint");
-    validate_corpus(
-        "tint",
-        "wgsl",
-        |s| s.wgsl.clone().into_bytes(),
-        |f| {
-            let mut c = Command::new(&tint);
-            c.args(["--format", "wgsl", "-o", "/dev/null"]).arg(f);
-            c
-        },
-    );
+    common::validate_outputs("tint", "wgsl", &common::corpus_programs(), 60, |f| {
+        let mut c = Command::new(&tint);
+        c.args(["--format", "wgsl", "-o", "/dev/null"]).arg(f);
+        c
+    });
 }
 
 fn uniform_offsets_equal_glslangs() {

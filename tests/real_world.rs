@@ -7,7 +7,7 @@
 mod common;
 
 use std::collections::HashMap;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::process::Command;
 
 use common::{compile, glslang_block_layout, root, run, tool};
@@ -103,37 +103,17 @@ fn every_real_program_compiles() {
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 
-/// Writes each stage's output of every real program with `ext`, runs `check` on it.
-fn validate(what: &str, ext: &str, check: impl Fn(&Path) -> Command) {
-    let dir = std::env::temp_dir().join(format!("glint-real-{what}-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("temp dir");
-    let mut failures = Vec::new();
-    let mut checked = 0;
-    for (collection, name, vert, frag) in programs() {
-        let (_, r) = compile(&[&vert, &frag]);
-        let Ok(c) = r else { continue };
-        for s in &c.stages {
-            let file = dir.join(format!("{collection}-{name}.{}.{ext}", s.stage().short()));
-            let bytes = if ext == "spv" {
-                s.spirv_bytes()
-            } else {
-                s.wgsl.clone().into_bytes()
-            };
-            std::fs::write(&file, bytes).expect("write");
-            let (ok, out) = run(&mut check(&file));
-            if !ok {
-                failures.push(format!("{what} {collection}/{name}: {out}"));
-            }
-            checked += 1;
-        }
-    }
-    assert!(checked >= 260, "only {checked} stages checked");
-    assert!(failures.is_empty(), "{}", failures.join("\n"));
+/// The real programs as (collection/name, vertex file, fragment file).
+fn labelled() -> Vec<(String, PathBuf, PathBuf)> {
+    programs()
+        .into_iter()
+        .map(|(c, n, v, f)| (format!("{c}/{n}"), v, f))
+        .collect()
 }
 
 fn real_spirv_passes_spirv_val() {
     let v = tool("spirv-val");
-    validate("spirv-val", "spv", |f| {
+    common::validate_outputs("spirv-val", "spv", &labelled(), 260, |f| {
         let mut c = Command::new(&v);
         c.args(["--target-env", "vulkan1.0"]).arg(f);
         c
@@ -142,7 +122,7 @@ fn real_spirv_passes_spirv_val() {
 
 fn real_wgsl_passes_the_naga_cli() {
     let n = tool("naga");
-    validate("naga", "wgsl", |f| {
+    common::validate_outputs("naga", "wgsl", &labelled(), 260, |f| {
         let mut c = Command::new(&n);
         c.arg(f);
         c
@@ -151,7 +131,7 @@ fn real_wgsl_passes_the_naga_cli() {
 
 fn real_wgsl_passes_tint() {
     let t = tool("tint");
-    validate("tint", "wgsl", |f| {
+    common::validate_outputs("tint", "wgsl", &labelled(), 260, |f| {
         let mut c = Command::new(&t);
         c.args(["--format", "wgsl", "-o", "/dev/null"]).arg(f);
         c

@@ -227,3 +227,63 @@ pub fn glslang_block_size(text: &str) -> Option<u32> {
         .and_then(|l| l.split(", ").find_map(|f| f.strip_prefix("size ")))
         .and_then(|v| v.parse().ok())
 }
+
+/// Compiles each program (label, vertex file, fragment file) and calls `f` with its label and
+/// each compiled stage; returns how many stages it saw. A program that does not compile is a
+/// panic: the compile tests say why.
+pub fn for_each_stage(
+    programs: &[(String, PathBuf, PathBuf)],
+    mut f: impl FnMut(&str, &glint_core::CompiledStage),
+) -> usize {
+    let mut n = 0;
+    for (label, vert, frag) in programs {
+        let (_, r) = compile(&[vert, frag]);
+        let c = r.unwrap_or_else(|_| panic!("{label} compiles (see the compile tests)"));
+        for s in &c.stages {
+            f(label, s);
+            n += 1;
+        }
+    }
+    n
+}
+
+/// Writes every stage's output of `programs` (SPIR-V for `ext` "spv", else WGSL) to a file and
+/// runs `check` on it (`what` names the validator); fails listing each output it refused.
+pub fn validate_outputs(
+    what: &str,
+    ext: &str,
+    programs: &[(String, PathBuf, PathBuf)],
+    min_stages: usize,
+    check: impl Fn(&Path) -> Command,
+) {
+    let dir = std::env::temp_dir().join(format!("glint-val-{what}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let mut failures = Vec::new();
+    let checked = for_each_stage(programs, |label, s| {
+        let file = dir.join(format!(
+            "{}.{}.{ext}",
+            label.replace('/', "-"),
+            s.stage().short()
+        ));
+        let bytes = if ext == "spv" {
+            s.spirv_bytes()
+        } else {
+            s.wgsl.clone().into_bytes()
+        };
+        std::fs::write(&file, bytes).expect("write");
+        let (ok, out) = run(&mut check(&file));
+        if !ok {
+            failures.push(format!("{what} {label}.{}: {out}", s.stage().short()));
+        }
+    });
+    assert!(checked >= min_stages, "only {checked} stages checked");
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+/// The corpus as (name, vertex file, fragment file).
+pub fn corpus_programs() -> Vec<(String, PathBuf, PathBuf)> {
+    corpus()
+        .into_iter()
+        .map(|p| (p.name, p.vert, p.frag))
+        .collect()
+}
