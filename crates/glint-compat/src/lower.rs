@@ -349,27 +349,35 @@ pub fn lower_program(
             &resolver,
             &mut diags,
         );
-        for t in pre.tokens.iter().filter(|t| t.kind == Kind::Invalid) {
-            let ch = t.text.chars().next().unwrap_or('\u{fffd}');
-            diags.push(
-                Diagnostic::error(
-                    "E0002",
-                    format!("unexpected character {ch:?} in GLSL source"),
-                )
-                .at(t.span, "not a GLSL character"),
-            );
-        }
-        for t in pre.tokens.iter().filter(|t| t.kind == Kind::Int) {
-            if pp::int_literal_too_big(&t.text) {
-                diags.push(
+        // One pass over the tokens: characters GLSL has no use for, integer literals over
+        // 32 bits, later versions' keywords used as names, and whether any struct may hold a
+        // sampler (only then does the opaque-member pass run).
+        let mut tokens = pre.tokens;
+        let mut struct_seen = false;
+        for t in &mut tokens {
+            match t.kind {
+                Kind::Invalid => {
+                    let ch = t.text.chars().next().unwrap_or('\u{fffd}');
+                    diags.push(
+                        Diagnostic::error("E0002", format!("unexpected character {ch:?} in GLSL source"))
+                            .at(t.span, "not a GLSL character"),
+                    );
+                }
+                Kind::Int if pp::int_literal_too_big(&t.text) => diags.push(
                     Diagnostic::error("E0117", format!("integer literal '{}' does not fit in 32 bits", t.text))
                         .at(t.span, "too big")
                         .note("GLSL's int and uint are 32 bits: 4294967295 (0xFFFFFFFF) is the largest literal; use a float for larger values"),
-                );
+                ),
+                Kind::Ident => {
+                    struct_seen |= t.is("struct");
+                    reserved::rename_one(t, pre.version, &mut shown_names);
+                }
+                _ => {}
             }
         }
-        let tokens = reserved::rename(pre.tokens, pre.version, &mut shown_names);
-        let tokens = opaque_members::split(tokens, &mut shown_names);
+        if struct_seen {
+            tokens = opaque_members::split(tokens, &mut shown_names);
+        }
         let eof = Span::new(input.file, text.len(), text.len());
         let items = parse::parse(&tokens, eof, &mut diags);
         stages.push(StageCx {

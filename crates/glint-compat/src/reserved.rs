@@ -39,22 +39,20 @@ fn free_in(word: &str, version: Version) -> bool {
     })
 }
 
-/// Renames, in `toks`, every identifier that is a later version's keyword (see the module
-/// documentation); `shown` receives (new name, the user's name) for each word renamed.
-pub fn rename(
-    mut toks: Vec<Token>,
-    version: Version,
-    shown: &mut Vec<(String, String)>,
-) -> Vec<Token> {
-    for t in &mut toks {
-        if !t.is_ident() || t.text.len() > 10 || !free_in(&t.text, version) {
-            continue;
-        }
-        let name = renamed(&t.text);
-        if !shown.iter().any(|(n, _)| *n == name) {
-            shown.push((name.clone(), t.text.to_string()));
-        }
-        t.text = Text::from(name);
+/// Renames the identifier `t` if it is a later version's keyword (see the module
+/// documentation); `shown` receives (new name, the user's name) the first time.
+pub fn rename_one(t: &mut Token, version: Version, shown: &mut Vec<(String, String)>) {
+    // Most names fail on their length or their first byte.
+    let first = t.text.as_bytes().first().copied().unwrap_or(0);
+    if t.text.len() > 10 || !matches!(first, b'b' | b'c' | b'p' | b'r' | b's' | b'v' | b'w') {
+        return;
     }
-    toks
+    if !free_in(&t.text, version) {
+        return;
+    }
+    let name = renamed(&t.text);
+    if !shown.iter().any(|(n, _)| *n == name) {
+        shown.push((name.clone(), t.text.to_string()));
+    }
+    t.text = Text::from(name);
 }

@@ -122,7 +122,10 @@ pub fn compile_program(
             compile_unguarded(files, inputs, options)
         }))
     };
-    let result = if stacker::remaining_stack().is_some_and(|r| r >= COMPILE_STACK) {
+    // The main thread has the process's stack (8 MB by default), and asking how much is left
+    // of it reads /proc: it compiles in place. Other threads (a test's has 2 MB) ask.
+    let main_thread = std::thread::current().name() == Some("main");
+    let result = if main_thread || stacker::remaining_stack().is_some_and(|r| r >= MIN_STACK) {
         guarded()
     } else {
         stacker::grow(COMPILE_STACK, guarded)
@@ -151,8 +154,14 @@ pub fn compile_program(
     }
 }
 
-/// The stack a compile runs on (mapped on demand: only what it touches is memory).
+/// The stack a compile runs on when the caller's has less than [`MIN_STACK`] left (mapped
+/// on demand: only what it touches is memory).
 const COMPILE_STACK: usize = 256 << 20;
+
+/// A caller's thread with this much stack left compiles on it (a main thread or a build
+/// script has 8 MB; the front end's nesting limits keep naga's recursion within it): mapping
+/// a fresh stack costs as much as a tenth of a small compile.
+const MIN_STACK: usize = 4 << 20;
 
 fn compile_unguarded(
     files: &Files,

@@ -61,8 +61,17 @@ fn snake(limit: &str) -> String {
 pub fn check(c: &Compiled) -> Vec<Diagnostic> {
     let mut out = Vec::new();
     let p = &c.program;
-    let reflection = crate::reflect::reflect(c);
-    for b in &reflection.uniform_blocks {
+    // The blocks' sizes from the modules (cheap); the reflection only for a block past it.
+    let too_big = c.stages.iter().any(|s| {
+        s.module.global_variables.iter().any(|(_, v)| {
+            v.space == naga::AddressSpace::Uniform
+                && s.module.types[v.ty].inner.size(s.module.to_ctx())
+                    > MAX_UNIFORM_BUFFER_BINDING_SIZE
+        })
+    });
+    let reflection = too_big.then(|| crate::reflect::reflect(c));
+    for b in reflection.iter().flat_map(|r| &r.uniform_blocks) {
+        let reflection = reflection.as_ref().expect("computed above");
         if b.size > MAX_UNIFORM_BUFFER_BINDING_SIZE {
             let span = if b.default {
                 p.uniforms
