@@ -936,8 +936,14 @@ impl StageCx {
                             (Some(o), Some(n), Some(c))
                                 if o.is("[") && n.kind == Kind::Int && c.is("]") =>
                             {
-                                let k = parse_int(&n.text).unwrap_or(0).clamp(0, 7) as u32;
-                                self.info.frag_data.push((k, t.span));
+                                match parse_int(&n.text) {
+                                    Some(k @ 0..=7) => self.info.frag_data.push((k as u32, t.span)),
+                                    _ => diags.push(
+                                        Diagnostic::error("E0331", format!("gl_FragData index {} is out of range", n.text))
+                                            .at(n.span, "out of range")
+                                            .note("gl_FragData has gl_MaxDrawBuffers elements; glint gives 8 (WebGPU's maxColorAttachments): indices 0 to 7"),
+                                    ),
+                                }
                             }
                             _ => diags.push(
                                 Diagnostic::error("E0309", "gl_FragData must be indexed with a constant integer")
