@@ -901,6 +901,16 @@ impl StageCx {
                             .at(t.span, "more components than the type has"),
                     );
                 }
+                "gl_Position" | "gl_PointSize" | "gl_VertexID" | "gl_InstanceID" if stage == Stage::Fragment => diags.push(
+                    Diagnostic::error("E0332", format!("'{}' is a vertex shader built-in, and this is a fragment shader", t.text))
+                        .at(t.span, "vertex stage only")
+                        .note("the stage comes from the file's extension (.vert, .frag) or -S; is this file compiled as the right stage?"),
+                ),
+                "gl_FragCoord" | "gl_FrontFacing" | "gl_FragDepth" | "gl_FragColor" | "gl_FragData" | "gl_PointCoord" if stage == Stage::Vertex => diags.push(
+                    Diagnostic::error("E0332", format!("'{}' is a fragment shader built-in, and this is a vertex shader", t.text))
+                        .at(t.span, "fragment stage only")
+                        .note("the stage comes from the file's extension (.vert, .frag) or -S; is this file compiled as the right stage?"),
+                ),
                 "gl_Position" => self.info.writes_position = true,
                 "gl_PointSize" if stage == Stage::Vertex && self.info.point_size.is_none() => {
                     self.info.point_size = Some(t.span);
