@@ -201,6 +201,20 @@ pub fn check(c: &Compiled) -> Vec<Diagnostic> {
             &format!("'{name}'"),
         ));
     }
+    // Every vertex input needs a wgpu vertex format (the front end refuses the types that
+    // have none; should one get through, it is an error here, not a guess in the reflection).
+    for i in &p.vertex_inputs {
+        if crate::reflect::vertex_format(&i.ty).is_none() {
+            out.push(
+                Diagnostic::error(
+                    "E1202",
+                    format!("vertex input '{}' of type {} has no wgpu vertex format", i.shown, i.ty),
+                )
+                .at(i.span, "no vertex format")
+                .note("vertex inputs are float, int or uint scalars, vectors and matrices"),
+            );
+        }
+    }
     // Invalid WGSL on any device: an entry point takes one parameter per input.
     for s in &c.stages {
         for ep in &s.module.entry_points {
