@@ -102,7 +102,8 @@ pub fn split(toks: Vec<Token>, shown: &mut Vec<(String, String)>) -> Vec<Token> 
         let t = &toks[i];
         // A struct definition whose opaque members go: drop them (or the whole definition).
         if depth == 0 && t.is("struct") {
-            if let Some(name) = toks.get(i + 1).filter(|n| used.contains(&n.text)) {
+            let opens = toks.get(i + 2).is_some_and(|t| t.is("{"));
+            if let Some(name) = toks.get(i + 1).filter(|n| opens && used.contains(&n.text)) {
                 let s = &structs[&name.text];
                 let close = matching(&toks, i + 2);
                 if s.rest == 0 {
@@ -202,14 +203,18 @@ fn is_member_start(toks: &[Token], k: usize) -> bool {
     false
 }
 
-/// The index of the `}` that closes the `{` at `open` (or the last token).
+/// The index of the `}` that closes the `{` at `open` (or the last token; `open` itself when
+/// it is no `{`).
 fn matching(toks: &[Token], open: usize) -> usize {
+    if !toks.get(open).is_some_and(|t| t.is("{")) {
+        return open.min(toks.len().saturating_sub(1));
+    }
     let mut depth = 0usize;
     for (k, t) in toks.iter().enumerate().skip(open) {
         match t.single() {
             b'{' => depth += 1,
             b'}' => {
-                depth -= 1;
+                depth = depth.saturating_sub(1);
                 if depth == 0 {
                     return k;
                 }
@@ -273,4 +278,44 @@ fn find_structs(toks: &[Token]) -> HashMap<Text, Split> {
         i += 1;
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::diag::FileId;
+
+    fn tokens(src: &str) -> Vec<Token> {
+        let mut d = Vec::new();
+        crate::lex::lex(FileId(0), src, &mut d)
+    }
+
+    fn text(toks: &[Token]) -> String {
+        toks.iter().map(|t| &*t.text).collect::<Vec<_>>().join(" ")
+    }
+
+    #[test]
+    fn sampler_members_become_uniforms_and_uses_follow() {
+        let mut shown = Vec::new();
+        let out = split(
+            tokens("struct M { sampler2D d; float s; }; uniform M m; void f() { texture(m.d, uv) * m.s; }"),
+            &mut shown,
+        );
+        assert_eq!(
+            text(&out),
+            "struct M { float s ; } ; uniform M m ; uniform sampler2D m__d ; void f ( ) { texture ( m__d , uv ) * m . s ; }"
+        );
+        assert_eq!(shown, [("m__d".to_string(), "m.d".to_string())]);
+    }
+
+    /// Found by fuzzing: `struct S` followed by no `{` (a later definition of `S` has one)
+    /// ran the brace counter below zero.
+    #[test]
+    fn a_struct_name_without_a_body_is_left_alone() {
+        let mut shown = Vec::new();
+        let src = "struct S x; }; uniform S s; struct S { sampler2D t; float f; };";
+        let out = split(tokens(src), &mut shown);
+        assert!(!out.is_empty());
+        assert_eq!(matching(&tokens("} { }"), 0), 0);
+    }
 }

@@ -208,7 +208,10 @@ pub fn check(c: &Compiled) -> Vec<Diagnostic> {
             out.push(
                 Diagnostic::error(
                     "E1202",
-                    format!("vertex input '{}' of type {} has no wgpu vertex format", i.shown, i.ty),
+                    format!(
+                        "vertex input '{}' of type {} has no wgpu vertex format",
+                        i.shown, i.ty
+                    ),
                 )
                 .at(i.span, "no vertex format")
                 .note("vertex inputs are float, int or uint scalars, vectors and matrices"),
