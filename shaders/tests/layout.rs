@@ -186,3 +186,57 @@ fn default_comes_from_the_glsl_initializers() {
     assert_eq!(d.enabled, 1, "bool true is stored as 1");
     assert_eq!(d.no_default, 0.0, "no initializer: zero");
 }
+
+#[test]
+fn setters_and_the_named_initializer_store_what_new_stores() {
+    use shaders::layout::UniformsValues;
+    let inner = Inner::new(glam::Vec2::new(1.0, 2.0), 3.0);
+    let m3 = glam::Mat3::from_cols_array(&[1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0]);
+    let v = UniformsValues {
+        a3: glam::Vec3::new(1.0, 2.0, 3.0),
+        after_a3: 4.0,
+        w4: [7.0, 8.0, 9.0, 10.0],
+        m3,
+        two: [inner, inner],
+        flag: true,
+        lones: [Lone::new(56.0), Lone::new(57.0)],
+        ..Default::default()
+    };
+    let from = Uniforms::from(v);
+    // By position, the same values.
+    let by_position = Uniforms::new(
+        v.a3,
+        v.after_a3,
+        v.b3,
+        v.c3,
+        v.w4,
+        v.uv3,
+        v.m2,
+        v.m3,
+        v.m32,
+        v.one,
+        v.two,
+        v.flag,
+        v.iv2,
+        v.u1,
+        v.nested,
+        v.before_lone,
+        v.lone,
+        v.after_lone,
+        v.lones,
+    );
+    assert_eq!(bytemuck::bytes_of(&from), bytemuck::bytes_of(&by_position));
+    // Setters store the padded forms: mat3 columns 16 bytes apart, bool as 1, floats 16 apart.
+    let mut u = Uniforms::default();
+    u.set_m3(m3);
+    u.set_flag(true);
+    u.set_w4([7.0, 8.0, 9.0, 10.0]);
+    let b = bytemuck::bytes_of(&u);
+    assert_eq!(f32_at(b, 192 + 16), 4.0, "m3's second column at +16");
+    assert_eq!(u32::from_le_bytes(b[336..340].try_into().expect("4")), 1);
+    assert_eq!(f32_at(b, 48 + 16 * 3), 10.0);
+    assert_eq!(
+        bytemuck::bytes_of(&u)[192..240],
+        bytemuck::bytes_of(&from)[192..240]
+    );
+}

@@ -514,17 +514,88 @@ impl StructGen<'_> {
                 ))
             })
             .collect();
-        if !sets.is_empty() {
-            let _ = writeln!(out, "impl Default for {name} {{");
-            out.push_str("/// The GLSL initializers' values; members without one are zero.\n");
-            out.push_str("fn default() -> Self {\n");
+        let _ = writeln!(out, "impl Default for {name} {{");
+        out.push_str("/// The GLSL initializers' values; members without one are zero.\n");
+        out.push_str("fn default() -> Self {\n");
+        if sets.is_empty() {
+            out.push_str("bytemuck::Zeroable::zeroed()\n");
+        } else {
             out.push_str("let mut value: Self = bytemuck::Zeroable::zeroed();\n");
             for s in sets {
                 out.push_str(&s);
                 out.push('\n');
             }
-            out.push_str("value\n}\n}\n");
+            out.push_str("value\n");
         }
+        out.push_str("}\n}\n");
+        // A setter per member, taking the glam or Rust value and storing it as std140 lays
+        // it out (mat3, bool and scalar arrays have padded forms a field cannot take as is).
+        let _ = writeln!(out, "impl {name} {{");
+        for (g, ty, _, f) in &fields {
+            let var = snake_case(g);
+            let bare = var.trim_start_matches("r#");
+            let _ = writeln!(out, "/// Sets `{ty} {g}`.");
+            let _ = writeln!(
+                out,
+                "pub fn set_{bare}(&mut self, {var}: {}) {{ self.{var} = {}; }}",
+                f.param,
+                f.convert.replace("{}", &var)
+            );
+        }
+        out.push_str("}\n");
+        // The named initializer: every member by name, glam values, converted with `From`,
+        // so two members of one type cannot be swapped by position.
+        let values = format!("{name}Values");
+        let first = fields
+            .first()
+            .map_or_else(|| "member".to_string(), |(g, _, _, _)| snake_case(g));
+        let _ = writeln!(
+            out,
+            "/// [`{name}`]'s members by name, as glam and Rust values: `{name}::from({values} {{ {first}: value, ..Default::default() }})`. `Default` is each type's own (glam's matrices are the identity)."
+        );
+        // Arrays of over 32 elements have no `Default` to derive: then it is written out.
+        let array_len = |param: &str| -> Option<(String, usize)> {
+            let inner = param.strip_prefix('[')?.strip_suffix(']')?;
+            let (elem, n) = inner.rsplit_once(';')?;
+            Some((elem.trim().to_string(), n.trim().parse().ok()?))
+        };
+        let derive = fields
+            .iter()
+            .all(|(_, _, _, f)| array_len(&f.param).is_none_or(|(_, n)| n <= 32));
+        out.push_str(if derive {
+            "#[derive(Clone, Copy, Debug, Default, PartialEq)]\n"
+        } else {
+            "#[derive(Clone, Copy, Debug, PartialEq)]\n"
+        });
+        let _ = writeln!(out, "pub struct {values} {{");
+        for (g, ty, _, f) in &fields {
+            let _ = writeln!(out, "/// `{ty} {g}`");
+            let _ = writeln!(out, "pub {}: {},", snake_case(g), f.param);
+        }
+        out.push_str("}\n");
+        if !derive {
+            let _ = writeln!(out, "impl Default for {values} {{");
+            out.push_str("fn default() -> Self {\nSelf {\n");
+            for (g, _, _, f) in &fields {
+                let value = match array_len(&f.param) {
+                    Some((elem, n)) => format!("[<{elem}>::default(); {n}]"),
+                    None => format!("<{}>::default()", f.param),
+                };
+                let _ = writeln!(out, "{}: {value},", snake_case(g));
+            }
+            out.push_str("}\n}\n}\n");
+        }
+        let _ = writeln!(out, "impl From<{values}> for {name} {{");
+        let args: Vec<String> = fields
+            .iter()
+            .map(|(g, _, _, _)| format!("v.{}", snake_case(g)))
+            .collect();
+        let _ = writeln!(
+            out,
+            "fn from(v: {values}) -> Self {{ Self::new({}) }}",
+            args.join(", ")
+        );
+        out.push_str("}\n");
     }
 }
 
