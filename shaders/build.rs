@@ -36,6 +36,7 @@ fn main() -> Result<(), glint_build::Error> {
             "mat2_structs",
             ["glsl/mat2_structs.vert", "glsl/layout.frag"],
         )
+        .program("textured", ["glsl/textured.vert", "glsl/textured.frag"])
         .program(
             "lecture_io_block",
             ["glsl/lecture_io_block.vert", "glsl/lecture_io_block.frag"],

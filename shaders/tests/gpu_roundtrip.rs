@@ -443,7 +443,192 @@ fn polyfilled_builtins_compute_what_glsl_defines() {
     assert_eq!(got, want, "{leaves:?}");
 }
 
+/// A textured program drawn from the generated items alone: binding constants, the bind
+/// group layout, pipeline layout and bind group, the vertex and fragment states, the vertex
+/// struct and the named initializer; no binding number, layout entry or entry point written
+/// here. A 2x2 texture (nearest) covers the 4x4 frame: each quadrant is its texel times the
+/// tint.
+fn a_textured_program_draws_from_the_generated_items_alone() {
+    use shaders::textured;
+    let (device, queue, _) = device();
+    let texels: [[u8; 4]; 4] = [
+        [255, 0, 0, 255],
+        [0, 255, 0, 255],
+        [0, 0, 255, 255],
+        [255, 255, 255, 255],
+    ];
+    let size = wgpu::Extent3d {
+        width: 2,
+        height: 2,
+        depth_or_array_layers: 1,
+    };
+    let texture = device.create_texture(&wgpu::TextureDescriptor {
+        label: None,
+        size,
+        mip_level_count: 1,
+        sample_count: 1,
+        dimension: wgpu::TextureDimension::D2,
+        format: wgpu::TextureFormat::Rgba8Unorm,
+        usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
+        view_formats: &[],
+    });
+    queue.write_texture(
+        texture.as_image_copy(),
+        bytemuck::cast_slice(&texels),
+        wgpu::TexelCopyBufferLayout {
+            offset: 0,
+            bytes_per_row: Some(8),
+            rows_per_image: Some(2),
+        },
+        size,
+    );
+    let view = texture.create_view(&Default::default());
+    let sampler = device.create_sampler(&wgpu::SamplerDescriptor::default());
+    let uniforms = textured::Uniforms::from(textured::UniformsValues {
+        u_scale: glam::Vec2::ONE,
+        u_tint: glam::Vec4::new(1.0, 0.5, 1.0, 1.0),
+    });
+    let buffer = device.create_buffer(&wgpu::BufferDescriptor {
+        label: None,
+        size: textured::Uniforms::SIZE,
+        usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    });
+    queue.write_buffer(&buffer, 0, bytemuck::bytes_of(&uniforms));
+    let layout = textured::bind_group_layout(&device);
+    let bind = textured::bind_group(&device, &layout, &buffer, &view, &sampler);
+    assert_eq!(
+        textured::U_TEX_TEXTURE_BINDING + 1,
+        textured::U_TEX_SAMPLER_BINDING
+    );
+    let module = |src: &str| {
+        device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: None,
+            source: wgpu::ShaderSource::Wgsl(src.into()),
+        })
+    };
+    let (vs, fs) = (
+        module(textured::VERTEX_WGSL),
+        module(textured::FRAGMENT_WGSL),
+    );
+    let format = wgpu::TextureFormat::Rgba8Unorm;
+    let targets = [Some(wgpu::ColorTargetState::from(format))];
+    let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+        label: None,
+        layout: Some(&textured::pipeline_layout(&device, &layout)),
+        vertex: textured::vertex_state(&vs),
+        fragment: Some(textured::fragment_state(&fs, &targets)),
+        primitive: wgpu::PrimitiveState::default(),
+        depth_stencil: None,
+        multisample: wgpu::MultisampleState::default(),
+        multiview_mask: None,
+        cache: None,
+    });
+    // A quad over the frame; the texture's first row at the top.
+    let v = |x: f32, y: f32, u: f32, t: f32| textured::Vertex {
+        a_position: [x, y],
+        a_uv: [u, t],
+    };
+    let quad = [
+        v(-1.0, 1.0, 0.0, 0.0),
+        v(-1.0, -1.0, 0.0, 1.0),
+        v(1.0, -1.0, 1.0, 1.0),
+        v(-1.0, 1.0, 0.0, 0.0),
+        v(1.0, -1.0, 1.0, 1.0),
+        v(1.0, 1.0, 1.0, 0.0),
+    ];
+    let vertices = device.create_buffer(&wgpu::BufferDescriptor {
+        label: None,
+        size: std::mem::size_of_val(&quad) as u64,
+        usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    });
+    queue.write_buffer(&vertices, 0, bytemuck::cast_slice(&quad));
+    let target = device.create_texture(&wgpu::TextureDescriptor {
+        label: None,
+        size: wgpu::Extent3d {
+            width: 4,
+            height: 4,
+            depth_or_array_layers: 1,
+        },
+        mip_level_count: 1,
+        sample_count: 1,
+        dimension: wgpu::TextureDimension::D2,
+        format,
+        usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+        view_formats: &[],
+    });
+    let readback = device.create_buffer(&wgpu::BufferDescriptor {
+        label: None,
+        size: 256 * 4,
+        usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    });
+    let mut encoder = device.create_command_encoder(&Default::default());
+    {
+        let target_view = target.create_view(&Default::default());
+        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: None,
+            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                view: &target_view,
+                depth_slice: None,
+                resolve_target: None,
+                ops: wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
+                    store: wgpu::StoreOp::Store,
+                },
+            })],
+            ..Default::default()
+        });
+        pass.set_pipeline(&pipeline);
+        pass.set_bind_group(0, &bind, &[]);
+        pass.set_vertex_buffer(0, vertices.slice(..));
+        pass.draw(0..6, 0..1);
+    }
+    encoder.copy_texture_to_buffer(
+        target.as_image_copy(),
+        wgpu::TexelCopyBufferInfo {
+            buffer: &readback,
+            layout: wgpu::TexelCopyBufferLayout {
+                offset: 0,
+                bytes_per_row: Some(256),
+                rows_per_image: Some(4),
+            },
+        },
+        wgpu::Extent3d {
+            width: 4,
+            height: 4,
+            depth_or_array_layers: 1,
+        },
+    );
+    queue.submit([encoder.finish()]);
+    let slice = readback.slice(..);
+    slice.map_async(wgpu::MapMode::Read, |r| r.expect("maps"));
+    device
+        .poll(wgpu::PollType::wait_indefinitely())
+        .expect("polls");
+    let data = slice.get_mapped_range().expect("mapped").to_vec();
+    for y in 0..4usize {
+        for x in 0..4usize {
+            let texel = texels[(y / 2) * 2 + x / 2];
+            let want = [
+                texel[0],
+                (f32::from(texel[1]) * 0.5).round() as u8,
+                texel[2],
+                255,
+            ];
+            let at = y * 256 + x * 4;
+            let got = &data[at..at + 4];
+            assert!(
+                got.iter().zip(want).all(|(g, w)| g.abs_diff(w) <= 1),
+                "pixel ({x}, {y}): {got:?}, want {want:?}"
+            );
+        }
+    }
+}
+
 glint_testkit::harness! {
+    #[needs(glint_testkit::GPU)] a_textured_program_draws_from_the_generated_items_alone,
     #[needs(glint_testkit::GPU)] polyfilled_builtins_compute_what_glsl_defines,
     #[needs(glint_testkit::GPU)] the_gpu_reads_every_member_where_the_struct_wrote_it,
     #[needs(glint_testkit::GPU)] matcx2_struct_members_read_and_write_as_the_user_wrote_them,

@@ -963,6 +963,7 @@ pub fn program_module(name: &str, files: &[String], c: &Compiled) -> String {
             .collect::<Vec<_>>()
             .join(", ")
     );
+    write_bindings(&mut out, name, &r);
     for s in &c.stages {
         let k = stage_const(s.stage());
         let short = s.stage().short();
@@ -985,6 +986,95 @@ pub fn program_module(name: &str, files: &[String], c: &Compiled) -> String {
     }
     out.push_str("}\n");
     out
+}
+
+/// A Rust identifier from a GLSL resource name (`material.diffuse` is `material_diffuse`).
+fn resource_ident(name: &str) -> String {
+    snake_case(&name.replace('.', "_"))
+}
+
+/// Binding constants named after the GLSL resources, and the wgpu objects of group 0 and the
+/// pipeline's stages built from the generated items alone: `bind_group_layout`,
+/// `pipeline_layout`, `bind_group` (one argument per resource, in binding order, named after
+/// the GLSL names), `vertex_state` and `fragment_state`.
+fn write_bindings(out: &mut String, program: &str, r: &Reflection) {
+    // (binding, argument, its type, the entry's resource expression)
+    let mut resources: Vec<(u32, String, &str, String)> = Vec::new();
+    for b in &r.uniform_blocks {
+        let arg = if b.default {
+            "uniforms".to_string()
+        } else {
+            resource_ident(&b.name)
+        };
+        let resource = format!("{arg}.as_entire_binding()");
+        resources.push((b.binding, arg, "&wgpu::Buffer", resource));
+    }
+    for t in &r.textures {
+        let base = resource_ident(&t.name);
+        let upper = base.trim_start_matches("r#").to_uppercase();
+        let _ = writeln!(out, "/// The binding of `{}`'s texture in group 0.", t.name);
+        let _ = writeln!(
+            out,
+            "pub const {upper}_TEXTURE_BINDING: u32 = {};",
+            t.binding
+        );
+        let resource = format!("wgpu::BindingResource::TextureView({base})");
+        resources.push((t.binding, base, "&wgpu::TextureView", resource));
+    }
+    for smp in &r.samplers {
+        let base = resource_ident(&smp.name);
+        let upper = base.trim_start_matches("r#").to_uppercase();
+        let _ = writeln!(
+            out,
+            "/// The binding of `{}`'s sampler in group 0.",
+            smp.name
+        );
+        let _ = writeln!(
+            out,
+            "pub const {upper}_SAMPLER_BINDING: u32 = {};",
+            smp.binding
+        );
+        let arg = format!("{}_sampler", base.trim_start_matches("r#"));
+        let resource = format!("wgpu::BindingResource::Sampler({arg})");
+        resources.push((smp.binding, arg, "&wgpu::Sampler", resource));
+    }
+    resources.sort_by_key(|x| x.0);
+    let _ = writeln!(
+        out,
+        "/// Group 0's layout ([`BIND_GROUP_LAYOUT_ENTRIES`]).\n#[must_use]\npub fn bind_group_layout(device: &wgpu::Device) -> wgpu::BindGroupLayout {{ device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {{ label: Some(\"{program}\"), entries: &BIND_GROUP_LAYOUT_ENTRIES }}) }}"
+    );
+    let _ = writeln!(
+        out,
+        "/// A pipeline layout with `layout` (from [`bind_group_layout`]) as group 0.\n#[must_use]\npub fn pipeline_layout(device: &wgpu::Device, layout: &wgpu::BindGroupLayout) -> wgpu::PipelineLayout {{ device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {{ label: Some(\"{program}\"), bind_group_layouts: &[Some(layout)], immediate_size: 0 }}) }}"
+    );
+    let params: Vec<String> = resources
+        .iter()
+        .map(|(_, arg, ty, _)| format!("{arg}: {ty}"))
+        .collect();
+    let entries: Vec<String> = resources
+        .iter()
+        .map(|(binding, _, _, resource)| {
+            format!("wgpu::BindGroupEntry {{ binding: {binding}, resource: {resource} }}")
+        })
+        .collect();
+    let docs: Vec<String> = resources
+        .iter()
+        .map(|(binding, arg, _, _)| format!("`{}` at {binding}", arg.trim_start_matches("r#")))
+        .collect();
+    let comma = if params.is_empty() { "" } else { ", " };
+    let _ = writeln!(
+        out,
+        "/// Group 0's bind group, each resource at its binding: {}.\n#[must_use]\n#[allow(clippy::too_many_arguments)]\npub fn bind_group(device: &wgpu::Device, layout: &wgpu::BindGroupLayout{comma}{}) -> wgpu::BindGroup {{ device.create_bind_group(&wgpu::BindGroupDescriptor {{ label: Some(\"{program}\"), layout, entries: &[{}] }}) }}",
+        if docs.is_empty() { "none".to_string() } else { docs.join(", ") },
+        params.join(", "),
+        entries.join(", ")
+    );
+    if r.vertex_inputs.is_empty() {
+        let _ = writeln!(out, "/// The vertex stage of a render pipeline: `module` holds [`VERTEX_WGSL`] or [`VERTEX_SPIRV`]; the program takes no vertex buffer.\n#[must_use]\npub fn vertex_state(module: &wgpu::ShaderModule) -> wgpu::VertexState<'_> {{ wgpu::VertexState {{ module, entry_point: Some(VERTEX_ENTRY), compilation_options: wgpu::PipelineCompilationOptions::default(), buffers: &[] }} }}");
+    } else {
+        let _ = writeln!(out, "/// The vertex stage of a render pipeline: `module` holds [`VERTEX_WGSL`] or [`VERTEX_SPIRV`], one vertex buffer of [`Vertex`].\n#[must_use]\npub fn vertex_state(module: &wgpu::ShaderModule) -> wgpu::VertexState<'_> {{ wgpu::VertexState {{ module, entry_point: Some(VERTEX_ENTRY), compilation_options: wgpu::PipelineCompilationOptions::default(), buffers: &[Some(VERTEX_BUFFER_LAYOUT)] }} }}");
+    }
+    let _ = writeln!(out, "/// The fragment stage of a render pipeline: `module` holds [`FRAGMENT_WGSL`] or [`FRAGMENT_SPIRV`], writing `targets` (one per fragment output location).\n#[must_use]\npub fn fragment_state<'a>(module: &'a wgpu::ShaderModule, targets: &'a [Option<wgpu::ColorTargetState>]) -> wgpu::FragmentState<'a> {{ wgpu::FragmentState {{ module, entry_point: Some(FRAGMENT_ENTRY), compilation_options: wgpu::PipelineCompilationOptions::default(), targets }} }}");
 }
 
 /// Formats generated Rust in-process.
