@@ -199,6 +199,12 @@ impl Builder {
         self
     }
 
+    fn base(&self) -> Option<PathBuf> {
+        self.base
+            .clone()
+            .or_else(|| std::env::var_os("CARGO_MANIFEST_DIR").map(PathBuf::from))
+    }
+
     fn resolve(&self, p: &Path) -> PathBuf {
         if p.is_absolute() {
             return p.to_path_buf();
@@ -362,6 +368,19 @@ impl Builder {
                 include_dirs,
             };
             let include_errors = glint_core::load_includes(&mut fs, &ins, &lower);
+            // Diagnostics name files as cargo names rustc's: relative to the workspace root,
+            // so a click in a terminal there opens them.
+            if let Some(base) = self.base() {
+                let root = display_root(&base);
+                fs.set_shown_names(|name| {
+                    let path = base.join(name);
+                    let path = path.canonicalize().unwrap_or(path);
+                    path.strip_prefix(&root)
+                        .ok()
+                        .map(|p| p.display().to_string())
+                        .or_else(|| Some(path.display().to_string()))
+                });
+            }
             for (id, f) in fs.iter() {
                 if !ins.iter().any(|i| i.file == id) {
                     let path = PathBuf::from(&f.name);
@@ -489,6 +508,19 @@ impl Builder {
         }
         Ok(out)
     }
+}
+
+/// The directory diagnostics' paths are relative to: the nearest directory at or above
+/// `base` whose `Cargo.toml` has a `[workspace]` table (where cargo runs rustc for a
+/// workspace), else `base` itself (a package of its own).
+fn display_root(base: &Path) -> PathBuf {
+    let base = base.canonicalize().unwrap_or_else(|_| base.to_path_buf());
+    base.ancestors()
+        .find(|d| {
+            std::fs::read_to_string(d.join("Cargo.toml"))
+                .is_ok_and(|t| t.lines().any(|l| l.trim() == "[workspace]"))
+        })
+        .map_or_else(|| base.clone(), Path::to_path_buf)
 }
 
 /// Writes `bytes` to `path` unless it holds them already: into a temporary file beside it,

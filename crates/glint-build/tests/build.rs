@@ -107,7 +107,8 @@ fn warnings_are_one_line_each_and_follow_the_lint_levels() {
     let o = lecture(&out).try_compile().expect("compiles");
     let lines: Vec<&str> = o.warnings.lines().collect();
     assert!(
-        lines.contains(&"glsl/lecture.vert:19:38: warning[W1004]: the homogeneous position 'LightPosition' used as a point without its w"),
+        // Relative to the workspace root, as cargo shows rustc's paths.
+        lines.contains(&"shaders/glsl/lecture.vert:19:38: warning[W1004]: the homogeneous position 'LightPosition' used as a point without its w"),
         "{}",
         o.warnings
     );

@@ -39,17 +39,27 @@ impl Span {
 /// A user's source file: its name as given on the command line and its text.
 #[derive(Clone, Debug)]
 pub struct SourceFile {
+    /// The file's path as glint reads it (includes resolve next to it).
     pub name: String,
     pub text: String,
     line_starts: Vec<usize>,
+    /// How diagnostics name the file, where that is not `name` (glint-build names files as
+    /// cargo names rustc's: relative to the workspace root).
+    pub shown: Option<String>,
 }
 
 impl SourceFile {
+    /// The name diagnostics show: [`SourceFile::shown`], else the path.
+    pub fn shown_name(&self) -> &str {
+        self.shown.as_deref().unwrap_or(&self.name)
+    }
+
     pub fn new(name: impl Into<String>, text: impl Into<String>) -> Self {
         let text = text.into();
         let mut line_starts = vec![0];
         line_starts.extend(text.match_indices('\n').map(|(i, _)| i + 1));
         SourceFile {
+            shown: None,
             name: name.into(),
             text,
             line_starts,
@@ -109,6 +119,14 @@ impl Files {
     pub fn add(&mut self, name: impl Into<String>, text: impl Into<String>) -> FileId {
         self.files.push(SourceFile::new(name, text));
         FileId(self.files.len() as u32 - 1)
+    }
+
+    /// Sets how diagnostics name each file: `show` maps a file's path to its shown name
+    /// (`None` keeps the path).
+    pub fn set_shown_names(&mut self, mut show: impl FnMut(&str) -> Option<String>) {
+        for f in &mut self.files {
+            f.shown = show(&f.name);
+        }
     }
 
     pub fn get(&self, id: FileId) -> &SourceFile {

@@ -52,7 +52,7 @@ pub fn location(files: &Files, d: &Diagnostic) -> Option<Location> {
     let (line, column) = f.line_col(span.start as usize);
     let (end_line, end_column) = f.line_col(span.end as usize);
     Some(Location {
-        file: f.name.clone(),
+        file: f.shown_name().to_string(),
         line,
         column,
         end_line,
@@ -186,7 +186,12 @@ fn render_capped(
                 for label in d.labels.iter().filter(|l| !l.primary) {
                     let f = files.get(label.span.file);
                     let (line, col) = f.line_col(label.span.start as usize);
-                    let _ = writeln!(out, "{}:{line}:{col}: note: {}", f.name, label.message);
+                    let _ = writeln!(
+                        out,
+                        "{}:{line}:{col}: note: {}",
+                        f.shown_name(),
+                        label.message
+                    );
                 }
                 for n in &d.notes {
                     let _ = writeln!(out, "note: {n}");
@@ -272,7 +277,7 @@ fn render_windowed(files: &Files, d: &Diagnostic, out: &mut String) {
     let gutter = line.to_string().len();
     let pad = " ".repeat(gutter);
     let _ = writeln!(out, "{}[{}]: {}", d.severity, d.code, d.message);
-    let _ = writeln!(out, "{pad} ┌─ {}:{line}:{column}", f.name);
+    let _ = writeln!(out, "{pad} ┌─ {}:{line}:{column}", f.shown_name());
     let _ = writeln!(out, "{pad} │");
     // The window, in bytes of the line, on character boundaries.
     let at = (l.span.start as usize - line_start).min(line_text.len());
@@ -305,7 +310,12 @@ fn render_windowed(files: &Files, d: &Diagnostic, out: &mut String) {
     for other in d.labels.iter().filter(|o| !o.primary) {
         let of = files.get(other.span.file);
         let (ol, oc) = of.line_col(other.span.start as usize);
-        let _ = writeln!(out, "{pad} = {}:{ol}:{oc}: {}", of.name, other.message);
+        let _ = writeln!(
+            out,
+            "{pad} = {}:{ol}:{oc}: {}",
+            of.shown_name(),
+            other.message
+        );
     }
     for n in &d.notes {
         let _ = writeln!(out, "{pad} = {n}");
@@ -334,7 +344,7 @@ fn render_human(files: &Files, diags: &[Diagnostic], color: bool) -> String {
     let mut sf = SimpleFiles::new();
     let ids: Vec<usize> = files
         .iter()
-        .map(|(_, f)| sf.add(f.name.clone(), f.text.clone()))
+        .map(|(_, f)| sf.add(f.shown_name().to_string(), f.text.clone()))
         .collect();
     let mut buf = if color {
         termcolor::Buffer::ansi()
