@@ -23,3 +23,8 @@
 #![warn(clippy::pedantic)]
 
 include!(concat!(env!("OUT_DIR"), "/glint_shaders.rs"));
+
+/// `docs/codegen.md`'s example app, compiled as a doc test so that it cannot go stale.
+#[cfg(doctest)]
+#[doc = include_str!("../../docs/codegen.md")]
+pub struct CodegenDocExamples;
