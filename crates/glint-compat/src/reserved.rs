@@ -41,12 +41,19 @@ fn free_in(word: &str, version: Version) -> bool {
 
 /// Renames the identifier `t` if it is a later version's keyword (see the module
 /// documentation); `shown` receives (new name, the user's name) the first time.
+#[inline]
 pub fn rename_one(t: &mut Token, version: Version, shown: &mut Vec<(String, String)>) {
-    // Most names fail on their length or their first byte.
-    let first = t.text.as_bytes().first().copied().unwrap_or(0);
-    if t.text.len() > 10 || !matches!(first, b'b' | b'c' | b'p' | b'r' | b's' | b'v' | b'w') {
+    // Most names fail on their length (the words are 5 to 10 bytes) or their first byte.
+    let bytes = t.text.as_bytes();
+    if !(5..=10).contains(&bytes.len())
+        || !matches!(bytes[0], b'b' | b'c' | b'p' | b'r' | b's' | b'v' | b'w')
+    {
         return;
     }
+    rename_word(t, version, shown);
+}
+
+fn rename_word(t: &mut Token, version: Version, shown: &mut Vec<(String, String)>) {
     if !free_in(&t.text, version) {
         return;
     }
