@@ -21,6 +21,7 @@
 //! assert!(program.stages[1].source.contains("layout(location = 0) out vec4 fragColor;"));
 //! ```
 
+pub mod compat_builtins;
 pub mod diag;
 pub mod lex;
 pub mod lower;

@@ -15,6 +15,7 @@
 
 use std::collections::{HashMap, HashSet};
 
+use crate::compat_builtins;
 use crate::diag::{Diagnostic, FileId, Files, Span};
 use crate::lex::{Kind, Text, Token};
 use crate::opaque_members;
@@ -352,7 +353,8 @@ pub fn lower_program(
         // One pass over the tokens: characters GLSL has no use for, integer literals over
         // 32 bits, later versions' keywords used as names, and whether any struct may hold a
         // sampler (only then does the opaque-member pass run).
-        let mut tokens = pre.tokens;
+        let mut tokens =
+            compat_builtins::lower(pre.tokens, pre.version, input.stage, &mut shown_names);
         let mut struct_seen = false;
         for t in &mut tokens {
             match t.kind {
