@@ -7,9 +7,10 @@
 //! `ftransform()` is `gl_ModelViewProjectionMatrix * gl_Vertex` (GL's invariance between
 //! it and the fixed-function transform is not kept).
 //!
-//! The fixed-function lighting and fog state (`gl_LightSource`, `gl_FrontMaterial`,
-//! `gl_LightModel`, `gl_Fog*`) and `gl_ClipVertex` are not taken: they stay the front end's
-//! error.
+//! `gl_TextureMatrix` and `gl_TexCoord` have 4 elements (keeping the varyings within
+//! WebGPU's 16). The fixed-function lighting and fog state (`gl_LightSource`,
+//! `gl_FrontMaterial`, `gl_LightModel`, `gl_Fog*`) and `gl_ClipVertex` are not taken: they
+//! stay the front end's error.
 
 use crate::lex::{Kind, Text, Token};
 use crate::version::{Profile, Stage, Version};
@@ -38,6 +39,10 @@ const BUILTINS: &[(&str, &str, &str)] = &[
     ("gl_MultiTexCoord1", "attribute vec4 NAME;", ""),
     ("gl_MultiTexCoord2", "attribute vec4 NAME;", ""),
     ("gl_MultiTexCoord3", "attribute vec4 NAME;", ""),
+    ("gl_MultiTexCoord4", "attribute vec4 NAME;", ""),
+    ("gl_MultiTexCoord5", "attribute vec4 NAME;", ""),
+    ("gl_MultiTexCoord6", "attribute vec4 NAME;", ""),
+    ("gl_MultiTexCoord7", "attribute vec4 NAME;", ""),
     ("gl_Normal", "attribute vec3 NAME;", ""),
     (
         "gl_NormalMatrix",
@@ -53,6 +58,11 @@ const BUILTINS: &[(&str, &str, &str)] = &[
         "gl_TexCoord",
         "varying vec4 NAME[4];",
         "varying vec4 NAME[4];",
+    ),
+    (
+        "gl_TextureMatrix",
+        "uniform mat4 NAME[4];",
+        "uniform mat4 NAME[4];",
     ),
     ("gl_Vertex", "attribute vec4 NAME;", ""),
 ];
@@ -153,6 +163,10 @@ pub fn lower(
         "gl_MultiTexCoord1",
         "gl_MultiTexCoord2",
         "gl_MultiTexCoord3",
+        "gl_MultiTexCoord4",
+        "gl_MultiTexCoord5",
+        "gl_MultiTexCoord6",
+        "gl_MultiTexCoord7",
     ];
     used.sort_by_key(|(b, _)| ORDER.iter().position(|o| o == b).unwrap_or(ORDER.len()));
     let mut decls: Vec<Token> = Vec::new();

@@ -5,6 +5,7 @@ void main()
 {
     n = normalize(gl_NormalMatrix * gl_Normal);
     gl_FrontColor = gl_Color;
-    gl_TexCoord[0] = gl_MultiTexCoord0;
+    gl_TexCoord[0] = gl_TextureMatrix[0] * gl_MultiTexCoord0;
+    gl_TexCoord[1] = gl_MultiTexCoord5;
     gl_Position = ftransform();
 }
