@@ -2,6 +2,10 @@
 //! constructors that take glam values, a vertex struct and its `wgpu::VertexBufferLayout`,
 //! bind group layout entries, entry points and the shader bytes. The generated code depends
 //! on bytemuck, glam and wgpu only.
+//!
+//! Why one file of some 1 100 lines: every item of a program's module is written from the
+//! same reflection and name rules (`snake_case`, `camel_case`, `resource_ident`), which one
+//! file keeps in one place.
 
 use std::fmt::Write as _;
 

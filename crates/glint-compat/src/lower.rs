@@ -12,6 +12,12 @@
 //! - `gl_FragColor`/`gl_FragData`, `texture2D` and friends, `gl_VertexID`/`gl_InstanceID` get
 //!   their modern forms; precision qualifiers are dropped;
 //! - in `ClipSpace::Gl`, the vertex shader remaps depth from GL's [-w, w] to [0, w].
+//!
+//! Why one file of some 3 600 lines: collection, linking, emission and the rewriter share
+//! `StageCx`, `ProgramCx` and the `Edits` buffer through private fields; splitting them is
+//! issue 15's staged pipeline (`lower/{collect,link,emit,edits,rewrite/*}.rs`), not done yet.
+//! Passes that need none of that state live in modules of their own: `opaque_members`,
+//! `reserved`, `compat_builtins`, `polyfill`, `source`.
 
 use std::collections::{HashMap, HashSet};
 
@@ -725,31 +731,33 @@ impl StageCx {
         (e.pos == toks.len()).then_some(v)
     }
 
-    /// The value of `layout(key = N)` in `quals`, range-checked: `Ok(None)` when there is no
-    /// such qualifier, an error at the value when it is not a constant integer in `0..=max`.
+    /// The value of `layout(key = N)` in `quals`, range-checked: `None` when there is no such
+    /// qualifier, and `None` with an error at the value in `diags` when it is not a constant
+    /// integer in `0..=max`.
     fn layout_u32(
         &self,
         quals: &Qualifiers,
         key: &str,
         max: u32,
-    ) -> Result<Option<u32>, Diagnostic> {
-        let Some(r) = quals.layout_value(key) else {
-            return Ok(None);
-        };
+        diags: &mut Vec<Diagnostic>,
+    ) -> Option<u32> {
+        let r = quals.layout_value(key)?;
         let span = tok_span(&self.toks, r);
-        match self.const_eval(r) {
-            Some(v) if (0..=i64::from(max)).contains(&v) => Ok(Some(v as u32)),
-            Some(v) => Err(Diagnostic::error(
+        let error = match self.const_eval(r) {
+            Some(v) if (0..=i64::from(max)).contains(&v) => return Some(v as u32),
+            Some(v) => Diagnostic::error(
                 "E0327",
                 format!("layout({key} = {v}) is out of range: it must be from 0 to {max}"),
             )
-            .at(span, "out of range")),
-            None => Err(Diagnostic::error(
+            .at(span, "out of range"),
+            None => Diagnostic::error(
                 "E0328",
                 format!("layout({key} = ...) must be a constant integer expression"),
             )
-            .at(span, "not a constant integer")),
-        }
+            .at(span, "not a constant integer"),
+        };
+        diags.push(error);
+        None
     }
 
     fn array_len(&self, dim: &ArrayDim) -> Result<u32, Diagnostic> {
@@ -1116,20 +1124,12 @@ impl StageCx {
             );
             return;
         }
-        let mut location = match self.layout_u32(&b.quals, "location", MAX_LOCATION) {
-            Ok(l) => l,
-            Err(e) => {
-                diags.push(e);
-                None
-            }
-        };
+        let mut location = self.layout_u32(&b.quals, "location", MAX_LOCATION, diags);
         let mut members = Vec::new();
         for m in &b.members {
             let interpolation = m.quals.interpolation.as_ref().map(|i| i.0.clone());
-            match self.layout_u32(&m.quals, "location", MAX_LOCATION) {
-                Ok(Some(l)) => location = Some(l),
-                Ok(None) => {}
-                Err(e) => diags.push(e),
+            if let Some(l) = self.layout_u32(&m.quals, "location", MAX_LOCATION, diags) {
+                location = Some(l);
             }
             for d in &m.decls {
                 let ty = match self.resolve(&m.ty, &d.array) {
@@ -1259,13 +1259,7 @@ impl StageCx {
                             );
                             continue;
                         }
-                        let binding = match self.layout_u32(&var.quals, "binding", MAX_BINDING) {
-                            Ok(b) => b,
-                            Err(e) => {
-                                diags.push(e);
-                                None
-                            }
-                        };
+                        let binding = self.layout_u32(&var.quals, "binding", MAX_BINDING, diags);
                         self.info.samplers.push(SamplerDecl {
                             name: d.name.clone(),
                             ty: var.ty.name.clone(),
@@ -1348,13 +1342,7 @@ impl StageCx {
                     Storage::Varying => stage == Stage::Vertex,
                     _ => false,
                 };
-                let location = match self.layout_u32(&var.quals, "location", MAX_LOCATION) {
-                    Ok(l) => l,
-                    Err(e) => {
-                        diags.push(e);
-                        None
-                    }
-                };
+                let location = self.layout_u32(&var.quals, "location", MAX_LOCATION, diags);
                 let interpolation = var.quals.interpolation.as_ref().map(|i| i.0.clone());
                 for (k, d) in var.decls.iter().enumerate() {
                     let ty = match self.resolve(&var.ty, &d.array) {
@@ -1671,13 +1659,7 @@ impl ProgramCx {
                     {
                         continue;
                     }
-                    let explicit = match s.layout_u32(&b.quals, "binding", MAX_BINDING) {
-                        Ok(v) => v,
-                        Err(e) => {
-                            diags.push(e);
-                            None
-                        }
-                    };
+                    let explicit = s.layout_u32(&b.quals, "binding", MAX_BINDING, diags);
                     if let Some(e) = self.blocks.iter_mut().find(|e| e.info.name == *b.name) {
                         if !e.info.stages.contains(&s.input.stage) {
                             e.info.stages.push(s.input.stage);
@@ -2291,59 +2273,53 @@ impl ProgramCx {
     ) {
         let toks = &s.toks;
         let l = self.locations[si].get(&io.name).copied().unwrap_or(0);
-        let mut text = String::with_capacity(64);
-        text.push_str("layout(location = ");
-        push_u32(&mut text, l);
+        // What follows the location: the other layout qualifiers, interpolation, `in`/`out`.
+        let mut tail = String::with_capacity(32);
         let all = std::iter::once(quals).chain(more.iter().copied());
         for (k, v, _) in all.clone().flat_map(|q| &q.layout) {
             if &**k == "location" {
                 continue;
             }
-            text.push_str(", ");
-            text.push_str(k);
+            tail.push_str(", ");
+            tail.push_str(k);
             if let Some(r) = v {
-                text.push_str(" = ");
+                tail.push_str(" = ");
                 for t in &toks[r.clone()] {
-                    text.push_str(&t.text);
+                    tail.push_str(&t.text);
                 }
             }
         }
-        text.push(')');
+        tail.push(')');
         if let Some(i) = &io.interpolation {
-            text.push(' ');
-            text.push_str(i);
+            tail.push(' ');
+            tail.push_str(i);
         }
         for &o in all.flat_map(|q| &q.other) {
-            text.push(' ');
-            text.push_str(&toks[o].text);
+            tail.push(' ');
+            tail.push_str(&toks[o].text);
         }
-        text.push_str(if io.output { " out " } else { " in " });
+        tail.push_str(if io.output { " out " } else { " in " });
+        let qualified = |location: u32, out: &mut String| {
+            out.push_str("layout(location = ");
+            push_u32(out, location);
+            out.push_str(&tail);
+        };
         if let Ty::Matrix(c, r) = io.ty {
             // naga takes no matrix between stages or from vertex buffers: one vector a column
             // at consecutive locations, and the matrix a private variable copied from or to
             // them in main ([`matrix_io_copies`]).
-            let close = text.find(')').unwrap_or(text.len());
             let mut out = String::new();
             for k in 0..u32::from(c) {
-                let mut one = text.clone();
-                let mut loc = String::new();
-                push_u32(&mut loc, l + k);
-                one.replace_range(
-                    ..close,
-                    &format!(
-                        "layout(location = {loc}{}",
-                        &text[text.find(',').filter(|&i| i < close).unwrap_or(close)..close]
-                    ),
-                );
-                one.push_str(&format!("vec{r} {}", matrix_column(&io.name, k)));
-                one.push_str(";\n");
-                out.push_str(&one);
+                qualified(l + k, &mut out);
+                out.push_str(&format!("vec{r} {};\n", matrix_column(&io.name, k)));
             }
             io.ty.declare_into(&io.name, &mut out);
             out.push(';');
             w.gen_lines(&out, io.span);
             return;
         }
+        let mut text = String::with_capacity(64);
+        qualified(l, &mut text);
         let qualifiers = text.len();
         io.ty.declare_into(&io.name, &mut text);
         text.push(';');

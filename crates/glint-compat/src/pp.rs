@@ -2,6 +2,9 @@
 //! `#undef`, `#if`/`#ifdef`/`#ifndef`/`#elif`/`#else`/`#endif`, `#error`, `#extension`,
 //! `#pragma`, `#line`. Tokens a macro produces carry the span of the macro's use, so every
 //! diagnostic points at text the user wrote.
+//!
+//! Why one file of some 1 300 lines: directives, macro expansion (with its hide sets and
+//! budgets) and the `#if` evaluator share the `Pp` state; the last 150 lines are its tests.
 
 use std::collections::{HashMap, VecDeque};
 use std::rc::Rc;

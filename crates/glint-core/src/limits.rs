@@ -71,13 +71,13 @@ pub fn check(c: &Compiled) -> Vec<Diagnostic> {
     });
     let reflection = too_big.then(|| crate::reflect::reflect(c));
     for b in reflection.iter().flat_map(|r| &r.uniform_blocks) {
-        let reflection = reflection.as_ref().expect("computed above");
         if b.size > MAX_UNIFORM_BUFFER_BINDING_SIZE {
+            // The loose uniform that passes the limit, else the block's first.
             let span = if b.default {
                 p.uniforms
                     .iter()
                     .find(|u| {
-                        reflection.uniform_blocks[0].members.iter().any(|m| {
+                        b.members.iter().any(|m| {
                             m.name == u.name && m.offset + m.size > MAX_UNIFORM_BUFFER_BINDING_SIZE
                         })
                     })
