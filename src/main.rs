@@ -8,7 +8,7 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use clap::{Args, Parser, Subcommand};
-use glint_core::{
+use glint_core::{Target, 
     compile_program, is_internal, render, ClipSpace, Compiled, Diagnostic, Files, MessageFormat,
     Options, Severity, Stage,
 };
@@ -86,18 +86,24 @@ enum Command {
         /// `json` (the keys are documented in docs/reflection.md) or `text`.
         #[arg(long, default_value = "text")]
         format: ReflectFormat,
+        /// Also say where each resource is in these targets (glsl-es300, glsl330, msl,
+        /// hlsl; comma-separated; docs/targets.md).
+        #[arg(long, value_delimiter = ',')]
+        target: Vec<String>,
     },
-    /// Compile a program to `<name>.<stage>.spv` and `<name>.<stage>.wgsl`.
+    /// Compile a program to `<name>.<stage>.spv` and `<name>.<stage>.wgsl` (and the other
+    /// targets that --target names).
     Compile {
         #[command(flatten)]
         common: CommonArgs,
         /// Output directory.
         #[arg(short = 'o', long)]
         out_dir: Option<PathBuf>,
-        /// What to write: any of spirv, wgsl, glsl450 (comma-separated). glsl450 without -o
-        /// prints the lowered source.
-        #[arg(long, value_delimiter = ',', default_value = "spirv,wgsl")]
-        emit: Vec<Emit>,
+        /// What to write (comma-separated): spirv, wgsl, glsl-es300 (WebGL2), glsl330, msl,
+        /// hlsl (docs/targets.md), glsl450 (glint's lowered source). Without -o the text
+        /// targets are printed.
+        #[arg(long, visible_alias = "emit", value_delimiter = ',', default_value = "spirv,wgsl")]
+        target: Vec<String>,
         /// Write Make-style dependencies of the outputs to this file.
         #[arg(long)]
         depfile: Option<PathBuf>,
@@ -124,11 +130,28 @@ enum ReflectFormat {
     Text,
 }
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+/// What `--target` names: a target glint's compile writes, or the lowered source.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum Emit {
-    Spirv,
-    Wgsl,
+    Target(Target),
     Glsl450,
+}
+
+fn parse_emits(names: &[String]) -> Result<Vec<Emit>, UsageError> {
+    let mut out = Vec::new();
+    for n in names {
+        let e = if n == "glsl450" {
+            Emit::Glsl450
+        } else {
+            Emit::Target(Target::parse_list(n).map_err(|e| {
+                UsageError::new(format!("--target: {e}, or glsl450 for the lowered source"))
+            })?[0])
+        };
+        if !out.contains(&e) {
+            out.push(e);
+        }
+    }
+    Ok(out)
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
@@ -306,25 +329,32 @@ fn run(cli: Cli, format: MessageFormat) -> u8 {
             backend,
             verbose,
         } => render_scene(&scene, &out, backend, verbose),
-        Command::Reflect { common, format } => check_or_compile(&common, None, Some(format)),
+        Command::Reflect {
+            common,
+            format,
+            target,
+        } => parse_emits(&target)
+            .and_then(|targets| check_or_compile(&common, None, Some((format, targets)))),
         Command::Compile {
             common,
             out_dir,
-            emit,
+            target,
             depfile,
             flip_y,
             name,
-        } => check_or_compile(
-            &common,
-            Some(CompileArgs {
-                out_dir,
-                emit,
-                depfile,
-                flip_y,
-                name,
-            }),
-            None,
-        ),
+        } => parse_emits(&target).and_then(|emit| {
+            check_or_compile(
+                &common,
+                Some(CompileArgs {
+                    out_dir,
+                    emit,
+                    depfile,
+                    flip_y,
+                    name,
+                }),
+                None,
+            )
+        }),
     };
     match result {
         Ok(o) => o.status,
@@ -483,8 +513,20 @@ pub(crate) fn failure_status(diags: &[Diagnostic]) -> u8 {
 fn check_or_compile(
     common: &CommonArgs,
     compile: Option<CompileArgs>,
-    reflect: Option<ReflectFormat>,
+    reflect: Option<(ReflectFormat, Vec<Emit>)>,
 ) -> Result<Outcome, UsageError> {
+    let emits = compile
+        .as_ref()
+        .map(|c| c.emit.as_slice())
+        .or(reflect.as_ref().map(|r| r.1.as_slice()))
+        .unwrap_or_default();
+    let targets: Vec<Target> = emits
+        .iter()
+        .filter_map(|e| match e {
+            Emit::Target(t) => Some(*t),
+            Emit::Glsl450 => None,
+        })
+        .collect();
     let programs = gather(common)?;
     let defines = parse_defines(&common.defines)?;
     let options = Options {
@@ -496,10 +538,12 @@ fn check_or_compile(
                 None => ClipSpace::Auto,
             },
             include_dirs: common.include_dirs.clone(),
+            ..glint_core::LowerOptions::default()
         },
         spv_flip_y: compile.as_ref().is_some_and(|c| c.flip_y),
         verify_wgsl: true,
         lints: true,
+        targets,
     };
     let mut status = 0u8;
     for p in &programs {
@@ -528,7 +572,7 @@ fn check_or_compile(
                     status = status.max(1);
                     continue;
                 }
-                if let Some(format) = reflect {
+                if let Some((format, _)) = &reflect {
                     let r = glint_core::reflect::reflect(&c);
                     match format {
                         ReflectFormat::Json => println!(
@@ -642,38 +686,38 @@ fn write_outputs(
         }
     }
     let Some(dir) = &args.out_dir else {
-        if args.emit.contains(&Emit::Glsl450) {
-            for s in &c.stages {
-                println!(
-                    "// {} stage, lowered from {}",
-                    s.stage(),
-                    files.get(s.lowered.file).name
-                );
-                print!("{}", s.lowered.source);
+        // Without -o the text targets are printed; SPIR-V needs a file.
+        if !args.emit.contains(&Emit::Target(Target::Spirv)) {
+            for e in &args.emit {
+                for s in &c.stages {
+                    let file = &files.get(s.lowered.file).name;
+                    let (what, text) = match e {
+                        Emit::Glsl450 => ("lowered", s.lowered.source.as_str()),
+                        Emit::Target(t) => (t.name(), s.output(*t).unwrap_or_default()),
+                    };
+                    println!("// {} stage, {what} from {file}", s.stage());
+                    print!("{text}");
+                }
             }
             return Ok(());
         }
-        return Err(UsageError::new("compile needs an output directory (-o DIR), or --emit glsl450 to print the lowered source"));
+        return Err(UsageError::new("compile needs an output directory (-o DIR), or --target with text targets only (wgsl, glsl-es300, glsl330, msl, hlsl, glsl450) to print them"));
     };
     std::fs::create_dir_all(dir).map_err(|e| UsageError::at(dir, e))?;
     let mut written = Vec::new();
     for s in &c.stages {
         let stage = s.stage().short();
         let mut outputs: Vec<(PathBuf, Vec<u8>)> = Vec::new();
-        if args.emit.contains(&Emit::Spirv) {
-            outputs.push((dir.join(format!("{name}.{stage}.spv")), s.spirv_bytes()));
-        }
-        if args.emit.contains(&Emit::Wgsl) {
-            outputs.push((
-                dir.join(format!("{name}.{stage}.wgsl")),
-                s.wgsl.clone().into_bytes(),
-            ));
-        }
-        if args.emit.contains(&Emit::Glsl450) {
-            outputs.push((
-                dir.join(format!("{name}.{stage}.450.glsl")),
-                s.lowered.source.clone().into_bytes(),
-            ));
+        for e in &args.emit {
+            let (ext, bytes) = match e {
+                Emit::Glsl450 => ("450.glsl", s.lowered.source.clone().into_bytes()),
+                Emit::Target(Target::Spirv) => (Target::Spirv.extension(), s.spirv_bytes()),
+                Emit::Target(t) => (
+                    t.extension(),
+                    s.output(*t).unwrap_or_default().as_bytes().to_vec(),
+                ),
+            };
+            outputs.push((dir.join(format!("{name}.{stage}.{ext}")), bytes));
         }
         for (path, bytes) in outputs {
             glint_core::source::write_atomic(&path, &bytes)

@@ -366,6 +366,7 @@ impl Builder {
                 defines,
                 clip_space: self.clip_space,
                 include_dirs,
+                ..LowerOptions::default()
             };
             let include_errors = glint_core::load_includes(&mut fs, &ins, &lower);
             // Diagnostics name files as cargo names rustc's: relative to the workspace root,

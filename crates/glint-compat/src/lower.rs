@@ -58,6 +58,10 @@ pub struct Options {
     /// `-I DIR`: where `#include "name"` may read, besides the including program's own
     /// directories. A name that resolves outside all of them is an error.
     pub include_dirs: Vec<std::path::PathBuf>,
+    /// Define `inverse()` with glint's own functions ([`polyfill`]) instead of naga's
+    /// built-in, for back ends that have none (naga's MSL and HLSL writers); SPIR-V and
+    /// WGSL keep the built-in.
+    pub polyfill_inverse: bool,
 }
 
 /// The directories `#include` may read from: each input's directory and the include dirs.
@@ -1513,6 +1517,8 @@ struct ProgramCx {
     /// The names glint has generated.
     generated: Vec<String>,
     sampler_param_suffix: String,
+    /// [`Options::polyfill_inverse`].
+    polyfill_inverse: bool,
 }
 
 impl ProgramCx {
@@ -1524,6 +1530,7 @@ impl ProgramCx {
             ClipSpace::Auto => v.version.is_es() || v.version.number < 440,
         } && v.info.writes_position);
         let mut cx = ProgramCx {
+            polyfill_inverse: options.polyfill_inverse,
             uniforms: Vec::new(),
             uniform_binding: None,
             block_name: String::new(),
@@ -3451,7 +3458,10 @@ impl<'a> Rewriter<'a> {
                 i += 1;
                 continue;
             }
-            if let Some(p) = polyfill::of(name).filter(|_| next.is_some_and(|n| n.is("("))) {
+            if let Some(p) = polyfill::of(name)
+                .filter(|p| !p.optional || self.cx.polyfill_inverse)
+                .filter(|_| next.is_some_and(|n| n.is("(")))
+            {
                 self.edits.set(i, p.name);
                 if !self.polyfills.iter().any(|q| q.name == p.name) {
                     self.polyfills.push(p);

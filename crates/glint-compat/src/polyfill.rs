@@ -1,7 +1,9 @@
 //! Built-in functions GLSL has and naga cannot take (its GLSL front end knows no
 //! `matrixCompMult`; its WGSL writer has no `isnan`, `isinf`): glint renames each call to a
 //! function of its own with GLSL's meaning, written into the lowered source where a stage uses
-//! it. The one table of them; the rewriter asks it.
+//! it. The one table of them; the rewriter asks it. `inverse` is written only on request
+//! (`Options::polyfill_inverse`): naga's SPIR-V and WGSL writers have it, its MSL and HLSL
+//! writers do not.
 
 /// A polyfilled built-in: the name glint calls instead, and the overloads it defines.
 #[derive(Clone, Copy, Debug)]
@@ -9,14 +11,45 @@ pub struct Polyfill {
     pub builtin: &'static str,
     pub name: &'static str,
     pub definition: &'static str,
+    /// Written only when the lowering asks for it (`Options::polyfill_inverse`).
+    pub optional: bool,
 }
 
 /// Sorted by `builtin`.
 const POLYFILLS: &[Polyfill] = &[
+    // The adjugate over the determinant (mat3: the rows of the inverse are the cross products
+    // of the columns; mat4: by its 2x2 minors). A singular matrix divides by zero, as
+    // GLSL leaves undefined.
+    Polyfill {
+        builtin: "inverse",
+        name: "glint_inverse",
+        optional: true,
+        definition: "mat2 glint_inverse(mat2 m) { return mat2(m[1][1], -m[0][1], -m[1][0], m[0][0]) / (m[0][0] * m[1][1] - m[1][0] * m[0][1]); }
+mat3 glint_inverse(mat3 m) { vec3 r0 = cross(m[1], m[2]); vec3 r1 = cross(m[2], m[0]); vec3 r2 = cross(m[0], m[1]); return transpose(mat3(r0, r1, r2)) / dot(m[0], r0); }
+mat4 glint_inverse(mat4 m) {
+    float b00 = m[0][0] * m[1][1] - m[0][1] * m[1][0]; float b01 = m[0][0] * m[1][2] - m[0][2] * m[1][0];
+    float b02 = m[0][0] * m[1][3] - m[0][3] * m[1][0]; float b03 = m[0][1] * m[1][2] - m[0][2] * m[1][1];
+    float b04 = m[0][1] * m[1][3] - m[0][3] * m[1][1]; float b05 = m[0][2] * m[1][3] - m[0][3] * m[1][2];
+    float b06 = m[2][0] * m[3][1] - m[2][1] * m[3][0]; float b07 = m[2][0] * m[3][2] - m[2][2] * m[3][0];
+    float b08 = m[2][0] * m[3][3] - m[2][3] * m[3][0]; float b09 = m[2][1] * m[3][2] - m[2][2] * m[3][1];
+    float b10 = m[2][1] * m[3][3] - m[2][3] * m[3][1]; float b11 = m[2][2] * m[3][3] - m[2][3] * m[3][2];
+    float det = b00 * b11 - b01 * b10 + b02 * b09 + b03 * b08 - b04 * b07 + b05 * b06;
+    return mat4(
+        m[1][1] * b11 - m[1][2] * b10 + m[1][3] * b09, m[0][2] * b10 - m[0][1] * b11 - m[0][3] * b09,
+        m[3][1] * b05 - m[3][2] * b04 + m[3][3] * b03, m[2][2] * b04 - m[2][1] * b05 - m[2][3] * b03,
+        m[1][2] * b08 - m[1][0] * b11 - m[1][3] * b07, m[0][0] * b11 - m[0][2] * b08 + m[0][3] * b07,
+        m[3][2] * b02 - m[3][0] * b05 - m[3][3] * b01, m[2][0] * b05 - m[2][2] * b02 + m[2][3] * b01,
+        m[1][0] * b10 - m[1][1] * b08 + m[1][3] * b06, m[0][1] * b08 - m[0][0] * b10 - m[0][3] * b06,
+        m[3][0] * b04 - m[3][1] * b02 + m[3][3] * b00, m[2][1] * b02 - m[2][0] * b04 - m[2][3] * b00,
+        m[1][1] * b07 - m[1][0] * b09 - m[1][2] * b06, m[0][0] * b09 - m[0][1] * b07 + m[0][2] * b06,
+        m[3][1] * b01 - m[3][0] * b03 - m[3][2] * b00, m[2][0] * b03 - m[2][1] * b01 + m[2][2] * b00) / det;
+}",
+    },
     // NaN and infinity by their bits: a comparison (x != x) is what fast-math compilers fold.
     Polyfill {
         builtin: "isinf",
         name: "glint_isinf",
+        optional: false,
         definition: "bool glint_isinf(float x) { return (floatBitsToUint(x) & 0x7FFFFFFFu) == 0x7F800000u; }
 bvec2 glint_isinf(vec2 x) { return equal(floatBitsToUint(x) & uvec2(0x7FFFFFFFu), uvec2(0x7F800000u)); }
 bvec3 glint_isinf(vec3 x) { return equal(floatBitsToUint(x) & uvec3(0x7FFFFFFFu), uvec3(0x7F800000u)); }
@@ -25,6 +58,7 @@ bvec4 glint_isinf(vec4 x) { return equal(floatBitsToUint(x) & uvec4(0x7FFFFFFFu)
     Polyfill {
         builtin: "isnan",
         name: "glint_isnan",
+        optional: false,
         definition: "bool glint_isnan(float x) { return (floatBitsToUint(x) & 0x7FFFFFFFu) > 0x7F800000u; }
 bvec2 glint_isnan(vec2 x) { return greaterThan(floatBitsToUint(x) & uvec2(0x7FFFFFFFu), uvec2(0x7F800000u)); }
 bvec3 glint_isnan(vec3 x) { return greaterThan(floatBitsToUint(x) & uvec3(0x7FFFFFFFu), uvec3(0x7F800000u)); }
@@ -33,6 +67,7 @@ bvec4 glint_isnan(vec4 x) { return greaterThan(floatBitsToUint(x) & uvec4(0x7FFF
     Polyfill {
         builtin: "matrixCompMult",
         name: "glint_matrixCompMult",
+        optional: false,
         definition: "mat2 glint_matrixCompMult(mat2 a, mat2 b) { return mat2(a[0] * b[0], a[1] * b[1]); }
 mat3 glint_matrixCompMult(mat3 a, mat3 b) { return mat3(a[0] * b[0], a[1] * b[1], a[2] * b[2]); }
 mat4 glint_matrixCompMult(mat4 a, mat4 b) { return mat4(a[0] * b[0], a[1] * b[1], a[2] * b[2], a[3] * b[3]); }
@@ -47,6 +82,7 @@ mat4x3 glint_matrixCompMult(mat4x3 a, mat4x3 b) { return mat4x3(a[0] * b[0], a[1
     Polyfill {
         builtin: "outerProduct",
         name: "glint_outerProduct",
+        optional: false,
         definition: "mat2 glint_outerProduct(vec2 c, vec2 r) { return mat2(c * r[0], c * r[1]); }
 mat3x2 glint_outerProduct(vec2 c, vec3 r) { return mat3x2(c * r[0], c * r[1], c * r[2]); }
 mat4x2 glint_outerProduct(vec2 c, vec4 r) { return mat4x2(c * r[0], c * r[1], c * r[2], c * r[3]); }

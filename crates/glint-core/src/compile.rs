@@ -7,6 +7,7 @@ use glint_compat::{lower_program, Diagnostic, Files, Input, LoweredStage, Progra
 use naga::valid::{Capabilities, ModuleInfo, ValidationFlags, Validator};
 
 use crate::errors;
+use crate::targets::{BindingMap, Target, TargetOutput};
 
 #[derive(Clone, Debug)]
 pub struct Options {
@@ -19,6 +20,9 @@ pub struct Options {
     pub verify_wgsl: bool,
     /// Run the numerical-hazard lints (`crate::lint`; on by default).
     pub lints: bool,
+    /// The languages to write besides SPIR-V and WGSL (which every compile writes: the
+    /// reflection and the checks read them): GLSL ES 300, GLSL 330, MSL, HLSL.
+    pub targets: Vec<Target>,
 }
 
 impl Default for Options {
@@ -28,6 +32,7 @@ impl Default for Options {
             spv_flip_y: false,
             verify_wgsl: true,
             lints: true,
+            targets: Vec::new(),
         }
     }
 }
@@ -40,11 +45,27 @@ pub struct CompiledStage {
     pub info: ModuleInfo,
     pub spirv: Vec<u32>,
     pub wgsl: String,
+    /// The stage in each of [`Options::targets`] other than SPIR-V and WGSL, in glint's
+    /// target order.
+    pub outputs: Vec<TargetOutput>,
 }
 
 impl CompiledStage {
     pub fn stage(&self) -> Stage {
         self.lowered.stage
+    }
+
+    /// The stage's text in `target` (`None` for SPIR-V, and for a target not asked for).
+    pub fn output(&self, target: Target) -> Option<&str> {
+        match target {
+            Target::Wgsl => Some(&self.wgsl),
+            Target::Spirv => None,
+            t => self
+                .outputs
+                .iter()
+                .find(|o| o.target == t)
+                .map(|o| o.source.as_str()),
+        }
     }
 
     /// SPIR-V words as little-endian bytes, as a `.spv` file holds them.
@@ -61,9 +82,11 @@ pub struct Compiled {
     pub stages: Vec<CompiledStage>,
     /// Warnings (compilation succeeded).
     pub warnings: Vec<Diagnostic>,
+    /// Where each resource is in the MSL and HLSL outputs (`crate::targets`).
+    pub binding_map: BindingMap,
 }
 
-fn panic_message(p: &(dyn std::any::Any + Send)) -> String {
+pub(crate) fn panic_message(p: &(dyn std::any::Any + Send)) -> String {
     if let Some(s) = p.downcast_ref::<&str>() {
         s.to_string()
     } else if let Some(s) = p.downcast_ref::<String>() {
@@ -190,11 +213,14 @@ fn compile_unguarded(
         warnings.append(&mut errors);
         return Err(warnings);
     }
+    let binding_map = BindingMap::of(stages.iter().map(|s| &s.module));
     let mut compiled = Compiled {
         program,
         stages,
         warnings,
+        binding_map,
     };
+    write_targets(files, inputs, options, &mut compiled)?;
     let limits = crate::limits::check(&compiled);
     if limits.iter().any(Diagnostic::is_error) {
         let mut all = compiled.warnings;
@@ -287,7 +313,141 @@ fn compile_stage(
         info,
         spirv,
         wgsl,
+        outputs: Vec::new(),
     })
+}
+
+/// The program's stages lowered with `lower` instead and compiled to naga modules (for a
+/// target that needs a different lowering).
+fn relower(
+    files: &Files,
+    inputs: &[Input],
+    options: &Options,
+    lower: glint_compat::Options,
+) -> Result<Vec<CompiledStage>, Vec<Diagnostic>> {
+    let (mut program, _) = lower_program(files, inputs, &lower)?;
+    let block = program
+        .uniform_binding
+        .map(|b| (b, program.uniform_instance_name.clone()));
+    let only_module = Options {
+        verify_wgsl: false,
+        ..options.clone()
+    };
+    program
+        .stages
+        .drain(..)
+        .map(|stage| {
+            compile_stage(
+                files,
+                block.as_ref().map(|(b, n)| (*b, n.as_str())),
+                stage,
+                &only_module,
+            )
+        })
+        .collect()
+}
+
+/// Whether any function of `module` calls `inverse()`.
+fn uses_inverse(module: &naga::Module) -> bool {
+    module
+        .functions
+        .iter()
+        .map(|(_, f)| f)
+        .chain(module.entry_points.iter().map(|e| &e.function))
+        .any(|f| {
+            f.expressions.iter().any(|(_, e)| {
+                matches!(
+                    e,
+                    naga::Expression::Math {
+                        fun: naga::MathFunction::Inverse,
+                        ..
+                    }
+                )
+            })
+        })
+}
+
+/// A target's refusal, at the first use in the stage's file of a word that needs what the
+/// target lacks (else at the file's start).
+fn target_error(files: &Files, file: glint_compat::FileId, e: &crate::targets::TargetError) -> Diagnostic {
+    let text = &files.get(file).text;
+    let at = e
+        .words
+        .iter()
+        .filter_map(|w| crate::targets::first_word(text, w).map(|i| (i, w.len())))
+        .min();
+    let (span, label) = match at {
+        Some((i, len)) => (Span::new(file, i, i + len), format!("{} cannot express this", e.target)),
+        None => (Span::new(file, 0, 0), "in this shader".to_string()),
+    };
+    Diagnostic::error(
+        "E1300",
+        format!("this stage cannot be written as {}: {}", e.target, e.message),
+    )
+    .at(span, label)
+    .note(format!(
+        "write it without this construct, or leave {} out of the targets",
+        e.target
+    ))
+}
+
+/// Writes every stage in each of `options.targets` that the compile does not write itself.
+/// The GLSL targets keep GL's clip space: when the program's vertex stage got the depth
+/// remap, it is lowered and validated once more without it for them.
+fn write_targets(
+    files: &Files,
+    inputs: &[Input],
+    options: &Options,
+    compiled: &mut Compiled,
+) -> Result<(), Vec<Diagnostic>> {
+    let wanted: Vec<Target> = options
+        .targets
+        .iter()
+        .copied()
+        .filter(|t| !Target::DEFAULT.contains(t))
+        .collect();
+    if wanted.is_empty() {
+        return Ok(());
+    }
+    // GLSL keeps GL's clip space: lowered again without the depth remap where the program
+    // has it. naga's MSL and HLSL writers have no inverse(): lowered again with glint's.
+    let gl = if compiled.program.clip_remap && wanted.iter().any(|t| t.is_glsl()) {
+        let mut lower = options.lower.clone();
+        lower.clip_space = glint_compat::ClipSpace::Native;
+        Some(relower(files, inputs, options, lower)?)
+    } else {
+        None
+    };
+    let uses_inverse = compiled.stages.iter().any(|s| uses_inverse(&s.module));
+    let polyfilled = if uses_inverse && wanted.iter().any(|t| !t.is_glsl()) {
+        let mut lower = options.lower.clone();
+        lower.polyfill_inverse = true;
+        Some(relower(files, inputs, options, lower)?)
+    } else {
+        None
+    };
+    let mut errors = Vec::new();
+    for stage in &mut compiled.stages {
+        for &target in &wanted {
+            let variant = if target.is_glsl() { &gl } else { &polyfilled };
+            let (module, info) = variant
+                .as_ref()
+                .and_then(|v| v.iter().find(|s2| s2.stage() == stage.stage()))
+                .map_or((&stage.module, &stage.info), |s2| (&s2.module, &s2.info));
+            match crate::targets::write(target, stage.stage(), module, info, &compiled.binding_map)
+            {
+                Ok(out) => stage.outputs.push(out),
+                Err(e) => errors.push(target_error(files, stage.lowered.file, &e)),
+            }
+        }
+    }
+    if errors.is_empty() {
+        Ok(())
+    } else {
+        let mut all = std::mem::take(&mut compiled.warnings);
+        all.append(&mut errors);
+        Err(all)
+    }
 }
 
 /// WGSL rejects implicit derivatives (`textureSample`, `dpdx`, ...) under control flow it

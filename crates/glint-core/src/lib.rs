@@ -22,6 +22,7 @@ pub mod limits;
 pub mod lint;
 pub mod reflect;
 pub mod render;
+pub mod targets;
 
 pub use compile::{compile_program, is_internal, Compiled, CompiledStage, Options};
 pub use glint_compat::{check_macro_name, load_includes, source, Options as LowerOptions};
@@ -29,3 +30,4 @@ pub use glint_compat::{
     ClipSpace, Diagnostic, FileId, Files, Input, Program, Scalar, Severity, Span, Stage, Ty,
 };
 pub use render::{render, MessageFormat};
+pub use targets::{BindingMap, Target, TargetOutput};

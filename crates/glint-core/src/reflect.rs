@@ -237,6 +237,28 @@ pub struct Reflection {
     pub vertex_inputs: Vec<VertexInput>,
     pub varyings: Vec<Varying>,
     pub fragment_outputs: Vec<FragmentOutput>,
+    /// Where each resource is in each target besides SPIR-V and WGSL that the compile wrote
+    /// (absent when none was asked for).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub targets: Vec<TargetReflection>,
+}
+
+/// One target's entry points and resource slots (docs/targets.md).
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct TargetReflection {
+    /// `glsl-es300`, `glsl330`, `msl`, `hlsl`.
+    pub target: String,
+    pub stages: Vec<TargetStage>,
+}
+
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct TargetStage {
+    pub stage: String,
+    /// The entry point's name in this target (`main_` in MSL).
+    pub entry_point: String,
+    /// Each resource the stage uses: glint's binding, its name in the output, and what binds
+    /// it there (`[[texture(0)]]`, `register(t0)`, `uniform block`).
+    pub resources: Vec<crate::targets::Placed>,
 }
 
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
@@ -648,6 +670,26 @@ pub fn reflect(c: &Compiled) -> Reflection {
             ty: i.ty.to_string(),
         })
         .collect();
+    let mut targets: Vec<TargetReflection> = Vec::new();
+    for stage in &c.stages {
+        for out in &stage.outputs {
+            let i = match targets.iter().position(|t| t.target == out.target.name()) {
+                Some(i) => i,
+                None => {
+                    targets.push(TargetReflection {
+                        target: out.target.name().into(),
+                        stages: Vec::new(),
+                    });
+                    targets.len() - 1
+                }
+            };
+            targets[i].stages.push(TargetStage {
+                stage: stage.stage().to_string(),
+                entry_point: out.entry_point.clone(),
+                resources: out.resources.clone(),
+            });
+        }
+    }
     Reflection {
         uniform_blocks,
         textures,
@@ -655,6 +697,7 @@ pub fn reflect(c: &Compiled) -> Reflection {
         vertex_inputs,
         varyings,
         fragment_outputs,
+        targets,
     }
 }
 
@@ -739,6 +782,18 @@ impl Reflection {
                 "fragment output {} {} at location {}",
                 i.ty, i.name, i.location
             );
+        }
+        for t in &self.targets {
+            for st in &t.stages {
+                let _ = writeln!(
+                    s,
+                    "{} {} stage: entry point {}",
+                    t.target, st.stage, st.entry_point
+                );
+                for r in &st.resources {
+                    let _ = writeln!(s, "  binding {}: {} {}", r.binding, r.name, r.slot);
+                }
+            }
         }
         s
     }
