@@ -15,6 +15,14 @@ fn main() -> Result<(), glint_build::Error> {
         .allow("W1004")
         .allow("W1005")
         .allow("W1006")
+        // Every target, so that the other languages' outputs of these programs are in the
+        // crate (the WebGL2 test draws the lecture's GLSL ES 300) and in its snapshot.
+        .targets(&[
+            glint_build::Target::GlslEs300,
+            glint_build::Target::Glsl330,
+            glint_build::Target::Msl,
+            glint_build::Target::Hlsl,
+        ])
         .program("lecture", ["glsl/lecture.vert", "glsl/lecture.frag"])
         .program(
             "phong_vertex",

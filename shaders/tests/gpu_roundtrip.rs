@@ -179,6 +179,20 @@ fn read_back(
     leaves: &[&str],
     uniforms: &[u8],
 ) -> Vec<f32> {
+    let options = glint_core::Options::default();
+    read_back_with(&options, device, queue, declarations, statements, leaves, uniforms)
+}
+
+/// [`read_back`], compiled with `options`.
+fn read_back_with(
+    options: &glint_core::Options,
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    declarations: &str,
+    statements: &str,
+    leaves: &[&str],
+    uniforms: &[u8],
+) -> Vec<f32> {
     let mut glsl = format!("#version 430\nlayout(local_size_x = 1) in;\n{declarations}");
     glsl.push_str("layout(std430, binding = 1) buffer Out { float data[]; };\nvoid main() {\n");
     glsl.push_str(statements);
@@ -188,7 +202,7 @@ fn read_back(
     glsl.push_str("}\n");
     let mut files = glint_core::Files::new();
     let input = files.add_stage("roundtrip.comp", glsl, glint_core::Stage::Compute);
-    let compiled = glint_core::compile_program(&files, &[input], &glint_core::Options::default())
+    let compiled = glint_core::compile_program(&files, &[input], options)
         .unwrap_or_else(|d| {
             panic!(
                 "{}",
@@ -443,6 +457,53 @@ fn polyfilled_builtins_compute_what_glsl_defines() {
     assert_eq!(got, want, "{leaves:?}");
 }
 
+/// glint's `inverse()` (written for the MSL and HLSL targets, whose naga writers have none)
+/// computes what naga's built-in and glam compute, for mat2, mat3 and mat4.
+fn polyfilled_inverse_matches_the_builtin() {
+    let (device, queue, _) = device();
+    let declarations = "uniform vec4 c0;\nuniform vec4 c1;\nuniform vec4 c2;\nuniform vec4 c3;\n";
+    let statements = "    mat4 i4 = inverse(mat4(c0, c1, c2, c3));\n    mat3 i3 = inverse(mat3(c0.xyz, c1.xyz, c2.xyz));\n    mat2 i2 = inverse(mat2(c0.xy, c1.xy));\n";
+    let mut leaves = Vec::new();
+    for (m, n) in [("i4", 4), ("i3", 3), ("i2", 2)] {
+        for col in 0..n {
+            for row in 0..n {
+                leaves.push(format!("{m}[{col}][{row}]"));
+            }
+        }
+    }
+    let cols = [
+        [2.0f32, 0.5, -1.0, 0.25],
+        [0.0, 3.0, 1.0, -0.5],
+        [1.0, -2.0, 4.0, 1.5],
+        [0.5, 1.0, -0.75, 2.0],
+    ];
+    let bytes: Vec<u8> = cols.iter().flatten().flat_map(|v| v.to_le_bytes()).collect();
+    let leaf_refs: Vec<&str> = leaves.iter().map(String::as_str).collect();
+    let polyfilled = glint_core::Options {
+        lower: glint_core::LowerOptions {
+            polyfill_inverse: true,
+            ..Default::default()
+        },
+        ..Default::default()
+    };
+    let ours = read_back_with(&polyfilled, &device, &queue, declarations, statements, &leaf_refs, &bytes);
+    let builtin = read_back(&device, &queue, declarations, statements, &leaf_refs, &bytes);
+    let c = cols.map(glam::Vec4::from_array);
+    let mut want = Vec::new();
+    want.extend(glam::Mat4::from_cols(c[0], c[1], c[2], c[3]).inverse().to_cols_array());
+    want.extend(glam::Mat3::from_cols(c[0].truncate(), c[1].truncate(), c[2].truncate()).inverse().to_cols_array());
+    want.extend(glam::Mat2::from_cols(c[0].truncate().truncate(), c[1].truncate().truncate()).inverse().to_cols_array());
+    for (k, leaf) in leaves.iter().enumerate() {
+        for (what, got) in [("glint's", ours[k]), ("naga's", builtin[k])] {
+            assert!(
+                (got - want[k]).abs() <= 1e-5 * want[k].abs().max(1.0),
+                "{what} {leaf} = {got}, glam {}",
+                want[k]
+            );
+        }
+    }
+}
+
 /// A textured program drawn from the generated items alone: binding constants, the bind
 /// group layout, pipeline layout and bind group, the vertex and fragment states, the vertex
 /// struct and the named initializer; no binding number, layout entry or entry point written
@@ -630,6 +691,7 @@ fn a_textured_program_draws_from_the_generated_items_alone() {
 glint_testkit::harness! {
     #[needs(glint_testkit::GPU)] a_textured_program_draws_from_the_generated_items_alone,
     #[needs(glint_testkit::GPU)] polyfilled_builtins_compute_what_glsl_defines,
+    #[needs(glint_testkit::GPU)] polyfilled_inverse_matches_the_builtin,
     #[needs(glint_testkit::GPU)] the_gpu_reads_every_member_where_the_struct_wrote_it,
     #[needs(glint_testkit::GPU)] matcx2_struct_members_read_and_write_as_the_user_wrote_them,
 }

@@ -987,6 +987,42 @@ pub fn program_module(name: &str, files: &[String], c: &Compiled) -> String {
             out,
             "pub const {k}_WGSL: &str = include_str!(\"{name}.{short}.wgsl\");"
         );
+        for o in &s.outputs {
+            let t = o.target.constant_suffix();
+            if o.resources.is_empty() {
+                let _ = writeln!(
+                    out,
+                    "/// The {} stage as {} (it binds no resource).",
+                    s.stage(),
+                    o.target.language()
+                );
+            } else {
+                let _ = writeln!(
+                    out,
+                    "/// The {} stage as {}, binding (glint's binding: name there, slot):",
+                    s.stage(),
+                    o.target.language()
+                );
+                for r in &o.resources {
+                    let _ = writeln!(out, "/// - {}: `{}`, `{}`", r.binding, r.name, r.slot);
+                }
+            }
+            let _ = writeln!(
+                out,
+                "pub const {k}_{t}: &str = include_str!(\"{name}.{short}.{}\");",
+                o.target.extension()
+            );
+            let _ = writeln!(
+                out,
+                "/// The {} stage's entry point in [`{k}_{t}`].",
+                s.stage()
+            );
+            let _ = writeln!(
+                out,
+                "pub const {k}_{t}_ENTRY: &str = {:?};",
+                o.entry_point
+            );
+        }
     }
     out.push_str("}\n");
     out

@@ -26,6 +26,7 @@
 #[doc = include_str!("../../../README.md")]
 pub struct ReadmeExamples;
 
+pub use glint_core::Target;
 use std::fmt;
 use std::path::{Path, PathBuf};
 
@@ -118,6 +119,8 @@ pub struct Builder {
     levels: glint_core::lint::LintLevels,
     /// (program, code) pairs of [`Builder::allow_in`].
     program_levels: Vec<(String, String)>,
+    /// The targets besides SPIR-V and WGSL ([`Builder::targets`]).
+    targets: Vec<glint_core::Target>,
 }
 
 impl Builder {
@@ -256,6 +259,21 @@ impl Builder {
     }
 
     /// Warnings with this code (`W1005`), or every warning (`warnings`), are not reported.
+    /// Also write every program in these targets (GLSL ES 300, GLSL 330, MSL, HLSL:
+    /// docs/targets.md); each stage's text is then a constant of the program's module
+    /// (`VERTEX_MSL`, with `VERTEX_MSL_ENTRY` its entry point's name there). SPIR-V and
+    /// WGSL are always written.
+    #[must_use]
+    pub fn targets(mut self, targets: &[glint_core::Target]) -> Self {
+        for t in targets {
+            if !self.targets.contains(t) {
+                self.targets.push(*t);
+            }
+        }
+        self.targets.sort();
+        self
+    }
+
     pub fn allow(mut self, code: &str) -> Self {
         self.levels.allow.push(code.to_string());
         self
@@ -415,6 +433,7 @@ impl Builder {
             }
             let options = Options {
                 lower: lower.clone(),
+                targets: self.targets.clone(),
                 ..Options::default()
             };
             let levels = self.levels_of(&p.name);
@@ -438,6 +457,12 @@ impl Builder {
                             format!("{}.{short}.wgsl", p.name),
                             s.wgsl.clone().into_bytes(),
                         ));
+                        for o in &s.outputs {
+                            shaders.push((
+                                format!("{}.{short}.{}", p.name, o.target.extension()),
+                                o.source.clone().into_bytes(),
+                            ));
+                        }
                     }
                     if let Err(why) = codegen::check_names(&p.name, &c) {
                         let files: Vec<String> =

@@ -97,6 +97,18 @@ impl Target {
         }
     }
 
+    /// The language's own name (`GLSL ES 3.00`, `MSL`).
+    pub fn language(self) -> &'static str {
+        match self {
+            Target::Spirv => "SPIR-V",
+            Target::Wgsl => "WGSL",
+            Target::GlslEs300 => "GLSL ES 3.00",
+            Target::Glsl330 => "GLSL 3.30",
+            Target::Msl => "MSL",
+            Target::Hlsl => "HLSL",
+        }
+    }
+
     /// The upper-case word glint-build's constants use (`VERTEX_MSL`).
     pub fn constant_suffix(self) -> &'static str {
         match self {
@@ -504,10 +516,7 @@ fn write_glsl(
 }
 
 fn glsl_error(target: Target, e: naga::back::glsl::Error) -> TargetError {
-    let language = match target {
-        Target::GlslEs300 => "GLSL ES 3.00",
-        _ => "GLSL 3.30",
-    };
+    let language = target.language();
     let (message, words) = match e {
         naga::back::glsl::Error::MissingFeatures(missing) => {
             let mut names = Vec::new();
