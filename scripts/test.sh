@@ -8,15 +8,21 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 export PATH="$HOME/.cargo/bin:$PATH"
 
-packages="glslang-tools spirv-tools libvulkan1 mesa-vulkan-drivers libegl1 libegl-mesa0 libgl1-mesa-dri"
-if ! command -v glslangValidator >/dev/null || ! command -v spirv-val >/dev/null || ! command -v spirv-dis >/dev/null; then
+# spirv-cross checks the MSL and HLSL targets' slots, chromium draws the GLSL ES 300 target
+# with WebGL2 (tests/targets.rs, crates/glint-runtime/tests/webgl2.rs).
+packages="glslang-tools spirv-tools spirv-cross chromium libvulkan1 mesa-vulkan-drivers libegl1 libegl-mesa0 libgl1-mesa-dri"
+missing=0
+for t in glslangValidator spirv-val spirv-dis spirv-cross chromium; do
+    command -v "$t" >/dev/null || missing=1
+done
+if [ "$missing" = 1 ]; then
     if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null; then
         echo "test.sh: installing $packages"
         apt-get update -qq
         # shellcheck disable=SC2086
         DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends $packages >/dev/null
     else
-        echo "test.sh: glslangValidator/spirv-val missing and cannot install them (need root and apt-get); the tests that need them show as ignored" >&2
+        echo "test.sh: glslangValidator, spirv-val, spirv-cross or chromium missing and cannot install them (need root and apt-get); the tests that need them show as ignored" >&2
     fi
 fi
 

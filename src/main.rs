@@ -8,9 +8,9 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use clap::{Args, Parser, Subcommand};
-use glint_core::{Target, 
+use glint_core::{
     compile_program, is_internal, render, ClipSpace, Compiled, Diagnostic, Files, MessageFormat,
-    Options, Severity, Stage,
+    Options, Severity, Stage, Target,
 };
 
 mod lecture;
@@ -102,7 +102,12 @@ enum Command {
         /// What to write (comma-separated): spirv, wgsl, glsl-es300 (WebGL2), glsl330, msl,
         /// hlsl (docs/targets.md), glsl450 (glint's lowered source). Without -o the text
         /// targets are printed.
-        #[arg(long, visible_alias = "emit", value_delimiter = ',', default_value = "spirv,wgsl")]
+        #[arg(
+            long,
+            visible_alias = "emit",
+            value_delimiter = ',',
+            default_value = "spirv,wgsl"
+        )]
         target: Vec<String>,
         /// Write Make-style dependencies of the outputs to this file.
         #[arg(long)]
@@ -143,9 +148,11 @@ fn parse_emits(names: &[String]) -> Result<Vec<Emit>, UsageError> {
         let e = if n == "glsl450" {
             Emit::Glsl450
         } else {
-            Emit::Target(Target::parse_list(n).map_err(|e| {
-                UsageError::new(format!("--target: {e}, or glsl450 for the lowered source"))
-            })?[0])
+            Emit::Target(
+                Target::parse_list(n).map_err(|e| {
+                    UsageError::new(format!("--target: {e}, or glsl450 for the lowered source"))
+                })?[0],
+            )
         };
         if !out.contains(&e) {
             out.push(e);
@@ -527,6 +534,11 @@ fn check_or_compile(
             Emit::Glsl450 => None,
         })
         .collect();
+    let targets = {
+        let mut t = targets;
+        t.sort();
+        t
+    };
     let programs = gather(common)?;
     let defines = parse_defines(&common.defines)?;
     let options = Options {

@@ -71,13 +71,12 @@ fn compile_all_targets(vert: &Path, frag: &Path) -> (Files, Result<Compiled, Str
         targets,
         ..Options::default()
     };
-    let r = compile_program(&files, &inputs, &options).map_err(|d| {
-        glint_core::render(&files, &d, glint_core::MessageFormat::Gcc, false)
-    });
+    let r = compile_program(&files, &inputs, &options)
+        .map_err(|d| glint_core::render(&files, &d, glint_core::MessageFormat::Gcc, false));
     (files, r)
 }
 
-fn output<'a>(c: &'a Compiled, stage: Stage, target: Target) -> &'a str {
+fn output(c: &Compiled, stage: Stage, target: Target) -> &str {
     c.stages
         .iter()
         .find(|s| s.stage() == stage)
@@ -99,8 +98,11 @@ fn module_leaves(c: &Compiled) -> BTreeMap<u32, Vec<(u32, u32)>> {
 // ---------------------------------------------------------------------------------------
 // Struct declarations as naga and spirv-cross write them, and each language's layout rules.
 
-/// `struct NAME { TYPE member[N]; ... };` blocks: name -> members (type, name, array count).
-fn structs(text: &str) -> BTreeMap<String, Vec<(String, String, Option<u32>)>> {
+/// Struct name -> members (type, name, array count).
+type Structs = BTreeMap<String, Vec<(String, String, Option<u32>)>>;
+
+/// `struct NAME { TYPE member[N]; ... };` blocks.
+fn structs(text: &str) -> Structs {
     let mut out = BTreeMap::new();
     let mut lines = text.lines();
     while let Some(line) = lines.next() {
@@ -171,7 +173,7 @@ fn matrix(ty: &str) -> Option<(u32, u32)> {
 
 /// MSL's layout of `ty`: natural alignment, `floatN` aligned to 8 or 16, `packed_` to its
 /// scalar, matrices as columns (`floatCxR`: C columns of `floatR`).
-fn msl_layout(ty: &str, structs: &BTreeMap<String, Vec<(String, String, Option<u32>)>>) -> Layout {
+fn msl_layout(ty: &str, structs: &Structs) -> Layout {
     let ty = ty.trim_start_matches("metal::");
     if ty == "char" {
         return (1, 1, Vec::new());
@@ -181,7 +183,10 @@ fn msl_layout(ty: &str, structs: &BTreeMap<String, Vec<(String, String, Option<u
         .and_then(|r| r.strip_suffix('>'))
     {
         let (elem, n) = inner.rsplit_once(',').expect("spvUnsafeArray<T, N>");
-        return msl_array(msl_layout(elem.trim(), structs), n.trim().parse().expect("N"));
+        return msl_array(
+            msl_layout(elem.trim(), structs),
+            n.trim().parse().expect("N"),
+        );
     }
     if let Some(packed) = ty.strip_prefix("packed_") {
         let (_, n) = vector(packed).expect("a packed vector");
@@ -228,10 +233,7 @@ fn msl_array((size, align, leaves): Layout, n: u32) -> Layout {
 /// arrays, structs and matrices start at one; an array's elements each start at one; a
 /// `row_major floatAxB` is A rows of B, each at a register. The size is where the last member
 /// ends (not rounded). Padding members (`_pad..`, `_end_pad..`) take space but are no leaves.
-fn hlsl_layout(
-    ty: &str,
-    structs: &BTreeMap<String, Vec<(String, String, Option<u32>)>>,
-) -> (u32, Vec<(u32, u32)>) {
+fn hlsl_layout(ty: &str, structs: &Structs) -> (u32, Vec<(u32, u32)>) {
     let ty = ty.trim_start_matches("row_major ");
     if let Some((a, b)) = matrix(ty) {
         return ((a - 1) * 16 + 4 * b, (0..a).map(|i| (i * 16, b)).collect());
@@ -271,7 +273,9 @@ fn msl_resources(text: &str) -> BTreeMap<(String, u32), String> {
         let needle = format!(" [[{table}(");
         for (i, _) in text.match_indices(&needle) {
             let rest = &text[i + needle.len()..];
-            let n: u32 = rest[..rest.find(')').expect(")")].parse().expect("an index");
+            let n: u32 = rest[..rest.find(')').expect(")")]
+                .parse()
+                .expect("an index");
             let start = text[..i].rfind([',', '(']).expect("a parameter list") + 1;
             let param = text[start..i].trim();
             let ty = param
@@ -368,7 +372,9 @@ fn every_program_writes_every_target_with_its_layout() {
             }
             let hlsl = output(&c, stage, Target::Hlsl);
             if hlsl.contains("nagaSamplerHeap") || hlsl.contains("SamplerIndexArray") {
-                failures.push(format!("{name} {stage}: a sampler heap is left in the HLSL"));
+                failures.push(format!(
+                    "{name} {stage}: a sampler heap is left in the HLSL"
+                ));
             }
             let hlsl_structs = structs(hlsl);
             for line in hlsl.lines().filter(|l| l.starts_with("cbuffer ")) {
@@ -480,7 +486,9 @@ fn glsl_targets_link_in_glslang_with_the_same_layout() {
             std::fs::write(&f, output(&c, Stage::Fragment, target)).expect("write");
             let (ok, text) = run(Command::new(&glslang).args(["-l", "-q"]).arg(&v).arg(&f));
             if !ok {
-                failures.push(format!("{name} {target}: glslangValidator refuses it:\n{text}"));
+                failures.push(format!(
+                    "{name} {target}: glslangValidator refuses it:\n{text}"
+                ));
                 continue;
             }
             let (members, blocks) = glslang_reflection(&text);
@@ -490,7 +498,12 @@ fn glsl_targets_link_in_glslang_with_the_same_layout() {
                 .targets
                 .iter()
                 .find(|t| t.target == target.name())
-                .and_then(|t| t.stages.iter().flat_map(|s| &s.resources).find(|r| r.binding == block.binding));
+                .and_then(|t| {
+                    t.stages
+                        .iter()
+                        .flat_map(|s| &s.resources)
+                        .find(|r| r.binding == block.binding)
+                });
             if let Some(p) = placed {
                 match blocks.get(&p.name) {
                     Some(size) if p.slot.contains(&format!(" {size} bytes")) => {}
@@ -506,7 +519,8 @@ fn glsl_targets_link_in_glslang_with_the_same_layout() {
                 // `uniforms.nested.inner.uv`; naga writes a name that ends in a digit with a
                 // '_' after it; glint's own std140 padding is not in its reflection.
                 // Only the loose uniforms' block (its instance is glint's name for it).
-                let Some(path) = path.strip_prefix(&format!("{}.", c.program.uniform_instance_name))
+                let Some(path) =
+                    path.strip_prefix(&format!("{}.", c.program.uniform_instance_name))
                 else {
                     continue;
                 };
@@ -553,7 +567,12 @@ fn spirv_cross_puts_the_resources_at_the_same_slots() {
             let spv = scratch.join("msl.spv");
             std::fs::write(&spv, rebind(&s.spirv, &c, Target::Msl)).expect("write");
             let (ok, theirs) = run(Command::new(&cross)
-                .args(["--msl", "--msl-version", "10200", "--msl-decoration-binding"])
+                .args([
+                    "--msl",
+                    "--msl-version",
+                    "10200",
+                    "--msl-decoration-binding",
+                ])
                 .arg(&spv));
             if !ok {
                 failures.push(format!("{name} {stage}: spirv-cross --msl: {theirs}"));
@@ -574,7 +593,9 @@ fn spirv_cross_puts_the_resources_at_the_same_slots() {
                 _ => "\nfragment ",
             };
             if ours.matches(qualifier).count() != 1 || theirs.matches(qualifier).count() != 1 {
-                failures.push(format!("{name} {stage}: not one {qualifier:?} entry point in each"));
+                failures.push(format!(
+                    "{name} {stage}: not one {qualifier:?} entry point in each"
+                ));
             }
             let their_structs = structs(&theirs);
             for ((table, index), ty) in &theirs_r {
@@ -599,12 +620,16 @@ fn spirv_cross_puts_the_resources_at_the_same_slots() {
 
             let spv = scratch.join("hlsl.spv");
             std::fs::write(&spv, rebind(&s.spirv, &c, Target::Hlsl)).expect("write");
-            let (ok, theirs) =
-                run(Command::new(&cross).args(["--hlsl", "--shader-model", "51"]).arg(&spv));
+            let (ok, theirs) = run(Command::new(&cross)
+                .args(["--hlsl", "--shader-model", "51"])
+                .arg(&spv));
             if !ok {
                 // spirv-cross cannot write a cbuffer whose struct member HLSL packing and
                 // packoffset both misplace (naga pads it instead): nothing to compare.
-                assert!(theirs.contains("cannot be expressed"), "{name} {stage}: {theirs}");
+                assert!(
+                    theirs.contains("cannot be expressed"),
+                    "{name} {stage}: {theirs}"
+                );
                 continue;
             }
             let ours = s.output(Target::Hlsl).expect("hlsl");
@@ -619,8 +644,14 @@ fn spirv_cross_puts_the_resources_at_the_same_slots() {
             hlsl_compared += 1;
         }
     }
-    assert!(msl_compared >= 200, "only {msl_compared} MSL buffers compared");
-    assert!(hlsl_compared >= 100, "only {hlsl_compared} HLSL stages compared");
+    assert!(
+        msl_compared >= 200,
+        "only {msl_compared} MSL buffers compared"
+    );
+    assert!(
+        hlsl_compared >= 100,
+        "only {hlsl_compared} HLSL stages compared"
+    );
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 
@@ -665,12 +696,8 @@ fn a_target_that_lacks_a_construct_says_where() {
         Some("pack.frag:5:20: error: this stage cannot be written as glsl-es300: GLSL ES 3.00 has no packUnorm4x8, which this stage calls [E1300]"),
         "{text}"
     );
-    compile_program(
-        &files,
-        &[frag],
-        &options(vec![Target::Msl, Target::Hlsl]),
-    )
-    .expect("the other targets have it");
+    compile_program(&files, &[frag], &options(vec![Target::Msl, Target::Hlsl]))
+        .expect("the other targets have it");
 }
 
 /// The GLSL outputs keep GL's clip space (no depth remap); MSL and HLSL have the remap that
@@ -688,7 +715,33 @@ fn glsl_keeps_gl_clip_space_and_the_others_remap() {
     assert!(output(&c, Stage::Vertex, Target::Wgsl).contains("* 0.5"));
 }
 
+/// docs/targets.md's example is what `glint reflect --target` prints for the textured program.
+fn the_documented_binding_map_is_what_reflect_says() {
+    let dir = root().join("shaders/glsl");
+    let (_, r) = compile_all_targets(&dir.join("textured.vert"), &dir.join("textured.frag"));
+    let text = glint_core::reflect::reflect(&r.expect("it compiles")).to_text();
+    let doc = std::fs::read_to_string(root().join("docs/targets.md")).expect("docs/targets.md");
+    let lines: Vec<&str> = text.lines().collect();
+    let mut checked = 0;
+    for (i, l) in lines.iter().enumerate() {
+        if l.starts_with("glsl-es300 fragment")
+            || l.starts_with("msl fragment")
+            || l.starts_with("hlsl fragment")
+        {
+            for l in &lines[i..i + 4] {
+                assert!(
+                    doc.contains(&format!("\n{l}\n")),
+                    "docs/targets.md lacks '{l}'"
+                );
+                checked += 1;
+            }
+        }
+    }
+    assert_eq!(checked, 12);
+}
+
 glint_testkit::harness! {
+    the_documented_binding_map_is_what_reflect_says,
     every_program_writes_every_target_with_its_layout,
     a_target_that_lacks_a_construct_says_where,
     glsl_keeps_gl_clip_space_and_the_others_remap,

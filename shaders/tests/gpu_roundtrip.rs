@@ -180,7 +180,15 @@ fn read_back(
     uniforms: &[u8],
 ) -> Vec<f32> {
     let options = glint_core::Options::default();
-    read_back_with(&options, device, queue, declarations, statements, leaves, uniforms)
+    read_back_with(
+        &options,
+        device,
+        queue,
+        declarations,
+        statements,
+        leaves,
+        uniforms,
+    )
 }
 
 /// [`read_back`], compiled with `options`.
@@ -202,13 +210,12 @@ fn read_back_with(
     glsl.push_str("}\n");
     let mut files = glint_core::Files::new();
     let input = files.add_stage("roundtrip.comp", glsl, glint_core::Stage::Compute);
-    let compiled = glint_core::compile_program(&files, &[input], options)
-        .unwrap_or_else(|d| {
-            panic!(
-                "{}",
-                glint_core::render(&files, &d, glint_core::MessageFormat::Human, false)
-            )
-        });
+    let compiled = glint_core::compile_program(&files, &[input], options).unwrap_or_else(|d| {
+        panic!(
+            "{}",
+            glint_core::render(&files, &d, glint_core::MessageFormat::Human, false)
+        )
+    });
     assert_eq!(compiled.program.uniform_binding, Some(0));
     let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
         label: Some("roundtrip"),
@@ -477,7 +484,11 @@ fn polyfilled_inverse_matches_the_builtin() {
         [1.0, -2.0, 4.0, 1.5],
         [0.5, 1.0, -0.75, 2.0],
     ];
-    let bytes: Vec<u8> = cols.iter().flatten().flat_map(|v| v.to_le_bytes()).collect();
+    let bytes: Vec<u8> = cols
+        .iter()
+        .flatten()
+        .flat_map(|v| v.to_le_bytes())
+        .collect();
     let leaf_refs: Vec<&str> = leaves.iter().map(String::as_str).collect();
     let polyfilled = glint_core::Options {
         lower: glint_core::LowerOptions {
@@ -486,13 +497,40 @@ fn polyfilled_inverse_matches_the_builtin() {
         },
         ..Default::default()
     };
-    let ours = read_back_with(&polyfilled, &device, &queue, declarations, statements, &leaf_refs, &bytes);
-    let builtin = read_back(&device, &queue, declarations, statements, &leaf_refs, &bytes);
+    let ours = read_back_with(
+        &polyfilled,
+        &device,
+        &queue,
+        declarations,
+        statements,
+        &leaf_refs,
+        &bytes,
+    );
+    let builtin = read_back(
+        &device,
+        &queue,
+        declarations,
+        statements,
+        &leaf_refs,
+        &bytes,
+    );
     let c = cols.map(glam::Vec4::from_array);
     let mut want = Vec::new();
-    want.extend(glam::Mat4::from_cols(c[0], c[1], c[2], c[3]).inverse().to_cols_array());
-    want.extend(glam::Mat3::from_cols(c[0].truncate(), c[1].truncate(), c[2].truncate()).inverse().to_cols_array());
-    want.extend(glam::Mat2::from_cols(c[0].truncate().truncate(), c[1].truncate().truncate()).inverse().to_cols_array());
+    want.extend(
+        glam::Mat4::from_cols(c[0], c[1], c[2], c[3])
+            .inverse()
+            .to_cols_array(),
+    );
+    want.extend(
+        glam::Mat3::from_cols(c[0].truncate(), c[1].truncate(), c[2].truncate())
+            .inverse()
+            .to_cols_array(),
+    );
+    want.extend(
+        glam::Mat2::from_cols(c[0].truncate().truncate(), c[1].truncate().truncate())
+            .inverse()
+            .to_cols_array(),
+    );
     for (k, leaf) in leaves.iter().enumerate() {
         for (what, got) in [("glint's", ours[k]), ("naga's", builtin[k])] {
             assert!(

@@ -1017,11 +1017,7 @@ pub fn program_module(name: &str, files: &[String], c: &Compiled) -> String {
                 "/// The {} stage's entry point in [`{k}_{t}`].",
                 s.stage()
             );
-            let _ = writeln!(
-                out,
-                "pub const {k}_{t}_ENTRY: &str = {:?};",
-                o.entry_point
-            );
+            let _ = writeln!(out, "pub const {k}_{t}_ENTRY: &str = {:?};", o.entry_point);
         }
     }
     out.push_str("}\n");

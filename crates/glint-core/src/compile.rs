@@ -369,7 +369,11 @@ fn uses_inverse(module: &naga::Module) -> bool {
 
 /// A target's refusal, at the first use in the stage's file of a word that needs what the
 /// target lacks (else at the file's start).
-fn target_error(files: &Files, file: glint_compat::FileId, e: &crate::targets::TargetError) -> Diagnostic {
+fn target_error(
+    files: &Files,
+    file: glint_compat::FileId,
+    e: &crate::targets::TargetError,
+) -> Diagnostic {
     let text = &files.get(file).text;
     let at = e
         .words
@@ -377,12 +381,18 @@ fn target_error(files: &Files, file: glint_compat::FileId, e: &crate::targets::T
         .filter_map(|w| crate::targets::first_word(text, w).map(|i| (i, w.len())))
         .min();
     let (span, label) = match at {
-        Some((i, len)) => (Span::new(file, i, i + len), format!("{} cannot express this", e.target)),
+        Some((i, len)) => (
+            Span::new(file, i, i + len),
+            format!("{} cannot express this", e.target),
+        ),
         None => (Span::new(file, 0, 0), "in this shader".to_string()),
     };
     Diagnostic::error(
         "E1300",
-        format!("this stage cannot be written as {}: {}", e.target, e.message),
+        format!(
+            "this stage cannot be written as {}: {}",
+            e.target, e.message
+        ),
     )
     .at(span, label)
     .note(format!(

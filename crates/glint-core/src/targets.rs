@@ -313,25 +313,72 @@ const GLSL_FEATURES: &[(naga::back::glsl::Features, &str, &[&str])] = {
     &[
         (F::BUFFER_STORAGE, "storage buffers", &["buffer"]),
         (F::ARRAY_OF_ARRAYS, "arrays of arrays", &[]),
-        (F::DOUBLE_TYPE, "double precision", &["double", "dvec2", "dvec3", "dvec4", "dmat2", "dmat3", "dmat4"]),
+        (
+            F::DOUBLE_TYPE,
+            "double precision",
+            &[
+                "double", "dvec2", "dvec3", "dvec4", "dmat2", "dmat3", "dmat4",
+            ],
+        ),
         (F::FULL_IMAGE_FORMATS, "this image format", &[]),
-        (F::MULTISAMPLED_TEXTURES, "multisampled textures", &["sampler2DMS", "isampler2DMS", "usampler2DMS"]),
-        (F::MULTISAMPLED_TEXTURE_ARRAYS, "multisampled texture arrays", &["sampler2DMSArray"]),
-        (F::CUBE_TEXTURES_ARRAY, "cube map arrays", &["samplerCubeArray", "samplerCubeArrayShadow"]),
+        (
+            F::MULTISAMPLED_TEXTURES,
+            "multisampled textures",
+            &["sampler2DMS", "isampler2DMS", "usampler2DMS"],
+        ),
+        (
+            F::MULTISAMPLED_TEXTURE_ARRAYS,
+            "multisampled texture arrays",
+            &["sampler2DMSArray"],
+        ),
+        (
+            F::CUBE_TEXTURES_ARRAY,
+            "cube map arrays",
+            &["samplerCubeArray", "samplerCubeArrayShadow"],
+        ),
         (F::COMPUTE_SHADER, "compute shaders", &[]),
-        (F::IMAGE_LOAD_STORE, "image load and store", &["imageLoad", "imageStore"]),
-        (F::CONSERVATIVE_DEPTH, "conservative depth", &["depth_greater", "depth_less", "depth_unchanged"]),
-        (F::NOPERSPECTIVE_QUALIFIER, "noperspective interpolation", &["noperspective"]),
+        (
+            F::IMAGE_LOAD_STORE,
+            "image load and store",
+            &["imageLoad", "imageStore"],
+        ),
+        (
+            F::CONSERVATIVE_DEPTH,
+            "conservative depth",
+            &["depth_greater", "depth_less", "depth_unchanged"],
+        ),
+        (
+            F::NOPERSPECTIVE_QUALIFIER,
+            "noperspective interpolation",
+            &["noperspective"],
+        ),
         (F::SAMPLE_QUALIFIER, "per-sample interpolation", &["sample"]),
         (F::CLIP_DISTANCE, "gl_ClipDistance", &["gl_ClipDistance"]),
         (F::CULL_DISTANCE, "gl_CullDistance", &["gl_CullDistance"]),
-        (F::SAMPLE_VARIABLES, "sample variables", &["gl_SampleID", "gl_SamplePosition", "gl_SampleMaskIn", "gl_SampleMask"]),
+        (
+            F::SAMPLE_VARIABLES,
+            "sample variables",
+            &[
+                "gl_SampleID",
+                "gl_SamplePosition",
+                "gl_SampleMaskIn",
+                "gl_SampleMask",
+            ],
+        ),
         (F::DYNAMIC_ARRAY_SIZE, "runtime-sized arrays", &[]),
         (F::TEXTURE_SAMPLES, "textureSamples", &["textureSamples"]),
-        (F::TEXTURE_LEVELS, "textureQueryLevels", &["textureQueryLevels"]),
+        (
+            F::TEXTURE_LEVELS,
+            "textureQueryLevels",
+            &["textureQueryLevels"],
+        ),
         (F::IMAGE_SIZE, "imageSize", &["imageSize"]),
         (F::DUAL_SOURCE_BLENDING, "dual-source blending", &["index"]),
-        (F::TEXTURE_SHADOW_LOD, "explicit levels of cube and array shadow lookups", &["textureLod", "textureGrad"]),
+        (
+            F::TEXTURE_SHADOW_LOD,
+            "explicit levels of cube and array shadow lookups",
+            &["textureLod", "textureGrad"],
+        ),
         (F::SUBGROUP_OPERATIONS, "subgroup operations", &[]),
         (F::TEXTURE_ATOMICS, "image atomics", &["imageAtomicAdd"]),
     ]
@@ -487,7 +534,10 @@ fn write_glsl(
             .map_or(base, |i| &base[..i + "_block".len()]);
         let name = free_name(&text, stable, base.to_string());
         renames.push((block_name.clone(), name.clone()));
-        let instance = format!("_group_{}_binding_{}_{suffix}", binding.group, binding.binding);
+        let instance = format!(
+            "_group_{}_binding_{}_{suffix}",
+            binding.group, binding.binding
+        );
         let instance_name = free_name(
             &text,
             var.name.as_deref().unwrap_or(""),
@@ -496,7 +546,10 @@ fn write_glsl(
         renames.push((instance, instance_name));
         // The block's one member is the struct, whose std140 size rounds up to 16: the
         // size GL checks a bound buffer range against.
-        let size = module.types[var.ty].inner.size(module.to_ctx()).next_multiple_of(16);
+        let size = module.types[var.ty]
+            .inner
+            .size(module.to_ctx())
+            .next_multiple_of(16);
         resources.push(Placed {
             binding: binding.binding,
             name,
@@ -531,7 +584,10 @@ fn glsl_error(target: Target, e: naga::back::glsl::Error) -> TargetError {
                 names.push("a feature");
             }
             (
-                format!("{language} has no {}, which this stage uses", names.join(", ")),
+                format!(
+                    "{language} has no {}, which this stage uses",
+                    names.join(", ")
+                ),
                 words,
             )
         }
@@ -554,10 +610,26 @@ fn glsl_error(target: Target, e: naga::back::glsl::Error) -> TargetError {
 /// The built-in functions naga's GLSL writer may lack in an older version (its
 /// `UnsupportedExternal`), to point at their use.
 const GLSL_EXTERNALS: &[&str] = &[
-    "packUnorm4x8", "packSnorm4x8", "unpackUnorm4x8", "unpackSnorm4x8", "packUnorm2x16",
-    "packSnorm2x16", "unpackUnorm2x16", "unpackSnorm2x16", "packHalf2x16", "unpackHalf2x16",
-    "bitfieldExtract", "bitfieldInsert", "bitfieldReverse", "bitCount", "findLSB", "findMSB",
-    "fma", "frexp", "ldexp", "modf",
+    "packUnorm4x8",
+    "packSnorm4x8",
+    "unpackUnorm4x8",
+    "unpackSnorm4x8",
+    "packUnorm2x16",
+    "packSnorm2x16",
+    "unpackUnorm2x16",
+    "unpackSnorm2x16",
+    "packHalf2x16",
+    "unpackHalf2x16",
+    "bitfieldExtract",
+    "bitfieldInsert",
+    "bitfieldReverse",
+    "bitCount",
+    "findLSB",
+    "findMSB",
+    "fma",
+    "frexp",
+    "ldexp",
+    "modf",
 ];
 
 fn write_msl(
@@ -774,11 +846,11 @@ fn hlsl_direct_samplers(text: &str, map: &BindingMap) -> Result<String, String> 
 fn name_from_text(placed: &mut [Placed], text: &str, sep: &str) {
     for p in placed {
         let needle = format!("{sep}{}", p.slot);
-        let Some(i) = text.find(&needle) else { continue };
+        let Some(i) = text.find(&needle) else {
+            continue;
+        };
         let before = &text[..i];
-        let start = before
-            .rfind(|c: char| !is_ident(c))
-            .map_or(0, |j| j + 1);
+        let start = before.rfind(|c: char| !is_ident(c)).map_or(0, |j| j + 1);
         if start < before.len() {
             p.name = before[start..].to_string();
         }

@@ -62,6 +62,8 @@ fn package_of(tool: &str) -> &'static str {
         "glslangValidator" => "glslang-tools",
         "spirv-val" | "spirv-dis" => "spirv-tools",
         "spirv-cross" => "spirv-cross",
+        "chromium" => "chromium",
+        "nvim" => "neovim",
         _ => "its package",
     }
 }

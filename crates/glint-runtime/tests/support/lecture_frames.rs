@@ -51,12 +51,24 @@ pub fn setup_program(
     width: u32,
     height: u32,
 ) -> (Pipeline, Mesh, Binding) {
+    let uniforms = uniforms(width, height);
+    let sphere = uv_sphere(n_lat, 2 * n_lat);
+    let vertices = vertices(&sphere);
+    let pipeline = Pipeline::new(gpu, desc, format).expect("a pipeline");
+    let binding = pipeline.bind(gpu, &uniforms);
+    let mesh = Mesh::new(gpu, &vertices, &sphere.indices);
+    (pipeline, mesh, binding)
+}
+
+/// The lecture's uniforms (`glint_lighting::scene::lecture_scene` at shininess 100) for a
+/// `width x height` target.
+pub fn uniforms(width: u32, height: u32) -> prog::Uniforms {
     let shininess = 100.0;
     let (light, material, mv, _) = lecture_scene(shininess);
     let p = Products::of(&light, &material);
     let proj = perspective(45.0, f64::from(width) / f64::from(height), 0.5, 10.0);
     let vec = |v| glam::DVec4::from(v).as_vec4();
-    let uniforms = prog::Uniforms::new(
+    prog::Uniforms::new(
         vec(p.ambient),
         vec(p.diffuse),
         vec(p.specular),
@@ -64,13 +76,7 @@ pub fn setup_program(
         glam::DMat4::from(proj).as_mat4(),
         vec(light.position),
         shininess as f32,
-    );
-    let sphere = uv_sphere(n_lat, 2 * n_lat);
-    let vertices = vertices(&sphere);
-    let pipeline = Pipeline::new(gpu, desc, format).expect("a pipeline");
-    let binding = pipeline.bind(gpu, &uniforms);
-    let mesh = Mesh::new(gpu, &vertices, &sphere.indices);
-    (pipeline, mesh, binding)
+    )
 }
 
 /// The lecture program's vertices for a mesh.
