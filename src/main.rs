@@ -91,6 +91,8 @@ enum Command {
         #[arg(long, value_delimiter = ',')]
         target: Vec<String>,
     },
+    /// Serve the Language Server Protocol on stdin and stdout (docs/editors.md).
+    Lsp,
     /// Compile a program to `<name>.<stage>.spv` and `<name>.<stage>.wgsl` (and the other
     /// targets that --target names).
     Compile {
@@ -336,6 +338,15 @@ fn run(cli: Cli, format: MessageFormat) -> u8 {
             backend,
             verbose,
         } => render_scene(&scene, &out, backend, verbose),
+        Command::Lsp => {
+            return match glint_lsp::run_stdio() {
+                Ok(()) => 0,
+                Err(e) => {
+                    eprintln!("glint lsp: {e}");
+                    1
+                }
+            };
+        }
         Command::Reflect {
             common,
             format,

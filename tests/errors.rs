@@ -49,6 +49,9 @@ const STRICTER_THAN_GLSLANG: &[&str] = &[
     // WGSL has no 1D array textures and no 1D depth textures.
     "sampler1d_array_has_no_wgsl_form",
     "sampler1d_shadow_has_no_wgsl_form",
+    // A switch case that falls through into the next with statements of its own: WGSL has
+    // no fall-through (the SPIR-V could keep it; one compile writes both).
+    "switch_fall_through",
 ];
 
 /// The line of glslang's first `ERROR: file:LINE:` message, if it names one.

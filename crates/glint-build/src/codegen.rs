@@ -257,6 +257,12 @@ fn matrix_field(c: u8, r: u8) -> Field {
     }
 }
 
+/// The generated Rust field of a uniform: its name and its type (`model_view`,
+/// `glam::Mat4`), as [`program_module`] writes it.
+pub fn rust_field(name: &str, ty: &Ty, program: &Program) -> (String, String) {
+    (snake_case(name), field(ty, program).storage)
+}
+
 fn field(ty: &Ty, program: &Program) -> Field {
     match ty {
         Ty::Scalar(Scalar::Bool) => Field {

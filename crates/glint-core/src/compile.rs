@@ -298,6 +298,14 @@ fn compile_stage(
     // shallow. The SPIR-V is written first and does not change.
     let mut module = module;
     name_deep_expressions(&mut module, &info);
+    if let Some(span) = fall_through_switch(&module) {
+        return Err(vec![Diagnostic::error(
+            "E1203",
+            "a switch case falls through into the next one, which WGSL cannot express",
+        )
+        .at(errors::map_span(lowered, span), "a case of this switch has no 'break'")
+        .note("end each case with 'break' (repeat the next case's statements where the fall-through was meant); an empty case that shares the next one's statements ('case 1: case 2: ...') is fine")]);
+    }
     let mut wgsl = guarded(files, lowered, "naga's WGSL writer", || {
         naga::back::wgsl::write_string(&module, &info, naga::back::wgsl::WriterFlags::empty())
     })?;
@@ -483,6 +491,41 @@ fn uses_derivatives(module: &naga::Module) -> bool {
             _ => false,
         })
     })
+}
+
+/// WGSL has no fall-through between switch cases; GLSL does (a case without `break` goes on
+/// into the next). naga's WGSL writer cannot write a case that falls through with statements
+/// of its own (an empty one joins the next case's selectors, which WGSL has): such a case is
+/// a located error, not an internal one. The span of the switch that holds it, if any.
+fn fall_through_switch(module: &naga::Module) -> Option<naga::Span> {
+    fn find(block: &naga::Block) -> Option<naga::Span> {
+        for (st, span) in block.span_iter() {
+            let inner = match st {
+                naga::Statement::Switch { cases, .. } => {
+                    if cases.iter().any(|c| c.fall_through && !c.body.is_empty()) {
+                        return Some(*span);
+                    }
+                    cases.iter().find_map(|c| find(&c.body))
+                }
+                naga::Statement::Block(b) => find(b),
+                naga::Statement::If { accept, reject, .. } => find(accept).or_else(|| find(reject)),
+                naga::Statement::Loop {
+                    body, continuing, ..
+                } => find(body).or_else(|| find(continuing)),
+                _ => None,
+            };
+            if inner.is_some() {
+                return inner;
+            }
+        }
+        None
+    }
+    module
+        .functions
+        .iter()
+        .map(|(_, f)| &f.body)
+        .chain(module.entry_points.iter().map(|e| &e.function.body))
+        .find_map(find)
 }
 
 /// Expressions nest at most this deep in the WGSL glint writes.
