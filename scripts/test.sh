@@ -9,10 +9,11 @@ cd "$(dirname "$0")/.."
 export PATH="$HOME/.cargo/bin:$PATH"
 
 # spirv-cross checks the MSL and HLSL targets' slots, chromium draws the GLSL ES 300 target
-# with WebGL2 (tests/targets.rs, crates/glint-runtime/tests/webgl2.rs).
-packages="glslang-tools spirv-tools spirv-cross chromium libvulkan1 mesa-vulkan-drivers libegl1 libegl-mesa0 libgl1-mesa-dri"
+# with WebGL2 (tests/targets.rs, crates/glint-runtime/tests/webgl2.rs), neovim is the real
+# client of `glint lsp` (tests/editor.rs).
+packages="glslang-tools spirv-tools spirv-cross chromium neovim libvulkan1 mesa-vulkan-drivers libegl1 libegl-mesa0 libgl1-mesa-dri"
 missing=0
-for t in glslangValidator spirv-val spirv-dis spirv-cross chromium; do
+for t in glslangValidator spirv-val spirv-dis spirv-cross chromium nvim; do
     command -v "$t" >/dev/null || missing=1
 done
 if [ "$missing" = 1 ]; then
@@ -22,7 +23,7 @@ if [ "$missing" = 1 ]; then
         # shellcheck disable=SC2086
         DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends $packages >/dev/null
     else
-        echo "test.sh: glslangValidator, spirv-val, spirv-cross or chromium missing and cannot install them (need root and apt-get); the tests that need them show as ignored" >&2
+        echo "test.sh: glslangValidator, spirv-val, spirv-cross, chromium or nvim missing and cannot install them (need root and apt-get); the tests that need them show as ignored" >&2
     fi
 fi
 

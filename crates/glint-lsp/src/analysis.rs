@@ -99,7 +99,12 @@ impl Workspace {
         let mut candidates: Vec<PathBuf> = std::fs::read_dir(dir)
             .map(|rd| rd.filter_map(|e| e.ok().map(|e| e.path())).collect())
             .unwrap_or_default();
-        candidates.extend(self.open.keys().filter(|p| p.parent() == Some(dir)).cloned());
+        candidates.extend(
+            self.open
+                .keys()
+                .filter(|p| p.parent() == Some(dir))
+                .cloned(),
+        );
         candidates.sort();
         candidates.dedup();
         for p in candidates {

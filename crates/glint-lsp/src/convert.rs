@@ -118,7 +118,11 @@ pub fn diagnostics(a: &Analysis) -> BTreeMap<PathBuf, Vec<lsp::Diagnostic>> {
                 .filter_map(|(_, (f, r, m))| {
                     Some(lsp::DiagnosticRelatedInformation {
                         location: lsp::Location::new(uri(f)?, *r),
-                        message: if m.is_empty() { d.message.clone() } else { m.clone() },
+                        message: if m.is_empty() {
+                            d.message.clone()
+                        } else {
+                            m.clone()
+                        },
                     })
                 })
                 .collect();

@@ -65,18 +65,55 @@ pub fn tokens(text: &str) -> Vec<Token> {
 
 /// The identifier token at byte `at`.
 pub fn ident_at(toks: &[Token], at: usize) -> Option<&Token> {
-    toks.iter().find(|t| {
-        t.is_ident() && (t.span.start as usize) <= at && at <= t.span.end as usize
-    })
+    toks.iter()
+        .find(|t| t.is_ident() && (t.span.start as usize) <= at && at <= t.span.end as usize)
 }
 
 const TYPES: &[&str] = &[
-    "void", "bool", "int", "uint", "float", "double", "vec2", "vec3", "vec4", "ivec2", "ivec3",
-    "ivec4", "uvec2", "uvec3", "uvec4", "bvec2", "bvec3", "bvec4", "dvec2", "dvec3", "dvec4",
-    "mat2", "mat3", "mat4", "mat2x2", "mat2x3", "mat2x4", "mat3x2", "mat3x3", "mat3x4",
-    "mat4x2", "mat4x3", "mat4x4", "sampler1D", "sampler2D", "sampler3D", "samplerCube",
-    "sampler2DShadow", "samplerCubeShadow", "sampler2DArray", "sampler2DArrayShadow",
-    "isampler2D", "usampler2D", "sampler2DMS",
+    "void",
+    "bool",
+    "int",
+    "uint",
+    "float",
+    "double",
+    "vec2",
+    "vec3",
+    "vec4",
+    "ivec2",
+    "ivec3",
+    "ivec4",
+    "uvec2",
+    "uvec3",
+    "uvec4",
+    "bvec2",
+    "bvec3",
+    "bvec4",
+    "dvec2",
+    "dvec3",
+    "dvec4",
+    "mat2",
+    "mat3",
+    "mat4",
+    "mat2x2",
+    "mat2x3",
+    "mat2x4",
+    "mat3x2",
+    "mat3x3",
+    "mat3x4",
+    "mat4x2",
+    "mat4x3",
+    "mat4x4",
+    "sampler1D",
+    "sampler2D",
+    "sampler3D",
+    "samplerCube",
+    "sampler2DShadow",
+    "samplerCubeShadow",
+    "sampler2DArray",
+    "sampler2DArrayShadow",
+    "isampler2D",
+    "usampler2D",
+    "sampler2DMS",
 ];
 
 /// A declaration at the top level of a file.
@@ -122,26 +159,51 @@ pub fn symbols(text: &str) -> Vec<Symbol> {
         if t.is("{") {
             // A function body, a struct's or block's members: the statement so far names it.
             let body_end = matching(&toks, i);
-            let close = toks.get(body_end).map_or(text.len(), |c| c.span.end as usize);
-            let start = stmt.first().map_or(t.span.start as usize, |s| s.span.start as usize);
+            let close = toks
+                .get(body_end)
+                .map_or(text.len(), |c| c.span.end as usize);
+            let start = stmt
+                .first()
+                .map_or(t.span.start as usize, |s| s.span.start as usize);
             if let Some(s) = stmt.iter().position(|x| x.is("struct")) {
                 if let Some(n) = stmt.get(s + 1).filter(|n| n.is_ident()) {
-                    out.push(sym(n, lsp::SymbolKind::STRUCT, "struct".into(), start, close));
+                    out.push(sym(
+                        n,
+                        lsp::SymbolKind::STRUCT,
+                        "struct".into(),
+                        start,
+                        close,
+                    ));
                 }
             } else if let Some(p) = stmt.iter().position(|x| x.is("(")) {
                 if let Some(n) = p.checked_sub(1).and_then(|k| stmt.get(k)) {
                     let ret: Vec<&str> = stmt[..p - 1].iter().map(|x| x.text.as_str()).collect();
-                    out.push(sym(n, lsp::SymbolKind::FUNCTION, ret.join(" "), start, close));
+                    out.push(sym(
+                        n,
+                        lsp::SymbolKind::FUNCTION,
+                        ret.join(" "),
+                        start,
+                        close,
+                    ));
                 }
             } else if let Some(q) = stmt.first().filter(|q| q.is_ident() && stmt.len() > 1) {
                 // A block: `uniform Name { ... } instance;`
                 if let Some(n) = stmt.last().filter(|n| n.is_ident() && stmt.len() > 1) {
-                    out.push(sym(n, lsp::SymbolKind::NAMESPACE, format!("{} block", q.text), start, close));
+                    out.push(sym(
+                        n,
+                        lsp::SymbolKind::NAMESPACE,
+                        format!("{} block", q.text),
+                        start,
+                        close,
+                    ));
                 }
             }
             i = body_end + 1;
             // A struct declared with variables: `struct S { .. } s;` keeps the statement.
-            if !stmt.iter().any(|x| x.is("struct") || x.is("uniform") || x.is("in") || x.is("out")) {
+            if !stmt
+                .iter()
+                .any(|x| x.is("struct") || x.is("uniform") || x.is("in") || x.is("out"))
+            {
                 stmt.clear();
             } else if toks.get(i).is_some_and(|n| n.is(";")) {
                 stmt.clear();
@@ -194,14 +256,40 @@ fn declarations(stmt: &[&Token], end: usize, out: &mut Vec<Symbol>) {
     if stmt.iter().any(|t| t.is("(")) && !stmt.iter().any(|t| t.is("=")) {
         // A prototype: `vec4 f(vec3);`
         if let Some(p) = stmt.iter().position(|x| x.is("(")) {
-            if let Some(n) = p.checked_sub(1).and_then(|k| stmt.get(k)).filter(|n| n.is_ident()) {
+            if let Some(n) = p
+                .checked_sub(1)
+                .and_then(|k| stmt.get(k))
+                .filter(|n| n.is_ident())
+            {
                 let ret: Vec<&str> = stmt[..p - 1].iter().map(|x| x.text.as_str()).collect();
-                out.push(sym(n, lsp::SymbolKind::FUNCTION, ret.join(" "), first.span.start as usize, end));
+                out.push(sym(
+                    n,
+                    lsp::SymbolKind::FUNCTION,
+                    ret.join(" "),
+                    first.span.start as usize,
+                    end,
+                ));
             }
         }
         return;
     }
-    let qualifiers = ["uniform", "in", "out", "attribute", "varying", "const", "flat", "smooth", "noperspective", "centroid", "highp", "mediump", "lowp", "invariant", "precision"];
+    let qualifiers = [
+        "uniform",
+        "in",
+        "out",
+        "attribute",
+        "varying",
+        "const",
+        "flat",
+        "smooth",
+        "noperspective",
+        "centroid",
+        "highp",
+        "mediump",
+        "lowp",
+        "invariant",
+        "precision",
+    ];
     if first.is("precision") || first.is("layout") && stmt.len() < 4 {
         return;
     }
@@ -338,7 +426,11 @@ pub fn definition(a: &Analysis, path: &Path, text: &str, at: usize) -> Vec<lsp::
         .map(|s| (s.start, s.end))
         .collect();
     let locals: Vec<&(usize, usize)> = here.iter().filter(|d| !globals.contains(d)).collect();
-    if let Some(d) = locals.iter().rev().find(|d| d.0 <= word.span.start as usize) {
+    if let Some(d) = locals
+        .iter()
+        .rev()
+        .find(|d| d.0 <= word.span.start as usize)
+    {
         return location(path, text, d.0, d.1).into_iter().collect();
     }
     let mut out = Vec::new();
@@ -358,8 +450,16 @@ pub fn references(a: &Analysis, text: &str, at: usize) -> Vec<lsp::Location> {
     };
     let mut out = Vec::new();
     for (p, t) in program_texts(a) {
-        for tok in tokens(t).iter().filter(|x| x.is_ident() && x.is(&word.text)) {
-            out.extend(location(&p, t, tok.span.start as usize, tok.span.end as usize));
+        for tok in tokens(t)
+            .iter()
+            .filter(|x| x.is_ident() && x.is(&word.text))
+        {
+            out.extend(location(
+                &p,
+                t,
+                tok.span.start as usize,
+                tok.span.end as usize,
+            ));
         }
     }
     out
@@ -383,7 +483,11 @@ pub fn hover(a: &Analysis, path: &Path, text: &str, at: usize) -> Option<lsp::Ho
             kind: lsp::MarkupKind::Markdown,
             value: markdown,
         }),
-        range: Some(range(text, word.span.start as usize, word.span.end as usize)),
+        range: Some(range(
+            text,
+            word.span.start as usize,
+            word.span.end as usize,
+        )),
     })
 }
 
@@ -402,7 +506,9 @@ fn hover_text(a: &Analysis, path: &Path, name: &str) -> Option<String> {
             .map(|(n, ms)| {
                 (
                     n.as_str().into(),
-                    ms.iter().map(|(mn, t)| (mn.as_str().into(), t.clone())).collect(),
+                    ms.iter()
+                        .map(|(mn, t)| (mn.as_str().into(), t.clone()))
+                        .collect(),
                 )
             })
             .collect();
@@ -443,7 +549,10 @@ fn hover_text(a: &Analysis, path: &Path, name: &str) -> Option<String> {
             t.name, t.dimension, t.sample_type, t.set, t.binding
         );
         if let Some(sm) = sampler {
-            s.push_str(&format!("\n\nits sampler `{}`: binding {}", sm.sampler_name, sm.binding));
+            s.push_str(&format!(
+                "\n\nits sampler `{}`: binding {}",
+                sm.sampler_name, sm.binding
+            ));
         }
         return Some(s);
     }

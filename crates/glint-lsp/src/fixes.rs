@@ -35,7 +35,13 @@ pub fn apply(text: &str, edits: &[Edit]) -> String {
 }
 
 /// The fix of warning `d`, whose primary span is `start..end` in `text` (a file of `stage`).
-pub fn fix(d: &Diagnostic, text: &str, start: usize, end: usize, stage: Option<Stage>) -> Option<Fix> {
+pub fn fix(
+    d: &Diagnostic,
+    text: &str,
+    start: usize,
+    end: usize,
+    stage: Option<Stage>,
+) -> Option<Fix> {
     if start > end || end > text.len() {
         return None;
     }
@@ -158,7 +164,12 @@ fn deprecated(
 
 /// The call of `function` whose arguments hold `start..end`: its bytes (from the name to the
 /// closing parenthesis) and its arguments' texts.
-fn call_around(text: &str, start: usize, end: usize, function: &str) -> Option<((usize, usize), Vec<String>)> {
+fn call_around(
+    text: &str,
+    start: usize,
+    end: usize,
+    function: &str,
+) -> Option<((usize, usize), Vec<String>)> {
     let bytes = text.as_bytes();
     // Walk back from the span to an unmatched '(' preceded by the function's name.
     let mut depth = 0i32;
@@ -236,7 +247,8 @@ fn matching_paren(text: &str, open: usize) -> Option<usize> {
 /// Removes the declaration of `word` (one declarator on its own statement), with its line.
 fn remove_declaration(text: &str, start: usize, end: usize, word: &str) -> Option<Fix> {
     // A member of an interface block is matched with the other stage's: leave it.
-    let depth = text[..start].matches('{').count() as i64 - text[..start].matches('}').count() as i64;
+    let depth =
+        text[..start].matches('{').count() as i64 - text[..start].matches('}').count() as i64;
     if depth != 0 {
         return None;
     }
@@ -253,14 +265,22 @@ fn remove_declaration(text: &str, start: usize, end: usize, word: &str) -> Optio
     let stmt_end = start + text[start..].find(';')? + 1;
     let stmt = &text[stmt_start..stmt_end];
     // Only a whole declaration of this one name, not `uniform float a, b;` nor a block's.
-    if stmt.contains(',') || stmt.contains('(') && !stmt.trim_start().starts_with("layout") || end > stmt_end {
+    if stmt.contains(',')
+        || stmt.contains('(') && !stmt.trim_start().starts_with("layout")
+        || end > stmt_end
+    {
         return None;
     }
     let line_start = text[..stmt_start].rfind('\n').map_or(0, |i| i + 1);
     let (from, to) = if text[line_start..stmt_start].trim().is_empty()
-        && text[stmt_end..].split('\n').next().is_some_and(|r| r.trim().is_empty())
+        && text[stmt_end..]
+            .split('\n')
+            .next()
+            .is_some_and(|r| r.trim().is_empty())
     {
-        let to = text[stmt_end..].find('\n').map_or(text.len(), |i| stmt_end + i + 1);
+        let to = text[stmt_end..]
+            .find('\n')
+            .map_or(text.len(), |i| stmt_end + i + 1);
         (line_start, to)
     } else {
         (stmt_start, stmt_end)

@@ -107,15 +107,16 @@ impl Server {
                 let result = catch_unwind(AssertUnwindSafe(|| self.request(req)));
                 let response = match result {
                     Ok(Ok(value)) => Response::new_ok(id, value),
-                    Ok(Err(message)) => Response::new_err(
-                        id,
-                        lsp_server::ErrorCode::InvalidParams as i32,
-                        message,
-                    ),
+                    Ok(Err(message)) => {
+                        Response::new_err(id, lsp_server::ErrorCode::InvalidParams as i32, message)
+                    }
                     Err(p) => Response::new_err(
                         id,
                         lsp_server::ErrorCode::InternalError as i32,
-                        format!("internal error in glint while answering {method}: {}", panic_text(&*p)),
+                        format!(
+                            "internal error in glint while answering {method}: {}",
+                            panic_text(&*p)
+                        ),
                     ),
                 };
                 self.send(Message::Response(response))?;
@@ -147,10 +148,12 @@ impl Server {
                 }
             }
             N::DidChangeTextDocument::METHOD => {
-                if let Ok(p) = serde_json::from_value::<lsp::DidChangeTextDocumentParams>(n.params) {
-                    if let (Some(path), Some(change)) =
-                        (convert::path(&p.text_document.uri), p.content_changes.into_iter().last())
-                    {
+                if let Ok(p) = serde_json::from_value::<lsp::DidChangeTextDocumentParams>(n.params)
+                {
+                    if let (Some(path), Some(change)) = (
+                        convert::path(&p.text_document.uri),
+                        p.content_changes.into_iter().last(),
+                    ) {
                         // Full synchronization: each change is the whole text.
                         self.ws.open(path.clone(), change.text);
                         self.changed(path);
@@ -198,7 +201,10 @@ impl Server {
         if stale.is_some() || !self.cache.contains_key(key) {
             let mut a = Analysis::run(&self.ws, key);
             if a.compiled.is_none() {
-                a.previous = self.cache.remove(key).and_then(|old| old.compiled.or(old.previous));
+                a.previous = self
+                    .cache
+                    .remove(key)
+                    .and_then(|old| old.compiled.or(old.previous));
             }
             self.cache.insert(key.clone(), a);
         }
@@ -243,7 +249,11 @@ impl Server {
         for key in keys {
             let a = self.analysis(&key);
             let mut by_file = convert::diagnostics(a);
-            let read: Vec<PathBuf> = a.files.iter().map(|(_, f)| PathBuf::from(&f.name)).collect();
+            let read: Vec<PathBuf> = a
+                .files
+                .iter()
+                .map(|(_, f)| PathBuf::from(&f.name))
+                .collect();
             // A file of this compile that had diagnostics and has none now gets an empty list.
             for path in read {
                 if self.published.get(&path) == Some(&true) {
@@ -312,7 +322,9 @@ impl Server {
                 let at = convert::offset(&text, pos.position);
                 let a = self.analysis(&key);
                 let locations = features::definition(a, &path, &text, at);
-                json(serde_json::to_value(lsp::GotoDefinitionResponse::Array(locations)))
+                json(serde_json::to_value(lsp::GotoDefinitionResponse::Array(
+                    locations,
+                )))
             }
             R::References::METHOD => {
                 let p: lsp::ReferenceParams = params(req)?;
@@ -457,4 +469,3 @@ pub fn serve(conn: Connection) -> Result<(), String> {
         .and_then(|u| convert::path(&u));
     Server::new(conn, root).run()
 }
-

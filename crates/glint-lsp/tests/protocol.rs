@@ -51,7 +51,12 @@ impl Client {
             "initialize",
             json!({ "processId": null, "rootUri": root, "capabilities": {} }),
         );
-        assert!(caps["capabilities"]["hoverProvider"].as_bool().unwrap_or(false), "{caps}");
+        assert!(
+            caps["capabilities"]["hoverProvider"]
+                .as_bool()
+                .unwrap_or(false),
+            "{caps}"
+        );
         c.notify("initialized", json!({}));
         c
     }
@@ -59,7 +64,10 @@ impl Client {
     fn notify(&self, method: &str, params: Value) {
         self.conn
             .sender
-            .send(Message::Notification(Notification::new(method.into(), params)))
+            .send(Message::Notification(Notification::new(
+                method.into(),
+                params,
+            )))
             .expect("send");
     }
 
@@ -70,7 +78,11 @@ impl Client {
         self.next += 1;
         self.conn
             .sender
-            .send(Message::Request(Request::new(id.clone(), method.into(), params)))
+            .send(Message::Request(Request::new(
+                id.clone(),
+                method.into(),
+                params,
+            )))
             .expect("send");
         loop {
             match self
@@ -103,17 +115,20 @@ impl Client {
                     serde_json::from_value(n.params).expect("diagnostics");
                 return p.diagnostics;
             }
-            match self
+            let m = self
                 .conn
                 .receiver
                 .recv_timeout(Duration::from_secs(60))
                 .unwrap_or_else(|_| {
-                    let got: Vec<String> = self.notifications.iter().map(|n| n.params["uri"].to_string()).collect();
+                    let got: Vec<String> = self
+                        .notifications
+                        .iter()
+                        .map(|n| n.params["uri"].to_string())
+                        .collect();
                     panic!("no diagnostics for {} (published: {got:?})", path.display())
-                })
-            {
-                Message::Notification(n) => self.notifications.push(n),
-                _ => {}
+                });
+            if let Message::Notification(n) = m {
+                self.notifications.push(n);
             }
         }
     }
@@ -135,9 +150,10 @@ impl Client {
             }
             !this
         });
-        let p: lsp::PublishDiagnosticsParams =
-            serde_json::from_value(last.unwrap_or_else(|| panic!("nothing for {}", path.display())))
-                .expect("diagnostics");
+        let p: lsp::PublishDiagnosticsParams = serde_json::from_value(
+            last.unwrap_or_else(|| panic!("nothing for {}", path.display())),
+        )
+        .expect("diagnostics");
         p.diagnostics
     }
 
@@ -168,7 +184,9 @@ impl Client {
         assert_eq!(r, Value::Null);
         self.notify("exit", Value::Null);
         let t = self.thread.take().expect("the server thread");
-        t.join().expect("the server thread ends").expect("the server ends cleanly");
+        t.join()
+            .expect("the server thread ends")
+            .expect("the server ends cleanly");
     }
 }
 
@@ -190,7 +208,10 @@ fn codes(ds: &[lsp::Diagnostic]) -> Vec<String> {
 }
 
 fn lecture_diagnostics_hover_and_navigation() {
-    let dir = scratch("lecture", &["shaders/glsl/lecture.vert", "shaders/glsl/lecture.frag"]);
+    let dir = scratch(
+        "lecture",
+        &["shaders/glsl/lecture.vert", "shaders/glsl/lecture.frag"],
+    );
     let (vert, frag) = (dir.join("lecture.vert"), dir.join("lecture.frag"));
     let mut c = Client::start(&dir);
     c.open(&vert);
@@ -199,17 +220,36 @@ fn lecture_diagnostics_hover_and_navigation() {
     let f = c.diagnostics(&frag);
     let mut vc = codes(&v);
     vc.sort();
-    assert_eq!(vc, ["W1001", "W1001", "W1002", "W1003", "W1004", "W1005"], "{v:?}");
+    assert_eq!(
+        vc,
+        ["W1001", "W1001", "W1002", "W1003", "W1004", "W1005"],
+        "{v:?}"
+    );
     assert_eq!(codes(&f), ["W1006"], "{f:?}");
     // glint check says lecture.vert:19:38 for W1004 (one-based).
-    let w1004 = v.iter().find(|d| codes(std::slice::from_ref(d)) == ["W1004"]).expect("W1004");
-    assert_eq!((w1004.range.start.line, w1004.range.start.character), (18, 37));
-    assert!(w1004.message.contains("\nnote: use LightPosition.xyz - LightPosition.w * pos"), "{}", w1004.message);
+    let w1004 = v
+        .iter()
+        .find(|d| codes(std::slice::from_ref(d)) == ["W1004"])
+        .expect("W1004");
+    assert_eq!(
+        (w1004.range.start.line, w1004.range.start.character),
+        (18, 37)
+    );
+    assert!(
+        w1004
+            .message
+            .contains("\nnote: use LightPosition.xyz - LightPosition.w * pos"),
+        "{}",
+        w1004.message
+    );
 
     // Hover over a uniform: its std140 layout, block and generated Rust field.
     let (l, ch) = find(&vert, "ModelView*vec4", 2);
     let h = c.at("textDocument/hover", &vert, l, ch);
-    let text = h["contents"]["value"].as_str().unwrap_or_default().to_string();
+    let text = h["contents"]["value"]
+        .as_str()
+        .unwrap_or_default()
+        .to_string();
     for want in [
         "`mat4 ModelView`",
         "offset 48, size 64, alignment 16, matrix stride 16",
@@ -228,8 +268,14 @@ fn lecture_diagnostics_hover_and_navigation() {
         .unwrap_or_default()
         .to_string();
     assert!(text.contains("at location 0"), "{text}");
-    assert!(text.contains("vertex: `out vec4 color; //vertex shade` (lecture.vert:5)"), "{text}");
-    assert!(text.contains("fragment: `in vec4 color;` (lecture.frag:4)"), "{text}");
+    assert!(
+        text.contains("vertex: `out vec4 color; //vertex shade` (lecture.vert:5)"),
+        "{text}"
+    );
+    assert!(
+        text.contains("fragment: `in vec4 color;` (lecture.frag:4)"),
+        "{text}"
+    );
     // A legacy built-in.
     let (l, ch) = find(&frag, "gl_FragColor", 3);
     let text = c.at("textDocument/hover", &frag, l, ch)["contents"]["value"].to_string();
@@ -238,9 +284,18 @@ fn lecture_diagnostics_hover_and_navigation() {
     // Definition of a varying: both stages; of a local: its declaration.
     let (l, ch) = find(&frag, "color;\n", 0);
     let d = c.at("textDocument/definition", &frag, l, ch);
-    let uris: Vec<&str> = d.as_array().expect("locations").iter().filter_map(|x| x["uri"].as_str()).collect();
+    let uris: Vec<&str> = d
+        .as_array()
+        .expect("locations")
+        .iter()
+        .filter_map(|x| x["uri"].as_str())
+        .collect();
     assert_eq!(uris.len(), 2, "{d}");
-    assert!(uris.iter().any(|u| u.ends_with("lecture.vert")) && uris.iter().any(|u| u.ends_with("lecture.frag")), "{d}");
+    assert!(
+        uris.iter().any(|u| u.ends_with("lecture.vert"))
+            && uris.iter().any(|u| u.ends_with("lecture.frag")),
+        "{d}"
+    );
     let (l, ch) = find(&vert, "normalize( L + E )", 11);
     let d = c.at("textDocument/definition", &vert, l, ch);
     let (dl, _) = find(&vert, "vec3 L =", 5);
@@ -251,16 +306,38 @@ fn lecture_diagnostics_hover_and_navigation() {
     assert_eq!(r.as_array().map(Vec::len), Some(2), "{r}");
 
     // Symbols and semantic tokens.
-    let s = c.request("textDocument/documentSymbol", json!({ "textDocument": { "uri": convert::uri(&vert) } }));
-    let names: Vec<&str> = s.as_array().expect("symbols").iter().filter_map(|x| x["name"].as_str()).collect();
-    for want in ["vPosition", "vNormal", "color", "ModelView", "Shininess", "main"] {
+    let s = c.request(
+        "textDocument/documentSymbol",
+        json!({ "textDocument": { "uri": convert::uri(&vert) } }),
+    );
+    let names: Vec<&str> = s
+        .as_array()
+        .expect("symbols")
+        .iter()
+        .filter_map(|x| x["name"].as_str())
+        .collect();
+    for want in [
+        "vPosition",
+        "vNormal",
+        "color",
+        "ModelView",
+        "Shininess",
+        "main",
+    ] {
         assert!(names.contains(&want), "{names:?}");
     }
-    let t = c.request("textDocument/semanticTokens/full", json!({ "textDocument": { "uri": convert::uri(&frag) } }));
+    let t = c.request(
+        "textDocument/semanticTokens/full",
+        json!({ "textDocument": { "uri": convert::uri(&frag) } }),
+    );
     // gl_FragColor: one deprecated variable (type 2, modifier bit 0).
     let data = t["data"].as_array().expect("data");
     assert_eq!(data.len(), 5, "{t}");
-    assert_eq!((data[2].as_u64(), data[3].as_u64(), data[4].as_u64()), (Some(12), Some(2), Some(1)), "{t}");
+    assert_eq!(
+        (data[2].as_u64(), data[3].as_u64(), data[4].as_u64()),
+        (Some(12), Some(2), Some(1)),
+        "{t}"
+    );
 
     // The W1006 fix, applied through the protocol's edit, compiles without it.
     let (l, ch) = find(&frag, "gl_FragColor", 0);
@@ -269,7 +346,12 @@ fn lecture_diagnostics_hover_and_navigation() {
         json!({ "textDocument": { "uri": convert::uri(&frag) }, "range": { "start": { "line": l, "character": ch }, "end": { "line": l, "character": ch } }, "context": { "diagnostics": [] } }),
     );
     let action = &actions[0];
-    assert!(action["title"].as_str().is_some_and(|t| t.contains("out vec4 fragColor")), "{actions}");
+    assert!(
+        action["title"]
+            .as_str()
+            .is_some_and(|t| t.contains("out vec4 fragColor")),
+        "{actions}"
+    );
     let edits: Vec<lsp::TextEdit> = serde_json::from_value(
         action["edit"]["changes"][convert::uri(&frag).expect("uri").as_str()].clone(),
     )
@@ -302,34 +384,78 @@ fn links_includes_and_bad_requests() {
     let vert = dir.join("p.vert");
     let frag = dir.join("p.frag");
     std::fs::write(&vert, "#version 150\nin vec4 pos;\nout vec3 tint;\n#include \"common.glsl\"\nvoid main() { tint = vec3(1.0); gl_Position = pos; }\n").expect("write");
-    std::fs::write(&frag, "#version 150\nin vec3 tint;\nout vec4 c;\nvoid main() { c = vec4(tint, 1.0); }\n").expect("write");
-    std::fs::write(dir.join("common.glsl"), "float helper(float x) { return x * ; }\n").expect("write");
+    std::fs::write(
+        &frag,
+        "#version 150\nin vec3 tint;\nout vec4 c;\nvoid main() { c = vec4(tint, 1.0); }\n",
+    )
+    .expect("write");
+    std::fs::write(
+        dir.join("common.glsl"),
+        "float helper(float x) { return x * ; }\n",
+    )
+    .expect("write");
     let mut c = Client::start(&dir);
     c.open(&vert);
     let common = c.diagnostics(&dir.join("common.glsl"));
-    assert!(!common.is_empty() && common[0].severity == Some(lsp::DiagnosticSeverity::ERROR), "{common:?}");
+    assert!(
+        !common.is_empty() && common[0].severity == Some(lsp::DiagnosticSeverity::ERROR),
+        "{common:?}"
+    );
     assert_eq!(common[0].range.start.line, 0, "{common:?}");
     // Fixed and saved: the included file's diagnostics are cleared.
-    std::fs::write(dir.join("common.glsl"), "float helper(float x) { return x * 2.0; }\n").expect("write");
-    c.notify("textDocument/didSave", json!({ "textDocument": { "uri": convert::uri(&dir.join("common.glsl")) } }));
+    std::fs::write(
+        dir.join("common.glsl"),
+        "float helper(float x) { return x * 2.0; }\n",
+    )
+    .expect("write");
+    c.notify(
+        "textDocument/didSave",
+        json!({ "textDocument": { "uri": convert::uri(&dir.join("common.glsl")) } }),
+    );
     let common = c.diagnostics(&dir.join("common.glsl"));
     assert!(common.is_empty(), "{common:?}");
     // The fragment stage edited so that the varying's types disagree: an error in both
     // stages, each pointing at the other.
     c.open(&frag);
-    c.change(&frag, 2, "#version 150\nin vec4 tint;\nout vec4 c;\nvoid main() { c = tint; }\n");
+    c.change(
+        &frag,
+        2,
+        "#version 150\nin vec4 tint;\nout vec4 c;\nvoid main() { c = tint; }\n",
+    );
     let (v, f) = (c.settled(&vert), c.settled(&frag));
-    assert!(v.iter().any(|d| d.severity == Some(lsp::DiagnosticSeverity::ERROR)), "{v:?}");
-    assert!(f.iter().any(|d| d.severity == Some(lsp::DiagnosticSeverity::ERROR)), "{f:?}");
-    let link = f.iter().find(|d| d.related_information.is_some()).expect("related information");
+    assert!(
+        v.iter()
+            .any(|d| d.severity == Some(lsp::DiagnosticSeverity::ERROR)),
+        "{v:?}"
+    );
+    assert!(
+        f.iter()
+            .any(|d| d.severity == Some(lsp::DiagnosticSeverity::ERROR)),
+        "{f:?}"
+    );
+    let link = f
+        .iter()
+        .find(|d| d.related_information.is_some())
+        .expect("related information");
     let related = &link.related_information.as_ref().expect("related")[0];
-    assert!(related.location.uri.as_str().ends_with("p.vert"), "{related:?}");
+    assert!(
+        related.location.uri.as_str().ends_with("p.vert"),
+        "{related:?}"
+    );
     assert_eq!(related.location.range.start.line, 2, "{related:?}");
 
     // A half-typed line.
-    c.change(&vert, 2, "#version 150\nin vec4 pos;\nout vec4 tint;\nvoid main() { tint = pos; gl_Position = po");
+    c.change(
+        &vert,
+        2,
+        "#version 150\nin vec4 pos;\nout vec4 tint;\nvoid main() { tint = pos; gl_Position = po",
+    );
     let v = c.diagnostics(&vert);
-    assert!(v.iter().any(|d| d.severity == Some(lsp::DiagnosticSeverity::ERROR)), "{v:?}");
+    assert!(
+        v.iter()
+            .any(|d| d.severity == Some(lsp::DiagnosticSeverity::ERROR)),
+        "{v:?}"
+    );
     // Requests it cannot answer: a file outside, bad parameters, an unknown method.
     let r = c.at("textDocument/hover", Path::new("/nonexistent/x.frag"), 0, 0);
     assert_eq!(r, Value::Null);
@@ -339,7 +465,62 @@ fn links_includes_and_bad_requests() {
     assert!(r["error"].is_string(), "{r}");
     // Still serving.
     let r = c.at("textDocument/hover", &vert, 1, 9);
-    assert!(r["contents"]["value"].as_str().is_some_and(|t| t.contains("vertex input")), "{r}");
+    assert!(
+        r["contents"]["value"]
+            .as_str()
+            .is_some_and(|t| t.contains("vertex input")),
+        "{r}"
+    );
+    c.stop();
+}
+
+/// A `glint.toml` program (files with other names, a define, an include folder); definition
+/// of an `#include` and of a macro.
+fn glint_toml_programs_includes_and_macros() {
+    let dir = scratch("toml", &[]);
+    std::fs::create_dir_all(dir.join("inc")).expect("mkdir");
+    std::fs::write(
+        dir.join("glint.toml"),
+        "[[program]]\nname = \"lit\"\nfiles = [\"lit.vert\", \"shade.frag\"]\ndefines = { SCALE = \"2.0\" }\ninclude = [\"inc\"]\n",
+    )
+    .expect("write");
+    std::fs::write(dir.join("lit.vert"), "#version 150\nin vec4 pos;\nout vec4 tint;\nvoid main() { tint = pos * SCALE; gl_Position = pos; }\n").expect("write");
+    let frag = dir.join("shade.frag");
+    std::fs::write(&frag, "#version 150\n#include \"common.glsl\"\n#define GAIN 3.0\nin vec4 tint;\nout vec4 c;\nvoid main() { c = tint * GAIN * helper(1.0); }\n").expect("write");
+    std::fs::write(
+        dir.join("inc/common.glsl"),
+        "float helper(float x) { return x; }\n",
+    )
+    .expect("write");
+    let mut c = Client::start(&dir);
+    c.open(&frag);
+    // The define makes the vertex stage compile; the fragment stage reads the include.
+    assert!(c.settled(&frag).is_empty());
+    // The program is the one glint.toml names: hover knows the varying in both files.
+    let (l, ch) = find(&frag, "tint;", 0);
+    let text = c.at("textDocument/hover", &frag, l, ch)["contents"]["value"].to_string();
+    assert!(
+        text.contains("lit.vert") && text.contains("shade.frag"),
+        "{text}"
+    );
+    let d = c.at("textDocument/definition", &frag, 1, 12);
+    assert!(
+        d[0]["uri"]
+            .as_str()
+            .is_some_and(|u| u.ends_with("inc/common.glsl")),
+        "{d}"
+    );
+    let (l, ch) = find(&frag, "GAIN * helper", 1);
+    let d = c.at("textDocument/definition", &frag, l, ch);
+    assert_eq!(d[0]["range"]["start"]["line"], json!(2), "{d}");
+    let (l, ch) = find(&frag, "helper(1.0)", 1);
+    let d = c.at("textDocument/definition", &frag, l, ch);
+    assert!(
+        d[0]["uri"]
+            .as_str()
+            .is_some_and(|u| u.ends_with("inc/common.glsl")),
+        "{d}"
+    );
     c.stop();
 }
 
@@ -347,7 +528,10 @@ fn links_includes_and_bad_requests() {
 /// fragment).
 fn corpus() -> Vec<(PathBuf, PathBuf)> {
     let mut out = Vec::new();
-    let dirs = [repo().join("tests/in/programs"), repo().join("shaders/glsl")];
+    let dirs = [
+        repo().join("tests/in/programs"),
+        repo().join("shaders/glsl"),
+    ];
     for d in &dirs {
         let mut names: Vec<PathBuf> = std::fs::read_dir(d)
             .expect("dir")
@@ -366,7 +550,10 @@ fn corpus() -> Vec<(PathBuf, PathBuf)> {
     let manifest = std::fs::read_to_string(real.join("MANIFEST.tsv")).expect("manifest");
     for line in manifest.lines().skip(1) {
         let n = line.split('\t').next().expect("name");
-        out.push((real.join(format!("{n}.vert")), real.join(format!("{n}.frag"))));
+        out.push((
+            real.join(format!("{n}.vert")),
+            real.join(format!("{n}.frag")),
+        ));
     }
     out
 }
@@ -378,7 +565,9 @@ fn every_fix_compiles_and_silences_its_warning() {
     let mut failures = Vec::new();
     for (v, f) in corpus() {
         let ws = Workspace::new(None);
-        let Some(key) = ws.program_of(&v) else { continue };
+        let Some(key) = ws.program_of(&v) else {
+            continue;
+        };
         if !key.files.iter().any(|(p, _)| *p == f) {
             continue;
         }
@@ -387,10 +576,20 @@ fn every_fix_compiles_and_silences_its_warning() {
             continue;
         }
         for d in &a.diagnostics {
-            let Some(span) = d.primary_span() else { continue };
+            let Some(span) = d.primary_span() else {
+                continue;
+            };
             let file = a.files.get(span.file);
-            let Some(stage) = a.stage_of(span.file) else { continue };
-            let Some(fix) = fixes::fix(d, &file.text, span.start as usize, span.end as usize, Some(stage)) else {
+            let Some(stage) = a.stage_of(span.file) else {
+                continue;
+            };
+            let Some(fix) = fixes::fix(
+                d,
+                &file.text,
+                span.start as usize,
+                span.end as usize,
+                Some(stage),
+            ) else {
                 continue;
             };
             let path = PathBuf::from(&file.name);
@@ -401,14 +600,29 @@ fn every_fix_compiles_and_silences_its_warning() {
             let count = |x: &Analysis| {
                 x.diagnostics
                     .iter()
-                    .filter(|e| e.code == d.code && e.primary_span().is_some_and(|s| x.files.get(s.file).name == file.name))
+                    .filter(|e| {
+                        e.code == d.code
+                            && e.primary_span()
+                                .is_some_and(|s| x.files.get(s.file).name == file.name)
+                    })
                     .count()
             };
             if b.compiled.is_none() {
-                let errors: Vec<&String> = b.diagnostics.iter().filter(|e| e.is_error()).map(|e| &e.message).collect();
-                failures.push(format!("{}: '{}' breaks it: {errors:?}\n{fixed}", file.name, fix.title));
+                let errors: Vec<&String> = b
+                    .diagnostics
+                    .iter()
+                    .filter(|e| e.is_error())
+                    .map(|e| &e.message)
+                    .collect();
+                failures.push(format!(
+                    "{}: '{}' breaks it: {errors:?}\n{fixed}",
+                    file.name, fix.title
+                ));
             } else if count(&b) >= count(&a) {
-                failures.push(format!("{}: '{}' leaves the {} warning", file.name, fix.title, d.code));
+                failures.push(format!(
+                    "{}: '{}' leaves the {} warning",
+                    file.name, fix.title, d.code
+                ));
             } else {
                 *applied.entry(d.code).or_default() += 1;
             }
@@ -416,7 +630,10 @@ fn every_fix_compiles_and_silences_its_warning() {
     }
     assert!(failures.is_empty(), "{}", failures.join("\n\n"));
     for code in ["W1001", "W1002", "W1006", "W1007"] {
-        assert!(applied.get(code).copied().unwrap_or(0) >= 3, "only {applied:?}");
+        assert!(
+            applied.get(code).copied().unwrap_or(0) >= 3,
+            "only {applied:?}"
+        );
     }
 }
 
@@ -437,7 +654,10 @@ fn half_typed_lines_never_break_the_server() {
                     continue;
                 }
                 let step = if lecture { 1 } else { 7 };
-                for cut in (0..line.len()).step_by(step).filter(|c| line.is_char_boundary(*c)) {
+                for cut in (0..line.len())
+                    .step_by(step)
+                    .filter(|c| line.is_char_boundary(*c))
+                {
                     let start: usize = lines[..n].iter().map(|l| l.len()).sum();
                     let at = start + cut;
                     let half = format!("{}{}", &text[..at], &text[start + line.len()..]);
@@ -466,6 +686,7 @@ fn half_typed_lines_never_break_the_server() {
 glint_testkit::harness! {
     lecture_diagnostics_hover_and_navigation,
     links_includes_and_bad_requests,
+    glint_toml_programs_includes_and_macros,
     every_fix_compiles_and_silences_its_warning,
     half_typed_lines_never_break_the_server,
 }
