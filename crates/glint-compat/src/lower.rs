@@ -1621,10 +1621,18 @@ impl ProgramCx {
         // The default block: vertex stage first, then what only later stages declare.
         let mut order: Vec<usize> = (0..stages.len()).collect();
         order.sort_by_key(|&i| stages[i].input.stage);
+        // Uniform name -> index in `self.uniforms` (a program may declare thousands).
+        let mut by_name: HashMap<String, usize> = self
+            .uniforms
+            .iter()
+            .enumerate()
+            .map(|(i, u)| (u.name.clone(), i))
+            .collect();
         for &si in &order {
             let s = &stages[si];
             for u in &s.info.uniforms {
-                if let Some(existing) = self.uniforms.iter_mut().find(|e| *e.name == *u.name) {
+                if let Some(existing) = by_name.get(u.name.as_str()).map(|&i| &mut self.uniforms[i])
+                {
                     if existing.ty != u.ty {
                         diags.push(
                             Diagnostic::error(
@@ -1642,6 +1650,7 @@ impl ProgramCx {
                     }
                     continue;
                 }
+                by_name.insert(u.name.to_string(), self.uniforms.len());
                 self.uniforms.push(Uniform {
                     name: u.name.as_str().to_owned(),
                     storage: std140_storage(&u.ty, &self.structs),
@@ -2754,6 +2763,8 @@ struct Rewriter<'a> {
     returns: HashMap<Text, Text>,
     /// The built-ins called here that glint defines itself ([`polyfill`]), in first use order.
     polyfills: Vec<&'static polyfill::Polyfill>,
+    /// The loose uniforms this stage declares, by name.
+    stage_uniforms: HashMap<&'a str, &'a Uniform>,
 }
 
 /// What a name holds, as far as member accesses need to know.
@@ -2857,6 +2868,12 @@ impl<'a> Rewriter<'a> {
             global_types,
             returns,
             polyfills: Vec::new(),
+            stage_uniforms: cx
+                .uniforms
+                .iter()
+                .filter(|u| u.stages.contains(&s.input.stage))
+                .map(|u| (u.name.as_str(), u))
+                .collect(),
         }
     }
 
@@ -3337,11 +3354,7 @@ impl<'a> Rewriter<'a> {
     /// The loose uniform `name` of this stage: one only another stage declares is not in scope
     /// here (the fragment shader may call its output what the vertex shader calls a uniform).
     fn uniform(&self, name: &str) -> Option<&'a Uniform> {
-        let stage = self.s.input.stage;
-        self.cx
-            .uniforms
-            .iter()
-            .find(|u| u.name == name && u.stages.contains(&stage))
+        self.stage_uniforms.get(name).copied()
     }
 
     fn body(

@@ -74,13 +74,10 @@ pub fn check(c: &Compiled) -> Vec<Diagnostic> {
         if b.size > MAX_UNIFORM_BUFFER_BINDING_SIZE {
             // The loose uniform that passes the limit, else the block's first.
             let span = if b.default {
-                p.uniforms
+                b.members
                     .iter()
-                    .find(|u| {
-                        b.members.iter().any(|m| {
-                            m.name == u.name && m.offset + m.size > MAX_UNIFORM_BUFFER_BINDING_SIZE
-                        })
-                    })
+                    .find(|m| m.offset + m.size > MAX_UNIFORM_BUFFER_BINDING_SIZE)
+                    .and_then(|m| p.uniforms.iter().find(|u| u.name == m.name))
                     .or(p.uniforms.first())
                     .map(|u| u.span)
             } else {

@@ -1,7 +1,7 @@
 //! Layout of the default uniform block, read from the validated naga module (never from a
 //! second table): what `glint check` prints and what the glslang oracle tests compare.
 
-use glint_compat::Ty;
+use glint_compat::{Stage, Ty};
 
 use crate::compile::Compiled;
 use crate::errors::glsl_type;
@@ -392,15 +392,15 @@ pub fn vertex_format(ty: &Ty) -> Option<(&'static str, u32)> {
 /// Member indices of the uniform global at `binding` that a stage's code reads: member
 /// accesses that something refers to (naga's GLSL front end adds an access for every block
 /// member to every function, used or not).
-fn used_members(stage: &crate::CompiledStage, binding: u32) -> Vec<u32> {
+fn used_members(stage: &crate::CompiledStage, binding: u32) -> std::collections::HashSet<u32> {
     let module = &stage.module;
     let Some((handle, _)) = module.global_variables.iter().find(|(_, v)| {
         v.space == naga::AddressSpace::Uniform
             && v.binding == Some(naga::ResourceBinding { group: 0, binding })
     }) else {
-        return Vec::new();
+        return std::collections::HashSet::new();
     };
-    let mut used = Vec::new();
+    let mut used = std::collections::HashSet::new();
     let functions = module
         .functions
         .iter()
@@ -417,9 +417,8 @@ fn used_members(stage: &crate::CompiledStage, binding: u32) -> Vec<u32> {
             if let naga::Expression::AccessIndex { base, index } = e {
                 if matches!(f.expressions[*base], naga::Expression::GlobalVariable(g) if g == handle)
                     && info[h].ref_count > 0
-                    && !used.contains(index)
                 {
-                    used.push(*index);
+                    used.insert(*index);
                 }
             }
         }
@@ -580,6 +579,12 @@ pub fn reflect(c: &Compiled) -> Reflection {
         };
         let mut members = Vec::new();
         let mut end = 0;
+        // Per stage, which members its code reads (once: a block may have thousands).
+        let used: Vec<(Stage, std::collections::HashSet<u32>)> = c
+            .stages
+            .iter()
+            .map(|s| (s.stage(), used_members(s, binding)))
+            .collect();
         for (k, (index, m)) in user_members(nm).enumerate() {
             let Some((uname, uty, udefault)) = users.get(k) else {
                 continue;
@@ -587,11 +592,10 @@ pub fn reflect(c: &Compiled) -> Reflection {
             let mut member = member_of(module, p, m, uname, uty, 0);
             end = end.max(member.offset + member.size);
             member.default = udefault.clone();
-            let stages: Vec<String> = c
-                .stages
+            let stages: Vec<String> = used
                 .iter()
-                .filter(|s| used_members(s, binding).contains(&index))
-                .map(|s| stage_name(s.stage()))
+                .filter(|(_, u)| u.contains(&index))
+                .map(|(s, _)| stage_name(*s))
                 .collect();
             set_stages(&mut member, &stages);
             members.push(member);
