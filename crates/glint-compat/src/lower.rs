@@ -490,7 +490,8 @@ struct StageInfo {
     io: Vec<IoDecl>,
     /// Interface blocks of stage inputs or outputs, their members flattened into `io`.
     io_blocks: Vec<IoBlock>,
-    functions: Vec<Text>,
+    /// The names of the functions the stage declares (a set: a program may have thousands).
+    functions: HashSet<Text>,
     /// Uniform blocks: name, instance, members (name, type, span).
     blocks: Vec<BlockInfo>,
     frag_color: Option<Span>,
@@ -828,7 +829,7 @@ impl StageCx {
                 }
                 Item::Function(f) => {
                     if !self.info.functions.contains(&f.name) {
-                        self.info.functions.push(f.name.clone());
+                        self.info.functions.insert(f.name.clone());
                     }
                     if f.name.starts_with("gl_") {
                         self.err(
@@ -901,7 +902,7 @@ impl StageCx {
                 | "textureOffset" | "texelFetch" | "textureSize"
                     if !v.at_least(130, 300)
                         && self.toks.get(i + 1).is_some_and(|t| t.is("("))
-                        && !self.info.functions.iter().any(|f| **f == *t.text) =>
+                        && !self.info.functions.contains(t.text.as_str()) =>
                 {
                     diags.push(
                         Diagnostic::error("E0326", format!("'{}' is not available in {v}", t.text))
@@ -988,7 +989,7 @@ impl StageCx {
                 name if v.has_legacy_builtins()
                     && v.at_least(130, 300)
                     && texture_function(name).is_some()
-                    && !self.info.functions.iter().any(|f| **f == *name)
+                    && !self.info.functions.contains(name)
                     && self.toks.get(i + 1).is_some_and(|t| t.is("(")) =>
                 {
                     diags.push(
@@ -999,7 +1000,7 @@ impl StageCx {
                 }
                 name if !v.has_legacy_builtins()
                     && texture_function(name).is_some()
-                    && !self.info.functions.iter().any(|f| **f == *name)
+                    && !self.info.functions.contains(name)
                     && self.toks.get(i + 1).is_some_and(|t| t.is("(")) =>
                 {
                     diags.push(
@@ -3588,8 +3589,7 @@ impl<'a> Rewriter<'a> {
                 );
             } else if let (Some((modern, shadow)), true) = (
                 texture_function(name),
-                next.is_some_and(|n| n.is("("))
-                    && !self.s.info.functions.iter().any(|f| **f == *name),
+                next.is_some_and(|n| n.is("(")) && !self.s.info.functions.contains(name),
             ) {
                 let close = self.matching[i + 1];
                 let modern = self.explicit_lod(modern, close);
@@ -3601,7 +3601,7 @@ impl<'a> Rewriter<'a> {
                 }
             } else if matches!(name, "texture" | "textureProj" | "textureOffset")
                 && next.is_some_and(|n| n.is("("))
-                && !self.s.info.functions.iter().any(|f| **f == *name)
+                && !self.s.info.functions.contains(name)
             {
                 let close = self.matching[i + 1];
                 let modern = self.explicit_lod(name, close);
