@@ -15,6 +15,9 @@
 //! let frame = glint_runtime::render(&gpu, &[draw], format, 256, 256, [0.0; 4])?;
 //! # Ok(()) }
 //! ```
+//!
+//! A program with samplers binds its textures too:
+//! `pipeline.bind_with(&gpu, &uniforms, &[&Texture::load(&gpu, path, TextureOptions::default())?])`.
 
 pub mod mesh;
 pub mod reference;
@@ -33,6 +36,11 @@ pub enum Error {
     Format(wgpu::TextureFormat, String),
     /// Reading the frame back failed.
     Readback(String),
+    /// The resources given do not fit the program's bind group (what it declares, what was
+    /// given).
+    Binding(String),
+    /// An image file could not be read.
+    Image(std::path::PathBuf, String),
 }
 
 impl fmt::Display for Error {
@@ -48,6 +56,8 @@ impl fmt::Display for Error {
                 "{name} cannot render to {t:?} (wgpu's GL backend on Mesa cannot render to Rgba32Float: use Vulkan)"
             ),
             Error::Readback(e) => write!(f, "reading the frame back failed: {e}"),
+            Error::Binding(e) => write!(f, "the resources do not fit the program: {e}"),
+            Error::Image(p, e) => write!(f, "{}: {e}", p.display()),
         }
     }
 }
@@ -166,6 +176,8 @@ macro_rules! program {
 pub struct Pipeline {
     pipeline: wgpu::RenderPipeline,
     layout: wgpu::BindGroupLayout,
+    /// The program's bind group entries, in binding order.
+    entries: Vec<wgpu::BindGroupLayoutEntry>,
     uniform_size: u64,
     format: wgpu::TextureFormat,
 }
@@ -239,6 +251,7 @@ impl Pipeline {
         Ok(Pipeline {
             pipeline,
             layout,
+            entries: desc.bind_group_entries.to_vec(),
             uniform_size: desc.uniform_size,
             format,
         })
@@ -264,8 +277,212 @@ impl Pipeline {
         Binding { buffer, group }
     }
 
+    /// A binding of every resource the program declares: `u` for its uniform block, and
+    /// `textures` in binding order, each for one texture of the program and the sampler bound
+    /// after it (glint binds a GLSL `sampler2D` as a texture and then its sampler; a shadow
+    /// sampler gets a comparison sampler, `LessEqual`).
+    ///
+    /// # Errors
+    /// [`Error::Binding`] when the program declares another number of textures, or a resource
+    /// this runtime does not bind (a storage buffer, a second uniform block).
+    pub fn bind_with<U: bytemuck::Pod>(
+        &self,
+        gpu: &Gpu,
+        u: &U,
+        textures: &[&Texture],
+    ) -> Result<Binding, Error> {
+        let buffer = gpu.device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("uniforms"),
+            size: self.uniform_size.max(std::mem::size_of::<U>() as u64),
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        gpu.queue.write_buffer(&buffer, 0, bytemuck::bytes_of(u));
+        let mut comparison: Vec<wgpu::Sampler> = Vec::new();
+        let wanted = self
+            .entries
+            .iter()
+            .filter(|e| matches!(e.ty, wgpu::BindingType::Texture { .. }))
+            .count();
+        if wanted != textures.len() {
+            return Err(Error::Binding(format!(
+                "it declares {wanted} texture(s), {} given",
+                textures.len()
+            )));
+        }
+        for e in &self.entries {
+            if let wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Comparison) = e.ty {
+                comparison.push(gpu.device.create_sampler(&wgpu::SamplerDescriptor {
+                    label: Some("comparison"),
+                    compare: Some(wgpu::CompareFunction::LessEqual),
+                    mag_filter: wgpu::FilterMode::Linear,
+                    min_filter: wgpu::FilterMode::Linear,
+                    ..Default::default()
+                }));
+            }
+        }
+        let mut entries = Vec::new();
+        let (mut t, mut c) = (0usize, 0usize);
+        let mut last_texture: Option<&Texture> = None;
+        let mut uniform_bound = false;
+        for e in &self.entries {
+            let resource = match e.ty {
+                wgpu::BindingType::Buffer {
+                    ty: wgpu::BufferBindingType::Uniform,
+                    ..
+                } if !uniform_bound => {
+                    uniform_bound = true;
+                    buffer.as_entire_binding()
+                }
+                wgpu::BindingType::Texture { .. } => {
+                    let tex = textures[t];
+                    t += 1;
+                    last_texture = Some(tex);
+                    wgpu::BindingResource::TextureView(&tex.view)
+                }
+                wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Comparison) => {
+                    c += 1;
+                    wgpu::BindingResource::Sampler(&comparison[c - 1])
+                }
+                wgpu::BindingType::Sampler(_) => {
+                    let tex = last_texture.ok_or_else(|| {
+                        Error::Binding(format!(
+                            "binding {}: a sampler before any texture",
+                            e.binding
+                        ))
+                    })?;
+                    wgpu::BindingResource::Sampler(&tex.sampler)
+                }
+                ref other => {
+                    return Err(Error::Binding(format!(
+                        "binding {}: {other:?} is not bound by glint-runtime",
+                        e.binding
+                    )))
+                }
+            };
+            entries.push(wgpu::BindGroupEntry {
+                binding: e.binding,
+                resource,
+            });
+        }
+        let group = gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("program"),
+            layout: &self.layout,
+            entries: &entries,
+        });
+        Ok(Binding { buffer, group })
+    }
+
     pub fn format(&self) -> wgpu::TextureFormat {
         self.format
+    }
+}
+
+/// How a [`Texture`] is stored and sampled.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct TextureOptions {
+    /// The texels are sRGB-encoded colours (a photograph, a diffuse map): sampling decodes
+    /// them to linear. `false` for data (normal maps, specular masks).
+    pub srgb: bool,
+    /// Nearest-texel sampling instead of bilinear.
+    pub nearest: bool,
+}
+
+impl Default for TextureOptions {
+    fn default() -> Self {
+        TextureOptions {
+            srgb: true,
+            nearest: false,
+        }
+    }
+}
+
+/// A 2D texture and the sampler it is sampled with (repeat addressing, as GL's default).
+#[derive(Debug)]
+pub struct Texture {
+    pub texture: wgpu::Texture,
+    view: wgpu::TextureView,
+    sampler: wgpu::Sampler,
+}
+
+impl Texture {
+    /// A texture of `width x height` RGBA8 texels, the first row at the top (`v = 0`).
+    ///
+    /// # Panics
+    /// When `rgba` does not hold `4 * width * height` bytes.
+    pub fn from_rgba8(
+        gpu: &Gpu,
+        width: u32,
+        height: u32,
+        rgba: &[u8],
+        options: TextureOptions,
+    ) -> Self {
+        assert_eq!(
+            rgba.len(),
+            4 * width as usize * height as usize,
+            "RGBA8 texels"
+        );
+        let format = if options.srgb {
+            wgpu::TextureFormat::Rgba8UnormSrgb
+        } else {
+            wgpu::TextureFormat::Rgba8Unorm
+        };
+        let size = wgpu::Extent3d {
+            width,
+            height,
+            depth_or_array_layers: 1,
+        };
+        let texture = gpu.device.create_texture(&wgpu::TextureDescriptor {
+            label: Some("texture"),
+            size,
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format,
+            usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
+            view_formats: &[],
+        });
+        gpu.queue.write_texture(
+            texture.as_image_copy(),
+            rgba,
+            wgpu::TexelCopyBufferLayout {
+                offset: 0,
+                bytes_per_row: Some(4 * width),
+                rows_per_image: Some(height),
+            },
+            size,
+        );
+        let filter = if options.nearest {
+            wgpu::FilterMode::Nearest
+        } else {
+            wgpu::FilterMode::Linear
+        };
+        let sampler = gpu.device.create_sampler(&wgpu::SamplerDescriptor {
+            label: Some("texture"),
+            address_mode_u: wgpu::AddressMode::Repeat,
+            address_mode_v: wgpu::AddressMode::Repeat,
+            mag_filter: filter,
+            min_filter: filter,
+            ..Default::default()
+        });
+        let view = texture.create_view(&Default::default());
+        Texture {
+            texture,
+            view,
+            sampler,
+        }
+    }
+
+    /// A texture from an image file (PNG), converted to RGBA8.
+    ///
+    /// # Errors
+    /// [`Error::Image`] when the file cannot be read or decoded.
+    pub fn load(gpu: &Gpu, path: &std::path::Path, options: TextureOptions) -> Result<Self, Error> {
+        let image = image::open(path)
+            .map_err(|e| Error::Image(path.to_path_buf(), e.to_string()))?
+            .to_rgba8();
+        let (w, h) = image.dimensions();
+        Ok(Texture::from_rgba8(gpu, w, h, image.as_raw(), options))
     }
 }
 

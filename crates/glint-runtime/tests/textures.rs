@@ -1,0 +1,137 @@
+//! The runtime binds textures: the shader crate's textured program (`#version 120`,
+//! `uniform sampler2D uTex`, `texture2D`) drawn through `Pipeline::bind_with` with a texture
+//! made from texels, the same texture read from a PNG file, and an sRGB texture, each frame
+//! checked texel by texel; a binding with the wrong number of textures is refused.
+
+mod support;
+
+use glint_runtime::{program, render, Draw, Error, Mesh, Pipeline, Texture, TextureOptions};
+use shaders::textured;
+
+/// The 2x2 texture: red, green / blue, white (first row at the top).
+const TEXELS: [u8; 16] = [
+    255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 255, 255,
+];
+
+/// Draws a quad over a 4x4 frame sampling `texture` at nearest, tinted by `tint`: the frame's
+/// pixels as bytes.
+fn draw(gpu: &glint_runtime::Gpu, texture: &Texture, tint: glam::Vec4) -> Vec<[u8; 4]> {
+    let format = wgpu::TextureFormat::Rgba8Unorm;
+    let pipeline =
+        Pipeline::new(gpu, &program!(shaders::textured, Uniforms), format).expect("pipeline");
+    let uniforms = textured::Uniforms::new(glam::Vec2::ONE, tint);
+    let binding = pipeline
+        .bind_with(gpu, &uniforms, &[texture])
+        .expect("binding");
+    let v = |x: f32, y: f32, u: f32, t: f32| textured::Vertex {
+        a_position: [x, y],
+        a_uv: [u, t],
+    };
+    let quad = [
+        v(-1.0, 1.0, 0.0, 0.0),
+        v(-1.0, -1.0, 0.0, 1.0),
+        v(1.0, -1.0, 1.0, 1.0),
+        v(1.0, 1.0, 1.0, 0.0),
+    ];
+    // Both windings: the runtime culls nothing, but keep the quad counter-clockwise.
+    let mesh = Mesh::new(gpu, &quad, &[0, 1, 2, 0, 2, 3]);
+    let frame = render(
+        gpu,
+        &[Draw {
+            pipeline: &pipeline,
+            mesh: &mesh,
+            binding: &binding,
+        }],
+        format,
+        4,
+        4,
+        [0.0; 4],
+    )
+    .expect("a frame");
+    frame
+        .pixels
+        .iter()
+        .map(|p| p.map(|c| (c * 255.0).round() as u8))
+        .collect()
+}
+
+/// Each quadrant of the 4x4 frame is its texel times the tint.
+fn expect_quadrants(frame: &[[u8; 4]], texel: impl Fn(usize) -> [u8; 4]) {
+    for y in 0..4 {
+        for x in 0..4 {
+            let want = texel((y / 2) * 2 + x / 2);
+            assert_eq!(frame[y * 4 + x], want, "pixel ({x}, {y}): {frame:?}");
+        }
+    }
+}
+
+fn texels_from_memory_and_from_a_png_draw_the_same() {
+    let gpu = support::gpu();
+    let data = TextureOptions {
+        srgb: false,
+        nearest: true,
+    };
+    let tint = glam::Vec4::new(1.0, 0.5, 1.0, 1.0);
+    let tinted = |i: usize| {
+        let t = &TEXELS[i * 4..i * 4 + 4];
+        [t[0], (f32::from(t[1]) * 0.5).round() as u8, t[2], t[3]]
+    };
+    let a = draw(&gpu, &Texture::from_rgba8(&gpu, 2, 2, &TEXELS, data), tint);
+    expect_quadrants(&a, tinted);
+    let png = std::env::temp_dir().join(format!("glint-texture-{}.png", std::process::id()));
+    image::RgbaImage::from_raw(2, 2, TEXELS.to_vec())
+        .expect("an image")
+        .save(&png)
+        .expect("write the PNG");
+    let loaded = Texture::load(&gpu, &png, data).expect("load the PNG");
+    let _ = std::fs::remove_file(&png);
+    assert_eq!(draw(&gpu, &loaded, tint), a);
+    let missing = Texture::load(&gpu, std::path::Path::new("/nonexistent.png"), data);
+    assert!(matches!(missing, Err(Error::Image(..))));
+}
+
+/// An sRGB texture is decoded to linear when sampled: texel 188 is 0.5 (to a byte), which a
+/// linear target stores as 128.
+fn srgb_textures_are_decoded() {
+    let gpu = support::gpu();
+    let texels: Vec<u8> = (0..4).flat_map(|_| [188, 188, 188, 255]).collect();
+    let t = Texture::from_rgba8(
+        &gpu,
+        2,
+        2,
+        &texels,
+        TextureOptions {
+            srgb: true,
+            nearest: true,
+        },
+    );
+    let frame = draw(&gpu, &t, glam::Vec4::ONE);
+    for p in &frame {
+        // sRGB 188/255 = 0.5029 in linear light: 128.2 of 255.
+        assert_eq!(*p, [128, 128, 128, 255], "{frame:?}");
+    }
+}
+
+fn a_binding_needs_every_texture() {
+    let gpu = support::gpu();
+    let pipeline = Pipeline::new(
+        &gpu,
+        &program!(shaders::textured, Uniforms),
+        wgpu::TextureFormat::Rgba8Unorm,
+    )
+    .expect("pipeline");
+    let uniforms = textured::Uniforms::new(glam::Vec2::ONE, glam::Vec4::ONE);
+    let e = pipeline
+        .bind_with(&gpu, &uniforms, &[])
+        .expect_err("no texture given");
+    assert_eq!(
+        e.to_string(),
+        "the resources do not fit the program: it declares 1 texture(s), 0 given"
+    );
+}
+
+glint_testkit::harness! {
+    #[needs(glint_testkit::GPU)] texels_from_memory_and_from_a_png_draw_the_same,
+    #[needs(glint_testkit::GPU)] srgb_textures_are_decoded,
+    #[needs(glint_testkit::GPU)] a_binding_needs_every_texture,
+}
