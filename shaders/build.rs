@@ -17,6 +17,8 @@ fn main() -> Result<(), glint_build::Error> {
         .allow("W1006")
         // Every target, so that the other languages' outputs of these programs are in the
         // crate (the WebGL2 test draws the lecture's GLSL ES 300) and in its snapshot.
+        // `vertex_module(device)` and friends (this crate's wgpu has the `wgsl` feature).
+        .shader_modules()
         .targets(&[
             glint_build::Target::GlslEs300,
             glint_build::Target::Glsl330,

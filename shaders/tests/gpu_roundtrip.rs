@@ -600,15 +600,9 @@ fn a_textured_program_draws_from_the_generated_items_alone() {
         textured::U_TEX_TEXTURE_BINDING + 1,
         textured::U_TEX_SAMPLER_BINDING
     );
-    let module = |src: &str| {
-        device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: None,
-            source: wgpu::ShaderSource::Wgsl(src.into()),
-        })
-    };
     let (vs, fs) = (
-        module(textured::VERTEX_WGSL),
-        module(textured::FRAGMENT_WGSL),
+        textured::vertex_module(&device),
+        textured::fragment_module(&device),
     );
     let format = wgpu::TextureFormat::Rgba8Unorm;
     let targets = [Some(wgpu::ColorTargetState::from(format))];

@@ -764,6 +764,15 @@ fn nested_struct<'a>(name: &str, program: &'a Program, r: &Reflection) -> Struct
     }
 }
 
+/// `vertex`, `fragment`, `compute`: the generated functions' prefix.
+fn short_stage_fn(s: glint_core::Stage) -> &'static str {
+    match s {
+        glint_core::Stage::Vertex => "vertex",
+        glint_core::Stage::Fragment => "fragment",
+        glint_core::Stage::Compute => "compute",
+    }
+}
+
 fn stage_const(s: glint_core::Stage) -> &'static str {
     match s {
         glint_core::Stage::Vertex => "VERTEX",
@@ -788,6 +797,24 @@ fn visibility(stages: &[String]) -> &'static str {
 /// The module for one program. `files` names the sources (for the docs), `file_prefix` the
 /// shader files written beside the generated Rust (`lecture` for `lecture.vert.spv`).
 pub fn program_module(name: &str, files: &[String], c: &Compiled) -> String {
+    program_module_with(name, files, c, &CodegenOptions::default())
+}
+
+/// What [`program_module_with`] writes besides the layouts, bindings and stages.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct CodegenOptions {
+    /// `vertex_module(device)` and friends: each stage's WGSL as a `wgpu::ShaderModule`
+    /// (the app's wgpu needs its `wgsl` feature).
+    pub shader_modules: bool,
+}
+
+/// [`program_module`] with `options`.
+pub fn program_module_with(
+    name: &str,
+    files: &[String],
+    c: &Compiled,
+    options: &CodegenOptions,
+) -> String {
     let r: Reflection = reflect::reflect(c);
     let program = &c.program;
     let mut out = String::new();
@@ -993,6 +1020,14 @@ pub fn program_module(name: &str, files: &[String], c: &Compiled) -> String {
             out,
             "pub const {k}_WGSL: &str = include_str!(\"{name}.{short}.wgsl\");"
         );
+        if options.shader_modules {
+            let f = short_stage_fn(s.stage());
+            let _ = writeln!(
+                out,
+                "/// The {stage} stage as a shader module, from [`{k}_WGSL`] (wgpu's `wgsl` feature).\n#[must_use]\npub fn {f}_module(device: &wgpu::Device) -> wgpu::ShaderModule {{ device.create_shader_module(wgpu::ShaderModuleDescriptor {{ label: Some(\"{name} {stage}\"), source: wgpu::ShaderSource::Wgsl({k}_WGSL.into()) }}) }}",
+                stage = s.stage()
+            );
+        }
         for o in &s.outputs {
             let t = o.target.constant_suffix();
             if o.resources.is_empty() {

@@ -121,6 +121,8 @@ pub struct Builder {
     program_levels: Vec<(String, String)>,
     /// The targets besides SPIR-V and WGSL ([`Builder::targets`]).
     targets: Vec<glint_core::Target>,
+    /// [`Builder::shader_modules`].
+    shader_modules: bool,
 }
 
 impl Builder {
@@ -271,6 +273,15 @@ impl Builder {
             }
         }
         self.targets.sort();
+        self
+    }
+
+    /// Also generate `vertex_module(device)` and `fragment_module(device)`: each stage's WGSL
+    /// as a `wgpu::ShaderModule`. The app's wgpu needs its `wgsl` feature
+    /// (`wgpu = { version = "30", features = ["wgsl"] }`), which is why it is asked for.
+    #[must_use]
+    pub fn shader_modules(mut self) -> Self {
+        self.shader_modules = true;
         self
     }
 
@@ -472,7 +483,15 @@ impl Builder {
                     }
                     let file_names: Vec<String> =
                         files.iter().map(|f| f.0.display().to_string()).collect();
-                    generated.push_str(&codegen::program_module(&p.name, &file_names, &c));
+                    let options = codegen::CodegenOptions {
+                        shader_modules: self.shader_modules,
+                    };
+                    generated.push_str(&codegen::program_module_with(
+                        &p.name,
+                        &file_names,
+                        &c,
+                        &options,
+                    ));
                 }
             }
         }
