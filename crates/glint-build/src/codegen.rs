@@ -849,8 +849,15 @@ pub fn program_module_with(
         let rust = camel_case(&b.name);
         let _ = writeln!(
             out,
-            "impl {rust} {{ /// The bind group the block is in. \n pub const GROUP: u32 = {}; /// The block's binding in [`Self::GROUP`]. \n pub const BINDING: u32 = {}; /// The binding's size, bytes (the std140 block's, a multiple of 16). \n pub const SIZE: u64 = {}; }}",
-            b.set, b.binding, b.size
+            "impl {rust} {{ /// The bind group the block is in. \n pub const GROUP: u32 = {}; /// The block's binding in [`Self::GROUP`]. \n pub const BINDING: u32 = {}; /// The binding's size, bytes (the std140 block's, a multiple of 16). \n pub const SIZE: u64 = {}; /// Each member's GLSL name, type, offset and size: the layout this struct was generated for (a shader reloaded at run time must keep it). \n pub const LAYOUT: &[(&str, &str, u32, u32)] = &[{}]; }}",
+            b.set,
+            b.binding,
+            b.size,
+            b.layout()
+                .iter()
+                .map(|(n, t, o, sz)| format!("({n:?}, {t:?}, {o}, {sz})"))
+                .collect::<Vec<_>>()
+                .join(", ")
         );
     }
     // The vertex struct and its layout.

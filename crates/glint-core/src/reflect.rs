@@ -243,6 +243,17 @@ pub struct Reflection {
     pub targets: Vec<TargetReflection>,
 }
 
+impl UniformBlock {
+    /// Each member's GLSL name, type, offset and size: what glint-build writes into the
+    /// generated struct (`Uniforms::LAYOUT`) and what a reload compares with it.
+    pub fn layout(&self) -> Vec<(String, String, u32, u32)> {
+        self.members
+            .iter()
+            .map(|m| (m.name.clone(), m.ty.clone(), m.offset, m.size))
+            .collect()
+    }
+}
+
 /// One target's entry points and resource slots (docs/targets.md).
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
 pub struct TargetReflection {

@@ -41,6 +41,9 @@ pub enum Error {
     Binding(String),
     /// An image file could not be read.
     Image(std::path::PathBuf, String),
+    /// A reload kept the program it had: the new source does not compile (glint's
+    /// diagnostics), or its layout is not the one the app was built with.
+    Reload(String),
 }
 
 impl fmt::Display for Error {
@@ -58,6 +61,7 @@ impl fmt::Display for Error {
             Error::Readback(e) => write!(f, "reading the frame back failed: {e}"),
             Error::Binding(e) => write!(f, "the resources do not fit the program: {e}"),
             Error::Image(p, e) => write!(f, "{}: {e}", p.display()),
+            Error::Reload(e) => write!(f, "the program was not reloaded: {e}"),
         }
     }
 }
@@ -178,6 +182,9 @@ pub struct Pipeline {
     layout: wgpu::BindGroupLayout,
     /// The program's bind group entries, in binding order.
     entries: Vec<wgpu::BindGroupLayoutEntry>,
+    pipeline_layout: wgpu::PipelineLayout,
+    vertex_stride: u64,
+    vertex_attributes: Vec<wgpu::VertexAttribute>,
     uniform_size: u64,
     format: wgpu::TextureFormat,
 }
@@ -204,14 +211,6 @@ impl Pipeline {
             return Err(Error::Format(format, gpu.info.name.clone()));
         }
         let device = &gpu.device;
-        let vs = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some("vertex"),
-            source: wgpu::ShaderSource::Wgsl(desc.vertex_wgsl.into()),
-        });
-        let fs = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some("fragment"),
-            source: wgpu::ShaderSource::Wgsl(desc.fragment_wgsl.into()),
-        });
         let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("program"),
             entries: desc.bind_group_entries,
@@ -221,40 +220,105 @@ impl Pipeline {
             bind_group_layouts: &[Some(&layout)],
             immediate_size: 0,
         });
-        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some("program"),
-            layout: Some(&pipeline_layout),
-            vertex: wgpu::VertexState {
-                module: &vs,
-                entry_point: Some(desc.vertex_entry),
-                compilation_options: Default::default(),
-                buffers: &[Some(desc.vertex_layout.clone())],
-            },
-            fragment: Some(wgpu::FragmentState {
-                module: &fs,
-                entry_point: Some(desc.fragment_entry),
-                compilation_options: Default::default(),
-                targets: &[Some(format.into())],
-            }),
-            primitive: wgpu::PrimitiveState::default(),
-            depth_stencil: Some(wgpu::DepthStencilState {
-                format: DEPTH_FORMAT,
-                depth_write_enabled: Some(true),
-                depth_compare: Some(wgpu::CompareFunction::Less),
-                stencil: Default::default(),
-                bias: Default::default(),
-            }),
-            multisample: wgpu::MultisampleState::default(),
-            multiview_mask: None,
-            cache: None,
-        });
+        let vertex_attributes = desc.vertex_layout.attributes.to_vec();
+        let pipeline = build_pipeline(
+            gpu,
+            &pipeline_layout,
+            desc.vertex_layout.array_stride,
+            &vertex_attributes,
+            [desc.vertex_wgsl, desc.fragment_wgsl],
+            [desc.vertex_entry, desc.fragment_entry],
+            format,
+        );
         Ok(Pipeline {
             pipeline,
             layout,
             entries: desc.bind_group_entries.to_vec(),
+            pipeline_layout,
+            vertex_stride: desc.vertex_layout.array_stride,
+            vertex_attributes,
             uniform_size: desc.uniform_size,
             format,
         })
+    }
+
+    /// Compiles the program's GLSL again from `files` (one per stage, with what they include)
+    /// and draws with it from now on, keeping the bind group layout, the vertex layout and
+    /// the uniform struct the app was built with: `layout` is the generated struct's
+    /// (`Uniforms::LAYOUT`). Nothing changes on an error.
+    ///
+    /// # Errors
+    /// [`Error::Reload`] with glint's diagnostics when the source does not compile, or naming
+    /// the first uniform whose name, type, offset or size differs from `layout` (or the
+    /// vertex input or texture count that differs): the app must be rebuilt for that change.
+    pub fn reload(
+        &mut self,
+        gpu: &Gpu,
+        files: &[&std::path::Path],
+        layout: &[(&str, &str, u32, u32)],
+    ) -> Result<(), Error> {
+        let compiled = compile_files(files)?;
+        let r = glint_core::reflect::reflect(&compiled);
+        let new: Vec<(String, String, u32, u32)> = r
+            .uniform_blocks
+            .iter()
+            .find(|b| b.default)
+            .map(glint_core::reflect::UniformBlock::layout)
+            .unwrap_or_default();
+        let old: Vec<(String, String, u32, u32)> = layout
+            .iter()
+            .map(|(n, t, o, s)| ((*n).to_string(), (*t).to_string(), *o, *s))
+            .collect();
+        if let Some(why) = layout_difference(&old, &new) {
+            return Err(Error::Reload(format!(
+                "{why}; the app's generated struct must be rebuilt for that (glint-build regenerates it)"
+            )));
+        }
+        let inputs: Vec<(u32, String)> = r
+            .vertex_inputs
+            .iter()
+            .map(|i| (i.location, i.format.clone()))
+            .collect();
+        let ours: Vec<(u32, String)> = self
+            .vertex_attributes
+            .iter()
+            .map(|a| (a.shader_location, format!("{:?}", a.format)))
+            .collect();
+        if inputs.len() != ours.len() || inputs.iter().any(|i| !ours.contains(i)) {
+            return Err(Error::Reload(format!(
+                "the vertex inputs (location, format) are {inputs:?}, the app's vertex layout has {ours:?}"
+            )));
+        }
+        let textures = self
+            .entries
+            .iter()
+            .filter(|e| matches!(e.ty, wgpu::BindingType::Texture { .. }))
+            .count();
+        if r.textures.len() != textures {
+            return Err(Error::Reload(format!(
+                "the program now has {} texture(s), the app binds {textures}",
+                r.textures.len()
+            )));
+        }
+        let stage = |s: glint_core::Stage| compiled.stages.iter().find(|c| c.stage() == s);
+        let (Some(v), Some(f)) = (
+            stage(glint_core::Stage::Vertex),
+            stage(glint_core::Stage::Fragment),
+        ) else {
+            return Err(Error::Reload(
+                "the program needs a vertex and a fragment stage".into(),
+            ));
+        };
+        self.pipeline = build_pipeline(
+            gpu,
+            &self.pipeline_layout,
+            self.vertex_stride,
+            &self.vertex_attributes,
+            [&v.wgsl, &f.wgsl],
+            ["main", "main"],
+            self.format,
+        );
+        Ok(())
     }
 
     /// A binding holding `u`, the program's uniform struct (as glint-build generated it).
@@ -376,6 +440,117 @@ impl Pipeline {
     pub fn format(&self) -> wgpu::TextureFormat {
         self.format
     }
+}
+
+/// The render pipeline of a program's two stages.
+fn build_pipeline(
+    gpu: &Gpu,
+    layout: &wgpu::PipelineLayout,
+    stride: u64,
+    attributes: &[wgpu::VertexAttribute],
+    wgsl: [&str; 2],
+    entries: [&str; 2],
+    format: wgpu::TextureFormat,
+) -> wgpu::RenderPipeline {
+    let device = &gpu.device;
+    let vs = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+        label: Some("vertex"),
+        source: wgpu::ShaderSource::Wgsl(wgsl[0].into()),
+    });
+    let fs = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+        label: Some("fragment"),
+        source: wgpu::ShaderSource::Wgsl(wgsl[1].into()),
+    });
+    device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+        label: Some("program"),
+        layout: Some(layout),
+        vertex: wgpu::VertexState {
+            module: &vs,
+            entry_point: Some(entries[0]),
+            compilation_options: Default::default(),
+            buffers: &[Some(wgpu::VertexBufferLayout {
+                array_stride: stride,
+                step_mode: wgpu::VertexStepMode::Vertex,
+                attributes,
+            })],
+        },
+        fragment: Some(wgpu::FragmentState {
+            module: &fs,
+            entry_point: Some(entries[1]),
+            compilation_options: Default::default(),
+            targets: &[Some(format.into())],
+        }),
+        primitive: wgpu::PrimitiveState::default(),
+        depth_stencil: Some(wgpu::DepthStencilState {
+            format: DEPTH_FORMAT,
+            depth_write_enabled: Some(true),
+            depth_compare: Some(wgpu::CompareFunction::Less),
+            stencil: Default::default(),
+            bias: Default::default(),
+        }),
+        multisample: wgpu::MultisampleState::default(),
+        multiview_mask: None,
+        cache: None,
+    })
+}
+
+/// Compiles `files` (one per stage, the stage from the extension) as `glint compile` does.
+fn compile_files(files: &[&std::path::Path]) -> Result<glint_core::Compiled, Error> {
+    let mut all = glint_core::Files::new();
+    let mut inputs = Vec::new();
+    for path in files {
+        let text = glint_core::source::read_source(path)
+            .map_err(|e| Error::Reload(format!("{}: {e}", path.display())))?;
+        let stage = glint_core::Stage::from_path(&path.to_string_lossy()).ok_or_else(|| {
+            Error::Reload(format!(
+                "{}: no stage in the file's extension",
+                path.display()
+            ))
+        })?;
+        inputs.push(all.add_stage(path.display().to_string(), text, stage));
+    }
+    let options = glint_core::Options::default();
+    let errors = glint_core::load_includes(&mut all, &inputs, &options.lower);
+    let result = if errors.is_empty() {
+        glint_core::compile_program(&all, &inputs, &options)
+    } else {
+        Err(errors)
+    };
+    result.map_err(|d| {
+        Error::Reload(glint_core::render(
+            &all,
+            &d,
+            glint_core::MessageFormat::Gcc,
+            false,
+        ))
+    })
+}
+
+/// The first difference between the layout the app has and the new one, in words.
+fn layout_difference(
+    old: &[(String, String, u32, u32)],
+    new: &[(String, String, u32, u32)],
+) -> Option<String> {
+    for o in old {
+        match new.iter().find(|n| n.0 == o.0) {
+            None => return Some(format!("uniform '{}' is gone from the new shader", o.0)),
+            Some(n) if n != o => {
+                return Some(format!(
+                    "uniform '{}' is {} at offset {} ({} bytes) in the new shader, {} at offset {} ({} bytes) in the app's struct",
+                    o.0, n.1, n.2, n.3, o.1, o.2, o.3
+                ))
+            }
+            Some(_) => {}
+        }
+    }
+    new.iter()
+        .find(|n| !old.iter().any(|o| o.0 == n.0))
+        .map(|n| {
+            format!(
+                "uniform '{}' is new in the shader; the app's struct has no field for it",
+                n.0
+            )
+        })
 }
 
 /// How a [`Texture`] is stored and sampled.
