@@ -946,22 +946,24 @@ pub fn program_module_with(
         ));
     }
     for t in &r.textures {
-        let sample = match t.sample_type.as_str() {
-            "sint" => "wgpu::TextureSampleType::Sint".to_string(),
-            "uint" => "wgpu::TextureSampleType::Uint".to_string(),
-            "depth" => "wgpu::TextureSampleType::Depth".to_string(),
-            _ => format!(
+        use reflect::{SampleType, TextureDimension as D};
+        let sample = match t.sample_type {
+            SampleType::Sint => "wgpu::TextureSampleType::Sint".to_string(),
+            SampleType::Uint => "wgpu::TextureSampleType::Uint".to_string(),
+            SampleType::Depth => "wgpu::TextureSampleType::Depth".to_string(),
+            SampleType::Float => format!(
                 "wgpu::TextureSampleType::Float {{ filterable: {} }}",
                 !t.multisampled
             ),
         };
-        let dim = match t.dimension.as_str() {
-            "1d" => "D1",
-            "2d-array" => "D2Array",
-            "3d" => "D3",
-            "cube" => "Cube",
-            "cube-array" => "CubeArray",
-            _ => "D2",
+        // WebGPU has no 1D array view: glint refuses sampler1DArray before this (E0315).
+        let dim = match t.dimension {
+            D::D1 | D::D1Array => "D1",
+            D::D2 => "D2",
+            D::D2Array => "D2Array",
+            D::D3 => "D3",
+            D::Cube => "Cube",
+            D::CubeArray => "CubeArray",
         };
         entries.push((
             t.binding,
@@ -978,7 +980,7 @@ pub fn program_module_with(
             .textures
             .iter()
             .find(|t| t.name == s.name)
-            .is_some_and(|t| t.sample_type == "float" && !t.multisampled);
+            .is_some_and(|t| t.sample_type == reflect::SampleType::Float && !t.multisampled);
         let kind = if s.comparison {
             "Comparison"
         } else if filtering {

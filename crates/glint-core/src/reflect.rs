@@ -318,12 +318,117 @@ pub struct Texture {
     pub texture_name: String,
     pub set: u32,
     pub binding: u32,
-    /// `1d`, `2d`, `2d-array`, `3d`, `cube`, `cube-array`.
-    pub dimension: String,
-    /// `float`, `sint`, `uint` or `depth`.
-    pub sample_type: String,
+    /// `1d`, `2d`, `2d-array`, `3d`, `cube`, `cube-array` in JSON.
+    pub dimension: TextureDimension,
+    /// `float`, `sint`, `uint` or `depth` in JSON.
+    pub sample_type: SampleType,
     pub multisampled: bool,
     pub stages: Vec<String>,
+}
+
+/// A texture's view dimension, as the validated module declares it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+pub enum TextureDimension {
+    #[serde(rename = "1d")]
+    D1,
+    #[serde(rename = "1d-array")]
+    D1Array,
+    #[serde(rename = "2d")]
+    D2,
+    #[serde(rename = "2d-array")]
+    D2Array,
+    #[serde(rename = "3d")]
+    D3,
+    #[serde(rename = "cube")]
+    Cube,
+    #[serde(rename = "cube-array")]
+    CubeArray,
+}
+
+impl TextureDimension {
+    /// The name in JSON and text (`2d-array`).
+    pub fn name(self) -> &'static str {
+        match self {
+            TextureDimension::D1 => "1d",
+            TextureDimension::D1Array => "1d-array",
+            TextureDimension::D2 => "2d",
+            TextureDimension::D2Array => "2d-array",
+            TextureDimension::D3 => "3d",
+            TextureDimension::Cube => "cube",
+            TextureDimension::CubeArray => "cube-array",
+        }
+    }
+}
+
+impl std::fmt::Display for TextureDimension {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// What sampling a texture returns.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum SampleType {
+    Float,
+    Sint,
+    Uint,
+    /// A depth texture (sampled through a comparison sampler).
+    Depth,
+}
+
+impl std::fmt::Display for SampleType {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            SampleType::Float => "float",
+            SampleType::Sint => "sint",
+            SampleType::Uint => "uint",
+            SampleType::Depth => "depth",
+        })
+    }
+}
+
+/// The dimension, sample type and multisampling of the texture at `binding` in any stage's
+/// module.
+fn image_of(c: &Compiled, binding: u32) -> Option<(TextureDimension, SampleType, bool)> {
+    c.stages.iter().find_map(|s| {
+        let (_, v) = s
+            .module
+            .global_variables
+            .iter()
+            .find(|(_, v)| v.binding == Some(naga::ResourceBinding { group: 0, binding }))?;
+        let naga::TypeInner::Image {
+            dim,
+            arrayed,
+            class,
+        } = s.module.types[v.ty].inner
+        else {
+            return None;
+        };
+        use naga::ImageDimension as D;
+        let dimension = match (dim, arrayed) {
+            (D::D1, false) => TextureDimension::D1,
+            (D::D1, true) => TextureDimension::D1Array,
+            (D::D2, false) => TextureDimension::D2,
+            (D::D2, true) => TextureDimension::D2Array,
+            (D::D3, _) => TextureDimension::D3,
+            (D::Cube, false) => TextureDimension::Cube,
+            (D::Cube, true) => TextureDimension::CubeArray,
+        };
+        let (sample, multi) = match class {
+            naga::ImageClass::Sampled { kind, multi } => (
+                match kind {
+                    naga::ScalarKind::Sint => SampleType::Sint,
+                    naga::ScalarKind::Uint => SampleType::Uint,
+                    _ => SampleType::Float,
+                },
+                multi,
+            ),
+            naga::ImageClass::Depth { multi } => (SampleType::Depth, multi),
+            _ => return None,
+        };
+        Some((dimension, sample, multi))
+    })
 }
 
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
@@ -509,34 +614,6 @@ fn set_stages(m: &mut Member, stages: &[String]) {
     }
 }
 
-fn sampler_dimension(glsl: &str) -> (&'static str, &'static str, bool) {
-    let sample = if glsl.starts_with('i') {
-        "sint"
-    } else if glsl.starts_with('u') {
-        "uint"
-    } else if glsl.ends_with("Shadow") {
-        "depth"
-    } else {
-        "float"
-    };
-    let rest = glsl
-        .trim_start_matches(['i', 'u'])
-        .trim_start_matches("sampler");
-    let rest = rest.trim_end_matches("Shadow");
-    let (dim, ms) = match rest {
-        "1D" => ("1d", false),
-        "1DArray" => ("1d-array", false),
-        "2D" => ("2d", false),
-        "2DArray" => ("2d-array", false),
-        "2DMS" => ("2d", true),
-        "2DMSArray" => ("2d-array", true),
-        "3D" => ("3d", false),
-        "Cube" => ("cube", false),
-        _ => ("cube-array", false),
-    };
-    (dim, sample, ms)
-}
-
 /// A block to reflect: name, instance, whether it is the default block, binding, and its
 /// members as the user declared them (name, type, initializer).
 type BlockSource = (
@@ -626,18 +703,19 @@ pub fn reflect(c: &Compiled) -> Reflection {
     let textures = p
         .samplers
         .iter()
-        .map(|s| {
-            let (dimension, sample_type, multisampled) = sampler_dimension(&s.ty);
-            Texture {
+        .filter_map(|s| {
+            // Every texture glint declares is in some stage's validated module.
+            let (dimension, sample_type, multisampled) = image_of(c, s.texture_binding)?;
+            Some(Texture {
                 name: s.name.clone(),
                 texture_name: s.texture_name.clone(),
                 set: 0,
                 binding: s.texture_binding,
-                dimension: dimension.into(),
-                sample_type: sample_type.into(),
+                dimension,
+                sample_type,
                 multisampled,
                 stages: stages_of(&s.stages),
-            }
+            })
         })
         .collect();
     let samplers = p
