@@ -715,6 +715,32 @@ fn glsl_keeps_gl_clip_space_and_the_others_remap() {
     assert!(output(&c, Stage::Vertex, Target::Wgsl).contains("* 0.5"));
 }
 
+/// The shader crate's programs in GLSL ES 300, GLSL 330, MSL and HLSL, as snapshots to review
+/// (`tests/out/targets/`, bless with `GLINT_BLESS=1`): no Metal or HLSL compiler runs here, so
+/// a change in these outputs shows in `git diff`.
+fn target_outputs_match_their_snapshots() {
+    let mut failures = Vec::new();
+    let mut written = 0;
+    for p in common::shader_crate_programs() {
+        let (_, r) = compile_all_targets(&p.vert, &p.frag);
+        let c = r.unwrap_or_else(|e| panic!("{}: {e}", p.name));
+        for s in &c.stages {
+            for o in &s.outputs {
+                let rel = format!(
+                    "targets/{}.{}.{}",
+                    p.name.trim_start_matches("shaders-"),
+                    s.stage().short(),
+                    o.target.extension()
+                );
+                common::snapshot(&rel, &o.source, &mut failures);
+                written += 1;
+            }
+        }
+    }
+    assert!(written >= 80, "only {written} outputs");
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
 /// docs/targets.md's example is what `glint reflect --target` prints for the textured program.
 fn the_documented_binding_map_is_what_reflect_says() {
     let dir = root().join("shaders/glsl");
@@ -741,6 +767,7 @@ fn the_documented_binding_map_is_what_reflect_says() {
 }
 
 glint_testkit::harness! {
+    target_outputs_match_their_snapshots,
     the_documented_binding_map_is_what_reflect_says,
     every_program_writes_every_target_with_its_layout,
     a_target_that_lacks_a_construct_says_where,
