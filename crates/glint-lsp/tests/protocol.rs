@@ -4,6 +4,8 @@
 //! shaders; requests it cannot answer; and, without the protocol, every fix of the corpus
 //! applied and a half-typed line at positions of every corpus file.
 
+#![allow(clippy::print_stdout)] // the sweep's count is printed for the record
+
 use std::path::{Path, PathBuf};
 use std::time::Duration;
 
@@ -646,14 +648,16 @@ fn half_typed_lines_never_break_the_server() {
             let text = std::fs::read_to_string(path).expect("readable");
             let lines: Vec<&str> = text.split_inclusive('\n').collect();
             let key = Workspace::new(None).program_of(path).expect("a program");
-            // Every line of the lecture's files, every fifth line elsewhere; positions through
-            // the line in steps.
-            let lecture = path.to_string_lossy().contains("lecture");
+            // Every position of the lecture's files; elsewhere every seventh position of every
+            // fifth line (the whole sweep, every position of every file, with
+            // GLINT_FULL_SWEEP=1: minutes in a release build).
+            let full = std::env::var("GLINT_FULL_SWEEP").is_ok_and(|v| v == "1")
+                || path.to_string_lossy().contains("lecture");
             for (n, line) in lines.iter().enumerate() {
-                if !lecture && n % 5 != 0 {
+                if !full && n % 5 != 0 {
                     continue;
                 }
-                let step = if lecture { 1 } else { 7 };
+                let step = if full { 1 } else { 7 };
                 for cut in (0..line.len())
                     .step_by(step)
                     .filter(|c| line.is_char_boundary(*c))
@@ -681,6 +685,7 @@ fn half_typed_lines_never_break_the_server() {
         }
     }
     assert!(checked > 5_000, "only {checked} positions");
+    println!("half-typed lines: {checked} positions checked");
 }
 
 glint_testkit::harness! {
