@@ -1,5 +1,8 @@
 //! lower -> naga glsl-in -> naga Validator (all checks) -> SPIR-V and WGSL, the WGSL parsed and
-//! validated again, its uniform layouts checked against the module's.
+//! validated again, its uniform layouts checked against the module's; then the other targets
+//! (`crate::targets`). One file of about 800 lines: the passes that prepare a validated module
+//! for the WGSL writer (deep expressions named, fall-through refused, derivatives) are read
+//! with the stage compile that runs them.
 
 use std::panic::{catch_unwind, AssertUnwindSafe};
 

@@ -1,7 +1,8 @@
 //! Scenes: a TOML file of camera, one light as the lecture specifies it, materials, objects and
 //! shading; rendered with the shader variant that holds only the features the scene uses.
 //! The light-times-material products, ModelView (composed in f64) and the normal matrix are
-//! computed on the CPU.
+//! computed on the CPU. One file (about 850 lines): the TOML format, its validation messages
+//! and the uniforms the render derives from it change together.
 
 use std::collections::BTreeMap;
 use std::fmt;

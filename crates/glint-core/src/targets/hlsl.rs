@@ -1,0 +1,155 @@
+//! HLSL (shader model 5.1) through naga's HLSL writer, each resource at the binding map's
+//! register, samplers moved out of naga's sampler heap.
+
+use std::fmt::Write as _;
+
+use super::{
+    contains_word, count_word, naga_stage, name_from_text, BindingMap, Placed, ResourceKind,
+    Target, TargetOutput,
+};
+use crate::Stage;
+
+pub(super) fn write(
+    stage: Stage,
+    module: &naga::Module,
+    info: &naga::valid::ModuleInfo,
+    map: &BindingMap,
+) -> Result<TargetOutput, String> {
+    use naga::back::hlsl;
+    let mut binding_map = hlsl::BindingMap::new();
+    let mut placed = Vec::new();
+    for (_, var) in module.global_variables.iter() {
+        let Some(b) = var.binding else { continue };
+        let Some(slot) = map.get(b.binding) else {
+            continue;
+        };
+        // naga reaches samplers through a heap and an index buffer (how wgpu's Direct3D 12
+        // back end binds them); the index it uses is the binding, which the rewrite below
+        // turns into the sampler's own register.
+        let register = if slot.kind == ResourceKind::Sampler {
+            b.binding
+        } else {
+            slot.hlsl_register
+        };
+        binding_map.insert(
+            b,
+            hlsl::BindTarget {
+                space: 0,
+                register,
+                ..hlsl::BindTarget::default()
+            },
+        );
+        placed.push(Placed {
+            binding: b.binding,
+            name: var.name.clone().unwrap_or_default(),
+            slot: slot.hlsl(),
+        });
+    }
+    // Where naga's sampler index buffer would be; the rewrite removes it.
+    let sampler_buffer_binding_map = hlsl::SamplerIndexBufferBindingMap::from([(
+        hlsl::SamplerIndexBufferKey { group: 0 },
+        hlsl::BindTarget {
+            space: u8::MAX,
+            register: 0,
+            ..hlsl::BindTarget::default()
+        },
+    )]);
+    let options = hlsl::Options {
+        shader_model: hlsl::ShaderModel::V5_1,
+        binding_map,
+        sampler_buffer_binding_map,
+        fake_missing_bindings: false,
+        ..hlsl::Options::default()
+    };
+    let pipeline = hlsl::PipelineOptions {
+        entry_point: Some((naga_stage(stage), "main".into())),
+    };
+    let mut text = String::new();
+    let reflection = hlsl::Writer::new(&mut text, &options, &pipeline)
+        .write(module, info, None)
+        .map_err(|e| e.to_string())?;
+    let entry_point = match reflection.entry_point_names.into_iter().next() {
+        Some(Ok(name)) => name,
+        Some(Err(e)) => return Err(e.to_string()),
+        None => return Err("no entry point was written".into()),
+    };
+    let text = hlsl_direct_samplers(&text, map)?;
+    name_from_text(&mut placed, &text, " : ");
+    placed.sort_by_key(|p| p.binding);
+    Ok(TargetOutput {
+        target: Target::Hlsl,
+        source: text,
+        entry_point,
+        resources: placed,
+    })
+}
+
+/// Rewrites naga's sampler-heap lookups
+/// (`static const SamplerState s = nagaSamplerHeap[nagaGroup0SamplerIndexArray[2]];`) into
+/// samplers at registers of their own (`SamplerState s : register(s0, space0);`), which
+/// Direct3D 11 and 12 apps bind directly, and drops the heaps when nothing else reads them.
+fn hlsl_direct_samplers(text: &str, map: &BindingMap) -> Result<String, String> {
+    const SAMPLER_INDEX_BUFFER: &str = "nagaGroup0SamplerIndexArray";
+    const HEAPS: [(&str, &str); 2] = [
+        ("SamplerState", "nagaSamplerHeap"),
+        ("SamplerComparisonState", "nagaComparisonSamplerHeap"),
+    ];
+    let mut out = String::with_capacity(text.len());
+    for line in text.lines() {
+        let mut rewritten = None;
+        for (ty, heap) in HEAPS {
+            let Some(rest) = line
+                .strip_prefix("static const ")
+                .and_then(|r| r.strip_prefix(ty))
+                .and_then(|r| r.strip_prefix(' '))
+            else {
+                continue;
+            };
+            let Some((name, lookup)) = rest.split_once(" = ") else {
+                continue;
+            };
+            let Some(index) = lookup
+                .strip_prefix(heap)
+                .and_then(|r| r.strip_prefix('['))
+                .and_then(|r| r.strip_prefix(SAMPLER_INDEX_BUFFER))
+                .and_then(|r| r.strip_prefix('['))
+                .and_then(|r| r.strip_suffix("]];"))
+            else {
+                continue;
+            };
+            let binding: u32 = index
+                .parse()
+                .map_err(|_| format!("unexpected sampler lookup in naga's HLSL: {line}"))?;
+            let slot = map
+                .get(binding)
+                .ok_or_else(|| format!("no sampler at binding {binding}"))?;
+            rewritten = Some(format!("{ty} {name} : {};", slot.hlsl()));
+        }
+        match rewritten {
+            Some(l) => out.push_str(&l),
+            None => out.push_str(line),
+        }
+        out.push('\n');
+    }
+    // The heaps and the index buffer are declared on lines of their own: a line holding the
+    // only occurrence of one of their names is its declaration, and nothing reads it.
+    let unread: Vec<&str> = [
+        "nagaSamplerHeap",
+        "nagaComparisonSamplerHeap",
+        SAMPLER_INDEX_BUFFER,
+    ]
+    .into_iter()
+    .filter(|name| count_word(&out, name) == 1)
+    .collect();
+    let mut kept = String::with_capacity(out.len());
+    for line in out.lines() {
+        if unread.iter().any(|name| contains_word(line, name)) {
+            continue;
+        }
+        let _ = writeln!(kept, "{line}");
+    }
+    if !text.ends_with('\n') {
+        kept.pop();
+    }
+    Ok(kept)
+}

@@ -1,0 +1,70 @@
+//! MSL through naga's MSL writer, each resource at the binding map's index.
+
+use std::collections::BTreeMap;
+
+use super::{naga_stage, name_from_text, BindingMap, Placed, ResourceKind, Target, TargetOutput};
+use crate::Stage;
+
+pub(super) fn write(
+    stage: Stage,
+    module: &naga::Module,
+    info: &naga::valid::ModuleInfo,
+    map: &BindingMap,
+) -> Result<TargetOutput, String> {
+    use naga::back::msl;
+    let mut resources = msl::EntryPointResources::default();
+    let mut placed = Vec::new();
+    for (_, var) in module.global_variables.iter() {
+        let Some(b) = var.binding else { continue };
+        let Some(slot) = map.get(b.binding) else {
+            continue;
+        };
+        let index = u8::try_from(slot.msl_index)
+            .map_err(|_| format!("{} needs MSL index {}", slot.name, slot.msl_index))?;
+        let mut target = msl::BindTarget::default();
+        match slot.kind {
+            ResourceKind::UniformBuffer | ResourceKind::ReadOnlyBuffer => {
+                target.buffer = Some(index);
+            }
+            ResourceKind::StorageBuffer => {
+                target.buffer = Some(index);
+                target.mutable = true;
+            }
+            ResourceKind::Texture => target.texture = Some(index),
+            ResourceKind::Sampler => {
+                target.sampler = Some(msl::BindSamplerTarget::Resource(index));
+            }
+        }
+        resources.resources.insert(b, target);
+        placed.push(Placed {
+            binding: b.binding,
+            name: var.name.clone().unwrap_or_default(),
+            slot: slot.msl(),
+        });
+    }
+    let options = msl::Options {
+        lang_version: (1, 2),
+        per_entry_point_map: BTreeMap::from([("main".to_string(), resources)]),
+        fake_missing_bindings: false,
+        ..msl::Options::default()
+    };
+    let pipeline = msl::PipelineOptions {
+        entry_point: Some((naga_stage(stage), "main".into())),
+        ..msl::PipelineOptions::default()
+    };
+    let (text, translation) =
+        msl::write_string(module, info, &options, &pipeline).map_err(|e| e.to_string())?;
+    let entry_point = match translation.entry_point_names.into_iter().next() {
+        Some(Ok(name)) => name,
+        Some(Err(e)) => return Err(e.to_string()),
+        None => return Err("no entry point was written".into()),
+    };
+    name_from_text(&mut placed, &text, " ");
+    placed.sort_by_key(|p| p.binding);
+    Ok(TargetOutput {
+        target: Target::Msl,
+        source: text,
+        entry_point,
+        resources: placed,
+    })
+}
