@@ -238,22 +238,19 @@ fn compile_unguarded(
     Ok(compiled)
 }
 
-fn compile_stage(
+/// `stage`'s lowered source through naga's GLSL front end and validator, the default block's
+/// instance given glint's name.
+fn module_of(
     files: &Files,
     block: Option<(u32, &str)>,
-    stage: LoweredStage,
-    options: &Options,
-) -> Result<CompiledStage, Vec<Diagnostic>> {
-    let lowered = &stage;
-    let naga_stage = match lowered.stage {
-        Stage::Vertex => naga::ShaderStage::Vertex,
-        Stage::Fragment => naga::ShaderStage::Fragment,
-        Stage::Compute => naga::ShaderStage::Compute,
-    };
+    lowered: &LoweredStage,
+) -> Result<(naga::Module, ModuleInfo), Vec<Diagnostic>> {
     let source = lowered.source.as_str();
     let parsed = catch_unwind(AssertUnwindSafe(|| {
-        naga::front::glsl::Frontend::default()
-            .parse(&naga::front::glsl::Options::from(naga_stage), source)
+        naga::front::glsl::Frontend::default().parse(
+            &naga::front::glsl::Options::from(naga_stage(lowered.stage)),
+            source,
+        )
     }));
     let mut module = match parsed {
         Err(p) => {
@@ -277,6 +274,36 @@ fn compile_stage(
         name_uniform_instance(&mut module, binding, name);
     }
     let info = validate(files, lowered, &module)?;
+    Ok((module, info))
+}
+
+/// naga's name for a stage.
+pub(crate) fn naga_stage(stage: Stage) -> naga::ShaderStage {
+    match stage {
+        Stage::Vertex => naga::ShaderStage::Vertex,
+        Stage::Fragment => naga::ShaderStage::Fragment,
+        Stage::Compute => naga::ShaderStage::Compute,
+    }
+}
+
+/// Every function of `module`, entry points included.
+fn functions(module: &naga::Module) -> impl Iterator<Item = &naga::Function> {
+    module
+        .functions
+        .iter()
+        .map(|(_, f)| f)
+        .chain(module.entry_points.iter().map(|e| &e.function))
+}
+
+fn compile_stage(
+    files: &Files,
+    block: Option<(u32, &str)>,
+    stage: LoweredStage,
+    options: &Options,
+) -> Result<CompiledStage, Vec<Diagnostic>> {
+    let lowered = &stage;
+    let naga_stage = naga_stage(lowered.stage);
+    let (module, info) = module_of(files, block, lowered)?;
 
     let mut flags = naga::back::spv::WriterFlags::LABEL_VARYINGS;
     if options.spv_flip_y {
@@ -328,54 +355,42 @@ fn compile_stage(
     })
 }
 
-/// The program's stages lowered with `lower` instead and compiled to naga modules (for a
-/// target that needs a different lowering).
+/// The program's stages lowered with `lower` instead, as validated naga modules (for a
+/// target that needs a different lowering; nothing is written from them but that target).
 fn relower(
     files: &Files,
     inputs: &[Input],
-    options: &Options,
-    lower: glint_compat::Options,
-) -> Result<Vec<CompiledStage>, Vec<Diagnostic>> {
-    let (mut program, _) = lower_program(files, inputs, &lower)?;
+    lower: &glint_compat::Options,
+) -> Result<Vec<(Stage, naga::Module, ModuleInfo)>, Vec<Diagnostic>> {
+    let (program, _) = lower_program(files, inputs, lower)?;
     let block = program
         .uniform_binding
-        .map(|b| (b, program.uniform_instance_name.clone()));
-    let only_module = Options {
-        verify_wgsl: false,
-        ..options.clone()
-    };
+        .map(|b| (b, program.uniform_instance_name.as_str()));
     program
         .stages
-        .drain(..)
+        .iter()
         .map(|stage| {
-            compile_stage(
-                files,
-                block.as_ref().map(|(b, n)| (*b, n.as_str())),
-                stage,
-                &only_module,
-            )
+            // As the compile's own module is after its SPIR-V: deep expressions named.
+            let (mut m, i) = module_of(files, block, stage)?;
+            name_deep_expressions(&mut m, &i);
+            Ok((stage.stage, m, i))
         })
         .collect()
 }
 
 /// Whether any function of `module` calls `inverse()`.
 fn uses_inverse(module: &naga::Module) -> bool {
-    module
-        .functions
-        .iter()
-        .map(|(_, f)| f)
-        .chain(module.entry_points.iter().map(|e| &e.function))
-        .any(|f| {
-            f.expressions.iter().any(|(_, e)| {
-                matches!(
-                    e,
-                    naga::Expression::Math {
-                        fun: naga::MathFunction::Inverse,
-                        ..
-                    }
-                )
-            })
+    functions(module).any(|f| {
+        f.expressions.iter().any(|(_, e)| {
+            matches!(
+                e,
+                naga::Expression::Math {
+                    fun: naga::MathFunction::Inverse,
+                    ..
+                }
+            )
         })
+    })
 }
 
 /// A target's refusal, at the first use in the stage's file of a word that needs what the
@@ -435,7 +450,7 @@ fn write_targets(
     let gl = if compiled.program.clip_remap && wanted.iter().any(|t| t.is_glsl()) {
         let mut lower = options.lower.clone();
         lower.clip_space = glint_compat::ClipSpace::Native;
-        Some(relower(files, inputs, options, lower)?)
+        Some(relower(files, inputs, &lower)?)
     } else {
         None
     };
@@ -443,7 +458,7 @@ fn write_targets(
     let polyfilled = if uses_inverse && wanted.iter().any(|t| !t.is_glsl()) {
         let mut lower = options.lower.clone();
         lower.polyfill_inverse = true;
-        Some(relower(files, inputs, options, lower)?)
+        Some(relower(files, inputs, &lower)?)
     } else {
         None
     };
@@ -453,8 +468,8 @@ fn write_targets(
             let variant = if target.is_glsl() { &gl } else { &polyfilled };
             let (module, info) = variant
                 .as_ref()
-                .and_then(|v| v.iter().find(|s2| s2.stage() == stage.stage()))
-                .map_or((&stage.module, &stage.info), |s2| (&s2.module, &s2.info));
+                .and_then(|v| v.iter().find(|(s, _, _)| *s == stage.stage()))
+                .map_or((&stage.module, &stage.info), |(_, m, i)| (m, i));
             match crate::targets::write(target, stage.stage(), module, info, &compiled.binding_map)
             {
                 Ok(out) => stage.outputs.push(out),
@@ -480,12 +495,7 @@ const DERIVATIVE_UNIFORMITY_OFF: &str = "// GLSL has no uniformity rule for deri
 /// Whether any function of `module` takes an implicit derivative: a derivative built-in, or a
 /// texture sample whose level the GPU derives.
 fn uses_derivatives(module: &naga::Module) -> bool {
-    let functions = module
-        .functions
-        .iter()
-        .map(|(_, f)| f)
-        .chain(module.entry_points.iter().map(|e| &e.function));
-    functions.into_iter().any(|f| {
+    functions(module).any(|f| {
         f.expressions.iter().any(|(_, e)| match e {
             naga::Expression::Derivative { .. } => true,
             naga::Expression::ImageSample { level, .. } => {
@@ -523,12 +533,7 @@ fn fall_through_switch(module: &naga::Module) -> Option<naga::Span> {
         }
         None
     }
-    module
-        .functions
-        .iter()
-        .map(|(_, f)| &f.body)
-        .chain(module.entry_points.iter().map(|e| &e.function.body))
-        .find_map(find)
+    functions(module).find_map(|f| find(&f.body))
 }
 
 /// Expressions nest at most this deep in the WGSL glint writes.

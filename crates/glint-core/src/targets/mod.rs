@@ -20,6 +20,7 @@
 
 use std::collections::BTreeMap;
 
+use crate::compile::naga_stage;
 use crate::Stage;
 
 mod glsl;
@@ -311,14 +312,6 @@ pub struct TargetError {
     /// GLSL words whose first use in the stage's source is where to point (the built-in or
     /// function the target lacks); empty when no word says it.
     pub words: Vec<&'static str>,
-}
-
-fn naga_stage(stage: Stage) -> naga::ShaderStage {
-    match stage {
-        Stage::Vertex => naga::ShaderStage::Vertex,
-        Stage::Fragment => naga::ShaderStage::Fragment,
-        Stage::Compute => naga::ShaderStage::Compute,
-    }
 }
 
 /// Writes one stage's validated module in `target` (GLSL, MSL or HLSL; SPIR-V and WGSL are
