@@ -423,7 +423,7 @@ fn gather(common: &CommonArgs) -> Result<Vec<ProgramFiles>, UsageError> {
             entries.sort();
             let mut by_name: Vec<ProgramFiles> = Vec::new();
             for p in entries {
-                let stem = program_name(&p);
+                let stem = Stage::program_name(&p);
                 let stage = stage_of(&p, forced).expect("filtered above");
                 match by_name.iter_mut().find(|g| g.name == stem) {
                     Some(g) => g.files.push((p, stage)),
@@ -454,7 +454,7 @@ fn gather(common: &CommonArgs) -> Result<Vec<ProgramFiles>, UsageError> {
         programs.insert(
             0,
             ProgramFiles {
-                name: program_name(&loose[0].0),
+                name: Stage::program_name(&loose[0].0),
                 files: loose,
             },
         );
@@ -476,18 +476,6 @@ fn gather(common: &CommonArgs) -> Result<Vec<ProgramFiles>, UsageError> {
 }
 
 /// `lecture` for `lecture.vert`, `lecture.vert.glsl` and `dir/lecture.frag`.
-fn program_name(path: &Path) -> String {
-    let name = path
-        .file_name()
-        .map(|n| n.to_string_lossy().into_owned())
-        .unwrap_or_default();
-    let name = name.strip_suffix(".glsl").unwrap_or(&name).to_string();
-    match name.rsplit_once('.') {
-        Some((stem, _)) if !stem.is_empty() => stem.to_string(),
-        _ => name,
-    }
-}
-
 fn parse_defines(defines: &[String]) -> Result<Vec<(String, String)>, UsageError> {
     defines
         .iter()

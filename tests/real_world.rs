@@ -13,36 +13,8 @@ use std::process::Command;
 use common::{compile, glslang_block_layout, root, run, tool};
 use glint_core::{reflect, render, MessageFormat};
 
-/// (collection, program name, vertex file, fragment file).
 fn programs() -> Vec<(String, String, PathBuf, PathBuf)> {
-    let dir = root().join("tests/in/real");
-    let mut out = Vec::new();
-    let mut collections: Vec<PathBuf> = std::fs::read_dir(&dir)
-        .expect("tests/in/real")
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| p.is_dir())
-        .collect();
-    collections.sort();
-    for c in collections {
-        let name = c
-            .file_name()
-            .expect("a name")
-            .to_string_lossy()
-            .into_owned();
-        let manifest = std::fs::read_to_string(c.join("MANIFEST.tsv")).expect("MANIFEST.tsv");
-        assert!(c.join("SOURCE.md").is_file(), "{name}: no SOURCE.md");
-        for line in manifest.lines().skip(1) {
-            let program = line.split('\t').next().expect("a name");
-            let vert = c.join(format!("{program}.vert"));
-            let frag = c.join(format!("{program}.frag"));
-            assert!(
-                vert.is_file() && frag.is_file(),
-                "{name}/{program}: files missing"
-            );
-            out.push((name.clone(), program.to_string(), vert, frag));
-        }
-    }
-    out
+    common::real_world_programs()
 }
 
 /// Every file in a collection's directory is in its manifest.

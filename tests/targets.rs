@@ -31,24 +31,11 @@ fn programs() -> Vec<(String, PathBuf, PathBuf)> {
             .into_iter()
             .map(|p| (p.name, p.vert, p.frag)),
     );
-    let real = root().join("tests/in/real");
-    let mut collections: Vec<PathBuf> = std::fs::read_dir(&real)
-        .expect("tests/in/real")
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| p.is_dir())
-        .collect();
-    collections.sort();
-    for c in collections {
-        let manifest = std::fs::read_to_string(c.join("MANIFEST.tsv")).expect("manifest");
-        for line in manifest.lines().skip(1) {
-            let name = line.split('\t').next().expect("a name");
-            out.push((
-                format!("{}/{name}", c.file_name().expect("a dir").to_string_lossy()),
-                c.join(format!("{name}.vert")),
-                c.join(format!("{name}.frag")),
-            ));
-        }
-    }
+    out.extend(
+        common::real_world_programs()
+            .into_iter()
+            .map(|(c, n, v, f)| (format!("{c}/{n}"), v, f)),
+    );
     out
 }
 
@@ -394,7 +381,7 @@ fn every_program_writes_every_target_with_its_layout() {
                     .binding_map
                     .slots
                     .iter()
-                    .find(|s| s.hlsl_class == 'b' && s.hlsl_register == register)
+                    .find(|s| s.kind.hlsl_class() == 'b' && s.hlsl_register == register)
                     .expect("a b slot");
                 let (_, got) = hlsl_layout(ty, &hlsl_structs);
                 if Some(&got) != leaves.get(&slot.binding) {

@@ -287,3 +287,36 @@ pub fn corpus_programs() -> Vec<(String, PathBuf, PathBuf)> {
         .map(|p| (p.name, p.vert, p.frag))
         .collect()
 }
+
+/// The real-world collections `tests/in/real/*/` (each with its `SOURCE.md` and
+/// `MANIFEST.tsv`): (collection, program name, vertex file, fragment file).
+pub fn real_world_programs() -> Vec<(String, String, PathBuf, PathBuf)> {
+    let dir = root().join("tests/in/real");
+    let mut out = Vec::new();
+    let mut collections: Vec<PathBuf> = std::fs::read_dir(&dir)
+        .expect("tests/in/real")
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.is_dir())
+        .collect();
+    collections.sort();
+    for c in collections {
+        let name = c
+            .file_name()
+            .expect("a name")
+            .to_string_lossy()
+            .into_owned();
+        let manifest = std::fs::read_to_string(c.join("MANIFEST.tsv")).expect("MANIFEST.tsv");
+        assert!(c.join("SOURCE.md").is_file(), "{name}: no SOURCE.md");
+        for line in manifest.lines().skip(1) {
+            let program = line.split('\t').next().expect("a name");
+            let vert = c.join(format!("{program}.vert"));
+            let frag = c.join(format!("{program}.frag"));
+            assert!(
+                vert.is_file() && frag.is_file(),
+                "{name}/{program}: files missing"
+            );
+            out.push((name.clone(), program.to_string(), vert, frag));
+        }
+    }
+    out
+}

@@ -67,6 +67,15 @@ const BUILTINS: &[(&str, &str, &str)] = &[
     ("gl_Vertex", "attribute vec4 NAME;", ""),
 ];
 
+/// The declaration glint writes for compatibility built-in `builtin` in `stage` (`uniform mat4
+/// glint_gl_ModelViewMatrix;`), or `None` for a name that is none or a stage that has no such
+/// built-in.
+pub fn declaration(builtin: &str, stage: Stage) -> Option<String> {
+    let b = BUILTINS.iter().find(|b| b.0 == builtin)?;
+    let template = if stage == Stage::Vertex { b.1 } else { b.2 };
+    (!template.is_empty()).then(|| template.replace("NAME", &declared(builtin, stage)))
+}
+
 /// Whether `version` has the compatibility built-ins.
 fn has_them(version: Version) -> bool {
     !version.is_es() && (version.number <= 140 || version.profile == Profile::Compatibility)
@@ -233,4 +242,23 @@ fn split_words(text: &str) -> Vec<String> {
         out.push(cur);
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn declarations_are_what_the_lowering_writes() {
+        assert_eq!(
+            declaration("gl_ModelViewMatrix", Stage::Vertex).as_deref(),
+            Some("uniform mat4 glint_gl_ModelViewMatrix;")
+        );
+        assert_eq!(
+            declaration("gl_Color", Stage::Fragment).as_deref(),
+            Some("varying vec4 glint_gl_FrontColor;")
+        );
+        assert_eq!(declaration("gl_Vertex", Stage::Fragment), None);
+        assert_eq!(declaration("gl_Position", Stage::Vertex), None);
+    }
 }

@@ -37,8 +37,8 @@ pub mod version;
 
 pub use diag::{Diagnostic, Diagnostics, FileId, Files, Label, Severity, SourceFile, Span};
 pub use lower::{
-    load_includes, lower_program, Block, ClipSpace, Input, Interface, LoweredStage, Options,
-    Program, Sampler, Uniform,
+    load_includes, lower_program, texture_function, Block, ClipSpace, Input, Interface,
+    LoweredStage, Options, Program, Sampler, Uniform,
 };
 pub use pp::check_macro_name;
 pub use srcmap::SourceMap;

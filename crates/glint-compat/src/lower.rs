@@ -586,9 +586,10 @@ const COMPAT_BUILTINS: &[&str] = &[
     "ftransform",
 ];
 
-/// The modern name of a legacy texture function, and whether its result was a vec4 that the
-/// modern call returns as a float (the shadow functions).
-fn texture_function(name: &str) -> Option<(&'static str, bool)> {
+/// The modern name of a legacy texture function (`texture2DProj` -> `textureProj`), and
+/// whether its result was a vec4 that the modern call returns as a float (the shadow
+/// functions).
+pub fn texture_function(name: &str) -> Option<(&'static str, bool)> {
     Some(match name {
         "texture1D" | "texture2D" | "texture3D" | "textureCube" => ("texture", false),
         "texture1DProj" | "texture2DProj" | "texture3DProj" => ("textureProj", false),

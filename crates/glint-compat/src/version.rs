@@ -13,6 +13,21 @@ pub enum Stage {
 }
 
 impl Stage {
+    /// The program a file belongs to when files are grouped by name (`glint check DIR`, the
+    /// language server): its name without the stage extension (`lecture.vert` -> `lecture`,
+    /// `a.frag.glsl` -> `a`).
+    pub fn program_name(path: &std::path::Path) -> String {
+        let name = path
+            .file_name()
+            .map(|n| n.to_string_lossy().into_owned())
+            .unwrap_or_default();
+        let name = name.strip_suffix(".glsl").unwrap_or(&name).to_string();
+        match name.rsplit_once('.') {
+            Some((stem, _)) if !stem.is_empty() => stem.to_string(),
+            _ => name,
+        }
+    }
+
     /// The stage a file name implies: `.vert`/`.vs`/`.vsh`/`.glslv`, `.frag`/`.fs`/`.fsh`/`.glslf`,
     /// `.comp`/`.cs`. A trailing `.glsl` is looked through (`shader.vert.glsl`).
     pub fn from_path(path: &str) -> Option<Stage> {

@@ -89,7 +89,8 @@ pub struct Compiled {
     pub binding_map: BindingMap,
 }
 
-pub(crate) fn panic_message(p: &(dyn std::any::Any + Send)) -> String {
+/// The message of a caught panic.
+pub fn panic_message(p: &(dyn std::any::Any + Send)) -> String {
     if let Some(s) = p.downcast_ref::<&str>() {
         s.to_string()
     } else if let Some(s) = p.downcast_ref::<String>() {
@@ -177,6 +178,24 @@ pub fn compile_program(
             }
             Err(vec![d])
         }
+    }
+}
+
+/// Reads what `inputs` include into `files` ([`glint_compat::load_includes`]), then compiles
+/// the program: the include errors when there are any, else [`compile_program`]'s result.
+///
+/// # Errors
+/// As [`compile_program`], or the include errors.
+pub fn compile_with_includes(
+    files: &mut Files,
+    inputs: &[Input],
+    options: &Options,
+) -> Result<Compiled, Vec<Diagnostic>> {
+    let errors = glint_compat::load_includes(files, inputs, &options.lower);
+    if errors.is_empty() {
+        compile_program(files, inputs, options)
+    } else {
+        Err(errors)
     }
 }
 
@@ -404,7 +423,7 @@ fn target_error(
     let at = e
         .words
         .iter()
-        .filter_map(|w| crate::targets::first_word(text, w).map(|i| (i, w.len())))
+        .filter_map(|w| crate::words::first(text, w).map(|i| (i, w.len())))
         .min();
     let (span, label) = match at {
         Some((i, len)) => (

@@ -23,8 +23,11 @@ pub mod lint;
 pub mod reflect;
 pub mod render;
 pub mod targets;
+pub mod words;
 
-pub use compile::{compile_program, is_internal, Compiled, CompiledStage, Options};
+pub use compile::{
+    compile_program, compile_with_includes, is_internal, Compiled, CompiledStage, Options,
+};
 pub use glint_compat::{check_macro_name, load_includes, source, Options as LowerOptions};
 pub use glint_compat::{
     ClipSpace, Diagnostic, FileId, Files, Input, Program, Scalar, Severity, Span, Stage, Ty,

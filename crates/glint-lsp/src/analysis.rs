@@ -5,7 +5,9 @@
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
-use glint_core::{compile_program, Compiled, Diagnostic, FileId, Files, Input, Options, Stage};
+use glint_core::{
+    compile_with_includes, Compiled, Diagnostic, FileId, Files, Input, Options, Stage,
+};
 
 /// The largest file the server reads from disk (the CLI's limit).
 const MAX_FILE: u64 = 4 << 20;
@@ -94,7 +96,7 @@ impl Workspace {
         }
         Stage::from_path(&path.to_string_lossy())?;
         let dir = path.parent()?;
-        let name = program_name(path);
+        let name = Stage::program_name(path);
         let mut files: Vec<(PathBuf, Stage)> = Vec::new();
         let mut candidates: Vec<PathBuf> = std::fs::read_dir(dir)
             .map(|rd| rd.filter_map(|e| e.ok().map(|e| e.path())).collect())
@@ -108,7 +110,7 @@ impl Workspace {
         candidates.sort();
         candidates.dedup();
         for p in candidates {
-            if program_name(&p) != name {
+            if Stage::program_name(&p) != name {
                 continue;
             }
             let Some(stage) = Stage::from_path(&p.to_string_lossy()) else {
@@ -175,19 +177,6 @@ fn same_file(a: &Path, b: &Path) -> bool {
         }
 }
 
-/// `lecture.vert` -> `lecture`, `a.frag.glsl` -> `a` (as `glint check DIR` names programs).
-pub fn program_name(path: &Path) -> String {
-    let name = path
-        .file_name()
-        .map(|n| n.to_string_lossy().into_owned())
-        .unwrap_or_default();
-    let name = name.strip_suffix(".glsl").unwrap_or(&name).to_string();
-    match name.rsplit_once('.') {
-        Some((stem, _)) if !stem.is_empty() => stem.to_string(),
-        _ => name,
-    }
-}
-
 /// One compile of a program.
 #[derive(Debug)]
 pub struct Analysis {
@@ -219,21 +208,16 @@ impl Analysis {
             include_dirs: key.include_dirs.clone(),
             ..glint_core::LowerOptions::default()
         };
-        let include_errors = glint_core::load_includes(&mut files, &inputs, &lower);
-        let (compiled, diagnostics) = if include_errors.is_empty() {
-            let options = Options {
-                lower,
-                ..Options::default()
-            };
-            match compile_program(&files, &inputs, &options) {
-                Ok(mut c) => {
-                    let d = std::mem::take(&mut c.warnings);
-                    (Some(c), d)
-                }
-                Err(d) => (None, d),
+        let options = Options {
+            lower,
+            ..Options::default()
+        };
+        let (compiled, diagnostics) = match compile_with_includes(&mut files, &inputs, &options) {
+            Ok(mut c) => {
+                let d = std::mem::take(&mut c.warnings);
+                (Some(c), d)
             }
-        } else {
-            (None, include_errors)
+            Err(d) => (None, d),
         };
         Analysis {
             key: key.clone(),

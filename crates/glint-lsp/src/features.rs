@@ -10,35 +10,16 @@ use lsp_types as lsp;
 use crate::analysis::Analysis;
 use crate::convert::{position, range, uri};
 
-/// The legacy built-ins editors should mark: the word, what it is, and what glint makes of it.
-pub const LEGACY: &[(&str, Legacy, &str)] = &[
+/// The legacy words whose lowering is not in one of glint-compat's tables (those are asked:
+/// `texture_function` for the texture functions, `compat_builtins::declaration` for the
+/// compatibility matrices, attributes and varyings): the word, what it is, what glint makes
+/// of it.
+const LEGACY: &[(&str, Legacy, &str)] = &[
     ("attribute", Legacy::Keyword, "a vertex input (`in` since GLSL 130); glint gives it a location in declaration order"),
     ("varying", Legacy::Keyword, "a vertex output and fragment input (`out` / `in` since GLSL 130), matched between the stages by name; glint gives it a location"),
     ("gl_FragColor", Legacy::Variable, "the fragment colour: glint declares an output at location 0 and writes it (`out vec4 fragColor;` since GLSL 130)"),
     ("gl_FragData", Legacy::Variable, "the fragment outputs by index: glint declares one output per index used, at that location"),
-    ("texture2D", Legacy::Function, "glint calls `texture()` on the sampler's texture and sampler"),
-    ("texture2DProj", Legacy::Function, "glint calls `textureProj()`"),
-    ("texture2DLod", Legacy::Function, "glint calls `textureLod()`"),
-    ("texture2DProjLod", Legacy::Function, "glint calls `textureProjLod()`"),
-    ("texture1D", Legacy::Function, "glint calls `texture()`"),
-    ("texture3D", Legacy::Function, "glint calls `texture()`"),
-    ("textureCube", Legacy::Function, "glint calls `texture()` on the cube map"),
-    ("textureCubeLod", Legacy::Function, "glint calls `textureLod()` on the cube map"),
-    ("shadow2D", Legacy::Function, "glint calls `texture()` with a comparison sampler (`vec4` of the result, as GLSL 120 returns)"),
-    ("shadow2DProj", Legacy::Function, "glint calls `textureProj()` with a comparison sampler"),
     ("ftransform", Legacy::Function, "`gl_ModelViewProjectionMatrix * gl_Vertex`: glint's uniform `gl_ModelViewProjectionMatrix` times the input at location 0"),
-    ("gl_ModelViewMatrix", Legacy::Variable, "a `mat4` uniform of the default block, under this name in the reflection"),
-    ("gl_ProjectionMatrix", Legacy::Variable, "a `mat4` uniform of the default block"),
-    ("gl_ModelViewProjectionMatrix", Legacy::Variable, "a `mat4` uniform of the default block"),
-    ("gl_NormalMatrix", Legacy::Variable, "a `mat3` uniform of the default block"),
-    ("gl_TextureMatrix", Legacy::Variable, "a `mat4[4]` uniform of the default block"),
-    ("gl_Vertex", Legacy::Variable, "a `vec4` vertex input at location 0"),
-    ("gl_Normal", Legacy::Variable, "a `vec3` vertex input"),
-    ("gl_Color", Legacy::Variable, "a `vec4` vertex input (in the fragment stage, the interpolated `gl_FrontColor`)"),
-    ("gl_MultiTexCoord0", Legacy::Variable, "a `vec4` vertex input"),
-    ("gl_TexCoord", Legacy::Variable, "a `vec4[4]` varying"),
-    ("gl_FrontColor", Legacy::Variable, "a `vec4` varying, read as `gl_Color` by the fragment stage"),
-    ("gl_BackColor", Legacy::Variable, "a `vec4` varying"),
 ];
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -48,13 +29,26 @@ pub enum Legacy {
     Variable,
 }
 
-fn legacy(word: &str) -> Option<&'static (&'static str, Legacy, &'static str)> {
-    LEGACY.iter().find(|(w, _, _)| *w == word).or_else(|| {
-        // gl_MultiTexCoord1..7 are described by gl_MultiTexCoord0.
-        word.strip_prefix("gl_MultiTexCoord")
-            .filter(|n| n.len() == 1 && n.as_bytes()[0].is_ascii_digit())
-            .and_then(|_| LEGACY.iter().find(|(w, _, _)| *w == "gl_MultiTexCoord0"))
-    })
+/// What `word` is if it is a legacy word, and what glint makes of it.
+fn legacy(word: &str) -> Option<(Legacy, String)> {
+    if let Some((_, kind, what)) = LEGACY.iter().find(|(w, _, _)| *w == word) {
+        return Some((*kind, (*what).to_string()));
+    }
+    if let Some((function, shadow)) = glint_compat::texture_function(word) {
+        let what = if shadow {
+            format!("glint calls `{function}()` with a comparison sampler, as a `vec4` (what this function returns)")
+        } else {
+            format!("glint calls `{function}()` on the sampler's texture and sampler")
+        };
+        return Some((Legacy::Function, what));
+    }
+    let declared = [Stage::Vertex, Stage::Fragment]
+        .into_iter()
+        .find_map(|s| glint_compat::compat_builtins::declaration(word, s))?;
+    Some((
+        Legacy::Variable,
+        format!("a compatibility-profile built-in: glint declares `{declared}` and reflects it under this name"),
+    ))
 }
 
 /// The tokens of `text` (preprocessor directives included; errors ignored).
@@ -474,8 +468,8 @@ pub fn hover(a: &Analysis, path: &Path, text: &str, at: usize) -> Option<lsp::Ho
     let name = word.text.as_str();
     let compiled = hover_text(a, path, name);
     let markdown = match (legacy(name), compiled) {
-        (Some((w, _, what)), Some(c)) => format!("**{w}** (legacy GLSL)\n\n{what}\n\n---\n\n{c}"),
-        (Some((w, _, what)), None) => format!("**{w}** (legacy GLSL)\n\n{what}"),
+        (Some((_, what)), Some(c)) => format!("**{name}** (legacy GLSL)\n\n{what}\n\n---\n\n{c}"),
+        (Some((_, what)), None) => format!("**{name}** (legacy GLSL)\n\n{what}"),
         (None, c) => c?,
     };
     Some(lsp::Hover {
@@ -614,7 +608,7 @@ pub fn semantic_tokens(text: &str) -> Vec<lsp::SemanticToken> {
     let mut out = Vec::new();
     let (mut line, mut col) = (0u32, 0u32);
     for t in tokens(text).iter().filter(|t| t.is_ident()) {
-        let Some((_, kind, _)) = legacy(&t.text) else {
+        let Some((kind, _)) = legacy(&t.text) else {
             continue;
         };
         let pos = position(text, t.span.start as usize);

@@ -4,7 +4,7 @@
 //! zero) and W1007 (an unread uniform or input, removed). Each fix, applied, compiles
 //! and silences its warning (`tests/protocol.rs` applies every fix in the corpus).
 
-use glint_core::{Diagnostic, Stage};
+use glint_core::{words, Diagnostic, Stage};
 
 /// One replacement in a file: bytes `start..end` become `text`.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -113,7 +113,7 @@ fn deprecated(
             // Declare an output after the #version line and write it everywhere.
             let name = ["fragColor", "glint_fragColor", "glint_fragColor0"]
                 .into_iter()
-                .find(|n| !has_word(text, n))?;
+                .find(|n| !words::contains(text, n))?;
             let after_version = text
                 .find("#version")
                 .map(|i| text[i..].find('\n').map_or(text.len(), |j| i + j + 1))
@@ -123,7 +123,7 @@ fn deprecated(
                 end: after_version,
                 text: format!("out vec4 {name};\n"),
             }];
-            for i in word_positions(text, "gl_FragColor") {
+            for i in words::positions(text, "gl_FragColor") {
                 edits.push(Edit {
                     start: i,
                     end: i + "gl_FragColor".len(),
@@ -293,22 +293,6 @@ fn remove_declaration(text: &str, start: usize, end: usize, word: &str) -> Optio
             text: String::new(),
         }],
     })
-}
-
-fn is_ident(c: char) -> bool {
-    c.is_ascii_alphanumeric() || c == '_'
-}
-
-fn word_positions<'a>(text: &'a str, word: &'a str) -> impl Iterator<Item = usize> + 'a {
-    text.match_indices(word).filter_map(move |(i, _)| {
-        let before = text[..i].chars().next_back();
-        let after = text[i + word.len()..].chars().next();
-        (!before.is_some_and(is_ident) && !after.is_some_and(is_ident)).then_some(i)
-    })
-}
-
-fn has_word(text: &str, word: &str) -> bool {
-    word_positions(text, word).next().is_some()
 }
 
 #[cfg(test)]

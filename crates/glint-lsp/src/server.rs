@@ -115,7 +115,7 @@ impl Server {
                         lsp_server::ErrorCode::InternalError as i32,
                         format!(
                             "internal error in glint while answering {method}: {}",
-                            panic_text(&*p)
+                            glint_core::compile::panic_message(&*p)
                         ),
                     ),
                 };
@@ -432,13 +432,6 @@ fn code_actions(
         }));
     }
     out
-}
-
-fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
-    p.downcast_ref::<&str>()
-        .map(|s| (*s).to_string())
-        .or_else(|| p.downcast_ref::<String>().cloned())
-        .unwrap_or_else(|| "unknown panic".into())
 }
 
 /// Serves on stdin and stdout.

@@ -329,13 +329,7 @@ impl Pipeline {
 
     /// A binding holding `u`, the program's uniform struct (as glint-build generated it).
     pub fn bind<U: bytemuck::Pod>(&self, gpu: &Gpu, u: &U) -> Binding {
-        let buffer = gpu.device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("uniforms"),
-            size: self.uniform_size.max(std::mem::size_of::<U>() as u64),
-            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        });
-        gpu.queue.write_buffer(&buffer, 0, bytemuck::bytes_of(u));
+        let buffer = self.uniform_buffer(gpu, u);
         let group = gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("program"),
             layout: &self.layout,
@@ -361,13 +355,7 @@ impl Pipeline {
         u: &U,
         textures: &[&Texture],
     ) -> Result<Binding, Error> {
-        let buffer = gpu.device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("uniforms"),
-            size: self.uniform_size.max(std::mem::size_of::<U>() as u64),
-            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        });
-        gpu.queue.write_buffer(&buffer, 0, bytemuck::bytes_of(u));
+        let buffer = self.uniform_buffer(gpu, u);
         let mut comparison: Vec<wgpu::Sampler> = Vec::new();
         let wanted = self
             .entries
@@ -441,6 +429,18 @@ impl Pipeline {
             entries: &entries,
         });
         Ok(Binding { buffer, group })
+    }
+
+    /// A uniform buffer holding `u`, of the program's block size.
+    fn uniform_buffer<U: bytemuck::Pod>(&self, gpu: &Gpu, u: &U) -> wgpu::Buffer {
+        let buffer = gpu.device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("uniforms"),
+            size: self.uniform_size.max(std::mem::size_of::<U>() as u64),
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        gpu.queue.write_buffer(&buffer, 0, bytemuck::bytes_of(u));
+        buffer
     }
 
     pub fn format(&self) -> wgpu::TextureFormat {

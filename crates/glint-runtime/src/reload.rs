@@ -18,21 +18,16 @@ pub(crate) fn compile_files(files: &[&std::path::Path]) -> Result<glint_core::Co
         })?;
         inputs.push(all.add_stage(path.display().to_string(), text, stage));
     }
-    let options = glint_core::Options::default();
-    let errors = glint_core::load_includes(&mut all, &inputs, &options.lower);
-    let result = if errors.is_empty() {
-        glint_core::compile_program(&all, &inputs, &options)
-    } else {
-        Err(errors)
-    };
-    result.map_err(|d| {
-        Error::Reload(glint_core::render(
-            &all,
-            &d,
-            glint_core::MessageFormat::Gcc,
-            false,
-        ))
-    })
+    glint_core::compile_with_includes(&mut all, &inputs, &glint_core::Options::default()).map_err(
+        |d| {
+            Error::Reload(glint_core::render(
+                &all,
+                &d,
+                glint_core::MessageFormat::Gcc,
+                false,
+            ))
+        },
+    )
 }
 
 /// The first difference between the layout the app has and the new one, in words.

@@ -1,7 +1,7 @@
 //! GLSL ES 3.00 and GLSL 3.30 through naga's GLSL writer: one name per resource in both
 //! stages, and what a version lacks in the user's words.
 
-use super::{contains_word, naga_stage, replace_word, Placed, Target, TargetError, TargetOutput};
+use super::{naga_stage, Placed, Target, TargetError, TargetOutput};
 use crate::Stage;
 
 /// What each of naga's GLSL features is in the user's words, and the GLSL words that use it.
@@ -141,7 +141,7 @@ pub(super) fn write(
         let ok = !wanted.is_empty()
             && !wanted.starts_with("gl_")
             && !wanted.contains("__")
-            && !contains_word(text, wanted)
+            && !crate::words::contains(text, wanted)
             && !taken.iter().any(|t| t == wanted);
         let name = if ok { wanted.to_string() } else { fallback };
         taken.push(name.clone());
@@ -212,7 +212,7 @@ pub(super) fn write(
         });
     }
     for (from, to) in &renames {
-        text = replace_word(&text, from, to);
+        text = crate::words::replace(&text, from, to);
     }
     resources.sort_by_key(|p| p.binding);
     Ok(TargetOutput {

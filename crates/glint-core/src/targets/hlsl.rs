@@ -3,10 +3,7 @@
 
 use std::fmt::Write as _;
 
-use super::{
-    contains_word, count_word, naga_stage, name_from_text, BindingMap, Placed, ResourceKind,
-    Target, TargetOutput,
-};
+use super::{naga_stage, name_from_text, BindingMap, Placed, ResourceKind, Target, TargetOutput};
 use crate::Stage;
 
 pub(super) fn write(
@@ -139,11 +136,11 @@ fn hlsl_direct_samplers(text: &str, map: &BindingMap) -> Result<String, String> 
         SAMPLER_INDEX_BUFFER,
     ]
     .into_iter()
-    .filter(|name| count_word(&out, name) == 1)
+    .filter(|name| crate::words::count(&out, name) == 1)
     .collect();
     let mut kept = String::with_capacity(out.len());
     for line in out.lines() {
-        if unread.iter().any(|name| contains_word(line, name)) {
+        if unread.iter().any(|name| crate::words::contains(line, name)) {
             continue;
         }
         let _ = writeln!(kept, "{line}");

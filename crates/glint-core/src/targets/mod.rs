@@ -164,6 +164,27 @@ impl ResourceKind {
             ResourceKind::Sampler => "sampler",
         }
     }
+
+    /// The MSL argument table it is in: `buffer`, `texture` or `sampler`.
+    pub fn msl_table(self) -> &'static str {
+        match self {
+            ResourceKind::UniformBuffer
+            | ResourceKind::ReadOnlyBuffer
+            | ResourceKind::StorageBuffer => "buffer",
+            ResourceKind::Texture => "texture",
+            ResourceKind::Sampler => "sampler",
+        }
+    }
+
+    /// Its HLSL register class: `b`, `t`, `u` or `s`.
+    pub fn hlsl_class(self) -> char {
+        match self {
+            ResourceKind::UniformBuffer => 'b',
+            ResourceKind::ReadOnlyBuffer | ResourceKind::Texture => 't',
+            ResourceKind::StorageBuffer => 'u',
+            ResourceKind::Sampler => 's',
+        }
+    }
 }
 
 /// One resource of the program and its slot in each language (the binding map).
@@ -177,27 +198,20 @@ pub struct Slot {
     /// Its index among the resources of its MSL argument table (`buffer`, `texture`,
     /// `sampler`).
     pub msl_index: u32,
-    /// Its HLSL register class and number (space 0).
-    pub hlsl_class: char,
+    /// Its HLSL register number (space 0), in its kind's class
+    /// ([`ResourceKind::hlsl_class`]).
     pub hlsl_register: u32,
 }
 
 impl Slot {
     /// `[[buffer(0)]]`, `[[texture(1)]]`, `[[sampler(1)]]`.
     pub fn msl(&self) -> String {
-        let table = match self.kind {
-            ResourceKind::UniformBuffer
-            | ResourceKind::ReadOnlyBuffer
-            | ResourceKind::StorageBuffer => "buffer",
-            ResourceKind::Texture => "texture",
-            ResourceKind::Sampler => "sampler",
-        };
-        format!("[[{table}({})]]", self.msl_index)
+        format!("[[{}({})]]", self.kind.msl_table(), self.msl_index)
     }
 
     /// `register(b0)` (space 0, which naga leaves unwritten).
     pub fn hlsl(&self) -> String {
-        format!("register({}{})", self.hlsl_class, self.hlsl_register)
+        format!("register({}{})", self.kind.hlsl_class(), self.hlsl_register)
     }
 }
 
@@ -222,37 +236,22 @@ impl BindingMap {
                     .or_insert_with(|| (kind, var.name.clone().unwrap_or_default()));
             }
         }
-        let mut msl = [0u32; 3];
+        // Each MSL table and each HLSL register class counts from 0 in binding order.
+        let mut msl: BTreeMap<&str, u32> = BTreeMap::new();
         let mut hlsl: BTreeMap<char, u32> = BTreeMap::new();
+        let next = |n: &mut u32| {
+            let i = *n;
+            *n += 1;
+            i
+        };
         let slots = by_binding
             .into_iter()
-            .map(|(binding, (kind, name))| {
-                let table = match kind {
-                    ResourceKind::UniformBuffer
-                    | ResourceKind::ReadOnlyBuffer
-                    | ResourceKind::StorageBuffer => 0,
-                    ResourceKind::Texture => 1,
-                    ResourceKind::Sampler => 2,
-                };
-                let msl_index = msl[table];
-                msl[table] += 1;
-                let class = match kind {
-                    ResourceKind::UniformBuffer => 'b',
-                    ResourceKind::ReadOnlyBuffer | ResourceKind::Texture => 't',
-                    ResourceKind::StorageBuffer => 'u',
-                    ResourceKind::Sampler => 's',
-                };
-                let n = hlsl.entry(class).or_insert(0);
-                let hlsl_register = *n;
-                *n += 1;
-                Slot {
-                    binding,
-                    kind,
-                    name,
-                    msl_index,
-                    hlsl_class: class,
-                    hlsl_register,
-                }
+            .map(|(binding, (kind, name))| Slot {
+                binding,
+                kind,
+                name,
+                msl_index: next(msl.entry(kind.msl_table()).or_insert(0)),
+                hlsl_register: next(hlsl.entry(kind.hlsl_class()).or_insert(0)),
             })
             .collect();
         BindingMap { slots }
@@ -357,49 +356,13 @@ fn name_from_text(placed: &mut [Placed], text: &str, sep: &str) {
             continue;
         };
         let before = &text[..i];
-        let start = before.rfind(|c: char| !is_ident(c)).map_or(0, |j| j + 1);
+        let start = before
+            .rfind(|c: char| !crate::words::is_ident(c))
+            .map_or(0, |j| j + 1);
         if start < before.len() {
             p.name = before[start..].to_string();
         }
     }
-}
-
-fn is_ident(c: char) -> bool {
-    c.is_ascii_alphanumeric() || c == '_'
-}
-
-fn word_positions<'a>(text: &'a str, word: &'a str) -> impl Iterator<Item = usize> + 'a {
-    text.match_indices(word).filter_map(move |(i, _)| {
-        let before = text[..i].chars().next_back();
-        let after = text[i + word.len()..].chars().next();
-        (!before.is_some_and(is_ident) && !after.is_some_and(is_ident)).then_some(i)
-    })
-}
-
-/// The byte offset of the first whole-word `word` in `text`.
-pub fn first_word(text: &str, word: &str) -> Option<usize> {
-    word_positions(text, word).next()
-}
-
-fn contains_word(text: &str, word: &str) -> bool {
-    word_positions(text, word).next().is_some()
-}
-
-fn count_word(text: &str, word: &str) -> usize {
-    word_positions(text, word).count()
-}
-
-/// `text` with every whole-word `from` replaced by `to`.
-fn replace_word(text: &str, from: &str, to: &str) -> String {
-    let mut out = String::with_capacity(text.len());
-    let mut last = 0;
-    for i in word_positions(text, from) {
-        out.push_str(&text[last..i]);
-        out.push_str(to);
-        last = i + from.len();
-    }
-    out.push_str(&text[last..]);
-    out
 }
 
 #[cfg(test)]
@@ -420,9 +383,9 @@ mod tests {
     #[test]
     fn words_are_replaced_whole() {
         assert_eq!(
-            replace_word("a _g_fs _g_fsx x_g_fs _g_fs;", "_g_fs", "u"),
+            crate::words::replace("a _g_fs _g_fsx x_g_fs _g_fs;", "_g_fs", "u"),
             "a u _g_fsx x_g_fs u;"
         );
-        assert!(!contains_word("uTexture", "uTex"));
+        assert!(!crate::words::contains("uTexture", "uTex"));
     }
 }
