@@ -526,18 +526,14 @@ fn check_or_compile(
         .map(|c| c.emit.as_slice())
         .or(reflect.as_ref().map(|r| r.1.as_slice()))
         .unwrap_or_default();
-    let targets: Vec<Target> = emits
+    let mut targets: Vec<Target> = emits
         .iter()
         .filter_map(|e| match e {
             Emit::Target(t) => Some(*t),
             Emit::Glsl450 => None,
         })
         .collect();
-    let targets = {
-        let mut t = targets;
-        t.sort();
-        t
-    };
+    targets.sort();
     let programs = gather(common)?;
     let defines = parse_defines(&common.defines)?;
     let options = Options {

@@ -347,16 +347,17 @@ fn declarations(stmt: &[&Token], end: usize, out: &mut Vec<Symbol>) {
 /// Where `name` is declared in `text`: the top-level symbols of that name, and any
 /// declaration `TYPE name` (a local or a parameter) or `struct name`.
 pub fn declarations_of(text: &str, name: &str) -> Vec<(usize, usize)> {
-    let mut out: Vec<(usize, usize)> = symbols(text)
-        .into_iter()
+    let all = symbols(text);
+    let mut out: Vec<(usize, usize)> = all
+        .iter()
         .filter(|s| s.name == name)
         .map(|s| (s.start, s.end))
         .collect();
     let toks = tokens(text);
-    let structs: Vec<String> = symbols(text)
-        .into_iter()
+    let structs: Vec<&str> = all
+        .iter()
         .filter(|s| s.kind == lsp::SymbolKind::STRUCT)
-        .map(|s| s.name)
+        .map(|s| s.name.as_str())
         .collect();
     for w in toks.windows(2) {
         let (ty, n) = (&w[0], &w[1]);
