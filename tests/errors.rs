@@ -41,6 +41,9 @@ const STRICTER_THAN_GLSLANG: &[&str] = &[
     // A fragment input no vertex output feeds: the GL specification makes it a link error,
     // which glslang's -l does not check, and WebGPU refuses such a pipeline.
     "link_missing_varying",
+    // A constant expression that divides by zero: glslang folds it to a value without a word
+    // and accepts the program; glint's constant evaluator refuses it at the operator.
+    "const_eval_division_by_zero",
     // 4294967295 locations for one output: glslang does not count them; glint range-checks
     // every location (at most 1023) before any arithmetic on them.
     "location_count_overflow",

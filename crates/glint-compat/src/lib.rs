@@ -22,6 +22,7 @@
 //! ```
 
 pub mod compat_builtins;
+pub mod consteval;
 pub mod diag;
 pub mod lex;
 pub mod lower;

@@ -22,12 +22,13 @@
 use std::collections::{HashMap, HashSet};
 
 use crate::compat_builtins;
+use crate::consteval::{self, int_literal_too_big, parse_int};
 use crate::diag::{Diagnostic, FileId, Files, Span};
 use crate::lex::{Kind, Text, Token};
 use crate::opaque_members;
 use crate::parse::{self, ArrayDim, BlockDecl, Item, Qualifiers, Storage, TypeSpec, VarDecl};
 use crate::polyfill;
-use crate::pp::{self, parse_int};
+use crate::pp;
 use crate::reserved;
 use crate::source;
 use crate::srcmap::{SourceMap, Writer};
@@ -375,7 +376,7 @@ pub fn lower_program(
                             .at(t.span, "not a GLSL character"),
                     );
                 }
-                Kind::Int if pp::int_literal_too_big(&t.text) => diags.push(
+                Kind::Int if int_literal_too_big(&t.text) => diags.push(
                     Diagnostic::error("E0117", format!("integer literal '{}' does not fit in 32 bits", t.text))
                         .at(t.span, "too big")
                         .note("GLSL's int and uint are 32 bits: 4294967295 (0xFFFFFFFF) is the largest literal; use a float for larger values"),
@@ -725,16 +726,16 @@ impl StageCx {
         }
     }
 
-    fn const_eval(&self, range: &std::ops::Range<usize>) -> Option<i64> {
-        let toks = &self.toks[range.clone()];
-        let mut e = ConstEval {
-            toks,
-            pos: 0,
-            consts: &self.info.consts,
-            depth: 0,
-        };
-        let v = e.expr(0)?;
-        (e.pos == toks.len()).then_some(v)
+    /// The value of the constant integer expression `range` (integer literals and integer
+    /// `const`s declared before), or why it has none.
+    fn const_eval(&self, range: &std::ops::Range<usize>) -> Result<i64, consteval::EvalError> {
+        consteval::eval(&self.toks[range.clone()], "constant expression", |t| {
+            self.info
+                .consts
+                .get(&t.text)
+                .copied()
+                .ok_or_else(|| format!("'{}' is not a constant integer", t.text))
+        })
     }
 
     /// The value of `layout(key = N)` in `quals`, range-checked: `None` when there is no such
@@ -750,17 +751,17 @@ impl StageCx {
         let r = quals.layout_value(key)?;
         let span = tok_span(&self.toks, r);
         let error = match self.const_eval(r) {
-            Some(v) if (0..=i64::from(max)).contains(&v) => return Some(v as u32),
-            Some(v) => Diagnostic::error(
+            Ok(v) if (0..=i64::from(max)).contains(&v) => return Some(v as u32),
+            Ok(v) => Diagnostic::error(
                 "E0327",
                 format!("layout({key} = {v}) is out of range: it must be from 0 to {max}"),
             )
             .at(span, "out of range"),
-            None => Diagnostic::error(
+            Err(e) => Diagnostic::error(
                 "E0328",
                 format!("layout({key} = ...) must be a constant integer expression"),
             )
-            .at(span, "not a constant integer"),
+            .at(self.eval_error_span(r, &e), e.message),
         };
         diags.push(error);
         None
@@ -773,17 +774,27 @@ impl StageCx {
                 .at(span, "this array needs a size"));
         }
         match self.const_eval(&dim.size) {
-            Some(n) if n > 0 && n <= 1 << 20 => Ok(n as u32),
-            Some(n) => Err(Diagnostic::error(
+            Ok(n) if n > 0 && n <= 1 << 20 => Ok(n as u32),
+            Ok(n) => Err(Diagnostic::error(
                 "E0302",
                 format!("array size must be positive and at most 1048576, found {n}"),
             )
             .at(span, "here")),
-            None => Err(Diagnostic::error(
+            Err(e) => Err(Diagnostic::error(
                 "E0303",
                 "array size must be a constant integer expression",
             )
-            .at(span, "not a constant")),
+            .at(self.eval_error_span(&dim.size, &e), e.message)),
+        }
+    }
+
+    /// Where an evaluation error in the expression `range` points: the token it names, or the
+    /// whole expression when it ended too early.
+    fn eval_error_span(&self, range: &std::ops::Range<usize>, e: &consteval::EvalError) -> Span {
+        if range.start + e.at < range.end {
+            self.toks[range.start + e.at].span
+        } else {
+            tok_span(&self.toks, range)
         }
     }
 
@@ -1220,7 +1231,7 @@ impl StageCx {
                 let is_int = matches!(&*var.ty.name, "int" | "uint");
                 for d in &var.decls {
                     if let (true, Some(init)) = (is_int && d.array.is_empty(), &d.init) {
-                        if let Some(value) = self.const_eval(init) {
+                        if let Ok(value) = self.const_eval(init) {
                             self.info.consts.insert(d.name.clone(), value);
                         }
                     }
@@ -1388,85 +1399,6 @@ impl StageCx {
 const MAX_LOCATION: u32 = 1023;
 /// The largest `layout(binding = N)` glint takes.
 const MAX_BINDING: u32 = 65535;
-
-struct ConstEval<'a> {
-    toks: &'a [Token],
-    pos: usize,
-    consts: &'a HashMap<Text, i64>,
-    /// Nesting so far: parentheses, unary operators and operands of higher precedence.
-    depth: u32,
-}
-
-/// Deeper constant expressions are not evaluated (as the preprocessor's `#if` limits its own),
-/// so a long chain of `-` or `(` cannot exhaust a caller's stack.
-const CONST_EVAL_DEPTH: u32 = 256;
-
-impl ConstEval<'_> {
-    fn expr(&mut self, min: u8) -> Option<i64> {
-        self.depth += 1;
-        if self.depth > CONST_EVAL_DEPTH {
-            return None;
-        }
-        let v = self.binary(min);
-        self.depth -= 1;
-        v
-    }
-
-    fn binary(&mut self, min: u8) -> Option<i64> {
-        let mut lhs = self.atom()?;
-        while let Some(op) = self.toks.get(self.pos) {
-            let prec = match &*op.text {
-                "+" | "-" => 1,
-                "*" | "/" | "%" => 2,
-                "<<" | ">>" => 0,
-                _ => break,
-            };
-            if prec < min {
-                break;
-            }
-            let op = op.text.clone();
-            self.pos += 1;
-            let rhs = self.expr(prec + 1)?;
-            lhs = match &*op {
-                "+" => lhs.checked_add(rhs)?,
-                "-" => lhs.checked_sub(rhs)?,
-                "*" => lhs.checked_mul(rhs)?,
-                "/" => lhs.checked_div(rhs)?,
-                "%" => lhs.checked_rem(rhs)?,
-                "<<" => lhs.checked_shl(u32::try_from(rhs).ok()?)?,
-                _ => lhs.checked_shr(u32::try_from(rhs).ok()?)?,
-            };
-        }
-        Some(lhs)
-    }
-
-    fn atom(&mut self) -> Option<i64> {
-        let t = self.toks.get(self.pos)?;
-        self.pos += 1;
-        match t.kind {
-            Kind::Int => parse_int(&t.text),
-            Kind::Ident => self.consts.get(&t.text).copied(),
-            _ if t.is("(") => {
-                let v = self.expr(0)?;
-                (self.toks.get(self.pos)?.is(")")).then(|| self.pos += 1)?;
-                Some(v)
-            }
-            _ if t.is("-") => self.unary()?.checked_neg(),
-            _ if t.is("+") => self.unary(),
-            _ => None,
-        }
-    }
-
-    fn unary(&mut self) -> Option<i64> {
-        self.depth += 1;
-        if self.depth > CONST_EVAL_DEPTH {
-            return None;
-        }
-        let v = self.atom();
-        self.depth -= 1;
-        v
-    }
-}
 
 struct UserBlock {
     info: Block,

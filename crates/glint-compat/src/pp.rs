@@ -9,6 +9,7 @@
 use std::collections::{HashMap, VecDeque};
 use std::rc::Rc;
 
+use crate::consteval;
 use crate::diag::{Diagnostic, FileId, Span};
 use crate::lex::{lex, Kind, Text, Token};
 use crate::version::{Profile, Stage, Version, DESKTOP_VERSIONS, ES_VERSIONS};
@@ -16,7 +17,6 @@ use crate::version::{Profile, Stage, Version, DESKTOP_VERSIONS, ES_VERSIONS};
 /// Limits that keep hostile input from exhausting time or memory.
 pub const MAX_EXPANDED_TOKENS: usize = 1_000_000;
 pub const MAX_CONDITIONAL_DEPTH: usize = 256;
-pub const MAX_EXPR_DEPTH: usize = 256;
 
 #[derive(Clone, Debug)]
 struct Macro {
@@ -690,26 +690,28 @@ impl Pp<'_> {
                     }
                 }
                 let toks = self.expand(toks);
-                let mut eval = Eval {
-                    toks: &toks,
-                    directive: span,
-                    pos: 0,
-                    es: self.version.is_es(),
-                    depth: 0,
-                    error: None,
+                let es = self.version.is_es();
+                let v = consteval::eval(&toks, "#if expression", |t| {
+                    if es {
+                        Err(format!(
+                            "undefined macro '{}' in #if expression (not allowed in GLSL ES)",
+                            t.text
+                        ))
+                    } else {
+                        // An identifier that is not a macro evaluates to 0, as in C.
+                        Ok(0)
+                    }
+                });
+                let v = match v {
+                    Ok(v) => v,
+                    Err(e) => {
+                        let s = toks.get(e.at).or(toks.last()).map_or(span, |t| t.span);
+                        self.diags.push(
+                            Diagnostic::error("E0114", e.message).at(s, "in this #if expression"),
+                        );
+                        return false;
+                    }
                 };
-                let v = eval.ternary();
-                if eval.error.is_none() && eval.pos < toks.len() {
-                    eval.error = Some((
-                        toks[eval.pos].span,
-                        format!("unexpected '{}' in #if expression", toks[eval.pos].text),
-                    ));
-                }
-                if let Some((s, msg)) = eval.error {
-                    self.diags
-                        .push(Diagnostic::error("E0114", msg).at(s, "in this #if expression"));
-                    return false;
-                }
                 v != 0
             }
         }
@@ -987,192 +989,6 @@ fn paste(body: &[Token], file: FileId, diags: &mut Vec<Diagnostic>) -> Vec<Token
     out
 }
 
-struct Eval<'a> {
-    toks: &'a [Token],
-    /// Where errors point when the expansion left no tokens (`#if F(` with `F` function-like).
-    directive: Span,
-    pos: usize,
-    es: bool,
-    depth: usize,
-    error: Option<(Span, String)>,
-}
-
-impl Eval<'_> {
-    fn fail(&mut self, msg: String) -> i64 {
-        if self.error.is_none() {
-            let span = self
-                .toks
-                .get(self.pos)
-                .or(self.toks.last())
-                .map_or(self.directive, |t| t.span);
-            self.error = Some((span, msg));
-        }
-        0
-    }
-
-    fn peek(&self) -> Option<&str> {
-        self.toks.get(self.pos).map(|t| &*t.text)
-    }
-
-    fn ternary(&mut self) -> i64 {
-        let c = self.binary(0);
-        if self.peek() == Some("?") {
-            self.pos += 1;
-            let a = self.ternary();
-            if self.peek() != Some(":") {
-                return self.fail("expected ':' in #if expression".into());
-            }
-            self.pos += 1;
-            let b = self.ternary();
-            return if c != 0 { a } else { b };
-        }
-        c
-    }
-
-    fn binary(&mut self, min_prec: u8) -> i64 {
-        let mut lhs = self.unary();
-        while let Some(op) = self.peek() {
-            let prec = match op {
-                "||" => 1,
-                "&&" => 2,
-                "|" => 3,
-                "^" => 4,
-                "&" => 5,
-                "==" | "!=" => 6,
-                "<" | ">" | "<=" | ">=" => 7,
-                "<<" | ">>" => 8,
-                "+" | "-" => 9,
-                "*" | "/" | "%" => 10,
-                _ => break,
-            };
-            if prec < min_prec {
-                break;
-            }
-            let op = op.to_string();
-            self.pos += 1;
-            let rhs = self.binary(prec + 1);
-            lhs = match op.as_str() {
-                "||" => (lhs != 0 || rhs != 0) as i64,
-                "&&" => (lhs != 0 && rhs != 0) as i64,
-                "|" => lhs | rhs,
-                "^" => lhs ^ rhs,
-                "&" => lhs & rhs,
-                "==" => (lhs == rhs) as i64,
-                "!=" => (lhs != rhs) as i64,
-                "<" => (lhs < rhs) as i64,
-                ">" => (lhs > rhs) as i64,
-                "<=" => (lhs <= rhs) as i64,
-                ">=" => (lhs >= rhs) as i64,
-                "<<" => lhs.wrapping_shl(rhs as u32),
-                ">>" => lhs.wrapping_shr(rhs as u32),
-                "+" => lhs.wrapping_add(rhs),
-                "-" => lhs.wrapping_sub(rhs),
-                "*" => lhs.wrapping_mul(rhs),
-                "/" | "%" if rhs == 0 => {
-                    self.pos -= 1;
-                    return self.fail("division by zero in #if expression".into());
-                }
-                "/" => lhs.wrapping_div(rhs),
-                _ => lhs.wrapping_rem(rhs),
-            };
-        }
-        lhs
-    }
-
-    fn unary(&mut self) -> i64 {
-        self.depth += 1;
-        if self.depth > MAX_EXPR_DEPTH {
-            return self.fail("#if expression nested too deeply".into());
-        }
-        let v = match self.peek() {
-            Some("+") => {
-                self.pos += 1;
-                self.unary()
-            }
-            Some("-") => {
-                self.pos += 1;
-                self.unary().wrapping_neg()
-            }
-            Some("~") => {
-                self.pos += 1;
-                !self.unary()
-            }
-            Some("!") => {
-                self.pos += 1;
-                (self.unary() == 0) as i64
-            }
-            Some("(") => {
-                self.pos += 1;
-                let v = self.ternary();
-                if self.peek() != Some(")") {
-                    return self.fail("expected ')' in #if expression".into());
-                }
-                self.pos += 1;
-                v
-            }
-            Some(_) => {
-                let t = &self.toks[self.pos];
-                match t.kind {
-                    Kind::Int => match parse_int(&t.text) {
-                        Some(v) => {
-                            self.pos += 1;
-                            v
-                        }
-                        None => {
-                            self.fail(format!("invalid integer '{}' in #if expression", t.text))
-                        }
-                    },
-                    Kind::Ident if !self.es => {
-                        // An identifier that is not a macro evaluates to 0, as in C.
-                        self.pos += 1;
-                        0
-                    }
-                    Kind::Ident => self.fail(format!(
-                        "undefined macro '{}' in #if expression (not allowed in GLSL ES)",
-                        t.text
-                    )),
-                    _ => self.fail(format!("unexpected '{}' in #if expression", t.text)),
-                }
-            }
-            None => self.fail("#if expression ends too early".into()),
-        };
-        self.depth -= 1;
-        v
-    }
-}
-
-/// A GLSL integer literal: decimal, octal (`017`) or hexadecimal (`0x1F`), optional `u`.
-/// Whether an integer literal's value is over 32 bits (`4294967296`, `0x1FFFFFFFFu`): GLSL
-/// makes it an error (glslang: "numeric literal too big"). Digits the base does not take are
-/// not this check's business.
-pub fn int_literal_too_big(text: &str) -> bool {
-    let t = text.strip_suffix(['u', 'U']).unwrap_or(text);
-    let (digits, radix) = if let Some(h) = t.strip_prefix("0x").or_else(|| t.strip_prefix("0X")) {
-        (h, 16)
-    } else if t.len() > 1 && t.starts_with('0') {
-        (&t[1..], 8)
-    } else {
-        (t, 10)
-    };
-    let digits = digits.trim_start_matches('0');
-    if !digits.chars().all(|c| c.is_digit(radix)) {
-        return false;
-    }
-    // More digits than any 32-bit value has are too big whatever they are.
-    digits.len() > 11 || u64::from_str_radix(digits, radix).is_ok_and(|v| v > u64::from(u32::MAX))
-}
-
-pub fn parse_int(text: &str) -> Option<i64> {
-    let t = text.strip_suffix(['u', 'U']).unwrap_or(text);
-    if let Some(h) = t.strip_prefix("0x").or_else(|| t.strip_prefix("0X")) {
-        i64::from_str_radix(h, 16).ok()
-    } else if t.len() > 1 && t.starts_with('0') {
-        i64::from_str_radix(&t[1..], 8).ok()
-    } else {
-        t.parse().ok()
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -1304,27 +1120,5 @@ mod tests {
         let (_, d) = pp(&src, &[]);
         assert_eq!(d.len(), 1, "{d:?}");
         assert_eq!(d[0].code, "E0115");
-    }
-
-    #[test]
-    fn integer_literals_over_32_bits_are_found() {
-        for big in [
-            "4294967296",
-            "0x1FFFFFFFFu",
-            "040000000000",
-            "99999999999999999999999",
-        ] {
-            assert!(int_literal_too_big(big), "{big}");
-        }
-        for ok in [
-            "4294967295",
-            "0xFFFFFFFFu",
-            "037777777777",
-            "0",
-            "0u",
-            "000012",
-        ] {
-            assert!(!int_literal_too_big(ok), "{ok}");
-        }
     }
 }
