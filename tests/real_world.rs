@@ -38,7 +38,7 @@ fn every_file_has_its_provenance() {
             );
         }
     }
-    assert!(listed.len() >= 2 * 130, "only {} files", listed.len());
+    assert!(listed.len() >= 2 * 260, "only {} files", listed.len());
 }
 
 /// The line of `docs/compatibility.md` that states the counts of `collection`.
@@ -169,7 +169,7 @@ fn glslang_takes_them_and_agrees_on_the_layout() {
         }
         compared += 1;
     }
-    assert!(compared >= 80, "only {compared} layouts compared");
+    assert!(compared >= 150, "only {compared} layouts compared");
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 

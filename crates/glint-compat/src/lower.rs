@@ -367,6 +367,13 @@ pub fn lower_program(
         let mut tokens =
             compat_builtins::lower(pre.tokens, pre.version, input.stage, &mut shown_names);
         let mut struct_seen = false;
+        // GLSL ES 1.00's GL_EXT_frag_depth: gl_FragDepthEXT is gl_FragDepth.
+        let frag_depth_ext = pre.version.is_es()
+            && input.stage == Stage::Fragment
+            && pre
+                .extensions
+                .iter()
+                .any(|(n, b, _)| n == "GL_EXT_frag_depth" && b != "disable");
         for t in &mut tokens {
             match t.kind {
                 Kind::Invalid => {
@@ -380,6 +387,11 @@ pub fn lower_program(
                     Diagnostic::error("E0117", format!("integer literal '{}' does not fit in 32 bits", t.text))
                         .at(t.span, "too big")
                         .note("GLSL's int and uint are 32 bits: 4294967295 (0xFFFFFFFF) is the largest literal; use a float for larger values"),
+                ),
+                Kind::Ident if t.is("gl_FragDepthEXT") && !frag_depth_ext => diags.push(
+                    Diagnostic::error("E0333", "'gl_FragDepthEXT' needs GLSL ES with '#extension GL_EXT_frag_depth : enable' in a fragment shader")
+                        .at(t.span, "not declared here")
+                        .note("write '#extension GL_EXT_frag_depth : enable' after #version, or use gl_FragDepth (GLSL 110 and later, GLSL ES 3.00)"),
                 ),
                 Kind::Ident => {
                     struct_seen |= t.is("struct");
@@ -587,26 +599,47 @@ const COMPAT_BUILTINS: &[&str] = &[
     "ftransform",
 ];
 
+/// Every legacy texture function: its name, its modern name, and whether its result was a
+/// vec4 that the modern call returns as a float (the shadow functions).
+const TEXTURE_FUNCTIONS: &[(&str, &str, bool)] = &[
+    ("shadow1D", "texture", true),
+    ("shadow1DLod", "textureLod", true),
+    ("shadow1DProj", "textureProj", true),
+    ("shadow2D", "texture", true),
+    ("shadow2DLod", "textureLod", true),
+    ("shadow2DProj", "textureProj", true),
+    ("shadow2DProjLod", "textureProjLod", true),
+    ("texture1D", "texture", false),
+    ("texture1DLod", "textureLod", false),
+    ("texture1DProj", "textureProj", false),
+    ("texture1DProjLod", "textureProjLod", false),
+    ("texture2D", "texture", false),
+    ("texture2DGradEXT", "textureGrad", false),
+    ("texture2DLod", "textureLod", false),
+    ("texture2DLodEXT", "textureLod", false),
+    ("texture2DProj", "textureProj", false),
+    ("texture2DProjGradEXT", "textureProjGrad", false),
+    ("texture2DProjLod", "textureProjLod", false),
+    ("texture2DProjLodEXT", "textureProjLod", false),
+    ("texture3D", "texture", false),
+    ("texture3DLod", "textureLod", false),
+    ("texture3DProj", "textureProj", false),
+    ("texture3DProjLod", "textureProjLod", false),
+    ("textureCube", "texture", false),
+    ("textureCubeGradEXT", "textureGrad", false),
+    ("textureCubeLod", "textureLod", false),
+    ("textureCubeLodEXT", "textureLod", false),
+];
+
 /// The modern name of a legacy texture function (`texture2DProj` -> `textureProj`), and
 /// whether its result was a vec4 that the modern call returns as a float (the shadow
 /// functions).
 pub fn texture_function(name: &str) -> Option<(&'static str, bool)> {
-    Some(match name {
-        "texture1D" | "texture2D" | "texture3D" | "textureCube" => ("texture", false),
-        "texture1DProj" | "texture2DProj" | "texture3DProj" => ("textureProj", false),
-        "texture1DLod" | "texture2DLod" | "texture3DLod" | "textureCubeLod" | "texture2DLodEXT"
-        | "textureCubeLodEXT" => ("textureLod", false),
-        "texture1DProjLod" | "texture2DProjLod" | "texture3DProjLod" | "texture2DProjLodEXT" => {
-            ("textureProjLod", false)
-        }
-        "texture2DGradEXT" | "textureCubeGradEXT" => ("textureGrad", false),
-        "texture2DProjGradEXT" => ("textureProjGrad", false),
-        "shadow1D" | "shadow2D" => ("texture", true),
-        "shadow1DProj" | "shadow2DProj" => ("textureProj", true),
-        "shadow1DLod" | "shadow2DLod" => ("textureLod", true),
-        "shadow2DProjLod" => ("textureProjLod", true),
-        _ => return None,
-    })
+    let k = TEXTURE_FUNCTIONS
+        .binary_search_by(|(n, _, _)| n.cmp(&name))
+        .ok()?;
+    let (_, modern, shadow) = TEXTURE_FUNCTIONS[k];
+    Some((modern, shadow))
 }
 
 /// `vec2(1.0, 2.0, 3.0)`: a vector constructor given more literal scalars than it has
@@ -2638,44 +2671,24 @@ fn builtin_redeclaration(var: &VarDecl, stage: Stage) -> bool {
 /// Where a vertex shader's writes to `gl_PointSize` go (WGSL has no point size).
 const POINT_SIZE_VARIABLE: &str = "glint_PointSize";
 
-/// Built-in names the rewriter changes (sorted, for binary search).
+/// Built-in names the rewriter changes besides [`TEXTURE_FUNCTIONS`] (sorted, for binary
+/// search).
 const LEGACY_NAMES: &[&str] = &[
     "gl_FragColor",
     "gl_FragData",
+    "gl_FragDepthEXT",
     "gl_InstanceID",
     "gl_PointSize",
     "gl_VertexID",
-    "shadow1D",
-    "shadow1DLod",
-    "shadow1DProj",
-    "shadow2D",
-    "shadow2DLod",
-    "shadow2DProj",
-    "shadow2DProjLod",
     "texture",
-    "texture1D",
-    "texture1DLod",
-    "texture1DProj",
-    "texture1DProjLod",
-    "texture2D",
-    "texture2DGradEXT",
-    "texture2DLod",
-    "texture2DLodEXT",
-    "texture2DProj",
-    "texture2DProjGradEXT",
-    "texture2DProjLod",
-    "texture2DProjLodEXT",
-    "texture3D",
-    "texture3DLod",
-    "texture3DProj",
-    "texture3DProjLod",
-    "textureCube",
-    "textureCubeGradEXT",
-    "textureCubeLod",
-    "textureCubeLodEXT",
     "textureOffset",
     "textureProj",
 ];
+
+/// Whether the rewriter may change the built-in `name`.
+fn is_legacy_name(name: &str) -> bool {
+    LEGACY_NAMES.binary_search(&name).is_ok() || texture_function(name).is_some()
+}
 
 /// Plans the per-token rewrites of one stage.
 struct Rewriter<'a> {
@@ -3304,6 +3317,7 @@ impl<'a> Rewriter<'a> {
         let (first_bytes, lengths) = LEGACY_NAMES
             .iter()
             .copied()
+            .chain(TEXTURE_FUNCTIONS.iter().map(|f| f.0))
             .chain(self.interesting.iter().copied())
             .chain(sampler_params.keys().map(|n| &**n))
             .chain(polyfill::builtins().map(|n| n as &str))
@@ -3398,7 +3412,7 @@ impl<'a> Rewriter<'a> {
                 || first_bytes & (1u128 << first) == 0
                 || lengths & (1u64 << name.len().min(63)) == 0)
                 || (!sampler_params.contains_key(name)
-                    && LEGACY_NAMES.binary_search(&name).is_err()
+                    && !is_legacy_name(name)
                     && polyfill::of(name).is_none()
                     && self.interesting.binary_search(&name).is_err())
             {
@@ -3500,6 +3514,8 @@ impl<'a> Rewriter<'a> {
                 }
             } else if name == "gl_FragColor" && stage == Stage::Fragment {
                 self.edits.set(i, self.cx.frag_color_name.clone());
+            } else if name == "gl_FragDepthEXT" && stage == Stage::Fragment {
+                self.edits.set(i, "gl_FragDepth");
             } else if name == "gl_FragData" && stage == Stage::Fragment {
                 if let (Some(n), true) = (toks.get(i + 2), i + 3 < toks.len()) {
                     let k = parse_int(&n.text).unwrap_or(0) as u32;

@@ -6,6 +6,8 @@
 //! other members, which stay in the default block with glslang's offsets for the struct
 //! without the samplers; every `material.diffuse` is rewritten to the new name.
 //!
+//! A struct with opaque members that nothing uses loses them too.
+//!
 //! It works on the preprocessed tokens of one stage, before parsing. Not taken (each left to
 //! the later stages' errors): arrays of such structs, and passing such a uniform whole to a
 //! function.
@@ -91,10 +93,23 @@ pub fn split(toks: Vec<Token>, shown: &mut Vec<(String, String)>) -> Vec<Token> 
         }
         i += 1;
     }
-    if instances.is_empty() {
+    // A struct nothing names but its definition (raylib's `struct MaterialProperty { vec3
+    // color; int useSampler; sampler2D sampler; };`, declared and never used) loses its opaque
+    // members too: GLSL takes such a declaration, naga and WGSL do not.
+    let mut mentions: HashMap<&Text, usize> = structs.keys().map(|k| (k, 0)).collect();
+    for t in &toks {
+        if let Some(n) = mentions.get_mut(&t.text) {
+            *n += 1;
+        }
+    }
+    let unused = mentions
+        .into_iter()
+        .filter(|&(_, n)| n == 1)
+        .map(|(k, _)| k);
+    let used: std::collections::HashSet<&Text> = instances.values().chain(unused).collect();
+    if used.is_empty() {
         return toks;
     }
-    let used: std::collections::HashSet<&Text> = instances.values().collect();
     let mut out = Vec::with_capacity(toks.len() + 16);
     let mut i = 0;
     let mut depth = 0usize;
@@ -306,6 +321,20 @@ mod tests {
             "struct M { float s ; } ; uniform M m ; uniform sampler2D m__d ; void f ( ) { texture ( m__d , uv ) * m . s ; }"
         );
         assert_eq!(shown, [("m__d".to_string(), "m.d".to_string())]);
+    }
+
+    #[test]
+    fn an_unused_struct_loses_its_opaque_members() {
+        let mut shown = Vec::new();
+        let out = split(
+            tokens("struct P { vec3 c; sampler2D sampler; }; struct Q { sampler2D t; }; void main() { }"),
+            &mut shown,
+        );
+        assert_eq!(text(&out), "struct P { vec3 c ; } ; void main ( ) { }");
+        assert!(shown.is_empty());
+        // A struct something names is left to the later passes.
+        let src = "struct P { sampler2D t; }; vec4 f(P p) { return texture(p.t, vec2(0.0)); }";
+        assert_eq!(text(&split(tokens(src), &mut shown)), text(&tokens(src)));
     }
 
     /// Found by fuzzing: `struct S` followed by no `{` (a later definition of `S` has one)

@@ -190,6 +190,7 @@ fn uniform_in_disabled_ifdef_does_not_exist() {
 #[test]
 fn legacy_names_are_sorted_for_binary_search() {
     assert!(LEGACY_NAMES.windows(2).all(|w| w[0] < w[1]));
+    assert!(TEXTURE_FUNCTIONS.windows(2).all(|w| w[0].0 < w[1].0));
 }
 
 const MAT2_STRUCT: &str = "#version 150\nstruct F { mat2 m; vec2 xy; };\nuniform F u;\n";
