@@ -168,16 +168,25 @@ fn uniform_offsets_equal_glslangs() {
     let mut failures = Vec::new();
     let mut compared = 0;
     let mut compared_blocks = 0;
+    let mut compared_struct_samplers = 0;
     let programs = corpus().into_iter().chain(common::shader_crate_programs());
     for p in programs {
         let (_, r) = compile(&[&p.vert, &p.frag]);
         let c = r.unwrap_or_else(|_| panic!("{} compiles", p.name));
         let out_dir = scratch.join(&p.name);
         std::fs::create_dir_all(&out_dir).expect("scratch");
+        // A struct holding samplers: glslang lays out the struct without them (see
+        // glslang_layout_without_struct_samplers), and the size its reflection gives counts
+        // only what the bodies use, which that copy has none of.
+        let stripped =
+            [&p.vert, &p.frag].map(|f| common::glslang_layout_without_struct_samplers(f, &out_dir));
+        let struct_samplers = stripped.iter().any(Option::is_some);
+        let [vert, frag] = [(&p.vert, &stripped[0]), (&p.frag, &stripped[1])]
+            .map(|(f, s)| s.clone().unwrap_or_else(|| glslang_input(f, &scratch)));
         let (ok, out) = run(Command::new(&glslang)
             .args(["-V", "-R", "--aml", "--amb", "-l", "-q"])
-            .arg(glslang_input(&p.vert, &scratch))
-            .arg(glslang_input(&p.frag, &scratch))
+            .arg(vert)
+            .arg(frag)
             .current_dir(&out_dir));
         if !ok {
             // glslang cannot make SPIR-V of some inputs glint takes (GLSL below 140, ES 100,
@@ -231,7 +240,8 @@ fn uniform_offsets_equal_glslangs() {
             continue;
         };
         compared += 1;
-        if glslang_block_size(&out) != Some(block.size) {
+        compared_struct_samplers += usize::from(struct_samplers);
+        if !struct_samplers && glslang_block_size(&out) != Some(block.size) {
             failures.push(format!(
                 "{}: block size {} but glslang says {:?}",
                 p.name,
@@ -266,6 +276,10 @@ fn uniform_offsets_equal_glslangs() {
     assert!(
         compared >= 20,
         "only {compared} programs compared with glslang"
+    );
+    assert!(
+        compared_struct_samplers >= 2,
+        "only {compared_struct_samplers} programs with samplers in structs compared"
     );
     assert!(
         compared_blocks >= 3,

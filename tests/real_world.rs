@@ -110,15 +110,16 @@ fn real_wgsl_passes_tint() {
     });
 }
 
-/// glslang takes every program (linked, GL rules), and where it writes SPIR-V of one whose
-/// structs hold no sampler (glslang keeps those in the block, glint takes them out), its
-/// offsets of the loose uniforms are glint's.
+/// glslang takes every program (linked, GL rules), and where it writes SPIR-V its offsets of
+/// the loose uniforms are glint's (for a struct holding samplers, glslang's offsets of the
+/// struct without them: glint takes them out of the block).
 fn glslang_takes_them_and_agrees_on_the_layout() {
     let glslang = tool("glslangValidator");
     let dis = tool("spirv-dis");
     let scratch = std::env::temp_dir().join(format!("glint-real-glslang-{}", std::process::id()));
     let mut failures = Vec::new();
     let mut compared = 0;
+    let mut compared_struct_samplers = 0;
     for (collection, name, vert, frag) in programs() {
         let (ok, out) = run(Command::new(&glslang).arg("-l").arg(&vert).arg(&frag));
         if !ok {
@@ -127,19 +128,22 @@ fn glslang_takes_them_and_agrees_on_the_layout() {
         }
         let (_, r) = compile(&[&vert, &frag]);
         let Ok(c) = r else { continue };
-        let sampler_in_struct = c.program.samplers.iter().any(|s| s.name.contains('.'));
         let Some(block) = reflect::default_block(&c) else {
             continue;
         };
-        if sampler_in_struct {
-            continue;
-        }
         let out_dir = scratch.join(format!("{collection}-{name}"));
         std::fs::create_dir_all(&out_dir).expect("scratch");
+        // A struct holding samplers: glint's offsets are glslang's for the struct without
+        // them (see common::glslang_layout_without_struct_samplers).
+        let stripped =
+            [&vert, &frag].map(|p| common::glslang_layout_without_struct_samplers(p, &out_dir));
+        let struct_samplers = stripped.iter().any(Option::is_some);
+        let [v, f] = [(&vert, &stripped[0]), (&frag, &stripped[1])]
+            .map(|(p, s)| s.clone().unwrap_or_else(|| p.clone()));
         let (ok, _) = run(Command::new(&glslang)
             .args(["-V", "-R", "--aml", "--amb", "-l"])
-            .arg(&vert)
-            .arg(&frag)
+            .arg(&v)
+            .arg(&f)
             .current_dir(&out_dir));
         if !ok {
             continue; // below GLSL 140 glslang writes no SPIR-V
@@ -168,8 +172,13 @@ fn glslang_takes_them_and_agrees_on_the_layout() {
             }
         }
         compared += 1;
+        compared_struct_samplers += usize::from(struct_samplers);
     }
     assert!(compared >= 150, "only {compared} layouts compared");
+    assert!(
+        compared_struct_samplers >= 10,
+        "only {compared_struct_samplers} layouts of structs holding samplers compared"
+    );
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 

@@ -111,6 +111,131 @@ pub fn glslang_input(p: &Path, scratch: &Path) -> PathBuf {
     copy
 }
 
+/// For the layout oracle: glint lays out a struct that holds samplers as glslang lays out the
+/// struct without them (the samplers become uniforms of their own). Where `p` has such a
+/// struct, this hands glslang a copy that declares the same uniforms with the sampler members
+/// taken out of every struct and no function bodies (nothing then uses the members that
+/// went; glslang's SPIR-V keeps every declared uniform in its default block). `None` where
+/// `p` has no such struct.
+pub fn glslang_layout_without_struct_samplers(p: &Path, scratch: &Path) -> Option<PathBuf> {
+    let text = std::fs::read_to_string(p).expect("readable");
+    let code = strip_comments(&text);
+    let mut out = String::new();
+    let mut changed = false;
+    // Top level: copy declarations, drop function definitions; inside a struct's braces,
+    // drop the members whose type is opaque.
+    let b = code.as_bytes();
+    let mut i = 0;
+    let mut stmt_start = 0;
+    while i < b.len() {
+        match b[i] {
+            b'#' if code[..i].trim_end_matches([' ', '\t']).ends_with('\n') || i == 0 => {
+                let end = code[i..].find('\n').map_or(b.len(), |e| i + e);
+                out.push_str(&code[stmt_start..=end.min(b.len() - 1)]);
+                i = end + 1;
+                stmt_start = i;
+            }
+            b';' => {
+                out.push_str(&code[stmt_start..=i]);
+                i += 1;
+                stmt_start = i;
+            }
+            b'{' => {
+                let close = matching_brace(b, i);
+                let head = code[stmt_start..i].trim_end();
+                if head.ends_with(')') {
+                    // A function definition: it goes.
+                    changed = true;
+                    i = close + 1;
+                    stmt_start = i;
+                    continue;
+                }
+                let body = &code[i + 1..close];
+                let is_struct = head.split_whitespace().any(|w| w == "struct");
+                out.push_str(&code[stmt_start..=i]);
+                for member in body.split_inclusive(';') {
+                    let ty = member
+                        .split_whitespace()
+                        .find(|w| !matches!(*w, "lowp" | "mediump" | "highp"));
+                    let opaque = ty.is_some_and(|t| {
+                        let t = t.trim_start_matches(['i', 'u']);
+                        t.starts_with("sampler") || t.starts_with("image")
+                    });
+                    if is_struct && opaque {
+                        changed = true;
+                    } else {
+                        out.push_str(member);
+                    }
+                }
+                out.push('}');
+                i = close + 1;
+                stmt_start = i;
+            }
+            _ => i += 1,
+        }
+    }
+    out.push_str(&code[stmt_start..]);
+    if !changed || !text.contains("struct") {
+        return None;
+    }
+    // Only worth it where a struct lost a sampler.
+    let before = code.matches("sampler").count();
+    let kept = out.matches("sampler").count();
+    let stage_has_struct_sampler = before > kept
+        && code.split("struct").skip(1).any(|s| {
+            s.split('}')
+                .next()
+                .is_some_and(|body| body.contains("sampler"))
+        });
+    if !stage_has_struct_sampler {
+        return None;
+    }
+    out.push_str("\nvoid main() {}\n");
+    let dir = scratch.join("without-struct-samplers");
+    std::fs::create_dir_all(&dir).expect("scratch dir");
+    let copy = dir.join(p.file_name().expect("a file"));
+    std::fs::write(&copy, out).expect("write copy");
+    Some(copy)
+}
+
+fn matching_brace(b: &[u8], open: usize) -> usize {
+    let mut depth = 0usize;
+    for (k, &c) in b.iter().enumerate().skip(open) {
+        match c {
+            b'{' => depth += 1,
+            b'}' => {
+                depth -= 1;
+                if depth == 0 {
+                    return k;
+                }
+            }
+            _ => {}
+        }
+    }
+    b.len() - 1
+}
+
+/// `text` with its comments blanked out (newlines kept, so lines keep their numbers).
+fn strip_comments(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    let mut rest = text;
+    while !rest.is_empty() {
+        if let Some(r) = rest.strip_prefix("//") {
+            let end = r.find('\n').unwrap_or(r.len());
+            rest = &r[end..];
+        } else if let Some(r) = rest.strip_prefix("/*") {
+            let end = r.find("*/").map_or(r.len(), |e| e + 2);
+            out.extend(r[..end].chars().filter(|&c| c == '\n'));
+            rest = &r[end..];
+        } else {
+            let c = rest.chars().next().expect("not empty");
+            out.push(c);
+            rest = &rest[c.len_utf8()..];
+        }
+    }
+    out
+}
+
 /// The shader crate's programs, as `shaders/build.rs` lists them
 /// (`.program("name", ["glsl/a.vert", "glsl/b.frag"])`).
 pub fn shader_crate_programs() -> Vec<CorpusProgram> {

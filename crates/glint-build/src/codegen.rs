@@ -1074,9 +1074,11 @@ pub fn program_module_with(
     out
 }
 
-/// A Rust identifier from a GLSL resource name (`material.diffuse` is `material_diffuse`).
+/// A Rust identifier from a GLSL resource name (`material.diffuse` is `material_diffuse`,
+/// an element of a sampler array `shadowMaps[2]` is `shadow_maps_2`, `lights[1].shadowMap`
+/// is `lights_1_shadow_map`).
 fn resource_ident(name: &str) -> String {
-    snake_case(&name.replace('.', "_"))
+    snake_case(&name.replace(['.', '['], "_").replace(']', ""))
 }
 
 /// Binding constants named after the GLSL resources, and the wgpu objects of group 0 and the

@@ -31,6 +31,7 @@ pub mod parse;
 pub mod polyfill;
 pub mod pp;
 pub mod reserved;
+pub mod sampler_arrays;
 pub mod source;
 pub mod srcmap;
 pub mod types;

@@ -17,7 +17,7 @@
 //! `StageCx`, `ProgramCx` and the `Edits` buffer through private fields; splitting them is
 //! issue 15's staged pipeline (`lower/{collect,link,emit,edits,rewrite/*}.rs`), not done yet.
 //! Passes that need none of that state live in modules of their own: `opaque_members`,
-//! `reserved`, `compat_builtins`, `polyfill`, `source`.
+//! `reserved`, `compat_builtins`, `polyfill`, `sampler_arrays`, `source`.
 
 use std::collections::{HashMap, HashSet};
 
@@ -30,6 +30,7 @@ use crate::parse::{self, ArrayDim, BlockDecl, Item, Qualifiers, Storage, TypeSpe
 use crate::polyfill;
 use crate::pp;
 use crate::reserved;
+use crate::sampler_arrays;
 use crate::source;
 use crate::srcmap::{SourceMap, Writer};
 use crate::types::{
@@ -403,6 +404,11 @@ pub fn lower_program(
         if struct_seen {
             tokens = opaque_members::split(tokens, &mut shown_names);
         }
+        let gpu_shader5 = pre.extensions.iter().any(|(n, b, _)| {
+            (n == "GL_ARB_gpu_shader5" || n == "GL_EXT_gpu_shader5") && b != "disable"
+        });
+        let dynamic = sampler_arrays::Dynamic::of(pre.version, gpu_shader5);
+        tokens = sampler_arrays::split(tokens, dynamic, &mut shown_names, &mut diags);
         let eof = Span::new(input.file, text.len(), text.len());
         let items = parse::parse(&tokens, eof, &mut diags);
         stages.push(StageCx {

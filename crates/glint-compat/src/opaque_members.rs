@@ -8,9 +8,13 @@
 //!
 //! A struct with opaque members that nothing uses loses them too.
 //!
-//! It works on the preprocessed tokens of one stage, before parsing. Not taken (each left to
-//! the later stages' errors): arrays of such structs, and passing such a uniform whole to a
-//! function.
+//! An array of such structs (`uniform Light lights[4];` with a `sampler2DShadow shadowMap`)
+//! gives an array of samplers, `lights__shadowMap[4]`, and `lights[i].shadowMap` becomes
+//! `lights__shadowMap[i]`: [`crate::sampler_arrays`] then makes each element a uniform,
+//! shown as `lights[2].shadowMap`.
+//!
+//! It works on the preprocessed tokens of one stage, before parsing. Not taken (left to the
+//! later stages' errors): passing such a uniform whole to a function.
 
 use std::collections::HashMap;
 
@@ -61,10 +65,11 @@ pub fn split(toks: Vec<Token>, shown: &mut Vec<(String, String)>) -> Vec<Token> 
     if structs.is_empty() {
         return toks;
     }
-    // Uniforms of those structs, at global scope, not arrays: instance -> struct.
+    // Uniforms of those structs, at global scope: instance -> struct; with the `[...]` of
+    // an array of them.
     let mut instances: HashMap<Text, Text> = HashMap::new();
     let mut depth = 0usize;
-    let mut uniform_decls: Vec<(usize, usize, Text, Text)> = Vec::new();
+    let mut uniform_decls: Vec<UniformDecl> = Vec::new();
     let mut i = 0;
     while i < toks.len() {
         let t = &toks[i];
@@ -74,7 +79,7 @@ pub fn split(toks: Vec<Token>, shown: &mut Vec<(String, String)>) -> Vec<Token> 
             _ => {}
         }
         if depth == 0 && t.is("uniform") {
-            // uniform [precision] S name ;
+            // uniform [precision] S name ([N])? ;
             let mut k = i + 1;
             while toks
                 .get(k)
@@ -82,12 +87,25 @@ pub fn split(toks: Vec<Token>, shown: &mut Vec<(String, String)>) -> Vec<Token> 
             {
                 k += 1;
             }
-            if let (Some(ty), Some(name), Some(end)) =
+            if let (Some(ty), Some(name), Some(next)) =
                 (toks.get(k), toks.get(k + 1), toks.get(k + 2))
             {
-                if structs.contains_key(&ty.text) && name.is_ident() && end.is(";") {
+                let dims = next
+                    .is("[")
+                    .then(|| (k + 2, matching_bracket(&toks, k + 2)));
+                let end = dims.map_or(k + 2, |(_, c)| c + 1);
+                if structs.contains_key(&ty.text)
+                    && name.is_ident()
+                    && toks.get(end).is_some_and(|e| e.is(";"))
+                {
                     instances.insert(name.text.clone(), ty.text.clone());
-                    uniform_decls.push((i, k + 2, name.text.clone(), ty.text.clone()));
+                    uniform_decls.push(UniformDecl {
+                        start: i,
+                        end,
+                        instance: name.text.clone(),
+                        ty: ty.text.clone(),
+                        dims,
+                    });
                 }
             }
         }
@@ -150,32 +168,62 @@ pub fn split(toks: Vec<Token>, shown: &mut Vec<(String, String)>) -> Vec<Token> 
                 continue;
             }
         }
-        if let Some((start, end, inst, ty)) = uniform_decls.iter().find(|d| d.0 == i) {
-            let s = &structs[ty];
+        if let Some(d) = uniform_decls.iter().find(|d| d.start == i) {
+            let s = &structs[&d.ty];
             if s.rest > 0 {
-                out.extend(toks[*start..=*end].iter().cloned());
+                out.extend(toks[d.start..=d.end].iter().cloned());
             }
-            let span = toks[*start].span.to(toks[*end].span);
+            let span = toks[d.start].span.to(toks[d.end].span);
+            let dims = d.dims.map_or(&[][..], |(o, c)| &toks[o..=c]);
             for (mty, m) in &s.opaque {
-                let name = member_name(inst, m);
-                shown.push((name.clone(), format!("{inst}.{m}")));
-                for (text, kind) in [
-                    ("uniform", Kind::Ident),
-                    (mty.as_str(), Kind::Ident),
-                    (name.as_str(), Kind::Ident),
-                    (";", Kind::Punct),
-                ] {
-                    let mut tok = toks[*start].clone();
+                let name = member_name(&d.instance, m);
+                let inst = &d.instance;
+                let glsl = if dims.is_empty() {
+                    format!("{inst}.{m}")
+                } else {
+                    // The elements are shown as `inst[k].m` (crate::sampler_arrays).
+                    format!("{inst}[].{m}")
+                };
+                shown.push((name.clone(), glsl));
+                let mut push = |text: &str, kind: Kind| {
+                    let mut tok = toks[d.start].clone();
                     tok.text = Text::from(text);
                     tok.kind = kind;
                     tok.span = span;
                     tok.first = false;
                     tok.space = true;
                     out.push(tok);
+                };
+                push("uniform", Kind::Ident);
+                push(mty.as_str(), Kind::Ident);
+                push(name.as_str(), Kind::Ident);
+                for x in dims {
+                    push(&x.text, x.kind);
+                }
+                push(";", Kind::Punct);
+            }
+            i = d.end + 1;
+            continue;
+        }
+        // `lights[i].shadowMap` -> `lights__shadowMap[i]`.
+        if t.is_ident()
+            && !toks.get(i.wrapping_sub(1)).is_some_and(|p| p.is("."))
+            && toks.get(i + 1).is_some_and(|n| n.is("["))
+        {
+            if let Some(ty) = instances.get(&t.text) {
+                let close = matching_bracket(&toks, i + 1);
+                if let (Some(dot), Some(m)) = (toks.get(close + 1), toks.get(close + 2)) {
+                    if dot.is(".") && structs[ty].opaque.iter().any(|(_, n)| *n == m.text) {
+                        let mut tok = t.clone();
+                        tok.text = Text::from(member_name(&t.text, &m.text));
+                        tok.span = t.span.to(m.span);
+                        out.push(tok);
+                        out.extend(toks[i + 1..=close].iter().cloned());
+                        i = close + 3;
+                        continue;
+                    }
                 }
             }
-            i = end + 1;
-            continue;
         }
         match t.single() {
             b'{' => depth += 1,
@@ -201,6 +249,34 @@ pub fn split(toks: Vec<Token>, shown: &mut Vec<(String, String)>) -> Vec<Token> 
         i += 1;
     }
     out
+}
+
+/// A uniform declaration of a struct with opaque members: its tokens from `uniform` to `;`.
+struct UniformDecl {
+    start: usize,
+    end: usize,
+    instance: Text,
+    ty: Text,
+    /// The `[` and `]` of an array of them.
+    dims: Option<(usize, usize)>,
+}
+
+/// The index of the `]` that closes the `[` at `open` (or the last token).
+fn matching_bracket(toks: &[Token], open: usize) -> usize {
+    let mut depth = 0usize;
+    for (k, t) in toks.iter().enumerate().skip(open) {
+        match t.single() {
+            b'[' => depth += 1,
+            b']' => {
+                depth = depth.saturating_sub(1);
+                if depth == 0 {
+                    return k;
+                }
+            }
+            _ => {}
+        }
+    }
+    toks.len().saturating_sub(1)
 }
 
 /// Whether the opaque type at `k` starts a member declaration (after `{` or `;`, or a
@@ -321,6 +397,20 @@ mod tests {
             "struct M { float s ; } ; uniform M m ; uniform sampler2D m__d ; void f ( ) { texture ( m__d , uv ) * m . s ; }"
         );
         assert_eq!(shown, [("m__d".to_string(), "m.d".to_string())]);
+    }
+
+    #[test]
+    fn an_array_of_such_structs_gives_arrays_of_samplers() {
+        let mut shown = Vec::new();
+        let out = split(
+            tokens("struct L { sampler2D m; vec3 c; }; uniform L l[N + 1]; void f() { texture(l[i].m, uv) * l[i].c; }"),
+            &mut shown,
+        );
+        assert_eq!(
+            text(&out),
+            "struct L { vec3 c ; } ; uniform L l [ N + 1 ] ; uniform sampler2D l__m [ N + 1 ] ; void f ( ) { texture ( l__m [ i ] , uv ) * l [ i ] . c ; }"
+        );
+        assert_eq!(shown, [("l__m".to_string(), "l[].m".to_string())]);
     }
 
     #[test]

@@ -1,0 +1,46 @@
+#version 450
+layout(location = 0) in vec3 aPos;
+layout(location = 1) in vec3 aNormal;
+layout(location = 2) in vec2 aUv;
+struct Material {
+    vec3 tint;
+    float shininess;
+};
+struct Detail {
+    float scale;
+    float strength;
+    vec2 offset;
+};
+struct glint_std140_Detail {
+    float scale;
+    float strength;
+    vec2 offset;
+};
+Detail glint_load_Detail(glint_std140_Detail v) {
+    Detail r;
+    r.scale = v.scale;
+    r.strength = v.strength;
+    r.offset = v.offset;
+    return r;
+}
+layout(std140, set = 0, binding = 0) uniform Uniforms {
+    mat4 uModel;
+    mat4 uViewProjection;
+    Material material;
+    glint_std140_Detail detailA;
+    glint_std140_Detail detailB;
+    vec3 uViewPos;
+    vec3 uLightPos;
+};
+layout(location = 0) out vec3 vWorld;
+layout(location = 1) out vec3 vNormal;
+layout(location = 2) out vec2 vUv;
+void main() {
+    vec4 world = uModel * vec4(aPos, 1.0);
+    vWorld = world.xyz;
+    vNormal = mat3(uModel) * aNormal;
+    vUv = aUv;
+    gl_Position = uViewProjection * world;
+    // GL clip-space depth [-w, w] to [0, w]
+    gl_Position.z = (gl_Position.z + gl_Position.w) * 0.5;
+}
