@@ -30,6 +30,23 @@ pub fn eval(
     what: &str,
     name: impl FnMut(&Token) -> Result<i64, String>,
 ) -> Result<i64, EvalError> {
+    let (v, used) = eval_prefix(toks, what, name)?;
+    match toks.get(used) {
+        Some(t) => Err(EvalError {
+            at: used,
+            message: format!("unexpected '{}' in {what}", t.text),
+        }),
+        None => Ok(v),
+    }
+}
+
+/// Evaluates the longest expression at the start of `toks` (`#line LINE SOURCE` holds two):
+/// its value and how many tokens it took.
+pub fn eval_prefix(
+    toks: &[Token],
+    what: &str,
+    name: impl FnMut(&Token) -> Result<i64, String>,
+) -> Result<(i64, usize), EvalError> {
     let mut e = Evaluator {
         toks,
         what,
@@ -38,10 +55,7 @@ pub fn eval(
         name,
     };
     let v = e.ternary()?;
-    match toks.get(e.pos) {
-        Some(t) => Err(e.error_at(e.pos, format!("unexpected '{}' in {what}", t.text))),
-        None => Ok(v),
-    }
+    Ok((v, e.pos))
 }
 
 struct Evaluator<'a, F> {

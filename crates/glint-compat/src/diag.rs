@@ -46,6 +46,17 @@ pub struct SourceFile {
     /// How diagnostics name the file, where that is not `name` (glint-build names files as
     /// cargo names rustc's: relative to the workspace root).
     pub shown: Option<String>,
+    /// The file's live `#line` directives, in order, as the preprocessor found them (set once,
+    /// by [`SourceFile::set_line_directives`]): diagnostics number lines as they say.
+    line_directives: std::sync::OnceLock<Vec<LineDirective>>,
+}
+
+/// `#line N`: from the zero-based physical line `physical` on, lines are numbered from
+/// `number`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct LineDirective {
+    pub physical: usize,
+    pub number: i64,
 }
 
 impl SourceFile {
@@ -63,11 +74,48 @@ impl SourceFile {
             name: name.into(),
             text,
             line_starts,
+            line_directives: std::sync::OnceLock::new(),
         }
     }
 
-    /// One-based line and column (in characters) of a byte offset.
+    /// Records the file's `#line` directives (the first call wins: every stage that includes
+    /// the file finds the same ones).
+    pub fn set_line_directives(&self, directives: Vec<LineDirective>) {
+        let _ = self.line_directives.set(directives);
+    }
+
+    /// The line number diagnostics give the zero-based physical line `line`: `line + 1`, or
+    /// what the last `#line` before it says.
+    pub fn line_number(&self, line: usize) -> usize {
+        let dirs = self.line_directives.get().map_or(&[][..], Vec::as_slice);
+        match dirs.iter().rev().find(|d| d.physical <= line) {
+            Some(d) => {
+                let n = d.number.saturating_add((line - d.physical) as i64);
+                usize::try_from(n.max(0)).unwrap_or(0)
+            }
+            None => line + 1,
+        }
+    }
+
+    /// The zero-based physical line of a byte offset.
+    pub fn line_index(&self, offset: usize) -> usize {
+        let offset = offset.min(self.text.len());
+        match self.line_starts.binary_search(&offset) {
+            Ok(i) => i,
+            Err(i) => i - 1,
+        }
+    }
+
+    /// The line (numbered as `#line` directives say, see [`SourceFile::line_number`]) and
+    /// one-based column (in characters) of a byte offset.
     pub fn line_col(&self, offset: usize) -> (usize, usize) {
+        let (line, col) = self.physical_line_col(offset);
+        (self.line_number(line - 1), col)
+    }
+
+    /// One-based physical line and column (in characters) of a byte offset, whatever `#line`
+    /// says: where an editor shows it.
+    pub fn physical_line_col(&self, offset: usize) -> (usize, usize) {
         let offset = offset.min(self.text.len());
         let line = match self.line_starts.binary_search(&offset) {
             Ok(i) => i,
@@ -131,6 +179,15 @@ impl Files {
 
     pub fn get(&self, id: FileId) -> &SourceFile {
         &self.files[id.0 as usize]
+    }
+
+    /// How many files there are.
+    pub fn len(&self) -> usize {
+        self.files.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.files.is_empty()
     }
 
     pub fn iter(&self) -> impl Iterator<Item = (FileId, &SourceFile)> {

@@ -37,7 +37,9 @@ pub mod srcmap;
 pub mod types;
 pub mod version;
 
-pub use diag::{Diagnostic, Diagnostics, FileId, Files, Label, Severity, SourceFile, Span};
+pub use diag::{
+    Diagnostic, Diagnostics, FileId, Files, Label, LineDirective, Severity, SourceFile, Span,
+};
 pub use lower::{
     load_includes, lower_program, texture_function, Block, ClipSpace, Input, Interface,
     LoweredStage, Options, Program, Sampler, Uniform,

@@ -23,7 +23,7 @@ use std::collections::{HashMap, HashSet};
 
 use crate::compat_builtins;
 use crate::consteval::{self, int_literal_too_big, parse_int};
-use crate::diag::{Diagnostic, FileId, Files, Span};
+use crate::diag::{Diagnostic, FileId, Files, LineDirective, Span};
 use crate::lex::{Kind, Text, Token};
 use crate::opaque_members;
 use crate::parse::{self, ArrayDim, BlockDecl, Item, Qualifiers, Storage, TypeSpec, VarDecl};
@@ -362,6 +362,19 @@ pub fn lower_program(
             &resolver,
             &mut diags,
         );
+        // Diagnostics number lines as `#line` says, in each file it appears in.
+        let mut by_file: Vec<(FileId, Vec<LineDirective>)> = Vec::new();
+        for &(file, end, number) in &pre.line_directives {
+            let physical = files.get(file).line_index(end) + 1;
+            let d = LineDirective { physical, number };
+            match by_file.iter_mut().find(|(f, _)| *f == file) {
+                Some((_, v)) => v.push(d),
+                None => by_file.push((file, vec![d])),
+            }
+        }
+        for (file, dirs) in by_file {
+            files.get(file).set_line_directives(dirs);
+        }
         // One pass over the tokens: characters GLSL has no use for, integer literals over
         // 32 bits, later versions' keywords used as names, and whether any struct may hold a
         // sampler (only then does the opaque-member pass run).

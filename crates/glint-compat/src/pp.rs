@@ -33,6 +33,9 @@ pub struct Preprocessed {
     pub version: Version,
     /// `#extension NAME : behavior`, in order.
     pub extensions: Vec<(String, String, Span)>,
+    /// Each live `#line`: the file, the byte offset where the directive ends, and the number
+    /// of the line after it.
+    pub line_directives: Vec<(FileId, usize, i64)>,
 }
 
 struct Cond {
@@ -67,6 +70,9 @@ struct Pp<'a> {
     hide_ids: usize,
     /// An expansion went over a budget: it was reported once, and nothing expands any more.
     exhausted: bool,
+    /// The last `#line` of each file: from this (zero-based, logical) line on, `__LINE__`
+    /// counts from that number.
+    line_shifts: HashMap<FileId, (u32, i64)>,
 }
 
 /// The hide sets of one file hold at most this many macro ids together (with the token budget,
@@ -207,6 +213,7 @@ pub fn preprocess_with(
         unions: HashMap::new(),
         hide_ids: 0,
         exhausted: false,
+        line_shifts: HashMap::new(),
     };
     if let (Some(toks), Some(n)) = (&plain, version_line) {
         pp.version = pp.parse_version(&toks[..n]);
@@ -247,6 +254,7 @@ pub fn preprocess_with(
     let mut chunk: Vec<Token> = Vec::with_capacity(if lines.is_empty() { 0 } else { count });
     let mut conds: Vec<Cond> = Vec::new();
     let mut extensions = Vec::new();
+    let mut line_directives = Vec::new();
     while let Some(l) = lines.pop_front() {
         let depth = l.depth;
         let line = l.tokens();
@@ -364,7 +372,14 @@ pub fn preprocess_with(
                     ),
                 }
             }
-            "pragma" | "line" => {}
+            "pragma" => {}
+            "line" => {
+                let last = &line[line.len() - 1];
+                if let Some(number) = pp.line_directive(args, dspan) {
+                    pp.line_shifts.insert(hash.span.file, (last.line + 1, number));
+                    line_directives.push((hash.span.file, dspan.end as usize, number));
+                }
+            }
             "version" => pp.diags.push(
                 Diagnostic::error(
                     "E0104",
@@ -422,6 +437,7 @@ pub fn preprocess_with(
         tokens: out,
         version: pp.version,
         extensions,
+        line_directives,
     }
 }
 
@@ -637,6 +653,49 @@ impl Pp<'_> {
         );
     }
 
+    /// `#line LINE [SOURCE]`, each a constant integer expression after macro expansion (a
+    /// name that is no macro is 0, as in `#if`): the number of the line after it, as glslang
+    /// counts (GLSL 330 and later, and GLSL ES: `LINE`; earlier desktop versions: `LINE + 1`).
+    /// The source-string number is checked and otherwise unused: diagnostics name files.
+    fn line_directive(&mut self, args: &[Token], span: Span) -> Option<i64> {
+        let toks = self.expand(args.to_vec());
+        let es = self.version.is_es();
+        let name = |t: &Token| {
+            if es {
+                Err(format!(
+                    "undefined macro '{}' in #line (not allowed in GLSL ES)",
+                    t.text
+                ))
+            } else {
+                Ok(0)
+            }
+        };
+        let line = consteval::eval_prefix(&toks, "#line", name).and_then(|(line, used)| {
+            if used < toks.len() {
+                consteval::eval(&toks[used..], "#line", name).map_err(|mut e| {
+                    e.at += used;
+                    e
+                })?;
+            }
+            Ok(line)
+        });
+        match line {
+            Ok(line) => {
+                let legacy = !es && self.version.number < 330;
+                Some(line.saturating_add(i64::from(legacy)))
+            }
+            Err(e) => {
+                let at = toks.get(e.at).map_or(span, |t| t.span);
+                self.diags.push(
+                    Diagnostic::error("E0124", format!("malformed #line: {}", e.message))
+                        .at(at, "here")
+                        .note("write '#line LINE' or '#line LINE SOURCE', each an integer"),
+                );
+                None
+            }
+        }
+    }
+
     fn condition(&mut self, directive: &str, args: &[Token], span: Span) -> bool {
         match directive {
             "ifdef" | "ifndef" => {
@@ -748,7 +807,13 @@ impl Pp<'_> {
             if tok.is("__LINE__") {
                 let mut t = tok.clone();
                 t.kind = Kind::Int;
-                t.text = Text::from((tok.line + 1).to_string());
+                let n = match self.line_shifts.get(&tok.span.file) {
+                    Some(&(from, number)) if tok.line >= from => {
+                        number + i64::from(tok.line - from)
+                    }
+                    _ => i64::from(tok.line) + 1,
+                };
+                t.text = Text::from(n.max(0).to_string());
                 out.push(t);
                 continue;
             }
@@ -1002,6 +1067,19 @@ mod tests {
         let p = preprocess(FileId(0), src, Stage::Vertex, &defines, &mut d);
         let text: Vec<&str> = p.tokens.iter().map(|t| &*t.text).collect();
         (text.join(" "), d)
+    }
+
+    #[test]
+    fn line_renumbers_line_macro() {
+        let (t, d) = pp(
+            "#version 330\n#line 40\nint a = __LINE__;\nint b = __LINE__;",
+            &[],
+        );
+        assert!(d.is_empty(), "{d:?}");
+        assert_eq!(t, "int a = 40 ; int b = 41 ;");
+        // Before GLSL 330 the line after `#line N` is N + 1.
+        let (t, _) = pp("#version 110\n#line 40\nint a = __LINE__;", &[]);
+        assert_eq!(t, "int a = 41 ;");
     }
 
     #[test]

@@ -5,7 +5,7 @@ use std::fmt::Write as _;
 use std::str::FromStr;
 
 use codespan_reporting::diagnostic as cs;
-use codespan_reporting::files::SimpleFiles;
+use codespan_reporting::files as cs_files;
 use codespan_reporting::term::{self, termcolor};
 use glint_compat::{Diagnostic, Files, Severity};
 
@@ -341,11 +341,7 @@ fn render_human(files: &Files, diags: &[Diagnostic], color: bool) -> String {
         }
         return out;
     }
-    let mut sf = SimpleFiles::new();
-    let ids: Vec<usize> = files
-        .iter()
-        .map(|(_, f)| sf.add(f.shown_name().to_string(), f.text.clone()))
-        .collect();
+    let sf = CodespanFiles(files);
     let mut buf = if color {
         termcolor::Buffer::ansi()
     } else {
@@ -369,7 +365,7 @@ fn render_human(files: &Files, diags: &[Diagnostic], color: bool) -> String {
                 };
                 cs::Label::new(
                     style,
-                    ids[l.span.file.0 as usize],
+                    l.span.file.0 as usize,
                     l.span.start as usize..l.span.end as usize,
                 )
                 .with_message(l.message.clone())
@@ -388,6 +384,61 @@ fn render_human(files: &Files, diags: &[Diagnostic], color: bool) -> String {
         }
     }
     String::from_utf8_lossy(buf.as_slice()).into_owned()
+}
+
+/// glint's files as codespan reads them: codespan numbers lines as [`SourceFile::line_number`]
+/// does (following `#line`), and shows each file's own text.
+struct CodespanFiles<'a>(&'a Files);
+
+impl CodespanFiles<'_> {
+    fn file(&self, id: usize) -> Result<&glint_compat::SourceFile, cs_files::Error> {
+        let id = u32::try_from(id).map_err(|_| cs_files::Error::FileMissing)?;
+        if (id as usize) < self.0.len() {
+            Ok(self.0.get(glint_compat::FileId(id)))
+        } else {
+            Err(cs_files::Error::FileMissing)
+        }
+    }
+}
+
+impl<'a> cs_files::Files<'a> for CodespanFiles<'a> {
+    type FileId = usize;
+    type Name = &'a str;
+    type Source = &'a str;
+
+    fn name(&'a self, id: usize) -> Result<&'a str, cs_files::Error> {
+        Ok(self.file(id)?.shown_name())
+    }
+
+    fn source(&'a self, id: usize) -> Result<&'a str, cs_files::Error> {
+        Ok(&self.file(id)?.text)
+    }
+
+    fn line_index(&'a self, id: usize, byte_index: usize) -> Result<usize, cs_files::Error> {
+        Ok(self.file(id)?.line_index(byte_index))
+    }
+
+    fn line_number(&'a self, id: usize, line_index: usize) -> Result<usize, cs_files::Error> {
+        Ok(self.file(id)?.line_number(line_index))
+    }
+
+    fn line_range(
+        &'a self,
+        id: usize,
+        line_index: usize,
+    ) -> Result<std::ops::Range<usize>, cs_files::Error> {
+        let f = self.file(id)?;
+        let starts = f.line_starts();
+        let start = |i: usize| match i.cmp(&starts.len()) {
+            std::cmp::Ordering::Less => Ok(starts[i]),
+            std::cmp::Ordering::Equal => Ok(f.text.len()),
+            std::cmp::Ordering::Greater => Err(cs_files::Error::LineTooLarge {
+                given: i,
+                max: starts.len() - 1,
+            }),
+        };
+        Ok(start(line_index)?..start(line_index + 1)?)
+    }
 }
 
 #[cfg(test)]

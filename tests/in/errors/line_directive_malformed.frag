@@ -1,0 +1,4 @@
+#version 330 core
+int a;
+#line 1.5
+void main() { }
