@@ -49,6 +49,8 @@ const STRICTER_THAN_GLSLANG: &[&str] = &[
     "location_count_overflow",
     // WebGPU has no point sprites: gl_PointCoord has nothing to read in WGSL.
     "point_coord_has_no_wgsl_form",
+    // WebGPU gives a fragment its sample's index, never its position.
+    "sample_position_has_no_wgsl_form",
     // WGSL has no 1D array textures and no 1D depth textures.
     "sampler1d_array_has_no_wgsl_form",
     "sampler1d_shadow_has_no_wgsl_form",

@@ -24,6 +24,7 @@
 pub mod compat_builtins;
 pub mod consteval;
 pub mod diag;
+pub mod extensions;
 pub mod lex;
 pub mod lower;
 pub mod opaque_members;

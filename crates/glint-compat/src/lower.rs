@@ -622,29 +622,42 @@ const COMPAT_BUILTINS: &[&str] = &[
 /// vec4 that the modern call returns as a float (the shadow functions).
 const TEXTURE_FUNCTIONS: &[(&str, &str, bool)] = &[
     ("shadow1D", "texture", true),
+    ("shadow1DGradARB", "textureGrad", true),
     ("shadow1DLod", "textureLod", true),
     ("shadow1DProj", "textureProj", true),
     ("shadow2D", "texture", true),
+    // GL_EXT_shadow_samplers (GLSL ES 1.00): a float, as the modern call gives.
+    ("shadow2DEXT", "texture", false),
+    ("shadow2DGradARB", "textureGrad", true),
     ("shadow2DLod", "textureLod", true),
     ("shadow2DProj", "textureProj", true),
+    ("shadow2DProjEXT", "textureProj", false),
+    ("shadow2DProjGradARB", "textureProjGrad", true),
     ("shadow2DProjLod", "textureProjLod", true),
     ("texture1D", "texture", false),
+    ("texture1DGradARB", "textureGrad", false),
     ("texture1DLod", "textureLod", false),
     ("texture1DProj", "textureProj", false),
+    ("texture1DProjGradARB", "textureProjGrad", false),
     ("texture1DProjLod", "textureProjLod", false),
     ("texture2D", "texture", false),
+    ("texture2DGradARB", "textureGrad", false),
     ("texture2DGradEXT", "textureGrad", false),
     ("texture2DLod", "textureLod", false),
     ("texture2DLodEXT", "textureLod", false),
     ("texture2DProj", "textureProj", false),
+    ("texture2DProjGradARB", "textureProjGrad", false),
     ("texture2DProjGradEXT", "textureProjGrad", false),
     ("texture2DProjLod", "textureProjLod", false),
     ("texture2DProjLodEXT", "textureProjLod", false),
     ("texture3D", "texture", false),
+    ("texture3DGradARB", "textureGrad", false),
     ("texture3DLod", "textureLod", false),
     ("texture3DProj", "textureProj", false),
+    ("texture3DProjGradARB", "textureProjGrad", false),
     ("texture3DProjLod", "textureProjLod", false),
     ("textureCube", "texture", false),
+    ("textureCubeGradARB", "textureGrad", false),
     ("textureCubeGradEXT", "textureGrad", false),
     ("textureCubeLod", "textureLod", false),
     ("textureCubeLodEXT", "textureLod", false),
@@ -1007,6 +1020,11 @@ impl StageCx {
                     Diagnostic::error("E0329", "gl_PointCoord has no WGSL form: WebGPU has no point sprites")
                         .at(t.span, "a point's own coordinate")
                         .note("draw each point as a quad and pass the corner's coordinate (0 to 1) as a varying; read that instead"),
+                ),
+                "gl_SamplePosition" if stage == Stage::Fragment => diags.push(
+                    Diagnostic::error("E0329", "gl_SamplePosition has no WGSL form: WebGPU gives a sample's index, not its position")
+                        .at(t.span, "the sample's position in the pixel")
+                        .note("the standard sample positions of WebGPU's 4x multisampling are fixed: index a constant table of them with gl_SampleID"),
                 ),
                 "gl_FragColor" | "gl_FragData" if stage == Stage::Fragment => {
                     if !v.has_legacy_builtins() {

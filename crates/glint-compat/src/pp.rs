@@ -534,6 +534,7 @@ impl Pp<'_> {
                 ints.push(("GL_compatibility_profile", 1));
             }
         }
+        ints.extend(crate::extensions::predefined(v.is_es()).map(|e| (e, 1)));
         debug_assert!(ints.iter().all(|(n, _)| n.starts_with(['_', 'G'])));
         // The names and values share one allocation.
         let mut text = String::new();

@@ -635,13 +635,21 @@ fn name_deep_in(
     }
 }
 
+/// What glint's validator allows: naga's defaults (multisampled shading, cube array
+/// textures) and what every WebGPU implementation has besides. `SHADER_FLOAT16_IN_FLOAT32` is WGSL's core `pack2x16float` / `unpack2x16float`
+/// (GLSL's `packHalf2x16`, `unpackHalf2x16`), which wgpu allows wherever its downlevel flag
+/// `SHADER_F16_IN_F32` is set, as on every WebGPU-compliant adapter.
+const CAPABILITIES: Capabilities = Capabilities::MULTISAMPLED_SHADING
+    .union(Capabilities::CUBE_ARRAY_TEXTURES)
+    .union(Capabilities::SHADER_FLOAT16_IN_FLOAT32);
+
 fn validate(
     files: &Files,
     lowered: &LoweredStage,
     module: &naga::Module,
 ) -> Result<ModuleInfo, Vec<Diagnostic>> {
     let result = catch_unwind(AssertUnwindSafe(|| {
-        Validator::new(ValidationFlags::all(), Capabilities::default())
+        Validator::new(ValidationFlags::all(), CAPABILITIES)
             .validate(module)
             .map_err(Box::new)
     }));
@@ -705,7 +713,7 @@ fn check_wgsl(
         Ok(Ok(m)) => m,
     };
     let valid = catch_unwind(AssertUnwindSafe(|| {
-        Validator::new(ValidationFlags::all(), Capabilities::default())
+        Validator::new(ValidationFlags::all(), CAPABILITIES)
             .validate(&back)
             .map_err(Box::new)
     }));
