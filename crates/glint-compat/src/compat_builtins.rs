@@ -1,78 +1,225 @@
 //! Compatibility-profile built-ins (GLSL 110 to 140, and `compatibility` profiles): the
 //! textbook generation of shaders reads `gl_ModelViewMatrix`, `gl_Vertex`, `gl_Normal`,
-//! `ftransform()` and writes `gl_FrontColor`. WebGPU has no fixed-function state, so each
-//! becomes what an application can set: the matrices loose uniforms (in the default block),
-//! the vertex attributes inputs, the colours and texture coordinates varyings, each declared
-//! where a stage uses it, named `glint_<name>` and shown and reflected under its GLSL name.
-//! `ftransform()` is `gl_ModelViewProjectionMatrix * gl_Vertex` (GL's invariance between
-//! it and the fixed-function transform is not kept).
+//! `ftransform()`, the fixed-function lighting state (`gl_LightSource[i]`, `gl_FrontMaterial`,
+//! `gl_LightModel`, `gl_FrontLightProduct[i]`: the lecture's model as OpenGL 2 exposed it)
+//! and fog (`gl_Fog`), and writes `gl_FrontColor`. WebGPU has no fixed-function state, so
+//! each becomes what an application can set: the matrices and the lighting and fog state
+//! loose uniforms (in the default block; the state's structs as GLSL declares them, named
+//! `glint_gl_LightSourceParameters` ...), the vertex attributes inputs, the colours, texture
+//! coordinates and fog coordinate varyings, each declared where a stage uses it, named
+//! `glint_<name>` and shown and reflected under its GLSL name. `ftransform()` is
+//! `gl_ModelViewProjectionMatrix * gl_Vertex` (GL's invariance between it and the
+//! fixed-function transform is not kept).
 //!
 //! `gl_TextureMatrix` and `gl_TexCoord` have 4 elements (keeping the varyings within
-//! WebGPU's 16). The fixed-function lighting and fog state (`gl_LightSource`,
-//! `gl_FrontMaterial`, `gl_LightModel`, `gl_Fog*`) and `gl_ClipVertex` are not taken: they
-//! stay the front end's error.
+//! WebGPU's 16), `gl_LightSource` and the light products `gl_MaxLights` (8, GL's minimum).
+//! `gl_ClipVertex` is kept in a private variable with warning W0305: WebGPU has no user clip
+//! planes.
 
+use crate::diag::Diagnostic;
 use crate::lex::{Kind, Text, Token};
 use crate::version::{Profile, Stage, Version};
 
-/// (built-in, the declaration glint writes for it in the vertex stage, in the fragment stage;
-/// "" where the stage has no such built-in). `NAME` is replaced by the declared name.
-const BUILTINS: &[(&str, &str, &str)] = &[
-    ("gl_BackColor", "varying vec4 NAME;", ""),
+/// How many lights the fixed-function lighting state has (`gl_MaxLights`: GL's minimum).
+pub const MAX_LIGHTS: u32 = 8;
+
+/// The fixed-function state's structs, as the GLSL 1.20 specification declares them (section
+/// 7.5), under the names glint gives them.
+const STRUCTS: &[(&str, &str)] = &[
     (
-        "gl_Color",
-        "attribute vec4 NAME;",
-        "varying vec4 glint_gl_FrontColor;",
+        "glint_gl_LightSourceParameters",
+        "struct glint_gl_LightSourceParameters { vec4 ambient; vec4 diffuse; vec4 specular; vec4 position; vec4 halfVector; vec3 spotDirection; float spotExponent; float spotCutoff; float spotCosCutoff; float constantAttenuation; float linearAttenuation; float quadraticAttenuation; };",
     ),
-    ("gl_FrontColor", "varying vec4 NAME;", ""),
     (
-        "gl_ModelViewMatrix",
+        "glint_gl_MaterialParameters",
+        "struct glint_gl_MaterialParameters { vec4 emission; vec4 ambient; vec4 diffuse; vec4 specular; float shininess; };",
+    ),
+    (
+        "glint_gl_LightModelParameters",
+        "struct glint_gl_LightModelParameters { vec4 ambient; };",
+    ),
+    (
+        "glint_gl_LightModelProducts",
+        "struct glint_gl_LightModelProducts { vec4 sceneColor; };",
+    ),
+    (
+        "glint_gl_LightProducts",
+        "struct glint_gl_LightProducts { vec4 ambient; vec4 diffuse; vec4 specular; };",
+    ),
+    (
+        "glint_gl_FogParameters",
+        "struct glint_gl_FogParameters { vec4 color; float density; float start; float end; float scale; };",
+    ),
+];
+
+/// A compatibility built-in: the declaration glint writes for it in the vertex stage and in
+/// the fragment stage ("" where the stage has no such built-in; `NAME` is replaced by the
+/// declared name), and the struct it needs.
+struct Builtin {
+    name: &'static str,
+    vertex: &'static str,
+    fragment: &'static str,
+    needs: Option<&'static str>,
+}
+
+const fn both(name: &'static str, decl: &'static str) -> Builtin {
+    Builtin {
+        name,
+        vertex: decl,
+        fragment: decl,
+        needs: None,
+    }
+}
+
+const fn vertex(name: &'static str, decl: &'static str) -> Builtin {
+    Builtin {
+        name,
+        vertex: decl,
+        fragment: "",
+        needs: None,
+    }
+}
+
+const fn state(name: &'static str, decl: &'static str, needs: &'static str) -> Builtin {
+    Builtin {
+        name,
+        vertex: decl,
+        fragment: decl,
+        needs: Some(needs),
+    }
+}
+
+/// Every compatibility built-in glint lowers, sorted by name.
+const BUILTINS: &[Builtin] = &[
+    vertex("gl_BackColor", "varying vec4 NAME;"),
+    state(
+        "gl_BackLightModelProduct",
+        "uniform glint_gl_LightModelProducts NAME;",
+        "glint_gl_LightModelProducts",
+    ),
+    state(
+        "gl_BackLightProduct",
+        "uniform glint_gl_LightProducts NAME[8];",
+        "glint_gl_LightProducts",
+    ),
+    state(
+        "gl_BackMaterial",
+        "uniform glint_gl_MaterialParameters NAME;",
+        "glint_gl_MaterialParameters",
+    ),
+    vertex("gl_BackSecondaryColor", "varying vec4 NAME;"),
+    vertex("gl_ClipVertex", "vec4 NAME;"),
+    Builtin {
+        name: "gl_Color",
+        vertex: "attribute vec4 NAME;",
+        fragment: "varying vec4 glint_gl_FrontColor;",
+        needs: None,
+    },
+    state(
+        "gl_Fog",
+        "uniform glint_gl_FogParameters NAME;",
+        "glint_gl_FogParameters",
+    ),
+    vertex("gl_FogCoord", "attribute float NAME;"),
+    both("gl_FogFragCoord", "varying float NAME;"),
+    vertex("gl_FrontColor", "varying vec4 NAME;"),
+    state(
+        "gl_FrontLightModelProduct",
+        "uniform glint_gl_LightModelProducts NAME;",
+        "glint_gl_LightModelProducts",
+    ),
+    state(
+        "gl_FrontLightProduct",
+        "uniform glint_gl_LightProducts NAME[8];",
+        "glint_gl_LightProducts",
+    ),
+    state(
+        "gl_FrontMaterial",
+        "uniform glint_gl_MaterialParameters NAME;",
+        "glint_gl_MaterialParameters",
+    ),
+    vertex("gl_FrontSecondaryColor", "varying vec4 NAME;"),
+    state(
+        "gl_LightModel",
+        "uniform glint_gl_LightModelParameters NAME;",
+        "glint_gl_LightModelParameters",
+    ),
+    state(
+        "gl_LightSource",
+        "uniform glint_gl_LightSourceParameters NAME[8];",
+        "glint_gl_LightSourceParameters",
+    ),
+    both("gl_MaxLights", "const int NAME = 8;"),
+    both("gl_MaxTextureCoords", "const int NAME = 4;"),
+    both("gl_ModelViewMatrix", "uniform mat4 NAME;"),
+    both("gl_ModelViewMatrixInverse", "uniform mat4 NAME;"),
+    both("gl_ModelViewMatrixInverseTranspose", "uniform mat4 NAME;"),
+    both("gl_ModelViewMatrixTranspose", "uniform mat4 NAME;"),
+    both("gl_ModelViewProjectionMatrix", "uniform mat4 NAME;"),
+    both("gl_ModelViewProjectionMatrixInverse", "uniform mat4 NAME;"),
+    both(
+        "gl_ModelViewProjectionMatrixInverseTranspose",
         "uniform mat4 NAME;",
+    ),
+    both(
+        "gl_ModelViewProjectionMatrixTranspose",
         "uniform mat4 NAME;",
     ),
-    (
-        "gl_ModelViewProjectionMatrix",
-        "uniform mat4 NAME;",
-        "uniform mat4 NAME;",
-    ),
-    ("gl_MultiTexCoord0", "attribute vec4 NAME;", ""),
-    ("gl_MultiTexCoord1", "attribute vec4 NAME;", ""),
-    ("gl_MultiTexCoord2", "attribute vec4 NAME;", ""),
-    ("gl_MultiTexCoord3", "attribute vec4 NAME;", ""),
-    ("gl_MultiTexCoord4", "attribute vec4 NAME;", ""),
-    ("gl_MultiTexCoord5", "attribute vec4 NAME;", ""),
-    ("gl_MultiTexCoord6", "attribute vec4 NAME;", ""),
-    ("gl_MultiTexCoord7", "attribute vec4 NAME;", ""),
-    ("gl_Normal", "attribute vec3 NAME;", ""),
-    (
-        "gl_NormalMatrix",
-        "uniform mat3 NAME;",
-        "uniform mat3 NAME;",
-    ),
-    (
-        "gl_ProjectionMatrix",
-        "uniform mat4 NAME;",
-        "uniform mat4 NAME;",
-    ),
-    (
-        "gl_TexCoord",
-        "varying vec4 NAME[4];",
-        "varying vec4 NAME[4];",
-    ),
-    (
-        "gl_TextureMatrix",
-        "uniform mat4 NAME[4];",
-        "uniform mat4 NAME[4];",
-    ),
-    ("gl_Vertex", "attribute vec4 NAME;", ""),
+    vertex("gl_MultiTexCoord0", "attribute vec4 NAME;"),
+    vertex("gl_MultiTexCoord1", "attribute vec4 NAME;"),
+    vertex("gl_MultiTexCoord2", "attribute vec4 NAME;"),
+    vertex("gl_MultiTexCoord3", "attribute vec4 NAME;"),
+    vertex("gl_MultiTexCoord4", "attribute vec4 NAME;"),
+    vertex("gl_MultiTexCoord5", "attribute vec4 NAME;"),
+    vertex("gl_MultiTexCoord6", "attribute vec4 NAME;"),
+    vertex("gl_MultiTexCoord7", "attribute vec4 NAME;"),
+    vertex("gl_Normal", "attribute vec3 NAME;"),
+    both("gl_NormalMatrix", "uniform mat3 NAME;"),
+    both("gl_ProjectionMatrix", "uniform mat4 NAME;"),
+    both("gl_ProjectionMatrixInverse", "uniform mat4 NAME;"),
+    both("gl_ProjectionMatrixInverseTranspose", "uniform mat4 NAME;"),
+    both("gl_ProjectionMatrixTranspose", "uniform mat4 NAME;"),
+    Builtin {
+        name: "gl_SecondaryColor",
+        vertex: "attribute vec4 NAME;",
+        fragment: "varying vec4 glint_gl_FrontSecondaryColor;",
+        needs: None,
+    },
+    both("gl_TexCoord", "varying vec4 NAME[4];"),
+    both("gl_TextureMatrix", "uniform mat4 NAME[4];"),
+    both("gl_TextureMatrixInverse", "uniform mat4 NAME[4];"),
+    both("gl_TextureMatrixInverseTranspose", "uniform mat4 NAME[4];"),
+    both("gl_TextureMatrixTranspose", "uniform mat4 NAME[4];"),
+    vertex("gl_Vertex", "attribute vec4 NAME;"),
+];
+
+fn find(name: &str) -> Option<&'static Builtin> {
+    BUILTINS
+        .binary_search_by(|b| b.name.cmp(name))
+        .ok()
+        .map(|k| &BUILTINS[k])
+}
+
+fn decl_of(b: &Builtin, stage: Stage) -> &'static str {
+    if stage == Stage::Vertex {
+        b.vertex
+    } else {
+        b.fragment
+    }
+}
+
+/// The names a built-in's declaration shows, in the fragment stage, where it is the vertex
+/// stage's output under another name.
+const FRAGMENT_ALIASES: &[(&str, &str)] = &[
+    ("gl_Color", "gl_FrontColor"),
+    ("gl_SecondaryColor", "gl_FrontSecondaryColor"),
 ];
 
 /// The declaration glint writes for compatibility built-in `builtin` in `stage` (`uniform mat4
 /// glint_gl_ModelViewMatrix;`), or `None` for a name that is none or a stage that has no such
 /// built-in.
 pub fn declaration(builtin: &str, stage: Stage) -> Option<String> {
-    let b = BUILTINS.iter().find(|b| b.0 == builtin)?;
-    let template = if stage == Stage::Vertex { b.1 } else { b.2 };
+    let template = decl_of(find(builtin)?, stage);
     (!template.is_empty()).then(|| template.replace("NAME", &declared(builtin, stage)))
 }
 
@@ -84,8 +231,10 @@ fn has_them(version: Version) -> bool {
 /// The name glint declares for a built-in (in the fragment stage `gl_Color` is the vertex
 /// stage's `gl_FrontColor`).
 fn declared(builtin: &str, stage: Stage) -> String {
-    if builtin == "gl_Color" && stage == Stage::Fragment {
-        return "glint_gl_FrontColor".to_string();
+    if stage == Stage::Fragment {
+        if let Some((_, to)) = FRAGMENT_ALIASES.iter().find(|(from, _)| *from == builtin) {
+            return format!("glint_{to}");
+        }
     }
     format!("glint_{builtin}")
 }
@@ -97,21 +246,14 @@ pub fn lower(
     version: Version,
     stage: Stage,
     shown: &mut Vec<(String, String)>,
+    diags: &mut Vec<Diagnostic>,
 ) -> Vec<Token> {
-    let find = |name: &str| BUILTINS.iter().find(|b| b.0 == name);
     let uses_any = toks.iter().any(|t| {
         t.is_ident()
             && (t.is("ftransform") || (t.text.starts_with("gl_") && find(&t.text).is_some()))
     });
     if !has_them(version) || !uses_any {
         return toks;
-    }
-    fn decl_of(b: &(&'static str, &'static str, &'static str), stage: Stage) -> &'static str {
-        if stage == Stage::Vertex {
-            b.1
-        } else {
-            b.2
-        }
     }
     let mut used: Vec<(&'static str, Token)> = Vec::new();
     let mut out = Vec::with_capacity(toks.len());
@@ -138,7 +280,7 @@ pub fn lower(
             }
             for b in ["gl_ModelViewProjectionMatrix", "gl_Vertex"] {
                 if !used.iter().any(|u| u.0 == b) {
-                    used.push((find(b).expect("in the table").0, t.clone()));
+                    used.push((find(b).expect("in the table").name, t.clone()));
                 }
             }
             i += 3;
@@ -147,10 +289,17 @@ pub fn lower(
         if t.is_ident() {
             if let Some(b) = find(&t.text).filter(|b| !decl_of(b, stage).is_empty()) {
                 let mut tok = t.clone();
-                tok.text = Text::from(declared(b.0, stage));
+                tok.text = Text::from(declared(b.name, stage));
                 out.push(tok);
-                if !used.iter().any(|u| u.0 == b.0) {
-                    used.push((b.0, t.clone()));
+                if !used.iter().any(|u| u.0 == b.name) {
+                    if b.name == "gl_ClipVertex" {
+                        diags.push(
+                            Diagnostic::warning("W0305", "gl_ClipVertex has no WGSL form: WebGPU has no user clip planes")
+                                .at(t.span, "kept in a private variable, which nothing reads")
+                                .note("to clip against a plane in WebGPU, discard in the fragment shader where dot(position, plane) < 0"),
+                        );
+                    }
+                    used.push((b.name, t.clone()));
                 }
                 i += 1;
                 continue;
@@ -179,19 +328,27 @@ pub fn lower(
     ];
     used.sort_by_key(|(b, _)| ORDER.iter().position(|o| o == b).unwrap_or(ORDER.len()));
     let mut decls: Vec<Token> = Vec::new();
+    let mut structs: Vec<&str> = Vec::new();
     for (b, at) in &used {
         let row = find(b).expect("in the table");
         let name = declared(b, stage);
-        let shown_name = if name == "glint_gl_FrontColor" {
-            "gl_FrontColor"
-        } else {
-            b
-        };
+        let shown_name = name.strip_prefix("glint_").unwrap_or(&name).to_string();
         if !shown.iter().any(|(n, _)| *n == name) {
-            shown.push((name.clone(), shown_name.to_string()));
+            shown.push((name.clone(), shown_name));
+        }
+        // A struct the state needs goes first, once.
+        let mut text = String::new();
+        if let Some(st) = row.needs.filter(|st| !structs.contains(st)) {
+            structs.push(st);
+            let def = STRUCTS
+                .iter()
+                .find(|(n, _)| *n == st)
+                .expect("in the table");
+            text.push_str(def.1);
+            text.push(' ');
         }
         // GLSL 130 and later spell them `in` and `out`.
-        let mut text = decl_of(row, stage).replace("NAME", &name);
+        text.push_str(&decl_of(row, stage).replace("NAME", &name));
         if version.number >= 130 {
             text = text
                 .replace("attribute", "in")
@@ -247,6 +404,24 @@ fn split_words(text: &str) -> Vec<String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_tables_are_sorted_and_complete() {
+        assert!(BUILTINS.windows(2).all(|w| w[0].name < w[1].name));
+        for b in BUILTINS {
+            if let Some(st) = b.needs {
+                assert!(STRUCTS.iter().any(|(n, _)| *n == st), "{st}");
+                assert!(
+                    b.vertex.contains(st) && b.fragment.contains(st),
+                    "{}",
+                    b.name
+                );
+            }
+            for (_, to) in FRAGMENT_ALIASES {
+                assert!(find(to).is_some_and(|b| !b.vertex.is_empty()), "{to}");
+            }
+        }
+    }
 
     #[test]
     fn declarations_are_what_the_lowering_writes() {

@@ -333,10 +333,46 @@ pub fn lower_program(
     inputs: &[Input],
     options: &Options,
 ) -> Result<(Program, Vec<Diagnostic>), Vec<Diagnostic>> {
+    // Names glint made (opaque struct members, sampler array elements, compatibility
+    // built-ins, later keywords): generated name -> the GLSL name.
+    let mut shown_names: Vec<(String, String)> = Vec::new();
+    let mut result = lower(files, inputs, options, &mut shown_names);
+    // Diagnostics speak the user's names: a quoted generated name is the GLSL name.
+    if !shown_names.is_empty() {
+        let diags = match &mut result {
+            Ok((_, d)) | Err(d) => d,
+        };
+        for d in diags {
+            show_names(&mut d.message, &shown_names);
+            for l in &mut d.labels {
+                show_names(&mut l.message, &shown_names);
+            }
+        }
+    }
+    result
+}
+
+/// Replaces each `'generated'` in `text` with `'shown'`.
+fn show_names(text: &mut String, shown_names: &[(String, String)]) {
+    if !text.contains('\'') {
+        return;
+    }
+    for (generated, shown) in shown_names {
+        let quoted = format!("'{generated}'");
+        if text.contains(&quoted) {
+            *text = text.replace(&quoted, &format!("'{shown}'"));
+        }
+    }
+}
+
+fn lower(
+    files: &Files,
+    inputs: &[Input],
+    options: &Options,
+    shown_names: &mut Vec<(String, String)>,
+) -> Result<(Program, Vec<Diagnostic>), Vec<Diagnostic>> {
     let mut diags = Vec::new();
     let mut stages: Vec<StageCx> = Vec::new();
-    // Uniforms glint made of opaque struct members: generated name -> the GLSL name.
-    let mut shown_names: Vec<(String, String)> = Vec::new();
     // Canonicalizing the roots costs system calls: only a program that includes pays them.
     let roots = std::cell::OnceCell::new();
     let resolver = |name: &str, includer: FileId| -> Result<(FileId, String), String> {
@@ -378,8 +414,13 @@ pub fn lower_program(
         // One pass over the tokens: characters GLSL has no use for, integer literals over
         // 32 bits, later versions' keywords used as names, and whether any struct may hold a
         // sampler (only then does the opaque-member pass run).
-        let mut tokens =
-            compat_builtins::lower(pre.tokens, pre.version, input.stage, &mut shown_names);
+        let mut tokens = compat_builtins::lower(
+            pre.tokens,
+            pre.version,
+            input.stage,
+            shown_names,
+            &mut diags,
+        );
         let mut struct_seen = false;
         // GLSL ES 1.00's GL_EXT_frag_depth: gl_FragDepthEXT is gl_FragDepth.
         let frag_depth_ext = pre.version.is_es()
@@ -409,19 +450,19 @@ pub fn lower_program(
                 ),
                 Kind::Ident => {
                     struct_seen |= t.is("struct");
-                    reserved::rename_one(t, pre.version, &mut shown_names);
+                    reserved::rename_one(t, pre.version, shown_names);
                 }
                 _ => {}
             }
         }
         if struct_seen {
-            tokens = opaque_members::split(tokens, &mut shown_names);
+            tokens = opaque_members::split(tokens, shown_names);
         }
         let gpu_shader5 = pre.extensions.iter().any(|(n, b, _)| {
             (n == "GL_ARB_gpu_shader5" || n == "GL_EXT_gpu_shader5") && b != "disable"
         });
         let dynamic = sampler_arrays::Dynamic::of(pre.version, gpu_shader5);
-        tokens = sampler_arrays::split(tokens, dynamic, &mut shown_names, &mut diags);
+        tokens = sampler_arrays::split(tokens, dynamic, shown_names, &mut diags);
         let eof = Span::new(input.file, text.len(), text.len());
         let items = parse::parse(&tokens, eof, &mut diags);
         stages.push(StageCx {
