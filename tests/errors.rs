@@ -49,6 +49,9 @@ const STRICTER_THAN_GLSLANG: &[&str] = &[
     "location_count_overflow",
     // WebGPU has no point sprites: gl_PointCoord has nothing to read in WGSL.
     "point_coord_has_no_wgsl_form",
+    // A user name with two underscores that glint generates for an interface block member
+    // (GLSL reserves such names; glslang warns and goes on): the two would be one variable.
+    "user_name_is_a_generated_block_member",
     // WebGPU gives a fragment its sample's index, never its position.
     "sample_position_has_no_wgsl_form",
     // WGSL has no 1D array textures and no 1D depth textures.

@@ -352,6 +352,43 @@ pub fn lower_program(
     result
 }
 
+/// A name the user wrote that glint also generates (`Light__color` for member `color` of an
+/// `out Light { ... }` block, `material__diffuse` for an opaque struct member, `tex__0` for a
+/// sampler array's element) is an error at the user's name: the two would be one variable.
+fn check_generated_names(
+    stages: &[StageCx],
+    shown_names: &[(String, String)],
+    user: &[(String, Span)],
+    diags: &mut Vec<Diagnostic>,
+) {
+    let mut generated: HashMap<&str, String> = HashMap::new();
+    for (g, shown) in shown_names {
+        generated.insert(g, shown.clone());
+    }
+    for s in stages {
+        for b in &s.info.io_blocks {
+            for (member, var, _) in &b.members {
+                generated.insert(var, format!("{}.{member}", b.name));
+            }
+        }
+    }
+    let mut reported = HashSet::new();
+    for (name, span) in user {
+        if let Some(what) = generated.get(name.as_str()) {
+            if reported.insert(name.as_str()) {
+                diags.push(
+                    Diagnostic::error(
+                        "E0334",
+                        format!("the name '{name}' is the one glint gives '{what}'"),
+                    )
+                    .at(*span, "this name")
+                    .note("GLSL reserves names with two consecutive underscores for the implementation: rename this one"),
+                );
+            }
+        }
+    }
+}
+
 /// Replaces each `'generated'` in `text` with `'shown'`.
 fn show_names(text: &mut String, shown_names: &[(String, String)]) {
     if !text.contains('\'') {
@@ -373,6 +410,9 @@ fn lower(
 ) -> Result<(Program, Vec<Diagnostic>), Vec<Diagnostic>> {
     let mut diags = Vec::new();
     let mut stages: Vec<StageCx> = Vec::new();
+    // Names the user wrote with two underscores (GLSL reserves them, glslang only warns):
+    // glint's generated names have them, so a user name must not be one.
+    let mut double_underscore: Vec<(String, Span)> = Vec::new();
     // Canonicalizing the roots costs system calls: only a program that includes pays them.
     let roots = std::cell::OnceCell::new();
     let resolver = |name: &str, includer: FileId| -> Result<(FileId, String), String> {
@@ -450,6 +490,9 @@ fn lower(
                 ),
                 Kind::Ident => {
                     struct_seen |= t.is("struct");
+                    if t.text.contains("__") {
+                        double_underscore.push((t.text.to_string(), t.span));
+                    }
                     reserved::rename_one(t, pre.version, shown_names);
                 }
                 _ => {}
@@ -478,6 +521,9 @@ fn lower(
     }
     for s in &mut stages {
         s.collect(&mut diags);
+    }
+    if !double_underscore.is_empty() {
+        check_generated_names(&stages, shown_names, &double_underscore, &mut diags);
     }
     if diags.iter().any(Diagnostic::is_error) {
         return Err(diags);
