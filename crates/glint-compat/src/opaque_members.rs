@@ -13,10 +13,17 @@
 //! `lights__shadowMap[i]`: [`crate::sampler_arrays`] then makes each element a uniform,
 //! shown as `lights[2].shadowMap`.
 //!
+//! A function that takes such a struct whole (`vec3 shade(Material m)`, reading
+//! `texture(m.diffuse, uv)`) gets the opaque members as sampler parameters of their own
+//! (`Material m, sampler2D m__diffuse`), and its calls pass them (`shade(material)` becomes
+//! `shade(material, material__diffuse)`): glint's sampler parameters then take it from there.
+//!
 //! It works on the preprocessed tokens of one stage, before parsing. Not taken (left to the
-//! later stages' errors): passing such a uniform whole to a function.
+//! later stages' errors): a struct argument that is neither a uniform nor a parameter of the
+//! caller (an element of a local array, a call's result), and calls nested in the arguments
+//! of such a call.
 
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
 
 use crate::lex::{Kind, Text, Token};
 use crate::types::is_opaque_name;
@@ -65,52 +72,11 @@ pub fn split(toks: Vec<Token>, shown: &mut Vec<(String, String)>) -> Vec<Token> 
     if structs.is_empty() {
         return toks;
     }
-    // Uniforms of those structs, at global scope: instance -> struct; with the `[...]` of
-    // an array of them.
-    let mut instances: HashMap<Text, Text> = HashMap::new();
-    let mut depth = 0usize;
-    let mut uniform_decls: Vec<UniformDecl> = Vec::new();
-    let mut i = 0;
-    while i < toks.len() {
-        let t = &toks[i];
-        match t.single() {
-            b'{' => depth += 1,
-            b'}' => depth = depth.saturating_sub(1),
-            _ => {}
-        }
-        if depth == 0 && t.is("uniform") {
-            // uniform [precision] S name ([N])? ;
-            let mut k = i + 1;
-            while toks
-                .get(k)
-                .is_some_and(|x| x.is("lowp") || x.is("mediump") || x.is("highp") || x.is("const"))
-            {
-                k += 1;
-            }
-            if let (Some(ty), Some(name), Some(next)) =
-                (toks.get(k), toks.get(k + 1), toks.get(k + 2))
-            {
-                let dims = next
-                    .is("[")
-                    .then(|| (k + 2, matching_bracket(&toks, k + 2)));
-                let end = dims.map_or(k + 2, |(_, c)| c + 1);
-                if structs.contains_key(&ty.text)
-                    && name.is_ident()
-                    && toks.get(end).is_some_and(|e| e.is(";"))
-                {
-                    instances.insert(name.text.clone(), ty.text.clone());
-                    uniform_decls.push(UniformDecl {
-                        start: i,
-                        end,
-                        instance: name.text.clone(),
-                        ty: ty.text.clone(),
-                        dims,
-                    });
-                }
-            }
-        }
-        i += 1;
-    }
+    let decls = uniform_decls(&toks, &structs);
+    let instances: HashMap<Text, Text> = decls
+        .iter()
+        .map(|d| (d.instance.clone(), d.ty.clone()))
+        .collect();
     // A struct nothing names but its definition (raylib's `struct MaterialProperty { vec3
     // color; int useSampler; sampler2D sampler; };`, declared and never used) loses its opaque
     // members too: GLSL takes such a declaration, naga and WGSL do not.
@@ -124,10 +90,19 @@ pub fn split(toks: Vec<Token>, shown: &mut Vec<(String, String)>) -> Vec<Token> 
         .into_iter()
         .filter(|&(_, n)| n == 1)
         .map(|(k, _)| k);
-    let used: std::collections::HashSet<&Text> = instances.values().chain(unused).collect();
+    let used: HashSet<Text> = instances.values().cloned().chain(unused.cloned()).collect();
     if used.is_empty() {
         return toks;
     }
+    // Functions that take such a struct whole get its opaque members as parameters of their
+    // own; the indices of the uniform declarations are found again after.
+    let arrays: HashSet<Text> = decls
+        .iter()
+        .filter(|d| d.dims.is_some())
+        .map(|d| d.instance.clone())
+        .collect();
+    let toks = whole_struct_parameters(toks, &structs, &used, &instances, &arrays);
+    let uniform_decls = uniform_decls(&toks, &structs);
     let mut out = Vec::with_capacity(toks.len() + 16);
     let mut i = 0;
     let mut depth = 0usize;
@@ -249,6 +224,280 @@ pub fn split(toks: Vec<Token>, shown: &mut Vec<(String, String)>) -> Vec<Token> 
         i += 1;
     }
     out
+}
+
+/// The global uniforms of the structs in `structs` (`uniform [precision] S name ([N])? ;`).
+fn uniform_decls(toks: &[Token], structs: &HashMap<Text, Split>) -> Vec<UniformDecl> {
+    let mut depth = 0usize;
+    let mut out = Vec::new();
+    for (i, t) in toks.iter().enumerate() {
+        match t.single() {
+            b'{' => depth += 1,
+            b'}' => depth = depth.saturating_sub(1),
+            _ => {}
+        }
+        if depth != 0 || !t.is("uniform") {
+            continue;
+        }
+        let mut k = i + 1;
+        while toks
+            .get(k)
+            .is_some_and(|x| x.is("lowp") || x.is("mediump") || x.is("highp") || x.is("const"))
+        {
+            k += 1;
+        }
+        let (Some(ty), Some(name), Some(next)) = (toks.get(k), toks.get(k + 1), toks.get(k + 2))
+        else {
+            continue;
+        };
+        let dims = next.is("[").then(|| (k + 2, matching_bracket(toks, k + 2)));
+        let end = dims.map_or(k + 2, |(_, c)| c + 1);
+        if structs.contains_key(&ty.text)
+            && name.is_ident()
+            && toks.get(end).is_some_and(|e| e.is(";"))
+        {
+            out.push(UniformDecl {
+                start: i,
+                end,
+                instance: name.text.clone(),
+                ty: ty.text.clone(),
+                dims,
+            });
+        }
+    }
+    out
+}
+
+/// A function parameter `S p` of a struct `S` with opaque members becomes `S p, T1 p__m1,
+/// ...` (just the opaque ones where nothing else is left of `S`); `p.m1` in its body becomes
+/// `p__m1`; and each call passes them: an argument `inst` (a uniform of `S`, or a parameter
+/// of `S` of the calling function) becomes `inst, inst__m1, ...`, `inst[i]` (an array of
+/// them) `inst[i], inst__m1[i], ...`.
+fn whole_struct_parameters(
+    toks: Vec<Token>,
+    structs: &HashMap<Text, Split>,
+    used: &HashSet<Text>,
+    instances: &HashMap<Text, Text>,
+    arrays: &HashSet<Text>,
+) -> Vec<Token> {
+    // Functions (by name) and, per parameter, the struct it takes (if one of those).
+    let mut functions: HashMap<Text, Vec<Option<Text>>> = HashMap::new();
+    let mut depth = 0usize;
+    for (i, t) in toks.iter().enumerate() {
+        match t.single() {
+            b'{' => depth += 1,
+            b'}' => depth = depth.saturating_sub(1),
+            _ => {}
+        }
+        if depth != 0 || !t.is_ident() || i == 0 || !toks[i - 1].is_ident() {
+            continue;
+        }
+        if !toks.get(i + 1).is_some_and(|n| n.is("(")) {
+            continue;
+        }
+        let params = parameters(&toks, i + 1);
+        let types: Vec<Option<Text>> = params
+            .iter()
+            .map(|r| {
+                toks[r.clone()]
+                    .iter()
+                    .find(|x| used.contains(&x.text))
+                    .map(|x| x.text.clone())
+            })
+            .collect();
+        if types.iter().any(Option::is_some) {
+            functions.insert(t.text.clone(), types);
+        }
+    }
+    if functions.is_empty() {
+        return toks;
+    }
+    let mut out = Vec::with_capacity(toks.len() + 32);
+    // The current function's struct parameters: name -> struct.
+    let mut locals: HashMap<Text, Text> = HashMap::new();
+    let mut depth = 0usize;
+    let mut i = 0;
+    while i < toks.len() {
+        let t = &toks[i];
+        match t.single() {
+            b'{' => depth += 1,
+            b'}' => {
+                depth = depth.saturating_sub(1);
+                if depth == 0 {
+                    locals.clear();
+                }
+            }
+            _ => {}
+        }
+        // A function's header: rewrite its struct parameters.
+        if depth == 0 && t.is_ident() && i > 0 && toks[i - 1].is_ident() {
+            if let (Some(types), true) = (
+                functions.get(&t.text),
+                toks.get(i + 1).is_some_and(|n| n.is("(")),
+            ) {
+                let params = parameters(&toks, i + 1);
+                let close = params.last().map_or(toks.len(), |r| r.end);
+                if close >= toks.len() {
+                    // No `)`: left to the parser's error.
+                    out.push(t.clone());
+                    i += 1;
+                    continue;
+                }
+                out.push(t.clone());
+                out.push(toks[i + 1].clone());
+                for (k, r) in params.iter().enumerate() {
+                    if k > 0 {
+                        out.push(toks[r.start - 1].clone());
+                    }
+                    let param = &toks[r.clone()];
+                    let Some(st) = types.get(k).and_then(Option::as_ref) else {
+                        out.extend(param.iter().cloned());
+                        continue;
+                    };
+                    let split = &structs[st];
+                    let name = param
+                        .iter()
+                        .skip_while(|x| x.text != *st)
+                        .nth(1)
+                        .filter(|x| x.is_ident());
+                    let Some(name) = name else {
+                        // A prototype's unnamed parameter: the members have no names either.
+                        out.extend(param.iter().cloned());
+                        continue;
+                    };
+                    locals.insert(name.text.clone(), st.clone());
+                    let mut first = true;
+                    if split.rest > 0 {
+                        out.extend(param.iter().cloned());
+                        first = false;
+                    }
+                    for (mty, m) in &split.opaque {
+                        if !first {
+                            out.push(synthetic(name, ",", Kind::Punct));
+                        }
+                        first = false;
+                        out.push(synthetic(name, mty, Kind::Ident));
+                        out.push(synthetic(name, &member_name(&name.text, m), Kind::Ident));
+                    }
+                }
+                out.push(toks[close].clone());
+                i = close + 1;
+                continue;
+            }
+        }
+        // `p.m` of a struct parameter.
+        if depth > 0 && t.is_ident() && !(i > 0 && toks[i - 1].is(".")) {
+            if let (Some(st), Some(dot), Some(m)) =
+                (locals.get(&t.text), toks.get(i + 1), toks.get(i + 2))
+            {
+                if dot.is(".") && structs[st].opaque.iter().any(|(_, n)| *n == m.text) {
+                    let mut tok = t.clone();
+                    tok.text = Text::from(member_name(&t.text, &m.text));
+                    tok.span = t.span.to(m.span);
+                    out.push(tok);
+                    i += 3;
+                    continue;
+                }
+            }
+        }
+        // A call: pass the opaque members after each struct argument.
+        if depth > 0 && t.is_ident() && toks.get(i + 1).is_some_and(|n| n.is("(")) {
+            if let Some(types) = functions.get(&t.text) {
+                let args = parameters(&toks, i + 1);
+                let close = args.last().map_or(toks.len(), |r| r.end);
+                if close >= toks.len() {
+                    out.push(t.clone());
+                    i += 1;
+                    continue;
+                }
+                out.push(t.clone());
+                out.push(toks[i + 1].clone());
+                for (k, r) in args.iter().enumerate() {
+                    if k > 0 {
+                        out.push(toks[r.start - 1].clone());
+                    }
+                    let arg = &toks[r.clone()];
+                    let st = types.get(k).and_then(Option::as_ref);
+                    let root = arg.first().filter(|a| a.is_ident());
+                    let indexed = arg.len() > 1
+                        && arg[1].is("[")
+                        && matching_bracket(arg, 1) == arg.len() - 1;
+                    let whole = arg.len() == 1 || indexed;
+                    // A parameter of the calling function (whole), or a uniform (indexed
+                    // exactly when it is an array).
+                    let known = root.is_some_and(|a| match locals.get(&a.text) {
+                        Some(of) => Some(of) == st && !indexed,
+                        None => instances.get(&a.text) == st && indexed == arrays.contains(&a.text),
+                    });
+                    match (st, root) {
+                        (Some(st), Some(a)) if whole && known => {
+                            let split = &structs[st];
+                            let mut first = true;
+                            if split.rest > 0 {
+                                out.extend(arg.iter().cloned());
+                                first = false;
+                            }
+                            for (_, m) in &split.opaque {
+                                if !first {
+                                    out.push(synthetic(a, ",", Kind::Punct));
+                                }
+                                first = false;
+                                let mut e = a.clone();
+                                e.text = Text::from(member_name(&a.text, m));
+                                out.push(e);
+                                out.extend(arg[1..].iter().cloned());
+                            }
+                        }
+                        _ => out.extend(arg.iter().cloned()),
+                    }
+                }
+                out.push(toks[close].clone());
+                i = close + 1;
+                continue;
+            }
+        }
+        out.push(t.clone());
+        i += 1;
+    }
+    out
+}
+
+/// The token ranges of the comma-separated parameters (or arguments) of the parenthesis at
+/// `open`; the last range ends at the closing `)`. One empty range for `()`.
+fn parameters(toks: &[Token], open: usize) -> Vec<std::ops::Range<usize>> {
+    let mut out = Vec::new();
+    let mut depth = 0usize;
+    let mut start = open + 1;
+    for (k, t) in toks.iter().enumerate().skip(open) {
+        match t.single() {
+            b'(' | b'[' => depth += 1,
+            b']' => depth = depth.saturating_sub(1),
+            b')' => {
+                depth = depth.saturating_sub(1);
+                if depth == 0 {
+                    out.push(start..k);
+                    return out;
+                }
+            }
+            b',' if depth == 1 => {
+                out.push(start..k);
+                start = k + 1;
+            }
+            _ => {}
+        }
+    }
+    out.push(start..toks.len());
+    out
+}
+
+/// A token glint adds, where `at` is.
+fn synthetic(at: &Token, text: &str, kind: Kind) -> Token {
+    let mut t = at.clone();
+    t.text = Text::from(text);
+    t.kind = kind;
+    t.first = false;
+    t.space = true;
+    t
 }
 
 /// A uniform declaration of a struct with opaque members: its tokens from `uniform` to `;`.
@@ -411,6 +660,31 @@ mod tests {
             "struct L { vec3 c ; } ; uniform L l [ N + 1 ] ; uniform sampler2D l__m [ N + 1 ] ; void f ( ) { texture ( l__m [ i ] , uv ) * l [ i ] . c ; }"
         );
         assert_eq!(shown, [("l__m".to_string(), "l[].m".to_string())]);
+    }
+
+    #[test]
+    fn a_struct_passed_whole_takes_its_samplers_along() {
+        let mut shown = Vec::new();
+        let out = split(
+            tokens("struct M { sampler2D d; float s; }; uniform M m; uniform M ms[2]; vec4 f(in M p, float k) { return texture(p.d, uv) * p.s * k; } vec4 g(M q) { return f(q, 1.0); } void main() { c = f(m, 2.0) + g(ms[1]); }"),
+            &mut shown,
+        );
+        assert_eq!(
+            text(&out),
+            "struct M { float s ; } ; uniform M m ; uniform sampler2D m__d ; uniform M ms [ 2 ] ; uniform sampler2D ms__d [ 2 ] ; \
+             vec4 f ( in M p , sampler2D p__d , float k ) { return texture ( p__d , uv ) * p . s * k ; } \
+             vec4 g ( M q , sampler2D q__d ) { return f ( q , q__d , 1.0 ) ; } \
+             void main ( ) { c = f ( m , m__d , 2.0 ) + g ( ms [ 1 ] , ms__d [ 1 ] ) ; }"
+        );
+        // Nothing left of the struct but samplers: only they are passed.
+        let out = split(
+            tokens("struct T { sampler2D a; sampler2D b; }; uniform T t; vec4 f(T x) { return texture(x.a, uv) + texture(x.b, uv); } void main() { c = f(t); }"),
+            &mut shown,
+        );
+        assert_eq!(
+            text(&out),
+            "uniform sampler2D t__a ; uniform sampler2D t__b ; vec4 f ( sampler2D x__a , sampler2D x__b ) { return texture ( x__a , uv ) + texture ( x__b , uv ) ; } void main ( ) { c = f ( t__a , t__b ) ; }"
+        );
     }
 
     #[test]

@@ -45,7 +45,7 @@ layout(location = 0) in vec3 vWorld;
 layout(location = 1) in vec3 vNormal;
 layout(location = 2) in vec2 vUv;
 layout(location = 0) out vec4 fragColor;
-vec3 detail(Detail d) {
+vec3 detail(Detail d , texture2D d__map, sampler d__map_sampler) {
     return vec3(d.strength * d.scale) + vec3(d.offset, 0.0);
 }
 

@@ -74,14 +74,14 @@ fn glint_load_Detail(v: glint_std140_Detail) -> Detail {
     return _e12;
 }
 
-fn detail(d: Detail) -> vec3<f32> {
+fn detail(d: Detail, d_map: texture_2d<f32>, d_map_sampler: sampler) -> vec3<f32> {
     var d_1: Detail;
 
     d_1 = d;
-    let _e30 = d_1;
     let _e32 = d_1;
-    let _e36 = d_1;
-    return (vec3((_e30.strength * _e32.scale)) + vec3<f32>(_e36.offset.x, _e36.offset.y, 0f));
+    let _e34 = d_1;
+    let _e38 = d_1;
+    return (vec3((_e32.strength * _e34.scale)) + vec3<f32>(_e38.offset.x, _e38.offset.y, 0f));
 }
 
 fn main_1() {
