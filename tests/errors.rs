@@ -54,9 +54,6 @@ const STRICTER_THAN_GLSLANG: &[&str] = &[
     "user_name_is_a_generated_block_member",
     // WebGPU gives a fragment its sample's index, never its position.
     "sample_position_has_no_wgsl_form",
-    // WGSL has no 1D array textures and no 1D depth textures.
-    "sampler1d_array_has_no_wgsl_form",
-    "sampler1d_shadow_has_no_wgsl_form",
     // A switch case that falls through into the next with statements of its own: WGSL has
     // no fall-through (the SPIR-V could keep it; one compile writes both).
     "switch_fall_through",

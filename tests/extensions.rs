@@ -121,6 +121,11 @@ fn uses(name: &str, es: bool) -> Option<(&'static str, &'static str, &'static st
             "uniform Tint { vec4 k; };\n",
             "gl_FragColor = k;",
         ),
+        ("GL_ARB_texture_rectangle", false) => (
+            "120",
+            "uniform sampler2DRect t;\nvarying vec2 v;\n",
+            "gl_FragColor = texture2DRect(t, v * 64.0);",
+        ),
         ("GL_GOOGLE_include_directive", false) => ("330", "out vec4 c;\n", "c = vec4(1.0);"),
         _ => return None,
     })

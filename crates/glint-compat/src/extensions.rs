@@ -5,7 +5,7 @@
 //! follow and its `#else` the fallback otherwise.
 //!
 //! Left out, though glslang defines them: extensions whose additions glint does not lower or
-//! WebGPU lacks (`GL_ARB_texture_rectangle`, `GL_ARB_gpu_shader5`, `GL_ARB_texture_gather`,
+//! WebGPU lacks (`GL_ARB_gpu_shader5`, `GL_ARB_texture_gather`,
 //! `GL_ARB_texture_query_lod`, `GL_ARB_gpu_shader_fp64`, compute, tessellation, images,
 //! storage buffers, atomic counters, subgroups, `GL_OES_EGL_image_external`,
 //! `GL_EXT_blend_func_extended`, texture buffers, ...).
@@ -78,6 +78,8 @@ pub const EXTENSIONS: &[Extension] = &[
     desktop("GL_ARB_sample_shading"),
     // Uniform blocks before GLSL 140.
     desktop("GL_ARB_uniform_buffer_object"),
+    // sampler2DRect, texture2DRect, ... (crate::texture_forms).
+    desktop("GL_ARB_texture_rectangle"),
     // #include "file", which glint always takes.
     desktop("GL_GOOGLE_include_directive"),
 ];

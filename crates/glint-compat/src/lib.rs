@@ -35,6 +35,7 @@ pub mod reserved;
 pub mod sampler_arrays;
 pub mod source;
 pub mod srcmap;
+pub mod texture_forms;
 pub mod types;
 pub mod version;
 

@@ -33,6 +33,7 @@ use crate::reserved;
 use crate::sampler_arrays;
 use crate::source;
 use crate::srcmap::{SourceMap, Writer};
+use crate::texture_forms;
 use crate::types::{
     is_builtin_type, load_element, load_expr, load_fn_name, needs_std140_lowering, push_u32,
     split_sampler, std140_padding, std140_storage, std140_struct_name, widened_member, Scalar,
@@ -506,6 +507,7 @@ fn lower(
         });
         let dynamic = sampler_arrays::Dynamic::of(pre.version, gpu_shader5);
         tokens = sampler_arrays::split(tokens, dynamic, shown_names, &mut diags);
+        tokens = texture_forms::lower(tokens);
         let eof = Span::new(input.file, text.len(), text.len());
         let items = parse::parse(&tokens, eof, &mut diags);
         stages.push(StageCx {
@@ -712,6 +714,7 @@ const TEXTURE_FUNCTIONS: &[(&str, &str, bool)] = &[
     ("shadow1DGradARB", "textureGrad", true),
     ("shadow1DLod", "textureLod", true),
     ("shadow1DProj", "textureProj", true),
+    ("shadow1DProjLod", "textureProjLod", true),
     ("shadow2D", "texture", true),
     // GL_EXT_shadow_samplers (GLSL ES 1.00): a float, as the modern call gives.
     ("shadow2DEXT", "texture", false),
@@ -721,6 +724,8 @@ const TEXTURE_FUNCTIONS: &[(&str, &str, bool)] = &[
     ("shadow2DProjEXT", "textureProj", false),
     ("shadow2DProjGradARB", "textureProjGrad", true),
     ("shadow2DProjLod", "textureProjLod", true),
+    ("shadow2DRect", "texture", true),
+    ("shadow2DRectProj", "textureProj", true),
     ("texture1D", "texture", false),
     ("texture1DGradARB", "textureGrad", false),
     ("texture1DLod", "textureLod", false),
@@ -737,6 +742,8 @@ const TEXTURE_FUNCTIONS: &[(&str, &str, bool)] = &[
     ("texture2DProjGradEXT", "textureProjGrad", false),
     ("texture2DProjLod", "textureProjLod", false),
     ("texture2DProjLodEXT", "textureProjLod", false),
+    ("texture2DRect", "texture", false),
+    ("texture2DRectProj", "textureProj", false),
     ("texture3D", "texture", false),
     ("texture3DGradARB", "textureGrad", false),
     ("texture3DLod", "textureLod", false),
@@ -1417,11 +1424,8 @@ impl StageCx {
                         }
                         if split_sampler(&var.ty.name).is_none() {
                             let note = match var.ty.name.as_str() {
-                                "sampler1DArray" | "isampler1DArray" | "usampler1DArray" => "WGSL has no 1D array textures: use a 2D array texture one texel high (sampler2DArray, coordinates (s, 0.5, layer))",
-                                "sampler1DShadow" | "sampler1DArrayShadow" => "WGSL has no 1D depth textures: use a 2D one, one texel high (sampler2DShadow, coordinates (s, 0.5, ref))",
-                                "sampler2DRect" | "sampler2DRectShadow" => "WGSL has no rectangle textures: use sampler2D and divide the coordinates by textureSize",
                                 "samplerBuffer" | "isamplerBuffer" | "usamplerBuffer" => "WGSL has no buffer textures: read a storage buffer instead",
-                                _ => "glint splits combined samplers of 1D, 2D, 3D, cube and 2D and cube array textures",
+                                _ => "glint splits combined samplers of 1D, 2D, 3D, cube and 2D and cube array textures (and lowers rectangle, 1D shadow and 1D array ones to 2D forms)",
                             };
                             diags.push(
                                 Diagnostic::error(

@@ -17,6 +17,48 @@ pub struct Polyfill {
 
 /// Sorted by `builtin`.
 const POLYFILLS: &[Polyfill] = &[
+    // The helpers of crate::texture_forms (samplers WGSL lacks, as 2D forms), which that pass
+    // calls by these names: a 1D array's (x, layer) as a 2D array's (x, middle row, layer).
+    Polyfill {
+        builtin: "glint_1d_array_coord",
+        name: "glint_1d_array_coord",
+        optional: false,
+        definition: "vec3 glint_1d_array_coord(vec2 p) { return vec3(p.x, 0.5, p.y); }
+vec4 glint_1d_array_coord(vec3 p) { return vec4(p.x, 0.5, p.y, p.z); }",
+    },
+    Polyfill {
+        builtin: "glint_1d_array_texel",
+        name: "glint_1d_array_texel",
+        optional: false,
+        definition: "ivec3 glint_1d_array_texel(ivec2 p) { return ivec3(p.x, 0, p.y); }",
+    },
+    // A 1D shadow lookup (s, unused, ref[, q]) in the middle row of a height-1 depth texture
+    // (for a projective one, t / q must be that middle).
+    Polyfill {
+        builtin: "glint_1d_shadow_coord",
+        name: "glint_1d_shadow_coord",
+        optional: false,
+        definition: "vec3 glint_1d_shadow_coord(vec3 p) { return vec3(p.x, 0.5, p.z); }
+vec4 glint_1d_shadow_coord(vec4 p) { return vec4(p.x, 0.5 * p.w, p.z, p.w); }",
+    },
+    // Texel coordinates (and gradients) of a rectangle texture, normalized: x and y over its
+    // size, the rest (a depth reference, a projective q) as it is.
+    Polyfill {
+        builtin: "glint_rect_coord",
+        name: "glint_rect_coord",
+        optional: false,
+        definition: "vec2 glint_rect_coord(vec2 p, vec2 size) { return p / size; }
+vec3 glint_rect_coord(vec3 p, vec2 size) { return vec3(p.xy / size, p.z); }
+vec4 glint_rect_coord(vec4 p, vec2 size) { return vec4(p.xy / size, p.zw); }",
+    },
+    // textureSize, as crate::texture_forms writes it where the user did not: a version
+    // before GLSL 130 has no textureSize of its own.
+    Polyfill {
+        builtin: "glint_texture_size",
+        name: "textureSize",
+        optional: false,
+        definition: "",
+    },
     // The adjugate over the determinant (mat3: the rows of the inverse are the cross products
     // of the columns; mat4: by its 2x2 minors). A singular matrix divides by zero, as
     // GLSL leaves undefined.
