@@ -52,6 +52,8 @@ const STRICTER_THAN_GLSLANG: &[&str] = &[
     // A user name with two underscores that glint generates for an interface block member
     // (GLSL reserves such names; glslang warns and goes on): the two would be one variable.
     "user_name_is_a_generated_block_member",
+    // WGSL's clip distances are vertex outputs: a fragment shader cannot read them.
+    "clip_distance_in_fragment_shader",
     // WebGPU gives a fragment its sample's index, never its position.
     "sample_position_has_no_wgsl_form",
     // A switch case that falls through into the next with statements of its own: WGSL has

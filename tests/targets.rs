@@ -44,6 +44,7 @@ fn programs() -> Vec<(String, PathBuf, PathBuf)> {
 const LACKS: &[(&str, Target)] = &[
     ("v130_interpolation", Target::GlslEs300),
     ("v150_io_block_anonymous", Target::GlslEs300),
+    ("v330_clip_distances", Target::GlslEs300),
 ];
 
 /// Every target but those the program is known to lack.
@@ -503,8 +504,10 @@ fn glsl_targets_link_in_glslang_with_the_same_layout() {
             let mut ours = BTreeMap::new();
             flatten_members(&block.members, "", 0, &mut ours);
             for (path, offset) in &members {
-                // `uniforms.nested.inner.uv`; naga writes a name that ends in a digit with a
-                // '_' after it; glint's own std140 padding is not in its reflection.
+                // `uniforms.nested.inner.uv`; naga writes a name that ends in a digit, or
+                // that is a word of the target's language (a uniform `textureSize` in GLSL
+                // 100), with a '_' after it; glint's own std140 padding is not in its
+                // reflection.
                 // Only the loose uniforms' block (its instance is glint's name for it).
                 let Some(path) =
                     path.strip_prefix(&format!("{}.", c.program.uniform_instance_name))
@@ -517,6 +520,7 @@ fn glsl_targets_link_in_glslang_with_the_same_layout() {
                     .split('.')
                     .map(|c| match c.strip_suffix('_') {
                         Some(n) if n.ends_with(|d: char| d.is_ascii_digit()) => n,
+                        Some(n) if !ours.keys().any(|k| k.split('.').any(|w| w == c)) => n,
                         _ => c,
                     })
                     .map(|c| c.strip_prefix("glint_").unwrap_or(c))

@@ -293,6 +293,9 @@ pub struct LoweredStage {
     /// GLSL 450 for naga.
     pub source: String,
     pub map: SourceMap,
+    /// How many clip distances the vertex stage writes (`gl_ClipDistance`), if any: naga's
+    /// GLSL front end declares the built-in without a size, which glint-core sets.
+    pub clip_distances: Option<u32>,
 }
 
 /// A lowered program: the GLSL 450 of each stage and what glint decided about its interface.
@@ -523,6 +526,7 @@ fn lower(
     }
     for s in &mut stages {
         s.collect(&mut diags);
+        s.check_clip_distances(&mut diags);
     }
     if !double_underscore.is_empty() {
         check_generated_names(&stages, shown_names, &double_underscore, &mut diags);
@@ -620,6 +624,11 @@ struct StageInfo {
     writes_position: bool,
     /// The first use of `gl_PointSize` (vertex stage): kept in a private variable.
     point_size: Option<Span>,
+    /// `out float gl_ClipDistance[N];` (vertex stage): N.
+    clip_declared: Option<u32>,
+    /// The first use of `gl_ClipDistance` (vertex stage), the largest constant index used
+    /// plus one, and whether some index is not a constant.
+    clip_used: Option<(Span, u32, bool)>,
 }
 
 /// A struct definition: name, members, item index, the name's span.
@@ -1102,6 +1111,30 @@ impl StageCx {
                         .note("the stage comes from the file's extension (.vert, .frag) or -S; is this file compiled as the right stage?"),
                 ),
                 "gl_Position" => self.info.writes_position = true,
+                // Its redeclaration, `out float gl_ClipDistance[N];`.
+                "gl_ClipDistance" if i > 0 && self.toks[i - 1].is("float") => {}
+                "gl_ClipDistance" if stage == Stage::Vertex => {
+                    let index = match (self.toks.get(i + 1), self.toks.get(i + 2), self.toks.get(i + 3)) {
+                        (Some(o), Some(n), Some(c)) if o.is("[") && n.kind == Kind::Int && c.is("]") => {
+                            parse_int(&n.text).and_then(|k| u32::try_from(k).ok())
+                        }
+                        _ => None,
+                    };
+                    let used = self.info.clip_used.get_or_insert((t.span, 0, false));
+                    match index {
+                        Some(k) => used.1 = used.1.max(k.saturating_add(1)),
+                        None => used.2 = true,
+                    }
+                }
+                "gl_ClipDistance" | "gl_CullDistance" => diags.push(
+                    Diagnostic::error("E0329", format!("'{}' has no WGSL form here", t.text))
+                        .at(t.span, "not a vertex output")
+                        .note(if t.is("gl_CullDistance") {
+                            "WGSL has no cull distances: discard in the fragment shader instead"
+                        } else {
+                            "WGSL's clip distances are vertex outputs only: pass the value to the fragment shader in a varying of your own"
+                        }),
+                ),
                 "gl_PointSize" if stage == Stage::Vertex && self.info.point_size.is_none() => {
                     self.info.point_size = Some(t.span);
                     diags.push(
@@ -1350,18 +1383,65 @@ impl StageCx {
         });
     }
 
+    /// How many clip distances the vertex stage writes: the redeclared size, else the largest
+    /// constant index used plus one.
+    fn clip_distances(&self) -> Option<u32> {
+        let (_, used, _) = self.info.clip_used?;
+        Some(self.info.clip_declared.unwrap_or(used))
+    }
+
+    /// The clip distances' checks, once the stage is collected: a size to give them, within
+    /// WebGPU's 8, and the device feature they need.
+    fn check_clip_distances(&self, diags: &mut Vec<Diagnostic>) {
+        let Some((span, used, dynamic)) = self.info.clip_used else {
+            return;
+        };
+        if dynamic && self.info.clip_declared.is_none() {
+            diags.push(
+                Diagnostic::error("E0335", "gl_ClipDistance is indexed with a value that is not a constant, and has no size")
+                    .at(span, "how many clip distances?")
+                    .note("redeclare it with its size: 'out float gl_ClipDistance[2];'"),
+            );
+            return;
+        }
+        let n = self.info.clip_declared.unwrap_or(used);
+        if n > MAX_CLIP_DISTANCES || n < used {
+            diags.push(
+                Diagnostic::error("E0335", format!("{} clip distances: WebGPU has at most {MAX_CLIP_DISTANCES}, and every index must be below the size", n.max(used)))
+                    .at(span, "here"),
+            );
+            return;
+        }
+        diags.push(
+            Diagnostic::warning("W0306", "gl_ClipDistance needs WebGPU's optional 'clip-distances' feature")
+                .at(span, format!("{n} clip distance{}", if n == 1 { "" } else { "s" }))
+                .note("the WGSL says 'enable clip_distances;': request wgpu::Features::CLIP_DISTANCES when creating the device (adapters without it refuse the shader)"),
+        );
+    }
+
     fn collect_var(&mut self, var: &VarDecl, idx: usize, diags: &mut Vec<Diagnostic>) {
         let stage = self.input.stage;
         let v = self.version;
         if builtin_redeclaration(var, stage) {
             // Dropped from the lowered source: naga knows the built-in as declared.
+            if let Some(dim) = var.decls[0]
+                .array
+                .first()
+                .filter(|_| var.decls[0].name == "gl_ClipDistance")
+            {
+                match self.array_len(dim) {
+                    Ok(n) => self.info.clip_declared = Some(n),
+                    Err(e) => diags.push(e),
+                }
+            }
             return;
         }
         for d in &var.decls {
             let note = match &*d.name {
                 "gl_FragCoord" => Some("glint keeps 'in vec4 gl_FragCoord;' with at most origin_upper_left: WebGPU's fragment coordinates have their origin at the top left and pixel centers at .5, so pixel_center_integer (and the GL default origin, bottom left) have no form here"),
                 "gl_FragDepth" => Some("glint keeps 'out float gl_FragDepth;', with or without a depth layout qualifier (depth_any, depth_greater, depth_less, depth_unchanged)"),
-                "gl_ClipDistance" | "gl_CullDistance" => Some("clip and cull distances need WGSL's clip_distances extension, which glint does not write yet"),
+                "gl_ClipDistance" => Some("glint keeps 'out float gl_ClipDistance[N];' in a vertex shader: WGSL's clip distances are vertex outputs"),
+                "gl_CullDistance" => Some("WGSL has no cull distances: discard in the fragment shader instead"),
                 _ => None,
             };
             if let Some(note) = note {
@@ -1554,6 +1634,9 @@ impl StageCx {
         }
     }
 }
+
+/// WebGPU's `maxClipDistances` (and GL's minimum `gl_MaxClipDistances`).
+const MAX_CLIP_DISTANCES: u32 = 8;
 
 /// The largest `layout(location = N)` glint takes (GL's and WebGPU's limits are far lower; a
 /// larger number is a typo or an attack, and location arithmetic stays far from overflow).
@@ -2179,6 +2262,7 @@ impl ProgramCx {
             version: s.version,
             source,
             map,
+            clip_distances: s.clip_distances(),
         }
     }
 
@@ -2765,12 +2849,21 @@ fn ends_with_return(toks: &[Token], body: &std::ops::Range<usize>) -> bool {
 }
 
 /// Whether `var` redeclares a built-in in a way glint keeps the meaning of by dropping the
-/// declaration: `out float gl_FragDepth;` (with a depth layout qualifier, an optimization
+/// declaration: `out float gl_ClipDistance[N];` (its size noted), `out float gl_FragDepth;` (with a depth layout qualifier, an optimization
 /// hint) and `in vec4 gl_FragCoord;` with at most `origin_upper_left`, WebGPU's own origin
 /// (with pixel centers at .5). Anything else stays the error it is.
 fn builtin_redeclaration(var: &VarDecl, stage: Stage) -> bool {
-    if stage != Stage::Fragment || var.decls.len() != 1 {
+    if var.decls.len() != 1 {
         return false;
+    }
+    if stage == Stage::Vertex {
+        // `out float gl_ClipDistance[N];`: naga declares it; glint gives it its size.
+        let d = &var.decls[0];
+        return d.name == "gl_ClipDistance"
+            && var.quals.storage() == Some(Storage::Out)
+            && &*var.ty.name == "float"
+            && d.array.len() == 1
+            && var.quals.layout.is_empty();
     }
     let name = &*var.decls[0].name;
     let layout = |allowed: &[&str]| {

@@ -292,8 +292,102 @@ fn module_of(
     if let Some((binding, name)) = block {
         name_uniform_instance(&mut module, binding, name);
     }
+    if let Some(n) = lowered.clip_distances {
+        size_clip_distances(&mut module, n);
+    }
     let info = validate(files, lowered, &module)?;
     Ok((module, info))
+}
+
+/// Gives `gl_ClipDistance` its `n` elements: naga's GLSL front end declares the built-in as an
+/// array without a size, which no backend can write. The private global, the entry point's
+/// output member and the output struct (laid out again) get `array<f32, n>`.
+fn size_clip_distances(module: &mut naga::Module, n: u32) {
+    use naga::{ArraySize, Binding, BuiltIn, Expression, Type, TypeInner};
+    let Some(n) = std::num::NonZeroU32::new(n) else {
+        return;
+    };
+
+    let dynamic = |module: &naga::Module, ty: naga::Handle<Type>| {
+        matches!(
+            module.types[ty].inner,
+            TypeInner::Array {
+                size: ArraySize::Dynamic,
+                ..
+            }
+        )
+    };
+    let Some(result) = module
+        .entry_points
+        .first()
+        .and_then(|ep| ep.function.result.as_ref())
+    else {
+        return;
+    };
+    let old_struct = result.ty;
+    let TypeInner::Struct { members, .. } = module.types[old_struct].inner.clone() else {
+        return;
+    };
+    let Some(member) = members.iter().find(|m| {
+        matches!(m.binding, Some(Binding::BuiltIn(BuiltIn::ClipDistances))) && dynamic(module, m.ty)
+    }) else {
+        return;
+    };
+    let TypeInner::Array { base, stride, .. } = module.types[member.ty].inner else {
+        return;
+    };
+    let old_array = member.ty;
+    let sized = module.types.insert(
+        Type {
+            name: None,
+            inner: TypeInner::Array {
+                base,
+                size: ArraySize::Constant(n),
+                stride,
+            },
+        },
+        naga::Span::UNDEFINED,
+    );
+    for (_, g) in module.global_variables.iter_mut() {
+        if g.ty == old_array && g.space == naga::AddressSpace::Private {
+            g.ty = sized;
+        }
+    }
+    // The output struct, its members one after another as naga's front end lays them out
+    // (an interface struct is no memory layout).
+    let mut offset = 0u32;
+    let mut new_members = members.clone();
+    for m in &mut new_members {
+        if m.ty == old_array {
+            m.ty = sized;
+        }
+        m.offset = offset;
+        offset += module.types[m.ty].inner.size(module.to_ctx());
+    }
+    let new_struct = module.types.insert(
+        Type {
+            name: module.types[old_struct].name.clone(),
+            inner: TypeInner::Struct {
+                members: new_members,
+                span: offset,
+            },
+        },
+        naga::Span::UNDEFINED,
+    );
+    let ep = &mut module.entry_points[0];
+    if let Some(r) = ep.function.result.as_mut() {
+        r.ty = new_struct;
+    }
+
+    for (_, e) in ep.function.expressions.iter_mut() {
+        if let Expression::Compose { ty, .. } = e {
+            if *ty == old_struct {
+                *ty = new_struct;
+            }
+        }
+    }
+    // The unsized types go: a writer would write them still.
+    naga::compact::compact(module, naga::compact::KeepUnused::Yes);
 }
 
 /// naga's name for a stage.
@@ -638,10 +732,13 @@ fn name_deep_in(
 /// What glint's validator allows: naga's defaults (multisampled shading, cube array
 /// textures) and what every WebGPU implementation has besides. `SHADER_FLOAT16_IN_FLOAT32` is WGSL's core `pack2x16float` / `unpack2x16float`
 /// (GLSL's `packHalf2x16`, `unpackHalf2x16`), which wgpu allows wherever its downlevel flag
-/// `SHADER_F16_IN_F32` is set, as on every WebGPU-compliant adapter.
+/// `SHADER_F16_IN_F32` is set, as on every WebGPU-compliant adapter. `CLIP_DISTANCES` is
+/// WebGPU's optional `clip-distances` feature: only a program that writes `gl_ClipDistance`
+/// needs it, and glint warns it does (W0306).
 const CAPABILITIES: Capabilities = Capabilities::MULTISAMPLED_SHADING
     .union(Capabilities::CUBE_ARRAY_TEXTURES)
-    .union(Capabilities::SHADER_FLOAT16_IN_FLOAT32);
+    .union(Capabilities::SHADER_FLOAT16_IN_FLOAT32)
+    .union(Capabilities::CLIP_DISTANCES);
 
 fn validate(
     files: &Files,

@@ -88,6 +88,30 @@ pub(super) fn write(
     info: &naga::valid::ModuleInfo,
 ) -> Result<TargetOutput, TargetError> {
     use naga::back::glsl;
+    // naga writes GLSL ES 3.00's clip distances through GL_EXT_clip_cull_distance, which
+    // WebGL 2 has only as WEBGL_clip_cull_distance on some devices and glslang refuses: a
+    // construct the target lacks.
+    let clips = module.entry_points.iter().any(|ep| {
+        ep.function
+            .result
+            .as_ref()
+            .is_some_and(|r| match &module.types[r.ty].inner {
+                naga::TypeInner::Struct { members, .. } => members.iter().any(|m| {
+                    matches!(
+                        m.binding,
+                        Some(naga::Binding::BuiltIn(naga::BuiltIn::ClipDistances))
+                    )
+                }),
+                _ => false,
+            })
+    });
+    if target == Target::GlslEs300 && clips {
+        return Err(TargetError {
+            target,
+            message: "GLSL ES 3.00 has no gl_ClipDistance, which this stage writes (WebGL 2 has it only through an extension some devices have)".into(),
+            words: vec!["gl_ClipDistance"],
+        });
+    }
     let version = if target == Target::GlslEs300 {
         glsl::Version::Embedded {
             version: 300,
