@@ -52,6 +52,9 @@ const STRICTER_THAN_GLSLANG: &[&str] = &[
     // A user name with two underscores that glint generates for an interface block member
     // (GLSL reserves such names; glslang warns and goes on): the two would be one variable.
     "user_name_is_a_generated_block_member",
+    // A struct compared whole: WGSL and SPIR-V compare no struct, and glint does not yet
+    // expand the comparison member by member (the error says to).
+    "struct_equality",
     // WGSL's clip distances are vertex outputs: a fragment shader cannot read them.
     "clip_distance_in_fragment_shader",
     // WebGPU gives a fragment its sample's index, never its position.
