@@ -1165,14 +1165,44 @@ fn write_bindings(out: &mut String, program: &str, r: &Reflection) {
     let _ = writeln!(out, "/// The fragment stage of a render pipeline: `module` holds [`FRAGMENT_WGSL`] or [`FRAGMENT_SPIRV`], writing `targets` (one per fragment output location).\n#[must_use]\npub fn fragment_state<'a>(module: &'a wgpu::ShaderModule, targets: &'a [Option<wgpu::ColorTargetState>]) -> wgpu::FragmentState<'a> {{ wgpu::FragmentState {{ module, entry_point: Some(FRAGMENT_ENTRY), compilation_options: wgpu::PipelineCompilationOptions::default(), targets }} }}");
 }
 
-/// Formats generated Rust in-process.
+/// Formats generated Rust: prettyplease in-process, then rustfmt where it is installed (as
+/// rustup's default profile installs it; `$RUSTFMT` names another), so that the file is
+/// rustfmt-clean. The same input and rustfmt give the same bytes; without rustfmt (or if it
+/// fails) the prettyplease text stands.
 ///
 /// # Errors
 /// The text is not valid Rust (a bug in glint's generator): the parser's message.
 pub fn format(source: &str) -> Result<String, String> {
     let file =
         syn::parse_file(source).map_err(|e| format!("generated Rust does not parse: {e}"))?;
-    Ok(prettyplease::unparse(&file))
+    let pretty = prettyplease::unparse(&file);
+    Ok(rustfmt(&pretty).unwrap_or(pretty))
+}
+
+/// `text` through `rustfmt --edition 2021`, if it runs and succeeds.
+fn rustfmt(text: &str) -> Option<String> {
+    use std::io::Write as _;
+    use std::process::{Command, Stdio};
+    let program = std::env::var_os("RUSTFMT").unwrap_or_else(|| "rustfmt".into());
+    let mut child = Command::new(program)
+        .args(["--edition", "2021", "--emit", "stdout", "--quiet"])
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::null())
+        .spawn()
+        .ok()?;
+    // A thread writes while this one reads: a large file would fill both pipes otherwise.
+    let mut stdin = child.stdin.take()?;
+    let input = text.to_string();
+    let writer = std::thread::spawn(move || stdin.write_all(input.as_bytes()));
+    let out = child.wait_with_output().ok()?;
+    writer.join().ok()?.ok()?;
+    if !out.status.success() {
+        return None;
+    }
+    String::from_utf8(out.stdout)
+        .ok()
+        .filter(|s| !s.trim().is_empty())
 }
 
 #[cfg(test)]
