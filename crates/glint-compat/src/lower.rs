@@ -473,7 +473,13 @@ fn lower(
                 .extensions
                 .iter()
                 .any(|(n, b, _)| n == "GL_EXT_frag_depth" && b != "disable");
+        // Whether the token before is a built-in type (`float patch` declares a name).
+        let mut after_type = false;
         for t in &mut tokens {
+            let declared = std::mem::replace(
+                &mut after_type,
+                t.kind == Kind::Ident && crate::types::is_builtin_type(&t.text),
+            );
             match t.kind {
                 Kind::Invalid => {
                     let ch = t.text.chars().next().unwrap_or('\u{fffd}');
@@ -491,6 +497,16 @@ fn lower(
                     Diagnostic::error("E0333", "'gl_FragDepthEXT' needs GLSL ES with '#extension GL_EXT_frag_depth : enable' in a fragment shader")
                         .at(t.span, "not declared here")
                         .note("write '#extension GL_EXT_frag_depth : enable' after #version, or use gl_FragDepth (GLSL 110 and later, GLSL ES 3.00)"),
+                ),
+                Kind::Ident if declared && reserved::reserved_in(&t.text, pre.version) => diags.push(
+                    Diagnostic::error("E0118", format!("'{}' is a keyword in {}", t.text, pre.version))
+                        .at(t.span, "not a name in this version")
+                        .note("use another name (earlier versions leave this word to users, and glint renames it there)"),
+                ),
+                Kind::Ident if reserved::is_reserved(&t.text) => diags.push(
+                    Diagnostic::error("E0118", format!("'{}' is a reserved word in GLSL", t.text))
+                        .at(t.span, "reserved for future use")
+                        .note("GLSL reserves it in every version (as glslang does): use another name"),
                 ),
                 Kind::Ident => {
                     struct_seen |= t.is("struct");

@@ -6,21 +6,74 @@
 use crate::lex::{Text, Token};
 use crate::version::Version;
 
-/// (word, the desktop version that reserves it, the ES version that does; 0: never).
+/// (word, the desktop version that reserves it, the ES version that does; 0: never), as
+/// glslang reserves them. Sorted by word.
 const LATER_KEYWORDS: &[(&str, u32, u32)] = &[
     ("buffer", 430, 310),
     ("coherent", 420, 310),
-    ("patch", 400, 320),
+    ("patch", 400, 300),
     ("precise", 400, 320),
     ("readonly", 420, 310),
     ("restrict", 420, 310),
-    ("sample", 400, 320),
-    // A type in Vulkan's GLSL, which naga reads; desktop GLSL before 450 leaves it to users.
-    ("sampler", 450, 310),
-    ("subroutine", 400, 0),
+    ("sample", 400, 300),
+    // A type in Vulkan's GLSL, which naga reads; GL's GLSL leaves it to users in every
+    // version (glslang takes `float sampler;` in GLSL 450 and ES 3.00).
+    ("sampler", 0, 0),
+    // Reserved from GLSL 140 and ES 3.00 (compute shaders' qualifier later).
+    ("shared", 140, 300),
+    ("subroutine", 400, 300),
+    ("superp", 130, 100),
     ("volatile", 420, 310),
     ("writeonly", 420, 310),
 ];
+
+/// Words GLSL reserves for future use in every version and profile (the GLSL 4.60 and ES
+/// 3.00 specifications' lists, those glslang refuses as names in each of 110, 120, 330, 450,
+/// ES 1.00 and ES 3.00). Sorted.
+const RESERVED: &[&str] = &[
+    "active",
+    "asm",
+    "cast",
+    "class",
+    "common",
+    "enum",
+    "extern",
+    "external",
+    "filter",
+    "fixed",
+    "fvec2",
+    "fvec3",
+    "fvec4",
+    "goto",
+    "half",
+    "hvec2",
+    "hvec3",
+    "hvec4",
+    "inline",
+    "input",
+    "interface",
+    "long",
+    "namespace",
+    "noinline",
+    "output",
+    "partition",
+    "public",
+    "sampler3DRect",
+    "short",
+    "sizeof",
+    "static",
+    "template",
+    "this",
+    "typedef",
+    "union",
+    "unsigned",
+    "using",
+];
+
+/// Whether `word` is reserved for future use in every GLSL version ([`RESERVED`]).
+pub fn is_reserved(word: &str) -> bool {
+    RESERVED.binary_search(&word).is_ok()
+}
 
 /// The name glint gives `word` where it is the user's identifier.
 pub fn renamed(word: &str) -> String {
@@ -34,9 +87,14 @@ fn free_in(word: &str, version: Version) -> bool {
             && if version.is_es() {
                 es == 0 || version.number < es
             } else {
-                version.number < desktop
+                desktop == 0 || version.number < desktop
             }
     })
+}
+
+/// Whether `word` is one of these later keywords that `version` reserves: then it is no name.
+pub fn reserved_in(word: &str, version: Version) -> bool {
+    LATER_KEYWORDS.iter().any(|&(w, _, _)| w == word) && !free_in(word, version)
 }
 
 /// Renames the identifier `t` if it is a later version's keyword (see the module
@@ -62,4 +120,26 @@ fn rename_word(t: &mut Token, version: Version, shown: &mut Vec<(String, String)
         shown.push((name.clone(), t.text.to_string()));
     }
     t.text = Text::from(name);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn tables_are_sorted() {
+        assert!(RESERVED.windows(2).all(|w| w[0] < w[1]));
+        assert!(LATER_KEYWORDS.windows(2).all(|w| w[0].0 < w[1].0));
+        // rename_one's quick filter lets every later keyword through.
+        for (w, _, _) in LATER_KEYWORDS {
+            assert!((5..=10).contains(&w.len()), "{w}");
+            assert!(
+                matches!(
+                    w.as_bytes()[0],
+                    b'b' | b'c' | b'p' | b'r' | b's' | b'v' | b'w'
+                ),
+                "{w}"
+            );
+        }
+    }
 }
