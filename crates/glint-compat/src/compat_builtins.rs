@@ -15,6 +15,9 @@
 //! WebGPU's 16), `gl_LightSource` and the light products `gl_MaxLights` (8, GL's minimum).
 //! `gl_ClipVertex` is kept in a private variable with warning W0305: WebGPU has no user clip
 //! planes.
+//!
+//! Also here, for every version: the built-in constants (`gl_MaxDrawBuffers`, ...), each use
+//! replaced by its value.
 
 use crate::diag::Diagnostic;
 use crate::lex::{Kind, Text, Token};
@@ -208,6 +211,73 @@ fn decl_of(b: &Builtin, stage: Stage) -> &'static str {
     }
 }
 
+/// GLSL's built-in constants (every version and profile), with WebGPU's default limits where
+/// one says the same (glint's outputs run within those), GL's minimums otherwise: each use is
+/// the value. Sorted.
+const CONSTANTS: &[(&str, i32)] = &[
+    ("gl_MaxClipDistances", 8),
+    ("gl_MaxCombinedTextureImageUnits", 32),
+    ("gl_MaxDrawBuffers", 8),
+    ("gl_MaxFragmentInputComponents", 60),
+    ("gl_MaxFragmentUniformComponents", 16384),
+    ("gl_MaxFragmentUniformVectors", 4096),
+    ("gl_MaxProgramTexelOffset", 7),
+    ("gl_MaxTextureImageUnits", 16),
+    ("gl_MaxVaryingComponents", 60),
+    ("gl_MaxVaryingFloats", 60),
+    ("gl_MaxVaryingVectors", 15),
+    ("gl_MaxVertexAttribs", 16),
+    ("gl_MaxVertexOutputComponents", 60),
+    ("gl_MaxVertexTextureImageUnits", 16),
+    ("gl_MaxVertexUniformComponents", 16384),
+    ("gl_MaxVertexUniformVectors", 4096),
+    ("gl_MinProgramTexelOffset", -8),
+];
+
+/// The value of the built-in constant `name` (`gl_MaxDrawBuffers`), if it is one.
+pub fn constant(name: &str) -> Option<i32> {
+    CONSTANTS
+        .binary_search_by(|(n, _)| n.cmp(&name))
+        .ok()
+        .map(|k| CONSTANTS[k].1)
+}
+
+/// Each built-in constant in `toks` becomes its value (a negative one in parentheses).
+fn constants(toks: Vec<Token>) -> Vec<Token> {
+    if !toks
+        .iter()
+        .any(|t| t.is_ident() && t.text.starts_with("gl_M") && constant(&t.text).is_some())
+    {
+        return toks;
+    }
+    let mut out = Vec::with_capacity(toks.len() + 4);
+    for t in toks {
+        let Some(v) = constant(&t.text).filter(|_| t.is_ident()) else {
+            out.push(t);
+            continue;
+        };
+        let piece = |text: String, kind: Kind, first: bool| {
+            let mut p = t.clone();
+            p.text = Text::from(text);
+            p.kind = kind;
+            if !first {
+                p.first = false;
+                p.space = false;
+            }
+            p
+        };
+        if v < 0 {
+            out.push(piece("(".into(), Kind::Punct, true));
+            out.push(piece("-".into(), Kind::Punct, false));
+            out.push(piece(v.unsigned_abs().to_string(), Kind::Int, false));
+            out.push(piece(")".into(), Kind::Punct, false));
+        } else {
+            out.push(piece(v.to_string(), Kind::Int, true));
+        }
+    }
+    out
+}
+
 /// The names a built-in's declaration shows, in the fragment stage, where it is the vertex
 /// stage's output under another name.
 const FRAGMENT_ALIASES: &[(&str, &str)] = &[
@@ -248,6 +318,7 @@ pub fn lower(
     shown: &mut Vec<(String, String)>,
     diags: &mut Vec<Diagnostic>,
 ) -> Vec<Token> {
+    let toks = constants(toks);
     let uses_any = toks.iter().any(|t| {
         t.is_ident()
             && (t.is("ftransform") || (t.text.starts_with("gl_") && find(&t.text).is_some()))
@@ -256,6 +327,7 @@ pub fn lower(
         return toks;
     }
     let mut used: Vec<(&'static str, Token)> = Vec::new();
+    let mut declared_by_user: Vec<&'static str> = Vec::new();
     let mut out = Vec::with_capacity(toks.len());
     let mut i = 0;
     while i < toks.len() {
@@ -291,6 +363,20 @@ pub fn lower(
                 let mut tok = t.clone();
                 tok.text = Text::from(declared(b.name, stage));
                 out.push(tok);
+                // The user's own declaration (`varying vec4 gl_TexCoord[6];`, sizing it as
+                // GLSL allows): it stands, under glint's name, instead of glint's.
+                let redeclared = i >= 2
+                    && toks[i - 1].is_ident()
+                    && matches!(
+                        &*toks[i - 2].text,
+                        "varying" | "in" | "out" | "attribute" | "uniform"
+                    );
+                if redeclared {
+                    if !shown.iter().any(|(n, _)| **n == *tok_name(&out)) {
+                        shown.push((tok_name(&out).to_string(), b.name.to_string()));
+                    }
+                    declared_by_user.push(b.name);
+                }
                 if !used.iter().any(|u| u.0 == b.name) {
                     if b.name == "gl_ClipVertex" {
                         diags.push(
@@ -308,6 +394,7 @@ pub fn lower(
         out.push(t.clone());
         i += 1;
     }
+    used.retain(|(b, _)| !declared_by_user.contains(b));
     if used.is_empty() {
         return out;
     }
@@ -379,6 +466,11 @@ pub fn lower(
     decls
 }
 
+/// The text of the last token of `out`.
+fn tok_name(out: &[Token]) -> &str {
+    out.last().map_or("", |t| &t.text)
+}
+
 /// `varying vec4 NAME[4];` as its tokens' texts.
 fn split_words(text: &str) -> Vec<String> {
     let mut out = Vec::new();
@@ -408,6 +500,8 @@ mod tests {
     #[test]
     fn the_tables_are_sorted_and_complete() {
         assert!(BUILTINS.windows(2).all(|w| w[0].name < w[1].name));
+        assert!(CONSTANTS.windows(2).all(|w| w[0].0 < w[1].0));
+        assert_eq!(constant("gl_MaxDrawBuffers"), Some(8));
         for b in BUILTINS {
             if let Some(st) = b.needs {
                 assert!(STRUCTS.iter().any(|(n, _)| *n == st), "{st}");

@@ -657,7 +657,8 @@ impl Pp<'_> {
     /// `#line LINE [SOURCE]`, each a constant integer expression after macro expansion (a
     /// name that is no macro is 0, as in `#if`): the number of the line after it, as glslang
     /// counts (GLSL 330 and later, and GLSL ES: `LINE`; earlier desktop versions: `LINE + 1`).
-    /// The source-string number is checked and otherwise unused: diagnostics name files.
+    /// The source-string number (or, as GL_GOOGLE_cpp_style_line_directive allows, a file name
+    /// in quotes) is checked and otherwise unused: diagnostics name files.
     fn line_directive(&mut self, args: &[Token], span: Span) -> Option<i64> {
         let toks = self.expand(args.to_vec());
         let es = self.version.is_es();
@@ -672,7 +673,10 @@ impl Pp<'_> {
             }
         };
         let line = consteval::eval_prefix(&toks, "#line", name).and_then(|(line, used)| {
-            if used < toks.len() {
+            // GL_GOOGLE_cpp_style_line_directive: a file name in quotes for the source.
+            let quoted = toks.get(used).is_some_and(|t| t.text.starts_with('"'))
+                && toks.last().is_some_and(|t| t.text.ends_with('"'));
+            if used < toks.len() && !quoted {
                 consteval::eval(&toks[used..], "#line", name).map_err(|mut e| {
                     e.at += used;
                     e
