@@ -48,6 +48,10 @@ fn main() -> Result<(), glint_build::Error> {
         )
         .program("textured", ["glsl/textured.vert", "glsl/textured.frag"])
         .program(
+            "texture_forms",
+            ["glsl/texture_forms.vert", "glsl/texture_forms.frag"],
+        )
+        .program(
             "lecture_io_block",
             ["glsl/lecture_io_block.vert", "glsl/lecture_io_block.frag"],
         )
