@@ -1,0 +1,911 @@
+//! Collection: what each stage declares (structs, uniforms, samplers, interface variables
+//! and blocks, functions) and the version's and stage's rules, checked in one scan of the
+//! stage's tokens.
+//!
+//! Why one file of some 900 lines: the version and stage rules are checked in one scan of a
+//! stage's tokens (`StageCx::collect`), beside the per-declaration collection they depend on
+//! (what is declared decides what a use may be); split, the scan would be repeated.
+
+use super::*;
+
+impl StageCx {
+    pub(super) fn err(&self, d: Diagnostic, diags: &mut Vec<Diagnostic>) {
+        diags.push(d);
+    }
+
+    /// A function declared and called but defined nowhere in the stage is a link error (as
+    /// glslang's "No function definition (body) found"), at the first call and the declaration.
+    pub(super) fn check_undefined_functions(&self, diags: &mut Vec<Diagnostic>) {
+        let mut declared: Vec<(&Text, usize)> = Vec::new();
+        let mut defined: HashSet<&Text> = HashSet::new();
+        let mut bodies = Vec::new();
+        for item in &self.items {
+            if let Item::Function(f) = item {
+                match &f.body {
+                    Some(b) => {
+                        defined.insert(&f.name);
+                        bodies.push(b.clone());
+                    }
+                    None => declared.push((&f.name, f.name_tok)),
+                }
+            }
+        }
+        for (name, decl) in declared {
+            if defined.contains(name) {
+                continue;
+            }
+            let call = bodies.iter().flat_map(Clone::clone).find(|&i| {
+                self.toks[i].text == *name && self.toks.get(i + 1).is_some_and(|t| t.is("("))
+            });
+            if let Some(call) = call {
+                diags.push(
+                    Diagnostic::error(
+                        "E0407",
+                        format!("function '{name}' is called but never defined"),
+                    )
+                    .at(self.toks[call].span, "called here")
+                    .also(self.toks[decl].span, "declared here, without a body")
+                    .note("define it in this shader: glint links one file per stage"),
+                );
+            }
+        }
+    }
+
+    /// The value of the constant integer expression `range` (integer literals and integer
+    /// `const`s declared before), or why it has none.
+    pub(super) fn const_eval(
+        &self,
+        range: &std::ops::Range<usize>,
+    ) -> Result<i64, consteval::EvalError> {
+        consteval::eval(&self.toks[range.clone()], "constant expression", |t| {
+            self.info
+                .consts
+                .get(&t.text)
+                .copied()
+                .ok_or_else(|| format!("'{}' is not a constant integer", t.text))
+        })
+    }
+
+    /// The value of `layout(key = N)` in `quals`, range-checked: `None` when there is no such
+    /// qualifier, and `None` with an error at the value in `diags` when it is not a constant
+    /// integer in `0..=max`.
+    pub(super) fn layout_u32(
+        &self,
+        quals: &Qualifiers,
+        key: &str,
+        max: u32,
+        diags: &mut Vec<Diagnostic>,
+    ) -> Option<u32> {
+        let r = quals.layout_value(key)?;
+        let span = tok_span(&self.toks, r);
+        let error = match self.const_eval(r) {
+            Ok(v) if (0..=i64::from(max)).contains(&v) => return Some(v as u32),
+            Ok(v) => Diagnostic::error(
+                "E0327",
+                format!("layout({key} = {v}) is out of range: it must be from 0 to {max}"),
+            )
+            .at(span, "out of range"),
+            Err(e) => Diagnostic::error(
+                "E0328",
+                format!("layout({key} = ...) must be a constant integer expression"),
+            )
+            .at(self.eval_error_span(r, &e), e.message),
+        };
+        diags.push(error);
+        None
+    }
+
+    pub(super) fn array_len(&self, dim: &ArrayDim) -> Result<u32, Diagnostic> {
+        let span = tok_span(&self.toks, &dim.range);
+        if dim.size.is_empty() {
+            return Err(Diagnostic::error("E0301", "array size is missing")
+                .at(span, "this array needs a size"));
+        }
+        match self.const_eval(&dim.size) {
+            Ok(n) if n > 0 && n <= 1 << 20 => Ok(n as u32),
+            Ok(n) => Err(Diagnostic::error(
+                "E0302",
+                format!("array size must be positive and at most 1048576, found {n}"),
+            )
+            .at(span, "here")),
+            Err(e) => Err(Diagnostic::error(
+                "E0303",
+                "array size must be a constant integer expression",
+            )
+            .at(self.eval_error_span(&dim.size, &e), e.message)),
+        }
+    }
+
+    /// Where an evaluation error in the expression `range` points: the token it names, or the
+    /// whole expression when it ended too early.
+    pub(super) fn eval_error_span(
+        &self,
+        range: &std::ops::Range<usize>,
+        e: &consteval::EvalError,
+    ) -> Span {
+        if range.start + e.at < range.end {
+            self.toks[range.start + e.at].span
+        } else {
+            tok_span(&self.toks, range)
+        }
+    }
+
+    pub(super) fn resolve(&self, ty: &TypeSpec, dims: &[ArrayDim]) -> Result<Ty, Diagnostic> {
+        let structs = &self.info.structs;
+        let mut t =
+            Ty::from_name(&ty.name, |n| structs.iter().any(|s| &*s.0 == n)).ok_or_else(|| {
+                Diagnostic::error("E0304", format!("unknown type '{}'", ty.name))
+                    .at(self.toks[ty.name_tok].span, "not a type")
+            })?;
+        if matches!(
+            t,
+            Ty::Scalar(Scalar::Double) | Ty::Vector(Scalar::Double, _)
+        ) || (ty.name.starts_with("dmat"))
+        {
+            return Err(Diagnostic::error(
+                "E0305",
+                format!(
+                    "'{}' (double precision) is not supported by glint's targets",
+                    ty.name
+                ),
+            )
+            .at(self.toks[ty.name_tok].span, "WGSL has no f64"));
+        }
+        for d in ty.array.iter().rev().chain(dims.iter().rev()) {
+            t = Ty::Array(Box::new(t), self.array_len(d)?);
+        }
+        Ok(t)
+    }
+
+    /// Gathers what lowering needs to know, and reports what the version forbids.
+    pub(super) fn collect(&mut self, diags: &mut Vec<Diagnostic>) {
+        let stage = self.input.stage;
+        let v = self.version;
+        let items = std::mem::take(&mut self.items);
+        for (idx, item) in items.iter().enumerate() {
+            match item {
+                Item::Struct(s) => self.collect_struct(s, idx, diags),
+                Item::Var(var) => {
+                    if let Some(def) = &var.ty.def {
+                        self.collect_struct(def, idx, diags);
+                    }
+                    self.collect_var(var, idx, diags);
+                }
+                Item::Function(f) => {
+                    if !self.info.functions.contains(&f.name) {
+                        self.info.functions.insert(f.name.clone());
+                    }
+                    if f.name.starts_with("gl_") {
+                        self.err(
+                            Diagnostic::error(
+                                "E0306",
+                                format!("'{}': names beginning with 'gl_' are reserved", f.name),
+                            )
+                            .at(self.toks[f.name_tok].span, "reserved name"),
+                            diags,
+                        );
+                    }
+                }
+                Item::Block(b) => self.collect_block(b, idx, diags),
+                _ => {}
+            }
+        }
+        self.items = items;
+        self.check_undefined_functions(diags);
+        // Built-ins used anywhere.
+        let mut precision_float = false;
+        let mut checked_precision = !(v.is_es() && stage == Stage::Fragment);
+        for (i, t) in self.toks.iter().enumerate() {
+            // Only a GLSL ES fragment shader needs a default float precision.
+            if !checked_precision && !precision_float {
+                if t.is("precision") && self.toks.get(i + 2).is_some_and(|t| t.is("float")) {
+                    precision_float = true;
+                }
+                let qualified = i > 0
+                    && (parse::is_precision(&self.toks[i - 1].text)
+                        || self.toks[i - 1].is("precision"));
+                let float_type = || {
+                    matches!(Ty::from_name(&t.text, |_| false),
+                        Some(ty) if ty.scalar() == Some(Scalar::Float) && !ty.is_opaque())
+                };
+                if !precision_float && !qualified && float_type() {
+                    checked_precision = true;
+                    diags.push(
+                        Diagnostic::error("E0307", format!("'{}' has no precision: a GLSL ES fragment shader needs a default precision for float", t.text))
+                            .at(t.span, "no precision qualifier")
+                            .note("add 'precision mediump float;' (or highp) at the top of the shader"),
+                    );
+                }
+            }
+            if !t.is_ident() || (i > 0 && self.toks[i - 1].is(".")) {
+                continue;
+            }
+            // Every name below starts with one of these bytes (vector constructors too).
+            if !matches!(
+                t.text.as_bytes()[0],
+                b'f' | b't' | b'd' | b'g' | b'v' | b'i' | b'u' | b'b' | b's'
+            ) {
+                continue;
+            }
+            match &*t.text {
+                "float"
+                    if !v.has_implicit_conversions()
+                        && self.toks.get(i + 1).is_some_and(Token::is_ident)
+                        && self.toks.get(i + 2).is_some_and(|t| t.is("="))
+                        && self.toks.get(i + 3).is_some_and(|t| t.kind == Kind::Int)
+                        && self.toks.get(i + 4).is_some_and(|t| t.is(";") || t.is(",")) =>
+                {
+                    let lit = &self.toks[i + 3];
+                    diags.push(
+                        Diagnostic::error("E0325", format!("cannot initialise 'float {}' with the int '{}': {v} has no implicit conversions", self.toks[i + 1].text, lit.text))
+                            .at(lit.span, "an int")
+                            .note(format!("write '{}.0'", lit.text)),
+                    );
+                }
+                "texture" | "textureProj" | "textureLod" | "textureProjLod" | "textureGrad"
+                | "textureOffset" | "texelFetch" | "textureSize"
+                    if !v.at_least(130, 300)
+                        && self.toks.get(i + 1).is_some_and(|t| t.is("("))
+                        && !self.info.functions.contains(t.text.as_str()) =>
+                {
+                    diags.push(
+                        Diagnostic::error("E0326", format!("'{}' is not available in {v}", t.text))
+                            .at(t.span, "needs GLSL 130 or GLSL ES 300")
+                            .note("use texture2D, textureCube and their friends"),
+                    );
+                }
+                "discard" if stage != Stage::Fragment => diags.push(
+                    Diagnostic::error("E0322", format!("'discard' is only allowed in a fragment shader, not in a {stage} shader"))
+                        .at(t.span, "not a fragment shader"),
+                ),
+                name if self.toks.get(i + 1).is_some_and(|n| n.is("(")) && literal_constructor_overflow(name, &self.toks, i + 1) => {
+                    diags.push(
+                        Diagnostic::error("E0323", format!("too many arguments to the '{name}' constructor"))
+                            .at(t.span, "more components than the type has"),
+                    );
+                }
+                "gl_Position" | "gl_PointSize" | "gl_VertexID" | "gl_InstanceID" if stage == Stage::Fragment => diags.push(
+                    Diagnostic::error("E0332", format!("'{}' is a vertex shader built-in, and this is a fragment shader", t.text))
+                        .at(t.span, "vertex stage only")
+                        .note("the stage comes from the file's extension (.vert, .frag) or -S; is this file compiled as the right stage?"),
+                ),
+                "gl_FragCoord" | "gl_FrontFacing" | "gl_FragDepth" | "gl_FragColor" | "gl_FragData" | "gl_PointCoord" if stage == Stage::Vertex => diags.push(
+                    Diagnostic::error("E0332", format!("'{}' is a fragment shader built-in, and this is a vertex shader", t.text))
+                        .at(t.span, "fragment stage only")
+                        .note("the stage comes from the file's extension (.vert, .frag) or -S; is this file compiled as the right stage?"),
+                ),
+                "gl_Position" => self.info.writes_position = true,
+                // Its redeclaration, `out float gl_ClipDistance[N];`.
+                "gl_ClipDistance" if i > 0 && self.toks[i - 1].is("float") => {}
+                "gl_ClipDistance" if stage == Stage::Vertex => {
+                    let index = match (self.toks.get(i + 1), self.toks.get(i + 2), self.toks.get(i + 3)) {
+                        (Some(o), Some(n), Some(c)) if o.is("[") && n.kind == Kind::Int && c.is("]") => {
+                            parse_int(&n.text).and_then(|k| u32::try_from(k).ok())
+                        }
+                        _ => None,
+                    };
+                    let used = self.info.clip_used.get_or_insert((t.span, 0, false));
+                    match index {
+                        Some(k) => used.1 = used.1.max(k.saturating_add(1)),
+                        None => used.2 = true,
+                    }
+                }
+                "gl_ClipDistance" | "gl_CullDistance" => diags.push(
+                    Diagnostic::error("E0329", format!("'{}' has no WGSL form here", t.text))
+                        .at(t.span, "not a vertex output")
+                        .note(if t.is("gl_CullDistance") {
+                            "WGSL has no cull distances: discard in the fragment shader instead"
+                        } else {
+                            "WGSL's clip distances are vertex outputs only: pass the value to the fragment shader in a varying of your own"
+                        }),
+                ),
+                "gl_PointSize" if stage == Stage::Vertex && self.info.point_size.is_none() => {
+                    self.info.point_size = Some(t.span);
+                    diags.push(
+                        Diagnostic::warning("W0303", "gl_PointSize has no WGSL form: WebGPU draws every point one pixel wide")
+                            .at(t.span, "kept in a private variable, which nothing reads")
+                            .note("to draw larger points in WebGPU, draw each one as a quad (two triangles) of the size you want"),
+                    );
+                }
+                "gl_PointCoord" if stage == Stage::Fragment => diags.push(
+                    Diagnostic::error("E0329", "gl_PointCoord has no WGSL form: WebGPU has no point sprites")
+                        .at(t.span, "a point's own coordinate")
+                        .note("draw each point as a quad and pass the corner's coordinate (0 to 1) as a varying; read that instead"),
+                ),
+                "gl_SamplePosition" if stage == Stage::Fragment => diags.push(
+                    Diagnostic::error("E0329", "gl_SamplePosition has no WGSL form: WebGPU gives a sample's index, not its position")
+                        .at(t.span, "the sample's position in the pixel")
+                        .note("the standard sample positions of WebGPU's 4x multisampling are fixed: index a constant table of them with gl_SampleID"),
+                ),
+                "gl_FragColor" | "gl_FragData" if stage == Stage::Fragment => {
+                    if !v.has_legacy_builtins() {
+                        diags.push(
+                            Diagnostic::error("E0308", format!("'{}' is not available in {v}", t.text))
+                                .at(t.span, "removed in GLSL 420 core and GLSL ES 300")
+                                .note("declare an output ('out vec4 fragColor;') and write to it"),
+                        );
+                    } else if t.is("gl_FragColor") {
+                        if self.info.frag_color.is_none() && v.at_least(130, 300) {
+                            diags.push(
+                                Diagnostic::warning("W1006", "'gl_FragColor' is deprecated since GLSL 130")
+                                    .at(t.span, "deprecated")
+                                    .note("declare 'out vec4 fragColor;' and write to it"),
+                            );
+                        }
+                        self.info.frag_color.get_or_insert(t.span);
+                    } else {
+                        match (self.toks.get(i + 1), self.toks.get(i + 2), self.toks.get(i + 3)) {
+                            (Some(o), Some(n), Some(c))
+                                if o.is("[") && n.kind == Kind::Int && c.is("]") =>
+                            {
+                                match parse_int(&n.text) {
+                                    Some(k @ 0..=7) => self.info.frag_data.push((k as u32, t.span)),
+                                    _ => diags.push(
+                                        Diagnostic::error("E0331", format!("gl_FragData index {} is out of range", n.text))
+                                            .at(n.span, "out of range")
+                                            .note("gl_FragData has gl_MaxDrawBuffers elements; glint gives 8 (WebGPU's maxColorAttachments): indices 0 to 7"),
+                                    ),
+                                }
+                            }
+                            _ => diags.push(
+                                Diagnostic::error("E0309", "gl_FragData must be indexed with a constant integer")
+                                    .at(t.span, "glint maps each element to its own output"),
+                            ),
+                        }
+                    }
+                }
+                name if (name.starts_with("gl_") || name == "ftransform") && COMPAT_BUILTINS.contains(&name) => diags.push(
+                    Diagnostic::error("E0310", format!("compatibility-profile built-in '{name}' is not supported"))
+                        .at(t.span, "fixed-function state")
+                        .note("declare a vertex input or a uniform for it and set it from the application"),
+                ),
+                name if v.has_legacy_builtins()
+                    && v.at_least(130, 300)
+                    && texture_function(name).is_some()
+                    && !self.info.functions.contains(name)
+                    && self.toks.get(i + 1).is_some_and(|t| t.is("(")) =>
+                {
+                    diags.push(
+                        Diagnostic::warning("W1006", format!("'{name}' is deprecated since GLSL 130"))
+                            .at(t.span, "deprecated")
+                            .note(format!("use '{}'", texture_function(name).map_or("texture", |f| f.0))),
+                    );
+                }
+                name if !v.has_legacy_builtins()
+                    && texture_function(name).is_some()
+                    && !self.info.functions.contains(name)
+                    && self.toks.get(i + 1).is_some_and(|t| t.is("(")) =>
+                {
+                    diags.push(
+                        Diagnostic::error("E0311", format!("'{name}' is not available in {v}"))
+                            .at(t.span, "removed in GLSL 420 core and GLSL ES 300")
+                            .note(format!("use '{}'", texture_function(name).map_or("texture", |f| f.0))),
+                    );
+                }
+                _ => {}
+            }
+        }
+        if let (Some(c), Some(d)) = (self.info.frag_color, self.info.frag_data.first()) {
+            diags.push(
+                Diagnostic::error(
+                    "E0312",
+                    "a shader may not write both gl_FragColor and gl_FragData",
+                )
+                .at(d.1, "gl_FragData used here")
+                .also(c, "gl_FragColor used here"),
+            );
+        }
+    }
+
+    pub(super) fn collect_struct(
+        &mut self,
+        s: &parse::StructDef,
+        idx: usize,
+        diags: &mut Vec<Diagnostic>,
+    ) {
+        let mut members = Vec::new();
+        for m in &s.members {
+            for d in &m.decls {
+                match self.resolve(&m.ty, &d.array) {
+                    Ok(t) => members.push((d.name.clone(), t)),
+                    Err(e) => diags.push(e),
+                }
+            }
+        }
+        if let Some((name, tok)) = &s.name {
+            self.info
+                .structs
+                .push((name.clone(), members, idx, self.toks[*tok].span));
+        }
+    }
+
+    pub(super) fn collect_block(&mut self, b: &BlockDecl, idx: usize, diags: &mut Vec<Diagnostic>) {
+        let storage = b.quals.storage();
+        if matches!(storage, Some(Storage::In | Storage::Out)) && &*b.name != "gl_PerVertex" {
+            self.collect_io_block(b, idx, storage == Some(Storage::Out), diags);
+            return;
+        }
+        let mut members = Vec::new();
+        let last = b.members.len().saturating_sub(1);
+        for (mi, m) in b.members.iter().enumerate() {
+            for d in &m.decls {
+                // A buffer's last member may be a runtime-sized array: `float data[];`.
+                let runtime = storage == Some(Storage::Buffer)
+                    && mi == last
+                    && d.array.first().is_some_and(|a| a.size.is_empty());
+                if runtime {
+                    match self.resolve(&m.ty, &d.array[1..]) {
+                        Ok(t) => members.push((
+                            d.name.clone(),
+                            Ty::Array(Box::new(t), 0),
+                            self.toks[d.name_tok].span,
+                        )),
+                        Err(e) => diags.push(e),
+                    }
+                    continue;
+                }
+                match self.resolve(&m.ty, &d.array) {
+                    Ok(t) => members.push((d.name.clone(), t, self.toks[d.name_tok].span)),
+                    Err(e) => diags.push(e),
+                }
+            }
+        }
+        if storage == Some(Storage::Uniform) {
+            self.info.blocks.push((
+                b.name.clone(),
+                b.instance.as_ref().map(|i| i.name.clone()),
+                members,
+            ));
+        }
+    }
+
+    /// An `in`/`out` block: its members become stage inputs or outputs of their own.
+    pub(super) fn collect_io_block(
+        &mut self,
+        b: &BlockDecl,
+        idx: usize,
+        output: bool,
+        diags: &mut Vec<Diagnostic>,
+    ) {
+        let stage = self.input.stage;
+        let v = self.version;
+        let span = self.toks[b.name_tok].span;
+        let error = |message: String, label: &str| {
+            Diagnostic::error("E0313", message).at(span, label.to_string())
+        };
+        if v.is_es() || v.number < 150 {
+            diags.push(error(
+                format!("interface blocks for stage inputs and outputs are not available in {v}"),
+                "needs desktop GLSL 150 or later",
+            ));
+            return;
+        }
+        if (stage == Stage::Vertex) != output {
+            diags.push(error(
+                format!(
+                    "'{}' block in a {stage} shader: vertex inputs and fragment outputs cannot be blocks",
+                    if output { "out" } else { "in" }
+                ),
+                "not allowed here",
+            ));
+            return;
+        }
+        if b.instance.as_ref().is_some_and(|i| !i.array.is_empty()) {
+            diags.push(error(
+                format!("arrays of interface block '{}' are not supported", b.name),
+                "array of blocks",
+            ));
+            return;
+        }
+        if let Some((q, tok)) = &b.quals.interpolation {
+            diags.push(
+                Diagnostic::error(
+                    "E0313",
+                    format!("'{q}' cannot qualify an interface block, only its members"),
+                )
+                .at(self.toks[*tok].span, "on the block"),
+            );
+            return;
+        }
+        let mut location = self.layout_u32(&b.quals, "location", MAX_LOCATION, diags);
+        let mut members = Vec::new();
+        for m in &b.members {
+            let interpolation = m.quals.interpolation.as_ref().map(|i| i.0.clone());
+            if let Some(l) = self.layout_u32(&m.quals, "location", MAX_LOCATION, diags) {
+                location = Some(l);
+            }
+            for d in &m.decls {
+                let ty = match self.resolve(&m.ty, &d.array) {
+                    Ok(t) => t,
+                    Err(e) => {
+                        diags.push(e);
+                        continue;
+                    }
+                };
+                let name = Text::from(format!("{}__{}", b.name, d.name));
+                // Members after one with a location take the locations that follow.
+                let next = location.map(|l| l.saturating_add(ty.location_count()));
+                let io = IoDecl {
+                    name: name.clone(),
+                    shown: Some(format!("{}.{}", b.name, d.name)),
+                    ty: ty.clone(),
+                    output,
+                    interpolation: interpolation.clone(),
+                    location,
+                    span: self.toks[d.name_tok].span,
+                    item: idx,
+                    decl: members.len(),
+                };
+                if !io_ok(&io, stage, diags) {
+                    continue;
+                }
+                members.push((d.name.clone(), name, ty));
+                self.info.io.push(io);
+                location = next;
+            }
+        }
+        self.info.io_blocks.push(IoBlock {
+            name: b.name.clone(),
+            span,
+            instance: b.instance.as_ref().map(|i| i.name.clone()),
+            members,
+        });
+    }
+
+    /// How many clip distances the vertex stage writes: the redeclared size, else the largest
+    /// constant index used plus one.
+    pub(super) fn clip_distances(&self) -> Option<u32> {
+        let (_, used, _) = self.info.clip_used?;
+        Some(self.info.clip_declared.unwrap_or(used))
+    }
+
+    /// The clip distances' checks, once the stage is collected: a size to give them, within
+    /// WebGPU's 8, and the device feature they need.
+    pub(super) fn check_clip_distances(&self, diags: &mut Vec<Diagnostic>) {
+        let Some((span, used, dynamic)) = self.info.clip_used else {
+            return;
+        };
+        if dynamic && self.info.clip_declared.is_none() {
+            diags.push(
+                Diagnostic::error("E0335", "gl_ClipDistance is indexed with a value that is not a constant, and has no size")
+                    .at(span, "how many clip distances?")
+                    .note("redeclare it with its size: 'out float gl_ClipDistance[2];'"),
+            );
+            return;
+        }
+        let n = self.info.clip_declared.unwrap_or(used);
+        if n > MAX_CLIP_DISTANCES || n < used {
+            diags.push(
+                Diagnostic::error("E0335", format!("{} clip distances: WebGPU has at most {MAX_CLIP_DISTANCES}, and every index must be below the size", n.max(used)))
+                    .at(span, "here"),
+            );
+            return;
+        }
+        diags.push(
+            Diagnostic::warning("W0306", "gl_ClipDistance needs WebGPU's optional 'clip-distances' feature")
+                .at(span, format!("{n} clip distance{}", if n == 1 { "" } else { "s" }))
+                .note("the WGSL says 'enable clip_distances;': request wgpu::Features::CLIP_DISTANCES when creating the device (adapters without it refuse the shader)"),
+        );
+    }
+
+    pub(super) fn collect_var(&mut self, var: &VarDecl, idx: usize, diags: &mut Vec<Diagnostic>) {
+        let stage = self.input.stage;
+        let v = self.version;
+        if builtin_redeclaration(var, stage) {
+            // Dropped from the lowered source: naga knows the built-in as declared.
+            if let Some(dim) = var.decls[0]
+                .array
+                .first()
+                .filter(|_| var.decls[0].name == "gl_ClipDistance")
+            {
+                match self.array_len(dim) {
+                    Ok(n) => self.info.clip_declared = Some(n),
+                    Err(e) => diags.push(e),
+                }
+            }
+            return;
+        }
+        for d in &var.decls {
+            let note = match &*d.name {
+                "gl_FragCoord" => Some("glint keeps 'in vec4 gl_FragCoord;' with at most origin_upper_left: WebGPU's fragment coordinates have their origin at the top left and pixel centers at .5, so pixel_center_integer (and the GL default origin, bottom left) have no form here"),
+                "gl_FragDepth" => Some("glint keeps 'out float gl_FragDepth;', with or without a depth layout qualifier (depth_any, depth_greater, depth_less, depth_unchanged)"),
+                "gl_ClipDistance" => Some("glint keeps 'out float gl_ClipDistance[N];' in a vertex shader: WGSL's clip distances are vertex outputs"),
+                "gl_CullDistance" => Some("WGSL has no cull distances: discard in the fragment shader instead"),
+                _ => None,
+            };
+            if let Some(note) = note {
+                diags.push(
+                    Diagnostic::error(
+                        "E0330",
+                        format!(
+                            "this redeclaration of the built-in '{}' is not supported",
+                            d.name
+                        ),
+                    )
+                    .at(self.toks[d.name_tok].span, "redeclared here")
+                    .note(note),
+                );
+            } else if d.name.starts_with("gl_") {
+                diags.push(
+                    Diagnostic::error(
+                        "E0306",
+                        format!("'{}': names beginning with 'gl_' are reserved", d.name),
+                    )
+                    .at(self.toks[d.name_tok].span, "reserved name"),
+                );
+            }
+        }
+        let Some((storage, stok)) = var.quals.storage else {
+            return;
+        };
+        let stok_span = self.toks[stok].span;
+        match storage {
+            Storage::Const => {
+                let is_int = matches!(&*var.ty.name, "int" | "uint");
+                for d in &var.decls {
+                    if let (true, Some(init)) = (is_int && d.array.is_empty(), &d.init) {
+                        if let Ok(value) = self.const_eval(init) {
+                            self.info.consts.insert(d.name.clone(), value);
+                        }
+                    }
+                }
+            }
+            Storage::Uniform => {
+                for d in &var.decls {
+                    let ty = match self.resolve(&var.ty, &d.array) {
+                        Ok(t) => t,
+                        Err(e) => {
+                            diags.push(e);
+                            continue;
+                        }
+                    };
+                    let span = self.toks[d.name_tok].span;
+                    if ty.is_opaque() {
+                        if matches!(ty, Ty::Array(..)) {
+                            diags.push(
+                                Diagnostic::error(
+                                    "E0314",
+                                    format!("arrays of samplers ('{}') are not supported", d.name),
+                                )
+                                .at(span, "sampler array"),
+                            );
+                            continue;
+                        }
+                        if split_sampler(&var.ty.name).is_none() {
+                            let note = match var.ty.name.as_str() {
+                                "samplerBuffer" | "isamplerBuffer" | "usamplerBuffer" => "WGSL has no buffer textures: read a storage buffer instead",
+                                _ => "glint splits combined samplers of 1D, 2D, 3D, cube and 2D and cube array textures (and lowers rectangle, 1D shadow and 1D array ones to 2D forms)",
+                            };
+                            diags.push(
+                                Diagnostic::error(
+                                    "E0315",
+                                    format!("uniform type '{}' is not supported", var.ty.name),
+                                )
+                                .at(self.toks[var.ty.name_tok].span, "no WGSL form")
+                                .note(note),
+                            );
+                            continue;
+                        }
+                        let binding = self.layout_u32(&var.quals, "binding", MAX_BINDING, diags);
+                        self.info.samplers.push(SamplerDecl {
+                            name: d.name.clone(),
+                            ty: var.ty.name.clone(),
+                            binding,
+                            span,
+                        });
+                        continue;
+                    }
+                    let init = d.init.as_ref().map(|r| {
+                        self.toks[r.clone()]
+                            .iter()
+                            .map(|t| &*t.text)
+                            .collect::<Vec<_>>()
+                            .join(" ")
+                    });
+                    self.info.uniforms.push(UniformDecl {
+                        name: d.name.clone(),
+                        ty,
+                        span,
+                        init,
+                        item: idx,
+                    });
+                }
+            }
+            Storage::Attribute | Storage::Varying | Storage::In | Storage::Out => {
+                let word = &*self.toks[stok].text;
+                let legacy = matches!(storage, Storage::Attribute | Storage::Varying);
+                if legacy && !v.has_attribute_varying() {
+                    diags.push(
+                        Diagnostic::error("E0316", format!("'{word}' is a reserved word in {v}"))
+                            .at(stok_span, "removed in GLSL ES 300")
+                            .note(if storage == Storage::Attribute {
+                                "use 'in'"
+                            } else {
+                                "use 'out' in the vertex shader and 'in' in the fragment shader"
+                            }),
+                    );
+                    return;
+                }
+                if !legacy && !v.has_in_out_globals() {
+                    diags.push(
+                        Diagnostic::error(
+                            "E0317",
+                            format!("'{word}' at global scope is not available in {v}"),
+                        )
+                        .at(stok_span, "needs GLSL 130 or GLSL ES 300")
+                        .note(
+                            if stage == Stage::Vertex && storage == Storage::In {
+                                "use 'attribute'"
+                            } else {
+                                "use 'varying'"
+                            },
+                        ),
+                    );
+                    return;
+                }
+                if storage == Storage::Attribute && stage != Stage::Vertex {
+                    diags.push(
+                        Diagnostic::error("E0318", "'attribute' declares vertex inputs and cannot be used in a fragment shader")
+                            .at(stok_span, "not a vertex shader"),
+                    );
+                    return;
+                }
+                if legacy && v.at_least(130, 300) && !v.is_es() {
+                    diags.push(
+                        Diagnostic::warning(
+                            "W1006",
+                            format!("'{word}' is deprecated since GLSL 130"),
+                        )
+                        .at(stok_span, "deprecated")
+                        .note(if storage == Storage::Attribute {
+                            "use 'in'"
+                        } else {
+                            "use 'out' in the vertex shader and 'in' in the fragment shader"
+                        }),
+                    );
+                }
+                let output = match storage {
+                    Storage::Out => true,
+                    Storage::Varying => stage == Stage::Vertex,
+                    _ => false,
+                };
+                let location = self.layout_u32(&var.quals, "location", MAX_LOCATION, diags);
+                let interpolation = var.quals.interpolation.as_ref().map(|i| i.0.clone());
+                for (k, d) in var.decls.iter().enumerate() {
+                    let ty = match self.resolve(&var.ty, &d.array) {
+                        Ok(t) => t,
+                        Err(e) => {
+                            diags.push(e);
+                            continue;
+                        }
+                    };
+                    let io = IoDecl {
+                        name: d.name.clone(),
+                        shown: None,
+                        ty,
+                        output,
+                        interpolation: interpolation.clone(),
+                        location: if k == 0 {
+                            location
+                        } else {
+                            location.map(|l| l + k as u32)
+                        },
+                        span: self.toks[d.name_tok].span,
+                        item: idx,
+                        decl: k,
+                    };
+                    if io_ok(&io, stage, diags) {
+                        self.info.io.push(io);
+                    }
+                }
+            }
+            _ => {}
+        }
+    }
+}
+
+/// Whether `io` can be a stage input or output of `stage` (reported where not).
+pub(super) fn io_ok(io: &IoDecl, stage: Stage, diags: &mut Vec<Diagnostic>) -> bool {
+    let (name, ty, span) = (io.shown(), &io.ty, io.span);
+    let first = io.location.unwrap_or(0);
+    if u64::from(first) + u64::from(ty.location_count()) > u64::from(MAX_LOCATION) + 1 {
+        diags.push(
+            Diagnostic::error(
+                "E0327",
+                format!(
+                    "'{name}' of type {ty} takes {} locations from location {first}; glint takes locations 0 to {MAX_LOCATION}",
+                    ty.location_count()
+                ),
+            )
+            .at(span, "too many locations"),
+        );
+        return false;
+    }
+    let interpolation = io.interpolation.as_deref();
+    let output = io.output;
+    let integer = matches!(ty.scalar(), Some(Scalar::Int | Scalar::Uint));
+    let problem = if matches!(ty, Ty::Struct(_) | Ty::Opaque(_))
+        || matches!(ty, Ty::Array(e, _) if matches!(**e, Ty::Struct(_)))
+    {
+        (
+            "E0319",
+            format!("'{name}': stage inputs and outputs of type '{ty}' are not supported"),
+            "struct or opaque interface variable",
+        )
+    } else if ty.scalar() == Some(Scalar::Bool) {
+        (
+            "E0320",
+            format!("'{name}': stage inputs and outputs cannot be bool"),
+            "bool interface variable",
+        )
+    } else if integer && stage == Stage::Fragment && !output && interpolation != Some("flat") {
+        (
+            "E0321",
+            format!("integer fragment input '{name}' must be qualified 'flat'"),
+            "integers are not interpolated",
+        )
+    } else {
+        return true;
+    };
+    diags.push(Diagnostic::error(problem.0, problem.1).at(span, problem.2));
+    false
+}
+
+/// `vec2(1.0, 2.0, 3.0)`: a vector constructor given more literal scalars than it has
+/// components (naga drops the extra ones; GLSL rejects them).
+pub(super) fn literal_constructor_overflow(name: &str, toks: &[Token], open: usize) -> bool {
+    let Some(Ty::Vector(_, n)) = Ty::from_name(name, |_| false) else {
+        return false;
+    };
+    let mut args = 1;
+    let mut i = open + 1;
+    while let Some(t) = toks.get(i) {
+        match &*t.text {
+            ")" => return args > n as usize,
+            "," => args += 1,
+            "-" | "+" => {}
+            _ if matches!(t.kind, Kind::Int | Kind::Float) || t.is("true") || t.is("false") => {}
+            _ => return false,
+        }
+        i += 1;
+    }
+    false
+}
+
+pub(super) const COMPAT_BUILTINS: &[&str] = &[
+    "gl_Vertex",
+    "gl_Normal",
+    "gl_Color",
+    "gl_SecondaryColor",
+    "gl_MultiTexCoord0",
+    "gl_MultiTexCoord1",
+    "gl_MultiTexCoord2",
+    "gl_MultiTexCoord3",
+    "gl_MultiTexCoord4",
+    "gl_MultiTexCoord5",
+    "gl_MultiTexCoord6",
+    "gl_MultiTexCoord7",
+    "gl_FogCoord",
+    "gl_ModelViewMatrix",
+    "gl_ProjectionMatrix",
+    "gl_ModelViewProjectionMatrix",
+    "gl_NormalMatrix",
+    "gl_TextureMatrix",
+    "gl_ModelViewMatrixInverse",
+    "gl_FrontColor",
+    "gl_BackColor",
+    "gl_TexCoord",
+    "gl_LightSource",
+    "gl_FrontMaterial",
+    "gl_LightModel",
+    "gl_FogFragCoord",
+    "gl_ClipVertex",
+    "ftransform",
+];
+
+/// WebGPU's `maxClipDistances` (and GL's minimum `gl_MaxClipDistances`).
+pub(super) const MAX_CLIP_DISTANCES: u32 = 8;
+
+/// The largest `layout(location = N)` glint takes (GL's and WebGPU's limits are far lower; a
+/// larger number is a typo or an attack, and location arithmetic stays far from overflow).
+pub(super) const MAX_LOCATION: u32 = 1023;

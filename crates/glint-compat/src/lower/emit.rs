@@ -1,0 +1,565 @@
+//! Emission: each stage's GLSL 450 for naga, written with its source map (declarations
+//! glint writes, the user's text with the rewriter's edits).
+
+use super::*;
+
+impl ProgramCx {
+    /// Structs the block needs, inner ones first.
+    pub(super) fn struct_order(&self, ty: &Ty, out: &mut Vec<Text>) {
+        match ty {
+            Ty::Struct(s) => {
+                if out.contains(s) {
+                    return;
+                }
+                if let Some(members) = self.structs.get(s) {
+                    for (_, t) in members {
+                        self.struct_order(t, out);
+                    }
+                }
+                out.push(s.clone());
+            }
+            Ty::Array(e, _) => self.struct_order(e, out),
+            _ => {}
+        }
+    }
+
+    pub(super) fn emit(
+        &self,
+        files: &Files,
+        stages: &[StageCx],
+        si: usize,
+        diags: &mut Vec<Diagnostic>,
+    ) -> LoweredStage {
+        let s = &stages[si];
+        let stage = s.input.stage;
+        let toks = &s.toks;
+        // The lowered text is about the user's, with the uniform block and locations added.
+        let mut w = Writer::with_capacity(
+            files,
+            files.get(s.input.file).text.len() * 5 / 4 + 1024,
+            toks.len() + 64,
+        );
+        let file_start = Span::new(s.input.file, 0, 0);
+        w.gen_lines("#version 450", s.version.span.unwrap_or(file_start));
+
+        // Rewrites inside function bodies and initializers.
+        let mut edits = Edits::new(toks.len());
+        let mut rw = Rewriter::new(self, s, &mut edits, diags);
+        rw.plan();
+
+        // Built-ins glint defines itself, before anything can call them.
+        for p in &rw.polyfills {
+            w.gen_lines(p.definition, file_start);
+        }
+        if let Some(span) = s.info.point_size {
+            w.gen_lines(&format!("float {POINT_SIZE_VARIABLE} = 1.0;"), span);
+        }
+
+        // Fragment outputs for gl_FragColor / gl_FragData.
+        if stage == Stage::Fragment {
+            if let Some(span) = s.info.frag_color {
+                w.gen_lines(
+                    &format!("layout(location = 0) out vec4 {};", self.frag_color_name),
+                    span,
+                );
+            }
+            for (k, name) in &self.frag_data_names {
+                if let Some(span) = s.info.frag_data.iter().find(|d| d.0 == *k).map(|d| d.1) {
+                    w.gen_lines(&format!("layout(location = {k}) out vec4 {name};"), span);
+                }
+            }
+        }
+
+        let has_uniforms = !s.info.uniforms.is_empty();
+        let first_uniform_item = s.info.uniforms.iter().map(|u| u.item).min();
+        // Structs emitted with the uniform block, so their own definitions later are dropped.
+        let mut injected: HashSet<Text> = HashSet::new();
+        let mut emitted: HashSet<Text> = HashSet::new();
+        let mut needed = Vec::new();
+        if has_uniforms {
+            for u in &self.uniforms {
+                self.struct_order(&u.ty, &mut needed);
+            }
+            for name in &needed {
+                let defined_before = s
+                    .info
+                    .structs
+                    .iter()
+                    .any(|d| d.0 == *name && Some(d.2) < first_uniform_item);
+                if !defined_before {
+                    injected.insert(name.clone());
+                }
+            }
+        }
+
+        for (idx, item) in s.items.iter().enumerate() {
+            if Some(idx) == first_uniform_item {
+                self.emit_uniform_section(&mut w, &needed, &injected, &mut emitted, file_start);
+            }
+            match item {
+                Item::Empty(_) | Item::Precision(_) => {}
+                Item::QualifierOnly(q, r) => {
+                    if q.other.iter().any(|&i| toks[i].is("invariant")) {
+                        diags.push(
+                            Diagnostic::warning(
+                                "W0301",
+                                "'invariant' is dropped: naga does not keep it",
+                            )
+                            .at(tok_span(toks, r), "ignored"),
+                        );
+                    } else {
+                        emit_range(&mut w, toks, r.clone(), &edits);
+                    }
+                }
+                Item::Struct(def) => {
+                    let skip = def.name.as_ref().is_some_and(|n| injected.contains(&n.0));
+                    if !skip {
+                        emit_range(&mut w, toks, def.range.start..item.range().end, &edits);
+                    }
+                }
+                Item::Var(var) => self.emit_var(&mut w, s, si, idx, var, &edits, &injected),
+                Item::Block(b) => self.emit_block(&mut w, s, si, idx, b, &edits, &mut emitted),
+                Item::Function(f) => {
+                    emit_range(&mut w, toks, f.range.clone(), &edits);
+                }
+            }
+        }
+        if has_uniforms && first_uniform_item.is_none() {
+            self.emit_uniform_section(&mut w, &needed, &injected, &mut emitted, file_start);
+        }
+        let (source, map) = w.finish();
+        LoweredStage {
+            stage,
+            file: s.input.file,
+            version: s.version,
+            source,
+            map,
+            clip_distances: s.clip_distances(),
+        }
+    }
+
+    /// Layout-identical structs for the structs in `needed` that need lowering, and their
+    /// converters; each once per stage.
+    pub(super) fn emit_std140_structs(
+        &self,
+        w: &mut Writer,
+        needed: &[Text],
+        emitted: &mut HashSet<Text>,
+        fallback: Span,
+    ) {
+        for name in needed {
+            let span = self.struct_home.get(name).map_or(fallback, |h| h.1);
+            let ty = Ty::Struct(name.clone());
+            if !needs_std140_lowering(&ty, &self.structs) || !emitted.insert(name.clone()) {
+                continue;
+            }
+            let members = &self.structs[name];
+            let shadow = std140_struct_name(name);
+            let pad = std140_padding(members.iter().map(|(_, t)| t), &self.structs);
+            let mut next_pad = 0;
+            let mut body = String::new();
+            for (k, (m, t)) in members.iter().enumerate() {
+                body.push_str("    ");
+                pad.declare(k, &mut next_pad, &mut body);
+                std140_storage(t, &self.structs).declare_into(m, &mut body);
+                body.push_str(";\n");
+            }
+            if pad.after > 0 {
+                body.push_str("    ");
+                pad.declare(members.len(), &mut next_pad, &mut body);
+                body.push('\n');
+            }
+            w.gen_lines(&format!("struct {shadow} {{\n{body}}};"), span);
+            // Member by member: naga gives arrays inside structs the std140 stride, so a
+            // constructor's `float[2](...)` would not have the member's type.
+            let mut body = Vec::new();
+            // A widened member (matCx2 declared matCx3) takes its value converted.
+            let widen = |t: &Ty, e: String| match widened_member(t) {
+                Some(w) => format!("{w}({e})"),
+                None => e,
+            };
+            for (m, t) in members {
+                match t {
+                    Ty::Array(e, n) if needs_std140_lowering(t, &self.structs) => {
+                        for i in 0..*n {
+                            let load =
+                                load_element(e, &format!("v.{m}"), &i.to_string(), &self.structs);
+                            body.push(format!("    r.{m}[{i}] = {};", widen(e, load)));
+                        }
+                    }
+                    _ => body.push(format!(
+                        "    r.{m} = {};",
+                        widen(t, load_expr(t, &format!("v.{m}"), &self.structs))
+                    )),
+                }
+            }
+            w.gen_lines(
+                &format!(
+                    "{name} {}({shadow} v) {{\n    {name} r;\n{}\n    return r;\n}}",
+                    load_fn_name(name),
+                    body.join("\n")
+                ),
+                span,
+            );
+        }
+    }
+
+    /// `ElemTy at(int i)` for a lowered array, so `a[i]` reads one element.
+    pub(super) fn emit_at_fn(
+        &self,
+        w: &mut Writer,
+        ty: &Ty,
+        base: &str,
+        name: impl FnOnce() -> String,
+        span: Span,
+    ) {
+        if let (true, Ty::Array(e, _)) = (needs_std140_lowering(ty, &self.structs), ty) {
+            w.gen_lines(
+                &format!(
+                    "{e} {}(int i) {{\n    return {};\n}}",
+                    name(),
+                    load_element(e, base, "i", &self.structs)
+                ),
+                span,
+            );
+        }
+    }
+
+    pub(super) fn emit_uniform_section(
+        &self,
+        w: &mut Writer,
+        needed: &[Text],
+        injected: &HashSet<Text>,
+        emitted: &mut HashSet<Text>,
+        fallback: Span,
+    ) {
+        // User structs the block needs but this stage has not defined yet.
+        for name in needed {
+            let span = self.struct_home.get(name).map_or(fallback, |h| h.1);
+            if injected.contains(name) {
+                let members = &self.structs[name];
+                let body: Vec<String> = members
+                    .iter()
+                    .map(|(m, t)| {
+                        format!("    {};", widened_member(t).unwrap_or(t.clone()).declare(m))
+                    })
+                    .collect();
+                w.gen_lines(&format!("struct {name} {{\n{}\n}};", body.join("\n")), span);
+            }
+        }
+        self.emit_std140_structs(w, needed, emitted, fallback);
+        let binding = self.uniform_binding.unwrap_or(0);
+        w.gen_lines(
+            &format!(
+                "layout(std140, set = 0, binding = {binding}) uniform {} {{",
+                self.block_name
+            ),
+            self.uniforms.first().map_or(fallback, |u| u.span),
+        );
+        let mut line = String::new();
+        let pad = std140_padding(self.uniforms.iter().map(|u| &u.ty), &self.structs);
+        let mut next_pad = 0;
+        for (k, u) in self.uniforms.iter().enumerate() {
+            line.clear();
+            pad.declare(k, &mut next_pad, &mut line);
+            u.storage.declare_into(&u.name, &mut line);
+            line.push(';');
+            w.gen_line("    ", &line, u.span);
+        }
+        w.gen_lines("};", self.uniforms.first().map_or(fallback, |u| u.span));
+        for u in &self.uniforms {
+            self.emit_at_fn(w, &u.ty, &u.name, || at_fn_name(&u.name), u.span);
+        }
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    pub(super) fn emit_var(
+        &self,
+        w: &mut Writer,
+        s: &StageCx,
+        si: usize,
+        idx: usize,
+        var: &VarDecl,
+        edits: &Edits,
+        injected: &HashSet<Text>,
+    ) {
+        if builtin_redeclaration(var, s.input.stage) {
+            return;
+        }
+        let toks = &s.toks;
+        match var.quals.storage() {
+            Some(Storage::Uniform) => {
+                // A struct defined inside a uniform declaration lives on without it.
+                if let Some(def) = &var.ty.def {
+                    if def.name.as_ref().is_some_and(|n| !injected.contains(&n.0)) {
+                        emit_range(w, toks, def.range.clone(), edits);
+                        w.gen(";", toks[def.range.start].span);
+                    }
+                }
+                for d in &var.decls {
+                    let Some(smp) = self.samplers.iter().find(|x| *x.name == *d.name) else {
+                        continue;
+                    };
+                    let (tex_ty, cmp) = split_sampler(&smp.ty).expect("checked in collect");
+                    let span = toks[d.name_tok].span;
+                    w.gen_lines(
+                        &format!(
+                            "layout(set = 0, binding = {}) uniform {tex_ty} {};\nlayout(set = 0, binding = {}) uniform {} {};",
+                            smp.texture_binding,
+                            smp.texture_name,
+                            smp.sampler_binding,
+                            if cmp { "samplerShadow" } else { "sampler" },
+                            smp.sampler_name
+                        ),
+                        span,
+                    );
+                }
+            }
+            Some(Storage::Attribute | Storage::Varying | Storage::In | Storage::Out) => {
+                let start = toks[var.range.start].span;
+                for io in s.info.io.iter().filter(|d| d.item == idx) {
+                    self.emit_io(w, s, si, io, &var.quals, &[], start);
+                }
+            }
+            _ => emit_range(w, toks, var.range.clone(), edits),
+        }
+    }
+
+    /// A stage input or output on its own line: `layout(location = 2) flat out vec3 n;`, with
+    /// the qualifiers of `quals` and `more` (an interface block's and its member's).
+    #[allow(clippy::too_many_arguments)]
+    pub(super) fn emit_io(
+        &self,
+        w: &mut Writer,
+        s: &StageCx,
+        si: usize,
+        io: &IoDecl,
+        quals: &parse::Qualifiers,
+        more: &[&parse::Qualifiers],
+        decl_start: Span,
+    ) {
+        let toks = &s.toks;
+        let l = self.locations[si].get(&io.name).copied().unwrap_or(0);
+        // What follows the location: the other layout qualifiers, interpolation, `in`/`out`.
+        let mut tail = String::with_capacity(32);
+        let all = std::iter::once(quals).chain(more.iter().copied());
+        for (k, v, _) in all.clone().flat_map(|q| &q.layout) {
+            if &**k == "location" {
+                continue;
+            }
+            tail.push_str(", ");
+            tail.push_str(k);
+            if let Some(r) = v {
+                tail.push_str(" = ");
+                for t in &toks[r.clone()] {
+                    tail.push_str(&t.text);
+                }
+            }
+        }
+        tail.push(')');
+        if let Some(i) = &io.interpolation {
+            tail.push(' ');
+            tail.push_str(i);
+        }
+        for &o in all.flat_map(|q| &q.other) {
+            tail.push(' ');
+            tail.push_str(&toks[o].text);
+        }
+        tail.push_str(if io.output { " out " } else { " in " });
+        let qualified = |location: u32, out: &mut String| {
+            out.push_str("layout(location = ");
+            push_u32(out, location);
+            out.push_str(&tail);
+        };
+        if let Ty::Matrix(c, r) = io.ty {
+            // naga takes no matrix between stages or from vertex buffers: one vector a column
+            // at consecutive locations, and the matrix a private variable copied from or to
+            // them in main ([`matrix_io_copies`]).
+            let mut out = String::new();
+            for k in 0..u32::from(c) {
+                qualified(l + k, &mut out);
+                out.push_str(&format!("vec{r} {};\n", matrix_column(&io.name, k)));
+            }
+            io.ty.declare_into(&io.name, &mut out);
+            out.push(';');
+            w.gen_lines(&out, io.span);
+            return;
+        }
+        let mut text = String::with_capacity(64);
+        qualified(l, &mut text);
+        let qualifiers = text.len();
+        io.ty.declare_into(&io.name, &mut text);
+        text.push(';');
+        w.gen_lines("", decl_start);
+        w.gen(&text[..qualifiers], decl_start);
+        w.gen(&text[qualifiers..], io.span);
+        w.gen_lines("", io.span);
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    pub(super) fn emit_block(
+        &self,
+        w: &mut Writer,
+        s: &StageCx,
+        si: usize,
+        idx: usize,
+        b: &BlockDecl,
+        edits: &Edits,
+        emitted: &mut HashSet<Text>,
+    ) {
+        let toks = &s.toks;
+        if &*b.name == "gl_PerVertex" {
+            return;
+        }
+        if matches!(b.quals.storage(), Some(Storage::In | Storage::Out)) {
+            // Each member on its own, in the order collect_io_block numbered them.
+            let start = toks[b.range.start].span;
+            let decls = b
+                .members
+                .iter()
+                .flat_map(|m| m.decls.iter().map(move |_| m));
+            for (k, m) in decls.enumerate() {
+                if let Some(io) = s.info.io.iter().find(|d| d.item == idx && d.decl == k) {
+                    self.emit_io(w, s, si, io, &b.quals, &[&m.quals], start);
+                }
+            }
+            return;
+        }
+        let mut needed = Vec::new();
+        for x in self.block_members.iter().filter(|x| *x.block == *b.name) {
+            self.struct_order(&x.ty, &mut needed);
+        }
+        self.emit_std140_structs(w, &needed, emitted, toks[b.name_tok].span);
+        let info = self
+            .blocks
+            .iter()
+            .find(|x| x.info.name == *b.name)
+            .map(|x| &x.info);
+        let Some(info) = info else { return };
+        let mut layout: Vec<String> = b
+            .quals
+            .layout
+            .iter()
+            .filter(|(k, _, _)| !matches!(&**k, "binding" | "set" | "shared" | "packed" | "std140"))
+            .map(|(k, v, _)| match v {
+                Some(r) => format!(
+                    "{k} = {}",
+                    toks[r.clone()].iter().map(|t| &*t.text).collect::<String>()
+                ),
+                None => k.to_string(),
+            })
+            .collect();
+        if !info.buffer && !layout.iter().any(|l| l == "std430") {
+            layout.insert(0, "std140".into());
+        } else if info.buffer && !layout.iter().any(|l| l == "std430" || l == "std140") {
+            layout.insert(0, "std430".into());
+        }
+        layout.push(format!("set = 0, binding = {}", info.binding));
+        let span = toks[b.name_tok].span;
+        w.gen_lines("", span);
+        w.gen(
+            &format!(
+                "layout({}) {} ",
+                layout.join(", "),
+                if info.buffer { "buffer" } else { "uniform" }
+            ),
+            toks[b.range.start].span,
+        );
+        let lowered = |m: &str| {
+            self.block_members
+                .iter()
+                .find(|x| *x.block == *b.name && *x.name == *m)
+        };
+        if b.quals.storage() != Some(Storage::Uniform)
+            || !b
+                .members
+                .iter()
+                .flat_map(|m| &m.decls)
+                .any(|d| lowered(&d.name).is_some())
+        {
+            // The rest of the block as written, from its name on.
+            emit_range(w, toks, b.name_tok..b.range.end, edits);
+            return;
+        }
+        w.token(&toks[b.name_tok]);
+        w.gen(" {", span);
+        let pad = std140_padding(info.members.iter().map(|(_, t)| t), &self.structs);
+        let mut next_pad = 0;
+        let mut k = 0;
+        for m in &b.members {
+            for d in &m.decls {
+                let dspan = toks[d.name_tok].span;
+                let mut padding = String::new();
+                pad.declare(k, &mut next_pad, &mut padding);
+                k += 1;
+                match lowered(&d.name) {
+                    Some(x) => {
+                        let decl = std140_storage(&x.ty, &self.structs).declare(&x.name);
+                        w.gen_lines(&format!("    {padding}{decl};"), dspan);
+                    }
+                    None => {
+                        w.gen_lines("", dspan);
+                        if !toks[m.range.start].first {
+                            w.gen("    ", dspan);
+                        }
+                        if !padding.is_empty() {
+                            w.gen(&padding, dspan);
+                        }
+                        emit_range(w, toks, m.quals.range.start..m.ty.range.end, edits);
+                        emit_range(w, toks, d.range.clone(), edits);
+                        w.gen(";", dspan);
+                    }
+                }
+            }
+        }
+        w.gen_lines("", span);
+        let close = b
+            .instance
+            .as_ref()
+            .map_or(b.range.end - 2, |i| i.range.start - 1);
+        emit_range(w, toks, close..b.range.end, edits);
+        for x in self.block_members.iter().filter(|x| *x.block == *b.name) {
+            self.emit_at_fn(w, &x.ty, &x.base(), || x.at_fn(), span);
+        }
+    }
+}
+
+pub(super) fn emit_range(w: &mut Writer, toks: &[Token], r: std::ops::Range<usize>, edits: &Edits) {
+    let mut i = r.start;
+    while i < r.end {
+        let Some(e) = edits.get(i) else {
+            // A run of tokens left as they are.
+            let mut j = i + 1;
+            while j < r.end && edits.get(j).is_none() {
+                j += 1;
+            }
+            while i < j {
+                i += w.tokens(&toks[i..j]);
+            }
+            continue;
+        };
+        if !e.prepend.is_empty() {
+            let mut p: Vec<&(usize, String)> = e.prepend.iter().collect();
+            p.sort_by_key(|x| std::cmp::Reverse(x.0));
+            let text: String = p.iter().map(|x| x.1.as_str()).collect();
+            w.gen(&text, toks[i].span);
+        }
+        match &e.replace {
+            Some(t) => w.replace(&toks[i], t),
+            None => w.token(&toks[i]),
+        }
+        if let Some(a) = &e.append {
+            w.gen(a, toks[i].span);
+        }
+        i += 1;
+    }
+}
+
+/// The vector glint declares for column `k` of a matrix input or output: `m__c0`.
+pub(super) fn matrix_column(name: &str, k: u32) -> String {
+    let mut s = String::with_capacity(name.len() + 5);
+    s.push_str(name);
+    s.push_str("__c");
+    push_u32(&mut s, k);
+    s
+}

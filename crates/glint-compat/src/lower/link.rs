@@ -1,0 +1,438 @@
+//! Linking: the decisions that span both stages (the default block, bindings, locations,
+//! generated names) and the link errors.
+
+use super::*;
+
+impl ProgramCx {
+    pub(super) fn new(stages: &[StageCx], options: &Options) -> Self {
+        let vertex = stages.iter().find(|s| s.input.stage == Stage::Vertex);
+        let clip_remap = vertex.is_some_and(|v| match options.clip_space {
+            ClipSpace::Gl => true,
+            ClipSpace::Native => false,
+            ClipSpace::Auto => v.version.is_es() || v.version.number < 440,
+        } && v.info.writes_position);
+        let mut cx = ProgramCx {
+            polyfill_inverse: options.polyfill_inverse,
+            uniforms: Vec::new(),
+            uniform_binding: None,
+            block_name: String::new(),
+            instance_name: String::new(),
+            blocks: Vec::new(),
+            samplers: Vec::new(),
+            vertex_inputs: Vec::new(),
+            varyings: Vec::new(),
+            fragment_outputs: Vec::new(),
+            locations: vec![HashMap::new(); stages.len()],
+            block_members: Vec::new(),
+            structs: Structs::new(),
+            struct_home: HashMap::new(),
+            frag_color_name: String::new(),
+            frag_data_names: Vec::new(),
+            clip_remap,
+            generated: Vec::new(),
+            sampler_param_suffix: String::new(),
+        };
+        cx.block_name = cx.fresh(stages, "Uniforms");
+        cx.instance_name = cx.fresh(stages, "uniforms");
+        cx.frag_color_name = cx.fresh(stages, "fragColor");
+        cx.sampler_param_suffix = "_sampler".into();
+        cx
+    }
+
+    /// `base`, or `base_`, `base__`, ... : a name no user identifier and no earlier generated
+    /// name has.
+    pub(super) fn fresh(&mut self, stages: &[StageCx], base: &str) -> String {
+        let mut name = base.to_string();
+        while self.is_taken(stages, &name) {
+            name.push('_');
+        }
+        self.generated.push(name.clone());
+        name
+    }
+
+    pub(super) fn is_taken(&self, stages: &[StageCx], name: &str) -> bool {
+        self.generated.iter().any(|g| g == name)
+            || stages
+                .iter()
+                .any(|s| s.toks.iter().any(|t| t.is_ident() && t.is(name)))
+    }
+
+    pub(super) fn link(&mut self, stages: &[StageCx], diags: &mut Vec<Diagnostic>) {
+        // Structs of both stages.
+        for (si, s) in stages.iter().enumerate() {
+            for (name, members, _, span) in &s.info.structs {
+                match self.structs.get(name) {
+                    Some(existing) if existing != members => {
+                        let (hs, hspan) = self.struct_home[name];
+                        let _ = hs;
+                        diags.push(
+                            Diagnostic::error(
+                                "E0401",
+                                format!("struct '{name}' is defined differently in the two stages"),
+                            )
+                            .at(*span, "this definition")
+                            .also(hspan, "differs from this one"),
+                        );
+                    }
+                    Some(_) => {}
+                    None => {
+                        self.structs.insert(name.clone(), members.clone());
+                        self.struct_home.insert(name.clone(), (si, *span));
+                    }
+                }
+            }
+        }
+        for s in stages {
+            for (block, instance, members) in &s.info.blocks {
+                for (name, ty, _) in members {
+                    let known = self
+                        .block_members
+                        .iter()
+                        .any(|m| m.block == *block && m.name == *name);
+                    if !known && needs_std140_lowering(ty, &self.structs) {
+                        self.block_members.push(BlockMember {
+                            block: block.clone(),
+                            instance: instance.clone(),
+                            name: name.clone(),
+                            ty: ty.clone(),
+                        });
+                    }
+                }
+            }
+        }
+        // The default block: vertex stage first, then what only later stages declare.
+        let mut order: Vec<usize> = (0..stages.len()).collect();
+        order.sort_by_key(|&i| stages[i].input.stage);
+        // Uniform name -> index in `self.uniforms` (a program may declare thousands).
+        let mut by_name: HashMap<String, usize> = self
+            .uniforms
+            .iter()
+            .enumerate()
+            .map(|(i, u)| (u.name.clone(), i))
+            .collect();
+        for &si in &order {
+            let s = &stages[si];
+            for u in &s.info.uniforms {
+                if let Some(existing) = by_name.get(u.name.as_str()).map(|&i| &mut self.uniforms[i])
+                {
+                    if existing.ty != u.ty {
+                        diags.push(
+                            Diagnostic::error(
+                                "E0402",
+                                format!(
+                                    "uniform '{}' is declared {} in one stage and {} in another",
+                                    u.name, existing.ty, u.ty
+                                ),
+                            )
+                            .at(u.span, format!("declared {} here", u.ty))
+                            .also(existing.span, format!("declared {} here", existing.ty)),
+                        );
+                    } else if !existing.stages.contains(&s.input.stage) {
+                        existing.stages.push(s.input.stage);
+                    }
+                    continue;
+                }
+                by_name.insert(u.name.to_string(), self.uniforms.len());
+                self.uniforms.push(Uniform {
+                    name: u.name.as_str().to_owned(),
+                    storage: std140_storage(&u.ty, &self.structs),
+                    ty: u.ty.clone(),
+                    default: u.init.clone(),
+                    stages: vec![s.input.stage],
+                    span: u.span,
+                });
+            }
+        }
+        // Bindings: explicit ones are kept; the default block takes 0 when free, then user
+        // blocks, then each sampler's texture and sampler.
+        let mut used: HashSet<u32> = HashSet::new();
+        for &si in &order {
+            let s = &stages[si];
+            for item in &s.items {
+                if let Item::Block(b) = item {
+                    // Only uniform and buffer blocks take bindings (stage input and output
+                    // blocks became variables of their own).
+                    if &*b.name == "gl_PerVertex"
+                        || !matches!(b.quals.storage(), Some(Storage::Uniform | Storage::Buffer))
+                    {
+                        continue;
+                    }
+                    let explicit = s.layout_u32(&b.quals, "binding", MAX_BINDING, diags);
+                    if let Some(e) = self.blocks.iter_mut().find(|e| e.info.name == *b.name) {
+                        if !e.info.stages.contains(&s.input.stage) {
+                            e.info.stages.push(s.input.stage);
+                        }
+                        if e.explicit.is_none() {
+                            e.explicit = explicit;
+                        }
+                        continue;
+                    }
+                    if let Some(e) = explicit {
+                        used.insert(e);
+                    }
+                    let members = s
+                        .info
+                        .blocks
+                        .iter()
+                        .find(|x| x.0 == b.name)
+                        .map(|x| {
+                            x.2.iter()
+                                .map(|(n, t, _)| (n.as_str().to_owned(), t.clone()))
+                                .collect()
+                        })
+                        .unwrap_or_default();
+                    self.blocks.push(UserBlock {
+                        info: Block {
+                            name: b.name.as_str().to_owned(),
+                            instance: b.instance.as_ref().map(|i| i.name.as_str().to_owned()),
+                            members,
+                            binding: explicit.unwrap_or(0),
+                            buffer: b.quals.storage() == Some(Storage::Buffer),
+                            stages: vec![s.input.stage],
+                            span: s.toks[b.name_tok].span,
+                        },
+                        explicit,
+                    });
+                }
+            }
+            for smp in &s.info.samplers {
+                if let Some(b) = smp.binding {
+                    used.insert(b);
+                }
+            }
+        }
+        let mut next = 0u32;
+        let mut take = |used: &mut HashSet<u32>| {
+            while used.contains(&next) {
+                next += 1;
+            }
+            used.insert(next);
+            next
+        };
+        if !self.uniforms.is_empty() {
+            self.uniform_binding = Some(take(&mut used));
+        }
+        for b in &mut self.blocks {
+            b.info.binding = match b.explicit {
+                Some(e) => e,
+                None => take(&mut used),
+            };
+        }
+        for &si in &order {
+            let s = &stages[si];
+            for smp in &s.info.samplers {
+                if let Some(e) = self.samplers.iter_mut().find(|e| *e.name == *smp.name) {
+                    if e.ty != *smp.ty {
+                        diags.push(
+                            Diagnostic::error(
+                                "E0402",
+                                format!(
+                                    "uniform '{}' is declared {} in one stage and {} in another",
+                                    smp.name, e.ty, smp.ty
+                                ),
+                            )
+                            .at(smp.span, "here")
+                            .also(e.span, "and here"),
+                        );
+                    }
+                    if !e.stages.contains(&s.input.stage) {
+                        e.stages.push(s.input.stage);
+                    }
+                    continue;
+                }
+                let (_, comparison) = split_sampler(&smp.ty).expect("checked in collect");
+                let texture_binding = smp.binding.unwrap_or_else(|| take(&mut used));
+                let sampler_binding = take(&mut used);
+                let sampler_name = format!("{}{}", smp.name, self.sampler_param_suffix);
+                let sampler_name = self.fresh(stages, &sampler_name);
+                self.samplers.push(Sampler {
+                    name: smp.name.as_str().to_owned(),
+                    ty: smp.ty.as_str().to_owned(),
+                    texture_binding,
+                    sampler_binding,
+                    texture_name: smp.name.as_str().to_owned(),
+                    sampler_name,
+                    comparison,
+                    stages: vec![s.input.stage],
+                    span: smp.span,
+                });
+            }
+        }
+        self.assign_locations(stages, diags);
+        if let Some(span) = stages
+            .iter()
+            .find(|s| s.input.stage == Stage::Fragment)
+            .and_then(|s| s.info.frag_color)
+        {
+            self.fragment_outputs.push(Interface {
+                name: "gl_FragColor".into(),
+                shown: "gl_FragColor".into(),
+                location: 0,
+                ty: Ty::Vector(Scalar::Float, 4),
+                interpolation: None,
+                span,
+            });
+        }
+        // Names for gl_FragData[n].
+        let mut indices: Vec<u32> = stages
+            .iter()
+            .flat_map(|s| s.info.frag_data.iter().map(|d| d.0))
+            .collect();
+        indices.sort_unstable();
+        indices.dedup();
+        for k in indices {
+            let n = self.fresh(stages, &format!("fragData{k}"));
+            self.frag_data_names.push((k, n));
+        }
+    }
+
+    pub(super) fn assign_locations(&mut self, stages: &[StageCx], diags: &mut Vec<Diagnostic>) {
+        let vert = stages.iter().position(|s| s.input.stage == Stage::Vertex);
+        let frag = stages.iter().position(|s| s.input.stage == Stage::Fragment);
+        let number = |decls: Vec<&IoDecl>| -> Vec<(IoDecl, u32)> {
+            let mut used: HashSet<u32> = HashSet::new();
+            for d in &decls {
+                if let Some(l) = d.location {
+                    used.extend(l..l.saturating_add(d.ty.location_count()));
+                }
+            }
+            let mut next = 0;
+            decls
+                .into_iter()
+                .map(|d| {
+                    let l = d.location.unwrap_or_else(|| {
+                        let n = d.ty.location_count();
+                        while (next..next + n).any(|l| used.contains(&l)) {
+                            next += 1;
+                        }
+                        used.extend(next..next + n);
+                        let l = next;
+                        next += n;
+                        l
+                    });
+                    (d.clone(), l)
+                })
+                .collect()
+        };
+        let iface = |d: &IoDecl, l: u32| Interface {
+            name: d.name.to_string(),
+            shown: d.shown().to_owned(),
+            location: l,
+            ty: d.ty.clone(),
+            interpolation: d.interpolation.as_ref().map(|i| i.to_string()),
+            span: d.span,
+        };
+        if let Some(vi) = vert {
+            let io = &stages[vi].info.io;
+            for (d, l) in number(io.iter().filter(|d| !d.output).collect()) {
+                self.locations[vi].insert(d.name.clone(), l);
+                self.vertex_inputs.push(iface(&d, l));
+            }
+            for (d, l) in number(io.iter().filter(|d| d.output).collect()) {
+                self.locations[vi].insert(d.name.clone(), l);
+                self.varyings.push(iface(&d, l));
+            }
+        }
+        if let Some(fi) = frag {
+            let io = &stages[fi].info.io;
+            let inputs: Vec<&IoDecl> = io.iter().filter(|d| !d.output).collect();
+            if let Some(vi) = vert {
+                // A block matches the other stage's block of its name member by member.
+                for fb in &stages[fi].info.io_blocks {
+                    let Some(vb) = stages[vi].info.io_blocks.iter().find(|b| b.name == fb.name)
+                    else {
+                        continue;
+                    };
+                    let same = |a: &IoBlock, b: &IoBlock| {
+                        a.members.len() == b.members.len()
+                            && a.members
+                                .iter()
+                                .zip(&b.members)
+                                .all(|(x, y)| x.0 == y.0 && x.2 == y.2)
+                    };
+                    if !same(fb, vb) {
+                        diags.push(
+                            Diagnostic::error(
+                                "E0406",
+                                format!(
+                                    "interface block '{}' has different members in the two stages",
+                                    fb.name
+                                ),
+                            )
+                            .at(fb.span, "fragment input block")
+                            .also(vb.span, "vertex output block")
+                            .note("both stages need the same members, of the same types, in the same order"),
+                        );
+                    }
+                }
+                let vouts: Vec<&IoDecl> = stages[vi].info.io.iter().filter(|d| d.output).collect();
+                for d in &inputs {
+                    match vouts.iter().find(|v| v.name == d.name) {
+                        None => diags.push(
+                            Diagnostic::error(
+                                "E0403",
+                                format!(
+                                    "fragment input '{}' has no matching vertex output",
+                                    d.shown()
+                                ),
+                            )
+                            .at(d.span, "read here")
+                            .note(format!(
+                                "the vertex shader declares no output named '{}'",
+                                d.shown()
+                            )),
+                        ),
+                        Some(v) if v.ty != d.ty => diags.push(
+                            Diagnostic::error(
+                                "E0404",
+                                format!(
+                                    "fragment input '{}' is {} but the vertex output is {}",
+                                    d.shown(),
+                                    d.ty,
+                                    v.ty
+                                ),
+                            )
+                            .at(d.span, format!("declared {} here", d.ty))
+                            .also(v.span, format!("declared {} here", v.ty)),
+                        ),
+                        Some(v) => {
+                            let l = self.locations[vi][&v.name];
+                            if let Some(explicit) = d.location.filter(|e| *e != l) {
+                                diags.push(
+                                    Diagnostic::error("E0405", format!("fragment input '{}' is at location {explicit} but the vertex output is at location {l}", d.shown()))
+                                        .at(d.span, "here")
+                                        .also(v.span, "vertex output"),
+                                );
+                            }
+                            self.locations[fi].insert(d.name.clone(), l);
+                        }
+                    }
+                }
+                for v in &vouts {
+                    if !inputs.iter().any(|d| d.name == v.name) {
+                        diags.push(
+                            Diagnostic::warning(
+                                "W0401",
+                                format!(
+                                    "vertex output '{}' is not read by the fragment shader",
+                                    v.shown()
+                                ),
+                            )
+                            .at(v.span, "written but never read"),
+                        );
+                    }
+                }
+            } else {
+                for (d, l) in number(inputs) {
+                    self.locations[fi].insert(d.name.clone(), l);
+                    self.varyings.push(iface(&d, l));
+                }
+            }
+            let outputs: Vec<&IoDecl> = io.iter().filter(|d| d.output).collect();
+            for (d, l) in number(outputs) {
+                self.locations[fi].insert(d.name.clone(), l);
+                self.fragment_outputs.push(iface(&d, l));
+            }
+        }
+    }
+}
