@@ -22,8 +22,8 @@ pub fn run(out_dir: Option<&Path>) -> Result<Outcome, UsageError> {
     Ok(Outcome { status })
 }
 
-/// The lecture's scene, as bundled in `scenes/lecture.toml`.
-const LECTURE_SCENE: &str = include_str!("../scenes/lecture.toml");
+/// The lecture's scene, as bundled in `scenes/lecture.toml` (the report measures it too).
+pub(crate) const LECTURE_SCENE: &str = include_str!("../scenes/lecture.toml");
 
 /// Renders the lecture's scene to a PNG, compares the GPU's floating-point frame with the f64
 /// reference, and prints a short speed-against-error table against the exact sphere.

@@ -77,6 +77,10 @@ enum Command {
         /// Print the adapter, the shader variant and its uniform size.
         #[arg(long)]
         verbose: bool,
+        /// Render again whenever the scene file or a mesh it reads changes (polled every
+        /// 100 ms), until interrupted; an error is printed and the last good image kept.
+        #[arg(long)]
+        watch: bool,
     },
     /// Print a program's reflection: uniform blocks with their std140 layout, textures,
     /// samplers, vertex inputs, varyings and fragment outputs.
@@ -337,7 +341,14 @@ fn run(cli: Cli, format: MessageFormat) -> u8 {
             out,
             backend,
             verbose,
-        } => render_scene(&scene, &out, backend, verbose),
+            watch,
+        } => {
+            if watch {
+                watch_scene(&scene, &out, backend, verbose)
+            } else {
+                render_scene(&scene, &out, backend, verbose)
+            }
+        }
         Command::Lsp => {
             return match glint_lsp::run_stdio() {
                 Ok(()) => 0,
@@ -604,10 +615,72 @@ fn check_or_compile(
     Ok(Outcome { status })
 }
 
+fn gpu_for(backend: BackendArg) -> Result<glint_runtime::Gpu, UsageError> {
+    let backends = match backend {
+        BackendArg::Vulkan => wgpu::Backends::VULKAN,
+        BackendArg::Gl => wgpu::Backends::GL,
+        BackendArg::Any => wgpu::Backends::VULKAN | wgpu::Backends::GL,
+    };
+    glint_runtime::Gpu::new(backends).map_err(|e| UsageError::new(e.to_string()))
+}
+
 fn render_scene(
     path: &Path,
     out: &Path,
     backend: BackendArg,
+    verbose: bool,
+) -> Result<Outcome, UsageError> {
+    let gpu = gpu_for(backend)?;
+    render_once(&gpu, path, out, verbose)
+}
+
+/// `glint render --watch`: renders, then again each time a file the scene reads changes
+/// (modification time or size, polled every 100 ms). A scene that does not parse or render
+/// prints its error and leaves the last good PNG in place; each render prints one line. Runs
+/// until interrupted.
+fn watch_scene(
+    path: &Path,
+    out: &Path,
+    backend: BackendArg,
+    verbose: bool,
+) -> Result<Outcome, UsageError> {
+    use glint_runtime::scene::Scene;
+    let gpu = gpu_for(backend)?;
+    let stamp = |files: &[PathBuf]| -> Vec<Option<(std::time::SystemTime, u64)>> {
+        files
+            .iter()
+            .map(|f| {
+                std::fs::metadata(f)
+                    .ok()
+                    .and_then(|m| Some((m.modified().ok()?, m.len())))
+            })
+            .collect()
+    };
+    let mut seen: Option<Vec<Option<(std::time::SystemTime, u64)>>> = None;
+    let mut files = vec![path.to_path_buf()];
+    loop {
+        let now = stamp(&files);
+        if seen.as_ref() != Some(&now) {
+            // The meshes a scene reads can change with the scene.
+            if let Ok(scene) = Scene::from_file(path) {
+                files = scene.files();
+            }
+            seen = Some(stamp(&files));
+            let outcome = render_once(&gpu, path, out, verbose)?;
+            if outcome.status != 0 {
+                eprintln!("glint render --watch: keeping the last image; waiting for a change");
+            }
+            use std::io::Write as _;
+            let _ = std::io::stdout().flush();
+        }
+        std::thread::sleep(std::time::Duration::from_millis(100));
+    }
+}
+
+fn render_once(
+    gpu: &glint_runtime::Gpu,
+    path: &Path,
+    out: &Path,
     verbose: bool,
 ) -> Result<Outcome, UsageError> {
     use glint_runtime::scene::{render_scene, save_png, Scene};
@@ -618,13 +691,7 @@ fn render_scene(
             return Ok(Outcome { status: 1 });
         }
     };
-    let backends = match backend {
-        BackendArg::Vulkan => wgpu::Backends::VULKAN,
-        BackendArg::Gl => wgpu::Backends::GL,
-        BackendArg::Any => wgpu::Backends::VULKAN | wgpu::Backends::GL,
-    };
-    let gpu = glint_runtime::Gpu::new(backends).map_err(|e| UsageError::new(e.to_string()))?;
-    let rendered = match render_scene(&gpu, &scene, wgpu::TextureFormat::Rgba8UnormSrgb) {
+    let rendered = match render_scene(gpu, &scene, wgpu::TextureFormat::Rgba8UnormSrgb) {
         Ok(r) => r,
         Err(glint_runtime::scene::RenderError::Scene(e)) => {
             eprintln!("{e}");

@@ -18,7 +18,7 @@ use serde_json::json;
 
 use crate::{Outcome, UsageError};
 
-const LECTURE_SCENE: &str = include_str!("../scenes/lecture.toml");
+use crate::lecture::LECTURE_SCENE;
 
 /// One measured variant.
 #[derive(Clone, Debug)]

@@ -942,7 +942,81 @@ fn diagnostics_on_very_long_lines_stay_short() {
     );
 }
 
+/// `glint render --watch`: a render, another after an edit of the scene, and after an edit
+/// that breaks it the error on stderr and the last good PNG untouched.
+fn render_watch_follows_edits_and_keeps_the_last_good_image() {
+    use std::io::{BufRead, BufReader};
+    use std::sync::mpsc;
+    use std::time::Duration;
+    let d = temp("watch");
+    let scene = d.join("scene.toml");
+    let original = std::fs::read_to_string(root().join("scenes/lecture.toml")).expect("scene");
+    let small = original
+        .replace("width = 256", "width = 32")
+        .replace("height = 256", "height = 32");
+    std::fs::write(&scene, &small).expect("write");
+    let png = d.join("out.png");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_glint"))
+        .args(["render", "--watch", "-o"])
+        .arg(&png)
+        .arg(&scene)
+        .current_dir(root())
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("glint runs");
+    let (tx, rx) = mpsc::channel::<(bool, String)>();
+    for (err, stream) in [
+        (
+            false,
+            Box::new(child.stdout.take().expect("stdout")) as Box<dyn std::io::Read + Send>,
+        ),
+        (true, Box::new(child.stderr.take().expect("stderr"))),
+    ] {
+        let tx = tx.clone();
+        std::thread::spawn(move || {
+            for line in BufReader::new(stream).lines().map_while(Result::ok) {
+                let _ = tx.send((err, line));
+            }
+        });
+    }
+    let wait = |want_err: bool, what: &str| -> String {
+        loop {
+            match rx.recv_timeout(Duration::from_secs(120)) {
+                Ok((e, line)) if e == want_err && line.contains(what) => return line,
+                Ok(_) => {}
+                Err(_) => panic!("no line with {what:?} within two minutes"),
+            }
+        }
+    };
+    let first = wait(false, "-> ");
+    assert!(first.contains("32x32"), "{first}");
+    let before = std::fs::read(&png).expect("a PNG");
+    // Another background: a new image.
+    std::thread::sleep(Duration::from_millis(1100));
+    std::fs::write(
+        &scene,
+        small.replace(
+            "background = [0.05, 0.05, 0.08, 1.0]",
+            "background = [0.9, 0.1, 0.1, 1.0]",
+        ),
+    )
+    .expect("write");
+    wait(false, "-> ");
+    let after = std::fs::read(&png).expect("a PNG");
+    assert_ne!(before, after, "the edit changed nothing");
+    // A broken scene: its error, and the image stays.
+    std::thread::sleep(Duration::from_millis(1100));
+    std::fs::write(&scene, small.replace("[camera]", "[camera]\nzoom = 2.0")).expect("write");
+    let error = wait(true, "zoom");
+    wait(true, "keeping the last image");
+    assert_eq!(std::fs::read(&png).expect("a PNG"), after, "{error}");
+    let _ = child.kill();
+    let _ = child.wait();
+}
+
 glint_testkit::harness! {
+    #[needs(glint_testkit::GPU)] render_watch_follows_edits_and_keeps_the_last_good_image,
     #[needs(glint_testkit::GPU)] the_main_job_compares_with_the_f64_model,
     #[needs(glint_testkit::GL)] the_main_job_compares_with_the_f64_model_on_gl,
     no_command_runs_the_lecture,

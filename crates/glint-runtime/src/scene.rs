@@ -483,6 +483,22 @@ impl Scene {
         self.file.parent().map_or(p.to_path_buf(), |d| d.join(p))
     }
 
+    /// Every file the scene reads: the scene file and each OBJ mesh (what `glint render
+    /// --watch` watches).
+    #[must_use]
+    pub fn files(&self) -> Vec<PathBuf> {
+        let mut out = vec![self.file.clone()];
+        for o in &self.objects {
+            if let Some(p) = &o.path {
+                let p = self.resolve(p);
+                if !out.contains(&p) {
+                    out.push(p);
+                }
+            }
+        }
+        out
+    }
+
     /// The view matrix (world to eye), in f64.
     pub fn view(&self) -> M4<f64> {
         let c = &self.camera;
