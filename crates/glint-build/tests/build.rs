@@ -378,3 +378,116 @@ fn names_that_cannot_become_rust_are_clear_errors() {
     );
     assert!(build("my_shade", "ok.vert").is_ok());
 }
+
+/// Copies the directory `from` to `to`, leaving out `target`.
+fn copy_dir(from: &Path, to: &Path) {
+    std::fs::create_dir_all(to).expect("dir");
+    for e in std::fs::read_dir(from).expect("dir").filter_map(Result::ok) {
+        let p = e.path();
+        let name = e.file_name();
+        if name == "target" {
+            continue;
+        }
+        if p.is_dir() {
+            copy_dir(&p, &to.join(&name));
+        } else {
+            std::fs::copy(&p, to.join(&name)).expect("copy");
+        }
+    }
+}
+
+/// An edit to glint's own source reaches an application: a copy of glint's crates (so that
+/// the edit touches no file of this repository) is the app's build-dependency; after an edit
+/// to the lowering (the name it gives the uniform block's instance), cargo reruns the build
+/// script and the app's WGSL has the new name. glint-build keeps no up-to-date stamp of its
+/// own, so what cargo rebuilds is what the app gets.
+#[test]
+fn an_edit_to_glints_source_reaches_the_app() {
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../..")
+        .canonicalize()
+        .expect("root");
+    let ws = temp("glint-copy");
+    for c in ["glint-compat", "glint-core", "glint-build"] {
+        copy_dir(&root.join("crates").join(c), &ws.join("crates").join(c));
+    }
+    // The workspace's manifest for those crates and the app: its [workspace] tables, with
+    // the members and the path dependencies that exist here.
+    let manifest = std::fs::read_to_string(root.join("Cargo.toml")).expect("manifest");
+    let workspace = manifest
+        .split("\n[package]")
+        .next()
+        .expect("the workspace tables");
+    let workspace: String = workspace
+        .lines()
+        .filter(|l| {
+            !l.contains("path = ")
+                || ["glint-compat", "glint-core", "glint-build"]
+                    .iter()
+                    .any(|c| l.contains(&format!("\"crates/{c}\"")))
+        })
+        .map(|l| {
+            if l.starts_with("members = ") {
+                "members = [\"crates/glint-compat\", \"crates/glint-core\", \"crates/glint-build\", \"app\"]".to_string()
+            } else {
+                l.to_string()
+            }
+        })
+        .collect::<Vec<_>>()
+        .join("\n");
+    std::fs::write(ws.join("Cargo.toml"), workspace + "\n").expect("manifest");
+    std::fs::copy(root.join("Cargo.lock"), ws.join("Cargo.lock")).expect("lock");
+    let app = ws.join("app");
+    std::fs::create_dir_all(app.join("src")).expect("dir");
+    std::fs::create_dir_all(app.join("glsl")).expect("dir");
+    for f in ["lecture.vert", "lecture.frag"] {
+        std::fs::copy(root.join("shaders/glsl").join(f), app.join("glsl").join(f)).expect("copy");
+    }
+    std::fs::write(
+        app.join("Cargo.toml"),
+        "[package]\nname = \"glint-source-edit-app\"\nversion = \"0.1.0\"\nedition = \"2021\"\n\n[dependencies]\nbytemuck.workspace = true\nglam = { workspace = true, features = [\"bytemuck\"] }\nwgpu.workspace = true\n\n[build-dependencies]\nglint-build.workspace = true\n",
+    )
+    .expect("app manifest");
+    std::fs::write(
+        app.join("build.rs"),
+        "fn main() -> Result<(), glint_build::Error> {\n    glint_build::Builder::new().allow(\"W1004\").allow(\"W1005\").allow(\"W1006\").allow(\"W1001\").allow(\"W1002\").allow(\"W1003\").program(\"lecture\", [\"glsl/lecture.vert\", \"glsl/lecture.frag\"]).compile()?;\n    Ok(())\n}\n",
+    )
+    .expect("build.rs");
+    std::fs::write(
+        app.join("src/main.rs"),
+        "include!(concat!(env!(\"OUT_DIR\"), \"/glint_shaders.rs\"));\nfn main() {\n    println!(\"{}\", lecture::VERTEX_WGSL.contains(\"var<uniform> glint_edited_uniforms\"));\n}\n",
+    )
+    .expect("main.rs");
+    let run = || {
+        let out = Command::new(env!("CARGO"))
+            .args(["run", "--offline", "-q", "-p", "glint-source-edit-app"])
+            .env("CARGO_TARGET_DIR", root.join("target/app-test"))
+            .current_dir(&ws)
+            .output()
+            .expect("cargo runs");
+        let stdout = String::from_utf8_lossy(&out.stdout).into_owned();
+        assert!(
+            out.status.success(),
+            "{stdout}\n{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        stdout.trim().to_string()
+    };
+    assert_eq!(run(), "false");
+    // The edit: the name the lowering gives the default block's instance.
+    let link = ws.join("crates/glint-compat/src/lower/link.rs");
+    let text = std::fs::read_to_string(&link).expect("link.rs");
+    assert!(
+        text.contains("cx.fresh(stages, \"uniforms\")"),
+        "the line to edit moved"
+    );
+    std::fs::write(
+        &link,
+        text.replace(
+            "cx.fresh(stages, \"uniforms\")",
+            "cx.fresh(stages, \"glint_edited_uniforms\")",
+        ),
+    )
+    .expect("edit");
+    assert_eq!(run(), "true");
+}
