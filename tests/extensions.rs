@@ -1,4 +1,4 @@
-//! The extension macros glint predefines (`glint_compat::extensions`): each is one glslang
+//! The extension macros glint predefines (`glint_compat::EXTENSIONS`): each is one glslang
 //! predefines too for that profile, and a shader that takes the `#ifdef` path and uses what
 //! the extension adds compiles to SPIR-V that spirv-val accepts and WGSL that naga and tint
 //! accept.
@@ -8,7 +8,7 @@ mod common;
 use std::process::Command;
 
 use common::{run, tool};
-use glint_compat::extensions::EXTENSIONS;
+use glint_compat::EXTENSIONS;
 use glint_core::{Files, Options, Stage};
 
 /// Per extension and profile (true: GLSL ES): the `#version`, the declarations and the body

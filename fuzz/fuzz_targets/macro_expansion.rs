@@ -9,7 +9,7 @@ fuzz_target!(|data: &[u8]| {
     let text = String::from_utf8_lossy(data);
     let mut diags = Vec::new();
     let defines = vec![("SPOT".to_string(), "1".to_string())];
-    let _ = glint_compat::pp::preprocess(
+    let _ = glint_compat::preprocess(
         glint_compat::FileId(0),
         &text,
         glint_compat::Stage::Fragment,

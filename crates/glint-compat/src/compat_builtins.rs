@@ -23,9 +23,6 @@ use crate::diag::Diagnostic;
 use crate::lex::{Kind, Text, Token};
 use crate::version::{Profile, Stage, Version};
 
-/// How many lights the fixed-function lighting state has (`gl_MaxLights`: GL's minimum).
-pub const MAX_LIGHTS: u32 = 8;
-
 /// The fixed-function state's structs, as the GLSL 1.20 specification declares them (section
 /// 7.5), under the names glint gives them.
 const STRUCTS: &[(&str, &str)] = &[

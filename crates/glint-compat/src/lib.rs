@@ -21,32 +21,40 @@
 //! assert!(program.stages[1].source.contains("layout(location = 0) out vec4 fragColor;"));
 //! ```
 
-pub mod compat_builtins;
+// The pipeline's stages and passes are the crate's own; what other crates use is re-exported
+// below: the entry points (`lower_program`, `load_includes`, `preprocess`), the output model
+// (`Program`, `LoweredStage`, ...), diagnostics and files, the types and their std140 rules,
+// and the tables editors and tests ask (texture functions, compatibility built-ins,
+// extensions). `lex` (tokens, for editors), `source` (reading shader files) and `consteval`
+// (the constant evaluator) are public modules.
+mod compat_builtins;
 pub mod consteval;
-pub mod diag;
-pub mod extensions;
+mod diag;
+mod extensions;
 pub mod lex;
-pub mod lower;
-pub mod opaque_members;
-pub mod parse;
-pub mod polyfill;
-pub mod pp;
-pub mod reserved;
-pub mod sampler_arrays;
+mod lower;
+mod opaque_members;
+mod parse;
+mod polyfill;
+mod pp;
+mod reserved;
+mod sampler_arrays;
 pub mod source;
-pub mod srcmap;
-pub mod texture_forms;
-pub mod types;
-pub mod version;
+mod srcmap;
+mod texture_forms;
+mod types;
+mod version;
 
+pub use compat_builtins::{constant as builtin_constant, declaration as compat_declaration};
 pub use diag::{
     Diagnostic, Diagnostics, FileId, Files, Label, LineDirective, Severity, SourceFile, Span,
 };
+pub use extensions::{Extension, EXTENSIONS};
 pub use lower::{
     load_includes, lower_program, texture_function, Block, ClipSpace, Input, Interface,
     LoweredStage, Options, Program, Sampler, Uniform,
 };
-pub use pp::check_macro_name;
+pub use pp::{check_macro_name, preprocess, Preprocessed};
 pub use srcmap::SourceMap;
-pub use types::{is_std140_padding, Scalar, Ty};
+pub use types::{is_std140_padding, std140_align_size, Scalar, Structs, Ty};
 pub use version::{Profile, Stage, Version};

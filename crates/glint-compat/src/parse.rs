@@ -55,10 +55,6 @@ impl Qualifiers {
             .find(|l| &*l.0 == key)
             .and_then(|l| l.1.as_ref())
     }
-
-    pub fn has_layout(&self, key: &str) -> bool {
-        self.layout.iter().any(|l| &*l.0 == key)
-    }
 }
 
 /// `[N]` after a type or a name; `size` is empty for `[]`.
@@ -119,19 +115,14 @@ pub struct Param {
     pub quals: Qualifiers,
     pub ty: TypeSpec,
     pub name: Option<(Text, usize)>,
-    pub array: Vec<ArrayDim>,
-    pub range: Range<usize>,
 }
 
 #[derive(Clone, Debug)]
 pub struct FunctionDecl {
-    pub quals: Qualifiers,
     pub ret: TypeSpec,
     pub name: Text,
     pub name_tok: usize,
     pub params: Vec<Param>,
-    /// Token range of `( ... )`.
-    pub param_range: Range<usize>,
     /// Token range of `{ ... }`, for a definition.
     pub body: Option<Range<usize>>,
     pub range: Range<usize>,
@@ -644,14 +635,12 @@ impl<'a> Parser<'a> {
         }
         let (name, name_tok) = self.ident("a name")?;
         if self.peek_is("(") {
-            let ps = self.pos;
             self.pos += 1;
             let mut params = Vec::new();
             if self.peek_is("void") && self.at(1).is_some_and(|t| t.is(")")) {
                 self.pos += 1;
             }
             while !self.peek_is(")") {
-                let s = self.pos;
                 let pq = self.qualifiers()?;
                 let pty = self.type_spec()?;
                 let pname = if self.peek().is_some_and(Token::is_ident) {
@@ -659,13 +648,12 @@ impl<'a> Parser<'a> {
                 } else {
                     None
                 };
-                let array = self.array_dims()?;
+                // A parameter's array size is checked here and read again from its tokens.
+                self.array_dims()?;
                 params.push(Param {
                     quals: pq,
                     ty: pty,
                     name: pname,
-                    array,
-                    range: s..self.pos,
                 });
                 if self.peek_is(",") {
                     self.pos += 1;
@@ -683,7 +671,6 @@ impl<'a> Parser<'a> {
                 }
             }
             self.pos += 1;
-            let param_range = ps..self.pos;
             let body = if self.peek_is("{") {
                 let b = self.pos;
                 let e = self.skip_balanced()?;
@@ -693,12 +680,10 @@ impl<'a> Parser<'a> {
                 None
             };
             return Ok(Item::Function(FunctionDecl {
-                quals,
                 ret: ty,
                 name,
                 name_tok,
                 params,
-                param_range,
                 body,
                 range: start..self.pos,
             }));

@@ -74,10 +74,6 @@ pub struct Writer<'a> {
 }
 
 impl<'a> Writer<'a> {
-    pub fn new(files: &'a Files) -> Self {
-        Self::with_capacity(files, 0, 0)
-    }
-
     /// A writer with room for `bytes` of text and `entries` map entries (about one a token),
     /// so that writing does not grow them again and again.
     pub fn with_capacity(files: &'a Files, bytes: usize, entries: usize) -> Self {
@@ -307,14 +303,14 @@ mod tests {
         let pp = preprocess(file, src, Stage::Vertex, &[], &mut diags);
         assert!(diags.is_empty(), "{diags:?}");
         let toks = &pp.tokens;
-        let mut one = Writer::new(&files);
+        let mut one = Writer::with_capacity(&files, 0, 0);
         for t in toks {
             one.token(t);
         }
         // Every split of the tokens into runs.
         let mut calls = 0;
         for split in [1, 2, 3, 5, 8, toks.len()] {
-            let mut runs = Writer::new(&files);
+            let mut runs = Writer::with_capacity(&files, 0, 0);
             calls = 0;
             for chunk in toks.chunks(split) {
                 let mut i = 0;

@@ -11,7 +11,7 @@ use crate::analysis::Analysis;
 use crate::convert::{position, range, uri};
 
 /// The legacy words whose lowering is not in one of glint-compat's tables (those are asked:
-/// `texture_function` for the texture functions, `compat_builtins::declaration` for the
+/// `texture_function` for the texture functions, `compat_declaration` for the
 /// compatibility matrices, attributes and varyings): the word, what it is, what glint makes
 /// of it.
 const LEGACY: &[(&str, Legacy, &str)] = &[
@@ -44,7 +44,7 @@ fn legacy(word: &str) -> Option<(Legacy, String)> {
     }
     let declared = [Stage::Vertex, Stage::Fragment]
         .into_iter()
-        .find_map(|s| glint_compat::compat_builtins::declaration(word, s))?;
+        .find_map(|s| glint_compat::compat_declaration(word, s))?;
     Some((
         Legacy::Variable,
         format!("a compatibility-profile built-in: glint declares `{declared}` and reflects it under this name"),
@@ -495,7 +495,7 @@ fn hover_text(a: &Analysis, path: &Path, name: &str) -> Option<String> {
             continue;
         };
         let mut s = format!("**uniform** `{} {}`\n\n", m.ty, m.name);
-        let structs: glint_compat::types::Structs = p
+        let structs: glint_compat::Structs = p
             .structs
             .iter()
             .map(|(n, ms)| {
@@ -508,7 +508,7 @@ fn hover_text(a: &Analysis, path: &Path, name: &str) -> Option<String> {
             })
             .collect();
         let uniform = p.uniforms.iter().find(|u| u.name == name);
-        let align = uniform.map(|u| glint_compat::types::std140_align_size(&u.storage, &structs).0);
+        let align = uniform.map(|u| glint_compat::std140_align_size(&u.storage, &structs).0);
         s.push_str(&format!("std140: offset {}, size {}", m.offset, m.size));
         if let Some(al) = align {
             s.push_str(&format!(", alignment {al}"));
