@@ -7,6 +7,14 @@
 #[test]
 fn the_generated_module_matches_its_snapshot() {
     let generated = include_str!(concat!(env!("OUT_DIR"), "/glint_shaders.rs"));
+    let rustfmt = std::env::var_os("RUSTFMT").unwrap_or_else(|| "rustfmt".into());
+    assert!(
+        std::process::Command::new(&rustfmt)
+            .arg("--version")
+            .output()
+            .is_ok_and(|o| o.status.success()),
+        "rustfmt does not run: glint-build formats generated code with it and the snapshot is its formatting (rustup component add rustfmt; scripts/test.sh does)"
+    );
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("tests/snapshots/glint_shaders.rs.txt");
     if std::env::var("GLINT_BLESS").is_ok_and(|v| v == "1") {
@@ -27,7 +35,7 @@ fn the_generated_module_matches_its_snapshot() {
         );
     }
     // rustfmt-clean: rustfmt leaves it as it is.
-    let check = std::process::Command::new(std::env::var_os("RUSTFMT").unwrap_or_else(|| "rustfmt".into()))
+    let check = std::process::Command::new(&rustfmt)
         .args(["--edition", "2021", "--check"])
         .arg(concat!(env!("OUT_DIR"), "/glint_shaders.rs"))
         .output()
