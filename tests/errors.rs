@@ -90,6 +90,11 @@ fn every_case_is_an_error_with_a_snapshot() {
                     d.iter().any(|d| d.is_error()),
                     "{name}: failed without an error"
                 );
+                // A bad input is the user's error, never glint's (exit status 3).
+                assert!(
+                    d.iter().all(|d| d.code != "E9000"),
+                    "{name}: an internal error"
+                );
                 assert!(
                     d.iter().all(|d| d.primary_span().is_some()),
                     "{name}: a diagnostic without a location"
