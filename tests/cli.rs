@@ -338,8 +338,18 @@ fn large_files_are_refused_or_compiled_without_hanging() {
 fn generated_names_do_not_leak_into_diagnostics() {
     for entry in std::fs::read_dir(root().join("tests/out/errors")).expect("snapshots") {
         let t = std::fs::read_to_string(entry.expect("entry").path()).expect("read");
+        // glint's own words, not the quoted source lines (`4 │ c = vec4(gl_ClipDistance[0]);`).
+        let words: String = t
+            .lines()
+            .filter(|l| {
+                let l = l.trim_start();
+                let digits = l.chars().take_while(char::is_ascii_digit).count();
+                !(digits > 0 && l[digits..].trim_start().starts_with('│'))
+            })
+            .collect::<Vec<_>>()
+            .join("\n");
         for word in ["naga::", "glint_", "Handle", "[0]", "Expression ["] {
-            assert!(!t.contains(word), "{word} in {t}");
+            assert!(!words.contains(word), "{word} in {t}");
         }
     }
     let _ = Path::new("");
