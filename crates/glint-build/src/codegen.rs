@@ -9,7 +9,7 @@
 
 use std::fmt::Write as _;
 
-use glint_core::reflect::{self, Reflection, UniformBlock};
+use glint_core::reflect::{self, Reflection, ShaderStage, UniformBlock};
 use glint_core::{Compiled, Program, Scalar, Ty};
 
 /// `AmbientProduct` -> `ambient_product`, `vPosition` -> `v_position`, `u_color` -> `u_color`.
@@ -781,10 +781,10 @@ fn stage_const(s: glint_core::Stage) -> &'static str {
     }
 }
 
-fn visibility(stages: &[String]) -> &'static str {
-    let v = stages.iter().any(|s| s == "vertex");
-    let f = stages.iter().any(|s| s == "fragment");
-    let c = stages.iter().any(|s| s == "compute");
+fn visibility(stages: &[ShaderStage]) -> &'static str {
+    let v = stages.contains(&ShaderStage::Vertex);
+    let f = stages.contains(&ShaderStage::Fragment);
+    let c = stages.contains(&ShaderStage::Compute);
     match (v, f, c) {
         (true, true, _) => "wgpu::ShaderStages::VERTEX_FRAGMENT",
         (true, false, _) => "wgpu::ShaderStages::VERTEX",
@@ -930,11 +930,7 @@ pub fn program_module_with(
     // Bind group layout entries, in binding order.
     let mut entries: Vec<(u32, String)> = Vec::new();
     for b in &r.uniform_blocks {
-        let stages: Vec<String> = c
-            .stages
-            .iter()
-            .map(|s| s.lowered.stage.to_string())
-            .collect();
+        let stages: Vec<ShaderStage> = c.stages.iter().map(|s| s.lowered.stage.into()).collect();
         entries.push((
             b.binding,
             format!(

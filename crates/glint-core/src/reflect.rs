@@ -302,8 +302,8 @@ pub struct Member {
     pub matrix_stride: Option<u32>,
     /// The GLSL initializer, the member's default value.
     pub default: Option<String>,
-    /// Stages whose code reads the member (`vertex`, `fragment`).
-    pub stages: Vec<String>,
+    /// Stages whose code reads the member (`vertex`, `fragment` in JSON).
+    pub stages: Vec<ShaderStage>,
     /// A struct's members (of element 0, for an array of structs), offsets relative to the
     /// struct's start.
     #[serde(skip_serializing_if = "Vec::is_empty")]
@@ -323,7 +323,7 @@ pub struct Texture {
     /// `float`, `sint`, `uint` or `depth` in JSON.
     pub sample_type: SampleType,
     pub multisampled: bool,
-    pub stages: Vec<String>,
+    pub stages: Vec<ShaderStage>,
 }
 
 /// A texture's view dimension, as the validated module declares it.
@@ -440,7 +440,7 @@ pub struct SamplerBinding {
     pub set: u32,
     pub binding: u32,
     pub comparison: bool,
-    pub stages: Vec<String>,
+    pub stages: Vec<ShaderStage>,
 }
 
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
@@ -461,8 +461,8 @@ pub struct Varying {
     pub location: u32,
     #[serde(rename = "type")]
     pub ty: String,
-    /// `smooth` (perspective-correct, the default), `flat` or `noperspective`.
-    pub interpolation: String,
+    /// `smooth` (perspective-correct, the default), `flat` or `noperspective` in JSON.
+    pub interpolation: Interpolation,
 }
 
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
@@ -473,8 +473,64 @@ pub struct FragmentOutput {
     pub ty: String,
 }
 
-fn stage_name(s: glint_compat::Stage) -> String {
-    s.to_string()
+/// A shader stage, as reflection names it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum ShaderStage {
+    Vertex,
+    Fragment,
+    Compute,
+}
+
+impl From<glint_compat::Stage> for ShaderStage {
+    fn from(s: glint_compat::Stage) -> Self {
+        match s {
+            glint_compat::Stage::Vertex => ShaderStage::Vertex,
+            glint_compat::Stage::Fragment => ShaderStage::Fragment,
+            glint_compat::Stage::Compute => ShaderStage::Compute,
+        }
+    }
+}
+
+impl std::fmt::Display for ShaderStage {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            ShaderStage::Vertex => "vertex",
+            ShaderStage::Fragment => "fragment",
+            ShaderStage::Compute => "compute",
+        })
+    }
+}
+
+/// How a varying is interpolated.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Interpolation {
+    /// Perspective-correct, GLSL's default.
+    Smooth,
+    Flat,
+    Noperspective,
+}
+
+impl Interpolation {
+    /// The qualifier the user wrote (`flat`, `noperspective`, `smooth`), if any.
+    fn of(qualifier: Option<&str>) -> Self {
+        match qualifier {
+            Some("flat") => Interpolation::Flat,
+            Some("noperspective") => Interpolation::Noperspective,
+            _ => Interpolation::Smooth,
+        }
+    }
+}
+
+impl std::fmt::Display for Interpolation {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            Interpolation::Smooth => "smooth",
+            Interpolation::Flat => "flat",
+            Interpolation::Noperspective => "noperspective",
+        })
+    }
 }
 
 /// The wgpu `VertexFormat` for one location of a vertex input of type `ty`, and how many
@@ -607,7 +663,7 @@ fn member_of(
 }
 
 /// A struct's members are read wherever the struct is.
-fn set_stages(m: &mut Member, stages: &[String]) {
+fn set_stages(m: &mut Member, stages: &[ShaderStage]) {
     m.stages = stages.to_vec();
     for inner in &mut m.members {
         set_stages(inner, stages);
@@ -680,10 +736,10 @@ pub fn reflect(c: &Compiled) -> Reflection {
             let mut member = member_of(module, p, m, uname, uty, 0);
             end = end.max(member.offset + member.size);
             member.default = udefault.clone();
-            let stages: Vec<String> = used
+            let stages: Vec<ShaderStage> = used
                 .iter()
                 .filter(|(_, u)| u.contains(&index))
-                .map(|(s, _)| stage_name(*s))
+                .map(|(s, _)| ShaderStage::from(*s))
                 .collect();
             set_stages(&mut member, &stages);
             members.push(member);
@@ -699,7 +755,7 @@ pub fn reflect(c: &Compiled) -> Reflection {
         });
     }
     let stages_of =
-        |v: &[glint_compat::Stage]| v.iter().map(|s| stage_name(*s)).collect::<Vec<_>>();
+        |v: &[glint_compat::Stage]| v.iter().map(|s| ShaderStage::from(*s)).collect::<Vec<_>>();
     let textures = p
         .samplers
         .iter()
@@ -751,7 +807,7 @@ pub fn reflect(c: &Compiled) -> Reflection {
             name: i.name.clone(),
             location: i.location,
             ty: i.ty.to_string(),
-            interpolation: i.interpolation.clone().unwrap_or_else(|| "smooth".into()),
+            interpolation: Interpolation::of(i.interpolation.as_deref()),
         })
         .collect();
     let fragment_outputs = p

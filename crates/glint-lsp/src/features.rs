@@ -533,7 +533,8 @@ fn hover_text(a: &Analysis, path: &Path, name: &str) -> Option<String> {
             }
         }
         if !m.stages.is_empty() {
-            s.push_str(&format!("\n\nread by: {}", m.stages.join(", ")));
+            let stages: Vec<String> = m.stages.iter().map(ToString::to_string).collect();
+            s.push_str(&format!("\n\nread by: {}", stages.join(", ")));
         }
         return Some(s);
     }
