@@ -14,7 +14,6 @@ use glint_core::{
 };
 
 mod lecture;
-mod report;
 
 const EXIT_STATUS: &str = "\
 LINTS (warnings; -A CODE silences one, -W CODE reports it again, --deny warnings fails on any):
@@ -332,10 +331,7 @@ fn run(cli: Cli, format: MessageFormat) -> u8 {
     let result = match cli.command.unwrap_or(Command::Lecture { out_dir: None }) {
         Command::Lecture { out_dir } => lecture::run(out_dir.as_deref()),
         Command::Check(common) => check_or_compile(&common, None, None),
-        Command::Report { out_dir, quick } => {
-            let command: Vec<String> = std::env::args().collect();
-            report::run(&out_dir, quick, &command.join(" "))
-        }
+        Command::Report { out_dir, quick } => report(&out_dir, quick),
         Command::Render {
             scene,
             out,
@@ -613,6 +609,43 @@ fn check_or_compile(
         }
     }
     Ok(Outcome { status })
+}
+
+/// `glint report`: the measurement is glint-report's; here, its progress bar and summary.
+fn report(out_dir: &Path, quick: bool) -> Result<Outcome, UsageError> {
+    let command: Vec<String> = std::env::args().collect();
+    let bar = indicatif::ProgressBar::new(0);
+    if let Ok(style) =
+        indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} {msg} [{elapsed}]")
+    {
+        bar.set_style(style);
+    }
+    let mut progress = |done: u64, total: u64, what: &str| {
+        bar.set_length(total);
+        bar.set_position(done);
+        bar.set_message(what.to_string());
+    };
+    let summary = glint_report::run(
+        out_dir,
+        quick,
+        &command.join(" "),
+        lecture::LECTURE_SCENE,
+        Path::new("scenes/lecture.toml"),
+        &mut progress,
+    );
+    bar.finish_and_clear();
+    match summary {
+        Ok(s) => {
+            for line in s.lines {
+                println!("{line}");
+            }
+            Ok(Outcome { status: 0 })
+        }
+        Err(e) => {
+            eprintln!("glint report: {e}");
+            Ok(Outcome { status: 2 })
+        }
+    }
 }
 
 fn gpu_for(backend: BackendArg) -> Result<glint_runtime::Gpu, UsageError> {

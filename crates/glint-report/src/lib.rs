@@ -1,4 +1,9 @@
 //! `glint report`: every scene shading variant against the exact sphere, speed against error.
+//! A library of its own so that the compiler's binary is glue: [`run`] measures and writes the
+//! report and returns what to tell the user; it prints nothing (progress goes to a callback).
+//!
+//! Why one file of some 850 lines: the sweep, its tables, plots and JSON are one report's
+//! views of the same rows.
 //!
 //! The ground truth is the analytic sphere ray-cast in f64 through each pixel centre and shaded
 //! with the same model in f64 (`glint_runtime::reference::ground_truth`); the error is
@@ -16,9 +21,26 @@ use glint_runtime::scene::{
 use glint_runtime::{Clock, Frame};
 use serde_json::json;
 
-use crate::{Outcome, UsageError};
+/// Why the report could not be made: the GPU, the adapter, a file.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct ReportError(pub String);
 
-use crate::lecture::LECTURE_SCENE;
+impl std::fmt::Display for ReportError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for ReportError {}
+
+/// What the report measured, for the user: one line each.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Summary {
+    pub lines: Vec<String>,
+}
+
+/// Progress of the sweep: variants measured, of how many, and the one being measured.
+pub type Progress<'a> = dyn FnMut(u64, u64, &str) + 'a;
 
 /// One measured variant.
 #[derive(Clone, Debug)]
@@ -155,7 +177,7 @@ fn hard_cases(
     gpu: &glint_runtime::Gpu,
     base: &Scene,
     size: u32,
-) -> Result<Vec<HardRow>, UsageError> {
+) -> Result<Vec<HardRow>, ReportError> {
     let mut rows = Vec::new();
     for (case, mut scene) in hard_case_scenes(base) {
         scene.output.width = size;
@@ -219,7 +241,7 @@ fn hard_cases(
     // A case that compares (almost) nothing proves nothing: each must compare enough pixels
     // to stand for its scene.
     if let Some(r) = rows.iter().find(|r| r.compared < MIN_COMPARED) {
-        return Err(UsageError::new(format!(
+        return Err(ReportError(format!(
             "hard case '{}' ({}) compared {} pixels with the f64 model, fewer than {MIN_COMPARED}: its scene or the exclusion rules leave too little to check",
             r.case, r.program, r.compared
         )));
@@ -266,29 +288,40 @@ const LIGHTING: [(&str, Frequency, Model, bool); 5] = [
     ),
 ];
 
-fn err(e: impl std::fmt::Display) -> UsageError {
-    UsageError::new(e.to_string())
+fn err(e: impl std::fmt::Display) -> ReportError {
+    ReportError(e.to_string())
 }
 
-pub fn run(out_dir: &Path, quick: bool, command: &str) -> Result<Outcome, UsageError> {
+/// Measures every variant of `scene` (the lecture's scene file's text, read from
+/// `scene_path`) and writes `report.md`, `report.json` and the PNGs to `out_dir`; `quick`
+/// takes one resolution and fewer levels. `command` is recorded in the report.
+///
+/// # Errors
+/// No adapter, one that cannot render Rgba32Float, a scene that does not parse, a file that
+/// cannot be written.
+pub fn run(
+    out_dir: &Path,
+    quick: bool,
+    command: &str,
+    scene: &str,
+    scene_path: &Path,
+    progress: &mut Progress<'_>,
+) -> Result<Summary, ReportError> {
     let sweep = if quick { &QUICK } else { &FULL };
-    let base = Scene::from_str(LECTURE_SCENE, Path::new("scenes/lecture.toml")).map_err(err)?;
+    let base = Scene::from_str(scene, scene_path).map_err(err)?;
     let gpu = glint_runtime::Gpu::new(wgpu::Backends::VULKAN | wgpu::Backends::GL).map_err(err)?;
     let format = wgpu::TextureFormat::Rgba32Float;
     if !gpu.can_render_to(format) {
-        return Err(UsageError::new(format!(
+        return Err(ReportError(format!(
             "{}: cannot render Rgba32Float, which the comparison needs",
             gpu.describe()
         )));
     }
     std::fs::create_dir_all(out_dir).map_err(|e| err(format!("{}: {e}", out_dir.display())))?;
 
-    let total = sweep.sizes.len() * sweep.alphas.len() * LIGHTING.len() * sweep.n_lats.len();
-    let bar = indicatif::ProgressBar::new(total as u64);
-    bar.set_style(
-        indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} {msg} [{elapsed}]")
-            .map_err(err)?,
-    );
+    let total =
+        (sweep.sizes.len() * sweep.alphas.len() * LIGHTING.len() * sweep.n_lats.len()) as u64;
+    let mut done = 0u64;
     let mut rows = Vec::new();
     let mut clock = Clock::Wall;
     for &size in sweep.sizes {
@@ -314,7 +347,11 @@ pub fn run(out_dir: &Path, quick: bool, command: &str) -> Result<Outcome, UsageE
                     ground_truth(&s).ok_or_else(|| err("the sweep's sphere has no exact form"))?;
                 let mut previous: Option<f64> = None;
                 for &n_lat in sweep.n_lats {
-                    bar.set_message(format!("{size}px alpha {alpha} {lighting} {n_lat}"));
+                    progress(
+                        done,
+                        total,
+                        &format!("{size}px alpha {alpha} {lighting} {n_lat}"),
+                    );
                     s.objects[0].segments = vec![n_lat, 2 * n_lat];
                     let mesh = s.mesh(&s.objects[0]).map_err(err)?;
                     let (ms, frame, c) = time_render(&gpu, &s, format, sweep.frames)?;
@@ -336,7 +373,7 @@ pub fn run(out_dir: &Path, quick: bool, command: &str) -> Result<Outcome, UsageE
                         error,
                         order,
                     });
-                    bar.inc(1);
+                    done += 1;
                 }
                 if size == sweep.sizes[0] && alpha == 100.0 && lighting == "vertex-phong" {
                     write_truth(out_dir, &truth, size)?;
@@ -344,9 +381,9 @@ pub fn run(out_dir: &Path, quick: bool, command: &str) -> Result<Outcome, UsageE
             }
         }
     }
-    bar.set_message("hard cases");
+    progress(done, total, "hard cases");
     let hard = hard_cases(&gpu, &base, sweep.sizes[0])?;
-    bar.finish_and_clear();
+    progress(total, total, "");
 
     let adapter = gpu.describe();
     let md = markdown(&rows, &hard, sweep, &adapter, clock, command, quick);
@@ -361,30 +398,35 @@ pub fn run(out_dir: &Path, quick: bool, command: &str) -> Result<Outcome, UsageE
             plot(out_dir, &rows, size, alpha)?;
         }
     }
-    println!("report: {} variants on {adapter}", rows.len());
+    let mut lines = vec![format!("report: {} variants on {adapter}", rows.len())];
     for (size, alpha, front) in fronts(&rows, sweep) {
-        println!(
+        lines.push(format!(
             "  {size}x{size}, alpha {alpha}: Pareto front {}",
             front.join(", ")
-        );
+        ));
     }
     for h in &hard {
         if h.non_finite > 0 || h.worst_raster > 1.0 {
-            println!(
+            lines.push(format!(
                 "  hard case '{}', {} program: max error {:.2e} ({:.1}x the tolerance with the rasterizer's precision), {} NaN/Inf pixels",
                 h.case, h.program, h.max_error, h.worst_raster, h.non_finite
-            );
+            ));
         }
     }
-    println!("  wrote {} and {}", md_path.display(), json_path.display());
-    Ok(Outcome { status: 0 })
+    lines.push(format!(
+        "  wrote {} and {}",
+        md_path.display(),
+        json_path.display()
+    ));
+    Ok(Summary { lines })
 }
 
-/// DejaVu Sans (Bitstream Vera licence, `src/assets/DejaVuSans.LICENSE`): the plots' text.
+/// DejaVu Sans (Bitstream Vera licence, `crates/glint-report/src/assets/DejaVuSans.LICENSE`):
+/// the plots' text.
 static PLOT_FONT: &[u8] = include_bytes!("assets/DejaVuSans.ttf");
 
 /// Registers [`PLOT_FONT`] as plotters' "sans-serif" (once per process).
-fn register_plot_font() -> Result<(), UsageError> {
+fn register_plot_font() -> Result<(), ReportError> {
     static REGISTERED: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
     let ok = *REGISTERED.get_or_init(|| {
         plotters::style::register_font("sans-serif", plotters::style::FontStyle::Normal, PLOT_FONT)
@@ -401,7 +443,7 @@ const PLOT_SIZE: (u32, u32) = (960, 640);
 
 /// `speed-vs-error-SIZE-ALPHA.png`: time against RMSE, log-log, one line per lighting variant
 /// through its N_lat levels, and the Pareto front.
-fn plot(out_dir: &Path, rows: &[Row], size: u32, alpha: f64) -> Result<(), UsageError> {
+fn plot(out_dir: &Path, rows: &[Row], size: u32, alpha: f64) -> Result<(), ReportError> {
     use plotters::prelude::*;
     register_plot_font()?;
     let path = out_dir.join(format!("speed-vs-error-{size}-{alpha}.png"));
@@ -506,7 +548,7 @@ fn time_render(
     s: &Scene,
     format: wgpu::TextureFormat,
     frames: usize,
-) -> Result<(f64, Frame, Clock), UsageError> {
+) -> Result<(f64, Frame, Clock), ReportError> {
     let (r, mut times, clock) = render_scene_timed(gpu, s, format, frames).map_err(err)?;
     times.sort_by(f64::total_cmp);
     Ok((times[times.len() / 2], r.frame, clock))
@@ -705,7 +747,7 @@ fn srgb8(c: f64) -> u8 {
     (glint_lighting::srgb_encode(c.clamp(0.0, 1.0)) * 255.0).round() as u8
 }
 
-fn save(img: &image::RgbaImage, path: &Path) -> Result<(), UsageError> {
+fn save(img: &image::RgbaImage, path: &Path) -> Result<(), ReportError> {
     img.save(path)
         .map_err(|e| err(format!("{}: {e}", path.display())))
 }
@@ -714,7 +756,7 @@ fn write_truth(
     out_dir: &Path,
     truth: &[Option<([f64; 3], f64)>],
     size: u32,
-) -> Result<(), UsageError> {
+) -> Result<(), ReportError> {
     let mut img = image::RgbaImage::new(size, size);
     for (i, t) in truth.iter().enumerate() {
         let p = t.map_or([0, 0, 0, 255], |(c, _)| {
@@ -731,7 +773,7 @@ fn write_images(
     n_lat: u32,
     frame: &Frame,
     truth: &[Option<([f64; 3], f64)>],
-) -> Result<(), UsageError> {
+) -> Result<(), ReportError> {
     let (w, h) = (frame.width, frame.height);
     let mut render = image::RgbaImage::new(w, h);
     let mut heat = image::RgbaImage::new(w, h);
