@@ -388,31 +388,14 @@ fn field(ty: &Ty, program: &Program) -> Field {
     }
 }
 
-/// std140 size of a struct: members laid out with std140 alignment, rounded up to 16.
+/// std140 size of a struct (glint-compat's rules, through the program).
 fn struct_size(name: &str, program: &Program) -> u32 {
-    let mut off = 0u32;
-    for (_, t) in program.struct_members(name).unwrap_or(&[]) {
-        let (a, s) = std140(t, program);
-        off = off.div_ceil(a) * a + s;
-    }
-    off.div_ceil(16) * 16
+    program.std140_align_size(&Ty::Struct(name.into())).1
 }
 
-/// std140 (alignment, size) of a type.
+/// std140 (alignment, size) of a type (glint-compat's rules, through the program).
 fn std140(ty: &Ty, program: &Program) -> (u32, u32) {
-    match ty {
-        Ty::Scalar(_) => (4, 4),
-        Ty::Vector(_, 2) => (8, 8),
-        Ty::Vector(_, n) => (16, 4 * *n as u32),
-        Ty::Matrix(c, _) => (16, 16 * *c as u32),
-        Ty::Struct(s) => (16, struct_size(s, program)),
-        Ty::Array(e, n) => {
-            let (a, s) = std140(e, program);
-            let stride = s.div_ceil(16.max(a)) * 16.max(a);
-            (16.max(a), stride * n)
-        }
-        _ => (4, 4),
-    }
+    program.std140_align_size(ty)
 }
 
 /// One generated `#[repr(C)]` struct: fields at the given offsets with explicit padding.

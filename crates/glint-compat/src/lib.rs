@@ -56,5 +56,5 @@ pub use lower::{
 };
 pub use pp::{check_macro_name, preprocess, Preprocessed};
 pub use srcmap::SourceMap;
-pub use types::{is_std140_padding, std140_align_size, Scalar, Structs, Ty};
+pub use types::{is_std140_padding, Scalar, Ty};
 pub use version::{Profile, Stage, Version};

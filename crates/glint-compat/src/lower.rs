@@ -197,6 +197,24 @@ impl Program {
             .find(|s| s.0 == name)
             .map(|s| s.1.as_slice())
     }
+
+    /// The std140 alignment and size of `ty` with this program's structs: the rules of
+    /// `types::std140_align_size`, the one place glint knows them.
+    pub fn std140_align_size(&self, ty: &Ty) -> (u32, u32) {
+        let structs: crate::types::Structs = self
+            .structs
+            .iter()
+            .map(|(n, ms)| {
+                (
+                    n.as_str().into(),
+                    ms.iter()
+                        .map(|(mn, t)| (mn.as_str().into(), t.clone()))
+                        .collect(),
+                )
+            })
+            .collect();
+        crate::types::std140_align_size(ty, &structs)
+    }
 }
 
 /// Lowers `inputs` (at most one per stage) as one program. Returns the program and its

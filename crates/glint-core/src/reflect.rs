@@ -626,8 +626,9 @@ fn member_of(
         }
         _ => (None, None, None),
     };
+    // A std140 matrix's column stride is its alignment (glint-compat's rules).
     let matrix_stride = match elem.map_or(user, |e| e.1) {
-        Ty::Matrix(..) => Some(16),
+        t @ Ty::Matrix(..) => Some(program.std140_align_size(t).0),
         _ => None,
     };
     let struct_name = match elem.map_or(user, |e| e.1) {

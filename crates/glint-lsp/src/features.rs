@@ -495,20 +495,9 @@ fn hover_text(a: &Analysis, path: &Path, name: &str) -> Option<String> {
             continue;
         };
         let mut s = format!("**uniform** `{} {}`\n\n", m.ty, m.name);
-        let structs: glint_compat::Structs = p
-            .structs
-            .iter()
-            .map(|(n, ms)| {
-                (
-                    n.as_str().into(),
-                    ms.iter()
-                        .map(|(mn, t)| (mn.as_str().into(), t.clone()))
-                        .collect(),
-                )
-            })
-            .collect();
+
         let uniform = p.uniforms.iter().find(|u| u.name == name);
-        let align = uniform.map(|u| glint_compat::std140_align_size(&u.storage, &structs).0);
+        let align = uniform.map(|u| p.std140_align_size(&u.storage).0);
         s.push_str(&format!("std140: offset {}, size {}", m.offset, m.size));
         if let Some(al) = align {
             s.push_str(&format!(", alignment {al}"));
