@@ -9,8 +9,8 @@ use crate::{failure_status, print_diagnostics, summary, Outcome, UsageError};
 /// The lecture's per-vertex lighting program, exactly as the lecture writes it.
 pub const PROGRAMS: &[(&str, &str, &str)] = &[(
     "lecture",
-    include_str!("../shaders/glsl/lecture.vert"),
-    include_str!("../shaders/glsl/lecture.frag"),
+    shaders::LECTURE_VERT_SOURCE,
+    shaders::LECTURE_FRAG_SOURCE,
 )];
 
 pub fn run(out_dir: Option<&Path>) -> Result<Outcome, UsageError> {

@@ -24,6 +24,12 @@
 
 include!(concat!(env!("OUT_DIR"), "/glint_shaders.rs"));
 
+/// The lecture's per-vertex lighting program's vertex shader, exactly as the lecture writes it
+/// (`glsl/lecture.vert`): the one copy glint's main job and tools read.
+pub const LECTURE_VERT_SOURCE: &str = include_str!("../glsl/lecture.vert");
+/// Its fragment shader (`glsl/lecture.frag`).
+pub const LECTURE_FRAG_SOURCE: &str = include_str!("../glsl/lecture.frag");
+
 /// `docs/codegen.md`'s example app, compiled as a doc test so that it cannot go stale.
 #[cfg(doctest)]
 #[doc = include_str!("../../docs/codegen.md")]
