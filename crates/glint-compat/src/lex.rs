@@ -169,6 +169,18 @@ pub struct Token {
 }
 
 impl Token {
+    /// A token glint writes where `self` is (its span, line and hide set): `text` of `kind`,
+    /// never first on its line, with white space before it or not.
+    #[must_use]
+    pub fn derived(&self, text: &str, kind: Kind, space: bool) -> Token {
+        let mut t = self.clone();
+        t.text = Text::from(text);
+        t.kind = kind;
+        t.first = false;
+        t.space = space;
+        t
+    }
+
     pub fn is(&self, text: &str) -> bool {
         // Most comparisons fail on the length or the first byte; only then call memcmp.
         let b = text.as_bytes();
@@ -224,6 +236,80 @@ pub const MAX_CHAR_ERRORS: usize = 20;
 
 /// Tokenizes `text`. Errors (an unterminated comment, a character GLSL does not have) are
 /// collected; lexing goes on after them.
+/// The index of the bracket that closes the one at `open` (`(`, `[` or `{`), if it closes.
+pub fn closing(toks: &[Token], open: usize) -> Option<usize> {
+    let (o, c) = match toks.get(open)?.single() {
+        b'(' => (b'(', b')'),
+        b'[' => (b'[', b']'),
+        b'{' => (b'{', b'}'),
+        _ => return None,
+    };
+    let mut depth = 0usize;
+    for (k, t) in toks.iter().enumerate().skip(open) {
+        let s = t.single();
+        if s == o {
+            depth += 1;
+        } else if s == c {
+            // Counted from an opener: at least 1 here.
+            depth -= 1;
+            if depth == 0 {
+                return Some(k);
+            }
+        }
+    }
+    None
+}
+
+/// The index of the bracket that opens the one at `close` (`)`, `]` or `}`), if any.
+pub fn opening(toks: &[Token], close: usize) -> Option<usize> {
+    let (o, c) = match toks.get(close)?.single() {
+        b')' => (b'(', b')'),
+        b']' => (b'[', b']'),
+        b'}' => (b'{', b'}'),
+        _ => return None,
+    };
+    let mut depth = 0usize;
+    for k in (0..=close).rev() {
+        let s = toks[k].single();
+        if s == c {
+            depth += 1;
+        } else if s == o {
+            depth -= 1;
+            if depth == 0 {
+                return Some(k);
+            }
+        }
+    }
+    None
+}
+
+/// The token ranges of the comma-separated arguments (or parameters) of the `(` at `open`,
+/// the last ending at its `)`: one empty range for `()`; `None` when it does not close.
+pub fn arguments(toks: &[Token], open: usize) -> Option<Vec<std::ops::Range<usize>>> {
+    let mut out = Vec::new();
+    let mut depth = 0usize;
+    let mut start = open + 1;
+    for (k, t) in toks.iter().enumerate().skip(open) {
+        match t.single() {
+            b'(' | b'[' => depth += 1,
+            b']' => depth = depth.saturating_sub(1),
+            b')' => {
+                depth = depth.saturating_sub(1);
+                if depth == 0 {
+                    out.push(start..k);
+                    return Some(out);
+                }
+            }
+            b',' if depth == 1 => {
+                out.push(start..k);
+                start = k + 1;
+            }
+            _ => {}
+        }
+    }
+    None
+}
+
 pub fn lex(file: FileId, text: &str, diags: &mut Vec<Diagnostic>) -> Vec<Token> {
     let bytes = text.as_bytes();
     // About one token per five bytes of real shaders; growing the vector costs more than this.

@@ -25,7 +25,7 @@
 
 use std::collections::{HashMap, HashSet};
 
-use crate::lex::{Kind, Text, Token};
+use crate::lex::{arguments, closing, Kind, Text, Token};
 use crate::types::is_opaque_name;
 
 /// A struct with opaque members: their types and names, and whether other members remain.
@@ -161,12 +161,8 @@ pub fn split(toks: Vec<Token>, shown: &mut Vec<(String, String)>) -> Vec<Token> 
                 };
                 shown.push((name.clone(), glsl));
                 let mut push = |text: &str, kind: Kind| {
-                    let mut tok = toks[d.start].clone();
-                    tok.text = Text::from(text);
-                    tok.kind = kind;
+                    let mut tok = toks[d.start].derived(text, kind, true);
                     tok.span = span;
-                    tok.first = false;
-                    tok.space = true;
                     out.push(tok);
                 };
                 push("uniform", Kind::Ident);
@@ -185,8 +181,7 @@ pub fn split(toks: Vec<Token>, shown: &mut Vec<(String, String)>) -> Vec<Token> 
             && !toks.get(i.wrapping_sub(1)).is_some_and(|p| p.is("."))
             && toks.get(i + 1).is_some_and(|n| n.is("["))
         {
-            if let Some(ty) = instances.get(&t.text) {
-                let close = matching_bracket(&toks, i + 1);
+            if let (Some(ty), Some(close)) = (instances.get(&t.text), closing(&toks, i + 1)) {
                 if let (Some(dot), Some(m)) = (toks.get(close + 1), toks.get(close + 2)) {
                     if dot.is(".") && structs[ty].opaque.iter().any(|(_, n)| *n == m.text) {
                         let mut tok = t.clone();
@@ -250,7 +245,14 @@ fn uniform_decls(toks: &[Token], structs: &HashMap<Text, Split>) -> Vec<UniformD
         else {
             continue;
         };
-        let dims = next.is("[").then(|| (k + 2, matching_bracket(toks, k + 2)));
+        let dims = if next.is("[") {
+            match closing(toks, k + 2) {
+                Some(c) => Some((k + 2, c)),
+                None => continue,
+            }
+        } else {
+            None
+        };
         let end = dims.map_or(k + 2, |(_, c)| c + 1);
         if structs.contains_key(&ty.text)
             && name.is_ident()
@@ -295,7 +297,9 @@ fn whole_struct_parameters(
         if !toks.get(i + 1).is_some_and(|n| n.is("(")) {
             continue;
         }
-        let params = parameters(&toks, i + 1);
+        let Some(params) = arguments(&toks, i + 1) else {
+            continue;
+        };
         let types: Vec<Option<Text>> = params
             .iter()
             .map(|r| {
@@ -335,14 +339,13 @@ fn whole_struct_parameters(
                 functions.get(&t.text),
                 toks.get(i + 1).is_some_and(|n| n.is("(")),
             ) {
-                let params = parameters(&toks, i + 1);
-                let close = params.last().map_or(toks.len(), |r| r.end);
-                if close >= toks.len() {
+                let Some(params) = arguments(&toks, i + 1) else {
                     // No `)`: left to the parser's error.
                     out.push(t.clone());
                     i += 1;
                     continue;
-                }
+                };
+                let close = params.last().map_or(i + 2, |r| r.end);
                 out.push(t.clone());
                 out.push(toks[i + 1].clone());
                 for (k, r) in params.iter().enumerate() {
@@ -373,11 +376,11 @@ fn whole_struct_parameters(
                     }
                     for (mty, m) in &split.opaque {
                         if !first {
-                            out.push(synthetic(name, ",", Kind::Punct));
+                            out.push(name.derived(",", Kind::Punct, true));
                         }
                         first = false;
-                        out.push(synthetic(name, mty, Kind::Ident));
-                        out.push(synthetic(name, &member_name(&name.text, m), Kind::Ident));
+                        out.push(name.derived(mty, Kind::Ident, true));
+                        out.push(name.derived(&member_name(&name.text, m), Kind::Ident, true));
                     }
                 }
                 out.push(toks[close].clone());
@@ -403,13 +406,12 @@ fn whole_struct_parameters(
         // A call: pass the opaque members after each struct argument.
         if depth > 0 && t.is_ident() && toks.get(i + 1).is_some_and(|n| n.is("(")) {
             if let Some(types) = functions.get(&t.text) {
-                let args = parameters(&toks, i + 1);
-                let close = args.last().map_or(toks.len(), |r| r.end);
-                if close >= toks.len() {
+                let Some(args) = arguments(&toks, i + 1) else {
                     out.push(t.clone());
                     i += 1;
                     continue;
-                }
+                };
+                let close = args.last().map_or(i + 2, |r| r.end);
                 out.push(t.clone());
                 out.push(toks[i + 1].clone());
                 for (k, r) in args.iter().enumerate() {
@@ -419,9 +421,8 @@ fn whole_struct_parameters(
                     let arg = &toks[r.clone()];
                     let st = types.get(k).and_then(Option::as_ref);
                     let root = arg.first().filter(|a| a.is_ident());
-                    let indexed = arg.len() > 1
-                        && arg[1].is("[")
-                        && matching_bracket(arg, 1) == arg.len() - 1;
+                    let indexed =
+                        arg.len() > 1 && arg[1].is("[") && closing(arg, 1) == Some(arg.len() - 1);
                     let whole = arg.len() == 1 || indexed;
                     // A parameter of the calling function (whole), or a uniform (indexed
                     // exactly when it is an array).
@@ -439,7 +440,7 @@ fn whole_struct_parameters(
                             }
                             for (_, m) in &split.opaque {
                                 if !first {
-                                    out.push(synthetic(a, ",", Kind::Punct));
+                                    out.push(a.derived(",", Kind::Punct, true));
                                 }
                                 first = false;
                                 let mut e = a.clone();
@@ -462,44 +463,6 @@ fn whole_struct_parameters(
     out
 }
 
-/// The token ranges of the comma-separated parameters (or arguments) of the parenthesis at
-/// `open`; the last range ends at the closing `)`. One empty range for `()`.
-fn parameters(toks: &[Token], open: usize) -> Vec<std::ops::Range<usize>> {
-    let mut out = Vec::new();
-    let mut depth = 0usize;
-    let mut start = open + 1;
-    for (k, t) in toks.iter().enumerate().skip(open) {
-        match t.single() {
-            b'(' | b'[' => depth += 1,
-            b']' => depth = depth.saturating_sub(1),
-            b')' => {
-                depth = depth.saturating_sub(1);
-                if depth == 0 {
-                    out.push(start..k);
-                    return out;
-                }
-            }
-            b',' if depth == 1 => {
-                out.push(start..k);
-                start = k + 1;
-            }
-            _ => {}
-        }
-    }
-    out.push(start..toks.len());
-    out
-}
-
-/// A token glint adds, where `at` is.
-fn synthetic(at: &Token, text: &str, kind: Kind) -> Token {
-    let mut t = at.clone();
-    t.text = Text::from(text);
-    t.kind = kind;
-    t.first = false;
-    t.space = true;
-    t
-}
-
 /// A uniform declaration of a struct with opaque members: its tokens from `uniform` to `;`.
 struct UniformDecl {
     start: usize,
@@ -508,24 +471,6 @@ struct UniformDecl {
     ty: Text,
     /// The `[` and `]` of an array of them.
     dims: Option<(usize, usize)>,
-}
-
-/// The index of the `]` that closes the `[` at `open` (or the last token).
-fn matching_bracket(toks: &[Token], open: usize) -> usize {
-    let mut depth = 0usize;
-    for (k, t) in toks.iter().enumerate().skip(open) {
-        match t.single() {
-            b'[' => depth += 1,
-            b']' => {
-                depth = depth.saturating_sub(1);
-                if depth == 0 {
-                    return k;
-                }
-            }
-            _ => {}
-        }
-    }
-    toks.len().saturating_sub(1)
 }
 
 /// Whether the opaque type at `k` starts a member declaration (after `{` or `;`, or a
@@ -546,23 +491,12 @@ fn is_member_start(toks: &[Token], k: usize) -> bool {
 /// The index of the `}` that closes the `{` at `open` (or the last token; `open` itself when
 /// it is no `{`).
 fn matching(toks: &[Token], open: usize) -> usize {
-    if !toks.get(open).is_some_and(|t| t.is("{")) {
-        return open.min(toks.len().saturating_sub(1));
+    let last = toks.len().saturating_sub(1);
+    if toks.get(open).is_some_and(|t| t.is("{")) {
+        closing(toks, open).unwrap_or(last)
+    } else {
+        open.min(last)
     }
-    let mut depth = 0usize;
-    for (k, t) in toks.iter().enumerate().skip(open) {
-        match t.single() {
-            b'{' => depth += 1,
-            b'}' => {
-                depth = depth.saturating_sub(1);
-                if depth == 0 {
-                    return k;
-                }
-            }
-            _ => {}
-        }
-    }
-    toks.len().saturating_sub(1)
 }
 
 /// The global structs with opaque members.

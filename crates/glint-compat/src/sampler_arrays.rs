@@ -26,7 +26,7 @@ use std::collections::{HashMap, HashSet};
 
 use crate::consteval;
 use crate::diag::{Diagnostic, Span};
-use crate::lex::{Kind, Text, Token};
+use crate::lex::{closing, opening, Kind, Text, Token};
 use crate::types::is_opaque_name;
 
 /// More elements than this are refused (WebGPU's default is 16 sampled textures a stage).
@@ -169,60 +169,6 @@ fn eval(toks: &[Token], consts: &HashMap<Text, i64>) -> Result<i64, consteval::E
     })
 }
 
-/// A new token with `text`, where `at` is.
-fn token(at: &Token, text: &str, kind: Kind) -> Token {
-    let mut t = at.clone();
-    t.text = Text::from(text);
-    t.kind = kind;
-    t.first = false;
-    t.space = true;
-    t
-}
-
-/// The index of the bracket that closes the one at `open` (`(` or `[`), if any.
-fn closing(toks: &[Token], open: usize) -> Option<usize> {
-    let (o, c) = match toks.get(open)?.single() {
-        b'(' => (b'(', b')'),
-        b'[' => (b'[', b']'),
-        _ => return None,
-    };
-    let mut depth = 0usize;
-    for (k, t) in toks.iter().enumerate().skip(open) {
-        let s = t.single();
-        if s == o {
-            depth += 1;
-        } else if s == c {
-            depth -= 1;
-            if depth == 0 {
-                return Some(k);
-            }
-        }
-    }
-    None
-}
-
-/// The index of the bracket that opens the one at `close`, if any.
-fn opening(toks: &[Token], close: usize) -> Option<usize> {
-    let (o, c) = match toks.get(close)?.single() {
-        b')' => (b'(', b')'),
-        b']' => (b'[', b']'),
-        _ => return None,
-    };
-    let mut depth = 0usize;
-    for k in (0..=close).rev() {
-        let s = toks[k].single();
-        if s == c {
-            depth += 1;
-        } else if s == o {
-            depth -= 1;
-            if depth == 0 {
-                return Some(k);
-            }
-        }
-    }
-    None
-}
-
 /// Splits the declaration whose `uniform` is at `u` when it declares an array of samplers:
 /// writes one declaration an element to `out` (after taking back a `layout(...)` already
 /// written) and returns the index of its `;`.
@@ -324,14 +270,14 @@ fn declaration(
         match binding {
             Some((start, end, v)) => {
                 out.extend(layout[..start].iter().cloned());
-                out.push(token(&layout[start], &(v + e).to_string(), Kind::Int));
+                out.push(layout[start].derived(&(v + e).to_string(), Kind::Int, true));
                 out.extend(layout[end..].iter().cloned());
             }
             None => out.extend(layout.iter().cloned()),
         }
         out.extend(toks[u..k].iter().cloned());
         out.push(ty.clone());
-        let mut n = token(name, &element, Kind::Ident);
+        let mut n = name.derived(&element, Kind::Ident, true);
         n.span = span;
         out.push(n);
         out.push(toks[close + 1].clone());
@@ -416,7 +362,7 @@ fn constant_uses(
         };
         match eval(&toks[i + 2..close], consts) {
             Ok(k) if (0..array.len).contains(&k) => {
-                let mut e = token(t, &element_name(&t.text, k), Kind::Ident);
+                let mut e = t.derived(&element_name(&t.text, k), Kind::Ident, true);
                 e.span = t.span.to(toks[close].span);
                 e.space = t.space;
                 e.first = t.first;
@@ -525,27 +471,27 @@ fn dynamic_uses(
         }
         let len = arrays[&name].len;
         let at = &toks[i];
-        let mut choice = vec![token(at, "(", Kind::Punct)];
+        let mut choice = vec![at.derived("(", Kind::Punct, true)];
         for k in 0..len {
             if k + 1 < len {
-                choice.push(token(at, "int", Kind::Ident));
-                choice.push(token(at, "(", Kind::Punct));
+                choice.push(at.derived("int", Kind::Ident, true));
+                choice.push(at.derived("(", Kind::Punct, true));
                 choice.extend(index.iter().cloned());
-                choice.push(token(at, ")", Kind::Punct));
-                choice.push(token(at, "==", Kind::Punct));
-                choice.push(token(at, &k.to_string(), Kind::Int));
-                choice.push(token(at, "?", Kind::Punct));
+                choice.push(at.derived(")", Kind::Punct, true));
+                choice.push(at.derived("==", Kind::Punct, true));
+                choice.push(at.derived(&k.to_string(), Kind::Int, true));
+                choice.push(at.derived("?", Kind::Punct, true));
             }
             choice.extend(toks[f..i].iter().cloned());
-            let mut e = token(at, &element_name(&name, k), Kind::Ident);
+            let mut e = at.derived(&element_name(&name, k), Kind::Ident, true);
             e.span = span;
             choice.push(e);
             choice.extend(toks[close + 1..=end].iter().cloned());
             if k + 1 < len {
-                choice.push(token(at, ":", Kind::Punct));
+                choice.push(at.derived(":", Kind::Punct, true));
             }
         }
-        choice.push(token(at, ")", Kind::Punct));
+        choice.push(at.derived(")", Kind::Punct, true));
         if toks.len() + choice.len() > MAX_TOKENS {
             fail(
                 diags,

@@ -19,7 +19,7 @@
 
 use std::collections::HashMap;
 
-use crate::lex::{Kind, Text, Token};
+use crate::lex::{arguments, Kind, Text, Token};
 use crate::lower::texture_function;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -53,18 +53,9 @@ fn form_of(ty: &str) -> Option<(Form, &'static str)> {
         .map(|(_, f, to)| (*f, *to))
 }
 
-/// A new token with `text`, where `at` is.
-fn token(at: &Token, text: &str, kind: Kind) -> Token {
-    let mut t = at.clone();
-    t.text = Text::from(text);
-    t.kind = kind;
-    t.first = false;
-    t.space = false;
-    t
-}
-
+/// A punctuator glint writes where `at` is.
 fn punct(at: &Token, text: &str) -> Token {
-    token(at, text, Kind::Punct)
+    at.derived(text, Kind::Punct, false)
 }
 
 /// Rewrites `toks` (see the module documentation).
@@ -129,13 +120,13 @@ fn rewrite_call(toks: &[Token], at: usize, form: Form) -> Option<(Vec<Token>, us
     let size = |out: &mut Vec<Token>| {
         // vec2(textureSize(s, 0)), spelled so that the version's checks do not take it for a
         // call the user wrote (`crate::polyfill` names it textureSize).
-        out.push(token(sampler, "vec2", Kind::Ident));
+        out.push(sampler.derived("vec2", Kind::Ident, false));
         out.push(punct(sampler, "("));
-        out.push(token(sampler, "glint_texture_size", Kind::Ident));
+        out.push(sampler.derived("glint_texture_size", Kind::Ident, false));
         out.push(punct(sampler, "("));
         out.push(sampler.clone());
         out.push(punct(sampler, ","));
-        out.push(token(sampler, "0", Kind::Int));
+        out.push(sampler.derived("0", Kind::Int, false));
         out.push(punct(sampler, ")"));
         out.push(punct(sampler, ")"));
     };
@@ -149,7 +140,7 @@ fn rewrite_call(toks: &[Token], at: usize, form: Form) -> Option<(Vec<Token>, us
         let arg = &toks[r.clone()];
         let at_arg = arg.first().unwrap_or(sampler);
         let wrap = |out: &mut Vec<Token>, helper: &str, with_size: bool| {
-            out.push(token(at_arg, helper, Kind::Ident));
+            out.push(at_arg.derived(helper, Kind::Ident, false));
             out.push(punct(at_arg, "("));
             out.extend(arg.iter().cloned());
             if with_size {
@@ -173,14 +164,14 @@ fn rewrite_call(toks: &[Token], at: usize, form: Form) -> Option<(Vec<Token>, us
                 } else {
                     ("ivec2", "0")
                 };
-                out.push(token(at_arg, ty, Kind::Ident));
+                out.push(at_arg.derived(ty, Kind::Ident, false));
                 out.push(punct(at_arg, "("));
                 out.extend(arg.iter().cloned());
                 out.push(punct(at_arg, ","));
-                out.push(token(
-                    at_arg,
+                out.push(at_arg.derived(
                     zero,
                     if is_grad { Kind::Float } else { Kind::Int },
+                    false,
                 ));
                 out.push(punct(at_arg, ")"));
             }
@@ -197,50 +188,23 @@ fn rewrite_call(toks: &[Token], at: usize, form: Form) -> Option<(Vec<Token>, us
             || (modern == "textureSize" && args.len() == 1))
     {
         out.push(punct(sampler, ","));
-        out.push(token(sampler, "0", Kind::Int));
+        out.push(sampler.derived("0", Kind::Int, false));
     }
     out.push(toks[close].clone());
     if modern == "textureSize" {
         match form {
             Form::Shadow1D => {
                 out.push(punct(sampler, "."));
-                out.push(token(sampler, "x", Kind::Ident));
+                out.push(sampler.derived("x", Kind::Ident, false));
             }
             Form::Array1D => {
                 out.push(punct(sampler, "."));
-                out.push(token(sampler, "xz", Kind::Ident));
+                out.push(sampler.derived("xz", Kind::Ident, false));
             }
             Form::Rect => {}
         }
     }
     Some((out, close))
-}
-
-/// The token ranges of the arguments of the parenthesis at `open` (the last one ends at the
-/// closing `)`); `None` when it does not close.
-fn arguments(toks: &[Token], open: usize) -> Option<Vec<std::ops::Range<usize>>> {
-    let mut out = Vec::new();
-    let mut depth = 0usize;
-    let mut start = open + 1;
-    for (k, t) in toks.iter().enumerate().skip(open) {
-        match t.single() {
-            b'(' | b'[' => depth += 1,
-            b']' => depth = depth.saturating_sub(1),
-            b')' => {
-                depth = depth.saturating_sub(1);
-                if depth == 0 {
-                    out.push(start..k);
-                    return Some(out);
-                }
-            }
-            b',' if depth == 1 => {
-                out.push(start..k);
-                start = k + 1;
-            }
-            _ => {}
-        }
-    }
-    None
 }
 
 #[cfg(test)]
