@@ -360,13 +360,15 @@ fn lower(
                 .extensions
                 .iter()
                 .any(|(n, b, _)| n == "GL_EXT_frag_depth" && b != "disable");
-        // Whether the token before is a built-in type (`float patch` declares a name).
-        let mut after_type = false;
+        // The identifier before (`float patch` declares a name): only a later keyword asks
+        // whether it is a type.
+        let mut previous: Option<Text> = None;
         for t in &mut tokens {
-            let declared = std::mem::replace(
-                &mut after_type,
-                t.kind == Kind::Ident && crate::types::is_builtin_type(&t.text),
+            let before = std::mem::replace(
+                &mut previous,
+                (t.kind == Kind::Ident).then(|| t.text.clone()),
             );
+            let declared = || before.as_deref().is_some_and(crate::types::is_builtin_type);
             match t.kind {
                 Kind::Invalid => {
                     let ch = t.text.chars().next().unwrap_or('\u{fffd}');
@@ -385,7 +387,7 @@ fn lower(
                         .at(t.span, "not declared here")
                         .note("write '#extension GL_EXT_frag_depth : enable' after #version, or use gl_FragDepth (GLSL 110 and later, GLSL ES 3.00)"),
                 ),
-                Kind::Ident if declared && reserved::reserved_in(&t.text, pre.version) => diags.push(
+                Kind::Ident if reserved::reserved_in(&t.text, pre.version) && declared() => diags.push(
                     Diagnostic::error("E0118", format!("'{}' is a keyword in {}", t.text, pre.version))
                         .at(t.span, "not a name in this version")
                         .note("use another name (earlier versions leave this word to users, and glint renames it there)"),

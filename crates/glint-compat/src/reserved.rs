@@ -94,7 +94,10 @@ fn free_in(word: &str, version: Version) -> bool {
 
 /// Whether `word` is one of these later keywords that `version` reserves: then it is no name.
 pub fn reserved_in(word: &str, version: Version) -> bool {
-    LATER_KEYWORDS.iter().any(|&(w, _, _)| w == word) && !free_in(word, version)
+    LATER_KEYWORDS
+        .binary_search_by(|(w, _, _)| w.cmp(&word))
+        .is_ok()
+        && !free_in(word, version)
 }
 
 /// Renames the identifier `t` if it is a later version's keyword (see the module
