@@ -2,8 +2,53 @@
 
 const SCENE: [&str; 2] = ["glsl/scene.vert", "glsl/scene.frag"];
 
+/// The most lights a scene variant's arrays hold (glint-runtime's `scene::MAX_LIGHTS`, which
+/// the generated arrays' length checks at compile time).
+const MAX_LIGHTS: &str = "8";
+
+/// Every scene variant: its name and its defines.
+fn scene_variants() -> Vec<(String, Vec<(&'static str, &'static str)>)> {
+    {
+        let mut out = Vec::new();
+        for per_fragment in [false, true] {
+            for phong in [false, true] {
+                for spot in [false, true] {
+                    for lights in [false, true] {
+                        for textured in [false, true] {
+                            if textured && !per_fragment {
+                                continue;
+                            }
+                            let mut name = String::from(if per_fragment {
+                                "scene_fragment"
+                            } else {
+                                "scene_vertex"
+                            });
+                            name += if phong { "_phong" } else { "_blinn" };
+                            let mut defines = Vec::new();
+                            for (on, suffix, define, value) in [
+                                (per_fragment, "", "PER_FRAGMENT", "1"),
+                                (phong, "", "PHONG", "1"),
+                                (spot, "_spot", "SPOT", "1"),
+                                (lights, "_lights", "LIGHTS", MAX_LIGHTS),
+                                (textured, "_textured", "TEXTURED", "1"),
+                            ] {
+                                if on {
+                                    name += suffix;
+                                    defines.push((define, value));
+                                }
+                            }
+                            out.push((name, defines));
+                        }
+                    }
+                }
+            }
+        }
+        out
+    }
+}
+
 fn main() -> Result<(), glint_build::Error> {
-    glint_build::Builder::new()
+    let mut builder = glint_build::Builder::new()
         // The lecture's programs are the lecture's text verbatim, and the others are written in
         // its style on purpose: their numerical hazards (W1001-W1005) and legacy constructs
         // (W1006) are what glint's lints report and the report measures, and tests/lints.rs
@@ -54,33 +99,14 @@ fn main() -> Result<(), glint_build::Error> {
         .program(
             "lecture_io_block",
             ["glsl/lecture_io_block.vert", "glsl/lecture_io_block.frag"],
-        )
-        // The scene variants: per vertex or per fragment, Phong or Blinn-Phong, with or
-        // without a spotlight; each uniform struct holds only what its variant uses.
-        .variant("scene_vertex_blinn", SCENE, &[])
-        .variant("scene_vertex_phong", SCENE, &[("PHONG", "1")])
-        .variant("scene_vertex_blinn_spot", SCENE, &[("SPOT", "1")])
-        .variant(
-            "scene_vertex_phong_spot",
-            SCENE,
-            &[("PHONG", "1"), ("SPOT", "1")],
-        )
-        .variant("scene_fragment_blinn", SCENE, &[("PER_FRAGMENT", "1")])
-        .variant(
-            "scene_fragment_phong",
-            SCENE,
-            &[("PER_FRAGMENT", "1"), ("PHONG", "1")],
-        )
-        .variant(
-            "scene_fragment_blinn_spot",
-            SCENE,
-            &[("PER_FRAGMENT", "1"), ("SPOT", "1")],
-        )
-        .variant(
-            "scene_fragment_phong_spot",
-            SCENE,
-            &[("PER_FRAGMENT", "1"), ("PHONG", "1"), ("SPOT", "1")],
-        )
-        .compile()?;
+        );
+    // The scene variants: per vertex or per fragment, Phong or Blinn-Phong, with or without
+    // spotlights, one light or an array of them, textured or not (per fragment only); each
+    // uniform struct holds only what its variant uses. glint-runtime's `scene::Variant::name`
+    // names them the same way.
+    for (name, defines) in scene_variants() {
+        builder = builder.variant(&name, SCENE, &defines);
+    }
+    builder.compile()?;
     Ok(())
 }

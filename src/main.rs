@@ -664,7 +664,7 @@ fn render_scene(
     verbose: bool,
 ) -> Result<Outcome, UsageError> {
     let gpu = gpu_for(backend)?;
-    render_once(&gpu, path, out, verbose)
+    render_once(&gpu, path, out, verbose).map(|(outcome, _)| outcome)
 }
 
 /// `glint render --watch`: renders, then again each time a file the scene reads changes
@@ -694,12 +694,25 @@ fn watch_scene(
     loop {
         let now = stamp(&files);
         if seen.as_ref() != Some(&now) {
-            // The meshes a scene reads can change with the scene.
-            if let Ok(scene) = Scene::from_file(path) {
-                files = scene.files();
+            // The files a scene reads can change with the scene (and a shader's includes with
+            // the shader): after a render, what it read; after an error, what the scene
+            // names as well as what the last render read.
+            let (outcome, read) = render_once(&gpu, path, out, verbose)?;
+            let before = files.clone();
+            match read {
+                Some(read) => files = read,
+                None => {
+                    if let Ok(scene) = Scene::from_file(path) {
+                        for f in scene.files() {
+                            if !files.contains(&f) {
+                                files.push(f);
+                            }
+                        }
+                    }
+                }
             }
-            seen = Some(stamp(&files));
-            let outcome = render_once(&gpu, path, out, verbose)?;
+            // Stamped before the render, so that an edit during it renders again.
+            seen = Some(if files == before { now } else { stamp(&files) });
             if outcome.status != 0 {
                 eprintln!("glint render --watch: keeping the last image; waiting for a change");
             }
@@ -710,25 +723,33 @@ fn watch_scene(
     }
 }
 
+/// Renders the scene once: the outcome and, after a render, every file it read.
 fn render_once(
     gpu: &glint_runtime::Gpu,
     path: &Path,
     out: &Path,
     verbose: bool,
-) -> Result<Outcome, UsageError> {
-    use glint_runtime::scene::{render_scene, save_png, Scene};
+) -> Result<(Outcome, Option<Vec<PathBuf>>), UsageError> {
+    use glint_runtime::scene::{render_scene, save_png, RenderError, Scene};
     let scene = match Scene::from_file(path) {
         Ok(s) => s,
         Err(e) => {
             eprintln!("{e}");
-            return Ok(Outcome { status: 1 });
+            return Ok((Outcome { status: 1 }, None));
         }
     };
     let rendered = match render_scene(gpu, &scene, wgpu::TextureFormat::Rgba8UnormSrgb) {
         Ok(r) => r,
-        Err(glint_runtime::scene::RenderError::Scene(e)) => {
+        Err(RenderError::Scene(e)) => {
             eprintln!("{e}");
-            return Ok(Outcome { status: 1 });
+            return Ok((Outcome { status: 1 }, None));
+        }
+        Err(RenderError::Shader(e)) => {
+            eprint!("{e}");
+            if !e.ends_with('\n') {
+                eprintln!();
+            }
+            return Ok((Outcome { status: 1 }, None));
         }
         Err(e) => return Err(UsageError::new(e.to_string())),
     };
@@ -747,7 +768,7 @@ fn render_once(
         rendered.frame.height,
         out.display()
     );
-    Ok(Outcome { status: 0 })
+    Ok((Outcome { status: 0 }, Some(rendered.files)))
 }
 
 pub(crate) fn summary(name: &str, files: &Files, c: &Compiled) -> String {

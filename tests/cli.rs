@@ -422,6 +422,9 @@ fn render_every_bundled_scene() {
 fn bad_scene_files_name_the_file_line_and_key() {
     let d = temp("bad-scenes");
     let good = std::fs::read_to_string(root().join("scenes/lecture.toml")).expect("scene");
+    let light = "ambient = [0.2, 0.2, 0.2, 1.0]\ndiffuse = [1.0, 1.0, 1.0, 1.0]\nspecular = [1.0, 1.0, 1.0, 1.0]\nposition = [1.0, 2.0, 3.0, 1.0]   # world space; w = 1: a point light\n".to_string();
+    assert!(good.contains(&light));
+    let map = root().join("scenes/maps/wood_diffuse.png");
     let cases = [
         (
             "unknown_key",
@@ -471,6 +474,68 @@ fn bad_scene_files_name_the_file_line_and_key() {
             .replace("frequency = \"vertex\"", "frequency = \"fragment\""),
             "shading.program: the lecture and robust programs light per vertex",
             Some(32),
+        ),
+        (
+            "light_and_lights",
+            good.replace("[light]", &format!("[[lights]]\n{light}\n[light]")),
+            "light: a scene gives either one [light] or [[lights]] tables, not both",
+            Some(22),
+        ),
+        (
+            "no_light",
+            good.replace(&format!("[light]\n{light}"), ""),
+            "lights: the scene has no light",
+            None,
+        ),
+        (
+            "nine_lights",
+            good.replace(
+                &format!("[light]\n{light}"),
+                &format!("[[lights]]\n{light}\n").repeat(9),
+            ),
+            "lights[8]: the scene has 9 lights; glint's scene shaders take at most 8",
+            Some(64),
+        ),
+        (
+            "nan_in_the_second_light",
+            good.replace(
+                &format!("[light]\n{light}"),
+                &format!(
+                    "[[lights]]\n{light}\n[[lights]]\n{}",
+                    light.replace("0.2, 0.2, 0.2", "0.2, nan, 0.2")
+                ),
+            ),
+            "lights[1].ambient: must be finite numbers",
+            Some(19),
+        ),
+        (
+            "missing_map",
+            good.replace(
+                "shininess = 100.0",
+                "shininess = 100.0\ndiffuse_map = \"missing.png\"",
+            ),
+            "materials.lecture.diffuse_map: no such file",
+            Some(23),
+        ),
+        (
+            "map_per_vertex",
+            good.replace(
+                "shininess = 100.0",
+                &format!("shininess = 100.0\ndiffuse_map = {map:?}"),
+            ),
+            "shading.frequency: a material with a map is lit per fragment",
+            Some(31),
+        ),
+        (
+            "map_on_an_icosphere",
+            good.replace(
+                "shininess = 100.0",
+                &format!("shininess = 100.0\ndiffuse_map = {map:?}"),
+            )
+            .replace("uv-sphere", "icosphere")
+            .replace("frequency = \"vertex\"", "frequency = \"fragment\""),
+            "objects[0].mesh: an icosphere has no texture coordinates",
+            Some(26),
         ),
     ];
     for (name, scene, want, line) in cases {
@@ -952,11 +1017,64 @@ fn diagnostics_on_very_long_lines_stay_short() {
     );
 }
 
+/// `glint render --watch -o png scene` running, and a way to wait for a line of its output
+/// (stderr when the flag is set) holding a text.
+struct Watcher {
+    child: std::process::Child,
+    lines: std::sync::mpsc::Receiver<(bool, String)>,
+}
+
+impl Watcher {
+    fn start(scene: &Path, png: &Path) -> Watcher {
+        use std::io::{BufRead, BufReader};
+        let mut child = Command::new(env!("CARGO_BIN_EXE_glint"))
+            .args(["render", "--watch", "-o"])
+            .arg(png)
+            .arg(scene)
+            .current_dir(root())
+            .stdout(std::process::Stdio::piped())
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .expect("glint runs");
+        let (tx, lines) = std::sync::mpsc::channel::<(bool, String)>();
+        for (err, stream) in [
+            (
+                false,
+                Box::new(child.stdout.take().expect("stdout")) as Box<dyn std::io::Read + Send>,
+            ),
+            (true, Box::new(child.stderr.take().expect("stderr"))),
+        ] {
+            let tx = tx.clone();
+            std::thread::spawn(move || {
+                for line in BufReader::new(stream).lines().map_while(Result::ok) {
+                    let _ = tx.send((err, line));
+                }
+            });
+        }
+        Watcher { child, lines }
+    }
+
+    fn wait(&self, want_err: bool, what: &str) -> String {
+        loop {
+            match self.lines.recv_timeout(std::time::Duration::from_secs(120)) {
+                Ok((e, line)) if e == want_err && line.contains(what) => return line,
+                Ok(_) => {}
+                Err(_) => panic!("no line with {what:?} within two minutes"),
+            }
+        }
+    }
+}
+
+impl Drop for Watcher {
+    fn drop(&mut self) {
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+    }
+}
+
 /// `glint render --watch`: a render, another after an edit of the scene, and after an edit
 /// that breaks it the error on stderr and the last good PNG untouched.
 fn render_watch_follows_edits_and_keeps_the_last_good_image() {
-    use std::io::{BufRead, BufReader};
-    use std::sync::mpsc;
     use std::time::Duration;
     let d = temp("watch");
     let scene = d.join("scene.toml");
@@ -966,39 +1084,8 @@ fn render_watch_follows_edits_and_keeps_the_last_good_image() {
         .replace("height = 256", "height = 32");
     std::fs::write(&scene, &small).expect("write");
     let png = d.join("out.png");
-    let mut child = Command::new(env!("CARGO_BIN_EXE_glint"))
-        .args(["render", "--watch", "-o"])
-        .arg(&png)
-        .arg(&scene)
-        .current_dir(root())
-        .stdout(std::process::Stdio::piped())
-        .stderr(std::process::Stdio::piped())
-        .spawn()
-        .expect("glint runs");
-    let (tx, rx) = mpsc::channel::<(bool, String)>();
-    for (err, stream) in [
-        (
-            false,
-            Box::new(child.stdout.take().expect("stdout")) as Box<dyn std::io::Read + Send>,
-        ),
-        (true, Box::new(child.stderr.take().expect("stderr"))),
-    ] {
-        let tx = tx.clone();
-        std::thread::spawn(move || {
-            for line in BufReader::new(stream).lines().map_while(Result::ok) {
-                let _ = tx.send((err, line));
-            }
-        });
-    }
-    let wait = |want_err: bool, what: &str| -> String {
-        loop {
-            match rx.recv_timeout(Duration::from_secs(120)) {
-                Ok((e, line)) if e == want_err && line.contains(what) => return line,
-                Ok(_) => {}
-                Err(_) => panic!("no line with {what:?} within two minutes"),
-            }
-        }
-    };
+    let watcher = Watcher::start(&scene, &png);
+    let wait = |want_err: bool, what: &str| watcher.wait(want_err, what);
     let first = wait(false, "-> ");
     assert!(first.contains("32x32"), "{first}");
     let before = std::fs::read(&png).expect("a PNG");
@@ -1021,12 +1108,62 @@ fn render_watch_follows_edits_and_keeps_the_last_good_image() {
     let error = wait(true, "zoom");
     wait(true, "keeping the last image");
     assert_eq!(std::fs::read(&png).expect("a PNG"), after, "{error}");
-    let _ = child.kill();
-    let _ = child.wait();
+}
+
+/// `glint render --watch` of a scene that names its own shaders (copies of the scene
+/// shaders) and a map: an edit of the file the shaders include, then of the map, each gives a
+/// new image; an include that breaks prints glint's diagnostic there and keeps the image.
+fn render_watch_follows_shaders_their_includes_and_maps() {
+    use std::time::Duration;
+    let d = temp("watch-shaders");
+    for f in ["scene.vert", "scene.frag", "scene_lighting.glsl"] {
+        std::fs::copy(root().join("shaders/glsl").join(f), d.join(f)).expect("copy");
+    }
+    let map = d.join("map.png");
+    std::fs::copy(root().join("scenes/maps/wood_diffuse.png"), &map).expect("copy");
+    let scene = d.join("scene.toml");
+    std::fs::write(
+        &scene,
+        "[camera]\neye = [0.0, 1.0, 4.0]\nat = [0.0, 0.0, 0.0]\n\
+         [light]\nambient = [0.2, 0.2, 0.2, 1.0]\ndiffuse = [1.0, 1.0, 1.0, 1.0]\nspecular = [1.0, 1.0, 1.0, 1.0]\nposition = [1.0, 2.0, 3.0, 1.0]\n\
+         [materials.m]\nambient = [1.0, 1.0, 1.0, 1.0]\ndiffuse = [1.0, 1.0, 1.0, 1.0]\nspecular = [0.5, 0.5, 0.5, 1.0]\nshininess = 20.0\ndiffuse_map = \"map.png\"\n\
+         [[objects]]\nmesh = \"cube\"\nrotate = [0.0, 1.0, 0.0, 30.0]\nmaterial = \"m\"\n\
+         [shading]\nfrequency = \"fragment\"\nshaders = [\"scene.vert\", \"scene.frag\"]\n\
+         [output]\nwidth = 32\nheight = 32\n",
+    )
+    .expect("write");
+    let png = d.join("out.png");
+    let watcher = Watcher::start(&scene, &png);
+    watcher.wait(false, "-> ");
+    let first = std::fs::read(&png).expect("a PNG");
+    let lighting = d.join("scene_lighting.glsl");
+    let text = std::fs::read_to_string(&lighting).expect("read");
+    let dimmed = "return vec4(0.5 * c.rgb, 1.0);";
+    assert!(text.contains("return vec4(c.rgb, 1.0);"));
+    std::thread::sleep(Duration::from_millis(1100));
+    std::fs::write(&lighting, text.replace("return vec4(c.rgb, 1.0);", dimmed)).expect("write");
+    watcher.wait(false, "-> ");
+    let dim = std::fs::read(&png).expect("a PNG");
+    assert_ne!(first, dim, "the edit of the included file changed nothing");
+    std::thread::sleep(Duration::from_millis(1100));
+    std::fs::copy(root().join("scenes/maps/tiles_diffuse.png"), &map).expect("copy");
+    watcher.wait(false, "-> ");
+    let tiled = std::fs::read(&png).expect("a PNG");
+    assert_ne!(dim, tiled, "the new map changed nothing");
+    std::thread::sleep(Duration::from_millis(1100));
+    std::fs::write(
+        &lighting,
+        text.replace("return vec4(c.rgb, 1.0);", "vec4 broken = ;"),
+    )
+    .expect("write");
+    let error = watcher.wait(true, "scene_lighting.glsl:");
+    watcher.wait(true, "keeping the last image");
+    assert_eq!(std::fs::read(&png).expect("a PNG"), tiled, "{error}");
 }
 
 glint_testkit::harness! {
     #[needs(glint_testkit::GPU)] render_watch_follows_edits_and_keeps_the_last_good_image,
+    #[needs(glint_testkit::GPU)] render_watch_follows_shaders_their_includes_and_maps,
     #[needs(glint_testkit::GPU)] the_main_job_compares_with_the_f64_model,
     #[needs(glint_testkit::GL)] the_main_job_compares_with_the_f64_model_on_gl,
     no_command_runs_the_lecture,

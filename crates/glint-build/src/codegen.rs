@@ -784,11 +784,14 @@ pub fn program_module(name: &str, files: &[String], c: &Compiled) -> String {
 }
 
 /// What [`program_module_with`] writes besides the layouts, bindings and stages.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct CodegenOptions {
     /// `vertex_module(device)` and friends: each stage's WGSL as a `wgpu::ShaderModule`
     /// (the app's wgpu needs its `wgsl` feature).
     pub shader_modules: bool,
+    /// The macros the program was compiled with (the builder's and its variant's), written
+    /// as `DEFINES` for a compile at run time to build the same variant.
+    pub defines: Vec<(String, String)>,
 }
 
 /// [`program_module`] with `options`.
@@ -989,6 +992,16 @@ pub fn program_module_with(
             .join(", ")
     );
     write_bindings(&mut out, name, &r);
+    let _ = writeln!(
+        out,
+        "/// The macros the program was compiled with (`NAME`, `VALUE`), the builder's and its variant's: a compile at run time (glint-runtime's `Pipeline::reload`) builds the same variant with them.\npub const DEFINES: &[(&str, &str)] = &[{}];",
+        options
+            .defines
+            .iter()
+            .map(|(k, v)| format!("({k:?}, {v:?})"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    );
     for s in &c.stages {
         let k = stage_const(s.stage());
         let short = s.stage().short();

@@ -485,6 +485,7 @@ impl Builder {
                         files.iter().map(|f| f.0.display().to_string()).collect();
                     let options = codegen::CodegenOptions {
                         shader_modules: self.shader_modules,
+                        defines: lower.defines.clone(),
                     };
                     generated.push_str(&codegen::program_module_with(
                         &p.name,

@@ -95,7 +95,7 @@ fn hard_case_scenes(base: &Scene) -> Vec<(&'static str, Scene)> {
         cases.push((name, s));
     };
     add("light opposite the viewer", &|s| {
-        s.light.position = [0.0, -5.0, -30.0, 1.0]
+        s.lights[0].position = [0.0, -5.0, -30.0, 1.0]
     });
     add("shininess 0", &|s| {
         s.materials.values_mut().for_each(|m| m.shininess = 0.0)
@@ -104,7 +104,7 @@ fn hard_case_scenes(base: &Scene) -> Vec<(&'static str, Scene)> {
         s.materials.values_mut().for_each(|m| m.shininess = 1e4)
     });
     add("grazing light (terminator across the sphere)", &|s| {
-        s.light.position = [10.0, 0.0, 0.0, 1.0]
+        s.lights[0].position = [10.0, 0.0, 0.0, 1.0]
     });
     add(
         "non-uniform scale (1, 1, 0.1), rotated 60 degrees about y",
@@ -114,7 +114,7 @@ fn hard_case_scenes(base: &Scene) -> Vec<(&'static str, Scene)> {
         },
     );
     add("directional light (w = 0)", &|s| {
-        s.light.position = [1.0, 2.0, 3.0, 0.0]
+        s.lights[0].position = [1.0, 2.0, 3.0, 0.0]
     });
     // On a plane, which the ground truth ray-casts exactly: spotlights (the light above the
     // plane, a little to the side, pointing at (0.3, 0, -0.5); far enough that even the
@@ -127,8 +127,8 @@ fn hard_case_scenes(base: &Scene) -> Vec<(&'static str, Scene)> {
         add(name, &|s| {
             on_plane(s);
             let target = [0.3, 0.0, -0.5];
-            s.light.position = [target[0] + 0.2 * height, height, target[2], 1.0];
-            s.light.spot = Some(glint_runtime::scene::SpotSpec {
+            s.lights[0].position = [target[0] + 0.2 * height, height, target[2], 1.0];
+            s.lights[0].spot = Some(glint_runtime::scene::SpotSpec {
                 direction: [-0.2 * height, -height, 0.0],
                 cutoff,
                 exponent: 2.0,
@@ -141,14 +141,14 @@ fn hard_case_scenes(base: &Scene) -> Vec<(&'static str, Scene)> {
     ] {
         add(name, &|s| {
             on_plane(s);
-            s.light.position = [0.0, height, -12.0, 1.0];
+            s.lights[0].position = [0.0, height, -12.0, 1.0];
         });
     }
     add("object and camera 1e6 from the origin", &|s| {
         s.objects[0].translate = [1e6, 0.0, 0.0];
         s.camera.eye[0] += 1e6;
         s.camera.at[0] += 1e6;
-        s.light.position[0] += 1e6;
+        s.lights[0].position[0] += 1e6;
     });
     cases
 }
@@ -188,7 +188,7 @@ fn hard_cases(
         // The lecture's and the robust program light per vertex and have no spotlight: glint's
         // scene program draws spotlights (a cone narrower than a triangle: per fragment) and,
         // on the plane, also the per-fragment lighting the plane's two triangles need.
-        let programs: &[(&'static str, Program, Frequency)] = if scene.light.spot.is_some() {
+        let programs: &[(&'static str, Program, Frequency)] = if scene.lights[0].spot.is_some() {
             &[(
                 "scene (spot variant, per fragment)",
                 Program::Scene,

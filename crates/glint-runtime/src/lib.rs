@@ -27,7 +27,7 @@ pub mod scene;
 mod texture;
 
 pub use frame::{render, time_frames, Clock, Draw, Frame};
-pub use texture::{Texture, TextureOptions};
+pub use texture::{srgb_to_linear, Texels, Texture, TextureOptions};
 
 use std::fmt;
 
@@ -162,6 +162,9 @@ pub struct ProgramDesc<'a> {
     pub bind_group_entries: &'a [wgpu::BindGroupLayoutEntry],
     /// The uniform block's size, bytes (the generated struct's).
     pub uniform_size: u64,
+    /// The macros the program was compiled with (the generated `DEFINES`), for
+    /// [`Pipeline::reload`].
+    pub defines: &'a [(&'a str, &'a str)],
 }
 
 /// `program!(shaders::lecture, Uniforms)`: a [`ProgramDesc`] from a module glint-build
@@ -177,6 +180,7 @@ macro_rules! program {
             vertex_layout: $($m)::+::VERTEX_BUFFER_LAYOUT,
             bind_group_entries: &$($m)::+::BIND_GROUP_LAYOUT_ENTRIES,
             uniform_size: $($m)::+::$u::SIZE,
+            defines: $($m)::+::DEFINES,
         }
     };
 }
@@ -193,6 +197,8 @@ pub struct Pipeline {
     vertex_attributes: Vec<wgpu::VertexAttribute>,
     uniform_size: u64,
     format: wgpu::TextureFormat,
+    /// What [`Pipeline::reload`] compiles with.
+    defines: Vec<(String, String)>,
 }
 
 /// One draw's uniforms: a buffer holding the program's uniform struct, bound at binding 0.
@@ -245,13 +251,20 @@ impl Pipeline {
             vertex_attributes,
             uniform_size: desc.uniform_size,
             format,
+            defines: desc
+                .defines
+                .iter()
+                .map(|(k, v)| ((*k).to_string(), (*v).to_string()))
+                .collect(),
         })
     }
 
-    /// Compiles the program's GLSL again from `files` (one per stage, with what they include)
-    /// and draws with it from now on, keeping the bind group layout, the vertex layout and
-    /// the uniform struct the app was built with: `layout` is the generated struct's
-    /// (`Uniforms::LAYOUT`). Nothing changes on an error.
+    /// Compiles the program's GLSL again from `files` (one per stage, with what they include,
+    /// and the macros it was built with: the generated `DEFINES`) and draws with it from now
+    /// on, keeping the bind group layout, the vertex layout and the uniform struct the app was
+    /// built with: `layout` is the generated struct's (`Uniforms::LAYOUT`). Nothing changes on
+    /// an error. Returns every file the compile read, included files among them (what a
+    /// watcher watches).
     ///
     /// # Errors
     /// [`Error::Reload`] with glint's diagnostics when the source does not compile, or naming
@@ -262,8 +275,8 @@ impl Pipeline {
         gpu: &Gpu,
         files: &[&std::path::Path],
         layout: &[(&str, &str, u32, u32)],
-    ) -> Result<(), Error> {
-        let compiled = reload::compile_files(files)?;
+    ) -> Result<Vec<std::path::PathBuf>, Error> {
+        let (compiled, read) = reload::compile_files(files, &self.defines)?;
         let r = glint_core::reflect::reflect(&compiled);
         let new: Vec<(String, String, u32, u32)> = r
             .uniform_blocks
@@ -324,7 +337,7 @@ impl Pipeline {
             ["main", "main"],
             self.format,
         );
-        Ok(())
+        Ok(read)
     }
 
     /// A binding holding `u`, the program's uniform struct (as glint-build generated it).

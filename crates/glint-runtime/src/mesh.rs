@@ -1,10 +1,14 @@
-//! Meshes: positions (homogeneous, w = 1), unit normals, triangle indices.
+//! Meshes: positions (homogeneous, w = 1), unit normals, texture coordinates where the mesh
+//! has them, triangle indices.
 
-/// Positions, normals and counter-clockwise triangles.
+/// Positions, normals, texture coordinates and counter-clockwise triangles.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct MeshData {
     pub positions: Vec<[f32; 4]>,
     pub normals: Vec<[f32; 3]>,
+    /// One `(u, v)` per vertex, `v = 0` at the top of the image (wgpu's and the image files'
+    /// row order), or empty: the icosphere, and an OBJ file without `vt` lines.
+    pub uvs: Vec<[f32; 2]>,
     pub indices: Vec<u32>,
 }
 
@@ -26,12 +30,16 @@ pub fn faceted(m: &MeshData) -> MeshData {
             out.indices.push(out.positions.len() as u32);
             out.positions.push(m.positions[i as usize]);
             out.normals.push(n);
+            if let Some(uv) = m.uvs.get(i as usize) {
+                out.uvs.push(*uv);
+            }
         }
     }
     out
 }
 
-/// A unit UV sphere: `lat` rings of latitude, `lon` segments of longitude, the poles shared.
+/// A unit UV sphere: `lat` rings of latitude, `lon` segments of longitude, the poles shared;
+/// `u` along the longitude, `v` from the north pole (0) to the south pole (1).
 pub fn uv_sphere(lat: u32, lon: u32) -> MeshData {
     let lat = lat.max(2);
     let lon = lon.max(3);
@@ -44,6 +52,7 @@ pub fn uv_sphere(lat: u32, lon: u32) -> MeshData {
             m.positions
                 .push([n[0] as f32, n[1] as f32, n[2] as f32, 1.0]);
             m.normals.push([n[0] as f32, n[1] as f32, n[2] as f32]);
+            m.uvs.push([j as f32 / lon as f32, i as f32 / lat as f32]);
         }
     }
     let row = lon + 1;
@@ -164,7 +173,8 @@ pub fn icosphere(subdivisions: u32) -> MeshData {
     m
 }
 
-/// A torus about the y axis: `major` radius to the tube's centre, `minor` the tube's.
+/// A torus about the y axis: `major` radius to the tube's centre, `minor` the tube's; `u`
+/// around the axis, `v` around the tube.
 pub fn torus(major: f32, minor: f32, rings: u32, segments: u32) -> MeshData {
     let (rings, segments) = (rings.max(3), segments.max(3));
     let mut m = MeshData::default();
@@ -175,6 +185,8 @@ pub fn torus(major: f32, minor: f32, rings: u32, segments: u32) -> MeshData {
             let centre = glam::Vec3::new(u.cos(), 0.0, -u.sin()) * major;
             let n = glam::Vec3::new(v.cos() * u.cos(), v.sin(), -v.cos() * u.sin());
             push(&mut m, centre + n * minor, n);
+            m.uvs
+                .push([i as f32 / rings as f32, j as f32 / segments as f32]);
         }
     }
     let row = segments + 1;
@@ -192,7 +204,8 @@ pub fn torus(major: f32, minor: f32, rings: u32, segments: u32) -> MeshData {
     m
 }
 
-/// A cube from -1 to 1, four vertices a face with the face's normal.
+/// A cube from -1 to 1, four vertices a face with the face's normal; each face holds the
+/// whole texture once.
 pub fn cube() -> MeshData {
     let mut m = MeshData::default();
     for axis in 0..3 {
@@ -206,6 +219,7 @@ pub fn cube() -> MeshData {
             let base = m.positions.len() as u32;
             for (a, b) in [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)] {
                 push(&mut m, n + u * a + v * b, n);
+                m.uvs.push([(a + 1.0) * 0.5, (1.0 - b) * 0.5]);
             }
             m.indices
                 .extend([base, base + 1, base + 2, base, base + 2, base + 3]);
@@ -216,7 +230,8 @@ pub fn cube() -> MeshData {
 
 /// A flat polygon, its normal from Newell's method, triangulated as a fan from its first
 /// vertex (right for convex polygons and for any polygon every vertex of which the first one
-/// sees, such as the concave one in `scenes/polygon.toml`).
+/// sees, such as the concave one in `scenes/polygon.toml`). Texture coordinates project it onto
+/// the plane of the two axes its normal is least along, its bounding box onto the unit square.
 ///
 /// # Errors
 /// A degenerate polygon (no normal).
@@ -227,8 +242,30 @@ pub fn polygon(points: &[[f32; 3]]) -> Result<MeshData, String> {
         .ok_or("the polygon is degenerate: it has no normal")?;
     let n = glam::Vec3::new(n.x, n.y, n.z);
     let mut m = MeshData::default();
+    let drop = if n.x.abs() >= n.y.abs() && n.x.abs() >= n.z.abs() {
+        0
+    } else if n.y.abs() >= n.z.abs() {
+        1
+    } else {
+        2
+    };
+    let (a, b) = match drop {
+        0 => (2, 1),
+        1 => (0, 2),
+        _ => (0, 1),
+    };
+    let lo = |k: usize| points.iter().map(|p| p[k]).fold(f32::INFINITY, f32::min);
+    let hi = |k: usize| {
+        points
+            .iter()
+            .map(|p| p[k])
+            .fold(f32::NEG_INFINITY, f32::max)
+    };
+    let span = |k: usize| (hi(k) - lo(k)).max(f32::MIN_POSITIVE);
     for p in points {
         push(&mut m, glam::Vec3::from_array(*p), n);
+        m.uvs
+            .push([(p[a] - lo(a)) / span(a), (hi(b) - p[b]) / span(b)]);
     }
     for i in 1..points.len().saturating_sub(1) as u32 {
         m.indices.extend([0, i, i + 1]);
@@ -237,7 +274,8 @@ pub fn polygon(points: &[[f32; 3]]) -> Result<MeshData, String> {
 }
 
 /// A Wavefront OBJ file's triangles, merged; vertex normals generated (area-weighted) where
-/// the file has none.
+/// the file has none; texture coordinates where every model of the file has them (`vt`, its
+/// `v` flipped: OBJ's `v = 0` is the image's bottom row).
 ///
 /// # Errors
 /// The file does not load or has no triangles.
@@ -250,6 +288,10 @@ pub fn load_obj(path: &std::path::Path) -> Result<MeshData, String> {
     let (models, _) =
         tobj::load_obj(path, &opts).map_err(|e| format!("cannot load the OBJ file: {e}"))?;
     let mut m = MeshData::default();
+    let textured = models.iter().all(|model| {
+        model.mesh.texcoords.len() / 2 == model.mesh.positions.len() / 3
+            && !model.mesh.texcoords.is_empty()
+    });
     for model in models {
         let mesh = model.mesh;
         let base = m.positions.len() as u32;
@@ -287,6 +329,10 @@ pub fn load_obj(path: &std::path::Path) -> Result<MeshData, String> {
         for (p, n) in positions.iter().zip(normals) {
             m.positions.push([p.x, p.y, p.z, 1.0]);
             m.normals.push(n);
+        }
+        if textured {
+            m.uvs
+                .extend(mesh.texcoords.chunks_exact(2).map(|t| [t[0], 1.0 - t[1]]));
         }
         m.indices.extend(mesh.indices.iter().map(|i| base + i));
     }
@@ -366,5 +412,40 @@ mod more_tests {
         assert_eq!(m.indices.len(), 6);
         assert!(m.normals.iter().all(|n| (n[2] - 1.0).abs() < 1e-6));
         assert!(load_obj(&dir.join("missing.obj")).is_err());
+        assert!(m.uvs.is_empty());
+        let p = dir.join("textured.obj");
+        std::fs::write(
+            &p,
+            "v 0 0 0\nv 1 0 0\nv 1 1 0\nvt 0 0\nvt 1 0\nvt 1 0.25\nf 1/1 2/2 3/3\n",
+        )
+        .expect("write");
+        let m = load_obj(&p).expect("loads");
+        assert_eq!(m.uvs, [[0.0, 1.0], [1.0, 1.0], [1.0, 0.75]]);
+    }
+
+    #[test]
+    fn every_textured_mesh_has_one_uv_a_vertex_in_the_unit_square() {
+        let square = polygon(&[
+            [0.0, 0.0, 0.0],
+            [2.0, 0.0, 0.0],
+            [2.0, 1.0, 0.0],
+            [0.0, 1.0, 0.0],
+        ])
+        .expect("a square");
+        assert_eq!(square.uvs, [[0.0, 1.0], [1.0, 1.0], [1.0, 0.0], [0.0, 0.0]]);
+        for m in [
+            uv_sphere(6, 10),
+            torus(0.7, 0.3, 8, 6),
+            cube(),
+            faceted(&cube()),
+            square,
+        ] {
+            assert_eq!(m.uvs.len(), m.positions.len());
+            assert!(m
+                .uvs
+                .iter()
+                .all(|uv| uv.iter().all(|c| (0.0..=1.0).contains(c))));
+        }
+        assert!(icosphere(1).uvs.is_empty());
     }
 }

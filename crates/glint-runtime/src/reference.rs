@@ -1,14 +1,16 @@
 //! The CPU reference of a scene frame: the same meshes and matrices in f64, rasterized at
-//! pixel centres (nearest triangle wins), colours from glint-lighting's robust model, per vertex
-//! then interpolated perspective-correctly, or per fragment from the interpolated eye-space
-//! position and normal, as the scene's shader does. [`compare`] measures a GPU frame against it
-//! within NUMERICS.md section 2's tolerance, excluding and counting what the tolerance
-//! excludes.
+//! pixel centres (nearest triangle wins), colours from glint-lighting's robust model summed
+//! over the lights, per vertex then interpolated perspective-correctly, or per fragment from
+//! the interpolated eye-space position, normal and texture coordinates (the maps sampled as
+//! the GPU samples them: [`Texels::sample`]), as the scene's shader does. [`compare`] measures
+//! a GPU frame against it within NUMERICS.md section 2's tolerance, excluding and counting
+//! what the tolerance excludes.
 
 use glint_lighting::linalg::{v4, V3};
-use glint_lighting::{robust, Products, Reflection};
+use glint_lighting::{robust, Light, Material, Products, Reflection};
 
 use crate::scene::{Frequency, Model, Scene, SceneError};
+use crate::texture::Texels;
 use crate::Frame;
 
 /// The reference at one pixel.
@@ -23,8 +25,15 @@ pub struct RefPixel {
     pub ill: bool,
     /// The surface is seen nearly edge-on (n.v < 0.1): the silhouette band.
     pub grazing: bool,
-    /// The largest specular factor S involved, for the tolerance's beta term.
+    /// The specular factors S involved, summed over the lights (per vertex, the largest
+    /// vertex's), for the tolerance's beta term.
     pub specular: f64,
+    /// The lights summed: the tolerance's absolute floor is per light.
+    pub lights: usize,
+    /// Per channel, what the GPU's texture sampling may add (a textured scene): each map's
+    /// allowance ([`Texels::sample`]) times what the map's value is multiplied by in the
+    /// colour.
+    pub texture: [f64; 3],
     pub shininess: f64,
     /// Per channel, how far the colour moves when the barycentric weights move by the
     /// rasterizer's precision ([`SUBPIXEL`]): the error interpolation alone can add, large
@@ -40,9 +49,56 @@ struct Vtx {
     screen: (f64, f64, f64, f64),
     eye: V3<f64>,
     normal: V3<f64>,
+    uv: [f64; 2],
     color: [f64; 3],
     specular: f64,
     ill: bool,
+}
+
+/// A surface point's colour over every light, as the scene shaders sum it.
+struct Shaded {
+    color: [f64; 3],
+    /// `S` summed over the lights.
+    specular: f64,
+    /// Per channel, the factor each map's value is multiplied by: `(diffuse, specular)`.
+    weights: ([f64; 3], [f64; 3]),
+}
+
+/// The scene shaders' sum over lights: per light the robust model's terms, the ambient and
+/// diffuse products times `kd` (the diffuse map's value, 1 without one), the specular product
+/// times `ks`.
+fn shade_lights(
+    model: Reflection,
+    lights: &[Light<f64>],
+    material: &Material<f64>,
+    s: robust::Surface<f64>,
+    kd: [f64; 3],
+    ks: [f64; 3],
+) -> Shaded {
+    let mut out = Shaded {
+        color: [0.0; 3],
+        specular: 0.0,
+        weights: ([0.0; 3], [0.0; 3]),
+    };
+    for light in lights {
+        let p = Products::of(light, material);
+        let t = robust::shade(model, light, &p, material.shininess, s);
+        let a = t.attenuation;
+        let (am, di, sp) = (
+            [p.ambient.x, p.ambient.y, p.ambient.z],
+            [p.diffuse.x, p.diffuse.y, p.diffuse.z],
+            [p.specular.x, p.specular.y, p.specular.z],
+        );
+        for c in 0..3 {
+            let wd = am[c] + a * t.diffuse * di[c];
+            let ws = a * t.specular * sp[c];
+            out.color[c] += wd * kd[c] + ws * ks[c];
+            out.weights.0[c] += wd.abs();
+            out.weights.1[c] += ws.abs();
+        }
+        out.specular += t.specular;
+    }
+    out
 }
 
 /// The reference frame of `scene`, row by row from the top; `None` where nothing is drawn.
@@ -53,69 +109,67 @@ pub fn reference(scene: &Scene) -> Result<Vec<Option<RefPixel>>, SceneError> {
     let (w, h) = (scene.output.width, scene.output.height);
     let view = scene.view();
     let proj = scene.projection();
-    let light = scene.eye_light();
+    let lights = scene.eye_lights();
     let model = match scene.shading.model {
         Model::Phong => Reflection::Phong,
         Model::BlinnPhong => Reflection::BlinnPhong,
     };
     let per_fragment = scene.shading.frequency == Frequency::Fragment;
+    let textured = scene.variant().textured;
+    let maps = scene.maps()?;
     let mut out: Vec<Option<(f64, RefPixel)>> = vec![None; (w * h) as usize];
     for o in &scene.objects {
         let data = scene.mesh(o)?;
         let mv = view * scene.model(o);
         let nm = robust::normal_matrix(&mv);
         let material = scene.material(&o.material);
-        let products = Products::of(&light, &material);
-        // A band 1 % of the cone's 1 - cos(cutoff) wide: f32 resolves that much of even a
-        // 0.01 degree cone.
-        let spot_band = light.spot.map(|sp| 1e-2 * sp.one_minus_cos_cutoff());
-        let shade = |p: V3<f64>, n: V3<f64>| {
+        let (diffuse_map, specular_map) = maps.of(&o.material);
+        let sample = |i: usize, uv: [f64; 2]| -> ([f64; 3], [f64; 3]) {
+            let (image, srgb): &(Texels, bool) = &maps.images[i];
+            let (v, allowance) = image.sample(uv, *srgb);
+            (
+                [v[0], v[1], v[2]],
+                [allowance[0], allowance[1], allowance[2]],
+            )
+        };
+        // The colour, S, whether ill-conditioned, n.v, and the texture term of the tolerance.
+        let shade = |p: V3<f64>, n: V3<f64>, uv: [f64; 2]| {
             let s = robust::Surface {
                 position: p,
                 normal: n,
             };
-            let t = robust::shade(model, &light, &products, material.shininess, s);
-            let c = robust::conditioning(&light, s);
-            let nn = n.normalize_or(V3::splat(0.0));
-            // At n.l = 0 the specular term is switched on or off: f32 may decide otherwise than
-            // f64 within 1e-4 of it, which matters only where the term it switches is more
-            // than a tenth of the tolerance's floor (4e-6). Bounded from above by either
-            // specular model with the smaller exponent, without the switch.
-            let switched = {
-                let l = robust::light_vector(&light, p).unwrap_or(V3::splat(0.0));
-                let v = robust::view_vector(p);
-                let h = (l + v).normalize_or(V3::splat(0.0));
-                let r = nn * (2.0 * nn.dot(l)) - l;
-                let e = material.shininess;
-                let bound =
-                    robust::pow01(nn.dot(h).max(0.0), e).max(robust::pow01(r.dot(v).max(0.0), e));
-                let ks = products
-                    .specular
-                    .x
-                    .max(products.specular.y)
-                    .max(products.specular.z);
-                bound * ks.abs() > 4e-7
+            let ((kd, kd_allowance), (ks, ks_allowance)) = if textured {
+                (sample(diffuse_map, uv), sample(specular_map, uv))
+            } else {
+                (([1.0; 3], [0.0; 3]), ([1.0; 3], [0.0; 3]))
             };
+            let t = shade_lights(model, &lights, &material, s, kd, ks);
+            let texture = [0, 1, 2]
+                .map(|c| kd_allowance[c] * t.weights.0[c] + ks_allowance[c] * t.weights.1[c]);
+            let nn = n.normalize_or(V3::splat(0.0));
             let nv = nn.dot(robust::view_vector(p));
-            let ill = (c.n_dot_l.abs() < 1e-4 && switched)
-                || c.one_plus_l_dot_v < 1e-4
-                || nv.abs() < 1e-4
-                || spot_band
-                    .zip(c.spot_margin)
-                    .is_some_and(|(band, m)| m.abs() < band);
-            ([t.color.x, t.color.y, t.color.z], t.specular, ill, nv)
+            let ill = nv.abs() < 1e-4
+                || lights
+                    .iter()
+                    .any(|light| ill_conditioned(light, &material, s));
+            (t.color, t.specular, ill, nv, texture)
         };
         let verts: Vec<Vtx> = data
             .positions
             .iter()
+            .enumerate()
             .zip(&data.normals)
-            .map(|(p, n)| {
+            .map(|((i, p), n)| {
                 let pos = v4(p[0] as f64, p[1] as f64, p[2] as f64, 1.0);
                 let nor = glint_lighting::linalg::v3(n[0] as f64, n[1] as f64, n[2] as f64);
+                let uv = data
+                    .uvs
+                    .get(i)
+                    .map_or([0.0; 2], |t| [f64::from(t[0]), f64::from(t[1])]);
                 let eye = (mv * pos).xyz();
                 let normal = nm * nor;
                 let c = proj * (mv * pos);
-                let (color, specular, ill, _) = shade(eye, normal);
+                let (color, specular, ill, ..) = shade(eye, normal, uv);
                 Vtx {
                     screen: (
                         (c.x / c.w + 1.0) * 0.5 * w as f64,
@@ -125,6 +179,7 @@ pub fn reference(scene: &Scene) -> Result<Vec<Option<RefPixel>>, SceneError> {
                     ),
                     eye,
                     normal,
+                    uv,
                     color,
                     specular,
                     ill,
@@ -202,8 +257,13 @@ pub fn reference(scene: &Scene) -> Result<Vec<Option<RefPixel>>, SceneError> {
                             let n = tri[0].normal * wts[0]
                                 + tri[1].normal * wts[1]
                                 + tri[2].normal * wts[2];
-                            let (c, s, ill, nv) = shade(p, n);
-                            (c, s, ill, nv < 0.1)
+                            let uv = [0, 1].map(|k| {
+                                tri[0].uv[k] * wts[0]
+                                    + tri[1].uv[k] * wts[1]
+                                    + tri[2].uv[k] * wts[2]
+                            });
+                            let (c, s, ill, nv, texture) = shade(p, n, uv);
+                            (c, s, ill, nv < 0.1, texture)
                         } else {
                             let c =
                                 [0, 1, 2].map(|ch| (0..3).map(|k| wts[k] * tri[k].color[ch]).sum());
@@ -214,10 +274,10 @@ pub fn reference(scene: &Scene) -> Result<Vec<Option<RefPixel>>, SceneError> {
                                     .dot(robust::view_vector(v.eye))
                                     < 0.1
                             });
-                            (c, s, tri.iter().any(|v| v.ill), grazing)
+                            (c, s, tri.iter().any(|v| v.ill), grazing, [0.0; 3])
                         }
                     };
-                    let (color, specular, ill, grazing) = eval(l);
+                    let (color, specular, ill, grazing, texture) = eval(l);
                     // The rasterizer computes the barycentrics from vertex positions snapped
                     // to its subpixel grid: moving a vertex by d pixels moves each weight by
                     // at most about 2 d L / |A| (L the longest edge, A twice the area). The
@@ -246,6 +306,8 @@ pub fn reference(scene: &Scene) -> Result<Vec<Option<RefPixel>>, SceneError> {
                             ill,
                             grazing,
                             specular,
+                            lights: lights.len(),
+                            texture,
                             shininess: material.shininess,
                             raster,
                         },
@@ -255,6 +317,39 @@ pub fn reference(scene: &Scene) -> Result<Vec<Option<RefPixel>>, SceneError> {
         }
     }
     Ok(out.into_iter().map(|p| p.map(|p| p.1)).collect())
+}
+
+/// Whether one light's terms are ill-conditioned at `s`: `|n.l| < 1e-4` where the specular
+/// term switched there is over 4e-7, `1 + l.v < 1e-4`, or within 1 % of its cone's edge in
+/// `1 - cos` (f32 resolves that much of even a 0.01 degree cone).
+fn ill_conditioned(light: &Light<f64>, material: &Material<f64>, s: robust::Surface<f64>) -> bool {
+    let c = robust::conditioning(light, s);
+    let products = Products::of(light, material);
+    let (p, nn) = (s.position, s.normal.normalize_or(V3::splat(0.0)));
+    // At n.l = 0 the specular term is switched on or off: f32 may decide otherwise than f64
+    // within 1e-4 of it, which matters only where the term it switches is more than a tenth of
+    // the tolerance's floor (4e-6). Bounded from above by either specular model with the
+    // smaller exponent, without the switch.
+    let switched = {
+        let l = robust::light_vector(light, p).unwrap_or(V3::splat(0.0));
+        let v = robust::view_vector(p);
+        let h = (l + v).normalize_or(V3::splat(0.0));
+        let r = nn * (2.0 * nn.dot(l)) - l;
+        let e = material.shininess;
+        let bound = robust::pow01(nn.dot(h).max(0.0), e).max(robust::pow01(r.dot(v).max(0.0), e));
+        let ks = products
+            .specular
+            .x
+            .max(products.specular.y)
+            .max(products.specular.z);
+        bound * ks.abs() > 4e-7
+    };
+    let spot_band = light.spot.map(|sp| 1e-2 * sp.one_minus_cos_cutoff());
+    (c.n_dot_l.abs() < 1e-4 && switched)
+        || c.one_plus_l_dot_v < 1e-4
+        || spot_band
+            .zip(c.spot_margin)
+            .is_some_and(|(band, m)| m.abs() < band)
 }
 
 /// How a GPU frame compares with the reference.
@@ -302,8 +397,10 @@ pub fn storage_tolerance(format: wgpu::TextureFormat) -> (f64, f64) {
 
 /// Compares a floating-point frame (`Rgba32Float`, or `Rgba16Float` where the adapter cannot
 /// render that; alpha 0 where the clear colour is) with the reference, per channel within
-/// `4e-6 + 2e-5 |I| + S (2e-6 beta)` (NUMERICS.md section 2, ks Is <= 1), plus what the
-/// frame's format loses in storing the value ([`storage_tolerance`]).
+/// `4e-6 + 2e-5 |I| + S (2e-6 beta)` (NUMERICS.md section 2, ks Is <= 1; the floor once per
+/// light, `S` summed over the lights), plus what the GPU's filter weights may add to a map's
+/// value ([`RefPixel::texture`]) and what the frame's format loses in storing the value
+/// ([`storage_tolerance`]).
 pub fn compare(frame: &Frame, reference: &[Option<RefPixel>]) -> Comparison {
     let (rel, abs) = storage_tolerance(frame.format);
     let mut c = Comparison::default();
@@ -334,8 +431,9 @@ pub fn compare(frame: &Frame, reference: &[Option<RefPixel>]) -> Comparison {
         }
         for (ch, (&got, &want)) in g.iter().zip(&r.color).enumerate() {
             let err = (got as f64 - want).abs();
-            let tol = 4e-6
+            let tol = 4e-6 * r.lights as f64
                 + 2e-5 * want.abs()
+                + r.texture[ch]
                 + r.specular * (2e-6 * r.shininess.max(1.0))
                 + rel * want.abs()
                 + abs;
@@ -423,7 +521,10 @@ pub fn ground_truth(scene: &Scene) -> Option<Truth> {
     use glint_lighting::linalg::v3;
     let (w, h) = (scene.output.width, scene.output.height);
     let view = scene.view();
-    let light = scene.eye_light();
+    let lights = scene.eye_lights();
+    if scene.variant().textured {
+        return None;
+    }
     let model = match scene.shading.model {
         Model::Phong => Reflection::Phong,
         Model::BlinnPhong => Reflection::BlinnPhong,
@@ -431,7 +532,7 @@ pub fn ground_truth(scene: &Scene) -> Option<Truth> {
     let c = &scene.camera;
     let tan = (c.fovy.to_radians() / 2.0).tan();
     let aspect = w as f64 / h as f64;
-    let mut surfaces: Vec<(Analytic, Products<f64>, f64)> = Vec::new();
+    let mut surfaces: Vec<(Analytic, Material<f64>)> = Vec::new();
     for o in &scene.objects {
         let m = view * scene.model(o);
         let shape = match o.mesh {
@@ -456,8 +557,7 @@ pub fn ground_truth(scene: &Scene) -> Option<Truth> {
             }
             MeshKind::Torus | MeshKind::Cube | MeshKind::Obj => return None,
         };
-        let material = scene.material(&o.material);
-        surfaces.push((shape, Products::of(&light, &material), material.shininess));
+        surfaces.push((shape, scene.material(&o.material)));
     }
     let mut out = Vec::with_capacity((w * h) as usize);
     for y in 0..h {
@@ -474,14 +574,14 @@ pub fn ground_truth(scene: &Scene) -> Option<Truth> {
                 }
             }
             out.push(best.map(|(t, n, k)| {
-                let (_, products, shininess) = &surfaces[k];
+                let (_, material) = &surfaces[k];
                 let p = d * t;
                 let s = robust::Surface {
                     position: p,
                     normal: n,
                 };
-                let col = robust::shade(model, &light, products, *shininess, s).color;
-                ([col.x, col.y, col.z], n.dot(robust::view_vector(p)))
+                let col = shade_lights(model, &lights, material, s, [1.0; 3], [1.0; 3]).color;
+                (col, n.dot(robust::view_vector(p)))
             }));
         }
     }

@@ -3,8 +3,12 @@
 
 use crate::Error;
 
-/// Compiles `files` (one per stage, the stage from the extension) as `glint compile` does.
-pub(crate) fn compile_files(files: &[&std::path::Path]) -> Result<glint_core::Compiled, Error> {
+/// Compiles `files` (one per stage, the stage from the extension) as `glint compile -D ...`
+/// does; with the files it read (included ones among them).
+pub(crate) fn compile_files(
+    files: &[&std::path::Path],
+    defines: &[(String, String)],
+) -> Result<(glint_core::Compiled, Vec<std::path::PathBuf>), Error> {
     let mut all = glint_core::Files::new();
     let mut inputs = Vec::new();
     for path in files {
@@ -18,16 +22,21 @@ pub(crate) fn compile_files(files: &[&std::path::Path]) -> Result<glint_core::Co
         })?;
         inputs.push(all.add_stage(path.display().to_string(), text, stage));
     }
-    glint_core::compile_with_includes(&mut all, &inputs, &glint_core::Options::default()).map_err(
-        |d| {
-            Error::Reload(glint_core::render(
-                &all,
-                &d,
-                glint_core::MessageFormat::Gcc,
-                false,
-            ))
-        },
-    )
+    let mut options = glint_core::Options::default();
+    options.lower.defines = defines.to_vec();
+    let compiled = glint_core::compile_with_includes(&mut all, &inputs, &options).map_err(|d| {
+        Error::Reload(glint_core::render(
+            &all,
+            &d,
+            glint_core::MessageFormat::Gcc,
+            false,
+        ))
+    })?;
+    let read = all
+        .iter()
+        .map(|(_, f)| std::path::PathBuf::from(&f.name))
+        .collect();
+    Ok((compiled, read))
 }
 
 /// The first difference between the layout the app has and the new one, in words.

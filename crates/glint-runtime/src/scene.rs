@@ -1,7 +1,8 @@
-//! Scenes: a TOML file of camera, one light as the lecture specifies it, materials, objects and
-//! shading; rendered with the shader variant that holds only the features the scene uses.
-//! The light-times-material products, ModelView (composed in f64) and the normal matrix are
-//! computed on the CPU. One file (about 850 lines): the TOML format, its validation messages
+//! Scenes: a TOML file of camera, lights as the lecture specifies them (one, or up to
+//! [`MAX_LIGHTS`]), materials (optionally with diffuse and specular maps), objects and shading;
+//! rendered with the shader variant that holds only the features the scene uses. The
+//! light-times-material products, ModelView (composed in f64) and the normal matrix are
+//! computed on the CPU. One file (about 1100 lines): the TOML format, its validation messages
 //! and the uniforms the render derives from it change together.
 
 use std::collections::BTreeMap;
@@ -14,7 +15,12 @@ use glint_lighting::{robust, Light, Material, Products};
 use serde::Deserialize;
 
 use crate::mesh::{self, MeshData};
-use crate::{program, render, Draw, Error, Frame, Gpu, Mesh, Pipeline};
+use crate::texture::Texels;
+use crate::{program, render, Draw, Error, Frame, Gpu, Mesh, Pipeline, Texture, TextureOptions};
+
+/// The most lights a scene holds: the length of the scene variants' light arrays (the shader
+/// crate's build defines `LIGHTS` as this; the generated setters' array types check it).
+pub const MAX_LIGHTS: usize = 8;
 
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -74,6 +80,17 @@ pub struct MaterialSpec {
     pub diffuse: [f64; 4],
     pub specular: [f64; 4],
     pub shininess: f64,
+    /// An image whose colour (sRGB-encoded, as photographs and painted maps are) multiplies
+    /// `ambient` and `diffuse`, relative to the scene file.
+    pub diffuse_map: Option<PathBuf>,
+    /// An image whose values (data, not sRGB) multiply `specular`, relative to the scene file.
+    pub specular_map: Option<PathBuf>,
+}
+
+impl MaterialSpec {
+    fn textured(&self) -> bool {
+        self.diffuse_map.is_some() || self.specular_map.is_some()
+    }
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
@@ -156,6 +173,12 @@ pub struct Shading {
     /// One normal per triangle (Newell's method) instead of the mesh's vertex normals.
     #[serde(default)]
     pub faceted: bool,
+    /// The program's GLSL replaced by these files, a vertex and a fragment shader relative to
+    /// the scene file (a copy of `shaders/glsl/scene.vert` and `scene.frag` to edit, say):
+    /// compiled when the scene renders, with the macros of the variant the scene picks, and
+    /// refused unless they keep its uniforms ([`Pipeline::reload`]).
+    #[serde(default)]
+    pub shaders: Vec<PathBuf>,
 }
 
 #[derive(Clone, Debug, Deserialize)]
@@ -191,7 +214,12 @@ impl Default for Output {
 #[serde(deny_unknown_fields)]
 pub struct Scene {
     pub camera: Camera,
-    pub light: LightSpec,
+    /// `[light]`: a scene of one light may write it so; moved into `lights`.
+    #[serde(default, rename = "light")]
+    single_light: Option<LightSpec>,
+    /// `[[lights]]`, one to [`MAX_LIGHTS`] (after reading, also the `[light]` table).
+    #[serde(default)]
+    pub lights: Vec<LightSpec>,
     pub materials: BTreeMap<String, MaterialSpec>,
     pub objects: Vec<ObjectSpec>,
     #[serde(default)]
@@ -343,37 +371,78 @@ impl Scene {
                 "needs 0 < near < far".into(),
             ));
         }
-        let l = &scene.light;
-        for (k, v) in [
-            ("ambient", &l.ambient[..]),
-            ("diffuse", &l.diffuse[..]),
-            ("specular", &l.specular[..]),
-            ("position", &l.position[..]),
-        ] {
-            if !finite(v) {
+        let single = scene.single_light.is_some();
+        if let Some(l) = scene.single_light.take() {
+            if !scene.lights.is_empty() {
                 return Err(err(
                     "light",
                     None,
-                    k,
-                    format!("light.{k}"),
-                    "must be finite numbers".into(),
+                    "position",
+                    "light".into(),
+                    "a scene gives either one [light] or [[lights]] tables, not both: write the [light] as one more [[lights]]".into(),
                 ));
             }
+            scene.lights.push(l);
         }
-        if let Some(s) = &l.spot {
-            if !(finite(&s.direction)
-                && s.cutoff.is_finite()
-                && s.cutoff > 0.0
-                && s.cutoff <= 90.0
-                && s.exponent >= 0.0)
-            {
-                return Err(err(
-                    "light.spot",
-                    None,
-                    "cutoff",
-                    "light.spot".into(),
-                    "needs a finite direction, 0 < cutoff <= 90 degrees and exponent >= 0".into(),
-                ));
+        if scene.lights.is_empty() {
+            return Err(err(
+                "",
+                None,
+                "lights",
+                "lights".into(),
+                "the scene has no light: add a [light] table (or [[lights]] tables)".into(),
+            ));
+        }
+        if scene.lights.len() > MAX_LIGHTS {
+            return Err(err(
+                "lights",
+                Some(MAX_LIGHTS),
+                "position",
+                format!("lights[{MAX_LIGHTS}]"),
+                format!(
+                    "the scene has {} lights; glint's scene shaders take at most {MAX_LIGHTS}",
+                    scene.lights.len()
+                ),
+            ));
+        }
+        for (i, l) in scene.lights.iter().enumerate() {
+            let (table, index, name) = if single {
+                ("light", None, "light".to_string())
+            } else {
+                ("lights", Some(i), format!("lights[{i}]"))
+            };
+            for (k, v) in [
+                ("ambient", &l.ambient[..]),
+                ("diffuse", &l.diffuse[..]),
+                ("specular", &l.specular[..]),
+                ("position", &l.position[..]),
+            ] {
+                if !finite(v) {
+                    return Err(err(
+                        table,
+                        index,
+                        k,
+                        format!("{name}.{k}"),
+                        "must be finite numbers".into(),
+                    ));
+                }
+            }
+            if let Some(s) = &l.spot {
+                if !(finite(&s.direction)
+                    && s.cutoff.is_finite()
+                    && s.cutoff > 0.0
+                    && s.cutoff <= 90.0
+                    && s.exponent >= 0.0)
+                {
+                    return Err(err(
+                        table,
+                        index,
+                        "spot",
+                        format!("{name}.spot"),
+                        "needs a finite direction, 0 < cutoff <= 90 degrees and exponent >= 0"
+                            .into(),
+                    ));
+                }
             }
         }
         for (name, m) in &scene.materials {
@@ -402,6 +471,23 @@ impl Scene {
                     ));
                 }
             }
+            for (k, map) in [
+                ("diffuse_map", &m.diffuse_map),
+                ("specular_map", &m.specular_map),
+            ] {
+                if let Some(p) = map {
+                    let full = scene.resolve(p);
+                    if !full.is_file() {
+                        return Err(err(
+                            &table,
+                            None,
+                            k,
+                            format!("{table}.{k}"),
+                            format!("no such file: {}", full.display()),
+                        ));
+                    }
+                }
+            }
         }
         for (i, o) in scene.objects.iter().enumerate() {
             let key = |k: &str| format!("objects[{i}].{k}");
@@ -421,6 +507,15 @@ impl Scene {
                     "translate",
                     key("transform"),
                     "must be finite numbers".into(),
+                ));
+            }
+            if o.mesh == MeshKind::Icosphere && scene.materials[&o.material].textured() {
+                return Err(err(
+                    "objects",
+                    Some(i),
+                    "mesh",
+                    key("mesh"),
+                    format!("an icosphere has no texture coordinates, and the material '{}' has a map: use a uv-sphere", o.material),
                 ));
             }
             if o.mesh == MeshKind::Polygon && mesh::polygon(&o.points).is_err() {
@@ -463,17 +558,64 @@ impl Scene {
                 "the scene has no objects".into(),
             ));
         }
+        if !scene.shading.shaders.is_empty() {
+            let stages: Vec<_> = scene
+                .shading
+                .shaders
+                .iter()
+                .map(|p| glint_core::Stage::from_path(&p.to_string_lossy()))
+                .collect();
+            if stages
+                != [
+                    Some(glint_core::Stage::Vertex),
+                    Some(glint_core::Stage::Fragment),
+                ]
+            {
+                return Err(err(
+                    "shading",
+                    None,
+                    "shaders",
+                    "shading.shaders".into(),
+                    "needs a vertex shader and a fragment shader, in that order (`.vert`, `.frag`)"
+                        .into(),
+                ));
+            }
+            for p in &scene.shading.shaders {
+                let full = scene.resolve(p);
+                if !full.is_file() {
+                    return Err(err(
+                        "shading",
+                        None,
+                        "shaders",
+                        "shading.shaders".into(),
+                        format!("no such file: {}", full.display()),
+                    ));
+                }
+            }
+        }
+        let variant = scene.variant();
         if scene.shading.program != Program::Scene
             && (scene.shading.frequency != Frequency::Vertex
                 || scene.shading.model != Model::BlinnPhong
-                || scene.light.spot.is_some())
+                || variant.spot
+                || variant.lights
+                || variant.textured)
         {
             return Err(err(
                 "shading",
                 None,
                 "program",
                 "shading.program".into(),
-                "the lecture and robust programs light per vertex with Blinn-Phong and no spotlight: set frequency = \"vertex\", model = \"blinn-phong\" and remove light.spot".into(),
+                "the lecture and robust programs light per vertex with Blinn-Phong, one light and no spotlight or maps: set frequency = \"vertex\", model = \"blinn-phong\", and give one [light] without a spot and materials without maps".into(),
+            ));
+        }
+        if variant.textured && scene.shading.frequency != Frequency::Fragment {
+            return Err(err(
+                "shading",
+                None,
+                "frequency",
+                "shading.frequency".into(),
+                "a material with a map is lit per fragment (the map is read where the fragment is): set frequency = \"fragment\"".into(),
             ));
         }
         Ok(scene)
@@ -483,20 +625,70 @@ impl Scene {
         self.file.parent().map_or(p.to_path_buf(), |d| d.join(p))
     }
 
-    /// Every file the scene reads: the scene file and each OBJ mesh (what `glint render
-    /// --watch` watches).
+    /// Every file the scene names: the scene file, each OBJ mesh, each map and the shaders of
+    /// `shading.shaders` (what they include is in [`Rendered::files`]).
     #[must_use]
     pub fn files(&self) -> Vec<PathBuf> {
         let mut out = vec![self.file.clone()];
-        for o in &self.objects {
-            if let Some(p) = &o.path {
-                let p = self.resolve(p);
-                if !out.contains(&p) {
-                    out.push(p);
-                }
+        let maps = self
+            .materials
+            .values()
+            .flat_map(|m| [m.diffuse_map.as_ref(), m.specular_map.as_ref()]);
+        let named = self
+            .objects
+            .iter()
+            .map(|o| o.path.as_ref())
+            .chain(maps)
+            .flatten()
+            .chain(&self.shading.shaders);
+        for p in named {
+            let p = self.resolve(p);
+            if !out.contains(&p) {
+                out.push(p);
             }
         }
         out
+    }
+
+    /// The maps of the materials objects use, decoded: `images[0]` is one white texel (what a
+    /// material without a map samples), and each textured material's `(diffuse, specular)`
+    /// indices into `images`; each image with whether it is sRGB-encoded.
+    ///
+    /// # Errors
+    /// A map that does not decode.
+    pub fn maps(&self) -> Result<Maps, SceneError> {
+        let mut maps = Maps {
+            images: vec![(Texels::solid([255; 4]), false)],
+            by_material: BTreeMap::new(),
+        };
+        let mut loaded: BTreeMap<(PathBuf, bool), usize> = BTreeMap::new();
+        for name in self.objects.iter().map(|o| &o.material) {
+            let m = &self.materials[name];
+            if maps.by_material.contains_key(name) || !m.textured() {
+                continue;
+            }
+            let mut index = |map: &Option<PathBuf>, srgb: bool| -> Result<usize, SceneError> {
+                let Some(p) = map else { return Ok(0) };
+                let p = self.resolve(p);
+                if let Some(&i) = loaded.get(&(p.clone(), srgb)) {
+                    return Ok(i);
+                }
+                let texels = Texels::load(&p).map_err(|e| SceneError {
+                    file: p.display().to_string(),
+                    line: None,
+                    column: None,
+                    key: None,
+                    message: e.to_string(),
+                })?;
+                maps.images.push((texels, srgb));
+                loaded.insert((p, srgb), maps.images.len() - 1);
+                Ok(maps.images.len() - 1)
+            };
+            let d = index(&m.diffuse_map, true)?;
+            let s = index(&m.specular_map, false)?;
+            maps.by_material.insert(name.clone(), (d, s));
+        }
+        Ok(maps)
     }
 
     /// The view matrix (world to eye), in f64.
@@ -515,24 +707,27 @@ impl Scene {
         )
     }
 
-    /// The light in eye coordinates, as the shaders take it.
-    pub fn eye_light(&self) -> Light<f64> {
+    /// The lights in eye coordinates, as the shaders take them.
+    pub fn eye_lights(&self) -> Vec<Light<f64>> {
         let view = self.view();
-        let l = &self.light;
-        let p = view * arr4(l.position);
-        let spot = l.spot.as_ref().map(|s| glint_lighting::Spot {
-            direction: view.upper3() * arr3(s.direction),
-            cutoff: s.cutoff.to_radians(),
-            exponent: s.exponent,
-        });
-        Light {
-            ambient: arr4(l.ambient),
-            diffuse: arr4(l.diffuse),
-            specular: arr4(l.specular),
-            position: p,
-            spot,
-            attenuation: None,
-        }
+        self.lights
+            .iter()
+            .map(|l| {
+                let spot = l.spot.as_ref().map(|s| glint_lighting::Spot {
+                    direction: view.upper3() * arr3(s.direction),
+                    cutoff: s.cutoff.to_radians(),
+                    exponent: s.exponent,
+                });
+                Light {
+                    ambient: arr4(l.ambient),
+                    diffuse: arr4(l.diffuse),
+                    specular: arr4(l.specular),
+                    position: view * arr4(l.position),
+                    spot,
+                    attenuation: None,
+                }
+            })
+            .collect()
     }
 
     pub fn material(&self, name: &str) -> Material<f64> {
@@ -561,7 +756,13 @@ impl Scene {
         Variant {
             frequency: self.shading.frequency,
             model: self.shading.model,
-            spot: self.light.spot.is_some(),
+            spot: self.lights.iter().any(|l| l.spot.is_some()),
+            lights: self.lights.len() > 1,
+            textured: self.objects.iter().any(|o| {
+                self.materials
+                    .get(&o.material)
+                    .is_some_and(MaterialSpec::textured)
+            }),
         }
     }
 
@@ -585,13 +786,23 @@ impl Scene {
             })?,
             MeshKind::Obj => {
                 let p = self.resolve(o.path.as_deref().unwrap_or(Path::new("")));
-                mesh::load_obj(&p).map_err(|message| SceneError {
+                let data = mesh::load_obj(&p).map_err(|message| SceneError {
                     file: p.display().to_string(),
                     line: None,
                     column: None,
                     key: None,
                     message,
-                })?
+                })?;
+                if data.uvs.is_empty() && self.variant().textured {
+                    return Err(SceneError {
+                        file: p.display().to_string(),
+                        line: None,
+                        column: None,
+                        key: None,
+                        message: "the OBJ file has no texture coordinates (`vt` lines on every face), and the scene's materials have maps".into(),
+                    });
+                }
+                data
             }
         };
         Ok(if self.shading.faceted {
@@ -610,19 +821,43 @@ fn arr4(a: [f64; 4]) -> V4<f64> {
     v4(a[0], a[1], a[2], a[3])
 }
 
+/// The decoded maps of a scene's materials ([`Scene::maps`]).
+#[derive(Clone, Debug)]
+pub struct Maps {
+    /// Each image and whether it is sRGB-encoded; the first is one white texel.
+    pub images: Vec<(Texels, bool)>,
+    /// A textured material's `(diffuse, specular)` indices into `images`; a material without
+    /// maps is absent (it samples `images[0]` in a textured scene).
+    pub by_material: BTreeMap<String, (usize, usize)>,
+}
+
+impl Maps {
+    /// `(diffuse, specular)` of a material.
+    #[must_use]
+    pub fn of(&self, material: &str) -> (usize, usize) {
+        self.by_material.get(material).copied().unwrap_or((0, 0))
+    }
+}
+
 /// Which scene shader a scene gets.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Variant {
     pub frequency: Frequency,
     pub model: Model,
+    /// Some light has a cone.
     pub spot: bool,
+    /// More than one light: the variant with light arrays.
+    pub lights: bool,
+    /// Some object's material has a map.
+    pub textured: bool,
 }
 
 impl Variant {
-    /// The shader crate's module name (`scene_vertex_blinn_spot`).
+    /// The shader crate's module name (`scene_vertex_blinn_spot`,
+    /// `scene_fragment_phong_lights_textured`), as its build script names them.
     pub fn name(&self) -> String {
         format!(
-            "scene_{}_{}{}",
+            "scene_{}_{}{}{}{}",
             match self.frequency {
                 Frequency::Vertex => "vertex",
                 Frequency::Fragment => "fragment",
@@ -631,7 +866,9 @@ impl Variant {
                 Model::Phong => "phong",
                 Model::BlinnPhong => "blinn",
             },
-            if self.spot { "_spot" } else { "" }
+            if self.spot { "_spot" } else { "" },
+            if self.lights { "_lights" } else { "" },
+            if self.textured { "_textured" } else { "" },
         )
     }
 }
@@ -644,6 +881,18 @@ pub struct Rendered {
     /// The variant's uniform struct size, bytes.
     pub uniform_size: u64,
     pub adapter: String,
+    /// Every file the render read: [`Scene::files`] and what the scene's shaders include.
+    pub files: Vec<PathBuf>,
+}
+
+/// One light's uniforms for one object, in f32, computed in f64.
+struct LightUniforms {
+    position: glam::Vec4,
+    /// Ambient, diffuse and specular light-times-material products.
+    products: [glam::Vec4; 3],
+    /// Direction, `1 - cos(cutoff)`, exponent; a light without a cone in a spot variant
+    /// gets `(0, 0, -1)`, 4 (more than any `1 - cos`: every direction is inside) and 0.
+    spot: (glam::Vec3, f32, f32),
 }
 
 /// What one object's uniforms need, in f32, computed in f64.
@@ -651,11 +900,10 @@ struct ObjectUniforms {
     model_view: glam::Mat4,
     projection: glam::Mat4,
     normal_matrix: glam::Mat3,
-    light_position: glam::Vec4,
-    products: [glam::Vec4; 3],
+    lights: Vec<LightUniforms>,
     shininess: f32,
-    /// Direction, `1 - cos(cutoff)`, exponent.
-    spot: Option<(glam::Vec3, f32, f32)>,
+    /// The object's `(diffuse, specular)` maps, indices into the scene's [`Maps`].
+    maps: (usize, usize),
 }
 
 fn m4(m: &M4<f64>) -> glam::Mat4 {
@@ -666,58 +914,129 @@ fn f4(v: V4<f64>) -> glam::Vec4 {
     glam::DVec4::from(v).as_vec4()
 }
 
-/// Fills a scene variant's generated uniform struct by member name (so the order of the block,
-/// which differs between variants, does not matter), padding zeroed.
+/// One value per light slot of a light array, the slots past the scene's lights zero.
+fn per_light<T: Copy + Default>(
+    lights: &[LightUniforms],
+    f: impl Fn(&LightUniforms) -> T,
+) -> [T; MAX_LIGHTS] {
+    std::array::from_fn(|i| lights.get(i).map_or_else(T::default, &f))
+}
+
+/// Fills a scene variant's generated uniform struct through its setters, by member name (so
+/// the order of the block, which differs between variants, does not matter): the parts named
+/// are the members that variant has.
 macro_rules! uniforms {
-    ($m:ident, $u:expr, lecture) => {{
-        let u = &$u;
-        shaders::$m::Uniforms {
-            model_view: u.model_view,
-            projection: u.projection,
-            light_position: u.light_position,
-            ambient_product: u.products[0],
-            diffuse_product: u.products[1],
-            specular_product: u.products[2],
-            shininess: u.shininess,
-            ..bytemuck::Zeroable::zeroed()
-        }
+    ($m:ident, $u:expr, [$($part:ident),*]) => {{
+        let u: &ObjectUniforms = &$u;
+        let mut out = shaders::$m::Uniforms::default();
+        out.set_model_view(u.model_view);
+        out.set_projection(u.projection);
+        out.set_shininess(u.shininess);
+        $(uniforms!(@$part out, u);)*
+        out
     }};
-    ($m:ident, $u:expr, spot) => {{
-        let u = &$u;
-        let (dir, one_minus_cos_cutoff, exponent) = u.spot.expect("a spot variant has a spot");
-        shaders::$m::Uniforms {
-            spot_direction: dir,
-            spot_one_minus_cos_cutoff: one_minus_cos_cutoff,
-            spot_exponent: exponent,
-            ..uniforms!($m, $u)
-        }
+    (@normal $out:ident, $u:ident) => {
+        $out.set_normal_matrix($u.normal_matrix);
+    };
+    (@one $out:ident, $u:ident) => {{
+        let l = &$u.lights[0];
+        $out.set_light_position(l.position);
+        $out.set_ambient_product(l.products[0]);
+        $out.set_diffuse_product(l.products[1]);
+        $out.set_specular_product(l.products[2]);
     }};
-    ($m:ident, $u:expr) => {{
-        let c = $u.normal_matrix;
-        let col = |v: glam::Vec3| [v.x, v.y, v.z, 0.0];
-        shaders::$m::Uniforms {
-            normal_matrix: [col(c.x_axis), col(c.y_axis), col(c.z_axis)],
-            ..uniforms!($m, $u, lecture)
-        }
+    (@one_spot $out:ident, $u:ident) => {{
+        let (direction, one_minus_cos_cutoff, exponent) = $u.lights[0].spot;
+        $out.set_spot_direction(direction);
+        $out.set_spot_one_minus_cos_cutoff(one_minus_cos_cutoff);
+        $out.set_spot_exponent(exponent);
+    }};
+    (@lights $out:ident, $u:ident) => {{
+        let l = &$u.lights;
+        $out.set_light_count(l.len() as i32);
+        $out.set_light_position(per_light(l, |l| l.position));
+        $out.set_ambient_product(per_light(l, |l| l.products[0]));
+        $out.set_diffuse_product(per_light(l, |l| l.products[1]));
+        $out.set_specular_product(per_light(l, |l| l.products[2]));
+    }};
+    (@lights_spot $out:ident, $u:ident) => {{
+        let l = &$u.lights;
+        $out.set_spot_direction(per_light(l, |l| l.spot.0));
+        $out.set_spot_one_minus_cos_cutoff(per_light(l, |l| l.spot.1));
+        $out.set_spot_exponent(per_light(l, |l| l.spot.2));
+    }};
+}
+
+/// The vertices of a variant's generated `Vertex` type, with texture coordinates for the
+/// textured variants.
+macro_rules! vertices {
+    ($m:ident, $data:expr, plain) => {
+        $data
+            .positions
+            .iter()
+            .zip(&$data.normals)
+            .map(|(p, n)| shaders::$m::Vertex {
+                v_position: *p,
+                v_normal: *n,
+            })
+            .collect::<Vec<_>>()
+    };
+    ($m:ident, $data:expr, textured) => {
+        $data
+            .positions
+            .iter()
+            .zip(&$data.normals)
+            .zip(&$data.uvs)
+            .map(|((p, n), uv)| shaders::$m::Vertex {
+                v_position: *p,
+                v_normal: *n,
+                v_tex_coord: *uv,
+            })
+            .collect::<Vec<_>>()
+    };
+}
+
+/// Binds one object's uniforms, and its maps for a textured variant (in the program's binding
+/// order, from the generated binding constants).
+macro_rules! bind {
+    ($m:ident, $pipeline:expr, $gpu:expr, $u:expr, $textures:expr, $uniforms:expr, plain) => {
+        $pipeline.bind($gpu, &$uniforms)
+    };
+    ($m:ident, $pipeline:expr, $gpu:expr, $u:expr, $textures:expr, $uniforms:expr, textured) => {{
+        let (d, s) = (&$textures[$u.maps.0], &$textures[$u.maps.1]);
+        let maps = if shaders::$m::DIFFUSE_MAP_TEXTURE_BINDING
+            < shaders::$m::SPECULAR_MAP_TEXTURE_BINDING
+        {
+            [d, s]
+        } else {
+            [s, d]
+        };
+        $pipeline.bind_with($gpu, &$uniforms, &maps)?
     }};
 }
 
 /// Builds the draws of a variant and renders them.
 macro_rules! render_variant {
-    ($gpu:expr, $scene:expr, $objects:expr, $format:expr, $frames:expr, $m:ident $(, $spot:ident)?) => {{
+    ($gpu:expr, $scene:expr, $objects:expr, $textures:expr, $format:expr, $frames:expr, $m:ident, [$($part:ident),*], $vertex:ident) => {{
         let desc = program!(shaders::$m, Uniforms);
-        let pipeline = Pipeline::new($gpu, &desc, $format)?;
+        #[allow(unused_mut)]
+        let mut pipeline = Pipeline::new($gpu, &desc, $format)?;
+        let mut read = Vec::new();
+        if !$scene.shading.shaders.is_empty() {
+            let files: Vec<PathBuf> =
+                $scene.shading.shaders.iter().map(|p| $scene.resolve(p)).collect();
+            let files: Vec<&Path> = files.iter().map(PathBuf::as_path).collect();
+            read = pipeline
+                .reload($gpu, &files, shaders::$m::Uniforms::LAYOUT)
+                .map_err(|e| RenderError::Shader(e.to_string()))?;
+        }
         let mut meshes = Vec::new();
         let mut bindings = Vec::new();
         for (data, u) in $objects {
-            let vertices: Vec<shaders::$m::Vertex> = data
-                .positions
-                .iter()
-                .zip(&data.normals)
-                .map(|(p, n)| shaders::$m::Vertex { v_position: *p, v_normal: *n })
-                .collect();
+            let vertices = vertices!($m, data, $vertex);
             meshes.push(Mesh::new($gpu, &vertices, &data.indices));
-            bindings.push(pipeline.bind($gpu, &uniforms!($m, u $(, $spot)?)));
+            let uniforms = uniforms!($m, u, [$($part),*]);
+            bindings.push(bind!($m, pipeline, $gpu, u, $textures, uniforms, $vertex));
         }
         let draws: Vec<Draw<'_>> = meshes
             .iter()
@@ -730,14 +1049,20 @@ macro_rules! render_variant {
         } else {
             (Vec::new(), crate::Clock::Wall)
         };
-        (render($gpu, &draws, $format, o.width, o.height, o.background)?, desc.uniform_size, times)
+        (
+            render($gpu, &draws, $format, o.width, o.height, o.background)?,
+            stringify!($m),
+            desc.uniform_size,
+            times,
+            read,
+        )
     }};
 }
 
 /// Renders a scene into `format` (`Rgba8UnormSrgb` for pictures, `Rgba32Float` for checks).
 ///
 /// # Errors
-/// No adapter support for the format, a failed readback, an OBJ that does not load.
+/// No adapter support for the format, a failed readback, an OBJ or a map that does not load.
 pub fn render_scene(
     gpu: &Gpu,
     scene: &Scene,
@@ -752,6 +1077,7 @@ pub fn render_scene(
 ///
 /// # Errors
 /// As [`render_scene`].
+#[allow(clippy::too_many_lines)]
 pub fn render_scene_timed(
     gpu: &Gpu,
     scene: &Scene,
@@ -760,63 +1086,167 @@ pub fn render_scene_timed(
 ) -> Result<(Rendered, Vec<f64>, crate::Clock), RenderError> {
     let view = scene.view();
     let proj = scene.projection();
-    let light = scene.eye_light();
+    let lights = scene.eye_lights();
+    let variant = scene.variant();
+    let maps = scene.maps().map_err(RenderError::Scene)?;
+    let textures: Vec<Texture> = if variant.textured {
+        maps.images
+            .iter()
+            .map(|(texels, srgb)| {
+                Texture::from_texels(
+                    gpu,
+                    texels,
+                    TextureOptions {
+                        srgb: *srgb,
+                        nearest: false,
+                    },
+                )
+            })
+            .collect()
+    } else {
+        Vec::new()
+    };
     let mut objects = Vec::new();
     for o in &scene.objects {
         let data = scene.mesh(o).map_err(RenderError::Scene)?;
         let mv = view * scene.model(o);
         let material = scene.material(&o.material);
-        let p = Products::of(&light, &material);
         let nm = robust::normal_matrix(&mv);
-        let spot = light.spot.map(|s| {
-            (
-                glam::DVec3::from(s.direction).as_vec3(),
-                s.one_minus_cos_cutoff() as f32,
-                s.exponent as f32,
-            )
-        });
+        let lights = lights
+            .iter()
+            .map(|light| {
+                let p = Products::of(light, &material);
+                LightUniforms {
+                    position: f4(light.position),
+                    products: [f4(p.ambient), f4(p.diffuse), f4(p.specular)],
+                    spot: light.spot.map_or((glam::Vec3::NEG_Z, 4.0, 0.0), |s| {
+                        (
+                            glam::DVec3::from(s.direction).as_vec3(),
+                            s.one_minus_cos_cutoff() as f32,
+                            s.exponent as f32,
+                        )
+                    }),
+                }
+            })
+            .collect();
         objects.push((
             data,
             ObjectUniforms {
                 model_view: m4(&mv),
                 projection: m4(&proj),
                 normal_matrix: glam::DMat3::from(nm).as_mat3(),
-                light_position: f4(light.position),
-                products: [f4(p.ambient), f4(p.diffuse), f4(p.specular)],
+                lights,
                 shininess: material.shininess as f32,
-                spot,
+                maps: maps.of(&o.material),
             },
         ));
     }
-    let name = match scene.shading.program {
-        Program::Scene => scene.variant().name(),
-        Program::Lecture => "lecture".to_string(),
-        Program::Robust => "robust".to_string(),
-    };
     // Every arm names a generated module: the variants' uniform structs differ.
     macro_rules! draw {
-        ($($variant:tt)*) => {
-            render_variant!(gpu, scene, &objects, format, frames, $($variant)*)
+        ($m:ident, [$($part:ident),*]) => {
+            draw!($m, [$($part),*], plain)
+        };
+        ($m:ident, [$($part:ident),*], $vertex:ident) => {
+            render_variant!(gpu, scene, &objects, textures, format, frames, $m, [$($part),*], $vertex)
         };
     }
-    let (frame, uniform_size, (times, clock)) = match name.as_str() {
-        "lecture" => draw!(lecture, lecture),
-        "robust" => draw!(robust),
-        "scene_vertex_blinn" => draw!(scene_vertex_blinn),
-        "scene_vertex_blinn_spot" => draw!(scene_vertex_blinn_spot, spot),
-        "scene_vertex_phong" => draw!(scene_vertex_phong),
-        "scene_vertex_phong_spot" => draw!(scene_vertex_phong_spot, spot),
-        "scene_fragment_blinn" => draw!(scene_fragment_blinn),
-        "scene_fragment_blinn_spot" => draw!(scene_fragment_blinn_spot, spot),
-        "scene_fragment_phong" => draw!(scene_fragment_phong),
-        _ => draw!(scene_fragment_phong_spot, spot),
+    let v = variant;
+    let (f, p) = (v.frequency == Frequency::Fragment, v.model == Model::Phong);
+    let (frame, name, uniform_size, (times, clock), read) = match scene.shading.program {
+        Program::Lecture => draw!(lecture, [one]),
+        Program::Robust => draw!(robust, [normal, one]),
+        Program::Scene => match (f, p, v.spot, v.lights, v.textured) {
+            (false, false, false, false, _) => draw!(scene_vertex_blinn, [normal, one]),
+            (false, false, true, false, _) => {
+                draw!(scene_vertex_blinn_spot, [normal, one, one_spot])
+            }
+            (false, true, false, false, _) => draw!(scene_vertex_phong, [normal, one]),
+            (false, true, true, false, _) => {
+                draw!(scene_vertex_phong_spot, [normal, one, one_spot])
+            }
+            (false, false, false, true, _) => draw!(scene_vertex_blinn_lights, [normal, lights]),
+            (false, false, true, true, _) => draw!(
+                scene_vertex_blinn_spot_lights,
+                [normal, lights, lights_spot]
+            ),
+            (false, true, false, true, _) => draw!(scene_vertex_phong_lights, [normal, lights]),
+            (false, true, true, true, _) => draw!(
+                scene_vertex_phong_spot_lights,
+                [normal, lights, lights_spot]
+            ),
+            (true, false, false, false, false) => draw!(scene_fragment_blinn, [normal, one]),
+            (true, false, true, false, false) => {
+                draw!(scene_fragment_blinn_spot, [normal, one, one_spot])
+            }
+            (true, true, false, false, false) => draw!(scene_fragment_phong, [normal, one]),
+            (true, true, true, false, false) => {
+                draw!(scene_fragment_phong_spot, [normal, one, one_spot])
+            }
+            (true, false, false, true, false) => {
+                draw!(scene_fragment_blinn_lights, [normal, lights])
+            }
+            (true, false, true, true, false) => draw!(
+                scene_fragment_blinn_spot_lights,
+                [normal, lights, lights_spot]
+            ),
+            (true, true, false, true, false) => {
+                draw!(scene_fragment_phong_lights, [normal, lights])
+            }
+            (true, true, true, true, false) => draw!(
+                scene_fragment_phong_spot_lights,
+                [normal, lights, lights_spot]
+            ),
+            (true, false, false, false, true) => {
+                draw!(scene_fragment_blinn_textured, [normal, one], textured)
+            }
+            (true, false, true, false, true) => draw!(
+                scene_fragment_blinn_spot_textured,
+                [normal, one, one_spot],
+                textured
+            ),
+            (true, true, false, false, true) => {
+                draw!(scene_fragment_phong_textured, [normal, one], textured)
+            }
+            (true, true, true, false, true) => draw!(
+                scene_fragment_phong_spot_textured,
+                [normal, one, one_spot],
+                textured
+            ),
+            (true, false, false, true, true) => draw!(
+                scene_fragment_blinn_lights_textured,
+                [normal, lights],
+                textured
+            ),
+            (true, false, true, true, true) => draw!(
+                scene_fragment_blinn_spot_lights_textured,
+                [normal, lights, lights_spot],
+                textured
+            ),
+            (true, true, false, true, true) => draw!(
+                scene_fragment_phong_lights_textured,
+                [normal, lights],
+                textured
+            ),
+            (true, true, true, true, true) => draw!(
+                scene_fragment_phong_spot_lights_textured,
+                [normal, lights, lights_spot],
+                textured
+            ),
+        },
     };
+    let mut files = scene.files();
+    for f in read {
+        if !files.contains(&f) {
+            files.push(f);
+        }
+    }
     Ok((
         Rendered {
             frame,
-            variant: name,
+            variant: name.to_string(),
             uniform_size,
             adapter: gpu.describe(),
+            files,
         },
         times,
         clock,
@@ -827,6 +1257,9 @@ pub fn render_scene_timed(
 #[derive(Debug)]
 pub enum RenderError {
     Scene(SceneError),
+    /// The scene's `shading.shaders` do not compile, or do not keep the variant's uniforms:
+    /// glint's diagnostics.
+    Shader(String),
     Gpu(Error),
 }
 
@@ -840,6 +1273,7 @@ impl fmt::Display for RenderError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             RenderError::Scene(e) => e.fmt(f),
+            RenderError::Shader(e) => f.write_str(e),
             RenderError::Gpu(e) => e.fmt(f),
         }
     }

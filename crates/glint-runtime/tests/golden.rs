@@ -27,6 +27,8 @@ fn bundled_scenes_match_their_golden_images() {
         "spotlight",
         "directional",
         "polygon",
+        "two_lights",
+        "textured",
     ] {
         let scene = Scene::from_file(&dir.join(format!("{name}.toml"))).expect("valid scene");
         let r = render_scene(&gpu, &scene, wgpu::TextureFormat::Rgba8UnormSrgb).expect("renders");

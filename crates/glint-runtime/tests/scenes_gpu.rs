@@ -1,6 +1,7 @@
 //! Every bundled scene, and the hard ones, rendered on the GPU into Rgba32Float and compared
 //! with the f64 reference of the same scene: per vertex and per fragment, Phong and
-//! Blinn-Phong, a spotlight, a directional light on a non-uniformly scaled sphere, and depth.
+//! Blinn-Phong, a spotlight, a directional light on a non-uniformly scaled sphere, several
+//! lights, diffuse and specular maps (bilinear, sRGB), and depth.
 
 #![allow(clippy::print_stderr)]
 
@@ -45,6 +46,8 @@ fn bundled_scenes_match_the_f64_reference() {
         "spotlight",
         "directional",
         "polygon",
+        "two_lights",
+        "textured",
     ] {
         let scene =
             Scene::from_file(&scenes_dir().join(format!("{name}.toml"))).expect("valid scene");
@@ -96,6 +99,72 @@ fn every_variant_matches_the_reference() {
                 );
             }
         }
+    }
+}
+
+/// Three lights (a point light, a directional light, and a third that is a spotlight when
+/// `spot`) and a material with maps when `textured`.
+fn lights_and_maps(frequency: &str, model: &str, spot: bool, textured: bool) -> Scene {
+    let cone = if spot {
+        "spot = { direction = [-0.3, -1.0, -0.2], cutoff = 35.0, exponent = 3.0 }"
+    } else {
+        ""
+    };
+    let maps = if textured {
+        "diffuse_map = \"maps/wood_diffuse.png\"\nspecular_map = \"maps/wood_specular.png\""
+    } else {
+        ""
+    };
+    let text = format!(
+        "[camera]\neye = [0.0, 0.6, 3.2]\nat = [0.0, 0.0, 0.0]\n\
+         [[lights]]\nambient = [0.1, 0.1, 0.1, 1.0]\ndiffuse = [0.7, 0.6, 0.5, 1.0]\nspecular = [0.6, 0.6, 0.6, 1.0]\nposition = [2.0, 3.0, 4.0, 1.0]\n\
+         [[lights]]\nambient = [0.0, 0.02, 0.04, 1.0]\ndiffuse = [0.2, 0.3, 0.5, 1.0]\nspecular = [0.3, 0.3, 0.5, 1.0]\nposition = [-1.0, 0.2, 0.4, 0.0]\n\
+         [[lights]]\nambient = [0.0, 0.0, 0.0, 1.0]\ndiffuse = [0.5, 0.5, 0.3, 1.0]\nspecular = [0.5, 0.5, 0.4, 1.0]\nposition = [0.5, 3.0, 0.5, 1.0]\n{cone}\n\
+         [materials.m]\nambient = [1.0, 1.0, 1.0, 1.0]\ndiffuse = [0.9, 0.8, 0.7, 1.0]\nspecular = [1.0, 1.0, 1.0, 1.0]\nshininess = 30.0\n{maps}\n\
+         [[objects]]\nmesh = \"uv-sphere\"\nsegments = [40, 60]\nrotate = [0.0, 1.0, 0.0, 20.0]\nmaterial = \"m\"\n\
+         [shading]\nfrequency = \"{frequency}\"\nmodel = \"{model}\"\n[output]\nwidth = 128\nheight = 128\n"
+    );
+    Scene::from_str(&text, &scenes_dir().join("inline.toml")).expect("valid scene")
+}
+
+fn several_lights_and_maps_in_every_variant_match_the_reference() {
+    let gpu = support::gpu();
+    for frequency in ["vertex", "fragment"] {
+        for model in ["phong", "blinn-phong"] {
+            for spot in [false, true] {
+                for textured in [false, true] {
+                    if textured && frequency == "vertex" {
+                        continue;
+                    }
+                    let s = lights_and_maps(frequency, model, spot, textured);
+                    let v = s.variant();
+                    assert!(v.lights && v.spot == spot && v.textured == textured);
+                    check(
+                        &gpu,
+                        s,
+                        &format!("3 lights, {frequency} {model} spot {spot} maps {textured}"),
+                        3_000,
+                    );
+                }
+            }
+        }
+    }
+}
+
+fn one_light_with_maps_matches_the_reference() {
+    // The textured variants without light arrays: the [light] form, with and without a cone.
+    let gpu = support::gpu();
+    for spot in [
+        "",
+        "spot = { direction = [-0.4, -0.6, -0.8], cutoff = 25.0, exponent = 2.0 }",
+    ] {
+        let text = format!(
+            "[camera]\neye = [0.0, 0.3, 3.2]\nat = [0.0, 0.0, 0.0]\n{}\ndiffuse_map = \"maps/tiles_diffuse.png\"\nspecular_map = \"maps/wood_specular.png\"\n[[objects]]\nmesh = \"cube\"\nrotate = [1.0, 1.0, 0.0, 35.0]\nmaterial = \"m\"\n[shading]\nfrequency = \"fragment\"\n[output]\nwidth = 128\nheight = 128\n",
+            LIGHT.replace("position = [2.0, 3.0, 4.0, 1.0]", &format!("position = [2.0, 3.0, 4.0, 1.0]\n{spot}")),
+        );
+        let s = Scene::from_str(&text, &scenes_dir().join("inline.toml")).expect("valid scene");
+        assert!(s.variant().textured && !s.variant().lights);
+        check(&gpu, s, &format!("one light, maps, {spot}"), 3_000);
     }
 }
 
@@ -217,6 +286,8 @@ fn a_spotlight_of_a_hundredth_of_a_degree_lights_the_exact_plane() {
 glint_testkit::harness! {
     #[needs(glint_testkit::GPU)] bundled_scenes_match_the_f64_reference,
     #[needs(glint_testkit::GPU)] every_variant_matches_the_reference,
+    #[needs(glint_testkit::GPU)] several_lights_and_maps_in_every_variant_match_the_reference,
+    #[needs(glint_testkit::GPU)] one_light_with_maps_matches_the_reference,
     #[needs(glint_testkit::GPU)] faceted_scenes_and_the_lecture_and_robust_programs_match_the_reference,
     #[needs(glint_testkit::GPU)] the_near_object_hides_the_far_one,
     #[needs(glint_testkit::GPU)] per_fragment_lighting_converges_to_the_exact_sphere,
