@@ -80,11 +80,21 @@ pub struct MaterialSpec {
     pub diffuse: [f64; 4],
     pub specular: [f64; 4],
     pub shininess: f64,
-    /// An image whose colour (sRGB-encoded, as photographs and painted maps are) multiplies
-    /// `ambient` and `diffuse`, relative to the scene file.
+    /// An image whose colour multiplies `ambient` and `diffuse`, relative to the scene file.
     pub diffuse_map: Option<PathBuf>,
-    /// An image whose values (data, not sRGB) multiply `specular`, relative to the scene file.
+    /// Whether `diffuse_map` is sRGB-encoded (decoded to linear when sampled): yes by default,
+    /// as photographs and painted maps are.
+    #[serde(default = "yes")]
+    pub diffuse_map_srgb: bool,
+    /// An image whose values multiply `specular`, relative to the scene file.
     pub specular_map: Option<PathBuf>,
+    /// Whether `specular_map` is sRGB-encoded: no by default (a mask is data).
+    #[serde(default)]
+    pub specular_map_srgb: bool,
+}
+
+fn yes() -> bool {
+    true
 }
 
 impl MaterialSpec {
@@ -684,8 +694,8 @@ impl Scene {
                 loaded.insert((p, srgb), maps.images.len() - 1);
                 Ok(maps.images.len() - 1)
             };
-            let d = index(&m.diffuse_map, true)?;
-            let s = index(&m.specular_map, false)?;
+            let d = index(&m.diffuse_map, m.diffuse_map_srgb)?;
+            let s = index(&m.specular_map, m.specular_map_srgb)?;
             maps.by_material.insert(name.clone(), (d, s));
         }
         Ok(maps)

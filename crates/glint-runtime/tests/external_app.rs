@@ -49,7 +49,8 @@ fn parse(stdout: &str) -> Output {
         pixels: Vec::new(),
         float: false,
     };
-    let nums = |s: &str| -> Vec<f64> { s.split(' ').map(|v| v.parse().expect("a number")).collect() };
+    let nums =
+        |s: &str| -> Vec<f64> { s.split(' ').map(|v| v.parse().expect("a number")).collect() };
     for line in stdout.lines() {
         let (head, rest) = line.split_once(' ').expect("a line of words");
         match head {
@@ -72,7 +73,8 @@ fn parse(stdout: &str) -> Output {
             }
             _ => {
                 let v = nums(line);
-                out.pixels.push((v[0] as u32, v[1] as u32, [v[2], v[3], v[4]]));
+                out.pixels
+                    .push((v[0] as u32, v[1] as u32, [v[2], v[3], v[4]]));
             }
         }
     }
@@ -82,7 +84,10 @@ fn parse(stdout: &str) -> Output {
 /// `lit.frag` in f64 at a pixel centre of the 64x64 frame, scaled by `diffuse` (what the
 /// edited include multiplies Lambert by), and the tolerance per channel.
 fn expected(o: &Output, x: u32, y: u32, diffuse: f64) -> ([f64; 3], [f64; 3]) {
-    let (px, py) = ((f64::from(x) + 0.5) / 32.0 - 1.0, 1.0 - (f64::from(y) + 0.5) / 32.0);
+    let (px, py) = (
+        (f64::from(x) + 0.5) / 32.0 - 1.0,
+        1.0 - (f64::from(y) + 0.5) / 32.0,
+    );
     let uv = [(px + 1.0) / 2.0, (1.0 - py) / 2.0];
     let (base, allowance) = o.texels.sample(uv, false);
     let mut color = [0.0; 3];
@@ -99,7 +104,10 @@ fn expected(o: &Output, x: u32, y: u32, diffuse: f64) -> ([f64; 3], [f64; 3]) {
         color[c] = factor[c] * base[c];
         // f32 arithmetic and interpolation, the sampler's allowance, and the 8-bit target's
         // rounding where the adapter cannot render Rgba32Float.
-        tol[c] = 2e-5 + 1e-5 * color[c] + allowance[c] * factor[c] + if o.float { 0.0 } else { 0.5 / 255.0 };
+        tol[c] = 2e-5
+            + 1e-5 * color[c]
+            + allowance[c] * factor[c]
+            + if o.float { 0.0 } else { 0.5 / 255.0 };
     }
     (color, tol)
 }
@@ -160,11 +168,7 @@ fn an_app_outside_the_workspace_draws_a_textured_two_light_quad_from_the_generat
     eprintln!("the app's frame: worst error {worst:.3} of the tolerance");
     let common = app.join("glsl/common.glsl");
     let text = std::fs::read_to_string(&common).expect("include");
-    std::fs::write(
-        &common,
-        text.replace("return max(", "return 0.5 * max("),
-    )
-    .expect("edit");
+    std::fs::write(&common, text.replace("return max(", "return 0.5 * max(")).expect("edit");
     let second = run();
     let worst = check(&second, 0.5);
     eprintln!("after the edit of common.glsl: worst error {worst:.3} of the tolerance");

@@ -152,14 +152,15 @@ fn several_lights_and_maps_in_every_variant_match_the_reference() {
 }
 
 fn one_light_with_maps_matches_the_reference() {
-    // The textured variants without light arrays: the [light] form, with and without a cone.
+    // The textured variants without light arrays: the [light] form, with and without a cone;
+    // the specular map read as sRGB here (data elsewhere).
     let gpu = support::gpu();
     for spot in [
         "",
         "spot = { direction = [-0.4, -0.6, -0.8], cutoff = 25.0, exponent = 2.0 }",
     ] {
         let text = format!(
-            "[camera]\neye = [0.0, 0.3, 3.2]\nat = [0.0, 0.0, 0.0]\n{}\ndiffuse_map = \"maps/tiles_diffuse.png\"\nspecular_map = \"maps/wood_specular.png\"\n[[objects]]\nmesh = \"cube\"\nrotate = [1.0, 1.0, 0.0, 35.0]\nmaterial = \"m\"\n[shading]\nfrequency = \"fragment\"\n[output]\nwidth = 128\nheight = 128\n",
+            "[camera]\neye = [0.0, 0.3, 3.2]\nat = [0.0, 0.0, 0.0]\n{}\ndiffuse_map = \"maps/tiles_diffuse.png\"\nspecular_map = \"maps/wood_specular.png\"\nspecular_map_srgb = true\n[[objects]]\nmesh = \"cube\"\nrotate = [1.0, 1.0, 0.0, 35.0]\nmaterial = \"m\"\n[shading]\nfrequency = \"fragment\"\n[output]\nwidth = 128\nheight = 128\n",
             LIGHT.replace("position = [2.0, 3.0, 4.0, 1.0]", &format!("position = [2.0, 3.0, 4.0, 1.0]\n{spot}")),
         );
         let s = Scene::from_str(&text, &scenes_dir().join("inline.toml")).expect("valid scene");
