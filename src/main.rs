@@ -249,6 +249,11 @@ struct Outcome {
     status: u8,
 }
 
+/// mimalloc instead of the system allocator: the front end and naga allocate many small
+/// objects, and glibc's allocator spent about a third of a large compile (BENCHMARKS.md).
+#[global_allocator]
+static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
+
 fn main() -> ExitCode {
     // Panics are caught and reported as internal errors; the default hook's message would
     // only duplicate that.
@@ -285,11 +290,23 @@ fn main() -> ExitCode {
         ) => c.message_format,
         _ => MessageFormat::Human,
     };
-    // naga's parsers recurse; give them a deep stack rather than trusting the main thread's.
-    let worker = std::thread::Builder::new()
-        .stack_size(256 << 20)
-        .spawn(move || std::panic::catch_unwind(move || run(cli, format)));
-    match worker.map(|h| h.join()) {
+    // naga's parsers recurse. glint-core's compile_program runs each compile on a deep stack
+    // of its own, so `check`, `compile` and `reflect` run here; the other commands (a
+    // language server, renders, the report) get a worker with a deep stack. A thread costs
+    // about a third of a small compile (BENCHMARKS.md).
+    let compiles = matches!(
+        cli.command,
+        Some(Command::Check(_) | Command::Compile { .. } | Command::Reflect { .. })
+    );
+    let worker = if compiles {
+        Ok(Ok(std::panic::catch_unwind(move || run(cli, format))))
+    } else {
+        std::thread::Builder::new()
+            .stack_size(256 << 20)
+            .spawn(move || std::panic::catch_unwind(move || run(cli, format)))
+            .map(|h| h.join())
+    };
+    match worker {
         Ok(Ok(Ok(code))) => ExitCode::from(code),
         Ok(Ok(Err(p))) | Ok(Err(p)) => {
             let msg = p

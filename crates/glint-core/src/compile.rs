@@ -149,10 +149,13 @@ pub fn compile_program(
             compile_unguarded(files, inputs, options)
         }))
     };
-    // The main thread has the process's stack (8 MB by default), and asking how much is left
-    // of it reads /proc: it compiles in place. Other threads (a test's has 2 MB) ask.
+    // The main thread has the process's stack (8 MB by default, not enough for every nesting
+    // the front end lets through in a debug build), and asking how much is left of it reads
+    // /proc: it always compiles on a stack of its own (mapping one costs some 50 us, a
+    // thread several times that). Other threads (a test's has 2 MB, a worker's may have
+    // plenty) ask.
     let main_thread = std::thread::current().name() == Some("main");
-    let result = if main_thread || stacker::remaining_stack().is_some_and(|r| r >= MIN_STACK) {
+    let result = if !main_thread && stacker::remaining_stack().is_some_and(|r| r >= MIN_STACK) {
         guarded()
     } else {
         stacker::grow(COMPILE_STACK, guarded)
@@ -208,6 +211,44 @@ const COMPILE_STACK: usize = 256 << 20;
 /// a fresh stack costs as much as a tenth of a small compile.
 const MIN_STACK: usize = 4 << 20;
 
+/// A program whose lowered stages hold more than this many bytes compiles its stages, and
+/// checks their WGSL, on threads of their own: below it a thread costs more than it saves
+/// (the lecture's program is some 4 KB).
+const PARALLEL_BYTES: usize = 64 << 10;
+
+/// Runs `f` on a scoped thread with [`COMPILE_STACK`] (naga recurses per level of nesting),
+/// or here when no thread can be made; a panic there is resumed here, where
+/// [`compile_program`]'s guard reports it.
+fn on_thread<'scope, T: Send + 'scope>(
+    scope: &'scope std::thread::Scope<'scope, '_>,
+    f: impl FnOnce() -> T + Send + 'scope,
+) -> Box<dyn FnOnce() -> T + 'scope> {
+    // Held where both sides reach it: a thread that cannot start leaves `f` to run here.
+    let f = std::sync::Arc::new(std::sync::Mutex::new(Some(f)));
+    let spawned = std::thread::Builder::new()
+        .stack_size(COMPILE_STACK)
+        .spawn_scoped(scope, {
+            let f = std::sync::Arc::clone(&f);
+            move || {
+                let f = f.lock().ok().and_then(|mut g| g.take());
+                f.map(|f| f())
+            }
+        });
+    match spawned {
+        Ok(handle) => Box::new(move || match handle.join() {
+            Ok(Some(t)) => t,
+            // The thread started but found nothing to run: `f` was taken here (never).
+            Ok(None) => unreachable!("the closure runs once"),
+            Err(p) => std::panic::resume_unwind(p),
+        }),
+        Err(_) => {
+            let f = f.lock().ok().and_then(|mut g| g.take());
+            let t = f.expect("a thread that did not start took nothing")();
+            Box::new(move || t)
+        }
+    }
+}
+
 fn compile_unguarded(
     files: &Files,
     inputs: &[Input],
@@ -216,13 +257,31 @@ fn compile_unguarded(
     let (mut program, mut warnings) = lower_program(files, inputs, &options.lower)?;
     // Each stage's lowered source moves into its compiled stage.
     let lowered = std::mem::take(&mut program.stages);
+    let parallel = lowered.iter().map(|s| s.source.len()).sum::<usize>() > PARALLEL_BYTES;
     let block = program
         .uniform_binding
         .map(|b| (b, program.uniform_instance_name.as_str()));
-    let results: Vec<Result<CompiledStage, Vec<Diagnostic>>> = lowered
-        .into_iter()
-        .map(|lowered| compile_stage(files, block, lowered, options))
-        .collect();
+    let results: Vec<Result<CompiledStage, Vec<Diagnostic>>> = if parallel && lowered.len() > 1 {
+        // The stages are independent until linking: all but the first on threads of their own.
+        std::thread::scope(|scope| {
+            let mut stages = lowered.into_iter();
+            let first = stages.next();
+            let others: Vec<_> = stages
+                .map(|lowered| on_thread(scope, move || compile_stage(files, block, lowered, options)))
+                .collect();
+            let mut results: Vec<_> = first
+                .map(|lowered| compile_stage(files, block, lowered, options))
+                .into_iter()
+                .collect();
+            results.extend(others.into_iter().map(|join| join()));
+            results
+        })
+    } else {
+        lowered
+            .into_iter()
+            .map(|lowered| compile_stage(files, block, lowered, options))
+            .collect()
+    };
     let mut stages = Vec::new();
     let mut errors = Vec::new();
     for r in results {
@@ -242,18 +301,59 @@ fn compile_unguarded(
         warnings,
         binding_map,
     };
-    write_targets(files, inputs, options, &mut compiled)?;
-    let limits = crate::limits::check(&compiled);
+    // The WGSL check reads each stage's module and WGSL; the other targets, the limits and the
+    // lints read the same and write nothing: on a large program they run beside it.
+    let check = |stages: &[CompiledStage]| -> Result<(), Vec<Diagnostic>> {
+        if options.verify_wgsl {
+            for st in stages {
+                check_wgsl(files, &st.lowered, &st.module, &st.wgsl)?;
+            }
+        }
+        Ok(())
+    };
+    let rest = |compiled: &Compiled| {
+        let outputs = target_outputs(files, inputs, options, compiled);
+        let limits = crate::limits::check(compiled);
+        let lints = if options.lints && !limits.iter().any(Diagnostic::is_error) {
+            crate::lint::lint(compiled)
+        } else {
+            Vec::new()
+        };
+        (outputs, limits, lints)
+    };
+    let (checked, (outputs, limits, lints)) = if parallel && options.verify_wgsl {
+        std::thread::scope(|scope| {
+            let stages = &compiled.stages[..];
+            let checked = on_thread(scope, move || check(stages));
+            let rest = rest(&compiled);
+            (checked(), rest)
+        })
+    } else {
+        let checked = check(&compiled.stages);
+        (checked, rest(&compiled))
+    };
+    if let Err(mut e) = checked {
+        compiled.warnings.append(&mut e);
+        return Err(compiled.warnings);
+    }
+    match outputs {
+        Ok(outputs) => {
+            for (stage, outputs) in compiled.stages.iter_mut().zip(outputs) {
+                stage.outputs = outputs;
+            }
+        }
+        Err(mut e) => {
+            compiled.warnings.append(&mut e);
+            return Err(compiled.warnings);
+        }
+    }
     if limits.iter().any(Diagnostic::is_error) {
         let mut all = compiled.warnings;
         all.extend(limits);
         return Err(all);
     }
     compiled.warnings.extend(limits);
-    if options.lints {
-        let lints = crate::lint::lint(&compiled);
-        compiled.warnings.extend(lints);
-    }
+    compiled.warnings.extend(lints);
     Ok(compiled)
 }
 
@@ -455,9 +555,6 @@ fn compile_stage(
     if uses_derivatives(&module) {
         wgsl.insert_str(0, DERIVATIVE_UNIFORMITY_OFF);
     }
-    if options.verify_wgsl {
-        check_wgsl(files, lowered, &module, &wgsl)?;
-    }
     Ok(CompiledStage {
         lowered: stage,
         module,
@@ -543,12 +640,14 @@ fn target_error(
 /// Writes every stage in each of `options.targets` that the compile does not write itself.
 /// The GLSL targets keep GL's clip space: when the program's vertex stage got the depth
 /// remap, it is lowered and validated once more without it for them.
-fn write_targets(
+/// Each stage's outputs in the other languages `options` asks for, in stage order (the
+/// errors alone when a target lacks what the program uses).
+fn target_outputs(
     files: &Files,
     inputs: &[Input],
     options: &Options,
-    compiled: &mut Compiled,
-) -> Result<(), Vec<Diagnostic>> {
+    compiled: &Compiled,
+) -> Result<Vec<Vec<TargetOutput>>, Vec<Diagnostic>> {
     let wanted: Vec<Target> = options
         .targets
         .iter()
@@ -556,7 +655,7 @@ fn write_targets(
         .filter(|t| !Target::DEFAULT.contains(t))
         .collect();
     if wanted.is_empty() {
-        return Ok(());
+        return Ok(compiled.stages.iter().map(|_| Vec::new()).collect());
     }
     // GLSL keeps GL's clip space: lowered again without the depth remap where the program
     // has it. naga's MSL and HLSL writers have no inverse(): lowered again with glint's.
@@ -576,7 +675,9 @@ fn write_targets(
         None
     };
     let mut errors = Vec::new();
-    for stage in &mut compiled.stages {
+    let mut all = Vec::new();
+    for stage in &compiled.stages {
+        let mut outputs = Vec::new();
         for &target in &wanted {
             let variant = if target.is_glsl() { &gl } else { &polyfilled };
             let (module, info) = variant
@@ -585,17 +686,16 @@ fn write_targets(
                 .map_or((&stage.module, &stage.info), |(_, m, i)| (m, i));
             match crate::targets::write(target, stage.stage(), module, info, &compiled.binding_map)
             {
-                Ok(out) => stage.outputs.push(out),
+                Ok(out) => outputs.push(out),
                 Err(e) => errors.push(target_error(files, stage.lowered.file, &e)),
             }
         }
+        all.push(outputs);
     }
     if errors.is_empty() {
-        Ok(())
+        Ok(all)
     } else {
-        let mut all = std::mem::take(&mut compiled.warnings);
-        all.append(&mut errors);
-        Err(all)
+        Err(errors)
     }
 }
 
