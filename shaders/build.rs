@@ -92,6 +92,7 @@ fn main() -> Result<(), glint_build::Error> {
             ["glsl/mat2_structs.vert", "glsl/layout.frag"],
         )
         .program("textured", ["glsl/textured.vert", "glsl/textured.frag"])
+        .program("blocks", ["glsl/blocks.vert", "glsl/blocks.frag"])
         .program(
             "texture_forms",
             ["glsl/texture_forms.vert", "glsl/texture_forms.frag"],

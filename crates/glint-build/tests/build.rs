@@ -410,6 +410,21 @@ fn an_edit_to_glints_source_reaches_the_app() {
     let ws = temp("glint-copy");
     for c in ["glint-compat", "glint-core", "glint-build"] {
         copy_dir(&root.join("crates").join(c), &ws.join("crates").join(c));
+        // Only their libraries build here: their dev-dependencies (the shader crate, for
+        // glint-core's benchmarks) are not in this workspace.
+        let manifest = ws.join("crates").join(c).join("Cargo.toml");
+        let text = std::fs::read_to_string(&manifest).expect("manifest");
+        let mut kept = Vec::new();
+        let mut dev = false;
+        for line in text.lines() {
+            if line.starts_with('[') {
+                dev = line.trim() == "[dev-dependencies]";
+            }
+            if !dev {
+                kept.push(line);
+            }
+        }
+        std::fs::write(&manifest, kept.join("\n") + "\n").expect("manifest");
     }
     // The workspace's manifest for those crates and the app: its [workspace] tables, with
     // the members and the path dependencies that exist here.

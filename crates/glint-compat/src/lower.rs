@@ -201,6 +201,17 @@ impl Program {
     /// The std140 alignment and size of `ty` with this program's structs: the rules of
     /// `types::std140_align_size`, the one place glint knows them.
     pub fn std140_align_size(&self, ty: &Ty) -> (u32, u32) {
+        // The struct table only for a type that holds a struct (codegen asks once a member).
+        fn holds_struct(ty: &Ty) -> bool {
+            match ty {
+                Ty::Struct(_) => true,
+                Ty::Array(e, _) => holds_struct(e),
+                _ => false,
+            }
+        }
+        if !holds_struct(ty) {
+            return crate::types::std140_align_size(ty, &crate::types::Structs::default());
+        }
         let structs: crate::types::Structs = self
             .structs
             .iter()

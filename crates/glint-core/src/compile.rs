@@ -267,7 +267,9 @@ fn compile_unguarded(
             let mut stages = lowered.into_iter();
             let first = stages.next();
             let others: Vec<_> = stages
-                .map(|lowered| on_thread(scope, move || compile_stage(files, block, lowered, options)))
+                .map(|lowered| {
+                    on_thread(scope, move || compile_stage(files, block, lowered, options))
+                })
                 .collect();
             let mut results: Vec<_> = first
                 .map(|lowered| compile_stage(files, block, lowered, options))

@@ -23,6 +23,7 @@ pub mod lint;
 pub mod reflect;
 pub mod render;
 pub mod targets;
+mod usage;
 pub mod words;
 
 pub use compile::{

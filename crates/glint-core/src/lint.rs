@@ -533,22 +533,16 @@ pub fn lint(c: &Compiled) -> Vec<Diagnostic> {
         all.extend(cx.out);
     }
     // Uniforms no stage reads.
-    let r = crate::reflect::reflect(c);
-    if let Some(block) = r.uniform_blocks.iter().find(|b| b.default) {
-        for (m, u) in block.members.iter().zip(&c.program.uniforms) {
-            if m.stages.is_empty() {
-                all.push(
-                    Diagnostic::warning(
-                        "W1007",
-                        format!("uniform '{}' is declared and never read", u.name),
-                    )
-                    .at(u.span, "never read")
-                    .note(
-                        "it still takes space in the uniform block; remove it if nothing sets it",
-                    ),
-                );
-            }
-        }
+    for k in crate::usage::unread_uniforms(c) {
+        let u = &c.program.uniforms[k];
+        all.push(
+            Diagnostic::warning(
+                "W1007",
+                format!("uniform '{}' is declared and never read", u.name),
+            )
+            .at(u.span, "never read")
+            .note("it still takes space in the uniform block; remove it if nothing sets it"),
+        );
     }
     all
 }

@@ -561,43 +561,6 @@ pub fn vertex_format(ty: &Ty) -> Option<(&'static str, u32)> {
     })
 }
 
-/// Member indices of the uniform global at `binding` that a stage's code reads: member
-/// accesses that something refers to (naga's GLSL front end adds an access for every block
-/// member to every function, used or not).
-fn used_members(stage: &crate::CompiledStage, binding: u32) -> std::collections::HashSet<u32> {
-    let module = &stage.module;
-    let Some((handle, _)) = module.global_variables.iter().find(|(_, v)| {
-        v.space == naga::AddressSpace::Uniform
-            && v.binding == Some(naga::ResourceBinding { group: 0, binding })
-    }) else {
-        return std::collections::HashSet::new();
-    };
-    let mut used = std::collections::HashSet::new();
-    let functions = module
-        .functions
-        .iter()
-        .map(|(h, f)| (f, &stage.info[h]))
-        .chain(
-            module
-                .entry_points
-                .iter()
-                .enumerate()
-                .map(|(i, e)| (&e.function, stage.info.get_entry_point(i))),
-        );
-    for (f, info) in functions {
-        for (h, e) in f.expressions.iter() {
-            if let naga::Expression::AccessIndex { base, index } = e {
-                if matches!(f.expressions[*base], naga::Expression::GlobalVariable(g) if g == handle)
-                    && info[h].ref_count > 0
-                {
-                    used.insert(*index);
-                }
-            }
-        }
-    }
-    used
-}
-
 fn member_of(
     module: &naga::Module,
     program: &glint_compat::Program,
@@ -712,11 +675,7 @@ pub fn reflect(c: &Compiled) -> Reflection {
     }
     for (name, instance, default, binding, users) in blocks {
         let found = c.stages.iter().find_map(|s| {
-            let (_, v) = s.module.global_variables.iter().find(|(_, v)| {
-                v.space == naga::AddressSpace::Uniform
-                    && v.binding == Some(naga::ResourceBinding { group: 0, binding })
-            })?;
-            Some((&s.module, v))
+            crate::usage::uniform_global(&s.module, binding).map(|(_, v)| (&s.module, v))
         });
         let Some((module, var)) = found else { continue };
         let naga::TypeInner::Struct { members: nm, .. } = &module.types[var.ty].inner else {
@@ -728,7 +687,7 @@ pub fn reflect(c: &Compiled) -> Reflection {
         let used: Vec<(Stage, std::collections::HashSet<u32>)> = c
             .stages
             .iter()
-            .map(|s| (s.stage(), used_members(s, binding)))
+            .map(|s| (s.stage(), crate::usage::used_members(s, binding)))
             .collect();
         for (k, (index, m)) in user_members(nm).enumerate() {
             let Some((uname, uty, udefault)) = users.get(k) else {

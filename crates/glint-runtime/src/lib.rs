@@ -201,10 +201,13 @@ pub struct Pipeline {
     defines: Vec<(String, String)>,
 }
 
-/// One draw's uniforms: a buffer holding the program's uniform struct, bound at binding 0.
+/// One draw's resources: a buffer for each uniform block (the first holds the struct
+/// [`Binding::update`] replaces) and the bind group of them and the textures.
 #[derive(Debug)]
 pub struct Binding {
     buffer: wgpu::Buffer,
+    /// The program's other uniform blocks' buffers, with their bindings.
+    blocks: Vec<(u32, wgpu::Buffer)>,
     group: wgpu::BindGroup,
 }
 
@@ -351,7 +354,11 @@ impl Pipeline {
                 resource: buffer.as_entire_binding(),
             }],
         });
-        Binding { buffer, group }
+        Binding {
+            buffer,
+            blocks: Vec::new(),
+            group,
+        }
     }
 
     /// A binding of every resource the program declares: `u` for its uniform block, and
@@ -368,7 +375,79 @@ impl Pipeline {
         u: &U,
         textures: &[&Texture],
     ) -> Result<Binding, Error> {
-        let buffer = self.uniform_buffer(gpu, u);
+        let first = self.entries.iter().find_map(|e| {
+            matches!(
+                e.ty,
+                wgpu::BindingType::Buffer {
+                    ty: wgpu::BufferBindingType::Uniform,
+                    ..
+                }
+            )
+            .then_some(e.binding)
+        });
+        let blocks: Vec<(u32, &[u8])> = first
+            .map(|b| (b, bytemuck::bytes_of(u)))
+            .into_iter()
+            .collect();
+        self.bind_blocks(gpu, &blocks, textures)
+    }
+
+    /// A binding of every resource the program declares, for a program of several uniform
+    /// blocks (the loose uniforms' `Uniforms` and each `uniform Block { .. }`): `blocks` pairs
+    /// each block's binding (the generated `Block::BINDING`) with its bytes
+    /// (`bytemuck::bytes_of(&block)`), in any order; `textures` as [`Pipeline::bind_with`]
+    /// takes them. [`Binding::update`] replaces the first block given.
+    ///
+    /// # Errors
+    /// [`Error::Binding`] when a uniform block of the program has no bytes here (or bytes
+    /// shorter than the block), bytes name a binding that is no uniform block, the program
+    /// declares another number of textures, or a resource this runtime does not bind (a
+    /// storage buffer).
+    pub fn bind_blocks(
+        &self,
+        gpu: &Gpu,
+        blocks: &[(u32, &[u8])],
+        textures: &[&Texture],
+    ) -> Result<Binding, Error> {
+        let mut buffers: Vec<(u32, wgpu::Buffer)> = Vec::new();
+        for (binding, bytes) in blocks {
+            let entry = self.entries.iter().find(|e| {
+                e.binding == *binding
+                    && matches!(
+                        e.ty,
+                        wgpu::BindingType::Buffer {
+                            ty: wgpu::BufferBindingType::Uniform,
+                            ..
+                        }
+                    )
+            });
+            let Some(entry) = entry else {
+                return Err(Error::Binding(format!(
+                    "binding {binding} is no uniform block of the program"
+                )));
+            };
+            let size = match entry.ty {
+                wgpu::BindingType::Buffer {
+                    min_binding_size: Some(n),
+                    ..
+                } => n.get(),
+                _ => 0,
+            };
+            if (bytes.len() as u64) < size {
+                return Err(Error::Binding(format!(
+                    "binding {binding}: the uniform block is {size} bytes, {} given",
+                    bytes.len()
+                )));
+            }
+            let buffer = gpu.device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some("uniforms"),
+                size: (bytes.len() as u64).max(size).div_ceil(16) * 16,
+                usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+                mapped_at_creation: false,
+            });
+            gpu.queue.write_buffer(&buffer, 0, bytes);
+            buffers.push((*binding, buffer));
+        }
         let mut comparison: Vec<wgpu::Sampler> = Vec::new();
         let wanted = self
             .entries
@@ -395,16 +474,21 @@ impl Pipeline {
         let mut entries = Vec::new();
         let (mut t, mut c) = (0usize, 0usize);
         let mut last_texture: Option<&Texture> = None;
-        let mut uniform_bound = false;
         for e in &self.entries {
             let resource = match e.ty {
                 wgpu::BindingType::Buffer {
                     ty: wgpu::BufferBindingType::Uniform,
                     ..
-                } if !uniform_bound => {
-                    uniform_bound = true;
-                    buffer.as_entire_binding()
-                }
+                } => buffers
+                    .iter()
+                    .find(|(b, _)| *b == e.binding)
+                    .map(|(_, buffer)| buffer.as_entire_binding())
+                    .ok_or_else(|| {
+                        Error::Binding(format!(
+                            "binding {}: the program's uniform block there has no bytes given",
+                            e.binding
+                        ))
+                    })?,
                 wgpu::BindingType::Texture { .. } => {
                     let tex = textures[t];
                     t += 1;
@@ -441,7 +525,25 @@ impl Pipeline {
             layout: &self.layout,
             entries: &entries,
         });
-        Ok(Binding { buffer, group })
+        drop(entries);
+        let mut buffers = buffers.into_iter();
+        // A program without uniforms still gets a (small, unbound) buffer for `update`.
+        let buffer = buffers.next().map_or_else(
+            || {
+                gpu.device.create_buffer(&wgpu::BufferDescriptor {
+                    label: Some("no uniforms"),
+                    size: 16,
+                    usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+                    mapped_at_creation: false,
+                })
+            },
+            |(_, b)| b,
+        );
+        Ok(Binding {
+            buffer,
+            blocks: buffers.collect(),
+            group,
+        })
     }
 
     /// A uniform buffer holding `u`, of the program's block size.
@@ -514,10 +616,25 @@ fn build_pipeline(
 }
 
 impl Binding {
-    /// Replaces the uniforms.
+    /// Replaces the uniforms (the first block given to [`Pipeline::bind_blocks`]).
     pub fn update<U: bytemuck::Pod>(&self, gpu: &Gpu, u: &U) {
         gpu.queue
             .write_buffer(&self.buffer, 0, bytemuck::bytes_of(u));
+    }
+
+    /// Replaces the bytes of the uniform block at `binding` (one given to
+    /// [`Pipeline::bind_blocks`] after the first).
+    ///
+    /// # Errors
+    /// [`Error::Binding`] when no such block was given.
+    pub fn update_block(&self, gpu: &Gpu, binding: u32, bytes: &[u8]) -> Result<(), Error> {
+        let (_, buffer) = self
+            .blocks
+            .iter()
+            .find(|(b, _)| *b == binding)
+            .ok_or_else(|| Error::Binding(format!("binding {binding}: no such block here")))?;
+        gpu.queue.write_buffer(buffer, 0, bytes);
+        Ok(())
     }
 }
 

@@ -1,7 +1,8 @@
 //! The runtime binds textures: the shader crate's textured program (`#version 120`,
 //! `uniform sampler2D uTex`, `texture2D`) drawn through `Pipeline::bind_with` with a texture
 //! made from texels, the same texture read from a PNG file, and an sRGB texture, each frame
-//! checked texel by texel; a binding with the wrong number of textures is refused.
+//! checked texel by texel; a binding with the wrong number of textures is refused; a program
+//! of several uniform blocks gets each its buffer (`Pipeline::bind_blocks`).
 
 mod support;
 
@@ -130,7 +131,117 @@ fn a_binding_needs_every_texture() {
     );
 }
 
+/// A program with loose uniforms and two uniform blocks (`Transform` in the vertex stage,
+/// `Material` with an instance name in the fragment stage) and a texture: each block gets its
+/// buffer from the generated struct at its generated binding; the quad, scaled to the left
+/// half and moved by the block's offset, shows each texel times the material; an update of one
+/// block reaches the next frame; a block left out is refused.
+fn every_uniform_block_is_bound() {
+    use shaders::blocks;
+    let gpu = support::gpu();
+    let format = wgpu::TextureFormat::Rgba8Unorm;
+    let pipeline =
+        Pipeline::new(&gpu, &program!(shaders::blocks, Uniforms), format).expect("pipeline");
+    let texture = Texture::from_rgba8(
+        &gpu,
+        2,
+        2,
+        &TEXELS,
+        TextureOptions {
+            srgb: false,
+            nearest: true,
+        },
+    );
+    let uniforms = blocks::Uniforms::from(blocks::UniformsValues {
+        u_scale: glam::Vec2::new(0.5, 1.0),
+    });
+    let transform = blocks::Transform::from(blocks::TransformValues {
+        offset: glam::Vec2::new(-0.5, 0.0),
+    });
+    let material = |gain: f32| {
+        blocks::Material::from(blocks::MaterialValues {
+            tint: glam::Vec4::new(1.0, 0.5, 1.0, 1.0),
+            gain,
+        })
+    };
+    let m = material(1.0);
+    let binding = pipeline
+        .bind_blocks(
+            &gpu,
+            &[
+                (blocks::Uniforms::BINDING, bytemuck::bytes_of(&uniforms)),
+                (blocks::Material::BINDING, bytemuck::bytes_of(&m)),
+                (blocks::Transform::BINDING, bytemuck::bytes_of(&transform)),
+            ],
+            &[&texture],
+        )
+        .expect("binding");
+    let v = |x: f32, y: f32, u: f32, t: f32| blocks::Vertex {
+        a_position: [x, y],
+        a_uv: [u, t],
+    };
+    let quad = [
+        v(-1.0, 1.0, 0.0, 0.0),
+        v(-1.0, -1.0, 0.0, 1.0),
+        v(1.0, -1.0, 1.0, 1.0),
+        v(1.0, 1.0, 1.0, 0.0),
+    ];
+    let mesh = Mesh::new(&gpu, &quad, &[0, 1, 2, 0, 2, 3]);
+    let frame = |binding: &glint_runtime::Binding| -> Vec<[u8; 4]> {
+        render(
+            &gpu,
+            &[Draw {
+                pipeline: &pipeline,
+                mesh: &mesh,
+                binding,
+            }],
+            format,
+            8,
+            4,
+            [0.0; 4],
+        )
+        .expect("a frame")
+        .pixels
+        .iter()
+        .map(|p| p.map(|c| (c * 255.0).round() as u8))
+        .collect()
+    };
+    let check = |pixels: &[[u8; 4]], gain: f32| {
+        for y in 0..4 {
+            for x in 0..8 {
+                let got = pixels[y * 8 + x];
+                if x >= 4 {
+                    assert_eq!(got, [0; 4], "pixel ({x}, {y}) is right of the moved quad");
+                    continue;
+                }
+                let t = &TEXELS[((y / 2) * 2 + x / 2) * 4..][..4];
+                let want = [t[0], (f32::from(t[1]) * 0.5).round() as u8, t[2], t[3]]
+                    .map(|c| (f32::from(c) * gain).round().min(255.0) as u8);
+                assert_eq!(got, want, "pixel ({x}, {y}) at gain {gain}");
+            }
+        }
+    };
+    check(&frame(&binding), 1.0);
+    binding
+        .update_block(
+            &gpu,
+            blocks::Material::BINDING,
+            bytemuck::bytes_of(&material(0.5)),
+        )
+        .expect("the material block is there");
+    check(&frame(&binding), 0.5);
+    let e = pipeline
+        .bind_blocks(
+            &gpu,
+            &[(blocks::Uniforms::BINDING, bytemuck::bytes_of(&uniforms))],
+            &[&texture],
+        )
+        .expect_err("two blocks left out");
+    assert!(e.to_string().contains("has no bytes given"), "{e}");
+}
+
 glint_testkit::harness! {
+    #[needs(glint_testkit::GPU)] every_uniform_block_is_bound,
     #[needs(glint_testkit::GPU)] texels_from_memory_and_from_a_png_draw_the_same,
     #[needs(glint_testkit::GPU)] srgb_textures_are_decoded,
     #[needs(glint_testkit::GPU)] a_binding_needs_every_texture,

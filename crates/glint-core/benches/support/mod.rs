@@ -6,8 +6,9 @@
 use glint_core::{Files, Input, Stage};
 use naga::valid::{Capabilities, ValidationFlags, Validator};
 
-pub const VERT: &str = include_str!("../../../../shaders/glsl/lecture.vert");
-pub const FRAG: &str = include_str!("../../../../shaders/glsl/lecture.frag");
+/// The lecture's sources, as their owner (the shader crate) holds them.
+pub const VERT: &str = shaders::LECTURE_VERT_SOURCE;
+pub const FRAG: &str = shaders::LECTURE_FRAG_SOURCE;
 pub const VERT450: &str = include_str!("../lecture450/lecture.vert");
 pub const FRAG450: &str = include_str!("../lecture450/lecture.frag");
 

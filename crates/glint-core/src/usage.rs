@@ -1,0 +1,77 @@
+//! What each stage's code reads: the one analysis the reflection (a member's `stages`) and
+//! the lints (W1007, a uniform no stage reads) share, over the validated modules.
+
+use std::collections::HashSet;
+
+use crate::{Compiled, CompiledStage};
+
+/// The uniform global at `binding` in a stage's module, if the stage declares it.
+pub(crate) fn uniform_global(
+    module: &naga::Module,
+    binding: u32,
+) -> Option<(naga::Handle<naga::GlobalVariable>, &naga::GlobalVariable)> {
+    module.global_variables.iter().find(|(_, v)| {
+        v.space == naga::AddressSpace::Uniform
+            && v.binding == Some(naga::ResourceBinding { group: 0, binding })
+    })
+}
+
+/// Member indices (naga's, padding counted) of the uniform global at `binding` that a
+/// stage's code reads: member accesses that something refers to (naga's GLSL front end adds
+/// an access for every block member to every function, used or not).
+pub(crate) fn used_members(stage: &CompiledStage, binding: u32) -> HashSet<u32> {
+    let module = &stage.module;
+    let Some((handle, _)) = uniform_global(module, binding) else {
+        return HashSet::new();
+    };
+    let mut used = HashSet::new();
+    let functions = module
+        .functions
+        .iter()
+        .map(|(h, f)| (f, &stage.info[h]))
+        .chain(
+            module
+                .entry_points
+                .iter()
+                .enumerate()
+                .map(|(i, e)| (&e.function, stage.info.get_entry_point(i))),
+        );
+    for (f, info) in functions {
+        for (h, e) in f.expressions.iter() {
+            if let naga::Expression::AccessIndex { base, index } = e {
+                if matches!(f.expressions[*base], naga::Expression::GlobalVariable(g) if g == handle)
+                    && info[h].ref_count > 0
+                {
+                    used.insert(*index);
+                }
+            }
+        }
+    }
+    used
+}
+
+/// The program's loose uniforms (indices into `Program::uniforms`) that no stage reads.
+pub(crate) fn unread_uniforms(c: &Compiled) -> Vec<usize> {
+    let Some(binding) = c.program.uniform_binding else {
+        return Vec::new();
+    };
+    let Some(module) = c
+        .stages
+        .iter()
+        .find_map(|s| uniform_global(&s.module, binding).map(|(_, v)| (&s.module, v)))
+    else {
+        return Vec::new();
+    };
+    let (module, var) = module;
+    let naga::TypeInner::Struct { members, .. } = &module.types[var.ty].inner else {
+        return Vec::new();
+    };
+    let used: Vec<HashSet<u32>> = c.stages.iter().map(|s| used_members(s, binding)).collect();
+    crate::reflect::user_members(members)
+        .map(|(index, _)| index)
+        .enumerate()
+        .take(c.program.uniforms.len())
+        .filter(|(_, index)| !used.iter().any(|u| u.contains(index)))
+        .map(|(k, _)| k)
+        .collect()
+}
