@@ -76,8 +76,9 @@ enum Command {
         /// Print the adapter, the shader variant and its uniform size.
         #[arg(long)]
         verbose: bool,
-        /// Render again whenever the scene file or a mesh it reads changes (polled every
-        /// 100 ms), until interrupted; an error is printed and the last good image kept.
+        /// Render again whenever a file the render read changes (the scene, a mesh, a map, the
+        /// scene's own shaders and what they include; polled every 100 ms), until
+        /// interrupted; an error is printed and the last good image kept.
         #[arg(long)]
         watch: bool,
     },
