@@ -35,18 +35,9 @@ pub struct BlockLayout {
 pub fn user_blocks(c: &Compiled) -> Vec<BlockLayout> {
     let mut out = Vec::new();
     for b in c.program.blocks.iter().filter(|b| !b.buffer) {
-        let found = c.stages.iter().find_map(|s| {
-            let (_, v) = s.module.global_variables.iter().find(|(_, v)| {
-                v.space == naga::AddressSpace::Uniform
-                    && v.binding
-                        == Some(naga::ResourceBinding {
-                            group: 0,
-                            binding: b.binding,
-                        })
-            })?;
-            Some((&s.module, v))
-        });
-        let Some((module, var)) = found else { continue };
+        let Some((module, var)) = crate::usage::block_in(c, b.binding) else {
+            continue;
+        };
         let naga::TypeInner::Struct { members, .. } = &module.types[var.ty].inner else {
             continue;
         };
@@ -80,19 +71,7 @@ pub fn user_blocks(c: &Compiled) -> Vec<BlockLayout> {
 /// The default uniform block's layout, if the program has loose uniforms.
 pub fn default_block(c: &Compiled) -> Option<BlockLayout> {
     let binding = c.program.uniform_binding?;
-    let is_block = |v: &naga::GlobalVariable| {
-        v.space == naga::AddressSpace::Uniform
-            && v.binding == Some(naga::ResourceBinding { group: 0, binding })
-    };
-    // Every stage that declares loose uniforms holds the whole block.
-    let (module, var) = c.stages.iter().find_map(|s| {
-        let (_, v) = s
-            .module
-            .global_variables
-            .iter()
-            .find(|(_, v)| is_block(v))?;
-        Some((&s.module, v))
-    })?;
+    let (module, var) = crate::usage::block_in(c, binding)?;
     let naga::TypeInner::Struct { members, .. } = &module.types[var.ty].inner else {
         return None;
     };
@@ -674,10 +653,9 @@ pub fn reflect(c: &Compiled) -> Reflection {
         ));
     }
     for (name, instance, default, binding, users) in blocks {
-        let found = c.stages.iter().find_map(|s| {
-            crate::usage::uniform_global(&s.module, binding).map(|(_, v)| (&s.module, v))
-        });
-        let Some((module, var)) = found else { continue };
+        let Some((module, var)) = crate::usage::block_in(c, binding) else {
+            continue;
+        };
         let naga::TypeInner::Struct { members: nm, .. } = &module.types[var.ty].inner else {
             continue;
         };

@@ -16,6 +16,17 @@ pub(crate) fn uniform_global(
     })
 }
 
+/// The first stage's module declaring the uniform global at `binding`, and the global (every
+/// stage that declares a block holds all of it).
+pub(crate) fn block_in(
+    c: &Compiled,
+    binding: u32,
+) -> Option<(&naga::Module, &naga::GlobalVariable)> {
+    c.stages
+        .iter()
+        .find_map(|s| uniform_global(&s.module, binding).map(|(_, v)| (&s.module, v)))
+}
+
 /// Member indices (naga's, padding counted) of the uniform global at `binding` that a
 /// stage's code reads: member accesses that something refers to (naga's GLSL front end adds
 /// an access for every block member to every function, used or not).
@@ -55,14 +66,9 @@ pub(crate) fn unread_uniforms(c: &Compiled) -> Vec<usize> {
     let Some(binding) = c.program.uniform_binding else {
         return Vec::new();
     };
-    let Some(module) = c
-        .stages
-        .iter()
-        .find_map(|s| uniform_global(&s.module, binding).map(|(_, v)| (&s.module, v)))
-    else {
+    let Some((module, var)) = block_in(c, binding) else {
         return Vec::new();
     };
-    let (module, var) = module;
     let naga::TypeInner::Struct { members, .. } = &module.types[var.ty].inner else {
         return Vec::new();
     };
