@@ -6,45 +6,42 @@ const SCENE: [&str; 2] = ["glsl/scene.vert", "glsl/scene.frag"];
 /// the generated arrays' length checks at compile time).
 const MAX_LIGHTS: &str = "8";
 
-/// Every scene variant: its name and its defines.
+/// What a scene variant may have: its name's suffix and its define, in the order both are
+/// written (a variant's name is `scene_vertex` or `scene_fragment`, `_blinn` or `_phong`,
+/// then the suffixes of what it has).
+const FEATURES: [(&str, &str, &str); 5] = [
+    ("", "PER_FRAGMENT", "1"),
+    ("", "PHONG", "1"),
+    ("_spot", "SPOT", "1"),
+    ("_lights", "LIGHTS", MAX_LIGHTS),
+    ("_textured", "TEXTURED", "1"),
+];
+
+/// Every scene variant: its name and its defines. Bit `4 - k` of the counter is whether the
+/// variant has `FEATURES[k]`, so the first feature varies slowest; a textured variant lights
+/// per fragment.
 fn scene_variants() -> Vec<(String, Vec<(&'static str, &'static str)>)> {
-    {
-        let mut out = Vec::new();
-        for per_fragment in [false, true] {
-            for phong in [false, true] {
-                for spot in [false, true] {
-                    for lights in [false, true] {
-                        for textured in [false, true] {
-                            if textured && !per_fragment {
-                                continue;
-                            }
-                            let mut name = String::from(if per_fragment {
-                                "scene_fragment"
-                            } else {
-                                "scene_vertex"
-                            });
-                            name += if phong { "_phong" } else { "_blinn" };
-                            let mut defines = Vec::new();
-                            for (on, suffix, define, value) in [
-                                (per_fragment, "", "PER_FRAGMENT", "1"),
-                                (phong, "", "PHONG", "1"),
-                                (spot, "_spot", "SPOT", "1"),
-                                (lights, "_lights", "LIGHTS", MAX_LIGHTS),
-                                (textured, "_textured", "TEXTURED", "1"),
-                            ] {
-                                if on {
-                                    name += suffix;
-                                    defines.push((define, value));
-                                }
-                            }
-                            out.push((name, defines));
-                        }
-                    }
-                }
+    let mut out = Vec::new();
+    for bits in 0..1u32 << FEATURES.len() {
+        let has = |k: usize| bits >> (FEATURES.len() - 1 - k) & 1 == 1;
+        if has(4) && !has(0) {
+            continue;
+        }
+        let mut name = format!(
+            "scene_{}_{}",
+            if has(0) { "fragment" } else { "vertex" },
+            if has(1) { "phong" } else { "blinn" }
+        );
+        let mut defines = Vec::new();
+        for (k, (suffix, define, value)) in FEATURES.iter().enumerate() {
+            if has(k) {
+                name += suffix;
+                defines.push((*define, *value));
             }
         }
-        out
+        out.push((name, defines));
     }
+    out
 }
 
 fn main() -> Result<(), glint_build::Error> {

@@ -380,22 +380,6 @@ fn names_that_cannot_become_rust_are_clear_errors() {
 }
 
 /// Copies the directory `from` to `to`, leaving out `target`.
-fn copy_dir(from: &Path, to: &Path) {
-    std::fs::create_dir_all(to).expect("dir");
-    for e in std::fs::read_dir(from).expect("dir").filter_map(Result::ok) {
-        let p = e.path();
-        let name = e.file_name();
-        if name == "target" {
-            continue;
-        }
-        if p.is_dir() {
-            copy_dir(&p, &to.join(&name));
-        } else {
-            std::fs::copy(&p, to.join(&name)).expect("copy");
-        }
-    }
-}
-
 /// An edit to glint's own source reaches an application: a copy of glint's crates (so that
 /// the edit touches no file of this repository) is the app's build-dependency; after an edit
 /// to the lowering (the name it gives the uniform block's instance), cargo reruns the build
@@ -409,7 +393,7 @@ fn an_edit_to_glints_source_reaches_the_app() {
         .expect("root");
     let ws = temp("glint-copy");
     for c in ["glint-compat", "glint-core", "glint-build"] {
-        copy_dir(&root.join("crates").join(c), &ws.join("crates").join(c));
+        glint_testkit::copy_dir(&root.join("crates").join(c), &ws.join("crates").join(c));
         // Only their libraries build here: their dev-dependencies (the shader crate, for
         // glint-core's benchmarks) are not in this workspace.
         let manifest = ws.join("crates").join(c).join("Cargo.toml");

@@ -149,11 +149,9 @@ pub fn compile_program(
             compile_unguarded(files, inputs, options)
         }))
     };
-    // The main thread has the process's stack (8 MB by default, not enough for every nesting
-    // the front end lets through in a debug build), and asking how much is left of it reads
-    // /proc: it always compiles on a stack of its own (mapping one costs some 50 us, a
-    // thread several times that). Other threads (a test's has 2 MB, a worker's may have
-    // plenty) ask.
+    // The main thread's stack (8 MB by default) is less than MIN_STACK, and asking how much
+    // is left of it reads /proc: it always compiles on a stack of its own. Other threads (a
+    // test's has 2 MB, a worker's may have plenty) ask.
     let main_thread = std::thread::current().name() == Some("main");
     let result = if !main_thread && stacker::remaining_stack().is_some_and(|r| r >= MIN_STACK) {
         guarded()
@@ -206,10 +204,11 @@ pub fn compile_with_includes(
 /// on demand: only what it touches is memory).
 const COMPILE_STACK: usize = 256 << 20;
 
-/// A caller's thread with this much stack left compiles on it (a main thread or a build
-/// script has 8 MB; the front end's nesting limits keep naga's recursion within it): mapping
-/// a fresh stack costs as much as a tenth of a small compile.
-const MIN_STACK: usize = 4 << 20;
+/// A caller's thread with this much stack left compiles on it (a worker made with a deep
+/// stack, as the CLI's and the compile's own threads are); any other gets [`COMPILE_STACK`]
+/// (mapping it costs as much as a tenth of a small compile). The process's 8 MB is not
+/// enough for every nesting the front end lets through in a debug build.
+const MIN_STACK: usize = 64 << 20;
 
 /// A program whose lowered stages hold more than this many bytes compiles its stages, and
 /// checks their WGSL, on threads of their own: below it a thread costs more than it saves
@@ -639,11 +638,11 @@ fn target_error(
     ))
 }
 
-/// Writes every stage in each of `options.targets` that the compile does not write itself.
-/// The GLSL targets keep GL's clip space: when the program's vertex stage got the depth
-/// remap, it is lowered and validated once more without it for them.
-/// Each stage's outputs in the other languages `options` asks for, in stage order (the
-/// errors alone when a target lacks what the program uses).
+/// Each stage's outputs in the other languages `options` asks for (every target but the
+/// SPIR-V and WGSL the compile writes itself), in stage order; the errors alone when a target
+/// lacks what the program uses. The GLSL targets keep GL's clip space: when the program's
+/// vertex stage got the depth remap, it is lowered and validated once more without it for
+/// them.
 fn target_outputs(
     files: &Files,
     inputs: &[Input],

@@ -375,18 +375,11 @@ impl Pipeline {
         u: &U,
         textures: &[&Texture],
     ) -> Result<Binding, Error> {
-        let first = self.entries.iter().find_map(|e| {
-            matches!(
-                e.ty,
-                wgpu::BindingType::Buffer {
-                    ty: wgpu::BufferBindingType::Uniform,
-                    ..
-                }
-            )
-            .then_some(e.binding)
-        });
-        let blocks: Vec<(u32, &[u8])> = first
-            .map(|b| (b, bytemuck::bytes_of(u)))
+        let blocks: Vec<(u32, &[u8])> = self
+            .entries
+            .iter()
+            .find(|e| is_uniform_block(e))
+            .map(|e| (e.binding, bytemuck::bytes_of(u)))
             .into_iter()
             .collect();
         self.bind_blocks(gpu, &blocks, textures)
@@ -411,16 +404,10 @@ impl Pipeline {
     ) -> Result<Binding, Error> {
         let mut buffers: Vec<(u32, wgpu::Buffer)> = Vec::new();
         for (binding, bytes) in blocks {
-            let entry = self.entries.iter().find(|e| {
-                e.binding == *binding
-                    && matches!(
-                        e.ty,
-                        wgpu::BindingType::Buffer {
-                            ty: wgpu::BufferBindingType::Uniform,
-                            ..
-                        }
-                    )
-            });
+            let entry = self
+                .entries
+                .iter()
+                .find(|e| e.binding == *binding && is_uniform_block(e));
             let Some(entry) = entry else {
                 return Err(Error::Binding(format!(
                     "binding {binding} is no uniform block of the program"
@@ -525,7 +512,6 @@ impl Pipeline {
             layout: &self.layout,
             entries: &entries,
         });
-        drop(entries);
         let mut buffers = buffers.into_iter();
         // A program without uniforms still gets a (small, unbound) buffer for `update`.
         let buffer = buffers.next().map_or_else(
@@ -613,6 +599,17 @@ fn build_pipeline(
         multiview_mask: None,
         cache: None,
     })
+}
+
+/// Whether a bind group entry is a uniform block's buffer.
+fn is_uniform_block(e: &wgpu::BindGroupLayoutEntry) -> bool {
+    matches!(
+        e.ty,
+        wgpu::BindingType::Buffer {
+            ty: wgpu::BufferBindingType::Uniform,
+            ..
+        }
+    )
 }
 
 impl Binding {

@@ -254,18 +254,19 @@ pub fn polygon(points: &[[f32; 3]]) -> Result<MeshData, String> {
         1 => (0, 2),
         _ => (0, 1),
     };
-    let lo = |k: usize| points.iter().map(|p| p[k]).fold(f32::INFINITY, f32::min);
-    let hi = |k: usize| {
-        points
+    // The bounding box in the two axes, once.
+    let range = |k: usize| {
+        let (lo, hi) = points
             .iter()
-            .map(|p| p[k])
-            .fold(f32::NEG_INFINITY, f32::max)
+            .fold((f32::INFINITY, f32::NEG_INFINITY), |(lo, hi), p| {
+                (lo.min(p[k]), hi.max(p[k]))
+            });
+        (lo, hi, (hi - lo).max(f32::MIN_POSITIVE))
     };
-    let span = |k: usize| (hi(k) - lo(k)).max(f32::MIN_POSITIVE);
+    let ((a_lo, _, a_span), (_, b_hi, b_span)) = (range(a), range(b));
     for p in points {
         push(&mut m, glam::Vec3::from_array(*p), n);
-        m.uvs
-            .push([(p[a] - lo(a)) / span(a), (hi(b) - p[b]) / span(b)]);
+        m.uvs.push([(p[a] - a_lo) / a_span, (b_hi - p[b]) / b_span]);
     }
     for i in 1..points.len().saturating_sub(1) as u32 {
         m.indices.extend([0, i, i + 1]);

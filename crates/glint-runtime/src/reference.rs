@@ -398,8 +398,8 @@ pub fn storage_tolerance(format: wgpu::TextureFormat) -> (f64, f64) {
 /// Compares a floating-point frame (`Rgba32Float`, or `Rgba16Float` where the adapter cannot
 /// render that; alpha 0 where the clear colour is) with the reference, per channel within
 /// `4e-6 + 2e-5 |I| + S (2e-6 beta)` (NUMERICS.md section 2, ks Is <= 1; the floor once per
-/// light, `S` summed over the lights), plus what the GPU's filter weights may add to a map's
-/// value ([`RefPixel::texture`]) and what the frame's format loses in storing the value
+/// light, `S` summed over the lights), plus what the GPU's sampling of the maps may add
+/// ([`RefPixel::texture`]) and what the frame's format loses in storing the value
 /// ([`storage_tolerance`]).
 pub fn compare(frame: &Frame, reference: &[Option<RefPixel>]) -> Comparison {
     let (rel, abs) = storage_tolerance(frame.format);

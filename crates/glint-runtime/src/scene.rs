@@ -271,6 +271,19 @@ impl fmt::Display for SceneError {
 
 impl std::error::Error for SceneError {}
 
+impl SceneError {
+    /// An error about a whole file the scene reads (it cannot be read or decoded).
+    fn in_file(file: &Path, message: String) -> Self {
+        SceneError {
+            file: file.display().to_string(),
+            line: None,
+            column: None,
+            key: None,
+            message,
+        }
+    }
+}
+
 fn line_col(text: &str, offset: usize) -> (usize, usize) {
     let before = &text[..offset.min(text.len())];
     let line = before.matches('\n').count() + 1;
@@ -312,13 +325,8 @@ impl Scene {
     /// A located [`SceneError`] for bad TOML, unknown keys, wrong types, non-finite numbers,
     /// a negative shininess, an unknown material, a missing OBJ file.
     pub fn from_file(path: &Path) -> Result<Scene, SceneError> {
-        let text = std::fs::read_to_string(path).map_err(|e| SceneError {
-            file: path.display().to_string(),
-            line: None,
-            column: None,
-            key: None,
-            message: e.to_string(),
-        })?;
+        let text =
+            std::fs::read_to_string(path).map_err(|e| SceneError::in_file(path, e.to_string()))?;
         Scene::from_str(&text, path)
     }
 
@@ -347,6 +355,11 @@ impl Scene {
             }
         };
         let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
+        // What a path the scene names (relative to it) lacks, if it is no file.
+        let missing = |scene: &Scene, p: &Path| {
+            let full = scene.resolve(p);
+            (!full.is_file()).then(|| format!("no such file: {}", full.display()))
+        };
         for (k, v) in [
             ("eye", &scene.camera.eye[..]),
             ("at", &scene.camera.at[..]),
@@ -485,17 +498,8 @@ impl Scene {
                 ("diffuse_map", &m.diffuse_map),
                 ("specular_map", &m.specular_map),
             ] {
-                if let Some(p) = map {
-                    let full = scene.resolve(p);
-                    if !full.is_file() {
-                        return Err(err(
-                            &table,
-                            None,
-                            k,
-                            format!("{table}.{k}"),
-                            format!("no such file: {}", full.display()),
-                        ));
-                    }
+                if let Some(why) = map.as_deref().and_then(|p| missing(&scene, p)) {
+                    return Err(err(&table, None, k, format!("{table}.{k}"), why));
                 }
             }
         }
@@ -547,15 +551,8 @@ impl Scene {
                         "an obj mesh needs a path".into(),
                     ));
                 };
-                let full = scene.resolve(p);
-                if !full.is_file() {
-                    return Err(err(
-                        "objects",
-                        Some(i),
-                        "path",
-                        key("path"),
-                        format!("no such file: {}", full.display()),
-                    ));
+                if let Some(why) = missing(&scene, p) {
+                    return Err(err("objects", Some(i), "path", key("path"), why));
                 }
             }
         }
@@ -590,17 +587,19 @@ impl Scene {
                         .into(),
                 ));
             }
-            for p in &scene.shading.shaders {
-                let full = scene.resolve(p);
-                if !full.is_file() {
-                    return Err(err(
-                        "shading",
-                        None,
-                        "shaders",
-                        "shading.shaders".into(),
-                        format!("no such file: {}", full.display()),
-                    ));
-                }
+            if let Some(why) = scene
+                .shading
+                .shaders
+                .iter()
+                .find_map(|p| missing(&scene, p))
+            {
+                return Err(err(
+                    "shading",
+                    None,
+                    "shaders",
+                    "shading.shaders".into(),
+                    why,
+                ));
             }
         }
         let variant = scene.variant();
@@ -683,13 +682,8 @@ impl Scene {
                 if let Some(&i) = loaded.get(&(p.clone(), srgb)) {
                     return Ok(i);
                 }
-                let texels = Texels::load(&p).map_err(|e| SceneError {
-                    file: p.display().to_string(),
-                    line: None,
-                    column: None,
-                    key: None,
-                    message: e.to_string(),
-                })?;
+                let texels =
+                    Texels::load(&p).map_err(|e| SceneError::in_file(&p, e.to_string()))?;
                 maps.images.push((texels, srgb));
                 loaded.insert((p, srgb), maps.images.len() - 1);
                 Ok(maps.images.len() - 1)
@@ -796,21 +790,13 @@ impl Scene {
             })?,
             MeshKind::Obj => {
                 let p = self.resolve(o.path.as_deref().unwrap_or(Path::new("")));
-                let data = mesh::load_obj(&p).map_err(|message| SceneError {
-                    file: p.display().to_string(),
-                    line: None,
-                    column: None,
-                    key: None,
-                    message,
-                })?;
+                let data =
+                    mesh::load_obj(&p).map_err(|message| SceneError::in_file(&p, message))?;
                 if data.uvs.is_empty() && self.variant().textured {
-                    return Err(SceneError {
-                        file: p.display().to_string(),
-                        line: None,
-                        column: None,
-                        key: None,
-                        message: "the OBJ file has no texture coordinates (`vt` lines on every face), and the scene's materials have maps".into(),
-                    });
+                    return Err(SceneError::in_file(
+                        &p,
+                        "the OBJ file has no texture coordinates (`vt` lines on every face), and the scene's materials have maps".into(),
+                    ));
                 }
                 data
             }

@@ -6,7 +6,7 @@
 
 #![allow(clippy::print_stderr)]
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::process::Command;
 
 use glint_runtime::Texels;
@@ -16,19 +16,6 @@ fn root() -> PathBuf {
         .join("../..")
         .canonicalize()
         .expect("the workspace root")
-}
-
-fn copy_dir(from: &Path, to: &Path) {
-    std::fs::create_dir_all(to).expect("dir");
-    for entry in std::fs::read_dir(from).expect("read dir") {
-        let entry = entry.expect("entry");
-        let target = to.join(entry.file_name());
-        if entry.file_type().expect("type").is_dir() {
-            copy_dir(&entry.path(), &target);
-        } else {
-            std::fs::copy(entry.path(), target).expect("copy");
-        }
-    }
 }
 
 /// What the app printed: its inputs and its frame.
@@ -138,7 +125,7 @@ fn an_app_outside_the_workspace_draws_a_textured_two_light_quad_from_the_generat
     let root = root();
     let app = std::env::temp_dir().join(format!("glint-lit-app-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&app);
-    copy_dir(&root.join("examples/lit-app"), &app);
+    glint_testkit::copy_dir(&root.join("examples/lit-app"), &app);
     let manifest = std::fs::read_to_string(app.join("Cargo.toml")).expect("manifest");
     std::fs::write(
         app.join("Cargo.toml"),

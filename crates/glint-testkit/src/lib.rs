@@ -203,3 +203,24 @@ macro_rules! harness {
         }
     };
 }
+
+/// Copies the directory `from` to `to`, recursively, leaving out any `target` directory (for
+/// the tests that build a copy of a crate or of glint itself).
+///
+/// # Panics
+/// When a file cannot be read or written: the test cannot go on.
+pub fn copy_dir(from: &std::path::Path, to: &std::path::Path) {
+    std::fs::create_dir_all(to).expect("create the directory");
+    for entry in std::fs::read_dir(from).expect("read the directory") {
+        let entry = entry.expect("a directory entry");
+        let (path, name) = (entry.path(), entry.file_name());
+        if name == "target" {
+            continue;
+        }
+        if path.is_dir() {
+            copy_dir(&path, &to.join(&name));
+        } else {
+            std::fs::copy(&path, to.join(&name)).expect("copy a file");
+        }
+    }
+}
