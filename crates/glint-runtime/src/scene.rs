@@ -2,7 +2,7 @@
 //! [`MAX_LIGHTS`]), materials (optionally with diffuse and specular maps), objects and shading;
 //! rendered with the shader variant that holds only the features the scene uses. The
 //! light-times-material products, ModelView (composed in f64) and the normal matrix are
-//! computed on the CPU. One file (about 1100 lines): the TOML format, its validation messages
+//! computed on the CPU. One file (about 1300 lines): the TOML format, its validation messages
 //! and the uniforms the render derives from it change together.
 
 use std::collections::BTreeMap;
