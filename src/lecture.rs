@@ -148,13 +148,17 @@ fn compile_lecture(out_dir: Option<&Path>) -> Result<u8, UsageError> {
         };
         print_diagnostics(&files, &compiled.warnings, MessageFormat::Human);
         println!("{}", summary(name, &files, &compiled));
-        if let Some(block) = glint_core::reflect::default_block(&compiled) {
+        if let Some(block) = glint_core::reflect::reflect(&compiled).default_block() {
             println!(
                 "  uniform block {} (set {}, binding {}), {} bytes (binding size {}):",
-                block.name, block.set, block.binding, block.size, block.binding_size
+                block.name,
+                block.set,
+                block.binding,
+                block.end(),
+                block.size
             );
             println!("    {:>6}  {:>5}  {:<8} name", "offset", "size", "type");
-            for m in &block.members {
+            for m in &block.flattened() {
                 println!("    {:>6}  {:>5}  {:<8} {}", m.offset, m.size, m.ty, m.name);
             }
         }

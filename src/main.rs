@@ -256,7 +256,24 @@ struct Outcome {
 #[global_allocator]
 static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
 
+/// mimalloc's `purge_delay` option (`mi_option_purge_delay` in its C header; the Rust bindings
+/// name no constant for it).
+const MI_OPTION_PURGE_DELAY: libmimalloc_sys::mi_option_t = 15;
+
 fn main() -> ExitCode {
+    // A compile frees and reallocates its memory phase after phase. mimalloc hands freed
+    // pages back to the kernel 10 ms after they fall free, and the next phase faults them in
+    // again, zeroed: on a large program that zeroing was a sixth of the time (BENCHMARKS.md).
+    // A glint process lives for one command (a watch renders one scene, the language server
+    // holds one workspace), so it keeps what it freed (-1: never purge). A user's
+    // MIMALLOC_PURGE_DELAY still wins.
+    if std::env::var_os("MIMALLOC_PURGE_DELAY").is_none() {
+        // SAFETY: sets one of mimalloc's options, which it reads atomically.
+        #[allow(unsafe_code)]
+        unsafe {
+            libmimalloc_sys::mi_option_set(MI_OPTION_PURGE_DELAY, -1);
+        }
+    }
     // Panics are caught and reported as internal errors; the default hook's message would
     // only duplicate that.
     std::panic::set_hook(Box::new(|_| {}));
@@ -642,10 +659,10 @@ pub(crate) fn summary(name: &str, files: &Files, c: &Compiled) -> String {
         .filter(|w| w.severity == Severity::Warning)
         .count();
     let mut line = format!("{name}: ok ({})", stages.join(", "));
-    if let Some(b) = glint_core::reflect::default_block(c) {
+    if let Some(b) = glint_core::reflect::reflect(c).default_block() {
         line.push_str(&format!(
             "; uniform block {} bytes, {} members",
-            b.binding_size,
+            b.size,
             c.program.uniforms.len()
         ));
     }

@@ -392,6 +392,76 @@ fn long_else_if_chains_are_an_input_error() {
     assert!(text(&o).1.contains("too deeply for WGSL"), "{:?}", text(&o));
 }
 
+/// A `#version 150` fragment shader of `n` five-line functions, each calling the one before it
+/// (chains of 50), `main` calling every 64th; `deep` puts an else-if chain too deep for WGSL
+/// in the function in the middle.
+fn many_functions(n: usize, deep: bool) -> String {
+    let mut s = String::from("#version 150\nout vec4 c;\nuniform float u;\n");
+    for i in 0..n {
+        let call = if i % 50 == 0 {
+            String::from("u")
+        } else {
+            format!("f{}(x)", i - 1)
+        };
+        s.push_str(&format!(
+            "float f{i}(float x)\n{{\n    float y = x * {i}.5 + {call};\n"
+        ));
+        if deep && i == n / 2 {
+            s.push_str("    if (u < 0.0) y = 1.0;\n");
+            for k in 0..200 {
+                s.push_str(&format!("    else if (u < {k}.0) y = 2.0;\n"));
+            }
+        }
+        s.push_str("    return y * y - x;\n}\n");
+    }
+    let calls: Vec<String> = (0..n).step_by(64).map(|i| format!("f{i}(0.5)")).collect();
+    s.push_str(&format!(
+        "void main()\n{{\n    c = vec4({});\n}}\n",
+        calls.join(" + ")
+    ));
+    s
+}
+
+fn many_functions_compile_with_their_wgsl_checked_in_parts() {
+    // 1500 functions: more than the WGSL check reads at once (glint_core's wgsl_parts).
+    let d = temp("many");
+    let f = d.join("many.frag");
+    std::fs::write(&f, many_functions(1500, false)).expect("write");
+    let o = glint(&["compile", f.to_str().unwrap(), "-o", d.to_str().unwrap()]);
+    assert!(o.status.success(), "{:?}", text(&o));
+    let wgsl = d.join("many.frag.wgsl");
+    let written = std::fs::read_to_string(&wgsl).expect("wgsl");
+    assert_eq!(
+        written.matches("\nfn f").count() + usize::from(written.starts_with("fn f")),
+        1500
+    );
+    // The whole WGSL, read by naga and by tint (independent of glint's parts).
+    for cmd in [
+        vec!["naga", wgsl.to_str().unwrap()],
+        vec![
+            "tint",
+            "--format",
+            "wgsl",
+            "-o",
+            "/dev/null",
+            wgsl.to_str().unwrap(),
+        ],
+    ] {
+        let r = Command::new(cmd[0]).args(&cmd[1..]).output().expect(cmd[0]);
+        assert!(r.status.success(), "{}: {:?}", cmd[0], text(&r));
+    }
+    // One function in the middle nests too deeply for WGSL: its part still shows it.
+    std::fs::write(&f, many_functions(1500, true)).expect("write");
+    let o = glint(&[
+        "compile",
+        f.to_str().unwrap(),
+        "-o",
+        d.join("deep").to_str().unwrap(),
+    ]);
+    assert_clean_failure(&o, 1);
+    assert!(text(&o).1.contains("too deeply for WGSL"), "{:?}", text(&o));
+}
+
 fn render_every_bundled_scene() {
     let d = temp("render");
     let mut scenes: Vec<_> = std::fs::read_dir(root().join("scenes"))
@@ -1164,6 +1234,7 @@ fn render_watch_follows_shaders_their_includes_and_maps() {
 }
 
 glint_testkit::harness! {
+    #[needs(glint_testkit::tool("naga"), glint_testkit::tool("tint"))] many_functions_compile_with_their_wgsl_checked_in_parts,
     #[needs(glint_testkit::GPU)] render_watch_follows_edits_and_keeps_the_last_good_image,
     #[needs(glint_testkit::GPU)] render_watch_follows_shaders_their_includes_and_maps,
     #[needs(glint_testkit::GPU)] the_main_job_compares_with_the_f64_model,

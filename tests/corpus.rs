@@ -15,12 +15,16 @@ use glint_core::{reflect, render, MessageFormat};
 
 fn reflection_text(c: &glint_core::Compiled) -> String {
     let mut s = String::new();
-    if let Some(b) = reflect::default_block(c) {
+    if let Some(b) = reflect::reflect(c).default_block() {
         s.push_str(&format!(
             "uniform block {} set {} binding {} size {} binding_size {}\n",
-            b.name, b.set, b.binding, b.size, b.binding_size
+            b.name,
+            b.set,
+            b.binding,
+            b.end(),
+            b.size
         ));
-        for m in &b.members {
+        for m in &b.flattened() {
             s.push_str(&format!(
                 "  {:>5} {:>5} {} {}\n",
                 m.offset, m.size, m.ty, m.name
@@ -209,7 +213,8 @@ fn uniform_offsets_equal_glslangs() {
             glslang_block_layout(&text, "gl_DefaultUniformBlock", &mut theirs);
             disassembly.push(text);
         }
-        for b in reflect::user_blocks(&c) {
+        let reflection = reflect::reflect(&c);
+        for b in reflection.uniform_blocks.iter().filter(|b| !b.default) {
             let mut their_block = HashMap::new();
             for text in &disassembly {
                 glslang_block_layout(text, &b.name, &mut their_block);
@@ -220,7 +225,7 @@ fn uniform_offsets_equal_glslangs() {
                 p.name,
                 b.name
             );
-            for m in &b.members {
+            for m in &b.flattened() {
                 match their_block.get(&m.name) {
                     Some(o) if *o == m.offset => {}
                     other => failures.push(format!(
@@ -231,7 +236,7 @@ fn uniform_offsets_equal_glslangs() {
             }
             compared_blocks += 1;
         }
-        let Some(block) = reflect::default_block(&c) else {
+        let Some(block) = reflection.default_block() else {
             assert!(
                 theirs.is_empty(),
                 "{}: glslang has a default block, glint has none",
@@ -241,16 +246,16 @@ fn uniform_offsets_equal_glslangs() {
         };
         compared += 1;
         compared_struct_samplers += usize::from(struct_samplers);
-        if !struct_samplers && glslang_block_size(&out) != Some(block.size) {
+        if !struct_samplers && glslang_block_size(&out) != Some(block.end()) {
             failures.push(format!(
                 "{}: block size {} but glslang says {:?}",
                 p.name,
-                block.size,
+                block.end(),
                 glslang_block_size(&out)
             ));
         }
         let ours: HashMap<String, u32> = block
-            .members
+            .flattened()
             .iter()
             .map(|m| (m.name.clone(), m.offset))
             .collect();

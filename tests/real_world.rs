@@ -128,7 +128,7 @@ fn glslang_takes_them_and_agrees_on_the_layout() {
         }
         let (_, r) = compile(&[&vert, &frag]);
         let Ok(c) = r else { continue };
-        let Some(block) = reflect::default_block(&c) else {
+        let Some(block) = reflect::reflect(&c).default_block().map(|b| b.flattened()) else {
             continue;
         };
         let out_dir = scratch.join(format!("{collection}-{name}"));
@@ -156,7 +156,7 @@ fn glslang_takes_them_and_agrees_on_the_layout() {
             assert!(ok, "spirv-dis: {text}");
             glslang_block_layout(&text, "gl_DefaultUniformBlock", &mut theirs);
         }
-        for m in &block.members {
+        for m in &block {
             if let Some(o) = theirs.get(&m.name) {
                 if *o != m.offset {
                     failures.push(format!(
@@ -167,7 +167,7 @@ fn glslang_takes_them_and_agrees_on_the_layout() {
             }
         }
         for n in theirs.keys() {
-            if !block.members.iter().any(|m| m.name == *n) {
+            if !block.iter().any(|m| m.name == *n) {
                 failures.push(format!("{collection}/{name}: glint has no '{n}'"));
             }
         }

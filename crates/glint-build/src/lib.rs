@@ -569,11 +569,12 @@ fn display_root(base: &Path) -> PathBuf {
         .map_or_else(|| base.clone(), Path::to_path_buf)
 }
 
-/// Writes `bytes` to `path` unless it holds them already: into a temporary file beside it,
-/// renamed over it, so a reader (or a parallel build) sees the old file or the new one, never
-/// part of either. Returns whether it wrote.
+/// Writes `bytes` to `path` unless it holds them already (then not even its time changes, so
+/// nothing that depends on it rebuilds): into a temporary file beside it, renamed over it, so
+/// a reader (or a parallel build) sees the old file or the new one, never part of either.
+/// Returns whether it wrote.
 fn write_if_changed(path: &Path, bytes: &[u8]) -> Result<bool, Error> {
-    if std::fs::read(path).is_ok_and(|old| old == bytes) {
+    if glint_core::source::holds(path, bytes) {
         return Ok(false);
     }
     glint_core::source::write_atomic(path, bytes).map_err(|e| Error::Io(path.to_path_buf(), e))?;

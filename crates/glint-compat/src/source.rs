@@ -105,10 +105,25 @@ pub fn read_source(path: &Path) -> Result<String, ReadError> {
 /// a reader, or a parallel build writing the same file, sees the old file or a new one whole,
 /// never part of one.
 ///
+/// A regular file that already holds exactly `bytes` is not replaced: only its modification
+/// time moves on, as a rewrite would move it (for make and other tools that compare times).
+/// Replacing a file costs far more than compiling a small shader on some file systems (ext4
+/// writes the new file's blocks out at a rename over an old one, and frees, on a `discard`
+/// mount, the old one's), and a rebuild mostly writes what is already there.
+///
 /// # Errors
 /// The I/O error of the write or the rename (the temporary file is removed).
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
     use std::sync::atomic::{AtomicU64, Ordering};
+    if holds(path, bytes) {
+        let touched = std::fs::OpenOptions::new()
+            .write(true)
+            .open(path)
+            .and_then(|f| f.set_modified(std::time::SystemTime::now()));
+        if touched.is_ok() {
+            return Ok(());
+        }
+    }
     static NEXT: AtomicU64 = AtomicU64::new(0);
     let name = path
         .file_name()
@@ -126,9 +141,52 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
     done
 }
 
+/// Whether `path` is a regular file (not a link) whose contents are `bytes`: what
+/// [`write_atomic`] does not replace, and what glint-build does not write at all.
+pub fn holds(path: &Path, bytes: &[u8]) -> bool {
+    std::fs::symlink_metadata(path).is_ok_and(|m| m.is_file() && m.len() == bytes.len() as u64)
+        && std::fs::read(path).is_ok_and(|old| old == bytes)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn an_unchanged_output_is_touched_not_replaced() {
+        let d = temp("unchanged");
+        let out = d.join("a.spv");
+        write_atomic(&out, b"first").expect("write");
+        let old = std::time::SystemTime::now() - std::time::Duration::from_secs(3600);
+        std::fs::File::options()
+            .write(true)
+            .open(&out)
+            .and_then(|f| f.set_modified(old))
+            .expect("set time");
+        #[cfg(unix)]
+        let inode = |p: &Path| std::os::unix::fs::MetadataExt::ino(&std::fs::metadata(p).unwrap());
+        #[cfg(unix)]
+        let before = inode(&out);
+        write_atomic(&out, b"first").expect("same bytes");
+        let meta = std::fs::metadata(&out).expect("meta");
+        assert!(meta.modified().expect("mtime") > old + std::time::Duration::from_secs(1800));
+        #[cfg(unix)]
+        assert_eq!(inode(&out), before, "the same bytes replaced the file");
+        write_atomic(&out, b"other").expect("new bytes");
+        assert_eq!(std::fs::read(&out).expect("read"), b"other");
+        #[cfg(unix)]
+        assert_ne!(inode(&out), before, "new bytes were written in place");
+        // No temporary file is left behind.
+        assert_eq!(std::fs::read_dir(&d).expect("dir").count(), 1);
+        // A link to a file with the same bytes is replaced by a file, as before.
+        #[cfg(unix)]
+        {
+            let link = d.join("link.spv");
+            std::os::unix::fs::symlink(&out, &link).expect("symlink");
+            write_atomic(&link, b"other").expect("through the link");
+            assert!(std::fs::symlink_metadata(&link).expect("meta").is_file());
+        }
+    }
 
     fn temp(name: &str) -> std::path::PathBuf {
         let d = std::env::temp_dir().join(format!("glint-source-{}-{name}", std::process::id()));

@@ -876,8 +876,25 @@ fn name_uniform_instance(module: &mut naga::Module, binding: u32, name: &str) {
 }
 
 /// Parses and validates the WGSL naga wrote, and checks that every buffer has the same layout
-/// in it as in the module (naga's WGSL writer has dropped std140 array strides before).
+/// in it as in the module (naga's WGSL writer has dropped std140 array strides before). A
+/// module of many functions is read in parts (`crate::wgsl_parts`: each function with all it
+/// refers to, as written), since naga's WGSL front end is quadratic in the functions it reads.
 fn check_wgsl(
+    files: &Files,
+    lowered: &LoweredStage,
+    module: &naga::Module,
+    wgsl: &str,
+) -> Result<(), Vec<Diagnostic>> {
+    match crate::wgsl_parts::parts(wgsl) {
+        None => check_wgsl_text(files, lowered, module, wgsl),
+        Some(parts) => parts
+            .iter()
+            .try_for_each(|part| check_wgsl_text(files, lowered, module, part)),
+    }
+}
+
+/// [`check_wgsl`] on `wgsl`, the whole text or a part of it.
+fn check_wgsl_text(
     files: &Files,
     lowered: &LoweredStage,
     module: &naga::Module,

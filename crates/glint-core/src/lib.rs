@@ -24,6 +24,7 @@ pub mod reflect;
 pub mod render;
 pub mod targets;
 mod usage;
+mod wgsl_parts;
 pub mod words;
 
 pub use compile::{

@@ -1,165 +1,24 @@
-//! Layout of the default uniform block, read from the validated naga module (never from a
-//! second table): what `glint check` prints and what the glslang oracle tests compare.
+//! The reflection: uniform blocks with their std140 layout, textures, samplers and a program's
+//! interface, read from the validated naga modules (never from a second table). One layout
+//! model, [`UniformBlock`]; glslang's flattened listing ([`MemberLayout`]) is a view of it.
 
 use glint_compat::{Stage, Ty};
 
 use crate::compile::Compiled;
-use crate::errors::glsl_type;
 
-/// One member of a uniform block, named as glslang's reflection names it: `s.p` for a struct
-/// member, `ss.f` (element 0) for a member of an array of structs.
+/// One entry of a uniform block's layout as glslang's reflection lists it: every member, and
+/// below each struct its members, named `s.p`; an array of structs both as `ss[i].f` for each
+/// element and as `ss.f` (element 0). A view of [`UniformBlock`], made by
+/// [`UniformBlock::flattened`].
 #[derive(Clone, Debug, PartialEq, Eq, serde::Serialize)]
 pub struct MemberLayout {
     pub name: String,
     /// The GLSL type the user declared.
     pub ty: String,
+    /// From the block's start.
     pub offset: u32,
     /// Bytes the member covers (arrays: stride times length).
     pub size: u32,
-}
-
-#[derive(Clone, Debug, PartialEq, Eq, serde::Serialize)]
-pub struct BlockLayout {
-    pub name: String,
-    pub set: u32,
-    pub binding: u32,
-    /// End of the last member, as glslang reports a block's size.
-    pub size: u32,
-    /// The binding size: `size` rounded up to 16.
-    pub binding_size: u32,
-    /// Top-level members and, below each struct, its members.
-    pub members: Vec<MemberLayout>,
-}
-
-/// The layouts of the user's own uniform blocks (not buffers), by block name.
-pub fn user_blocks(c: &Compiled) -> Vec<BlockLayout> {
-    let mut out = Vec::new();
-    for b in c.program.blocks.iter().filter(|b| !b.buffer) {
-        let Some((module, var)) = crate::usage::block_in(c, b.binding) else {
-            continue;
-        };
-        let naga::TypeInner::Struct { members, .. } = &module.types[var.ty].inner else {
-            continue;
-        };
-        let mut list = Vec::new();
-        let mut end = 0;
-        for (_, m) in user_members(members) {
-            let size = type_size(module, m.ty);
-            end = end.max(m.offset + size);
-            let user = user_member_type(module, m.ty);
-            walk(
-                module,
-                m.ty,
-                &user,
-                m.name.as_deref().unwrap_or(""),
-                m.offset,
-                &mut list,
-            );
-        }
-        out.push(BlockLayout {
-            name: b.name.clone(),
-            set: 0,
-            binding: b.binding,
-            size: end,
-            binding_size: end.div_ceil(16) * 16,
-            members: list,
-        });
-    }
-    out
-}
-
-/// The default uniform block's layout, if the program has loose uniforms.
-pub fn default_block(c: &Compiled) -> Option<BlockLayout> {
-    let binding = c.program.uniform_binding?;
-    let (module, var) = crate::usage::block_in(c, binding)?;
-    let naga::TypeInner::Struct { members, .. } = &module.types[var.ty].inner else {
-        return None;
-    };
-    let mut out = Vec::new();
-    let mut end = 0;
-    for ((_, m), u) in user_members(members).zip(&c.program.uniforms) {
-        let size = type_size(module, m.ty);
-        end = end.max(m.offset + size);
-        walk(module, m.ty, &u.ty, &u.name, m.offset, &mut out);
-    }
-    Some(BlockLayout {
-        name: c.program.uniform_block_name.clone(),
-        set: 0,
-        binding,
-        size: end,
-        binding_size: end.div_ceil(16) * 16,
-        members: out,
-    })
-}
-
-fn walk(
-    module: &naga::Module,
-    ty: naga::Handle<naga::Type>,
-    user: &Ty,
-    name: &str,
-    offset: u32,
-    out: &mut Vec<MemberLayout>,
-) {
-    out.push(MemberLayout {
-        name: name.to_string(),
-        ty: user.to_string(),
-        offset,
-        size: type_size(module, ty),
-    });
-    let members_of = |h: naga::Handle<naga::Type>| match &module.types[h].inner {
-        naga::TypeInner::Struct { members, .. } => Some(members.clone()),
-        _ => None,
-    };
-    match (&module.types[ty].inner, user) {
-        (naga::TypeInner::Struct { members, .. }, Ty::Struct(_)) => {
-            for (_, m) in user_members(members) {
-                let mname = m.name.clone().unwrap_or_default();
-                let mty = user_member_type(module, m.ty);
-                walk(
-                    module,
-                    m.ty,
-                    &mty,
-                    &format!("{name}.{mname}"),
-                    offset + m.offset,
-                    out,
-                );
-            }
-        }
-        // An array of structs: each element as `a[i].m`, and element 0 again as `a.m`, the
-        // two spellings glslang's reflection uses.
-        (
-            naga::TypeInner::Array {
-                base,
-                size: naga::ArraySize::Constant(n),
-                stride,
-            },
-            Ty::Array(e, _),
-        ) if members_of(*base).is_some() => {
-            for i in 0..n.get() {
-                walk(
-                    module,
-                    *base,
-                    e,
-                    &format!("{name}[{i}]"),
-                    offset + i * stride,
-                    out,
-                );
-            }
-            for (_, m) in user_members(&members_of(*base).unwrap_or_default()) {
-                let mname = m.name.clone().unwrap_or_default();
-                let mty = user_member_type(module, m.ty);
-                walk(
-                    module,
-                    m.ty,
-                    &mty,
-                    &format!("{name}.{mname}"),
-                    offset + m.offset,
-                    out,
-                );
-            }
-        }
-        _ => {}
-    }
 }
 
 /// The members of a block or struct that the user declared, with their index in naga's struct:
@@ -172,32 +31,6 @@ pub(crate) fn user_members(
             .as_deref()
             .is_some_and(glint_compat::is_std140_padding)
     })
-}
-
-/// The user's type of a struct member as naga holds it (lowered members print as stored).
-fn user_member_type(module: &naga::Module, ty: naga::Handle<naga::Type>) -> Ty {
-    let s = glsl_type(module, &module.types[ty]);
-    match &module.types[ty].inner {
-        naga::TypeInner::Struct { .. } => Ty::Struct(s.into()),
-        naga::TypeInner::Array { base, .. } => {
-            if let naga::TypeInner::Struct { .. } = module.types[*base].inner {
-                let n = match module.types[ty].inner {
-                    naga::TypeInner::Array {
-                        size: naga::ArraySize::Constant(n),
-                        ..
-                    } => n.get(),
-                    _ => 0,
-                };
-                Ty::Array(
-                    Box::new(Ty::Struct(glsl_type(module, &module.types[*base]).into())),
-                    n,
-                )
-            } else {
-                Ty::Opaque(s.into())
-            }
-        }
-        _ => Ty::Opaque(s.into()),
-    }
 }
 
 /// Bytes a value of `ty` covers in a buffer.
@@ -222,6 +55,13 @@ pub struct Reflection {
     pub targets: Vec<TargetReflection>,
 }
 
+impl Reflection {
+    /// The block of loose uniforms, if the program has any.
+    pub fn default_block(&self) -> Option<&UniformBlock> {
+        self.uniform_blocks.iter().find(|b| b.default)
+    }
+}
+
 impl UniformBlock {
     /// Each member's GLSL name, type, offset and size: what glint-build writes into the
     /// generated struct (`Uniforms::LAYOUT`) and what a reload compares with it.
@@ -230,6 +70,59 @@ impl UniformBlock {
             .iter()
             .map(|m| (m.name.clone(), m.ty.clone(), m.offset, m.size))
             .collect()
+    }
+
+    /// The end of the last member: the block's size as glslang's reflection reports it
+    /// (`size`, the binding size, is this rounded up to 16).
+    pub fn end(&self) -> u32 {
+        self.members
+            .iter()
+            .map(|m| m.offset + m.size)
+            .max()
+            .unwrap_or(0)
+    }
+
+    /// The layout as glslang's reflection lists it ([`MemberLayout`]), in declaration order.
+    pub fn flattened(&self) -> Vec<MemberLayout> {
+        let mut out = Vec::new();
+        for m in &self.members {
+            flatten(m, &m.name, m.offset, &mut out);
+        }
+        out
+    }
+}
+
+/// `m` at `offset` from the block's start, named `name`, and what glslang lists below it.
+fn flatten(m: &Member, name: &str, offset: u32, out: &mut Vec<MemberLayout>) {
+    out.push(MemberLayout {
+        name: name.to_string(),
+        ty: m.ty.clone(),
+        offset,
+        size: m.size,
+    });
+    if m.members.is_empty() {
+        return;
+    }
+    if let (Some(n), Some(stride)) = (m.array_length, m.array_stride) {
+        // An array of structs: its members (`Member::members`) are element 0's.
+        let element = Member {
+            ty: m.ty.split('[').next().unwrap_or_default().to_string(),
+            size: stride,
+            array_length: None,
+            array_stride: None,
+            ..m.clone()
+        };
+        for i in 0..n {
+            flatten(&element, &format!("{name}[{i}]"), offset + i * stride, out);
+        }
+    }
+    for inner in &m.members {
+        flatten(
+            inner,
+            &format!("{name}.{}", inner.name),
+            offset + inner.offset,
+            out,
+        );
     }
 }
 
