@@ -132,6 +132,33 @@ fn w1007_declared_and_never_read() {
 }
 
 #[test]
+fn w1007_many_unread_uniforms_are_one_warning_past_the_first() {
+    // 40 unread uniforms (lines 3 to 42): 16 warnings of their own, then one for the other 24.
+    let decls: String = (0..40).map(|i| format!("uniform float u{i};\n")).collect();
+    let v = format!(
+        "#version 150\nin vec4 p;\n{decls}uniform float read;\nvoid main() {{ gl_Position = p * read; }}\n"
+    );
+    let shown = glint_core::lint::UNREAD_UNIFORMS_SHOWN;
+    let expected: Vec<(&str, usize)> = (0..=shown).map(|k| ("W1007", 3 + k)).collect();
+    assert_eq!(lints(&v, ""), expected);
+    let mut files = Files::new();
+    let input = files.add_stage("t.vert", &v, Stage::Vertex);
+    let c = glint_core::compile_program(&files, &[input], &Options::default()).expect("compiles");
+    let last = c
+        .warnings
+        .iter()
+        .rfind(|d| d.code == "W1007")
+        .expect("W1007");
+    assert_eq!(
+        last.message,
+        format!(
+            "{} more uniforms are declared and never read: u16, u17, u18, u19, u20, u21, u22, u23, ...",
+            40 - shown
+        )
+    );
+}
+
+#[test]
 fn the_lecture_carries_every_hazard_and_the_robust_shader_none() {
     let (_, r) = compile(&[
         &root().join("shaders/glsl/lecture.vert"),

@@ -532,8 +532,11 @@ pub fn lint(c: &Compiled) -> Vec<Diagnostic> {
         }
         all.extend(cx.out);
     }
-    // Uniforms no stage reads.
-    for k in crate::usage::unread_uniforms(c) {
+    // Uniforms no stage reads: each one up to UNREAD_UNIFORMS_SHOWN, then one warning for the
+    // rest (a generated program can declare thousands).
+    let unread = crate::usage::unread_uniforms(c);
+    let (shown, rest) = unread.split_at(unread.len().min(UNREAD_UNIFORMS_SHOWN));
+    for &k in shown {
         let u = &c.program.uniforms[k];
         all.push(
             Diagnostic::warning(
@@ -544,8 +547,35 @@ pub fn lint(c: &Compiled) -> Vec<Diagnostic> {
             .note("it still takes space in the uniform block; remove it if nothing sets it"),
         );
     }
+    if let Some(&first) = rest.first() {
+        let names: Vec<&str> = rest
+            .iter()
+            .take(8)
+            .map(|&k| c.program.uniforms[k].name.as_str())
+            .collect();
+        let more = if rest.len() > names.len() {
+            ", ..."
+        } else {
+            ""
+        };
+        all.push(
+            Diagnostic::warning(
+                "W1007",
+                format!(
+                    "{} more uniforms are declared and never read: {}{more}",
+                    rest.len(),
+                    names.join(", ")
+                ),
+            )
+            .at(c.program.uniforms[first].span, "the first of them")
+            .note("they still take space in the uniform block; remove them if nothing sets them"),
+        );
+    }
     all
 }
+
+/// Unread uniforms reported one by one; the rest are one warning.
+pub const UNREAD_UNIFORMS_SHOWN: usize = 16;
 
 /// What a user said about warnings: `-A CODE` (or `warnings`), `-W CODE`, `--deny warnings`.
 /// The one statement of how they combine, for the CLI and the build helper.
