@@ -303,15 +303,42 @@ fn compile_unguarded(
         warnings,
         binding_map,
     };
-    // The WGSL check reads each stage's module and WGSL; the other targets, the limits and the
-    // lints read the same and write nothing: on a large program they run beside it.
-    let check = |stages: &[CompiledStage]| -> Result<(), Vec<Diagnostic>> {
-        if options.verify_wgsl {
-            for st in stages {
-                check_wgsl(files, &st.lowered, &st.module, &st.wgsl)?;
+    // The WGSL check reads each stage's module and WGSL, whole or in parts
+    // (`crate::wgsl_parts`); the other targets, the limits and the lints read the same and
+    // write nothing: on a large program they run beside it, and the parts left when they are
+    // done are shared between two threads.
+    let jobs: Vec<(&CompiledStage, std::borrow::Cow<'_, str>)> = if options.verify_wgsl {
+        compiled
+            .stages
+            .iter()
+            .flat_map(|st| match crate::wgsl_parts::parts(&st.wgsl) {
+                None => vec![(st, std::borrow::Cow::Borrowed(st.wgsl.as_str()))],
+                Some(parts) => parts
+                    .into_iter()
+                    .map(|part| (st, std::borrow::Cow::Owned(part)))
+                    .collect(),
+            })
+            .collect()
+    } else {
+        Vec::new()
+    };
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    // Checks the jobs not yet taken, and returns the failures with their job's index: the first
+    // by index is reported, whichever thread found it.
+    let check = || {
+        let mut failed = Vec::new();
+        loop {
+            let k = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+            let Some((st, text)) = jobs.get(k) else {
+                return failed;
+            };
+            if let Err(e) = check_wgsl(files, &st.lowered, &st.module, text) {
+                failed.push((k, e));
+                if !parallel {
+                    return failed;
+                }
             }
         }
-        Ok(())
     };
     let rest = |compiled: &Compiled| {
         let outputs = target_outputs(files, inputs, options, compiled);
@@ -323,18 +350,20 @@ fn compile_unguarded(
         };
         (outputs, limits, lints)
     };
-    let (checked, (outputs, limits, lints)) = if parallel && options.verify_wgsl {
+    let (mut failed, (outputs, limits, lints)) = if parallel && jobs.len() > 1 {
         std::thread::scope(|scope| {
-            let stages = &compiled.stages[..];
-            let checked = on_thread(scope, move || check(stages));
+            let helper = on_thread(scope, check);
             let rest = rest(&compiled);
-            (checked(), rest)
+            let mut failed = check();
+            failed.append(&mut helper());
+            (failed, rest)
         })
     } else {
-        let checked = check(&compiled.stages);
-        (checked, rest(&compiled))
+        (check(), rest(&compiled))
     };
-    if let Err(mut e) = checked {
+    drop(jobs);
+    failed.sort_by_key(|(k, _)| *k);
+    if let Some((_, mut e)) = failed.into_iter().next() {
         compiled.warnings.append(&mut e);
         return Err(compiled.warnings);
     }
@@ -875,26 +904,11 @@ fn name_uniform_instance(module: &mut naga::Module, binding: u32, name: &str) {
     }
 }
 
-/// Parses and validates the WGSL naga wrote, and checks that every buffer has the same layout
-/// in it as in the module (naga's WGSL writer has dropped std140 array strides before). A
-/// module of many functions is read in parts (`crate::wgsl_parts`: each function with all it
-/// refers to, as written), since naga's WGSL front end is quadratic in the functions it reads.
+/// Parses and validates the WGSL naga wrote, the whole text or a part of it
+/// (`crate::wgsl_parts`: a module of many functions is read in parts, since naga's WGSL front
+/// end is quadratic in the functions it reads), and checks that every buffer has the same
+/// layout in it as in the module (naga's WGSL writer has dropped std140 array strides before).
 fn check_wgsl(
-    files: &Files,
-    lowered: &LoweredStage,
-    module: &naga::Module,
-    wgsl: &str,
-) -> Result<(), Vec<Diagnostic>> {
-    match crate::wgsl_parts::parts(wgsl) {
-        None => check_wgsl_text(files, lowered, module, wgsl),
-        Some(parts) => parts
-            .iter()
-            .try_for_each(|part| check_wgsl_text(files, lowered, module, part)),
-    }
-}
-
-/// [`check_wgsl`] on `wgsl`, the whole text or a part of it.
-fn check_wgsl_text(
     files: &Files,
     lowered: &LoweredStage,
     module: &naga::Module,
