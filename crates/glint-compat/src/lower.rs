@@ -425,9 +425,16 @@ fn lower(
             (n == "GL_ARB_gpu_shader5" || n == "GL_EXT_gpu_shader5") && b != "disable"
         });
         let dynamic = sampler_arrays::Dynamic::of(pre.version, gpu_shader5);
-        tokens = sampler_arrays::split(tokens, dynamic, shown_names, &mut diags);
-        tokens = texture_forms::lower(tokens);
         let eof = Span::new(input.file, text.len(), text.len());
+        if sampler_arrays::present(&tokens) {
+            // The split sizes and indexes arrays with the global integer constants, as the
+            // collection will: parsed here by the same rule (the parse's own errors come from
+            // the parse after the split).
+            let items = parse::parse(&tokens, eof, &mut Vec::new());
+            let consts = parse::global_int_consts(&items, &tokens);
+            tokens = sampler_arrays::split(tokens, &consts, dynamic, shown_names, &mut diags);
+        }
+        tokens = texture_forms::lower(tokens);
         let items = parse::parse(&tokens, eof, &mut diags);
         stages.push(StageCx {
             input: *input,
@@ -523,7 +530,7 @@ struct StageCx {
 
 #[derive(Default)]
 struct StageInfo {
-    consts: HashMap<Text, i64>,
+    consts: crate::parse::IntConsts,
     /// Struct name -> (members, item index, span of the name).
     structs: Vec<StructInfo>,
     uniforms: Vec<UniformDecl>,

@@ -93,6 +93,53 @@ pub struct VarDecl {
     pub range: Range<usize>,
 }
 
+/// Global integer constants by name: what array sizes, layout values and constant indices
+/// may name.
+pub type IntConsts = std::collections::HashMap<Text, i64>;
+
+impl VarDecl {
+    /// Adds to `consts` the integer constants this declaration declares: each declarator of a
+    /// `const int` or `const uint` that is not an array, with an initializer that evaluates
+    /// with the constants before it (`const int N = 4, M = N * 2;` adds both). The one rule
+    /// for the collection and for the sampler-array split, which runs before it.
+    pub fn add_int_consts(&self, toks: &[Token], consts: &mut IntConsts) {
+        if !matches!(self.quals.storage, Some((Storage::Const, _)))
+            || !matches!(&*self.ty.name, "int" | "uint")
+        {
+            return;
+        }
+        for d in &self.decls {
+            if let (true, Some(init)) = (d.array.is_empty(), &d.init) {
+                if let Ok(value) = eval_int(&toks[init.clone()], consts) {
+                    consts.insert(d.name.clone(), value);
+                }
+            }
+        }
+    }
+}
+
+/// The value of the constant integer expression `toks` (integer literals and the integer
+/// constants in `consts`), or why it has none.
+pub fn eval_int(toks: &[Token], consts: &IntConsts) -> Result<i64, crate::consteval::EvalError> {
+    crate::consteval::eval(toks, "constant expression", |t| {
+        consts
+            .get(&t.text)
+            .copied()
+            .ok_or_else(|| format!("'{}' is not a constant integer", t.text))
+    })
+}
+
+/// The integer constants `items` declare at global scope, in order.
+pub fn global_int_consts(items: &[Item], toks: &[Token]) -> IntConsts {
+    let mut consts = IntConsts::new();
+    for item in items {
+        if let Item::Var(var) = item {
+            var.add_int_consts(toks, &mut consts);
+        }
+    }
+    consts
+}
+
 #[derive(Clone, Debug)]
 pub struct StructDef {
     pub name: Option<(Text, usize)>,

@@ -24,9 +24,9 @@
 
 use std::collections::{HashMap, HashSet};
 
-use crate::consteval;
 use crate::diag::{Diagnostic, Span};
 use crate::lex::{closing, opening, Kind, Text, Token};
+use crate::parse::{eval_int as eval, IntConsts};
 use crate::types::is_opaque_name;
 
 /// More elements than this are refused (WebGPU's default is 16 sampled textures a stage).
@@ -56,21 +56,26 @@ struct Array {
     span: Span,
 }
 
-/// Rewrites `toks` (see the module documentation). `shown` receives (generated name, GLSL
+/// Whether `toks` may declare an array of samplers (an opaque type, a name, `[`): where
+/// [`split`] has anything to do.
+pub fn present(toks: &[Token]) -> bool {
+    toks.windows(3)
+        .any(|w| w[0].is_ident() && is_opaque_name(&w[0].text) && w[1].is_ident() && w[2].is("["))
+}
+
+/// Rewrites `toks` (see the module documentation), with `consts` the global integer
+/// constants (`crate::parse::global_int_consts`). `shown` receives (generated name, GLSL
 /// name) for each element.
 pub fn split(
     toks: Vec<Token>,
+    consts: &IntConsts,
     dynamic: Dynamic,
     shown: &mut Vec<(String, String)>,
     diags: &mut Vec<Diagnostic>,
 ) -> Vec<Token> {
-    if !toks
-        .windows(3)
-        .any(|w| w[0].is_ident() && is_opaque_name(&w[0].text) && w[1].is_ident() && w[2].is("["))
-    {
+    if !present(&toks) {
         return toks;
     }
-    let consts = global_consts(&toks);
     let mut arrays: HashMap<Text, Array> = HashMap::new();
     let mut out = Vec::with_capacity(toks.len());
     let mut depth = 0usize;
@@ -83,7 +88,7 @@ pub fn split(
             _ => {}
         }
         if depth == 0 && t.is("uniform") {
-            if let Some(end) = declaration(&toks, i, &consts, &mut arrays, &mut out, shown, diags) {
+            if let Some(end) = declaration(&toks, i, consts, &mut arrays, &mut out, shown, diags) {
                 i = end + 1;
                 continue;
             }
@@ -95,7 +100,7 @@ pub fn split(
         return out;
     }
     let functions = user_functions(&out);
-    let out = constant_uses(out, &arrays, &consts, diags);
+    let out = constant_uses(out, &arrays, consts, diags);
     dynamic_uses(out, &arrays, &functions, dynamic, diags)
 }
 
@@ -122,60 +127,13 @@ impl Dynamic {
     }
 }
 
-/// The global `const int` and `const uint` values, in order, for array sizes and indices.
-fn global_consts(toks: &[Token]) -> HashMap<Text, i64> {
-    let mut consts = HashMap::new();
-    let mut depth = 0usize;
-    for (i, t) in toks.iter().enumerate() {
-        match t.single() {
-            b'{' => depth += 1,
-            b'}' => depth = depth.saturating_sub(1),
-            _ => {}
-        }
-        if depth != 0 || !t.is("const") {
-            continue;
-        }
-        let mut k = i + 1;
-        while toks
-            .get(k)
-            .is_some_and(|x| x.is("lowp") || x.is("mediump") || x.is("highp"))
-        {
-            k += 1;
-        }
-        let (Some(ty), Some(name), Some(eq)) = (toks.get(k), toks.get(k + 1), toks.get(k + 2))
-        else {
-            continue;
-        };
-        if !(ty.is("int") || ty.is("uint")) || !name.is_ident() || !eq.is("=") {
-            continue;
-        }
-        let start = k + 3;
-        let Some(len) = toks[start..].iter().position(|x| x.is(";") || x.is(",")) else {
-            continue;
-        };
-        if let Ok(v) = eval(&toks[start..start + len], &consts) {
-            consts.insert(name.text.clone(), v);
-        }
-    }
-    consts
-}
-
-fn eval(toks: &[Token], consts: &HashMap<Text, i64>) -> Result<i64, consteval::EvalError> {
-    consteval::eval(toks, "constant expression", |t| {
-        consts
-            .get(&t.text)
-            .copied()
-            .ok_or_else(|| format!("'{}' is not a constant integer", t.text))
-    })
-}
-
 /// Splits the declaration whose `uniform` is at `u` when it declares an array of samplers:
 /// writes one declaration an element to `out` (after taking back a `layout(...)` already
 /// written) and returns the index of its `;`.
 fn declaration(
     toks: &[Token],
     u: usize,
-    consts: &HashMap<Text, i64>,
+    consts: &IntConsts,
     arrays: &mut HashMap<Text, Array>,
     out: &mut Vec<Token>,
     shown: &mut Vec<(String, String)>,
@@ -329,7 +287,7 @@ fn element_at(toks: &[Token], at: usize, arrays: &HashMap<Text, Array>) -> Optio
 fn constant_uses(
     toks: Vec<Token>,
     arrays: &HashMap<Text, Array>,
-    consts: &HashMap<Text, i64>,
+    consts: &IntConsts,
     diags: &mut Vec<Diagnostic>,
 ) -> Vec<Token> {
     let mut out = Vec::with_capacity(toks.len());
@@ -554,10 +512,24 @@ mod tests {
         crate::lex::lex(FileId(0), src, &mut d)
     }
 
+    /// The split as the lowering calls it: with the global constants of the parsed tokens.
+    fn split_parsed(
+        src: &str,
+        dynamic: Dynamic,
+        shown: &mut Vec<(String, String)>,
+        diags: &mut Vec<Diagnostic>,
+    ) -> Vec<Token> {
+        let toks = tokens(src);
+        let eof = Span::new(FileId(0), src.len(), src.len());
+        let items = crate::parse::parse(&toks, eof, &mut Vec::new());
+        let consts = crate::parse::global_int_consts(&items, &toks);
+        split(toks, &consts, dynamic, shown, diags)
+    }
+
     fn run(src: &str) -> (String, Vec<(String, String)>, Vec<Diagnostic>) {
         let mut shown = Vec::new();
         let mut diags = Vec::new();
-        let out = split(tokens(src), Dynamic::Allowed, &mut shown, &mut diags);
+        let out = split_parsed(src, Dynamic::Allowed, &mut shown, &mut diags);
         let text = out.iter().map(|t| &*t.text).collect::<Vec<_>>().join(" ");
         (text, shown, diags)
     }
@@ -576,6 +548,17 @@ mod tests {
                 ("t__0".to_string(), "t[0]".to_string()),
                 ("t__1".to_string(), "t[1]".to_string())
             ]
+        );
+    }
+
+    #[test]
+    fn every_declarator_of_a_const_list_sizes_and_indexes() {
+        // The second constant of a list, and one made from the first.
+        let (text, _, d) = run("const int A = 1, N = A + 1; uniform sampler2D t[N]; void main() { c = texture(t[A], uv); }");
+        assert!(d.is_empty(), "{d:?}");
+        assert!(
+            text.contains("uniform sampler2D t__0 ; uniform sampler2D t__1 ; void main ( ) { c = texture ( t__1 , uv ) ; }"),
+            "{text}"
         );
     }
 
@@ -601,7 +584,7 @@ mod tests {
         let dynamic = Dynamic::of(v330, false);
         let src =
             "uniform sampler2D t[2]; void main() { c = texture(t[i], uv) + texture(t[1], uv); }";
-        split(tokens(src), dynamic, &mut Vec::new(), &mut diags);
+        split_parsed(src, dynamic, &mut Vec::new(), &mut diags);
         assert_eq!(diags.len(), 1, "{diags:?}");
         assert!(diags[0].notes[0].contains("GLSL 400"), "{diags:?}");
         assert_eq!(Dynamic::of(v330, true), Dynamic::Allowed);

@@ -57,13 +57,7 @@ impl StageCx {
         &self,
         range: &std::ops::Range<usize>,
     ) -> Result<i64, consteval::EvalError> {
-        consteval::eval(&self.toks[range.clone()], "constant expression", |t| {
-            self.info
-                .consts
-                .get(&t.text)
-                .copied()
-                .ok_or_else(|| format!("'{}' is not a constant integer", t.text))
-        })
+        crate::parse::eval_int(&self.toks[range.clone()], &self.info.consts)
     }
 
     /// The value of `layout(key = N)` in `quals`, range-checked: `None` when there is no such
@@ -640,16 +634,7 @@ impl StageCx {
         };
         let stok_span = self.toks[stok].span;
         match storage {
-            Storage::Const => {
-                let is_int = matches!(&*var.ty.name, "int" | "uint");
-                for d in &var.decls {
-                    if let (true, Some(init)) = (is_int && d.array.is_empty(), &d.init) {
-                        if let Ok(value) = self.const_eval(init) {
-                            self.info.consts.insert(d.name.clone(), value);
-                        }
-                    }
-                }
-            }
+            Storage::Const => var.add_int_consts(&self.toks, &mut self.info.consts),
             Storage::Uniform => {
                 for d in &var.decls {
                     let ty = match self.resolve(&var.ty, &d.array) {
