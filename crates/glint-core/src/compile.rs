@@ -5,6 +5,7 @@
 //! with the stage compile that runs them, and the order in which the checks, targets, limits
 //! and lints run (beside each other on a large program) with the stage compile too.
 
+use std::borrow::Cow;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use glint_compat::{lower_program, Diagnostic, Files, Input, LoweredStage, Program, Span, Stage};
@@ -307,15 +308,15 @@ fn compile_unguarded(
     // (`crate::wgsl_parts`); the other targets, the limits and the lints read the same and
     // write nothing: on a large program they run beside it, and the parts left when they are
     // done are shared between two threads.
-    let jobs: Vec<(&CompiledStage, std::borrow::Cow<'_, str>)> = if options.verify_wgsl {
+    let jobs: Vec<(&CompiledStage, Cow<'_, str>)> = if options.verify_wgsl {
         compiled
             .stages
             .iter()
             .flat_map(|st| match crate::wgsl_parts::parts(&st.wgsl) {
-                None => vec![(st, std::borrow::Cow::Borrowed(st.wgsl.as_str()))],
+                None => vec![(st, Cow::Borrowed(st.wgsl.as_str()))],
                 Some(parts) => parts
                     .into_iter()
-                    .map(|part| (st, std::borrow::Cow::Owned(part)))
+                    .map(|part| (st, Cow::Owned(part)))
                     .collect(),
             })
             .collect()

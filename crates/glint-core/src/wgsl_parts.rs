@@ -1,7 +1,7 @@
 //! The WGSL check (`compile::check_wgsl`) reads back, with naga's WGSL front end, the WGSL that
 //! naga's writer made. That front end compacts every module it reads and its compaction pops
 //! one function at a time from the end of a bit set, scanning it each time: quadratic in the
-//! number of functions (a sixth of a compile at 8 000 functions, the larger part past that).
+//! number of functions (a fifth of a compile at 8 000 functions, most of it past that).
 //!
 //! A large module is therefore read back in parts. Each part is the WGSL text itself, cut at
 //! its top-level items: every item that is not a function (structs, globals, constants, in
