@@ -8,7 +8,7 @@
 //! | `W1003` | a normal transformed by a matrix that is not a normal matrix (`M * vec4(n, 0.0)`) |
 //! | `W1004` | a homogeneous light position used as a point without its w (`L.xyz - pos`) |
 //! | `W1005` | the product of two uniform matrices computed per vertex |
-//! | `W1007` | a uniform, vertex input or fragment input never read; a vertex output never written |
+//! | `W1007` | a uniform, vertex input or fragment input never read (unread uniforms past [`UNREAD_UNIFORMS_SHOWN`] as one warning); a vertex output never written |
 //!
 //! The deprecated constructs (`W1006`) are reported by the front end, where the source's words
 //! are.
