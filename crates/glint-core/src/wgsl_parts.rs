@@ -7,10 +7,10 @@
 //! its top-level items: every item that is not a function (structs, globals, constants, in
 //! their order), one group of consecutive functions, and every function those call, directly
 //! or not (found in their text: WGSL names a function only to call it, `name(`, so none is
-//! missed). Every function is read and
-//! validated in some part with everything it refers to, byte for byte as written; an item
-//! that is not a function is in every part. A function name declared twice, which no single
-//! part would show, is refused here.
+//! missed). Every function is read and validated in some part with everything it refers to,
+//! byte for byte as written; an item that is not a function is in every part. A text with a
+//! function name declared twice, which no single part would show, is read whole (and naga
+//! reports it).
 
 use std::collections::{HashMap, HashSet};
 
@@ -42,13 +42,13 @@ pub(crate) fn parts(wgsl: &str) -> Option<Vec<String>> {
     let functions: Vec<usize> = (0..items.len())
         .filter(|&k| items[k].function.is_some())
         .collect();
-    let shared: usize = items
+    let shared_bytes: usize = items
         .iter()
         .filter(|i| i.function.is_none())
         .map(|i| i.text.len())
         .sum();
     // Parts repeat the shared items: keep their total within the text's size.
-    let per_part = PART_FUNCTIONS.max((functions.len() * shared).div_ceil(wgsl.len().max(1)));
+    let per_part = PART_FUNCTIONS.max((functions.len() * shared_bytes).div_ceil(wgsl.len().max(1)));
     if per_part * 2 > functions.len() {
         return None;
     }
@@ -60,6 +60,9 @@ pub(crate) fn parts(wgsl: &str) -> Option<Vec<String>> {
                 .collect(),
             None => Vec::new(),
         })
+        .collect();
+    let shared: Vec<usize> = (0..items.len())
+        .filter(|&k| items[k].function.is_none())
         .collect();
     let mut out = Vec::new();
     for group in functions.chunks(per_part) {
@@ -76,12 +79,13 @@ pub(crate) fn parts(wgsl: &str) -> Option<Vec<String>> {
         if take.len() > 4 * per_part {
             return None;
         }
+        // The shared items and this part's functions, in the text's order.
+        let mut keep: Vec<usize> = take.into_iter().chain(shared.iter().copied()).collect();
+        keep.sort_unstable();
         let mut text = String::new();
-        for (k, item) in items.iter().enumerate() {
-            if item.function.is_none() || take.contains(&k) {
-                text.push_str(item.text);
-                text.push('\n');
-            }
+        for k in keep {
+            text.push_str(items[k].text);
+            text.push('\n');
         }
         out.push(text);
     }
