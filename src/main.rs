@@ -256,14 +256,16 @@ struct Outcome {
 #[global_allocator]
 static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
 
-/// mimalloc's `purge_delay` option (`mi_option_purge_delay` in its C header; the Rust bindings
-/// name no constant for it).
-const MI_OPTION_PURGE_DELAY: libmimalloc_sys::mi_option_t = 15;
+/// mimalloc's `purge_delay` option: `mi_option_purge_delay`, which follows
+/// `mi_option_eager_commit_delay` in its C header's enum (the Rust bindings name no constant
+/// for it; 15 in the mimalloc 2 that Cargo.lock holds).
+const MI_OPTION_PURGE_DELAY: libmimalloc_sys::mi_option_t =
+    libmimalloc_sys::mi_option_eager_commit_delay + 1;
 
 fn main() -> ExitCode {
     // A compile frees and reallocates its memory phase after phase. mimalloc hands freed
     // pages back to the kernel 10 ms after they fall free, and the next phase faults them in
-    // again, zeroed: on a large program that zeroing was a sixth of the time (BENCHMARKS.md).
+    // again, zeroed: on a large program that cost a sixth of the time (BENCHMARKS.md).
     // A glint process lives for one command (a watch renders one scene, the language server
     // holds one workspace), so it keeps what it freed (-1: never purge). A user's
     // MIMALLOC_PURGE_DELAY still wins.
