@@ -147,8 +147,9 @@ fn compile_lecture(out_dir: Option<&Path>) -> Result<u8, UsageError> {
             }
         };
         print_diagnostics(&files, &compiled.warnings, MessageFormat::Human);
-        println!("{}", summary(name, &files, &compiled));
-        if let Some(block) = glint_core::reflect::reflect(&compiled).default_block() {
+        let reflection = glint_core::reflect::reflect(&compiled);
+        println!("{}", summary(name, &files, &compiled, &reflection));
+        if let Some(block) = reflection.default_block() {
             println!(
                 "  uniform block {} (set {}, binding {}), {} bytes (binding size {}):",
                 block.name,

@@ -638,7 +638,8 @@ fn check_or_compile(
                 match &compile {
                     None => {
                         if common.message_format != MessageFormat::Json {
-                            println!("{}", summary(&p.name, &files, &c));
+                            let r = glint_core::reflect::reflect(&c);
+                            println!("{}", summary(&p.name, &files, &c, &r));
                         }
                     }
                     Some(args) => write_outputs(args, &p.name, &files, &c)?,
@@ -649,7 +650,13 @@ fn check_or_compile(
     Ok(Outcome { status })
 }
 
-pub(crate) fn summary(name: &str, files: &Files, c: &Compiled) -> String {
+/// `glint check`'s line for a program that compiled, with `r` its reflection.
+pub(crate) fn summary(
+    name: &str,
+    files: &Files,
+    c: &Compiled,
+    r: &glint_core::reflect::Reflection,
+) -> String {
     let stages: Vec<String> = c
         .stages
         .iter()
@@ -661,7 +668,7 @@ pub(crate) fn summary(name: &str, files: &Files, c: &Compiled) -> String {
         .filter(|w| w.severity == Severity::Warning)
         .count();
     let mut line = format!("{name}: ok ({})", stages.join(", "));
-    if let Some(b) = glint_core::reflect::reflect(c).default_block() {
+    if let Some(b) = r.default_block() {
         line.push_str(&format!(
             "; uniform block {} bytes, {} members",
             b.size,

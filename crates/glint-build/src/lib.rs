@@ -577,6 +577,7 @@ fn write_if_changed(path: &Path, bytes: &[u8]) -> Result<bool, Error> {
     if glint_core::source::holds(path, bytes) {
         return Ok(false);
     }
-    glint_core::source::write_atomic(path, bytes).map_err(|e| Error::Io(path.to_path_buf(), e))?;
+    glint_core::source::replace_atomic(path, bytes)
+        .map_err(|e| Error::Io(path.to_path_buf(), e))?;
     Ok(true)
 }

@@ -26,7 +26,7 @@ use std::collections::{HashMap, HashSet};
 
 use crate::diag::{Diagnostic, Span};
 use crate::lex::{closing, opening, Kind, Text, Token};
-use crate::parse::{eval_int as eval, IntConsts};
+use crate::parse::{eval_int, IntConsts};
 use crate::types::is_opaque_name;
 
 /// More elements than this are refused (WebGPU's default is 16 sampled textures a stage).
@@ -63,9 +63,9 @@ pub fn present(toks: &[Token]) -> bool {
         .any(|w| w[0].is_ident() && is_opaque_name(&w[0].text) && w[1].is_ident() && w[2].is("["))
 }
 
-/// Rewrites `toks` (see the module documentation), with `consts` the global integer
-/// constants (`crate::parse::global_int_consts`). `shown` receives (generated name, GLSL
-/// name) for each element.
+/// Rewrites `toks` (see the module documentation), where [`present`] says there is anything
+/// to do, with `consts` the global integer constants (`crate::parse::global_int_consts`).
+/// `shown` receives (generated name, GLSL name) for each element.
 pub fn split(
     toks: Vec<Token>,
     consts: &IntConsts,
@@ -73,9 +73,6 @@ pub fn split(
     shown: &mut Vec<(String, String)>,
     diags: &mut Vec<Diagnostic>,
 ) -> Vec<Token> {
-    if !present(&toks) {
-        return toks;
-    }
     let mut arrays: HashMap<Text, Array> = HashMap::new();
     let mut out = Vec::with_capacity(toks.len());
     let mut depth = 0usize;
@@ -166,7 +163,7 @@ fn declaration(
         return Some(close + 1);
     }
     let size = &toks[k + 3..close];
-    let len = match eval(size, consts) {
+    let len = match eval_int(size, consts) {
         Ok(n) if (1..=MAX_ELEMENTS).contains(&n) => n,
         Ok(n) => {
             diags.push(
@@ -215,7 +212,7 @@ fn declaration(
             + layout[start..]
                 .iter()
                 .position(|t| t.is(",") || t.is(")"))?;
-        let v = eval(&layout[start..end], consts).ok()?;
+        let v = eval_int(&layout[start..end], consts).ok()?;
         Some((start, end, v))
     });
     let array_shown = shown
@@ -318,7 +315,7 @@ fn constant_uses(
             i += 1;
             continue;
         };
-        match eval(&toks[i + 2..close], consts) {
+        match eval_int(&toks[i + 2..close], consts) {
             Ok(k) if (0..array.len).contains(&k) => {
                 let mut e = t.derived(&element_name(&t.text, k), Kind::Ident, true);
                 e.span = t.span.to(toks[close].span);

@@ -101,20 +101,16 @@ pub fn read_source(path: &Path) -> Result<String, ReadError> {
     String::from_utf8(bytes).map_err(|e| ReadError::NotUtf8(e.utf8_error().valid_up_to()))
 }
 
-/// Writes `bytes` to `path` through a temporary file in the same directory, renamed over it:
-/// a reader, or a parallel build writing the same file, sees the old file or a new one whole,
-/// never part of one.
-///
-/// A regular file that already holds exactly `bytes` is not replaced: only its modification
-/// time moves on, as a rewrite would move it (for make and other tools that compare times).
-/// Replacing a file costs far more than compiling a small shader on some file systems (ext4
-/// writes the new file's blocks out at a rename over an old one, and frees, on a `discard`
-/// mount, the old one's), and a rebuild mostly writes what is already there.
+/// Writes `bytes` to `path` as [`replace_atomic`] does, unless a regular file there already
+/// holds exactly `bytes`: then only its modification time moves on, as a rewrite would move
+/// it (for make and other tools that compare times). Replacing a file costs far more than
+/// compiling a small shader on some file systems (ext4 writes the new file's blocks out at a
+/// rename over an old one, and frees, on a `discard` mount, the old one's), and a rebuild
+/// mostly writes what is already there.
 ///
 /// # Errors
 /// The I/O error of the write or the rename (the temporary file is removed).
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
-    use std::sync::atomic::{AtomicU64, Ordering};
     if holds(path, bytes) {
         let touched = std::fs::OpenOptions::new()
             .write(true)
@@ -124,6 +120,17 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
             return Ok(());
         }
     }
+    replace_atomic(path, bytes)
+}
+
+/// Writes `bytes` to `path` through a temporary file in the same directory, renamed over it:
+/// a reader, or a parallel build writing the same file, sees the old file or a new one whole,
+/// never part of one.
+///
+/// # Errors
+/// The I/O error of the write or the rename (the temporary file is removed).
+pub fn replace_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
+    use std::sync::atomic::{AtomicU64, Ordering};
     static NEXT: AtomicU64 = AtomicU64::new(0);
     let name = path
         .file_name()

@@ -308,21 +308,28 @@ fn compile_unguarded(
     // (`crate::wgsl_parts`); the other targets, the limits and the lints read the same and
     // write nothing: on a large program they run beside it, and the parts left when they are
     // done are shared between two threads.
-    let jobs: Vec<(&CompiledStage, Cow<'_, str>)> = if options.verify_wgsl {
+    // Each stage's buffer layouts, once: every part of its WGSL is compared with them.
+    let layouts: Vec<BufferLayouts> = if options.verify_wgsl {
         compiled
             .stages
             .iter()
-            .flat_map(|st| match crate::wgsl_parts::parts(&st.wgsl) {
-                None => vec![(st, Cow::Borrowed(st.wgsl.as_str()))],
-                Some(parts) => parts
-                    .into_iter()
-                    .map(|part| (st, Cow::Owned(part)))
-                    .collect(),
-            })
+            .map(|st| buffer_layouts(&st.module))
             .collect()
     } else {
         Vec::new()
     };
+    let jobs: Vec<(&CompiledStage, &BufferLayouts, Cow<'_, str>)> = compiled
+        .stages
+        .iter()
+        .zip(&layouts)
+        .flat_map(|(st, layout)| match crate::wgsl_parts::parts(&st.wgsl) {
+            None => vec![(st, layout, Cow::Borrowed(st.wgsl.as_str()))],
+            Some(parts) => parts
+                .into_iter()
+                .map(|part| (st, layout, Cow::Owned(part)))
+                .collect(),
+        })
+        .collect();
     let next = std::sync::atomic::AtomicUsize::new(0);
     // Checks the jobs not yet taken, and returns the failures with their job's index: the first
     // by index is reported, whichever thread found it.
@@ -330,10 +337,10 @@ fn compile_unguarded(
         let mut failed = Vec::new();
         loop {
             let k = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-            let Some((st, text)) = jobs.get(k) else {
+            let Some((st, layouts, text)) = jobs.get(k) else {
                 return failed;
             };
-            if let Err(e) = check_wgsl(files, &st.lowered, &st.module, text) {
+            if let Err(e) = check_wgsl(files, &st.lowered, layouts, text) {
                 failed.push((k, e));
                 if !parallel {
                     return failed;
@@ -908,11 +915,12 @@ fn name_uniform_instance(module: &mut naga::Module, binding: u32, name: &str) {
 /// Parses and validates the WGSL naga wrote, the whole text or a part of it
 /// (`crate::wgsl_parts`: a module of many functions is read in parts, since naga's WGSL front
 /// end is quadratic in the functions it reads), and checks that every buffer has the same
-/// layout in it as in the module (naga's WGSL writer has dropped std140 array strides before).
+/// layout in it as in the module, `expected` (naga's WGSL writer has dropped std140 array
+/// strides before).
 fn check_wgsl(
     files: &Files,
     lowered: &LoweredStage,
-    module: &naga::Module,
+    expected: &BufferLayouts,
     wgsl: &str,
 ) -> Result<(), Vec<Diagnostic>> {
     let reparsed = catch_unwind(AssertUnwindSafe(|| naga::front::wgsl::parse_str(wgsl)));
@@ -967,21 +975,25 @@ fn check_wgsl(
             )])
         }
     }
-    let a = buffer_layouts(module);
-    let b = buffer_layouts(&back);
-    if a != b {
+    let found = buffer_layouts(&back);
+    if *expected != found {
         return Err(vec![internal(
             files,
             lowered,
             "naga's WGSL writer",
-            format!("the uniform layout differs between SPIR-V and WGSL: {a:?} against {b:?}"),
+            format!(
+                "the uniform layout differs between SPIR-V and WGSL: {expected:?} against {found:?}"
+            ),
         )]);
     }
     Ok(())
 }
 
+/// [`buffer_layouts`]' result: each buffer's binding and its leaves' (offset, scalar width).
+pub type BufferLayouts = Vec<(u32, Vec<(u32, u32)>)>;
+
 /// Every buffer's binding and the flattened (offset, scalar width) of each leaf member.
-pub fn buffer_layouts(module: &naga::Module) -> Vec<(u32, Vec<(u32, u32)>)> {
+pub fn buffer_layouts(module: &naga::Module) -> BufferLayouts {
     let mut out = Vec::new();
     for (_, var) in module.global_variables.iter() {
         if !matches!(

@@ -345,7 +345,7 @@ impl Pipeline {
 
     /// A binding holding `u`, the program's uniform struct (as glint-build generated it).
     pub fn bind<U: bytemuck::Pod>(&self, gpu: &Gpu, u: &U) -> Binding {
-        let buffer = self.uniform_buffer(gpu, u);
+        let buffer = uniform_buffer(gpu, "uniforms", bytemuck::bytes_of(u), self.uniform_size);
         let group = gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("program"),
             layout: &self.layout,
@@ -426,14 +426,7 @@ impl Pipeline {
                     bytes.len()
                 )));
             }
-            let buffer = gpu.device.create_buffer(&wgpu::BufferDescriptor {
-                label: Some("uniforms"),
-                size: (bytes.len() as u64).max(size).div_ceil(16) * 16,
-                usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-                mapped_at_creation: false,
-            });
-            gpu.queue.write_buffer(&buffer, 0, bytes);
-            buffers.push((*binding, buffer));
+            buffers.push((*binding, uniform_buffer(gpu, "uniforms", bytes, size)));
         }
         let mut comparison: Vec<wgpu::Sampler> = Vec::new();
         let wanted = self
@@ -514,34 +507,14 @@ impl Pipeline {
         });
         let mut buffers = buffers.into_iter();
         // A program without uniforms still gets a (small, unbound) buffer for `update`.
-        let buffer = buffers.next().map_or_else(
-            || {
-                gpu.device.create_buffer(&wgpu::BufferDescriptor {
-                    label: Some("no uniforms"),
-                    size: 16,
-                    usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-                    mapped_at_creation: false,
-                })
-            },
-            |(_, b)| b,
-        );
+        let buffer = buffers
+            .next()
+            .map_or_else(|| uniform_buffer(gpu, "no uniforms", &[], 16), |(_, b)| b);
         Ok(Binding {
             buffer,
             blocks: buffers.collect(),
             group,
         })
-    }
-
-    /// A uniform buffer holding `u`, of the program's block size.
-    fn uniform_buffer<U: bytemuck::Pod>(&self, gpu: &Gpu, u: &U) -> wgpu::Buffer {
-        let buffer = gpu.device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("uniforms"),
-            size: self.uniform_size.max(std::mem::size_of::<U>() as u64),
-            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        });
-        gpu.queue.write_buffer(&buffer, 0, bytemuck::bytes_of(u));
-        buffer
     }
 
     pub fn format(&self) -> wgpu::TextureFormat {
@@ -599,6 +572,20 @@ fn build_pipeline(
         multiview_mask: None,
         cache: None,
     })
+}
+
+/// A uniform buffer holding `bytes`, at least `min_size` bytes long, in whole 16-byte rows.
+fn uniform_buffer(gpu: &Gpu, label: &str, bytes: &[u8], min_size: u64) -> wgpu::Buffer {
+    let buffer = gpu.device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some(label),
+        size: (bytes.len() as u64).max(min_size).div_ceil(16) * 16,
+        usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    });
+    if !bytes.is_empty() {
+        gpu.queue.write_buffer(&buffer, 0, bytes);
+    }
+    buffer
 }
 
 /// Whether a bind group entry is a uniform block's buffer.
