@@ -182,19 +182,18 @@ fn compile_lecture(out_dir: Option<&Path>) -> Result<u8, UsageError> {
             );
         }
         for s in &compiled.stages {
+            // The lecture compiles with the default options, WGSL among them.
+            let wgsl = s.wgsl.as_deref().unwrap_or_default();
             println!(
                 "  {} stage: {} bytes of SPIR-V, {} lines of WGSL",
                 s.stage(),
                 s.spirv.len() * 4,
-                s.wgsl.lines().count()
+                wgsl.lines().count()
             );
             if let Some(dir) = out_dir {
                 std::fs::create_dir_all(dir).map_err(|e| UsageError::at(dir, e))?;
                 let short = s.stage().short();
-                for (ext, bytes) in [
-                    ("spv", s.spirv_bytes()),
-                    ("wgsl", s.wgsl.clone().into_bytes()),
-                ] {
+                for (ext, bytes) in [("spv", s.spirv_bytes()), ("wgsl", wgsl.as_bytes().to_vec())] {
                     let path = dir.join(format!("{name}.{short}.{ext}"));
                     std::fs::write(&path, bytes).map_err(|e| UsageError::at(&path, e))?;
                 }

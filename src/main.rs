@@ -593,6 +593,9 @@ fn check_or_compile(
             ..glint_core::LowerOptions::default()
         },
         spv_flip_y: compile.as_ref().is_some_and(|c| c.flip_y),
+        // `glint check` and `glint reflect` judge a program for every default target; a
+        // compile writes WGSL only when asked to (and then checks it).
+        wgsl: compile.is_none() || targets.contains(&Target::Wgsl),
         verify_wgsl: true,
         lints: true,
         targets,

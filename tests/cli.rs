@@ -462,6 +462,66 @@ fn many_functions_compile_with_their_wgsl_checked_in_parts() {
     assert!(text(&o).1.contains("too deeply for WGSL"), "{:?}", text(&o));
 }
 
+fn spirv_only_compiles_write_no_wgsl_and_keep_what_only_wgsl_lacks() {
+    let d = temp("spirv-only");
+    let spirv_val = |path: &Path| {
+        let r = Command::new(common::tool("spirv-val"))
+            .arg(path)
+            .output()
+            .expect("spirv-val runs");
+        assert!(r.status.success(), "{}: {:?}", path.display(), text(&r));
+    };
+    // A switch case falling through: refused where WGSL is written (E1203), kept in SPIR-V.
+    let fall = "tests/in/errors/switch_fall_through.frag";
+    let o = glint(&["compile", fall, "-o", d.join("both").to_str().unwrap()]);
+    assert_clean_failure(&o, 1);
+    assert!(text(&o).1.contains("E1203"), "{:?}", text(&o));
+    let only = d.join("only");
+    let o = glint(&[
+        "compile",
+        fall,
+        "--target",
+        "spirv",
+        "-o",
+        only.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{:?}", text(&o));
+    let mut written: Vec<String> = std::fs::read_dir(&only)
+        .expect("outputs")
+        .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
+        .collect();
+    written.sort();
+    assert_eq!(written, ["switch_fall_through.frag.spv"]);
+    spirv_val(&only.join("switch_fall_through.frag.spv"));
+    // A large stage (its two writers side by side when WGSL is written): the same SPIR-V
+    // either way; blocks nested past WGSL's limit (E1200) compile to SPIR-V alone.
+    let f = d.join("many.frag");
+    for deep in [false, true] {
+        std::fs::write(&f, many_functions(1500, deep)).expect("write");
+        let (both, only) = (d.join(format!("both{deep}")), d.join(format!("only{deep}")));
+        let o = glint(&["compile", f.to_str().unwrap(), "-o", both.to_str().unwrap()]);
+        assert_eq!(o.status.success(), !deep, "{:?}", text(&o));
+        let o = glint(&[
+            "compile",
+            f.to_str().unwrap(),
+            "--target",
+            "spirv",
+            "-o",
+            only.to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "{:?}", text(&o));
+        assert!(!only.join("many.frag.wgsl").exists());
+        let spv = only.join("many.frag.spv");
+        spirv_val(&spv);
+        if !deep {
+            assert_eq!(
+                std::fs::read(both.join("many.frag.spv")).expect("spv"),
+                std::fs::read(&spv).expect("spv")
+            );
+        }
+    }
+}
+
 fn the_allocator_keeps_what_a_compile_frees() {
     // main.rs sets mimalloc's purge_delay to -1 (by the option's number): mimalloc's own
     // statistics show no purge, where its default (10 ms, asked for through the variable that
@@ -1263,6 +1323,7 @@ fn render_watch_follows_shaders_their_includes_and_maps() {
 glint_testkit::harness! {
     #[needs(glint_testkit::tool("naga"), glint_testkit::tool("tint"))] many_functions_compile_with_their_wgsl_checked_in_parts,
     the_allocator_keeps_what_a_compile_frees,
+    #[needs(glint_testkit::tool("spirv-val"))] spirv_only_compiles_write_no_wgsl_and_keep_what_only_wgsl_lacks,
     #[needs(glint_testkit::GPU)] render_watch_follows_edits_and_keeps_the_last_good_image,
     #[needs(glint_testkit::GPU)] render_watch_follows_shaders_their_includes_and_maps,
     #[needs(glint_testkit::GPU)] the_main_job_compares_with_the_f64_model,

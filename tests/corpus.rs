@@ -105,7 +105,7 @@ fn corpus_compiles_and_matches_snapshots() {
             );
             snapshot(
                 &format!("programs/{}.{stage}.wgsl", p.name),
-                &s.wgsl,
+                s.wgsl.as_deref().expect("the default targets hold WGSL"),
                 &mut failures,
             );
         }

@@ -14,7 +14,10 @@ fn outputs(p: &CorpusProgram) -> Vec<Vec<u8>> {
         .flat_map(|s| {
             [
                 s.spirv_bytes(),
-                s.wgsl.clone().into_bytes(),
+                s.wgsl
+                    .clone()
+                    .expect("the default targets hold WGSL")
+                    .into_bytes(),
                 s.lowered.source.clone().into_bytes(),
             ]
         })

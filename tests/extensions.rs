@@ -181,7 +181,11 @@ fn every_extension_compiles_and_validates() {
             let bytes = if ext == "spv" {
                 stage.spirv_bytes()
             } else {
-                stage.wgsl.clone().into_bytes()
+                stage
+                    .wgsl
+                    .clone()
+                    .expect("the default targets hold WGSL")
+                    .into_bytes()
             };
             std::fs::write(&file, bytes).expect("write");
             let mut cmd = Command::new(tool(name));

@@ -77,6 +77,6 @@ proptest! {
             &glint_core::Options::default(),
         )
         .map_err(|d| TestCaseError::fail(glint_core::render(&files, &d, glint_core::MessageFormat::Human, false)))?;
-        prop_assert_eq!(&c.stages[0].wgsl, direct.as_ref().expect("checked"), "for\n{}", src);
+        prop_assert_eq!(c.stages[0].wgsl.as_ref(), Some(direct.as_ref().expect("checked")), "for\n{}", src);
     }
 }

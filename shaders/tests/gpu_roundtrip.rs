@@ -219,7 +219,13 @@ fn read_back_with(
     assert_eq!(compiled.program.uniform_binding, Some(0));
     let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
         label: Some("roundtrip"),
-        source: wgpu::ShaderSource::Wgsl(compiled.stages[0].wgsl.clone().into()),
+        source: wgpu::ShaderSource::Wgsl(
+            compiled.stages[0]
+                .wgsl
+                .clone()
+                .expect("the default targets hold WGSL")
+                .into(),
+        ),
     });
     let pipeline = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
         label: Some("roundtrip"),

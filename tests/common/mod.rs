@@ -393,7 +393,10 @@ pub fn validate_outputs(
         let bytes = if ext == "spv" {
             s.spirv_bytes()
         } else {
-            s.wgsl.clone().into_bytes()
+            s.wgsl
+                .clone()
+                .expect("the default targets hold WGSL")
+                .into_bytes()
         };
         std::fs::write(&file, bytes).expect("write");
         let (ok, out) = run(&mut check(&file));

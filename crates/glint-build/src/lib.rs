@@ -464,10 +464,13 @@ impl Builder {
                     for s in &c.stages {
                         let short = s.stage().short();
                         shaders.push((format!("{}.{short}.spv", p.name), s.spirv_bytes()));
-                        shaders.push((
-                            format!("{}.{short}.wgsl", p.name),
-                            s.wgsl.clone().into_bytes(),
-                        ));
+                        // Always written: the options above keep WGSL on.
+                        if let Some(wgsl) = &s.wgsl {
+                            shaders.push((
+                                format!("{}.{short}.wgsl", p.name),
+                                wgsl.clone().into_bytes(),
+                            ));
+                        }
                         for o in &s.outputs {
                             shaders.push((
                                 format!("{}.{short}.{}", p.name, o.target.extension()),

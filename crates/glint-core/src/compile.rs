@@ -20,6 +20,10 @@ pub struct Options {
     /// Write SPIR-V with `gl_Position.y` flipped (naga's `ADJUST_COORDINATE_SPACE`), for raw
     /// Vulkan with a GL-style projection. Off for wgpu, which does not flip it back.
     pub spv_flip_y: bool,
+    /// Write WGSL (on by default). Off, a compile writes SPIR-V and [`Options::targets`]
+    /// only, and refuses nothing that only WGSL's text cannot express (a switch case falling
+    /// through, blocks nested past its 127 levels): SPIR-V and the other targets have both.
+    pub wgsl: bool,
     /// Parse and validate the WGSL naga wrote and check its buffer layouts against the
     /// module's (on by default; it costs about as much as the WGSL writer's input again).
     pub verify_wgsl: bool,
@@ -35,6 +39,7 @@ impl Default for Options {
         Options {
             lower: glint_compat::Options::default(),
             spv_flip_y: false,
+            wgsl: true,
             verify_wgsl: true,
             lints: true,
             targets: Vec::new(),
@@ -49,7 +54,8 @@ pub struct CompiledStage {
     pub module: naga::Module,
     pub info: ModuleInfo,
     pub spirv: Vec<u32>,
-    pub wgsl: String,
+    /// `None` when [`Options::wgsl`] is off.
+    pub wgsl: Option<String>,
     /// The stage in each of [`Options::targets`] other than SPIR-V and WGSL, in glint's
     /// target order.
     pub outputs: Vec<TargetOutput>,
@@ -63,7 +69,7 @@ impl CompiledStage {
     /// The stage's text in `target` (`None` for SPIR-V, and for a target not asked for).
     pub fn output(&self, target: Target) -> Option<&str> {
         match target {
-            Target::Wgsl => Some(&self.wgsl),
+            Target::Wgsl => self.wgsl.as_deref(),
             Target::Spirv => None,
             t => self
                 .outputs
@@ -309,7 +315,7 @@ fn compile_unguarded(
     // write nothing: on a large program they run beside it, and the parts left when they are
     // done are shared between two threads.
     // Each stage's buffer layouts, once: every part of its WGSL is compared with them.
-    let layouts: Vec<BufferLayouts> = if options.verify_wgsl {
+    let layouts: Vec<BufferLayouts> = if options.wgsl && options.verify_wgsl {
         compiled
             .stages
             .iter()
@@ -322,8 +328,9 @@ fn compile_unguarded(
         .stages
         .iter()
         .zip(&layouts)
-        .flat_map(|(st, layout)| match crate::wgsl_parts::parts(&st.wgsl) {
-            None => vec![(st, layout, Cow::Borrowed(st.wgsl.as_str()))],
+        .filter_map(|(st, layout)| Some((st, layout, st.wgsl.as_deref()?)))
+        .flat_map(|(st, layout, wgsl)| match crate::wgsl_parts::parts(wgsl) {
+            None => vec![(st, layout, Cow::Borrowed(wgsl))],
             Some(parts) => parts
                 .into_iter()
                 .map(|part| (st, layout, Cow::Owned(part)))
@@ -555,7 +562,7 @@ fn compile_stage(
 ) -> Result<CompiledStage, Vec<Diagnostic>> {
     let lowered = &stage;
     let naga_stage = naga_stage(lowered.stage);
-    let (module, info) = module_of(files, block, lowered)?;
+    let (mut module, info) = module_of(files, block, lowered)?;
 
     let mut flags = naga::back::spv::WriterFlags::LABEL_VARYINGS;
     if options.spv_flip_y {
@@ -572,28 +579,61 @@ fn compile_stage(
         shader_stage: naga_stage,
         entry_point: "main".into(),
     };
-    let spirv = guarded(files, lowered, "naga's SPIR-V writer", || {
-        naga::back::spv::write_vec(&module, &info, &spv_options, Some(&pipeline))
-    })?;
+    let write_spirv = |module: &naga::Module| {
+        guarded(files, lowered, "naga's SPIR-V writer", || {
+            naga::back::spv::write_vec(module, &info, &spv_options, Some(&pipeline))
+        })
+    };
+    let write_wgsl = |module: &naga::Module| {
+        guarded(files, lowered, "naga's WGSL writer", || {
+            naga::back::wgsl::write_string(module, &info, naga::back::wgsl::WriterFlags::empty())
+        })
+    };
     // WGSL readers limit how deeply an expression nests (naga's parser at 200 levels, so a
     // sum of 200 terms could not be read back); naming every 32nd level keeps each statement
-    // shallow. The SPIR-V is written first and does not change.
-    let mut module = module;
-    name_deep_expressions(&mut module, &info);
-    if let Some(span) = fall_through_switch(&module) {
-        return Err(vec![Diagnostic::error(
-            "E1203",
-            "a switch case falls through into the next one, which WGSL cannot express",
+    // shallow. The SPIR-V writer evaluates every named expression, used or not: the SPIR-V is
+    // written before the names unless each one names an expression that is used anyway.
+    let deep = DeepNames::of(&module, &info);
+    let fall_through = fall_through_switch(&module).filter(|_| options.wgsl);
+    let (spirv, wgsl) = if fall_through.is_none() && !deep.names_unused(&info) {
+        deep.apply(&mut module);
+        if options.wgsl && lowered.source.len() > PARALLEL_BYTES {
+            // On a large stage the two writers read the module side by side.
+            let (spirv, wgsl) = std::thread::scope(|scope| {
+                let spirv = on_thread(scope, || write_spirv(&module));
+                let wgsl = write_wgsl(&module);
+                (spirv(), wgsl)
+            });
+            (spirv?, Some(wgsl?))
+        } else {
+            let spirv = write_spirv(&module)?;
+            (
+                spirv,
+                options.wgsl.then(|| write_wgsl(&module)).transpose()?,
+            )
+        }
+    } else {
+        let spirv = write_spirv(&module)?;
+        deep.apply(&mut module);
+        if let Some(span) = fall_through {
+            return Err(vec![Diagnostic::error(
+                "E1203",
+                "a switch case falls through into the next one, which WGSL cannot express",
+            )
+            .at(errors::map_span(lowered, span), "a case of this switch has no 'break'")
+            .note("end each case with 'break' (repeat the next case's statements where the fall-through was meant); an empty case that shares the next one's statements ('case 1: case 2: ...') is fine; or leave WGSL out of the targets")]);
+        }
+        (
+            spirv,
+            options.wgsl.then(|| write_wgsl(&module)).transpose()?,
         )
-        .at(errors::map_span(lowered, span), "a case of this switch has no 'break'")
-        .note("end each case with 'break' (repeat the next case's statements where the fall-through was meant); an empty case that shares the next one's statements ('case 1: case 2: ...') is fine")]);
-    }
-    let mut wgsl = guarded(files, lowered, "naga's WGSL writer", || {
-        naga::back::wgsl::write_string(&module, &info, naga::back::wgsl::WriterFlags::empty())
-    })?;
-    if uses_derivatives(&module) {
-        wgsl.insert_str(0, DERIVATIVE_UNIFORMITY_OFF);
-    }
+    };
+    let wgsl = wgsl.map(|mut wgsl| {
+        if uses_derivatives(&module) {
+            wgsl.insert_str(0, DERIVATIVE_UNIFORMITY_OFF);
+        }
+        wgsl
+    });
     Ok(CompiledStage {
         lowered: stage,
         module,
@@ -796,23 +836,81 @@ const MAX_EXPRESSION_DEPTH: u32 = 32;
 /// evaluated (its `Emit`), which is where the IR evaluates it anyway: the meaning is the same.
 /// Only emitted, non-pointer values are named.
 fn name_deep_expressions(module: &mut naga::Module, info: &ModuleInfo) {
-    let handles: Vec<naga::Handle<naga::Function>> =
-        module.functions.iter().map(|(h, _)| h).collect();
-    for h in handles {
-        let fi = &info[h];
-        name_deep_in(&mut module.functions[h], fi, &module.types);
+    DeepNames::of(module, info).apply(module);
+}
+
+/// The expressions [`name_deep_expressions`] names, found without changing the module.
+struct DeepNames {
+    functions: Vec<(
+        naga::Handle<naga::Function>,
+        Vec<naga::Handle<naga::Expression>>,
+    )>,
+    /// By index into the module's entry points.
+    entry_points: Vec<(usize, Vec<naga::Handle<naga::Expression>>)>,
+}
+
+impl DeepNames {
+    fn of(module: &naga::Module, info: &ModuleInfo) -> Self {
+        let functions = module
+            .functions
+            .iter()
+            .map(|(h, f)| (h, deep_in(f, &info[h], &module.types)))
+            .filter(|(_, names)| !names.is_empty())
+            .collect();
+        let entry_points = module
+            .entry_points
+            .iter()
+            .enumerate()
+            .map(|(i, ep)| {
+                (
+                    i,
+                    deep_in(&ep.function, info.get_entry_point(i), &module.types),
+                )
+            })
+            .filter(|(_, names)| !names.is_empty())
+            .collect();
+        DeepNames {
+            functions,
+            entry_points,
+        }
     }
-    for (i, ep) in module.entry_points.iter_mut().enumerate() {
-        let fi = info.get_entry_point(i);
-        name_deep_in(&mut ep.function, fi, &module.types);
+
+    /// Whether any of the names is given to an expression that nothing uses (which the
+    /// SPIR-V writer would then evaluate; a used one it evaluates anyway).
+    fn names_unused(&self, info: &ModuleInfo) -> bool {
+        let unused = |fi: &naga::valid::FunctionInfo,
+                      handles: &[naga::Handle<naga::Expression>]| {
+            handles.iter().any(|&h| fi[h].ref_count == 0)
+        };
+        self.functions.iter().any(|(f, hs)| unused(&info[*f], hs))
+            || self
+                .entry_points
+                .iter()
+                .any(|(i, hs)| unused(info.get_entry_point(*i), hs))
+    }
+
+    fn apply(self, module: &mut naga::Module) {
+        fn name(f: &mut naga::Function, handles: Vec<naga::Handle<naga::Expression>>) {
+            for h in handles {
+                f.named_expressions
+                    .insert(h, format!("glint_t{}", h.index()));
+            }
+        }
+        for (h, handles) in self.functions {
+            name(&mut module.functions[h], handles);
+        }
+        for (i, handles) in self.entry_points {
+            name(&mut module.entry_points[i].function, handles);
+        }
     }
 }
 
-fn name_deep_in(
-    f: &mut naga::Function,
+/// The expressions of `f` that [`name_deep_expressions`] names, in order.
+fn deep_in(
+    f: &naga::Function,
     info: &naga::valid::FunctionInfo,
     types: &naga::UniqueArena<naga::Type>,
-) {
+) -> Vec<naga::Handle<naga::Expression>> {
     use naga::Expression as E;
     let mut depth: Vec<u32> = Vec::with_capacity(f.expressions.len());
     let mut name = Vec::new();
@@ -862,10 +960,7 @@ fn name_deep_in(
         }
         depth.push(here);
     }
-    for h in name {
-        f.named_expressions
-            .insert(h, format!("glint_t{}", h.index()));
-    }
+    name
 }
 
 /// What glint's validator allows: naga's defaults (multisampled shading, cube array
@@ -939,7 +1034,7 @@ fn check_wgsl(
                 "the shader nests blocks too deeply for WGSL: naga and tint accept at most 127 levels",
             )
             .at(Span::new(lowered.file, 0, 0), "in this shader")
-            .note("each 'else if' of a chain is one level deeper in WGSL; use a switch or split the chain")])
+            .note("each 'else if' of a chain is one level deeper in WGSL; use a switch or split the chain, or leave WGSL out of the targets")])
         }
         Ok(Err(e)) => {
             return Err(vec![internal(
@@ -1052,6 +1147,76 @@ fn flatten(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// `source`'s fragment stage as the compile has it before the WGSL passes.
+    fn module(source: &str) -> (naga::Module, ModuleInfo) {
+        let mut files = Files::new();
+        let input = files.add_stage("a.frag", source, Stage::Fragment);
+        let (program, _) =
+            lower_program(&files, &[input], &glint_compat::Options::default()).expect("lowers");
+        let block = program
+            .uniform_binding
+            .map(|b| (b, program.uniform_instance_name.as_str()));
+        module_of(&files, block, &program.stages[0]).expect("validates")
+    }
+
+    fn spirv(module: &naga::Module, info: &ModuleInfo) -> Vec<u32> {
+        naga::back::spv::write_vec(module, info, &naga::back::spv::Options::default(), None)
+            .expect("writes")
+    }
+
+    /// A sum of `n` uniforms, nested `n` deep.
+    fn sum(n: usize) -> String {
+        (0..n).map(|_| "u").collect::<Vec<_>>().join(" + ")
+    }
+
+    /// Naming a used expression leaves the SPIR-V as it was (so the writers may run after the
+    /// names, side by side); naming one that nothing uses does not, and is seen.
+    #[test]
+    fn deep_names_change_the_spirv_only_for_unused_expressions() {
+        // naga's parsers recurse per level: on a stack as deep as a compile's.
+        std::thread::Builder::new()
+            .stack_size(COMPILE_STACK)
+            .spawn(deep_names_check)
+            .expect("a thread")
+            .join()
+            .expect("the check passes");
+    }
+
+    fn deep_names_check() {
+        let used = format!(
+            "#version 150\nuniform float u;\nout vec4 c;\nvoid main() {{ c = vec4({}); }}\n",
+            sum(100)
+        );
+        let (mut m, info) = module(&used);
+        let before = spirv(&m, &info);
+        let deep = DeepNames::of(&m, &info);
+        assert!(
+            !(deep.functions.is_empty() && deep.entry_points.is_empty()),
+            "a 100-term sum nests past 32"
+        );
+        assert!(!deep.names_unused(&info));
+        deep.apply(&mut m);
+        assert_eq!(spirv(&m, &info), before);
+
+        // An expression statement's value is used by nothing: where a name falls on it (its
+        // depth a multiple of the naming's step), the SPIR-V would change.
+        let mut seen = 0;
+        for n in 20..80 {
+            let unused = format!(
+                "#version 150\nuniform float u;\nout vec4 c;\nvoid main() {{ {}; c = vec4(u); }}\n",
+                sum(n)
+            );
+            let (mut m, info) = module(&unused);
+            let before = spirv(&m, &info);
+            let deep = DeepNames::of(&m, &info);
+            let names_unused = deep.names_unused(&info);
+            deep.apply(&mut m);
+            assert_eq!(spirv(&m, &info) != before, names_unused, "a sum of {n}");
+            seen += usize::from(names_unused);
+        }
+        assert!(seen > 0, "some sum's top is named");
+    }
 
     /// A panic inside glint's own code (here: a file id that `files` does not hold, which the
     /// lowering indexes with) is an internal error, not a panic in the caller.

@@ -13,7 +13,9 @@
 //! );
 //! let compiled = compile_program(&files, &[vert], &Options::default()).unwrap();
 //! assert_eq!(compiled.stages[0].spirv[0], 0x0723_0203); // the SPIR-V magic number
-//! assert!(compiled.stages[0].wgsl.contains("var<uniform> uniforms: Uniforms;"));
+//! // WGSL too, with the default options.
+//! let wgsl = compiled.stages[0].wgsl.as_deref().unwrap();
+//! assert!(wgsl.contains("var<uniform> uniforms: Uniforms;"));
 //! ```
 
 pub mod compile;

@@ -323,9 +323,11 @@ impl Pipeline {
             )));
         }
         let stage = |s: glint_core::Stage| compiled.stages.iter().find(|c| c.stage() == s);
+        let wgsl = |s| stage(s).and_then(|c| c.wgsl.as_deref());
+        // reload compiles with WGSL on: a missing text is a missing stage.
         let (Some(v), Some(f)) = (
-            stage(glint_core::Stage::Vertex),
-            stage(glint_core::Stage::Fragment),
+            wgsl(glint_core::Stage::Vertex),
+            wgsl(glint_core::Stage::Fragment),
         ) else {
             return Err(Error::Reload(
                 "the program needs a vertex and a fragment stage".into(),
@@ -336,7 +338,7 @@ impl Pipeline {
             &self.pipeline_layout,
             self.vertex_stride,
             &self.vertex_attributes,
-            [&v.wgsl, &f.wgsl],
+            [v, f],
             ["main", "main"],
             self.format,
         );
