@@ -12,7 +12,7 @@
 //! function name declared twice, which no single part would show, is read whole (and naga
 //! reports it).
 
-use std::collections::{HashMap, HashSet};
+use rustc_hash::{FxHashMap, FxHashSet};
 
 /// Functions in a part, at least; more when the items every part repeats are large.
 const PART_FUNCTIONS: usize = 256;
@@ -27,11 +27,11 @@ struct Item<'a> {
 /// functions, a function declared twice, or calls that would put most functions in one part).
 pub(crate) fn parts(wgsl: &str) -> Option<Vec<String>> {
     // Cheap test first: a small module is read whole.
-    if wgsl.matches("\nfn ").count() < 2 * PART_FUNCTIONS {
+    if wgsl.matches("\nfn ").take(2 * PART_FUNCTIONS).count() < 2 * PART_FUNCTIONS {
         return None;
     }
     let items = items(wgsl)?;
-    let mut index = HashMap::new();
+    let mut index = FxHashMap::default();
     for (k, item) in items.iter().enumerate() {
         if let Some(name) = item.function {
             if index.insert(name, k).is_some() {
@@ -66,7 +66,7 @@ pub(crate) fn parts(wgsl: &str) -> Option<Vec<String>> {
         .collect();
     let mut out = Vec::new();
     for group in functions.chunks(per_part) {
-        let mut take: HashSet<usize> = group.iter().copied().collect();
+        let mut take: FxHashSet<usize> = group.iter().copied().collect();
         let mut work: Vec<usize> = group.to_vec();
         while let Some(k) = work.pop() {
             for &callee in &calls[k] {
@@ -100,6 +100,11 @@ fn items(wgsl: &str) -> Option<Vec<Item<'_>>> {
     let mut items = Vec::new();
     let (mut start, mut depth, mut i) = (0, 0usize, 0);
     while i < bytes.len() {
+        // Straight to the next byte that can matter (most of the text is none).
+        if !MATTERS[usize::from(bytes[i])] {
+            i += 1;
+            continue;
+        }
         match bytes[i] {
             b'/' if bytes.get(i + 1) == Some(&b'/') => {
                 while i < bytes.len() && bytes[i] != b'\n' {
@@ -145,6 +150,16 @@ fn items(wgsl: &str) -> Option<Vec<Item<'_>>> {
     (depth == 0 && wgsl[start..].trim().is_empty()).then_some(items)
 }
 
+/// The bytes [`items`] looks at: braces, semicolons and the slash that starts a comment.
+static MATTERS: [bool; 256] = {
+    let mut t = [false; 256];
+    t[b'{' as usize] = true;
+    t[b'}' as usize] = true;
+    t[b';' as usize] = true;
+    t[b'/' as usize] = true;
+    t
+};
+
 /// One item, named if it declares a function (`fn name(` before its first brace, after any
 /// attributes).
 fn item(text: &str) -> Item<'_> {
@@ -179,6 +194,8 @@ fn identifiers(text: &str) -> impl Iterator<Item = &str> {
 
 #[cfg(test)]
 mod tests {
+    use std::collections::HashSet;
+
     use super::*;
 
     fn program(n: usize) -> String {
