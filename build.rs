@@ -7,6 +7,9 @@
 //! systems keep their default.
 
 fn main() {
+    // Without this Cargo runs the script again, and links the binary again, after any change
+    // in the package.
+    println!("cargo:rerun-if-changed=build.rs");
     // The flag is the Linux C compiler driver's (gcc, clang) that rustc links with there.
     if std::env::var("CARGO_CFG_TARGET_OS").as_deref() == Ok("linux") {
         println!("cargo:rustc-link-arg-bins=-no-pie");

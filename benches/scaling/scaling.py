@@ -5,7 +5,9 @@ the same program, and glslangValidator -V on the port, over inputs from about 1 
     python3 benches/scaling/scaling.py [GLINT] > benches/scaling/scaling.csv
     python3 benches/scaling/scaling.py --plot benches/scaling/scaling.csv benches/scaling/scaling.svg
 
-Two families of input: `functions` (N small functions of five lines each in a `#version 150`
+glint and naga are run twice: writing SPIR-V and WGSL (glint's default; glint checks the WGSL
+too) and writing SPIR-V alone (`--target spirv`; what glslangValidator -V writes). Two
+families of input: `functions` (N small functions of five lines each in a `#version 150`
 fragment shader, main calling every 64th) and `uniforms` (N loose `uniform float`, main
 reading two; its port is one std140 block of N members). A tool whose median passed 10 s is
 not run on that family's larger inputs. Each point is the median of three
@@ -80,6 +82,11 @@ def measure(glint):
                 "glint": [glint, "compile", legacy, "-o", os.path.join(out, "g"), "-A", "warnings"],
                 "naga": ["naga", "--input-kind", "glsl", "--shader-stage", "frag", port,
                          os.path.join(out, "n.spv"), os.path.join(out, "n.wgsl")],
+                # SPIR-V alone, as glslangValidator -V writes.
+                "glint-spirv": [glint, "compile", legacy, "--target", "spirv",
+                                "-o", os.path.join(out, "gs"), "-A", "warnings"],
+                "naga-spirv": ["naga", "--input-kind", "glsl", "--shader-stage", "frag", port,
+                               os.path.join(out, "ns.spv")],
                 "glslang": ["glslangValidator", "-V", port, "-o", os.path.join(out, "v.spv")],
             }
             for tool, cmd in tools.items():
@@ -98,7 +105,8 @@ def plot(csv_path, svg_path):
     import math
 
     rows = [line.strip().split(",") for line in open(csv_path) if not line.startswith("family")]
-    colours = {"glint": "#c0392b", "naga": "#2471a3", "glslang": "#229954"}
+    colours = {"glint": "#c0392b", "naga": "#2471a3", "glslang": "#229954",
+               "glint-spirv": "#e59866", "naga-spirv": "#85c1e9"}
     families = ["functions", "uniforms"]
     w, h, pad = 460, 340, 56
     parts = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{2 * w}" height="{h + 30}" '
@@ -134,7 +142,8 @@ def plot(csv_path, svg_path):
             d = " ".join(f"{sx(a):.1f},{sy(b):.1f}" for a, b in line)
             parts.append(f'<polyline points="{d}" fill="none" stroke="{colours[tool]}" stroke-width="2"/>')
             parts.append(f'<text x="{ox + pad + 8}" y="{sy(y1) + 16 + 14 * j}" fill="{colours[tool]}">{tool}</text>')
-        parts.append(f'<text x="{ox + pad + 8}" y="{sy(y1) + 16 + 14 * 3}" fill="#999">slope 1 (linear)</text>')
+        parts.append(f'<text x="{ox + pad + 8}" y="{sy(y1) + 16 + 14 * len(colours)}" fill="#999">'
+                     'slope 1 (linear)</text>')
     parts.append("</svg>")
     with open(svg_path, "w") as f:
         f.write("\n".join(parts) + "\n")
