@@ -592,41 +592,38 @@ fn compile_stage(
     // WGSL readers limit how deeply an expression nests (naga's parser at 200 levels, so a
     // sum of 200 terms could not be read back); naming every 32nd level keeps each statement
     // shallow. The SPIR-V writer evaluates every named expression, used or not: the SPIR-V is
-    // written before the names unless each one names an expression that is used anyway.
+    // written before the names unless each one names an expression that is used anyway (and
+    // before a fall-through is refused, so that a SPIR-V writer's failure is the one reported).
     let deep = DeepNames::of(&module, &info);
     let fall_through = fall_through_switch(&module).filter(|_| options.wgsl);
-    let (spirv, wgsl) = if fall_through.is_none() && !deep.names_unused(&info) {
-        deep.apply(&mut module);
-        if options.wgsl && lowered.source.len() > PARALLEL_BYTES {
-            // On a large stage the two writers read the module side by side.
+    let spirv_first = if fall_through.is_some() || deep.names_unused(&info) {
+        Some(write_spirv(&module)?)
+    } else {
+        None
+    };
+    deep.apply(&mut module);
+    if let Some(span) = fall_through {
+        return Err(vec![Diagnostic::error(
+            "E1203",
+            "a switch case falls through into the next one, which WGSL cannot express",
+        )
+        .at(errors::map_span(lowered, span), "a case of this switch has no 'break'")
+        .note("end each case with 'break' (repeat the next case's statements where the fall-through was meant); an empty case that shares the next one's statements ('case 1: case 2: ...') is fine; or leave WGSL out of the targets")]);
+    }
+    let (spirv, wgsl) = match spirv_first {
+        // On a large stage the two writers read the module side by side.
+        None if options.wgsl && lowered.source.len() > PARALLEL_BYTES => {
             let (spirv, wgsl) = std::thread::scope(|scope| {
                 let spirv = on_thread(scope, || write_spirv(&module));
                 let wgsl = write_wgsl(&module);
                 (spirv(), wgsl)
             });
             (spirv?, Some(wgsl?))
-        } else {
-            let spirv = write_spirv(&module)?;
-            (
-                spirv,
-                options.wgsl.then(|| write_wgsl(&module)).transpose()?,
-            )
         }
-    } else {
-        let spirv = write_spirv(&module)?;
-        deep.apply(&mut module);
-        if let Some(span) = fall_through {
-            return Err(vec![Diagnostic::error(
-                "E1203",
-                "a switch case falls through into the next one, which WGSL cannot express",
-            )
-            .at(errors::map_span(lowered, span), "a case of this switch has no 'break'")
-            .note("end each case with 'break' (repeat the next case's statements where the fall-through was meant); an empty case that shares the next one's statements ('case 1: case 2: ...') is fine; or leave WGSL out of the targets")]);
-        }
-        (
-            spirv,
+        spirv => (
+            spirv.map_or_else(|| write_spirv(&module), Ok)?,
             options.wgsl.then(|| write_wgsl(&module)).transpose()?,
-        )
+        ),
     };
     let wgsl = wgsl.map(|mut wgsl| {
         if uses_derivatives(&module) {

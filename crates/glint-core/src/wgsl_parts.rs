@@ -42,11 +42,10 @@ pub(crate) fn parts(wgsl: &str) -> Option<Vec<String>> {
     let functions: Vec<usize> = (0..items.len())
         .filter(|&k| items[k].function.is_some())
         .collect();
-    let shared_bytes: usize = items
-        .iter()
-        .filter(|i| i.function.is_none())
-        .map(|i| i.text.len())
-        .sum();
+    let shared: Vec<usize> = (0..items.len())
+        .filter(|&k| items[k].function.is_none())
+        .collect();
+    let shared_bytes: usize = shared.iter().map(|&k| items[k].text.len()).sum();
     // Parts repeat the shared items: keep their total within the text's size.
     let per_part = PART_FUNCTIONS.max((functions.len() * shared_bytes).div_ceil(wgsl.len().max(1)));
     if per_part * 2 > functions.len() {
@@ -60,9 +59,6 @@ pub(crate) fn parts(wgsl: &str) -> Option<Vec<String>> {
                 .collect(),
             None => Vec::new(),
         })
-        .collect();
-    let shared: Vec<usize> = (0..items.len())
-        .filter(|&k| items[k].function.is_none())
         .collect();
     let mut out = Vec::new();
     for group in functions.chunks(per_part) {
