@@ -1,9 +1,10 @@
 //! lower -> naga glsl-in -> naga Validator (all checks) -> SPIR-V and WGSL, the WGSL parsed and
 //! validated again, its uniform layouts checked against the module's; then the other targets
-//! (`crate::targets`). One file of about 1000 lines: the passes that prepare a validated module
-//! for the WGSL writer (deep expressions named, fall-through refused, derivatives) are read
-//! with the stage compile that runs them, and the order in which the checks, targets, limits
-//! and lints run (beside each other on a large program) with the stage compile too.
+//! (`crate::targets`). One file of about 1 250 lines (200 of them tests): the passes that
+//! prepare a validated module for the WGSL writer (deep expressions named, fall-through
+//! refused, derivatives) are read with the stage compile that runs them, and the order in
+//! which the checks, targets, limits and lints run (beside each other on a large program)
+//! with the stage compile too.
 
 use std::borrow::Cow;
 use std::panic::{catch_unwind, AssertUnwindSafe};
