@@ -13,6 +13,7 @@ use glint_core::{
     Options, Severity, Stage, Target,
 };
 
+mod alloc;
 mod gpu_commands;
 mod lecture;
 
@@ -43,6 +44,7 @@ struct Cli {
 }
 
 #[derive(Subcommand, Debug)]
+#[command(defer = true)]
 enum Command {
     /// Check and compile the lecture's bundled shaders and print their uniform layout (the
     /// default when no command is given).
@@ -251,41 +253,15 @@ struct Outcome {
     status: u8,
 }
 
-/// mimalloc instead of the system allocator: the front end and naga allocate many small
-/// objects, and glibc's allocator spent about a third of a large compile (BENCHMARKS.md).
+/// The system allocator, then mimalloc for a command with much to allocate (src/alloc.rs).
 #[global_allocator]
-static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
-
-/// mimalloc's `purge_delay` option: `mi_option_purge_delay`, which follows
-/// `mi_option_eager_commit_delay` in its C header's enum (the Rust bindings name no constant
-/// for it; 15 in the mimalloc 2 that Cargo.lock holds).
-const MI_OPTION_PURGE_DELAY: libmimalloc_sys::mi_option_t =
-    libmimalloc_sys::mi_option_eager_commit_delay + 1;
+static ALLOCATOR: alloc::Allocator = alloc::Allocator;
 
 fn main() -> ExitCode {
-    // A compile frees and reallocates its memory phase after phase. mimalloc hands freed
-    // pages back to the kernel 10 ms after they fall free, and the next phase faults them in
-    // again, zeroed: on a large program that cost a sixth of the time (BENCHMARKS.md).
-    // A glint process lives for one command (a watch renders one scene, the language server
-    // holds one workspace), so it keeps what it freed (-1: never purge). A user's
-    // MIMALLOC_PURGE_DELAY still wins.
-    if std::env::var_os("MIMALLOC_PURGE_DELAY").is_none() {
-        // SAFETY: sets one of mimalloc's options, which it reads atomically.
-        #[allow(unsafe_code)]
-        unsafe {
-            libmimalloc_sys::mi_option_set(MI_OPTION_PURGE_DELAY, -1);
-        }
-    }
+    alloc::init();
     // Panics are caught and reported as internal errors; the default hook's message would
     // only duplicate that.
     std::panic::set_hook(Box::new(|_| {}));
-    // Mesa's Vulkan device-select layer looks for a display session to choose a GPU and
-    // prints "XDG_RUNTIME_DIR is invalid" twice on a headless machine; glint picks its adapter
-    // itself, so the layer is turned off (unless the user set the variable), before any thread
-    // starts.
-    if std::env::var_os("NODEVICE_SELECT").is_none() {
-        std::env::set_var("NODEVICE_SELECT", "1");
-    }
     let cli = match Cli::try_parse() {
         Ok(c) => c,
         Err(e) => {
@@ -322,6 +298,15 @@ fn main() -> ExitCode {
     let worker = if compiles {
         Ok(Ok(std::panic::catch_unwind(move || run(cli, format))))
     } else {
+        // A language server, a render, the lecture's run or the report allocates much.
+        alloc::use_mimalloc();
+        // Mesa's Vulkan device-select layer looks for a display session to choose a GPU and
+        // prints "XDG_RUNTIME_DIR is invalid" twice on a headless machine; glint picks its
+        // adapter itself, so the layer is turned off (unless the user set the variable),
+        // before the worker starts.
+        if std::env::var_os("NODEVICE_SELECT").is_none() {
+            std::env::set_var("NODEVICE_SELECT", "1");
+        }
         std::thread::Builder::new()
             .stack_size(256 << 20)
             .spawn(move || std::panic::catch_unwind(move || run(cli, format)))
@@ -604,9 +589,14 @@ fn check_or_compile(
     for p in &programs {
         let mut files = Files::new();
         let mut inputs = Vec::new();
+        let mut bytes = 0;
         for (path, stage) in &p.files {
             let text = read_source(path)?;
+            bytes += text.len();
             inputs.push(files.add_stage(path.display().to_string(), text, *stage));
+        }
+        if bytes >= alloc::MIMALLOC_FROM_BYTES {
+            alloc::use_mimalloc();
         }
         let include_errors = glint_core::load_includes(&mut files, &inputs, &options.lower);
         if !include_errors.is_empty() {

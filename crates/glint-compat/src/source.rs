@@ -88,7 +88,9 @@ pub fn read_source(path: &Path) -> Result<String, ReadError> {
         return Err(ReadError::NotRegular(kind_of(meta.file_type())));
     }
     let file = std::fs::File::open(path).map_err(ReadError::Io)?;
-    let mut bytes = Vec::new();
+    // Room for the whole file and the read that finds its end: two reads, not a dozen.
+    let expected = meta.len().min(MAX_SOURCE_BYTES) as usize + 1;
+    let mut bytes = Vec::with_capacity(expected);
     file.take(MAX_SOURCE_BYTES + 1)
         .read_to_end(&mut bytes)
         .map_err(ReadError::Io)?;
