@@ -7,11 +7,12 @@
 //! transparent huge page the kernel zeroes: with the rest of its start, about 0.25 ms of
 //! every process, a tenth of a small compile, the most common kind (one student's shader,
 //! one file in a build script).
+//!
 //! So a process starts on the system allocator and changes over, once, when the command
-//! says it will allocate a lot: a compile whose sources add up to
-//! [`MIMALLOC_FROM_BYTES`], or a command that runs long or draws (the language server,
-//! renders, the lecture's run, the report). Blocks allocated before the change stay the system allocator's and go back to
-//! it: each free asks mimalloc whether the block is its own.
+//! says it will allocate a lot: a compile whose sources add up to [`MIMALLOC_FROM_BYTES`],
+//! or a command that runs long or draws (the language server, renders, the lecture's run,
+//! the report). Blocks allocated before the change stay the system allocator's and go back
+//! to it: each free asks mimalloc whether the block is its own.
 //!
 //! `GLINT_ALLOCATOR=mimalloc` or `=system` fixes the choice for a whole process (for
 //! measuring one against the other; BENCHMARKS.md).
