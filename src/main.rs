@@ -589,16 +589,15 @@ fn check_or_compile(
     for p in &programs {
         let mut files = Files::new();
         let mut inputs = Vec::new();
-        let mut bytes = 0;
         for (path, stage) in &p.files {
             let text = read_source(path)?;
-            bytes += text.len();
             inputs.push(files.add_stage(path.display().to_string(), text, *stage));
         }
-        if bytes >= alloc::MIMALLOC_FROM_BYTES {
+        let include_errors = glint_core::load_includes(&mut files, &inputs, &options.lower);
+        // The program's files and what they include.
+        if files.iter().map(|(_, f)| f.text.len()).sum::<usize>() >= alloc::MIMALLOC_FROM_BYTES {
             alloc::use_mimalloc();
         }
-        let include_errors = glint_core::load_includes(&mut files, &inputs, &options.lower);
         if !include_errors.is_empty() {
             print_diagnostics(&files, &include_errors, common.message_format);
             status = status.max(1);
