@@ -2,10 +2,11 @@
 
 // The binary is the one place that writes to stdout and stderr.
 #![allow(clippy::print_stdout, clippy::print_stderr)]
+// On glibc Linux the process starts at glint's own `main` (see there why), not Rust's.
+#![cfg_attr(all(target_os = "linux", target_env = "gnu", not(test)), no_main)]
 
-use std::io::IsTerminal;
+use std::io::{IsTerminal, Write};
 use std::path::{Path, PathBuf};
-use std::process::ExitCode;
 
 use clap::{Args, Parser, Subcommand};
 use glint_core::{
@@ -16,6 +17,7 @@ use glint_core::{
 mod alloc;
 mod gpu_commands;
 mod lecture;
+mod stack;
 
 const EXIT_STATUS: &str = "\
 LINTS (warnings; -A CODE silences one, -W CODE reports it again, --deny warnings fails on any):
@@ -257,7 +259,66 @@ struct Outcome {
 #[global_allocator]
 static ALLOCATOR: alloc::Allocator = alloc::Allocator;
 
-fn main() -> ExitCode {
+/// The process's entry on glibc Linux, in place of Rust's runtime start (`#![no_main]`).
+///
+/// That start asks glibc where the main thread's stack ends, which reads and parses
+/// `/proc/self/maps`: with stacker's question (src/stack.rs) a fifth of the lecture's compile
+/// as a process (BENCHMARKS.md, "Whole processes"). It wants the answer only to print "has
+/// overflowed its stack" for the threads Rust makes; without that handler such an overflow
+/// is a plain SIGSEGV. What else it does that glint needs is done here: SIGPIPE ignored (a
+/// write to a closed pipe is an error glint handles, EPIPE), `/dev/null` opened on a closed
+/// standard stream, and the exit through [`std::process::exit`], which flushes stdout. The
+/// arguments need nothing: glibc hands them to Rust's `std::env::args` before `main` runs.
+#[cfg(all(target_os = "linux", target_env = "gnu", not(test)))]
+#[allow(unsafe_code)]
+#[unsafe(no_mangle)]
+extern "C" fn main(
+    _argc: std::ffi::c_int,
+    _argv: *const *const std::ffi::c_char,
+) -> std::ffi::c_int {
+    // SAFETY: sets a signal's disposition, before any thread starts, as Rust's start does.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_IGN);
+    }
+    open_standard_streams();
+    // A panic cannot unwind out of this function: one that escapes glint_main's own catching
+    // is an internal error here.
+    let code = std::panic::catch_unwind(glint_main).unwrap_or_else(|_| {
+        let _ = writeln!(
+            std::io::stderr(),
+            "glint: internal error: a panic outside any command"
+        );
+        3
+    });
+    std::process::exit(i32::from(code))
+}
+
+/// The process's entry elsewhere: Rust's runtime start.
+#[cfg(not(all(target_os = "linux", target_env = "gnu", not(test))))]
+fn main() -> std::process::ExitCode {
+    std::process::ExitCode::from(glint_main())
+}
+
+/// Opens `/dev/null` on each of stdin, stdout and stderr that the parent left closed, so that
+/// no file glint opens gets their number (and a message meant for stderr lands in an output).
+#[cfg(all(target_os = "linux", target_env = "gnu", not(test)))]
+fn open_standard_streams() {
+    use std::os::fd::{AsRawFd, IntoRawFd};
+    // open() takes the lowest free number: one above 2 means all three are open.
+    while let Ok(null) = std::fs::OpenOptions::new()
+        .read(true)
+        .write(true)
+        .open("/dev/null")
+    {
+        if null.as_raw_fd() > 2 {
+            break;
+        }
+        // It now stands in for the closed stream, for the process's life.
+        let _ = null.into_raw_fd();
+    }
+}
+
+fn glint_main() -> u8 {
     alloc::init();
     // Panics are caught and reported as internal errors; the default hook's message would
     // only duplicate that.
@@ -273,10 +334,10 @@ fn main() -> ExitCode {
                 let first = text.lines().next().unwrap_or("");
                 let msg = first.strip_prefix("error: ").unwrap_or(first);
                 eprint!("{}", glint_core::render::usage_error(format, None, msg));
-                return ExitCode::from(2);
+                return 2;
             }
             let _ = e.print();
-            return ExitCode::from(if e.use_stderr() { 2 } else { 0 });
+            return if e.use_stderr() { 2 } else { 0 };
         }
     };
     let format = match &cli.command {
@@ -287,16 +348,18 @@ fn main() -> ExitCode {
         ) => c.message_format,
         _ => MessageFormat::Human,
     };
-    // naga's parsers recurse. glint-core's compile_program runs each compile on a deep stack
-    // of its own, so `check`, `compile` and `reflect` run here; the other commands (a
-    // language server, renders, the report) get a worker with a deep stack. A thread costs
-    // about a third of a small compile (BENCHMARKS.md).
+    // naga's parsers recurse. `check`, `compile` and `reflect` run on a deep stack mapped
+    // here (src/stack.rs); the other commands (a language server, renders, the report) get a
+    // worker thread with as deep a stack. A thread costs about a third of a small compile
+    // (BENCHMARKS.md).
     let compiles = matches!(
         cli.command,
         Some(Command::Check(_) | Command::Compile { .. } | Command::Reflect { .. })
     );
     let worker = if compiles {
-        Ok(Ok(std::panic::catch_unwind(move || run(cli, format))))
+        Ok(Ok(stack::on_compile_stack(move |deep| {
+            std::panic::catch_unwind(move || run(cli, format, deep))
+        })))
     } else {
         // A language server, a render, the lecture's run or the report allocates much.
         alloc::use_mimalloc();
@@ -308,12 +371,12 @@ fn main() -> ExitCode {
             std::env::set_var("NODEVICE_SELECT", "1");
         }
         std::thread::Builder::new()
-            .stack_size(256 << 20)
-            .spawn(move || std::panic::catch_unwind(move || run(cli, format)))
+            .stack_size(glint_core::COMPILE_STACK)
+            .spawn(move || std::panic::catch_unwind(move || run(cli, format, true)))
             .map(|h| h.join())
     };
     match worker {
-        Ok(Ok(Ok(code))) => ExitCode::from(code),
+        Ok(Ok(Ok(code))) => code,
         Ok(Ok(Err(p))) | Ok(Err(p)) => {
             let msg = p
                 .downcast_ref::<&str>()
@@ -325,11 +388,11 @@ fn main() -> ExitCode {
                 MessageFormat::Human => eprintln!("glint: {text}"),
                 other => eprint!("{}", glint_core::render::usage_error(other, None, &text)),
             }
-            ExitCode::from(3)
+            3
         }
         Err(e) => {
             eprintln!("glint: cannot start: {e}");
-            ExitCode::from(2)
+            2
         }
     }
 }
@@ -350,10 +413,11 @@ fn requested_format() -> MessageFormat {
     value.and_then(|v| v.parse().ok()).unwrap_or_default()
 }
 
-fn run(cli: Cli, format: MessageFormat) -> u8 {
+/// Runs the command; `deep_stack`: this thread has [`glint_core::COMPILE_STACK`] of stack.
+fn run(cli: Cli, format: MessageFormat, deep_stack: bool) -> u8 {
     let result = match cli.command.unwrap_or(Command::Lecture { out_dir: None }) {
         Command::Lecture { out_dir } => lecture::run(out_dir.as_deref()),
-        Command::Check(common) => check_or_compile(&common, None, None),
+        Command::Check(common) => check_or_compile(&common, None, None, deep_stack),
         Command::Report { out_dir, quick } => gpu_commands::report(&out_dir, quick),
         Command::Render {
             scene,
@@ -381,8 +445,9 @@ fn run(cli: Cli, format: MessageFormat) -> u8 {
             common,
             format,
             target,
-        } => parse_emits(&target)
-            .and_then(|targets| check_or_compile(&common, None, Some((format, targets)))),
+        } => parse_emits(&target).and_then(|targets| {
+            check_or_compile(&common, None, Some((format, targets)), deep_stack)
+        }),
         Command::Compile {
             common,
             out_dir,
@@ -401,6 +466,7 @@ fn run(cli: Cli, format: MessageFormat) -> u8 {
                     name,
                 }),
                 None,
+                deep_stack,
             )
         }),
     };
@@ -534,7 +600,30 @@ pub(crate) fn print_diagnostics(files: &Files, diags: &[Diagnostic], format: Mes
         return;
     }
     let text = render(files, diags, format, color_for(format));
-    eprint!("{text}");
+    // A closed stderr (`2>&-`, a reader gone) loses the diagnostics, not the outputs.
+    let _ = std::io::stderr().write_all(text.as_bytes());
+}
+
+/// Set once stdout's reader has gone (`glint compile ... --target wgsl | head`): the rest of
+/// what glint prints there is dropped, and the command goes on to its usual exit status.
+static STDOUT_GONE: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
+/// Prints `text` on stdout. A closed pipe ends printing quietly (see [`STDOUT_GONE`]);
+/// another error (a full disk behind `>`) is a usage error: the output is incomplete.
+fn print_out(text: &str) -> Result<(), UsageError> {
+    use std::sync::atomic::Ordering;
+    if STDOUT_GONE.load(Ordering::Relaxed) {
+        return Ok(());
+    }
+    let mut out = std::io::stdout().lock();
+    match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
+        Ok(()) => Ok(()),
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => {
+            STDOUT_GONE.store(true, Ordering::Relaxed);
+            Ok(())
+        }
+        Err(e) => Err(UsageError::new(format!("cannot write to stdout: {e}"))),
+    }
 }
 
 /// Exit status for a set of diagnostics from a failed compile.
@@ -550,6 +639,7 @@ fn check_or_compile(
     common: &CommonArgs,
     compile: Option<CompileArgs>,
     reflect: Option<(ReflectFormat, Vec<Emit>)>,
+    deep_stack: bool,
 ) -> Result<Outcome, UsageError> {
     let emits = compile
         .as_ref()
@@ -584,6 +674,7 @@ fn check_or_compile(
         verify_wgsl: true,
         lints: true,
         targets,
+        on_caller_stack: deep_stack,
     };
     let mut status = 0u8;
     for p in &programs {
@@ -619,11 +710,11 @@ fn check_or_compile(
                 if let Some((format, _)) = &reflect {
                     let r = glint_core::reflect::reflect(&c);
                     match format {
-                        ReflectFormat::Json => println!(
-                            "{}",
+                        ReflectFormat::Json => print_out(&format!(
+                            "{}\n",
                             serde_json::to_string_pretty(&r).expect("reflection serializes")
-                        ),
-                        ReflectFormat::Text => print!("{}", r.to_text()),
+                        ))?,
+                        ReflectFormat::Text => print_out(&r.to_text())?,
                     }
                     continue;
                 }
@@ -631,7 +722,7 @@ fn check_or_compile(
                     None => {
                         if common.message_format != MessageFormat::Json {
                             let r = glint_core::reflect::reflect(&c);
-                            println!("{}", summary(&p.name, &files, &c, &r));
+                            print_out(&format!("{}\n", summary(&p.name, &files, &c, &r)))?;
                         }
                     }
                     Some(args) => write_outputs(args, &p.name, &files, &c)?,
@@ -700,8 +791,8 @@ fn write_outputs(
                         Emit::Glsl450 => ("lowered", s.lowered.source.as_str()),
                         Emit::Target(t) => (t.name(), s.output(*t).unwrap_or_default()),
                     };
-                    println!("// {} stage, {what} from {file}", s.stage());
-                    print!("{text}");
+                    print_out(&format!("// {} stage, {what} from {file}\n", s.stage()))?;
+                    print_out(text)?;
                 }
             }
             return Ok(());

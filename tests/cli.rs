@@ -326,6 +326,130 @@ fn deep_nesting_is_an_error_not_a_stack_overflow() {
         .is_some_and(|c| c == 0 || c == 1));
 }
 
+/// The lecture's program compiled to SPIR-V and WGSL into a fresh directory by `sh -c
+/// 'exec glint compile ... REDIRECTIONS'`: the exit status and the four files' bytes.
+fn compile_lecture_redirected(name: &str, redirections: &str) -> (Option<i32>, Vec<Vec<u8>>) {
+    let d = temp(name);
+    let o = Command::new("sh")
+        .arg("-c")
+        .arg(format!(
+            "exec \"$0\" compile shaders/glsl/lecture.vert shaders/glsl/lecture.frag -o \"$1\" {redirections}"
+        ))
+        .arg(env!("CARGO_BIN_EXE_glint"))
+        .arg(&d)
+        .current_dir(root())
+        .output()
+        .expect("sh runs");
+    let files = [
+        "lecture.vert.spv",
+        "lecture.frag.spv",
+        "lecture.vert.wgsl",
+        "lecture.frag.wgsl",
+    ]
+    .iter()
+    .map(|f| std::fs::read(d.join(f)).unwrap_or_default())
+    .collect();
+    (o.status.code(), files)
+}
+
+fn closed_standard_streams_do_not_become_outputs() {
+    // With stdout and stderr closed, the first files glint opens would get their numbers, and
+    // its diagnostics (seven warnings) would land in an output.
+    let (status, open) = compile_lecture_redirected("streams-open", "2>/dev/null");
+    assert_eq!(status, Some(0));
+    assert!(open.iter().all(|f| !f.is_empty()));
+    let (status, closed) = compile_lecture_redirected("streams-closed", "<&- >&- 2>&-");
+    assert_eq!(status, Some(0));
+    assert_eq!(
+        closed, open,
+        "the outputs are the same as with the streams open"
+    );
+}
+
+fn a_reader_that_goes_ends_printing_quietly() {
+    use std::io::Read;
+    use std::process::Stdio;
+    // Over 100 KB of WGSL, more than a pipe holds: glint is still printing when the reader
+    // goes, and its next write fails with EPIPE.
+    let d = temp("epipe");
+    let f = d.join("many.frag");
+    std::fs::write(&f, many_functions(1000, false)).expect("write");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_glint"))
+        .args(["compile", f.to_str().expect("utf-8"), "--target", "wgsl"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("glint runs");
+    let mut first = [0u8; 64];
+    child
+        .stdout
+        .take()
+        .expect("piped")
+        .read_exact(&mut first)
+        .expect("the first bytes");
+    assert!(first.starts_with(b"// fragment stage, wgsl from"));
+    let o = child.wait_with_output().expect("glint ends");
+    let (_, err) = text(&o);
+    assert_eq!(o.status.code(), Some(0), "{err}");
+    assert!(
+        !err.contains("internal error") && !err.contains("panicked"),
+        "{err}"
+    );
+}
+
+fn a_closed_stderr_loses_diagnostics_not_outputs() {
+    // The read end closed before glint writes its seven warnings: they fail with EPIPE, and
+    // the outputs are written all the same.
+    let d = temp("no-stderr");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_glint"))
+        .args([
+            "compile",
+            "shaders/glsl/lecture.vert",
+            "shaders/glsl/lecture.frag",
+            "-o",
+        ])
+        .arg(&d)
+        .current_dir(root())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("glint runs");
+    drop(child.stderr.take());
+    assert_eq!(child.wait().expect("glint ends").code(), Some(0));
+    for f in [
+        "lecture.vert.spv",
+        "lecture.frag.spv",
+        "lecture.vert.wgsl",
+        "lecture.frag.wgsl",
+    ] {
+        assert!(
+            std::fs::metadata(d.join(f)).is_ok_and(|m| m.len() > 0),
+            "{f}"
+        );
+    }
+}
+
+fn a_full_stdout_is_an_error() {
+    let o = Command::new(env!("CARGO_BIN_EXE_glint"))
+        .args([
+            "compile",
+            "shaders/glsl/lecture.vert",
+            "--target",
+            "wgsl",
+            "-A",
+            "warnings",
+        ])
+        .current_dir(root())
+        .stdout(std::fs::File::create("/dev/full").expect("/dev/full (Linux)"))
+        .output()
+        .expect("glint runs");
+    let (_, err) = text(&o);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("cannot write to stdout: No space left on device"),
+        "{err}"
+    );
+}
+
 fn large_files_are_refused_or_compiled_without_hanging() {
     let mut big = String::from("#version 150\nout vec4 o;\nvoid main() {\n    float x = 0.0;\n");
     while big.len() < 10 << 20 {
@@ -1340,6 +1464,10 @@ glint_testkit::harness! {
     help_documents_exit_statuses,
     binary_input_is_an_error_not_a_crash,
     deep_nesting_is_an_error_not_a_stack_overflow,
+    closed_standard_streams_do_not_become_outputs,
+    a_reader_that_goes_ends_printing_quietly,
+    a_closed_stderr_loses_diagnostics_not_outputs,
+    a_full_stdout_is_an_error,
     large_files_are_refused_or_compiled_without_hanging,
     generated_names_do_not_leak_into_diagnostics,
     huge_functions_are_refused_quickly,

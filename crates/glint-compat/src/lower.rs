@@ -410,7 +410,8 @@ fn lower(
                 ),
                 Kind::Ident => {
                     struct_seen |= t.is("struct");
-                    if t.text.contains("__") {
+                    // Bytes: `str::contains`'s searcher costs more to set up than this scan.
+                    if t.text.as_bytes().windows(2).any(|w| w == b"__") {
                         double_underscore.push((t.text.to_string(), t.span));
                     }
                     reserved::rename_one(t, pre.version, shown_names);

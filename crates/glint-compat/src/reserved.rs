@@ -72,7 +72,34 @@ const RESERVED: &[&str] = &[
 
 /// Whether `word` is reserved for future use in every GLSL version ([`RESERVED`]).
 pub fn is_reserved(word: &str) -> bool {
-    RESERVED.binary_search(&word).is_ok()
+    // Every identifier asks: most fail on their first byte and length, without a search.
+    let b = word.as_bytes();
+    b.len() < 16
+        && b.first().is_some_and(|c| {
+            c.is_ascii_lowercase() && RESERVED_SHAPES[usize::from(c - b'a')] & (1 << b.len()) != 0
+        })
+        && RESERVED.binary_search(&word).is_ok()
+}
+
+/// For each first letter a-z, a bit for each length (below 16) of a [`RESERVED`] word.
+const RESERVED_SHAPES: [u16; 26] = {
+    let mut shapes = [0u16; 26];
+    let mut i = 0;
+    while i < RESERVED.len() {
+        let b = RESERVED[i].as_bytes();
+        // Out of range (a word not lowercase-initial, or 16 long) fails the build.
+        shapes[(b[0] - b'a') as usize] |= 1 << b.len();
+        i += 1;
+    }
+    shapes
+};
+
+/// rename_one's and reserved_in's quick filter: the [`LATER_KEYWORDS`] are 5 to 10 bytes
+/// long and start with one of seven letters (a test checks).
+fn may_be_later_keyword(word: &str) -> bool {
+    let bytes = word.as_bytes();
+    (5..=10).contains(&bytes.len())
+        && matches!(bytes[0], b'b' | b'c' | b'p' | b'r' | b's' | b'v' | b'w')
 }
 
 /// The name glint gives `word` where it is the user's identifier.
@@ -94,9 +121,10 @@ fn free_in(word: &str, version: Version) -> bool {
 
 /// Whether `word` is one of these later keywords that `version` reserves: then it is no name.
 pub fn reserved_in(word: &str, version: Version) -> bool {
-    LATER_KEYWORDS
-        .binary_search_by(|(w, _, _)| w.cmp(&word))
-        .is_ok()
+    may_be_later_keyword(word)
+        && LATER_KEYWORDS
+            .binary_search_by(|(w, _, _)| w.cmp(&word))
+            .is_ok()
         && !free_in(word, version)
 }
 
@@ -104,11 +132,7 @@ pub fn reserved_in(word: &str, version: Version) -> bool {
 /// documentation); `shown` receives (new name, the user's name) the first time.
 #[inline]
 pub fn rename_one(t: &mut Token, version: Version, shown: &mut Vec<(String, String)>) {
-    // Most names fail on their length (the words are 5 to 10 bytes) or their first byte.
-    let bytes = t.text.as_bytes();
-    if !(5..=10).contains(&bytes.len())
-        || !matches!(bytes[0], b'b' | b'c' | b'p' | b'r' | b's' | b'v' | b'w')
-    {
+    if !may_be_later_keyword(&t.text) {
         return;
     }
     rename_word(t, version, shown);
@@ -133,16 +157,25 @@ mod tests {
     fn tables_are_sorted() {
         assert!(RESERVED.windows(2).all(|w| w[0] < w[1]));
         assert!(LATER_KEYWORDS.windows(2).all(|w| w[0].0 < w[1].0));
-        // rename_one's quick filter lets every later keyword through.
+        // The quick filters let every word of their tables through, and only those.
         for (w, _, _) in LATER_KEYWORDS {
-            assert!((5..=10).contains(&w.len()), "{w}");
-            assert!(
-                matches!(
-                    w.as_bytes()[0],
-                    b'b' | b'c' | b'p' | b'r' | b's' | b'v' | b'w'
-                ),
-                "{w}"
-            );
+            assert!(may_be_later_keyword(w), "{w}");
+        }
+        assert!(!may_be_later_keyword("vec4") && !may_be_later_keyword("normal"));
+        for w in RESERVED {
+            assert!(is_reserved(w), "{w}");
+        }
+        for w in [
+            "",
+            "a",
+            "Active",
+            "activex",
+            "sampler3D",
+            "vec4",
+            "gl_Position",
+            "é",
+        ] {
+            assert!(!is_reserved(w), "{w}");
         }
     }
 }

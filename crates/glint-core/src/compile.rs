@@ -33,6 +33,12 @@ pub struct Options {
     /// The languages to write besides SPIR-V and WGSL (which every compile writes: the
     /// reflection and the checks read them): GLSL ES 300, GLSL 330, MSL, HLSL.
     pub targets: Vec<Target>,
+    /// The calling thread has [`COMPILE_STACK`] bytes of stack left (a thread made with that
+    /// stack size, or a stack the caller mapped, as the CLI does): compile on it. Off (the
+    /// default), a compile asks how much stack is left and maps a stack of its own when that
+    /// is less than [`MIN_STACK`]; on a process's main thread asking costs a read of
+    /// `/proc/self/maps`, so the main thread always gets a stack of its own.
+    pub on_caller_stack: bool,
 }
 
 impl Default for Options {
@@ -44,6 +50,7 @@ impl Default for Options {
             verify_wgsl: true,
             lints: true,
             targets: Vec::new(),
+            on_caller_stack: false,
         }
     }
 }
@@ -160,9 +167,12 @@ pub fn compile_program(
     };
     // The main thread's stack (8 MB by default) is less than MIN_STACK, and asking how much
     // is left of it reads /proc: it always compiles on a stack of its own. Other threads (a
-    // test's has 2 MB, a worker's may have plenty) ask.
-    let main_thread = std::thread::current().name() == Some("main");
-    let result = if !main_thread && stacker::remaining_stack().is_some_and(|r| r >= MIN_STACK) {
+    // test's has 2 MB, a worker's may have plenty) ask, unless the caller said.
+    let here = options.on_caller_stack || {
+        let main_thread = std::thread::current().name() == Some("main");
+        !main_thread && stacker::remaining_stack().is_some_and(|r| r >= MIN_STACK)
+    };
+    let result = if here {
         guarded()
     } else {
         stacker::grow(COMPILE_STACK, guarded)
@@ -210,14 +220,15 @@ pub fn compile_with_includes(
 }
 
 /// The stack a compile runs on when the caller's has less than [`MIN_STACK`] left (mapped
-/// on demand: only what it touches is memory).
-const COMPILE_STACK: usize = 256 << 20;
+/// on demand: only what it touches is memory), and what [`Options::on_caller_stack`]
+/// promises.
+pub const COMPILE_STACK: usize = 256 << 20;
 
 /// A caller's thread with this much stack left compiles on it (a worker made with a deep
 /// stack, as the CLI's and the compile's own threads are); any other gets [`COMPILE_STACK`]
 /// (mapping it costs as much as a tenth of a small compile). The process's 8 MB is not
 /// enough for every nesting the front end lets through in a debug build.
-const MIN_STACK: usize = 64 << 20;
+pub const MIN_STACK: usize = 64 << 20;
 
 /// A program whose lowered stages hold more than this many bytes compiles its stages, and
 /// checks their WGSL, on threads of their own: below it a thread costs more than it saves

@@ -31,6 +31,7 @@ pub mod words;
 
 pub use compile::{
     compile_program, compile_with_includes, is_internal, Compiled, CompiledStage, Options,
+    COMPILE_STACK,
 };
 pub use glint_compat::{check_macro_name, load_includes, source, Options as LowerOptions};
 pub use glint_compat::{
