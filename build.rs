@@ -12,8 +12,15 @@
 //!   together. Only where rustc links with lld (its default for x86-64 Linux since 1.90),
 //!   which reads the list; a name the binary lacks is skipped.
 //!
-//! Libraries, tests and benchmarks are linked as Cargo decides; other systems keep their
-//! default.
+//! - with the unwinder linked in (libgcc_eh, as `-static-libgcc` links it) instead of loaded
+//!   from libgcc_s.so: one shared library fewer to find, map and relocate at every start,
+//!   about 0.2 ms of the lecture's compile on the development machine. Rust's panics unwind
+//!   through it as through the shared one; a library a render loads (Mesa's drivers) brings
+//!   its own. Only where rustc links with lld through `cc` (as below) and the C compiler
+//!   has the archive. Cargo applies it to the package's tests too.
+//!
+//! Libraries, tests and benchmarks are linked as Cargo decides (but for the unwinder);
+//! other systems keep their default.
 
 use std::process::Command;
 
@@ -34,14 +41,37 @@ fn main() {
         // The flag is the Linux C compiler driver's (gcc, clang) that rustc links with there.
         println!("cargo:rustc-link-arg-bins=-no-pie");
     }
+    if !links_with_lld(&var("TARGET"), &var("RUSTC")) {
+        return;
+    }
     let order = std::path::Path::new(&var("CARGO_MANIFEST_DIR")).join("src/startup.order");
-    if order.is_file() && links_with_lld(&var("TARGET"), &var("RUSTC")) {
+    if order.is_file() {
         println!(
             "cargo:rustc-link-arg-bin=glint=-Wl,--symbol-ordering-file={}",
             order.display()
         );
         println!("cargo:rustc-link-arg-bin=glint=-Wl,--no-warn-symbol-ordering");
     }
+    // A native library of the package comes before the standard library's -lgcc_s on the
+    // link line, so the archive's definitions win and --as-needed drops libgcc_s.so (a
+    // link argument would come after it, too late). A static C runtime links it already.
+    if !static_crt && has_static_unwinder() {
+        println!("cargo:rustc-link-lib=static=gcc_eh");
+    }
+}
+
+/// Whether the C compiler driver rustc links with (`cc`) finds libgcc_eh.a: it prints the
+/// archive's path, or only its name when it has none (clang without gcc's libraries).
+fn has_static_unwinder() -> bool {
+    Command::new("cc")
+        .arg("-print-file-name=libgcc_eh.a")
+        .output()
+        .ok()
+        .filter(|o| o.status.success())
+        .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_string())
+        .is_some_and(|p| {
+            std::path::Path::new(&p).is_absolute() && std::path::Path::new(&p).is_file()
+        })
 }
 
 /// Whether rustc links `target` with its own lld: x86-64 Linux with rustc 1.90 or later, and
