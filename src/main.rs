@@ -262,13 +262,14 @@ static ALLOCATOR: alloc::Allocator = alloc::Allocator;
 /// The process's entry on glibc Linux, in place of Rust's runtime start (`#![no_main]`).
 ///
 /// That start asks glibc where the main thread's stack ends, which reads and parses
-/// `/proc/self/maps`: with stacker's question (src/stack.rs) a fifth of the lecture's compile
-/// as a process (BENCHMARKS.md, "Whole processes"). It wants the answer only to print "has
-/// overflowed its stack" for the threads Rust makes; without that handler such an overflow
-/// is a plain SIGSEGV. What else it does that glint needs is done here: SIGPIPE ignored (a
-/// write to a closed pipe is an error glint handles, EPIPE), `/dev/null` opened on a closed
-/// standard stream, and the exit through [`std::process::exit`], which flushes stdout. The
-/// arguments need nothing: glibc hands them to Rust's `std::env::args` before `main` runs.
+/// `/proc/self/maps`: with stacker's same question (src/stack.rs), an eighth of the
+/// lecture's compile as a process (BENCHMARKS.md, "Whole processes"). It wants the answer
+/// only to print "has overflowed its stack" for the threads Rust makes; without that handler
+/// such an overflow is a plain SIGSEGV. What else it does that glint needs is done here:
+/// SIGPIPE ignored (a write to a closed pipe is an error glint handles, EPIPE), `/dev/null`
+/// opened on a closed standard stream, and the exit through [`std::process::exit`], which
+/// flushes stdout. The arguments need nothing: glibc hands them to Rust's `std::env::args`
+/// before `main` runs.
 #[cfg(all(target_os = "linux", target_env = "gnu", not(test)))]
 #[allow(unsafe_code)]
 #[unsafe(no_mangle)]

@@ -383,7 +383,9 @@ fn render_human(files: &Files, diags: &[Diagnostic], color: bool) -> String {
             );
         }
     }
-    String::from_utf8_lossy(buf.as_slice()).into_owned()
+    // codespan writes the sources' text (valid UTF-8) and its own: checked, not copied.
+    String::from_utf8(buf.into_inner())
+        .unwrap_or_else(|e| String::from_utf8_lossy(e.as_bytes()).into_owned())
 }
 
 /// glint's files as codespan reads them: codespan numbers lines as [`SourceFile::line_number`]
