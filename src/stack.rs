@@ -3,8 +3,8 @@
 //! naga's parsers recurse once per level of an expression, so glint-core compiles on a deep
 //! stack. Left to itself on a process's main thread it maps one with `stacker`, which first
 //! asks glibc where the main thread's stack ends, and glibc answers by reading and parsing
-//! `/proc/self/maps`: about a tenth of the lecture's whole compile as a process
-//! (BENCHMARKS.md, "Whole processes"). A thread with a deep stack costs more still. So
+//! `/proc/self/maps`: 0.3 ms of the lecture's 4.2 ms compile as a process on the development
+//! machine (BENCHMARKS.md, "Whole processes"). A thread with a deep stack costs more still. So
 //! `check`, `compile` and `reflect` run on a stack mapped here, which needs no question, and
 //! tell glint-core to compile on it ([`glint_core::Options::on_caller_stack`]).
 //!
@@ -27,6 +27,17 @@ pub(crate) fn on_compile_stack<R>(f: impl FnOnce(bool) -> R) -> R {
     }
 }
 
+psm::psm_stack_manipulation! {
+    yes {
+        /// Whether psm can move the stack pointer on this target.
+        const CAN_SWITCH: bool = true;
+    }
+    no {
+        /// Whether psm can move the stack pointer on this target.
+        const CAN_SWITCH: bool = false;
+    }
+}
+
 /// A stack's memory between two guard pages, unmapped on drop.
 struct Mapping {
     /// The start of the mapping (the lower guard page).
@@ -38,10 +49,13 @@ struct Mapping {
 
 impl Mapping {
     /// Maps `size` bytes of stack (rounded up to pages) between two guard pages; `None`
-    /// where that fails.
+    /// where that fails, or where psm could not run anything on it.
     #[cfg(unix)]
     #[allow(unsafe_code)]
     fn new(size: usize) -> Option<Mapping> {
+        if !CAN_SWITCH {
+            return None;
+        }
         // SAFETY: sysconf reads a constant of the system.
         let page = usize::try_from(unsafe { libc::sysconf(libc::_SC_PAGESIZE) })
             .ok()
@@ -98,7 +112,7 @@ impl Mapping {
             }
         }
         no {
-            /// Runs `f` here: psm cannot switch stacks on this target.
+            /// Never called: without [`CAN_SWITCH`] no mapping is made.
             fn run<R>(&self, f: impl FnOnce() -> R) -> R {
                 f()
             }

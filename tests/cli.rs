@@ -353,8 +353,9 @@ fn compile_lecture_redirected(name: &str, redirections: &str) -> (Option<i32>, V
 }
 
 fn closed_standard_streams_do_not_become_outputs() {
-    // With stdout and stderr closed, the first files glint opens would get their numbers, and
-    // its diagnostics (seven warnings) would land in an output.
+    // With stdin, stdout and stderr closed, the files glint opens get their numbers unless
+    // glint opens /dev/null on them first, as Rust's start does: its diagnostics (seven
+    // warnings) must not land in an output, nor the outputs differ.
     let (status, open) = compile_lecture_redirected("streams-open", "2>/dev/null");
     assert_eq!(status, Some(0));
     assert!(open.iter().all(|f| !f.is_empty()));
@@ -364,6 +365,15 @@ fn closed_standard_streams_do_not_become_outputs() {
         closed, open,
         "the outputs are the same as with the streams open"
     );
+    // Text printed to a closed stdout is dropped, and the compile succeeds.
+    let o = Command::new("sh")
+        .arg("-c")
+        .arg("exec \"$0\" compile shaders/glsl/lecture.vert --target wgsl -A warnings >&-")
+        .arg(env!("CARGO_BIN_EXE_glint"))
+        .current_dir(root())
+        .output()
+        .expect("sh runs");
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o).1);
 }
 
 fn a_reader_that_goes_ends_printing_quietly() {
