@@ -10,8 +10,7 @@
 //!   `scripts/startup-order.py`): the kernel maps code in 64 KB at a time on first touch, and
 //!   the lecture's compile touched 72 such windows spread over 9 MB of code, 16 laid out
 //!   together. Only where rustc links with lld (its default for x86-64 Linux since 1.90),
-//!   which reads the list; a name the binary lacks is skipped.
-//!
+//!   which reads the list; a name the binary lacks is skipped;
 //! - with the unwinder linked in (libgcc_eh, as `-static-libgcc` links it) instead of loaded
 //!   from libgcc_s.so: one shared library fewer to find, map and relocate at every start,
 //!   about 0.2 ms of the lecture's compile on the development machine. Rust's panics unwind
@@ -68,10 +67,8 @@ fn has_static_unwinder() -> bool {
         .output()
         .ok()
         .filter(|o| o.status.success())
-        .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_string())
-        .is_some_and(|p| {
-            std::path::Path::new(&p).is_absolute() && std::path::Path::new(&p).is_file()
-        })
+        .map(|o| std::path::PathBuf::from(String::from_utf8_lossy(&o.stdout).trim()))
+        .is_some_and(|p| p.is_absolute() && p.is_file())
 }
 
 /// Whether rustc links `target` with its own lld: x86-64 Linux with rustc 1.90 or later, and

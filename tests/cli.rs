@@ -27,6 +27,14 @@ fn text(o: &Output) -> (String, String) {
     )
 }
 
+/// What `glint compile lecture.vert lecture.frag -o DIR` writes into DIR.
+const LECTURE_OUTPUTS: [&str; 4] = [
+    "lecture.vert.spv",
+    "lecture.frag.spv",
+    "lecture.vert.wgsl",
+    "lecture.frag.wgsl",
+];
+
 fn temp(name: &str) -> std::path::PathBuf {
     let d = std::env::temp_dir().join(format!("glint-cli-{}-{name}", std::process::id()));
     let _ = std::fs::remove_dir_all(&d);
@@ -131,12 +139,7 @@ fn compile_writes_the_four_files_and_a_depfile() {
         dep.to_str().expect("utf-8"),
     ]);
     assert_eq!(o.status.code(), Some(0), "{}", text(&o).1);
-    for f in [
-        "lecture.vert.spv",
-        "lecture.frag.spv",
-        "lecture.vert.wgsl",
-        "lecture.frag.wgsl",
-    ] {
+    for f in LECTURE_OUTPUTS {
         assert!(d.join(f).is_file(), "{f}");
     }
     let spv = std::fs::read(d.join("lecture.vert.spv")).expect("spv");
@@ -340,15 +343,10 @@ fn compile_lecture_redirected(name: &str, redirections: &str) -> (Option<i32>, V
         .current_dir(root())
         .output()
         .expect("sh runs");
-    let files = [
-        "lecture.vert.spv",
-        "lecture.frag.spv",
-        "lecture.vert.wgsl",
-        "lecture.frag.wgsl",
-    ]
-    .iter()
-    .map(|f| std::fs::read(d.join(f)).unwrap_or_default())
-    .collect();
+    let files = LECTURE_OUTPUTS
+        .iter()
+        .map(|f| std::fs::read(d.join(f)).unwrap_or_default())
+        .collect();
     (o.status.code(), files)
 }
 
@@ -425,12 +423,7 @@ fn a_closed_stderr_loses_diagnostics_not_outputs() {
         .expect("glint runs");
     drop(child.stderr.take());
     assert_eq!(child.wait().expect("glint ends").code(), Some(0));
-    for f in [
-        "lecture.vert.spv",
-        "lecture.frag.spv",
-        "lecture.vert.wgsl",
-        "lecture.frag.wgsl",
-    ] {
+    for f in LECTURE_OUTPUTS {
         assert!(
             std::fs::metadata(d.join(f)).is_ok_and(|m| m.len() > 0),
             "{f}"
@@ -1158,18 +1151,12 @@ fn parallel_compiles_into_one_directory_never_tear_a_file() {
         .current_dir(root());
         c
     };
-    let names = [
-        "lecture.vert.spv",
-        "lecture.vert.wgsl",
-        "lecture.frag.spv",
-        "lecture.frag.wgsl",
-    ];
     let mut want: Vec<Vec<Vec<u8>>> = Vec::new();
     for k in 0..2 {
         let out = d.join(format!("want{k}"));
         assert!(compile(&out, k).status().expect("runs").success());
         want.push(
-            names
+            LECTURE_OUTPUTS
                 .iter()
                 .map(|n| std::fs::read(out.join(n)).expect("output"))
                 .collect(),
@@ -1187,7 +1174,7 @@ fn parallel_compiles_into_one_directory_never_tear_a_file() {
         for mut c in children {
             assert!(c.wait().expect("wait").success());
         }
-        for (i, n) in names.iter().enumerate() {
+        for (i, n) in LECTURE_OUTPUTS.iter().enumerate() {
             let got = std::fs::read(shared.join(n)).expect("output");
             assert!(
                 got == want[0][i] || got == want[1][i],

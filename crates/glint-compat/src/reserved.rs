@@ -72,35 +72,51 @@ const RESERVED: &[&str] = &[
 
 /// Whether `word` is reserved for future use in every GLSL version ([`RESERVED`]).
 pub fn is_reserved(word: &str) -> bool {
-    // Every identifier asks: most fail on their first byte and length, without a search.
-    let b = word.as_bytes();
-    b.len() < 16
-        && b.first().is_some_and(|c| {
-            c.is_ascii_lowercase() && RESERVED_SHAPES[usize::from(c - b'a')] & (1 << b.len()) != 0
-        })
-        && RESERVED.binary_search(&word).is_ok()
+    RESERVED_SHAPES.admit(word) && RESERVED.binary_search(&word).is_ok()
 }
 
-/// For each first letter a-z, a bit for each length (below 16) of a [`RESERVED`] word.
-const RESERVED_SHAPES: [u16; 26] = {
-    let mut shapes = [0u16; 26];
+/// The first letters and lengths of a table's words: every identifier is looked up in both
+/// tables, and most fail here, without a search.
+struct Shapes([u16; 26]);
+
+impl Shapes {
+    /// Adds `word`: for its first letter (a-z), a bit for its length (below 16). Another word
+    /// (one not lowercase-initial, or 16 long) fails the build.
+    const fn with(mut self, word: &str) -> Shapes {
+        let b = word.as_bytes();
+        self.0[(b[0] - b'a') as usize] |= 1 << b.len();
+        self
+    }
+
+    /// Whether some word of the table has `word`'s first letter and length.
+    fn admit(&self, word: &str) -> bool {
+        let b = word.as_bytes();
+        b.len() < 16
+            && b.first().is_some_and(|c| {
+                c.is_ascii_lowercase() && self.0[usize::from(c - b'a')] & (1 << b.len()) != 0
+            })
+    }
+}
+
+const RESERVED_SHAPES: Shapes = {
+    let mut shapes = Shapes([0; 26]);
     let mut i = 0;
     while i < RESERVED.len() {
-        let b = RESERVED[i].as_bytes();
-        // Out of range (a word not lowercase-initial, or 16 long) fails the build.
-        shapes[(b[0] - b'a') as usize] |= 1 << b.len();
+        shapes = shapes.with(RESERVED[i]);
         i += 1;
     }
     shapes
 };
 
-/// rename_one's and reserved_in's quick filter: the [`LATER_KEYWORDS`] are 5 to 10 bytes
-/// long and start with one of seven letters (a test checks).
-fn may_be_later_keyword(word: &str) -> bool {
-    let bytes = word.as_bytes();
-    (5..=10).contains(&bytes.len())
-        && matches!(bytes[0], b'b' | b'c' | b'p' | b'r' | b's' | b'v' | b'w')
-}
+const LATER_SHAPES: Shapes = {
+    let mut shapes = Shapes([0; 26]);
+    let mut i = 0;
+    while i < LATER_KEYWORDS.len() {
+        shapes = shapes.with(LATER_KEYWORDS[i].0);
+        i += 1;
+    }
+    shapes
+};
 
 /// The name glint gives `word` where it is the user's identifier.
 pub fn renamed(word: &str) -> String {
@@ -121,7 +137,7 @@ fn free_in(word: &str, version: Version) -> bool {
 
 /// Whether `word` is one of these later keywords that `version` reserves: then it is no name.
 pub fn reserved_in(word: &str, version: Version) -> bool {
-    may_be_later_keyword(word)
+    LATER_SHAPES.admit(word)
         && LATER_KEYWORDS
             .binary_search_by(|(w, _, _)| w.cmp(&word))
             .is_ok()
@@ -132,7 +148,7 @@ pub fn reserved_in(word: &str, version: Version) -> bool {
 /// documentation); `shown` receives (new name, the user's name) the first time.
 #[inline]
 pub fn rename_one(t: &mut Token, version: Version, shown: &mut Vec<(String, String)>) {
-    if !may_be_later_keyword(&t.text) {
+    if !LATER_SHAPES.admit(&t.text) {
         return;
     }
     rename_word(t, version, shown);
@@ -159,9 +175,9 @@ mod tests {
         assert!(LATER_KEYWORDS.windows(2).all(|w| w[0].0 < w[1].0));
         // The quick filters let every word of their tables through, and only those.
         for (w, _, _) in LATER_KEYWORDS {
-            assert!(may_be_later_keyword(w), "{w}");
+            assert!(LATER_SHAPES.admit(w), "{w}");
         }
-        assert!(!may_be_later_keyword("vec4") && !may_be_later_keyword("normal"));
+        assert!(!LATER_SHAPES.admit("vec4") && !LATER_SHAPES.admit("normal"));
         for w in RESERVED {
             assert!(is_reserved(w), "{w}");
         }
