@@ -1,5 +1,5 @@
 //! The `glint` binary end to end: commands, outputs, message formats, exit statuses, and
-//! inputs that must not crash it. One file of some 1 350 lines: each test is a short run of
+//! inputs that must not crash it. One file of some 1 500 lines: each test is a short run of
 //! the binary, and they share its helpers (`glint`, `text`, `temp`, `Watcher`); `harness!`
 //! at the end lists them.
 
