@@ -17,6 +17,7 @@
 //! with the output model and the driver, [`lower_program`]):
 //! - `lower/include.rs`: what `#include` may read, and [`load_includes`];
 //! - `lower/collect.rs`: `StageCx::collect`, what each stage declares and the version's rules;
+//! - `lower/legacy.rs`: the legacy texture functions and built-ins lowering changes;
 //! - `lower/link.rs`: `ProgramCx::link`, the default block, bindings, locations, link errors;
 //! - `lower/emit.rs`: `ProgramCx::emit`, each stage's GLSL 450 and its source map;
 //! - `lower/rewrite.rs`: the `Rewriter`, planning the per-token edits of function bodies,
@@ -609,67 +610,6 @@ struct IoDecl {
     decl: usize,
 }
 
-/// Every legacy texture function: its name, its modern name, and whether its result was a
-/// vec4 that the modern call returns as a float (the shadow functions).
-const TEXTURE_FUNCTIONS: &[(&str, &str, bool)] = &[
-    ("shadow1D", "texture", true),
-    ("shadow1DGradARB", "textureGrad", true),
-    ("shadow1DLod", "textureLod", true),
-    ("shadow1DProj", "textureProj", true),
-    ("shadow1DProjLod", "textureProjLod", true),
-    ("shadow2D", "texture", true),
-    // GL_EXT_shadow_samplers (GLSL ES 1.00): a float, as the modern call gives.
-    ("shadow2DEXT", "texture", false),
-    ("shadow2DGradARB", "textureGrad", true),
-    ("shadow2DLod", "textureLod", true),
-    ("shadow2DProj", "textureProj", true),
-    ("shadow2DProjEXT", "textureProj", false),
-    ("shadow2DProjGradARB", "textureProjGrad", true),
-    ("shadow2DProjLod", "textureProjLod", true),
-    ("shadow2DRect", "texture", true),
-    ("shadow2DRectProj", "textureProj", true),
-    ("texture1D", "texture", false),
-    ("texture1DGradARB", "textureGrad", false),
-    ("texture1DLod", "textureLod", false),
-    ("texture1DProj", "textureProj", false),
-    ("texture1DProjGradARB", "textureProjGrad", false),
-    ("texture1DProjLod", "textureProjLod", false),
-    ("texture2D", "texture", false),
-    ("texture2DGradARB", "textureGrad", false),
-    ("texture2DGradEXT", "textureGrad", false),
-    ("texture2DLod", "textureLod", false),
-    ("texture2DLodEXT", "textureLod", false),
-    ("texture2DProj", "textureProj", false),
-    ("texture2DProjGradARB", "textureProjGrad", false),
-    ("texture2DProjGradEXT", "textureProjGrad", false),
-    ("texture2DProjLod", "textureProjLod", false),
-    ("texture2DProjLodEXT", "textureProjLod", false),
-    ("texture2DRect", "texture", false),
-    ("texture2DRectProj", "textureProj", false),
-    ("texture3D", "texture", false),
-    ("texture3DGradARB", "textureGrad", false),
-    ("texture3DLod", "textureLod", false),
-    ("texture3DProj", "textureProj", false),
-    ("texture3DProjGradARB", "textureProjGrad", false),
-    ("texture3DProjLod", "textureProjLod", false),
-    ("textureCube", "texture", false),
-    ("textureCubeGradARB", "textureGrad", false),
-    ("textureCubeGradEXT", "textureGrad", false),
-    ("textureCubeLod", "textureLod", false),
-    ("textureCubeLodEXT", "textureLod", false),
-];
-
-/// The modern name of a legacy texture function (`texture2DProj` -> `textureProj`), and
-/// whether its result was a vec4 that the modern call returns as a float (the shadow
-/// functions).
-pub fn texture_function(name: &str) -> Option<(&'static str, bool)> {
-    let k = TEXTURE_FUNCTIONS
-        .binary_search_by(|(n, _, _)| n.cmp(&name))
-        .ok()?;
-    let (_, modern, shadow) = TEXTURE_FUNCTIONS[k];
-    Some((modern, shadow))
-}
-
 fn tok_span(toks: &[Token], r: &std::ops::Range<usize>) -> Span {
     let first = toks[r.start].span;
     let last = toks[r.end.max(r.start + 1) - 1].span;
@@ -807,6 +747,7 @@ mod collect;
 mod edits;
 mod emit;
 mod include;
+mod legacy;
 mod link;
 mod rewrite;
 
@@ -814,6 +755,8 @@ use edits::Edits;
 use emit::matrix_column;
 pub use include::load_includes;
 use include::{include_roots, resolve_include};
+pub use legacy::texture_function;
+use legacy::{is_legacy_name, LEGACY_NAMES, TEXTURE_FUNCTIONS};
 use rewrite::Rewriter;
 
 #[cfg(test)]

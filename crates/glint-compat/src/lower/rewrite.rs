@@ -963,22 +963,3 @@ pub(super) fn ends_with_return(toks: &[Token], body: &std::ops::Range<usize>) ->
     }
     toks[k].is("return")
 }
-
-/// Built-in names the rewriter changes besides [`TEXTURE_FUNCTIONS`] (sorted, for binary
-/// search).
-pub(super) const LEGACY_NAMES: &[&str] = &[
-    "gl_FragColor",
-    "gl_FragData",
-    "gl_FragDepthEXT",
-    "gl_InstanceID",
-    "gl_PointSize",
-    "gl_VertexID",
-    "texture",
-    "textureOffset",
-    "textureProj",
-];
-
-/// Whether the rewriter may change the built-in `name`.
-pub(super) fn is_legacy_name(name: &str) -> bool {
-    LEGACY_NAMES.binary_search(&name).is_ok() || texture_function(name).is_some()
-}

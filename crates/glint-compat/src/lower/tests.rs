@@ -1,4 +1,4 @@
-use super::rewrite::LEGACY_NAMES;
+use super::legacy::LEGACY_NAMES;
 use super::*;
 
 fn lower(vert: &str, frag: &str) -> Result<Program, Vec<Diagnostic>> {
