@@ -1,27 +1,33 @@
-//! The CLI's allocator: the C library's until a command has work enough for mimalloc, then
-//! mimalloc's for everything allocated after.
+//! The CLI's allocator: a small arena of its own (src/alloc/arena.rs) until a command has
+//! work enough for mimalloc, then mimalloc's for everything allocated after.
 //!
 //! mimalloc makes a large compile fast: the front end and naga allocate many small objects,
 //! and glibc's allocator spent about a third of an 8 000-function compile (BENCHMARKS.md).
 //! But its first allocation reserves an arena and faults in the first 2 MB of it, a
 //! transparent huge page the kernel zeroes: with the rest of its start, about 0.25 ms of
 //! every process, a tenth of a small compile, the most common kind (one student's shader,
-//! one file in a build script).
+//! one file in a build script). The arena needs no start at all, and costs a tenth of
+//! glibc's allocator a block; what it does not take (large or over-aligned blocks, more than
+//! its region holds) goes to the C library's allocator.
 //!
-//! So a process starts on the system allocator and changes over, once, when the command
-//! says it will allocate a lot: a compile whose sources add up to [`MIMALLOC_FROM_BYTES`],
-//! or a command that runs long or draws (the language server, renders, the lecture's run,
-//! the report). Blocks allocated before the change stay the system allocator's and go back
-//! to it: each free asks mimalloc whether the block is its own.
+//! So a process starts on the arena and changes over, once, when the command says it will
+//! allocate a lot: a compile whose sources add up to [`MIMALLOC_FROM_BYTES`], or a command
+//! that runs long or draws (the language server, renders, the lecture's run, the report).
+//! Blocks allocated before the change go back to the allocator that gave them out: each
+//! free asks the arena whether the block lies in its region, then mimalloc whether it is
+//! its own.
 //!
 //! `GLINT_ALLOCATOR=mimalloc` or `=system` fixes the choice for a whole process (for
-//! measuring one against the other; BENCHMARKS.md).
+//! measuring one against the other; BENCHMARKS.md): `system` is the C library's allocator
+//! alone, no arena.
 
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::ffi::c_void;
 use std::sync::atomic::{AtomicBool, Ordering};
 
 use mimalloc::MiMalloc;
+
+mod arena;
 
 /// Source bytes from which a compile changes over to mimalloc. Measured on generated
 /// programs of many small functions (BENCHMARKS.md, "Whole processes"): the two allocators
@@ -31,6 +37,10 @@ pub(crate) const MIMALLOC_FROM_BYTES: usize = 8 << 10;
 
 /// Whether allocations go to mimalloc. Set once, never cleared.
 static MIMALLOC: AtomicBool = AtomicBool::new(false);
+
+/// Whether small blocks come from the arena (before any change-over to mimalloc). Cleared
+/// only by `GLINT_ALLOCATOR=system`.
+static ARENA: AtomicBool = AtomicBool::new(true);
 
 /// Whether `GLINT_ALLOCATOR` fixed the choice, so [`use_mimalloc`] does nothing.
 static FIXED: AtomicBool = AtomicBool::new(false);
@@ -44,6 +54,41 @@ pub(crate) struct Allocator;
 /// for it; 15 in the mimalloc 2 that Cargo.lock holds).
 const MI_OPTION_PURGE_DELAY: libmimalloc_sys::mi_option_t =
     libmimalloc_sys::mi_option_eager_commit_delay + 1;
+
+#[allow(unsafe_code)]
+unsafe extern "C" {
+    /// mimalloc's start: reads its options, sets up its main heap and the OS layer. Its
+    /// constructor would run it in every process; glint builds mimalloc without that
+    /// constructor (`MI_PRIM_HAS_PROCESS_ATTACH`, .cargo/config.toml) and runs it at the
+    /// change-over instead, where it is needed: 70 000 instructions, four system calls and
+    /// three fresh pages that a small command no longer pays. Run twice (a build without
+    /// the flag) it does nothing the second time.
+    fn _mi_auto_process_init();
+    /// mimalloc's end (its statistics with `MIMALLOC_SHOW_STATS`), which its destructor would
+    /// run; registered with `atexit` when mimalloc starts.
+    fn _mi_auto_process_done();
+}
+
+/// Runs mimalloc's end at the process's exit.
+extern "C" fn end_mimalloc() {
+    // SAFETY: mimalloc's end, run once, at exit, after its start.
+    #[allow(unsafe_code)]
+    unsafe {
+        _mi_auto_process_done();
+    }
+}
+
+/// Starts mimalloc, once, before its first allocation, and has its end run at exit.
+fn start_mimalloc() {
+    static STARTED: std::sync::Once = std::sync::Once::new();
+    // SAFETY: mimalloc's start, run once (`Once`), before anything is allocated from it;
+    // atexit takes a function that lives as long as the process.
+    #[allow(unsafe_code)]
+    STARTED.call_once(|| unsafe {
+        _mi_auto_process_init();
+        libc::atexit(end_mimalloc);
+    });
+}
 
 /// Reads `GLINT_ALLOCATOR` and sets mimalloc's options; call first in `main`.
 pub(crate) fn init() {
@@ -62,10 +107,14 @@ pub(crate) fn init() {
     }
     match std::env::var_os("GLINT_ALLOCATOR").as_deref() {
         Some(v) if v == "mimalloc" => {
+            start_mimalloc();
             MIMALLOC.store(true, Ordering::Relaxed);
             FIXED.store(true, Ordering::Relaxed);
         }
-        Some(v) if v == "system" => FIXED.store(true, Ordering::Relaxed),
+        Some(v) if v == "system" => {
+            ARENA.store(false, Ordering::Relaxed);
+            FIXED.store(true, Ordering::Relaxed);
+        }
         _ => {}
     }
 }
@@ -73,6 +122,7 @@ pub(crate) fn init() {
 /// Allocates from mimalloc from now on (unless `GLINT_ALLOCATOR` said otherwise).
 pub(crate) fn use_mimalloc() {
     if !FIXED.load(Ordering::Relaxed) {
+        start_mimalloc();
         MIMALLOC.store(true, Ordering::Relaxed);
     }
 }
@@ -90,8 +140,19 @@ fn is_mimallocs(ptr: *mut u8) -> bool {
     unsafe { libmimalloc_sys::mi_is_in_heap_region(ptr.cast::<c_void>().cast_const()) }
 }
 
+/// A block from the arena where it takes the request, else null.
+fn from_arena(layout: Layout, zeroed: bool) -> *mut u8 {
+    if ARENA.load(Ordering::Relaxed) {
+        arena::alloc(layout.size(), layout.align(), zeroed)
+    } else {
+        std::ptr::null_mut()
+    }
+}
+
 // SAFETY: every block goes back to the allocator that gave it out: `alloc` picks one, and
-// `dealloc` and `realloc` ask which one holds the block; both allocators honour the layout.
+// `dealloc` and `realloc` ask which one holds the block; all three honour the layout (the
+// arena takes no alignment over 16, and sizes a block by its layout's size, which Rust
+// passes back unchanged).
 #[allow(unsafe_code)]
 unsafe impl GlobalAlloc for Allocator {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
@@ -99,6 +160,10 @@ unsafe impl GlobalAlloc for Allocator {
             // SAFETY: the caller's contract, passed on.
             unsafe { MiMalloc.alloc(layout) }
         } else {
+            let ptr = from_arena(layout, false);
+            if !ptr.is_null() {
+                return ptr;
+            }
             // SAFETY: the caller's contract, passed on.
             unsafe { System.alloc(layout) }
         }
@@ -109,13 +174,19 @@ unsafe impl GlobalAlloc for Allocator {
             // SAFETY: the caller's contract, passed on.
             unsafe { MiMalloc.alloc_zeroed(layout) }
         } else {
+            let ptr = from_arena(layout, true);
+            if !ptr.is_null() {
+                return ptr;
+            }
             // SAFETY: the caller's contract, passed on.
             unsafe { System.alloc_zeroed(layout) }
         }
     }
 
     unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        if is_mimallocs(ptr) {
+        if arena::holds(ptr) {
+            arena::dealloc(ptr, layout.size());
+        } else if is_mimallocs(ptr) {
             // SAFETY: mimalloc allocated `ptr` with this layout.
             unsafe { MiMalloc.dealloc(ptr, layout) }
         } else {
@@ -125,7 +196,25 @@ unsafe impl GlobalAlloc for Allocator {
     }
 
     unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        // A block stays with the allocator that holds it.
+        // A block stays with the allocator that holds it, but one the arena cannot hold any
+        // more moves out of it.
+        if arena::holds(ptr) {
+            let moved = arena::realloc(ptr, layout.size(), new_size);
+            if !moved.is_null() {
+                return moved;
+            }
+            // SAFETY: `new_size` rounded up to the alignment does not overflow (the caller's
+            // contract).
+            let new_layout = unsafe { Layout::from_size_align_unchecked(new_size, layout.align()) };
+            // SAFETY: the caller's contract: `new_size` is not zero.
+            let new = unsafe { self.alloc(new_layout) };
+            if !new.is_null() {
+                // SAFETY: two distinct blocks, each at least as long as the bytes copied.
+                unsafe { std::ptr::copy_nonoverlapping(ptr, new, layout.size().min(new_size)) };
+                arena::dealloc(ptr, layout.size());
+            }
+            return new;
+        }
         if is_mimallocs(ptr) {
             // SAFETY: mimalloc allocated `ptr` with this layout.
             unsafe { MiMalloc.realloc(ptr, layout, new_size) }
@@ -146,6 +235,7 @@ mod tests {
     fn blocks_from_both_allocators_are_freed_and_grown_by_their_own() {
         let before: Vec<Vec<u64>> = (0..64u64).map(|i| vec![i; 100]).collect();
         let mut grown = vec![1u8; 10];
+        start_mimalloc();
         MIMALLOC.store(true, Ordering::Relaxed);
         let after: Vec<Vec<u64>> = (0..64u64).map(|i| vec![i; 100]).collect();
         let ptr = after[0].as_ptr().cast_mut().cast::<u8>();

@@ -15,6 +15,8 @@ use glint_core::{
 };
 
 mod alloc;
+#[cfg(all(target_os = "linux", target_env = "gnu"))]
+mod cmath;
 mod gpu_commands;
 mod lecture;
 mod stack;
