@@ -30,9 +30,9 @@ use mimalloc::MiMalloc;
 mod arena;
 
 /// Source bytes from which a compile changes over to mimalloc. Measured on generated
-/// programs of many small functions (BENCHMARKS.md, "Whole processes"): the two allocators
-/// cost the same at about 7 KB; at 1 KB (the lecture's program) the system allocator's
-/// process is 0.25 ms faster, at 11 KB mimalloc's 0.35 ms.
+/// programs of many small functions (BENCHMARKS.md, "Whole processes"), each allocator for
+/// a whole process: at 6 KB the arena's process is 0.9 ms faster, at 12 KB mimalloc's
+/// 0.9 ms (the arena's free lists, one per size class, touch ever more pages).
 pub(crate) const MIMALLOC_FROM_BYTES: usize = 8 << 10;
 
 /// Whether allocations go to mimalloc. Set once, never cleared.
