@@ -67,32 +67,30 @@ c_math! {
     tanhf(x: f32) -> f32;
 }
 
-/// C's `sincos`: both results through pointers.
-///
-/// # Safety
-/// `sin` and `cos` point to writable `f64`s (the C contract).
-#[unsafe(no_mangle)]
-unsafe extern "C" fn sincos(x: f64, sin: *mut f64, cos: *mut f64) {
-    let (s, c) = libm::sincos(x);
-    // SAFETY: the caller's contract.
-    unsafe {
-        sin.write(s);
-        cos.write(c);
-    }
+/// Defines C's `sincos` and `sincosf`: both results through pointers.
+macro_rules! c_sincos {
+    ($($name:ident: $ty:ty;)+) => {
+        $(
+            /// C's function of this name: the sine and cosine of `x`, through pointers.
+            ///
+            /// # Safety
+            /// `sin` and `cos` point to writable values (the C contract).
+            #[unsafe(no_mangle)]
+            unsafe extern "C" fn $name(x: $ty, sin: *mut $ty, cos: *mut $ty) {
+                let (s, c) = libm::$name(x);
+                // SAFETY: the caller's contract.
+                unsafe {
+                    sin.write(s);
+                    cos.write(c);
+                }
+            }
+        )+
+    };
 }
 
-/// C's `sincosf`: both results through pointers.
-///
-/// # Safety
-/// `sin` and `cos` point to writable `f32`s (the C contract).
-#[unsafe(no_mangle)]
-unsafe extern "C" fn sincosf(x: f32, sin: *mut f32, cos: *mut f32) {
-    let (s, c) = libm::sincosf(x);
-    // SAFETY: the caller's contract.
-    unsafe {
-        sin.write(s);
-        cos.write(c);
-    }
+c_sincos! {
+    sincos: f64;
+    sincosf: f32;
 }
 
 #[cfg(test)]
