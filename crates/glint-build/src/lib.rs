@@ -131,20 +131,8 @@ impl Builder {
     }
 
     /// A program: its name (the generated module's) and its files, one per stage.
-    pub fn program<P: AsRef<Path>>(
-        mut self,
-        name: &str,
-        files: impl IntoIterator<Item = P>,
-    ) -> Self {
-        self.programs.push(ProgramSpec {
-            name: name.to_string(),
-            files: files
-                .into_iter()
-                .map(|p| p.as_ref().to_path_buf())
-                .collect(),
-            defines: Vec::new(),
-        });
-        self
+    pub fn program<P: AsRef<Path>>(self, name: &str, files: impl IntoIterator<Item = P>) -> Self {
+        self.variant(name, files, &[])
     }
 
     /// A variant of a program compiled with its own `#define`s (added to the builder's).

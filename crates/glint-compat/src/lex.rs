@@ -204,6 +204,20 @@ impl Token {
     }
 }
 
+/// The tokens outside every brace pair, with their indices: the declarations at global scope
+/// (a `}` that closes a function or a struct is one of them, its `{` not).
+pub(crate) fn at_global_scope(toks: &[Token]) -> impl Iterator<Item = (usize, &Token)> {
+    let mut depth = 0usize;
+    toks.iter().enumerate().filter(move |(_, t)| {
+        match t.single() {
+            b'{' => depth += 1,
+            b'}' => depth = depth.saturating_sub(1),
+            _ => {}
+        }
+        depth == 0
+    })
+}
+
 /// Length of the punctuator at the start of `b` (longest match), if there is one.
 fn punct_len(b: &[u8]) -> Option<usize> {
     let c = b[0];

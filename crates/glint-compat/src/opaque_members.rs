@@ -25,7 +25,7 @@
 
 use std::collections::{HashMap, HashSet};
 
-use crate::lex::{arguments, closing, Kind, Text, Token};
+use crate::lex::{self, arguments, closing, Kind, Text, Token};
 use crate::types::is_opaque_name;
 
 /// A struct with opaque members: their types and names, and whether other members remain.
@@ -223,15 +223,9 @@ pub fn split(toks: Vec<Token>, shown: &mut Vec<(String, String)>) -> Vec<Token> 
 
 /// The global uniforms of the structs in `structs` (`uniform [precision] S name ([N])? ;`).
 fn uniform_decls(toks: &[Token], structs: &HashMap<Text, Split>) -> Vec<UniformDecl> {
-    let mut depth = 0usize;
     let mut out = Vec::new();
-    for (i, t) in toks.iter().enumerate() {
-        match t.single() {
-            b'{' => depth += 1,
-            b'}' => depth = depth.saturating_sub(1),
-            _ => {}
-        }
-        if depth != 0 || !t.is("uniform") {
+    for (i, t) in lex::at_global_scope(toks) {
+        if !t.is("uniform") {
             continue;
         }
         let mut k = i + 1;
@@ -284,14 +278,8 @@ fn whole_struct_parameters(
 ) -> Vec<Token> {
     // Functions (by name) and, per parameter, the struct it takes (if one of those).
     let mut functions: HashMap<Text, Vec<Option<Text>>> = HashMap::new();
-    let mut depth = 0usize;
-    for (i, t) in toks.iter().enumerate() {
-        match t.single() {
-            b'{' => depth += 1,
-            b'}' => depth = depth.saturating_sub(1),
-            _ => {}
-        }
-        if depth != 0 || !t.is_ident() || i == 0 || !toks[i - 1].is_ident() {
+    for (i, t) in lex::at_global_scope(&toks) {
+        if !t.is_ident() || i == 0 || !toks[i - 1].is_ident() {
             continue;
         }
         if !toks.get(i + 1).is_some_and(|n| n.is("(")) {

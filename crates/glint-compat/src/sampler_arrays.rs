@@ -25,7 +25,7 @@
 use std::collections::{HashMap, HashSet};
 
 use crate::diag::{Diagnostic, Span};
-use crate::lex::{closing, opening, Kind, Text, Token};
+use crate::lex::{self, closing, opening, Kind, Text, Token};
 use crate::parse::{eval_int, IntConsts};
 use crate::types::is_opaque_name;
 
@@ -244,15 +244,8 @@ fn declaration(
 /// The functions this stage defines or declares (`T name(` at global scope).
 fn user_functions(toks: &[Token]) -> HashSet<Text> {
     let mut out = HashSet::new();
-    let mut depth = 0usize;
-    for (i, t) in toks.iter().enumerate() {
-        match t.single() {
-            b'{' => depth += 1,
-            b'}' => depth = depth.saturating_sub(1),
-            _ => {}
-        }
-        if depth == 0
-            && t.is_ident()
+    for (i, t) in lex::at_global_scope(toks) {
+        if t.is_ident()
             && i > 0
             && toks[i - 1].is_ident()
             && toks.get(i + 1).is_some_and(|n| n.is("("))

@@ -1027,16 +1027,11 @@ fn check_wgsl(
     expected: &BufferLayouts,
     wgsl: &str,
 ) -> Result<(), Vec<Diagnostic>> {
+    // Every failure here is glint's (or naga's): the WGSL came from naga's writer.
+    let fail = |stage: &str, message: String| Err(vec![internal(files, lowered, stage, message)]);
     let reparsed = catch_unwind(AssertUnwindSafe(|| naga::front::wgsl::parse_str(wgsl)));
     let back = match reparsed {
-        Err(p) => {
-            return Err(vec![internal(
-                files,
-                lowered,
-                "naga's WGSL front end",
-                panic_message(&*p),
-            )])
-        }
+        Err(p) => return fail("naga's WGSL front end", panic_message(&*p)),
         Ok(Err(e)) if e.message().contains("nesting limit") => {
             return Err(vec![Diagnostic::error(
                 "E1200",
@@ -1045,14 +1040,7 @@ fn check_wgsl(
             .at(Span::new(lowered.file, 0, 0), "in this shader")
             .note("each 'else if' of a chain is one level deeper in WGSL; use a switch or split the chain, or leave WGSL out of the targets")])
         }
-        Ok(Err(e)) => {
-            return Err(vec![internal(
-                files,
-                lowered,
-                "the WGSL naga wrote",
-                e.emit_to_string(wgsl),
-            )])
-        }
+        Ok(Err(e)) => return fail("the WGSL naga wrote", e.emit_to_string(wgsl)),
         Ok(Ok(m)) => m,
     };
     let valid = catch_unwind(AssertUnwindSafe(|| {
@@ -1062,33 +1050,17 @@ fn check_wgsl(
     }));
     match valid {
         Ok(Ok(_)) => {}
-        Ok(Err(e)) => {
-            return Err(vec![internal(
-                files,
-                lowered,
-                "the WGSL naga wrote",
-                e.emit_to_string(wgsl),
-            )])
-        }
-        Err(p) => {
-            return Err(vec![internal(
-                files,
-                lowered,
-                "naga's validator",
-                panic_message(&*p),
-            )])
-        }
+        Ok(Err(e)) => return fail("the WGSL naga wrote", e.emit_to_string(wgsl)),
+        Err(p) => return fail("naga's validator", panic_message(&*p)),
     }
     let found = buffer_layouts(&back);
     if *expected != found {
-        return Err(vec![internal(
-            files,
-            lowered,
+        return fail(
             "naga's WGSL writer",
             format!(
                 "the uniform layout differs between SPIR-V and WGSL: {expected:?} against {found:?}"
             ),
-        )]);
+        );
     }
     Ok(())
 }

@@ -183,19 +183,7 @@ fn render_capped(
                         let _ = writeln!(out, "glint: {}: {} [{}]", d.severity, d.message, d.code);
                     }
                 }
-                for label in d.labels.iter().filter(|l| !l.primary) {
-                    let f = files.get(label.span.file);
-                    let (line, col) = f.line_col(label.span.start as usize);
-                    let _ = writeln!(
-                        out,
-                        "{}:{line}:{col}: note: {}",
-                        f.shown_name(),
-                        label.message
-                    );
-                }
-                for n in &d.notes {
-                    let _ = writeln!(out, "note: {n}");
-                }
+                write_secondary(files, d, &mut out, "", "note: ");
             }
             out
         }
@@ -264,6 +252,24 @@ fn label_line<'f>(files: &'f Files, l: &glint_compat::Label) -> (&'f str, usize)
     (&text[start..end], start)
 }
 
+/// The secondary labels of `d` (`file:line:col: message`) and then its notes, a line each,
+/// every line after `lead`, `kind` before each message ("note: " in gcc's format).
+fn write_secondary(files: &Files, d: &Diagnostic, out: &mut String, lead: &str, kind: &str) {
+    for label in d.labels.iter().filter(|l| !l.primary) {
+        let f = files.get(label.span.file);
+        let (line, col) = f.line_col(label.span.start as usize);
+        let _ = writeln!(
+            out,
+            "{lead}{}:{line}:{col}: {kind}{}",
+            f.shown_name(),
+            label.message
+        );
+    }
+    for n in &d.notes {
+        let _ = writeln!(out, "{lead}{kind}{n}");
+    }
+}
+
 /// A diagnostic whose primary label is on a very long line, by hand in codespan's layout:
 /// the line cut to a window of [`MAX_SNIPPET_CHARS`] around the label, with `...` where it was
 /// cut, the column the user's.
@@ -307,19 +313,7 @@ fn render_windowed(files: &Files, d: &Diagnostic, out: &mut String) {
         "^".repeat(carets),
         l.message
     );
-    for other in d.labels.iter().filter(|o| !o.primary) {
-        let of = files.get(other.span.file);
-        let (ol, oc) = of.line_col(other.span.start as usize);
-        let _ = writeln!(
-            out,
-            "{pad} = {}:{ol}:{oc}: {}",
-            of.shown_name(),
-            other.message
-        );
-    }
-    for n in &d.notes {
-        let _ = writeln!(out, "{pad} = {n}");
-    }
+    write_secondary(files, d, out, &format!("{pad} = "), "");
     out.push('\n');
 }
 

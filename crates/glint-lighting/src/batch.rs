@@ -168,28 +168,15 @@ pub fn shade(
             let (r0, r1) = std::mem::take(&mut out.r).split_at_mut(k);
             let (g0, g1) = std::mem::take(&mut out.g).split_at_mut(k);
             let (b0, b1) = std::mem::take(&mut out.b).split_at_mut(k);
+            let colors = Colors {
+                r: r0,
+                g: g0,
+                b: b0,
+            };
             if tail.is_empty() {
-                kernel(
-                    u,
-                    head,
-                    Colors {
-                        r: r0,
-                        g: g0,
-                        b: b0,
-                    },
-                );
+                kernel(u, head, colors);
             } else {
-                s.spawn(move || {
-                    kernel(
-                        u,
-                        head,
-                        Colors {
-                            r: r0,
-                            g: g0,
-                            b: b0,
-                        },
-                    )
-                });
+                s.spawn(move || kernel(u, head, colors));
             }
             v = tail;
             out = Colors {

@@ -7,7 +7,7 @@
 
 mod support;
 
-use glint_runtime::{program, render, Draw, Mesh, Pipeline, Texture, TextureOptions};
+use glint_runtime::{program, Mesh, Pipeline, Texture, TextureOptions};
 use shaders::texture_forms;
 
 const LAYERS: [[u8; 4]; 3] = [[255, 0, 0, 255], [0, 255, 0, 255], [0, 0, 255, 255]];
@@ -33,35 +33,12 @@ fn draw(gpu: &glint_runtime::Gpu, pick: i32) -> Vec<[u8; 4]> {
     let binding = pipeline
         .bind_with(gpu, &uniforms, &[&layers[0], &layers[1], &layers[2], &rect])
         .expect("binding");
-    let v = |x: f32, y: f32, u: f32, t: f32| texture_forms::Vertex {
+    let quad = support::QUAD_CORNERS.map(|[x, y, u, t]| texture_forms::Vertex {
         a_position: [x, y],
         a_uv: [u, t],
-    };
-    let quad = [
-        v(-1.0, 1.0, 0.0, 0.0),
-        v(-1.0, -1.0, 0.0, 1.0),
-        v(1.0, -1.0, 1.0, 1.0),
-        v(1.0, 1.0, 1.0, 0.0),
-    ];
-    let mesh = Mesh::new(gpu, &quad, &[0, 1, 2, 0, 2, 3]);
-    let frame = render(
-        gpu,
-        &[Draw {
-            pipeline: &pipeline,
-            mesh: &mesh,
-            binding: &binding,
-        }],
-        format,
-        4,
-        4,
-        [0.0; 4],
-    )
-    .expect("a frame");
-    frame
-        .pixels
-        .iter()
-        .map(|p| p.map(|c| (c * 255.0).round() as u8))
-        .collect()
+    });
+    let mesh = Mesh::new(gpu, &quad, &support::QUAD_INDICES);
+    support::pixels(gpu, (&pipeline, &mesh, &binding), 4, 4)
 }
 
 fn a_dynamic_index_picks_its_element_and_rect_coordinates_are_texels() {

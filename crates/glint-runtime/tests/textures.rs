@@ -6,7 +6,7 @@
 
 mod support;
 
-use glint_runtime::{program, render, Draw, Error, Mesh, Pipeline, Texture, TextureOptions};
+use glint_runtime::{program, Error, Mesh, Pipeline, Texture, TextureOptions};
 use shaders::textured;
 
 /// The 2x2 texture: red, green / blue, white (first row at the top).
@@ -24,36 +24,12 @@ fn draw(gpu: &glint_runtime::Gpu, texture: &Texture, tint: glam::Vec4) -> Vec<[u
     let binding = pipeline
         .bind_with(gpu, &uniforms, &[texture])
         .expect("binding");
-    let v = |x: f32, y: f32, u: f32, t: f32| textured::Vertex {
+    let quad = support::QUAD_CORNERS.map(|[x, y, u, t]| textured::Vertex {
         a_position: [x, y],
         a_uv: [u, t],
-    };
-    let quad = [
-        v(-1.0, 1.0, 0.0, 0.0),
-        v(-1.0, -1.0, 0.0, 1.0),
-        v(1.0, -1.0, 1.0, 1.0),
-        v(1.0, 1.0, 1.0, 0.0),
-    ];
-    // Both windings: the runtime culls nothing, but keep the quad counter-clockwise.
-    let mesh = Mesh::new(gpu, &quad, &[0, 1, 2, 0, 2, 3]);
-    let frame = render(
-        gpu,
-        &[Draw {
-            pipeline: &pipeline,
-            mesh: &mesh,
-            binding: &binding,
-        }],
-        format,
-        4,
-        4,
-        [0.0; 4],
-    )
-    .expect("a frame");
-    frame
-        .pixels
-        .iter()
-        .map(|p| p.map(|c| (c * 255.0).round() as u8))
-        .collect()
+    });
+    let mesh = Mesh::new(gpu, &quad, &support::QUAD_INDICES);
+    support::pixels(gpu, (&pipeline, &mesh, &binding), 4, 4)
 }
 
 /// Each quadrant of the 4x4 frame is its texel times the tint.
@@ -176,36 +152,13 @@ fn every_uniform_block_is_bound() {
             &[&texture],
         )
         .expect("binding");
-    let v = |x: f32, y: f32, u: f32, t: f32| blocks::Vertex {
+    let quad = support::QUAD_CORNERS.map(|[x, y, u, t]| blocks::Vertex {
         a_position: [x, y],
         a_uv: [u, t],
-    };
-    let quad = [
-        v(-1.0, 1.0, 0.0, 0.0),
-        v(-1.0, -1.0, 0.0, 1.0),
-        v(1.0, -1.0, 1.0, 1.0),
-        v(1.0, 1.0, 1.0, 0.0),
-    ];
-    let mesh = Mesh::new(&gpu, &quad, &[0, 1, 2, 0, 2, 3]);
-    let frame = |binding: &glint_runtime::Binding| -> Vec<[u8; 4]> {
-        render(
-            &gpu,
-            &[Draw {
-                pipeline: &pipeline,
-                mesh: &mesh,
-                binding,
-            }],
-            format,
-            8,
-            4,
-            [0.0; 4],
-        )
-        .expect("a frame")
-        .pixels
-        .iter()
-        .map(|p| p.map(|c| (c * 255.0).round() as u8))
-        .collect()
-    };
+    });
+    let mesh = Mesh::new(&gpu, &quad, &support::QUAD_INDICES);
+    let frame =
+        |binding: &glint_runtime::Binding| support::pixels(&gpu, (&pipeline, &mesh, binding), 8, 4);
     let check = |pixels: &[[u8; 4]], gain: f32| {
         for y in 0..4 {
             for x in 0..8 {

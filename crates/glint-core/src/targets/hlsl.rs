@@ -15,11 +15,7 @@ pub(super) fn write(
     use naga::back::hlsl;
     let mut binding_map = hlsl::BindingMap::new();
     let mut placed = Vec::new();
-    for (_, var) in module.global_variables.iter() {
-        let Some(b) = var.binding else { continue };
-        let Some(slot) = map.get(b.binding) else {
-            continue;
-        };
+    for (var, b, slot) in map.bound(module) {
         // naga reaches samplers through a heap and an index buffer (how wgpu's Direct3D 12
         // back end binds them); the index it uses is the binding, which the rewrite below
         // turns into the sampler's own register.

@@ -260,6 +260,17 @@ impl BindingMap {
     pub fn get(&self, binding: u32) -> Option<&Slot> {
         self.slots.iter().find(|s| s.binding == binding)
     }
+
+    /// The global variables of `module` that the map places: each with its binding and slot.
+    pub(crate) fn bound<'m>(
+        &'m self,
+        module: &'m naga::Module,
+    ) -> impl Iterator<Item = (&'m naga::GlobalVariable, naga::ResourceBinding, &'m Slot)> {
+        module.global_variables.iter().filter_map(|(_, var)| {
+            let b = var.binding?;
+            Some((var, b, self.get(b.binding)?))
+        })
+    }
 }
 
 fn resource_kind(module: &naga::Module, var: &naga::GlobalVariable) -> Option<ResourceKind> {

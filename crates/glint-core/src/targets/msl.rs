@@ -14,11 +14,7 @@ pub(super) fn write(
     use naga::back::msl;
     let mut resources = msl::EntryPointResources::default();
     let mut placed = Vec::new();
-    for (_, var) in module.global_variables.iter() {
-        let Some(b) = var.binding else { continue };
-        let Some(slot) = map.get(b.binding) else {
-            continue;
-        };
+    for (var, b, slot) in map.bound(module) {
         let index = u8::try_from(slot.msl_index)
             .map_err(|_| format!("{} needs MSL index {}", slot.name, slot.msl_index))?;
         let mut target = msl::BindTarget::default();

@@ -22,3 +22,47 @@ pub fn float_format(gpu: &Gpu) -> wgpu::TextureFormat {
     .find(|f| gpu.can_render_to(*f))
     .expect("the adapter renders Rgba32Float or Rgba16Float")
 }
+
+/// The corners of a quad over the whole frame, counter-clockwise: (x, y) in clip space and
+/// (u, v) with v down, as [`QUAD_INDICES`] draws them.
+pub const QUAD_CORNERS: [[f32; 4]; 4] = [
+    [-1.0, 1.0, 0.0, 0.0],
+    [-1.0, -1.0, 0.0, 1.0],
+    [1.0, -1.0, 1.0, 1.0],
+    [1.0, 1.0, 1.0, 0.0],
+];
+
+/// The quad's two triangles.
+pub const QUAD_INDICES: [u32; 6] = [0, 1, 2, 0, 2, 3];
+
+/// Draws `mesh` with `pipeline` and `binding` into a `width` x `height` `Rgba8Unorm` frame
+/// cleared to transparent black: its pixels as bytes, row by row.
+pub fn pixels(
+    gpu: &Gpu,
+    (pipeline, mesh, binding): (
+        &glint_runtime::Pipeline,
+        &glint_runtime::Mesh,
+        &glint_runtime::Binding,
+    ),
+    width: u32,
+    height: u32,
+) -> Vec<[u8; 4]> {
+    let frame = glint_runtime::render(
+        gpu,
+        &[glint_runtime::Draw {
+            pipeline,
+            mesh,
+            binding,
+        }],
+        wgpu::TextureFormat::Rgba8Unorm,
+        width,
+        height,
+        [0.0; 4],
+    )
+    .expect("a frame");
+    frame
+        .pixels
+        .iter()
+        .map(|p| p.map(|c| (c * 255.0).round() as u8))
+        .collect()
+}
