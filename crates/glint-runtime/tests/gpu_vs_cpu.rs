@@ -7,7 +7,7 @@
 
 use glint_lighting::camera::{look_at, perspective};
 use glint_lighting::linalg::{v3, v4, M4, V4};
-use glint_lighting::{lecture, Light, Material, Products, Uniforms};
+use glint_lighting::{lecture, Material, Products, Uniforms};
 use glint_runtime::mesh::uv_sphere;
 use glint_runtime::{program, render, Draw, Gpu, Mesh, Pipeline};
 use shaders::lecture as prog;
@@ -53,14 +53,8 @@ fn non_uniform_scale_breaks_the_lectures_normals_and_not_the_robust_model() {
 fn lecture_against_models(gpu: &Gpu, model: M4<f64>) -> (Vec<String>, Vec<String>) {
     let (w, h) = (160u32, 160u32);
     let shininess = 20.0;
-    let light = Light {
-        ambient: v4(0.2, 0.2, 0.2, 1.0),
-        diffuse: v4(1.0, 1.0, 1.0, 1.0),
-        specular: v4(1.0, 1.0, 1.0, 1.0),
-        position: v4(1.0, 2.0, 3.0, 1.0),
-        spot: None,
-        attenuation: None,
-    };
+    // The lecture's light, a material of this test's own.
+    let (light, ..) = glint_lighting::scene::lecture_scene(shininess);
     let material = Material::new(
         v4(1.0, 0.0, 1.0, 1.0),
         v4(1.0, 0.8, 0.0, 1.0),
