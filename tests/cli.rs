@@ -682,13 +682,10 @@ fn the_allocator_keeps_what_a_compile_frees() {
 /// binary lists what it imports).
 fn the_binary_loads_no_math_library() {
     let bin = std::fs::read(env!("CARGO_BIN_EXE_glint")).expect("the binary");
-    let needs_libm = bin.windows(10).any(|w| w == b"libm.so.6\0");
-    if cfg!(all(target_os = "linux", target_env = "gnu")) {
-        assert!(
-            !needs_libm,
-            "the glint binary needs libm.so.6: a math function is missing from src/cmath.rs"
-        );
-    }
+    assert!(
+        !bin.windows(10).any(|w| w == b"libm.so.6\0"),
+        "the glint binary needs libm.so.6: a math function is missing from src/cmath.rs"
+    );
 }
 
 fn render_every_bundled_scene() {
@@ -1459,7 +1456,7 @@ fn render_watch_follows_shaders_their_includes_and_maps() {
 glint_testkit::harness! {
     #[needs(glint_testkit::tool("naga"), glint_testkit::tool("tint"))] many_functions_compile_with_their_wgsl_checked_in_parts,
     the_allocator_keeps_what_a_compile_frees,
-    the_binary_loads_no_math_library,
+    #[needs(glint_testkit::GLIBC_LINUX)] the_binary_loads_no_math_library,
     #[needs(glint_testkit::tool("spirv-val"))] spirv_only_compiles_write_no_wgsl_and_keep_what_only_wgsl_lacks,
     #[needs(glint_testkit::GPU)] render_watch_follows_edits_and_keeps_the_last_good_image,
     #[needs(glint_testkit::GPU)] render_watch_follows_shaders_their_includes_and_maps,

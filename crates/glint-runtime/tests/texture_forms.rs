@@ -16,9 +16,12 @@ const RECT: [u8; 16] = [
 ];
 
 fn draw(gpu: &glint_runtime::Gpu, pick: i32) -> Vec<[u8; 4]> {
-    let format = wgpu::TextureFormat::Rgba8Unorm;
-    let pipeline =
-        Pipeline::new(gpu, &program!(shaders::texture_forms, Uniforms), format).expect("pipeline");
+    let pipeline = Pipeline::new(
+        gpu,
+        &program!(shaders::texture_forms, Uniforms),
+        support::PIXELS_FORMAT,
+    )
+    .expect("pipeline");
     let options = TextureOptions {
         srgb: false,
         nearest: true,

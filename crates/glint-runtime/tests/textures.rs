@@ -17,9 +17,12 @@ const TEXELS: [u8; 16] = [
 /// Draws a quad over a 4x4 frame sampling `texture` at nearest, tinted by `tint`: the frame's
 /// pixels as bytes.
 fn draw(gpu: &glint_runtime::Gpu, texture: &Texture, tint: glam::Vec4) -> Vec<[u8; 4]> {
-    let format = wgpu::TextureFormat::Rgba8Unorm;
-    let pipeline =
-        Pipeline::new(gpu, &program!(shaders::textured, Uniforms), format).expect("pipeline");
+    let pipeline = Pipeline::new(
+        gpu,
+        &program!(shaders::textured, Uniforms),
+        support::PIXELS_FORMAT,
+    )
+    .expect("pipeline");
     let uniforms = textured::Uniforms::new(glam::Vec2::ONE, tint);
     let binding = pipeline
         .bind_with(gpu, &uniforms, &[texture])
@@ -115,9 +118,12 @@ fn a_binding_needs_every_texture() {
 fn every_uniform_block_is_bound() {
     use shaders::blocks;
     let gpu = support::gpu();
-    let format = wgpu::TextureFormat::Rgba8Unorm;
-    let pipeline =
-        Pipeline::new(&gpu, &program!(shaders::blocks, Uniforms), format).expect("pipeline");
+    let pipeline = Pipeline::new(
+        &gpu,
+        &program!(shaders::blocks, Uniforms),
+        support::PIXELS_FORMAT,
+    )
+    .expect("pipeline");
     let texture = Texture::from_rgba8(
         &gpu,
         2,

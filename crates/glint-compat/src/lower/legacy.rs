@@ -1,6 +1,7 @@
 //! The legacy built-in names lowering changes, one table each: the texture functions
 //! (`texture2D` -> `texture`) and the other built-ins the rewriter replaces. The version rules
-//! (`collect`), the rewriter and the texture-form pass (`texture_forms`) all ask these.
+//! (`collect`) and the rewriter ask these, and the language server's hover asks
+//! [`texture_function`].
 
 /// Every legacy texture function: its name, its modern name, and whether its result was a
 /// vec4 that the modern call returns as a float (the shadow functions).

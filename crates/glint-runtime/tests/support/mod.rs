@@ -35,8 +35,11 @@ pub const QUAD_CORNERS: [[f32; 4]; 4] = [
 /// The quad's two triangles.
 pub const QUAD_INDICES: [u32; 6] = [0, 1, 2, 0, 2, 3];
 
-/// Draws `mesh` with `pipeline` and `binding` into a `width` x `height` `Rgba8Unorm` frame
-/// cleared to transparent black: its pixels as bytes, row by row.
+/// The format of the frames [`pixels`] draws: the pipelines it draws with are made for it.
+pub const PIXELS_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
+
+/// Draws `mesh` with `pipeline` (made for [`PIXELS_FORMAT`]) and `binding` into a `width` x
+/// `height` frame cleared to transparent black: its pixels as bytes, row by row.
 pub fn pixels(
     gpu: &Gpu,
     (pipeline, mesh, binding): (
@@ -54,7 +57,7 @@ pub fn pixels(
             mesh,
             binding,
         }],
-        wgpu::TextureFormat::Rgba8Unorm,
+        PIXELS_FORMAT,
         width,
         height,
         [0.0; 4],
