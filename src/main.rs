@@ -2,8 +2,6 @@
 
 // The binary is the one place that writes to stdout and stderr.
 #![allow(clippy::print_stdout, clippy::print_stderr)]
-// On glibc Linux the process starts at glint's own `main` (see there why), not Rust's.
-#![cfg_attr(all(target_os = "linux", target_env = "gnu", not(test)), no_main)]
 
 use std::io::{IsTerminal, Write};
 use std::path::{Path, PathBuf};
@@ -14,14 +12,8 @@ use glint_core::{
     Options, Severity, Stage, Target,
 };
 
-mod alloc;
-#[cfg(all(target_os = "linux", target_env = "gnu"))]
-mod cmath;
 mod gpu_commands;
 mod lecture;
-mod stack;
-#[cfg(all(target_os = "linux", target_env = "gnu", not(test)))]
-mod start;
 
 const EXIT_STATUS: &str = "\
 LINTS (warnings; -A CODE silences one, -W CODE reports it again, --deny warnings fails on any):
@@ -259,18 +251,11 @@ struct Outcome {
     status: u8,
 }
 
-/// The system allocator, then mimalloc for a command with much to allocate (src/alloc.rs).
-#[global_allocator]
-static ALLOCATOR: alloc::Allocator = alloc::Allocator;
-
-/// The process's entry elsewhere: Rust's runtime start.
-#[cfg(not(all(target_os = "linux", target_env = "gnu", not(test))))]
 fn main() -> std::process::ExitCode {
     std::process::ExitCode::from(glint_main())
 }
 
 fn glint_main() -> u8 {
-    alloc::init();
     // Panics are caught and reported as internal errors; the default hook's message would
     // only duplicate that.
     std::panic::set_hook(Box::new(|_| {}));
@@ -299,36 +284,19 @@ fn glint_main() -> u8 {
         ) => c.message_format,
         _ => MessageFormat::Human,
     };
-    // naga's parsers recurse. `check`, `compile` and `reflect` run on a deep stack mapped
-    // here (src/stack.rs); the other commands (a language server, renders, the report) get a
-    // worker thread with as deep a stack. A thread costs about a third of a small compile
-    // (BENCHMARKS.md).
-    let compiles = matches!(
-        cli.command,
-        Some(Command::Check(_) | Command::Compile { .. } | Command::Reflect { .. })
-    );
-    let worker = if compiles {
-        Ok(Ok(stack::on_compile_stack(move |deep| {
-            std::panic::catch_unwind(move || run(cli, format, deep))
-        })))
-    } else {
-        // A language server, a render, the lecture's run or the report allocates much.
-        alloc::use_mimalloc();
-        // Mesa's Vulkan device-select layer looks for a display session to choose a GPU and
-        // prints "XDG_RUNTIME_DIR is invalid" twice on a headless machine; glint picks its
-        // adapter itself, so the layer is turned off (unless the user set the variable),
-        // before the worker starts.
-        if std::env::var_os("NODEVICE_SELECT").is_none() {
-            std::env::set_var("NODEVICE_SELECT", "1");
-        }
-        std::thread::Builder::new()
-            .stack_size(glint_core::COMPILE_STACK)
-            .spawn(move || std::panic::catch_unwind(move || run(cli, format, true)))
-            .map(|h| h.join())
-    };
-    match worker {
-        Ok(Ok(Ok(code))) => code,
-        Ok(Ok(Err(p))) | Ok(Err(p)) => {
+    // Mesa's Vulkan device-select layer looks for a display session to choose a GPU and
+    // prints "XDG_RUNTIME_DIR is invalid" twice on a headless machine; glint picks its
+    // adapter itself, so the layer is turned off (unless the user set the variable). The
+    // process has one thread here: nothing reads the environment while it changes.
+    if std::env::var_os("NODEVICE_SELECT").is_none() {
+        std::env::set_var("NODEVICE_SELECT", "1");
+    }
+    // naga's parsers recurse: glint-core compiles on a stack deep enough of its own, so every
+    // command runs here, on the main thread.
+    let outcome = std::panic::catch_unwind(move || run(cli, format));
+    match outcome {
+        Ok(code) => code,
+        Err(p) => {
             let msg = p
                 .downcast_ref::<&str>()
                 .map(|s| s.to_string())
@@ -340,10 +308,6 @@ fn glint_main() -> u8 {
                 other => eprint!("{}", glint_core::render::usage_error(other, None, &text)),
             }
             3
-        }
-        Err(e) => {
-            eprintln!("glint: cannot start: {e}");
-            2
         }
     }
 }
@@ -364,11 +328,11 @@ fn requested_format() -> MessageFormat {
     value.and_then(|v| v.parse().ok()).unwrap_or_default()
 }
 
-/// Runs the command; `deep_stack`: this thread has [`glint_core::COMPILE_STACK`] of stack.
-fn run(cli: Cli, format: MessageFormat, deep_stack: bool) -> u8 {
+/// Runs the command.
+fn run(cli: Cli, format: MessageFormat) -> u8 {
     let result = match cli.command.unwrap_or(Command::Lecture { out_dir: None }) {
         Command::Lecture { out_dir } => lecture::run(out_dir.as_deref()),
-        Command::Check(common) => check_or_compile(&common, None, None, deep_stack),
+        Command::Check(common) => check_or_compile(&common, None, None),
         Command::Report { out_dir, quick } => gpu_commands::report(&out_dir, quick),
         Command::Render {
             scene,
@@ -396,9 +360,8 @@ fn run(cli: Cli, format: MessageFormat, deep_stack: bool) -> u8 {
             common,
             format,
             target,
-        } => parse_emits(&target).and_then(|targets| {
-            check_or_compile(&common, None, Some((format, targets)), deep_stack)
-        }),
+        } => parse_emits(&target)
+            .and_then(|targets| check_or_compile(&common, None, Some((format, targets)))),
         Command::Compile {
             common,
             out_dir,
@@ -417,7 +380,6 @@ fn run(cli: Cli, format: MessageFormat, deep_stack: bool) -> u8 {
                     name,
                 }),
                 None,
-                deep_stack,
             )
         }),
     };
@@ -590,7 +552,6 @@ fn check_or_compile(
     common: &CommonArgs,
     compile: Option<CompileArgs>,
     reflect: Option<(ReflectFormat, Vec<Emit>)>,
-    deep_stack: bool,
 ) -> Result<Outcome, UsageError> {
     let emits = compile
         .as_ref()
@@ -625,7 +586,6 @@ fn check_or_compile(
         verify_wgsl: true,
         lints: true,
         targets,
-        on_caller_stack: deep_stack,
     };
     let mut status = 0u8;
     for p in &programs {
@@ -636,10 +596,6 @@ fn check_or_compile(
             inputs.push(files.add_stage(path.display().to_string(), text, *stage));
         }
         let include_errors = glint_core::load_includes(&mut files, &inputs, &options.lower);
-        // The program's files and what they include.
-        if files.iter().map(|(_, f)| f.text.len()).sum::<usize>() >= alloc::MIMALLOC_FROM_BYTES {
-            alloc::use_mimalloc();
-        }
         if !include_errors.is_empty() {
             print_diagnostics(&files, &include_errors, common.message_format);
             status = status.max(1);

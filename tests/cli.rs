@@ -649,45 +649,6 @@ fn spirv_only_compiles_write_no_wgsl_and_keep_what_only_wgsl_lacks() {
     }
 }
 
-fn the_allocator_keeps_what_a_compile_frees() {
-    // main.rs sets mimalloc's purge_delay to -1 (by the option's number): mimalloc's own
-    // statistics show no purge, where its default (10 ms, asked for through the variable that
-    // overrides glint's choice) purges on the same compile.
-    let d = temp("purge");
-    let f = d.join("many.frag");
-    std::fs::write(&f, many_functions(1500, false)).expect("write");
-    let purges = |delay: Option<&str>| {
-        let mut cmd = Command::new(env!("CARGO_BIN_EXE_glint"));
-        cmd.args(["compile", f.to_str().unwrap(), "-o", d.to_str().unwrap()])
-            .env("MIMALLOC_SHOW_STATS", "1");
-        if let Some(delay) = delay {
-            cmd.env("MIMALLOC_PURGE_DELAY", delay);
-        }
-        let o = cmd.output().expect("glint runs");
-        assert!(o.status.success(), "{:?}", text(&o));
-        let stderr = text(&o).1;
-        let line = stderr
-            .lines()
-            .find(|l| l.trim_start().starts_with("purges:"))
-            .unwrap_or_else(|| panic!("no purge count in mimalloc's statistics: {stderr}"));
-        line.split_whitespace().nth(1).expect("a count").to_string()
-    };
-    assert_eq!(purges(None), "0");
-    assert_ne!(purges(Some("10")), "0");
-}
-
-/// The binary defines the C math functions it calls (src/cmath.rs), so glibc Linux does not
-/// load `libm.so.6` for it (0.15 ms of every process). A dependency that comes to call another
-/// one brings the library back: add the function there (`nm -D --undefined-only` on the
-/// binary lists what it imports).
-fn the_binary_loads_no_math_library() {
-    let bin = std::fs::read(env!("CARGO_BIN_EXE_glint")).expect("the binary");
-    assert!(
-        !bin.windows(10).any(|w| w == b"libm.so.6\0"),
-        "the glint binary needs libm.so.6: a math function is missing from src/cmath.rs"
-    );
-}
-
 fn render_every_bundled_scene() {
     let d = temp("render");
     let mut scenes: Vec<_> = std::fs::read_dir(root().join("scenes"))
@@ -1455,8 +1416,6 @@ fn render_watch_follows_shaders_their_includes_and_maps() {
 
 glint_testkit::harness! {
     #[needs(glint_testkit::tool("naga"), glint_testkit::tool("tint"))] many_functions_compile_with_their_wgsl_checked_in_parts,
-    the_allocator_keeps_what_a_compile_frees,
-    #[needs(glint_testkit::GLIBC_LINUX)] the_binary_loads_no_math_library,
     #[needs(glint_testkit::tool("spirv-val"))] spirv_only_compiles_write_no_wgsl_and_keep_what_only_wgsl_lacks,
     #[needs(glint_testkit::GPU)] render_watch_follows_edits_and_keeps_the_last_good_image,
     #[needs(glint_testkit::GPU)] render_watch_follows_shaders_their_includes_and_maps,

@@ -33,12 +33,6 @@ pub struct Options {
     /// The languages to write besides SPIR-V and WGSL (which every compile writes: the
     /// reflection and the checks read them): GLSL ES 300, GLSL 330, MSL, HLSL.
     pub targets: Vec<Target>,
-    /// The calling thread has [`COMPILE_STACK`] bytes of stack left (a thread made with that
-    /// stack size, or a stack the caller mapped, as the CLI does): compile on it. Off (the
-    /// default), a compile asks how much stack is left and maps a stack of its own when that
-    /// is less than [`MIN_STACK`]; on a process's main thread asking costs a read of
-    /// `/proc/self/maps`, so the main thread always gets a stack of its own.
-    pub on_caller_stack: bool,
 }
 
 impl Default for Options {
@@ -50,7 +44,6 @@ impl Default for Options {
             verify_wgsl: true,
             lints: true,
             targets: Vec::new(),
-            on_caller_stack: false,
         }
     }
 }
@@ -167,11 +160,9 @@ pub fn compile_program(
     };
     // The main thread's stack (8 MB by default) is less than MIN_STACK, and asking how much
     // is left of it reads /proc: it always compiles on a stack of its own. Other threads (a
-    // test's has 2 MB, a worker's may have plenty) ask, unless the caller said.
-    let here = options.on_caller_stack || {
-        let main_thread = std::thread::current().name() == Some("main");
-        !main_thread && stacker::remaining_stack().is_some_and(|r| r >= MIN_STACK)
-    };
+    // test's has 2 MB, a worker's may have plenty) ask.
+    let here = std::thread::current().name() != Some("main")
+        && stacker::remaining_stack().is_some_and(|r| r >= MIN_STACK);
     let result = if here {
         guarded()
     } else {
@@ -220,8 +211,7 @@ pub fn compile_with_includes(
 }
 
 /// The stack a compile runs on when the caller's has less than [`MIN_STACK`] left (mapped
-/// on demand: only what it touches is memory), and what [`Options::on_caller_stack`]
-/// promises.
+/// on demand: only what it touches is memory).
 pub const COMPILE_STACK: usize = 256 << 20;
 
 /// A caller's thread with this much stack left compiles on it (a worker made with a deep

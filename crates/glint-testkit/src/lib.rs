@@ -1,6 +1,6 @@
 //! glint's test harness for tests that need something Rust does not provide: an external
-//! validator on `PATH` (glslangValidator, spirv-val, spirv-dis, naga, tint), a wgpu adapter,
-//! or the platform (glibc Linux) where what a test checks is done.
+//! validator on `PATH` (glslangValidator, spirv-val, spirv-dis, naga, tint) or a wgpu
+//! adapter.
 //!
 //! A test file sets `harness = false` and ends with [`harness!`], which lists its tests and
 //! what each needs. Where a need is missing, the test is reported as *ignored* in the summary
@@ -36,8 +36,6 @@ pub enum Need {
     Gpu,
     /// A wgpu adapter on GL (llvmpipe), for what must also work without Vulkan.
     Gl,
-    /// Linux with glibc, for what only glint's build there does.
-    GlibcLinux,
 }
 
 /// A wgpu adapter on Vulkan (lavapipe, or a real GPU) or GL (llvmpipe).
@@ -45,9 +43,6 @@ pub const GPU: Need = Need::Gpu;
 
 /// A wgpu adapter on GL (llvmpipe, or a real GPU's GL driver).
 pub const GL: Need = Need::Gl;
-
-/// Linux with glibc (what the test checks is only done there).
-pub const GLIBC_LINUX: Need = Need::GlibcLinux;
 
 /// An executable on `PATH`.
 pub const fn tool(name: &'static str) -> Need {
@@ -110,8 +105,6 @@ impl Need {
                 .then(|| format!("{t} is not on PATH (install {})", package_of(t))),
             Need::Gpu => gpu_missing(false),
             Need::Gl => gpu_missing(true),
-            Need::GlibcLinux => (!cfg!(all(target_os = "linux", target_env = "gnu")))
-                .then(|| "not Linux with glibc".to_string()),
         }
     }
 }
