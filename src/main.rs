@@ -407,6 +407,35 @@ struct CompileArgs {
 struct ProgramFiles {
     name: String,
     files: Vec<(PathBuf, Stage)>,
+    /// Its files of a stage WebGPU lacks, and that stage's name: the program is refused.
+    lacking: Vec<(PathBuf, &'static str)>,
+}
+
+impl ProgramFiles {
+    fn new(name: String) -> Self {
+        ProgramFiles {
+            name,
+            files: Vec::new(),
+            lacking: Vec::new(),
+        }
+    }
+
+    /// Adds a file whose stage the extension (or `-S`) names.
+    fn add(&mut self, path: PathBuf, forced: Option<Stage>) {
+        match stage_of(&path, forced) {
+            Some(stage) => self.files.push((path, stage)),
+            None => {
+                let lacking = Stage::lacking_from_path(&path.to_string_lossy())
+                    .expect("gather adds only files with a stage");
+                self.lacking.push((path, lacking));
+            }
+        }
+    }
+}
+
+/// Whether `path` names a shader stage: one glint compiles, or one WebGPU lacks.
+fn names_a_stage(path: &Path, forced: Option<Stage>) -> bool {
+    stage_of(path, forced).is_some() || Stage::lacking_from_path(&path.to_string_lossy()).is_some()
 }
 
 fn stage_of(path: &Path, forced: Option<Stage>) -> Option<Stage> {
@@ -420,27 +449,27 @@ fn gather(common: &CommonArgs) -> Result<Vec<ProgramFiles>, UsageError> {
         })?),
         None => None,
     };
-    let mut loose = Vec::new();
+    let mut loose: Option<ProgramFiles> = None;
     let mut programs = Vec::new();
     for path in &common.files {
         if path.is_dir() {
             let mut entries: Vec<PathBuf> = std::fs::read_dir(path)
                 .map_err(|e| UsageError::at(path, e))?
                 .filter_map(|e| e.ok().map(|e| e.path()))
-                .filter(|p| p.is_file() && stage_of(p, forced).is_some())
+                .filter(|p| p.is_file() && names_a_stage(p, forced))
                 .collect();
             entries.sort();
             let mut by_name: Vec<ProgramFiles> = Vec::new();
             for p in entries {
                 let stem = Stage::program_name(&p);
-                let stage = stage_of(&p, forced).expect("filtered above");
-                match by_name.iter_mut().find(|g| g.name == stem) {
-                    Some(g) => g.files.push((p, stage)),
-                    None => by_name.push(ProgramFiles {
-                        name: stem,
-                        files: vec![(p, stage)],
-                    }),
-                }
+                let at = match by_name.iter().position(|g| g.name == stem) {
+                    Some(at) => at,
+                    None => {
+                        by_name.push(ProgramFiles::new(stem));
+                        by_name.len() - 1
+                    }
+                };
+                by_name[at].add(p, forced);
             }
             if by_name.is_empty() {
                 return Err(UsageError::at(
@@ -450,23 +479,19 @@ fn gather(common: &CommonArgs) -> Result<Vec<ProgramFiles>, UsageError> {
             }
             programs.extend(by_name);
         } else {
-            let stage = stage_of(path, forced).ok_or_else(|| {
-                UsageError::at(
+            if !names_a_stage(path, forced) {
+                return Err(UsageError::at(
                     path,
-                    "cannot tell the stage from the file name; name it .vert or .frag, or pass -S vert|frag",
-                )
-            })?;
-            loose.push((path.clone(), stage));
+                    "cannot tell the stage from the file name; name it .vert, .frag or .comp, or pass -S vert|frag|comp",
+                ));
+            }
+            loose
+                .get_or_insert_with(|| ProgramFiles::new(Stage::program_name(path)))
+                .add(path.clone(), forced);
         }
     }
-    if !loose.is_empty() {
-        programs.insert(
-            0,
-            ProgramFiles {
-                name: Stage::program_name(&loose[0].0),
-                files: loose,
-            },
-        );
+    if let Some(loose) = loose {
+        programs.insert(0, loose);
     }
     for p in &mut programs {
         p.files.sort_by_key(|f| f.1);
@@ -590,6 +615,25 @@ fn check_or_compile(
     let mut status = 0u8;
     for p in &programs {
         let mut files = Files::new();
+        if !p.lacking.is_empty() {
+            let mut diags = Vec::new();
+            for (path, stage) in &p.lacking {
+                let text = read_source(path)?;
+                let first_line = text.find('\n').unwrap_or(text.len());
+                let id = files.add(path.display().to_string(), text);
+                diags.push(
+                    Diagnostic::error(
+                        "E0119",
+                        format!("{stage} shader has no WebGPU form: WebGPU has vertex, fragment and compute stages only"),
+                    )
+                    .at(glint_core::Span::new(id, 0, first_line), "this file's stage")
+                    .note("move the work into the vertex or fragment shader, or into a compute pass that writes a storage buffer the vertex shader reads"),
+                );
+            }
+            print_diagnostics(&files, &diags, common.message_format);
+            status = status.max(1);
+            continue;
+        }
         let mut inputs = Vec::new();
         for (path, stage) in &p.files {
             let text = read_source(path)?;

@@ -80,6 +80,12 @@ pub fn check_names(program: &str, c: &Compiled) -> Result<(), String> {
         ));
     }
     let r = reflect::reflect(c);
+    if let Some(b) = r.uniform_blocks.iter().find(|b| b.set != 0) {
+        return Err(format!(
+            "uniform block '{}' is in set {}: the generated Rust has one bind group, set 0; declare the block with layout(set = 0) (or no set) for {program}",
+            b.name, b.set
+        ));
+    }
     let mut groups: Vec<(String, Vec<&str>)> = r
         .uniform_blocks
         .iter()

@@ -449,6 +449,24 @@ pub fn lex(file: FileId, text: &str, diags: &mut Vec<Diagnostic>) -> Vec<Token> 
                         space,
                         hide: 0,
                     });
+                    // `#pragma` takes any text to the end of its line (`#pragma parameter
+                    // GAMMA "Gamma" 2.2 1.0 3.0 0.1`), and glint honours none: the text is
+                    // read past, not lexed, so its quotes are not stray characters.
+                    let n = tokens.len();
+                    if n >= 2
+                        && tokens[n - 1].is("pragma")
+                        && tokens[n - 2].is("#")
+                        && tokens[n - 2].first
+                        && tokens[n - 2].line == line
+                    {
+                        while i < bytes.len() && bytes[i] != b'\n' {
+                            i += if bytes[i] == b'\\' && bytes.get(i + 1) == Some(&b'\n') {
+                                2
+                            } else {
+                                1
+                            };
+                        }
+                    }
                 }
                 first = false;
                 space = false;
@@ -559,5 +577,21 @@ mod tests {
         let kinds: Vec<Kind> = t.iter().map(|t| t.kind).collect();
         assert_eq!(kinds, [Kind::Ident, Kind::Invalid, Kind::Ident]);
         assert_eq!(&*t[1].text, "@");
+    }
+
+    #[test]
+    fn pragma_text_is_read_past() {
+        let mut d = Vec::new();
+        let t = lex(
+            FileId(0),
+            "#pragma parameter G \"Gamma \\\n(sRGB)\" 2.2 1.0 3.0 0.1\n  # pragma x @\na",
+            &mut d,
+        );
+        assert!(d.is_empty());
+        let v: Vec<(&str, u32)> = t.iter().map(|t| (&*t.text, t.line)).collect();
+        assert_eq!(
+            v,
+            [("#", 0), ("pragma", 0), ("#", 1), ("pragma", 1), ("a", 2)]
+        );
     }
 }

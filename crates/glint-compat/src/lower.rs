@@ -119,6 +119,8 @@ pub struct Block {
     pub instance: Option<String>,
     /// Members as the user declared them.
     pub members: Vec<(String, Ty)>,
+    /// The descriptor set (bind group): the user's `layout(set = N)`, else 0.
+    pub set: u32,
     pub binding: u32,
     pub buffer: bool,
     pub stages: Vec<Stage>,
@@ -618,6 +620,10 @@ fn tok_span(toks: &[Token], r: &std::ops::Range<usize>) -> Span {
 
 /// The largest `layout(binding = N)` glint takes.
 const MAX_BINDING: u32 = 65535;
+
+/// The largest descriptor set (bind group) a layout may name: WebGPU's default
+/// maxBindGroups is 4, its adapters' limit at most 8 (W1008 tells a program over 4).
+const MAX_SET: u32 = 7;
 
 struct UserBlock {
     info: Block,

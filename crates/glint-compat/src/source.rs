@@ -27,7 +27,8 @@ pub enum ReadError {
     TooLarge,
     /// UTF-16 text (a byte-order mark).
     Utf16,
-    /// Not UTF-8: the offset of the first invalid byte.
+    /// Neither UTF-8 nor 8-bit text (a NUL or another control character where the UTF-8 is
+    /// invalid): the offset of the first invalid byte.
     NotUtf8(usize),
 }
 
@@ -47,7 +48,7 @@ impl fmt::Display for ReadError {
             }
             ReadError::NotUtf8(at) => write!(
                 f,
-                "not UTF-8 text (invalid byte at offset {at}); is this a shader source file?"
+                "not text (invalid UTF-8 at offset {at}, and control characters no 8-bit text has); is this a shader source file?"
             ),
         }
     }
@@ -100,7 +101,23 @@ pub fn read_source(path: &Path) -> Result<String, ReadError> {
     if bytes.starts_with(&[0xFF, 0xFE]) || bytes.starts_with(&[0xFE, 0xFF]) {
         return Err(ReadError::Utf16);
     }
-    String::from_utf8(bytes).map_err(|e| ReadError::NotUtf8(e.utf8_error().valid_up_to()))
+    String::from_utf8(bytes).or_else(|e| {
+        let at = e.utf8_error().valid_up_to();
+        eight_bit_text(&e.into_bytes()).ok_or(ReadError::NotUtf8(at))
+    })
+}
+
+/// Text that is not UTF-8, read as ISO 8859-1 (each byte the character of that number), as
+/// editors that save Latin-1 or Windows-1252 wrote it: GLSL's character set is ASCII, and
+/// characters outside it may stand in comments (where they are read past) and nowhere else
+/// (where the lexer names them). `None` for bytes no such text holds: a NUL, or a control
+/// character other than tab, line feed, vertical tab, form feed and carriage return.
+fn eight_bit_text(bytes: &[u8]) -> Option<String> {
+    let text_byte = |b: u8| b >= 0x20 || matches!(b, b'\t' | b'\n' | 0x0B | 0x0C | b'\r');
+    bytes
+        .iter()
+        .all(|&b| text_byte(b) && b != 0x7F)
+        .then(|| bytes.iter().map(|&b| char::from(b)).collect())
 }
 
 /// Writes `bytes` to `path` as [`replace_atomic`] does, unless a regular file there already
@@ -244,7 +261,14 @@ mod tests {
         std::fs::write(&utf16, [0xFF, 0xFE, b'#', 0]).expect("write");
         assert!(matches!(read_source(&utf16), Err(ReadError::Utf16)));
         let bad = d.join("bad.vert");
-        std::fs::write(&bad, [b'a', 0xC3]).expect("write");
+        std::fs::write(&bad, [b'a', 0xC3, 0]).expect("write");
         assert!(matches!(read_source(&bad), Err(ReadError::NotUtf8(1))));
+        // ISO 8859-1 text: each byte its character.
+        let latin1 = d.join("latin1.vert");
+        std::fs::write(&latin1, b"// caf\xe9\nvoid main() {}\n").expect("write");
+        assert_eq!(
+            read_source(&latin1).expect("8-bit text"),
+            "// caf\u{e9}\nvoid main() {}\n"
+        );
     }
 }

@@ -37,6 +37,24 @@ impl Stage {
         Stage::from_name(&ext)
     }
 
+    /// The stage GLSL has and WebGPU lacks that a file name implies (glslangValidator's
+    /// extensions: `.geom`, `.tesc`, `.tese`, `.mesh`, `.task`, and the ray-tracing ones),
+    /// named for a diagnostic: `"a geometry"`.
+    pub fn lacking_from_path(path: &str) -> Option<&'static str> {
+        let name = path.rsplit(['/', '\\']).next().unwrap_or(path);
+        let name = name.strip_suffix(".glsl").unwrap_or(name);
+        let ext = name.rsplit_once('.')?.1.to_ascii_lowercase();
+        Some(match ext.as_str() {
+            "geom" | "gs" => "a geometry",
+            "tesc" => "a tessellation control",
+            "tese" => "a tessellation evaluation",
+            "mesh" => "a mesh",
+            "task" => "a task",
+            "rgen" | "rint" | "rahit" | "rchit" | "rmiss" | "rcall" => "a ray-tracing",
+            _ => return None,
+        })
+    }
+
     /// `vert`, `vertex`, `vs`, `frag`, `fragment`, `fs`, `comp`, `compute`, `cs`.
     pub fn from_name(name: &str) -> Option<Stage> {
         match name {

@@ -506,13 +506,13 @@ fn set_stages(m: &mut Member, stages: &[ShaderStage]) {
     }
 }
 
-/// A block to reflect: name, instance, whether it is the default block, binding, and its
-/// members as the user declared them (name, type, initializer).
+/// A block to reflect: name, instance, whether it is the default block, set and binding,
+/// and its members as the user declared them (name, type, initializer).
 type BlockSource = (
     String,
     Option<String>,
     bool,
-    u32,
+    naga::ResourceBinding,
     Vec<(String, Ty, Option<String>)>,
 );
 
@@ -526,7 +526,7 @@ pub fn reflect(c: &Compiled) -> Reflection {
             p.uniform_block_name.clone(),
             None,
             true,
-            b,
+            crate::usage::default_block(b),
             p.uniforms
                 .iter()
                 .map(|u| (u.name.clone(), u.ty.clone(), u.default.clone()))
@@ -538,7 +538,10 @@ pub fn reflect(c: &Compiled) -> Reflection {
             b.name.clone(),
             b.instance.clone(),
             false,
-            b.binding,
+            naga::ResourceBinding {
+                group: b.set,
+                binding: b.binding,
+            },
             b.members
                 .iter()
                 .map(|(n, t)| (n.clone(), t.clone(), None))
@@ -579,8 +582,8 @@ pub fn reflect(c: &Compiled) -> Reflection {
             name,
             instance,
             default,
-            set: 0,
-            binding,
+            set: binding.group,
+            binding: binding.binding,
             size: end.div_ceil(16) * 16,
             members,
         });

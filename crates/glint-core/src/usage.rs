@@ -8,19 +8,24 @@ use crate::{Compiled, CompiledStage};
 /// The uniform global at `binding` in a stage's module, if the stage declares it.
 pub(crate) fn uniform_global(
     module: &naga::Module,
-    binding: u32,
+    binding: naga::ResourceBinding,
 ) -> Option<(naga::Handle<naga::GlobalVariable>, &naga::GlobalVariable)> {
-    module.global_variables.iter().find(|(_, v)| {
-        v.space == naga::AddressSpace::Uniform
-            && v.binding == Some(naga::ResourceBinding { group: 0, binding })
-    })
+    module
+        .global_variables
+        .iter()
+        .find(|(_, v)| v.space == naga::AddressSpace::Uniform && v.binding == Some(binding))
+}
+
+/// The default block's binding: set 0, where glint places it.
+pub(crate) fn default_block(binding: u32) -> naga::ResourceBinding {
+    naga::ResourceBinding { group: 0, binding }
 }
 
 /// The first stage's module declaring the uniform global at `binding`, and the global (every
 /// stage that declares a block holds all of it).
 pub(crate) fn block_in(
     c: &Compiled,
-    binding: u32,
+    binding: naga::ResourceBinding,
 ) -> Option<(&naga::Module, &naga::GlobalVariable)> {
     c.stages
         .iter()
@@ -30,7 +35,7 @@ pub(crate) fn block_in(
 /// Member indices (naga's, padding counted) of the uniform global at `binding` that a
 /// stage's code reads: member accesses that something refers to (naga's GLSL front end adds
 /// an access for every block member to every function, used or not).
-pub(crate) fn used_members(stage: &CompiledStage, binding: u32) -> HashSet<u32> {
+pub(crate) fn used_members(stage: &CompiledStage, binding: naga::ResourceBinding) -> HashSet<u32> {
     let module = &stage.module;
     let Some((handle, _)) = uniform_global(module, binding) else {
         return HashSet::new();
@@ -63,7 +68,7 @@ pub(crate) fn used_members(stage: &CompiledStage, binding: u32) -> HashSet<u32> 
 
 /// The program's loose uniforms (indices into `Program::uniforms`) that no stage reads.
 pub(crate) fn unread_uniforms(c: &Compiled) -> Vec<usize> {
-    let Some(binding) = c.program.uniform_binding else {
+    let Some(binding) = c.program.uniform_binding.map(default_block) else {
         return Vec::new();
     };
     let Some((module, var)) = block_in(c, binding) else {

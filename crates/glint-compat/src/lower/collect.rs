@@ -180,7 +180,16 @@ impl StageCx {
                         );
                     }
                 }
-                Item::Block(b) => self.collect_block(b, idx, diags),
+                Item::Block(b) => {
+                    self.check_block_layout(&b.quals, diags);
+                    for m in &b.members {
+                        self.check_block_layout(&m.quals, diags);
+                    }
+                    self.collect_block(b, idx, diags);
+                }
+                Item::QualifierOnly(q, _) if is_default_block_layout(q) => {
+                    self.check_block_layout(q, diags);
+                }
                 _ => {}
             }
         }
@@ -387,6 +396,18 @@ impl StageCx {
                 )
                 .at(d.1, "gl_FragData used here")
                 .also(c, "gl_FragColor used here"),
+            );
+        }
+    }
+
+    /// A uniform or buffer block's layout (or the default one, `layout(std140) uniform;`):
+    /// `row_major` has no form in WGSL or naga, whose matrices are column-major.
+    fn check_block_layout(&self, quals: &parse::Qualifiers, diags: &mut Vec<Diagnostic>) {
+        if let Some((_, _, tok)) = quals.layout.iter().find(|l| &*l.0 == "row_major") {
+            diags.push(
+                Diagnostic::error("E0336", "row_major matrices are not supported")
+                    .at(self.toks[*tok].span, "no WGSL form")
+                    .note("WGSL's matrices are column-major: drop row_major and upload each matrix transposed (or transpose it where the shader reads it)"),
             );
         }
     }
@@ -894,3 +915,13 @@ pub(super) const MAX_CLIP_DISTANCES: u32 = 8;
 /// The largest `layout(location = N)` glint takes (GL's and WebGPU's limits are far lower; a
 /// larger number is a typo or an attack, and location arithmetic stays far from overflow).
 pub(super) const MAX_LOCATION: u32 = 1023;
+
+/// `layout(std140) uniform;`, `layout(shared, column_major) uniform;`,
+/// `layout(std430) buffer;`: the layout later blocks of that storage take by default (GLSL
+/// 4.60, 4.4.5), declaring nothing.
+pub(super) fn is_default_block_layout(q: &parse::Qualifiers) -> bool {
+    matches!(q.storage(), Some(Storage::Uniform | Storage::Buffer))
+        && !q.layout.is_empty()
+        && q.other.is_empty()
+        && q.interpolation.is_none()
+}

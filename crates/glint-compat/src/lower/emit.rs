@@ -92,12 +92,27 @@ impl ProgramCx {
             }
         }
 
+        // What `layout(std140) buffer;` makes of later buffer blocks without a packing of
+        // their own (uniform blocks are std140 whatever the default says: shared and
+        // packed lay out as std140 does, as glslang lays them out).
+        let mut buffer_packing = "std430";
         for (idx, item) in s.items.iter().enumerate() {
             if Some(idx) == first_uniform_item {
                 self.emit_uniform_section(&mut w, &needed, &injected, &mut emitted, file_start);
             }
             match item {
                 Item::Empty(_) | Item::Precision(_) => {}
+                Item::QualifierOnly(q, _) if collect::is_default_block_layout(q) => {
+                    if q.storage() == Some(Storage::Buffer) {
+                        for (k, _, _) in &q.layout {
+                            match &**k {
+                                "std140" | "shared" | "packed" => buffer_packing = "std140",
+                                "std430" => buffer_packing = "std430",
+                                _ => {}
+                            }
+                        }
+                    }
+                }
                 Item::QualifierOnly(q, r) => {
                     if q.other.iter().any(|&i| toks[i].is("invariant")) {
                         diags.push(
@@ -118,7 +133,14 @@ impl ProgramCx {
                     }
                 }
                 Item::Var(var) => self.emit_var(&mut w, s, si, idx, var, &edits, &injected),
-                Item::Block(b) => self.emit_block(&mut w, s, si, idx, b, &edits, &mut emitted),
+                Item::Block(b) => {
+                    let cx = BlockCx {
+                        si,
+                        idx,
+                        buffer_packing,
+                    };
+                    self.emit_block(&mut w, s, cx, b, &edits, &mut emitted);
+                }
                 Item::Function(f) => {
                     emit_range(&mut w, toks, f.range.clone(), &edits);
                 }
@@ -396,17 +418,20 @@ impl ProgramCx {
         w.gen_lines("", io.span);
     }
 
-    #[allow(clippy::too_many_arguments)]
     pub(super) fn emit_block(
         &self,
         w: &mut Writer,
         s: &StageCx,
-        si: usize,
-        idx: usize,
+        cx: BlockCx,
         b: &BlockDecl,
         edits: &Edits,
         emitted: &mut HashSet<Text>,
     ) {
+        let BlockCx {
+            si,
+            idx,
+            buffer_packing,
+        } = cx;
         let toks = &s.toks;
         if &*b.name == "gl_PerVertex" {
             return;
@@ -440,7 +465,12 @@ impl ProgramCx {
             .quals
             .layout
             .iter()
-            .filter(|(k, _, _)| !matches!(&**k, "binding" | "set" | "shared" | "packed" | "std140"))
+            .filter(|(k, _, _)| {
+                !matches!(
+                    &**k,
+                    "binding" | "set" | "shared" | "packed" | "std140" | "column_major"
+                )
+            })
             .map(|(k, v, _)| match v {
                 Some(r) => format!(
                     "{k} = {}",
@@ -452,9 +482,19 @@ impl ProgramCx {
         if !info.buffer && !layout.iter().any(|l| l == "std430") {
             layout.insert(0, "std140".into());
         } else if info.buffer && !layout.iter().any(|l| l == "std430" || l == "std140") {
-            layout.insert(0, "std430".into());
+            let explicit_std140 = b
+                .quals
+                .layout
+                .iter()
+                .any(|(k, _, _)| matches!(&**k, "shared" | "packed" | "std140"));
+            let packing = if explicit_std140 {
+                "std140"
+            } else {
+                buffer_packing
+            };
+            layout.insert(0, packing.into());
         }
-        layout.push(format!("set = 0, binding = {}", info.binding));
+        layout.push(format!("set = {}, binding = {}", info.set, info.binding));
         let span = toks[b.name_tok].span;
         w.gen_lines("", span);
         w.gen(
@@ -522,6 +562,15 @@ impl ProgramCx {
             self.emit_at_fn(w, &x.ty, &x.base(), || x.at_fn(), span);
         }
     }
+}
+
+/// Where a block stands: its stage, its item, and the buffer packing the default layouts
+/// before it give.
+#[derive(Clone, Copy)]
+pub(super) struct BlockCx {
+    si: usize,
+    idx: usize,
+    buffer_packing: &'static str,
 }
 
 pub(super) fn emit_range(w: &mut Writer, toks: &[Token], r: std::ops::Range<usize>, edits: &Edits) {

@@ -143,9 +143,10 @@ impl ProgramCx {
                 });
             }
         }
-        // Bindings: explicit ones are kept; the default block takes 0 when free, then user
-        // blocks, then each sampler's texture and sampler.
-        let mut used: HashSet<u32> = HashSet::new();
+        // Bindings (set, binding): explicit ones are kept as written; the default block takes
+        // set 0, binding 0 when free, then user blocks (in their set), then each sampler's
+        // texture and sampler (in set 0).
+        let mut used: HashSet<(u32, u32)> = HashSet::new();
         for &si in &order {
             let s = &stages[si];
             for item in &s.items {
@@ -158,19 +159,8 @@ impl ProgramCx {
                         continue;
                     }
                     let explicit = s.layout_u32(&b.quals, "binding", MAX_BINDING, diags);
-                    if let Some(e) = self.blocks.iter_mut().find(|e| e.info.name == *b.name) {
-                        if !e.info.stages.contains(&s.input.stage) {
-                            e.info.stages.push(s.input.stage);
-                        }
-                        if e.explicit.is_none() {
-                            e.explicit = explicit;
-                        }
-                        continue;
-                    }
-                    if let Some(e) = explicit {
-                        used.insert(e);
-                    }
-                    let members = s
+                    let set = s.layout_u32(&b.quals, "set", MAX_SET, diags).unwrap_or(0);
+                    let members: Vec<(String, Ty)> = s
                         .info
                         .blocks
                         .iter()
@@ -181,11 +171,41 @@ impl ProgramCx {
                                 .collect()
                         })
                         .unwrap_or_default();
+                    if let Some(e) = self.blocks.iter_mut().find(|e| e.info.name == *b.name) {
+                        // One block of a program, however many stages declare it (GLSL 4.60,
+                        // 4.3.9): the same members, of the same types, in the same order.
+                        let is_uniform = !e.info.buffer;
+                        if is_uniform && e.info.members != members {
+                            diags.push(
+                                Diagnostic::error(
+                                    "E0408",
+                                    format!(
+                                        "uniform block '{}' has different members in the two stages",
+                                        b.name
+                                    ),
+                                )
+                                .at(s.toks[b.name_tok].span, "this declaration")
+                                .also(e.info.span, "differs from this one")
+                                .note("every stage that declares a block needs the same members, of the same types, in the same order"),
+                            );
+                        }
+                        if !e.info.stages.contains(&s.input.stage) {
+                            e.info.stages.push(s.input.stage);
+                        }
+                        if e.explicit.is_none() {
+                            e.explicit = explicit;
+                        }
+                        continue;
+                    }
+                    if let Some(e) = explicit {
+                        used.insert((set, e));
+                    }
                     self.blocks.push(UserBlock {
                         info: Block {
                             name: b.name.as_str().to_owned(),
                             instance: b.instance.as_ref().map(|i| i.name.as_str().to_owned()),
                             members,
+                            set,
                             binding: explicit.unwrap_or(0),
                             buffer: b.quals.storage() == Some(Storage::Buffer),
                             stages: vec![s.input.stage],
@@ -197,25 +217,26 @@ impl ProgramCx {
             }
             for smp in &s.info.samplers {
                 if let Some(b) = smp.binding {
-                    used.insert(b);
+                    used.insert((0, b));
                 }
             }
         }
-        let mut next = 0u32;
-        let mut take = |used: &mut HashSet<u32>| {
-            while used.contains(&next) {
+        let take_in = |used: &mut HashSet<(u32, u32)>, set: u32| {
+            let mut next = 0;
+            while used.contains(&(set, next)) {
                 next += 1;
             }
-            used.insert(next);
+            used.insert((set, next));
             next
         };
+        let take = |used: &mut HashSet<(u32, u32)>| take_in(used, 0);
         if !self.uniforms.is_empty() {
             self.uniform_binding = Some(take(&mut used));
         }
         for b in &mut self.blocks {
             b.info.binding = match b.explicit {
                 Some(e) => e,
-                None => take(&mut used),
+                None => take_in(&mut used, b.info.set),
             };
         }
         for &si in &order {
@@ -366,8 +387,22 @@ impl ProgramCx {
                     }
                 }
                 let vouts: Vec<&IoDecl> = stages[vi].info.io.iter().filter(|d| d.output).collect();
+                // The vertex outputs some fragment input reads.
+                let mut read: HashSet<&str> = HashSet::new();
                 for d in &inputs {
-                    match vouts.iter().find(|v| v.name == d.name) {
+                    // Where both stages place a variable (GLSL 4.10 and later, GLSL ES 3.10,
+                    // Vulkan), the location matches them, whatever their names; otherwise
+                    // the name does.
+                    let at_location = d.location.and_then(|l| {
+                        vouts
+                            .iter()
+                            .find(|v| v.location.is_some() && self.locations[vi][&v.name] == l)
+                    });
+                    let matched = at_location.or_else(|| vouts.iter().find(|v| v.name == d.name));
+                    if let Some(v) = matched {
+                        read.insert(v.name.as_str());
+                    }
+                    match matched {
                         None => diags.push(
                             Diagnostic::error(
                                 "E0403",
@@ -377,10 +412,16 @@ impl ProgramCx {
                                 ),
                             )
                             .at(d.span, "read here")
-                            .note(format!(
-                                "the vertex shader declares no output named '{}'",
-                                d.shown()
-                            )),
+                            .note(match d.location {
+                                Some(l) => format!(
+                                    "the vertex shader declares no output named '{}' and none at location {l}",
+                                    d.shown()
+                                ),
+                                None => format!(
+                                    "the vertex shader declares no output named '{}'",
+                                    d.shown()
+                                ),
+                            }),
                         ),
                         Some(v) if v.ty != d.ty => diags.push(
                             Diagnostic::error(
@@ -409,7 +450,7 @@ impl ProgramCx {
                     }
                 }
                 for v in &vouts {
-                    if !inputs.iter().any(|d| d.name == v.name) {
+                    if !read.contains(v.name.as_str()) {
                         diags.push(
                             Diagnostic::warning(
                                 "W0401",
