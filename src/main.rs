@@ -24,6 +24,8 @@ LINTS (warnings; -A CODE silences one, -W CODE reports it again, --deny warnings
     W1005  the product of two uniform matrices computed per vertex
     W1006  a deprecated construct (attribute, varying, gl_FragColor, texture2D) and its modern form
     W1007  a uniform or input never read, or a vertex output never written
+    W1008  the program needs more than WebGPU's default limits or features (binding sizes,
+           inter-stage variables, attributes, textures, samplers, push constants)
 
 EXIT STATUS:
     0  success (warnings allowed)

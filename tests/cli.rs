@@ -310,6 +310,60 @@ fn binary_input_is_an_error_not_a_crash() {
     );
 }
 
+/// GLSL's character set is ASCII, and comments may hold anything: a file saved as ISO 8859-1
+/// (Latin-1) compiles; the same byte outside a comment is an error at its place, exit 1.
+fn eight_bit_text_is_read_and_judged_outside_comments() {
+    let ok = check_file(
+        "latin1",
+        b"#version 330\n// r\xe9sultat: la couleur \xab finale \xbb\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n",
+    );
+    assert_clean_failure(&ok, 0);
+    let o = check_file(
+        "latin1-live",
+        b"#version 330\nout vec4 c;\nvoid main() { c = vec4(1.0) \xb7 2.0; }\n",
+    );
+    assert_clean_failure(&o, 1);
+    assert!(text(&o).1.contains(":3:"), "{}", text(&o).1);
+}
+
+/// A geometry, tessellation or mesh shader is the program's error (exit 1), named at its
+/// file, in every message format: WebGPU has no such stage.
+fn stages_webgpu_lacks_are_errors() {
+    let d = temp("geom");
+    let geom = d.join("outline.geom");
+    std::fs::write(
+        &geom,
+        "#version 330\nlayout(triangles) in;\nvoid main() {}\n",
+    )
+    .expect("write");
+    let vert = d.join("outline.vert");
+    std::fs::write(
+        &vert,
+        "#version 330\nvoid main() { gl_Position = vec4(0.0); }\n",
+    )
+    .expect("write");
+    for format in ["human", "gcc", "json"] {
+        let o = glint(&[
+            "check",
+            "--message-format",
+            format,
+            vert.to_str().unwrap(),
+            geom.to_str().unwrap(),
+        ]);
+        assert_clean_failure(&o, 1);
+        let err = text(&o).1;
+        assert!(
+            err.contains("E0119") && err.contains("outline.geom"),
+            "{err}"
+        );
+        assert!(err.contains("no WebGPU form"), "{err}");
+    }
+    // In a directory, the program it belongs to is refused; the others compile.
+    let o = glint(&["check", d.to_str().unwrap()]);
+    assert_clean_failure(&o, 1);
+    assert!(text(&o).1.contains("E0119"));
+}
+
 fn deep_nesting_is_an_error_not_a_stack_overflow() {
     let src = format!(
         "#version 150\nout vec4 o;\nvoid main() {{ o = vec4({}1.0{}); }}\n",
@@ -1433,6 +1487,8 @@ glint_testkit::harness! {
     help_documents_exit_statuses,
     binary_input_is_an_error_not_a_crash,
     deep_nesting_is_an_error_not_a_stack_overflow,
+    eight_bit_text_is_read_and_judged_outside_comments,
+    stages_webgpu_lacks_are_errors,
     closed_standard_streams_do_not_become_outputs,
     a_reader_that_goes_ends_printing_quietly,
     a_closed_stderr_loses_diagnostics_not_outputs,

@@ -38,6 +38,8 @@ fn cases() -> Vec<(String, Vec<PathBuf>)> {
 /// Cases glint refuses although glslangValidator accepts them, each for a reason: what glint
 /// cannot write as valid SPIR-V and WGSL, or what only glint checks.
 const STRICTER_THAN_GLSLANG: &[&str] = &[
+    // WGSL's and naga's matrices are column-major: a row_major block has no form there.
+    "row_major_block",
     // A fragment input no vertex output feeds: the GL specification makes it a link error,
     // which glslang's -l does not check, and WebGPU refuses such a pipeline.
     "link_missing_varying",

@@ -79,6 +79,18 @@ pub fn check_names(program: &str, c: &Compiled) -> Result<(), String> {
             snake_case(&suggestion)
         ));
     }
+    if let Some(b) = c.program.blocks.iter().find(|b| b.push_constant) {
+        return Err(format!(
+            "push-constant block '{}': the generated Rust has no push constants yet; declare it as a uniform block for {program}",
+            b.name
+        ));
+    }
+    if let Some(r) = c.program.resources.first() {
+        return Err(format!(
+            "'{}' is a {}: the generated Rust binds uniform blocks and combined samplers only; use a sampler2D (or the combined type of its dimension) for {program}",
+            r.name, r.ty
+        ));
+    }
     let r = reflect::reflect(c);
     if let Some(b) = r.uniform_blocks.iter().find(|b| b.set != 0) {
         return Err(format!(

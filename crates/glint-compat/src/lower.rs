@@ -123,6 +123,8 @@ pub struct Block {
     pub set: u32,
     pub binding: u32,
     pub buffer: bool,
+    /// `layout(push_constant) uniform`: no set or binding (WebGPU's immediates).
+    pub push_constant: bool,
     pub stages: Vec<Stage>,
     pub span: Span,
 }
@@ -139,6 +141,20 @@ pub struct Sampler {
     pub texture_name: String,
     pub sampler_name: String,
     pub comparison: bool,
+    pub stages: Vec<Stage>,
+    pub span: Span,
+}
+
+/// A separate texture (`texture2D`), sampler (`sampler`, `samplerShadow`) or storage image
+/// (`layout(rgba8) uniform writeonly image2D`) as Vulkan's GLSL declares it: passed to naga
+/// as written, at the user's set and binding (or the next free binding of set 0).
+#[derive(Clone, Debug)]
+pub struct Resource {
+    pub name: String,
+    /// The GLSL type the user wrote.
+    pub ty: String,
+    pub set: u32,
+    pub binding: u32,
     pub stages: Vec<Stage>,
     pub span: Span,
 }
@@ -183,6 +199,8 @@ pub struct Program {
     pub uniform_instance_name: String,
     pub blocks: Vec<Block>,
     pub samplers: Vec<Sampler>,
+    /// Separate textures, samplers and storage images.
+    pub resources: Vec<Resource>,
     pub vertex_inputs: Vec<Interface>,
     pub varyings: Vec<Interface>,
     pub fragment_outputs: Vec<Interface>,
@@ -377,7 +395,9 @@ fn lower(
         // The identifier before (`float patch` declares a name): only a later keyword asks
         // whether it is a type.
         let mut previous: Option<Text> = None;
-        for t in &mut tokens {
+        for i in 0..tokens.len() {
+            let name_follows = tokens.get(i + 1).is_some_and(|n| n.kind == Kind::Ident);
+            let t = &mut tokens[i];
             let before = std::mem::replace(
                 &mut previous,
                 (t.kind == Kind::Ident).then(|| t.text.clone()),
@@ -417,7 +437,7 @@ fn lower(
                     if t.text.as_bytes().windows(2).any(|w| w == b"__") {
                         double_underscore.push((t.text.to_string(), t.span));
                     }
-                    reserved::rename_one(t, pre.version, shown_names);
+                    reserved::rename_one(t, pre.version, name_follows, shown_names);
                 }
                 _ => {}
             }
@@ -516,6 +536,7 @@ fn lower(
         uniform_instance_name: cx.instance_name,
         blocks: cx.blocks.into_iter().map(|b| b.info).collect(),
         samplers,
+        resources: cx.resources,
         vertex_inputs,
         varyings,
         fragment_outputs,
@@ -539,6 +560,8 @@ struct StageInfo {
     structs: Vec<StructInfo>,
     uniforms: Vec<UniformDecl>,
     samplers: Vec<SamplerDecl>,
+    /// Separate textures, samplers and storage images: declaration, set, binding.
+    resources: Vec<ResourceDecl>,
     io: Vec<IoDecl>,
     /// Interface blocks of stage inputs or outputs, their members flattened into `io`.
     io_blocks: Vec<IoBlock>,
@@ -576,6 +599,17 @@ struct SamplerDecl {
     name: Text,
     ty: Text,
     binding: Option<u32>,
+    span: Span,
+}
+
+/// A separate texture, sampler or storage image of one stage (see [`Resource`]).
+struct ResourceDecl {
+    name: Text,
+    ty: Text,
+    set: u32,
+    binding: Option<u32>,
+    /// The item that declares it.
+    item: usize,
     span: Span,
 }
 
@@ -660,6 +694,7 @@ struct ProgramCx {
     instance_name: String,
     blocks: Vec<UserBlock>,
     samplers: Vec<Sampler>,
+    resources: Vec<Resource>,
     vertex_inputs: Vec<Interface>,
     varyings: Vec<Interface>,
     fragment_outputs: Vec<Interface>,

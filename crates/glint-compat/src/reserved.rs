@@ -17,7 +17,9 @@ const LATER_KEYWORDS: &[(&str, u32, u32)] = &[
     ("restrict", 420, 310),
     ("sample", 400, 300),
     // A type in Vulkan's GLSL, which naga reads; GL's GLSL leaves it to users in every
-    // version (glslang takes `float sampler;` in GLSL 450 and ES 3.00).
+    // version (glslang takes `float sampler;` in GLSL 450 and ES 3.00). Followed by a name
+    // (`uniform sampler smp;`, a parameter `sampler s`) it is the type: GL's GLSL has no
+    // declaration of that shape (see `rename_one`).
     ("sampler", 0, 0),
     // Reserved from GLSL 140 and ES 3.00 (compute shaders' qualifier later).
     ("shared", 140, 300),
@@ -146,9 +148,15 @@ pub fn reserved_in(word: &str, version: Version) -> bool {
 
 /// Renames the identifier `t` if it is a later version's keyword (see the module
 /// documentation); `shown` receives (new name, the user's name) the first time.
+/// `name_follows`: the next token is an identifier, as after a type (`sampler smp`).
 #[inline]
-pub fn rename_one(t: &mut Token, version: Version, shown: &mut Vec<(String, String)>) {
-    if !LATER_SHAPES.admit(&t.text) {
+pub fn rename_one(
+    t: &mut Token,
+    version: Version,
+    name_follows: bool,
+    shown: &mut Vec<(String, String)>,
+) {
+    if !LATER_SHAPES.admit(&t.text) || (name_follows && t.is("sampler")) {
         return;
     }
     rename_word(t, version, shown);

@@ -217,15 +217,14 @@ impl fmt::Display for Ty {
 }
 
 pub fn is_opaque_name(name: &str) -> bool {
-    let n = name
-        .strip_prefix('i')
-        .or_else(|| name.strip_prefix('u'))
-        .unwrap_or(name);
-    n.starts_with("sampler")
-        || n.starts_with("image")
-        || n.starts_with("texture")
+    let opaque =
+        |n: &str| n.starts_with("sampler") || n.starts_with("image") || n.starts_with("texture");
+    // `image2D` itself starts with the `i` of `iimage2D`.
+    let signed = [name.strip_prefix('i'), name.strip_prefix('u')];
+    opaque(name)
+        || signed.into_iter().flatten().any(opaque)
         || name == "atomic_uint"
-        || name == "subpassInput"
+        || name.starts_with("subpassInput")
 }
 
 /// The combined sampler types glint splits into a texture and a sampler: the texture type and

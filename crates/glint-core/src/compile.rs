@@ -443,8 +443,45 @@ fn module_of(
     if let Some(n) = lowered.clip_distances {
         size_clip_distances(&mut module, n);
     }
+    workgroup_barriers(&mut module);
     let info = validate(files, lowered, &module)?;
     Ok((module, info))
+}
+
+/// GLSL's `barrier()` is a workgroup's control barrier, ordering its shared memory (GLSL
+/// 4.60, 8.16; glslang writes `OpControlBarrier Workgroup Workgroup WorkgroupMemory`): WGSL's
+/// `workgroupBarrier()`. naga's GLSL front end gives it every barrier flag, subgroups' among
+/// them, which WebGPU lacks.
+fn workgroup_barriers(module: &mut naga::Module) {
+    fn block(b: &mut naga::Block) {
+        use naga::Statement as S;
+        for st in b.iter_mut() {
+            match st {
+                S::ControlBarrier(flags) if *flags == naga::Barrier::all() => {
+                    *flags = naga::Barrier::WORK_GROUP;
+                }
+                S::Block(inner) => block(inner),
+                S::If { accept, reject, .. } => {
+                    block(accept);
+                    block(reject);
+                }
+                S::Switch { cases, .. } => cases.iter_mut().for_each(|c| block(&mut c.body)),
+                S::Loop {
+                    body, continuing, ..
+                } => {
+                    block(body);
+                    block(continuing);
+                }
+                _ => {}
+            }
+        }
+    }
+    for (_, f) in module.functions.iter_mut() {
+        block(&mut f.body);
+    }
+    for ep in &mut module.entry_points {
+        block(&mut ep.function.body);
+    }
 }
 
 /// Gives `gl_ClipDistance` its `n` elements: naga's GLSL front end declares the built-in as an
@@ -583,7 +620,9 @@ fn compile_stage(
     };
     let write_spirv = |module: &naga::Module| {
         guarded(files, lowered, "naga's SPIR-V writer", || {
-            naga::back::spv::write_vec(module, &info, &spv_options, Some(&pipeline))
+            let (module, info) = crate::without_overrides(module, &info)?;
+            naga::back::spv::write_vec(&module, &info, &spv_options, Some(&pipeline))
+                .map_err(|e| e.to_string())
         })
     };
     let write_wgsl = |module: &naga::Module| {
@@ -967,11 +1006,14 @@ fn deep_in(
 /// (GLSL's `packHalf2x16`, `unpackHalf2x16`), which wgpu allows wherever its downlevel flag
 /// `SHADER_F16_IN_F32` is set, as on every WebGPU-compliant adapter. `CLIP_DISTANCES` is
 /// WebGPU's optional `clip-distances` feature: only a program that writes `gl_ClipDistance`
-/// needs it, and glint warns it does (W0306).
+/// needs it, and glint warns it does (W0306). `IMMEDIATES` is wgpu's feature of that name
+/// (push constants): only a program with a `layout(push_constant)` block needs it, and glint
+/// warns it does (W1008).
 const CAPABILITIES: Capabilities = Capabilities::MULTISAMPLED_SHADING
     .union(Capabilities::CUBE_ARRAY_TEXTURES)
     .union(Capabilities::SHADER_FLOAT16_IN_FLOAT32)
-    .union(Capabilities::CLIP_DISTANCES);
+    .union(Capabilities::CLIP_DISTANCES)
+    .union(Capabilities::IMMEDIATES);
 
 fn validate(
     files: &Files,

@@ -61,6 +61,16 @@ fn snake(limit: &str) -> String {
 pub fn check(c: &Compiled) -> Vec<Diagnostic> {
     let mut out = Vec::new();
     let p = &c.program;
+    for b in p.blocks.iter().filter(|b| b.push_constant) {
+        out.push(
+            Diagnostic::warning(
+                "W1008",
+                format!("push-constant block '{}' needs a WebGPU feature the default device lacks", b.name),
+            )
+            .at(b.span, "immediate data")
+            .note("wgpu has push constants as immediates: ask the adapter for wgpu::Features::IMMEDIATES and give the pipeline layout an immediate size; browsers' WebGPU has no such feature yet"),
+        );
+    }
     // The blocks' sizes from the modules (cheap); the reflection only for a block past it.
     let too_big = c.stages.iter().any(|s| {
         s.module.global_variables.iter().any(|(_, v)| {

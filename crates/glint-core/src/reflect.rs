@@ -533,7 +533,8 @@ pub fn reflect(c: &Compiled) -> Reflection {
                 .collect(),
         ));
     }
-    for b in p.blocks.iter().filter(|b| !b.buffer) {
+    // Push-constant blocks have no binding (and are not reflected yet).
+    for b in p.blocks.iter().filter(|b| !b.buffer && !b.push_constant) {
         blocks.push((
             b.name.clone(),
             b.instance.clone(),

@@ -677,6 +677,22 @@ impl StageCx {
                             );
                             continue;
                         }
+                        if is_separate_resource(&var.ty.name) {
+                            let binding =
+                                self.layout_u32(&var.quals, "binding", MAX_BINDING, diags);
+                            let set = self
+                                .layout_u32(&var.quals, "set", MAX_SET, diags)
+                                .unwrap_or(0);
+                            self.info.resources.push(ResourceDecl {
+                                name: d.name.clone(),
+                                ty: var.ty.name.clone(),
+                                set,
+                                binding,
+                                item: idx,
+                                span,
+                            });
+                            continue;
+                        }
                         if split_sampler(&var.ty.name).is_none() {
                             let note = match var.ty.name.as_str() {
                                 "samplerBuffer" | "isamplerBuffer" | "usamplerBuffer" => "WGSL has no buffer textures: read a storage buffer instead",
@@ -924,4 +940,15 @@ pub(super) fn is_default_block_layout(q: &parse::Qualifiers) -> bool {
         && !q.layout.is_empty()
         && q.other.is_empty()
         && q.interpolation.is_none()
+}
+
+/// Vulkan's GLSL's separate textures (`texture2D`, `utexture3D`, ...), samplers (`sampler`,
+/// `samplerShadow`) and storage images (`image2D`, `uimage2DArray`, ...): naga takes them
+/// as they are written. Buffer textures and subpass inputs are not among them.
+pub(super) fn is_separate_resource(ty: &str) -> bool {
+    let kind =
+        |t: &str| (t.starts_with("texture") || t.starts_with("image")) && !t.ends_with("Buffer");
+    // `image2D` itself starts with the `i` of `iimage2D`.
+    let signed = [ty.strip_prefix('i'), ty.strip_prefix('u')];
+    matches!(ty, "sampler" | "samplerShadow") || kind(ty) || signed.into_iter().flatten().any(kind)
 }

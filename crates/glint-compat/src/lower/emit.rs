@@ -336,6 +336,7 @@ impl ProgramCx {
                         span,
                     );
                 }
+                self.emit_resources(w, s, idx, var);
             }
             Some(Storage::Attribute | Storage::Varying | Storage::In | Storage::Out) => {
                 let start = toks[var.range.start].span;
@@ -344,6 +345,40 @@ impl ProgramCx {
                 }
             }
             _ => emit_range(w, toks, var.range.clone(), edits),
+        }
+    }
+
+    /// The separate textures, samplers and storage images item `idx` declares, as written
+    /// but for their set and binding (the program's) and precision (which naga does not
+    /// take): `layout(rgba8, set = 0, binding = 2) uniform writeonly image2D img;`.
+    fn emit_resources(&self, w: &mut Writer, s: &StageCx, idx: usize, var: &VarDecl) {
+        let toks = &s.toks;
+        for r in s.info.resources.iter().filter(|r| r.item == idx) {
+            let Some(res) = self.resources.iter().find(|x| *x.name == *r.name) else {
+                continue;
+            };
+            let mut layout: Vec<String> = var
+                .quals
+                .layout
+                .iter()
+                .filter(|(k, _, _)| !matches!(&**k, "binding" | "set"))
+                .map(|(k, v, _)| match v {
+                    Some(v) => format!("{k} = {}", token_text(&toks[v.clone()])),
+                    None => k.to_string(),
+                })
+                .collect();
+            layout.push(format!("set = {}, binding = {}", res.set, res.binding));
+            let mut text = format!("layout({}) uniform ", layout.join(", "));
+            for &o in &var.quals.other {
+                text.push_str(&toks[o].text);
+                text.push(' ');
+            }
+            let qualifiers = text.len();
+            text.push_str(&format!("{} {};", var.ty.name, r.name));
+            w.gen_lines("", toks[var.range.start].span);
+            w.gen(&text[..qualifiers], toks[var.range.start].span);
+            w.gen(&text[qualifiers..], r.span);
+            w.gen_lines("", r.span);
         }
     }
 
@@ -472,10 +507,7 @@ impl ProgramCx {
                 )
             })
             .map(|(k, v, _)| match v {
-                Some(r) => format!(
-                    "{k} = {}",
-                    toks[r.clone()].iter().map(|t| &*t.text).collect::<String>()
-                ),
+                Some(r) => format!("{k} = {}", token_text(&toks[r.clone()])),
                 None => k.to_string(),
             })
             .collect();
@@ -494,7 +526,9 @@ impl ProgramCx {
             };
             layout.insert(0, packing.into());
         }
-        layout.push(format!("set = {}, binding = {}", info.set, info.binding));
+        if !info.push_constant {
+            layout.push(format!("set = {}, binding = {}", info.set, info.binding));
+        }
         let span = toks[b.name_tok].span;
         w.gen_lines("", span);
         w.gen(
@@ -611,4 +645,9 @@ pub(super) fn matrix_column(name: &str, k: u32) -> String {
     s.push_str("__c");
     push_u32(&mut s, k);
     s
+}
+
+/// The tokens' text run together: a layout value (`binding = N + 1`).
+fn token_text(toks: &[Token]) -> String {
+    toks.iter().map(|t| &*t.text).collect()
 }

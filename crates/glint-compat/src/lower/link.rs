@@ -19,6 +19,7 @@ impl ProgramCx {
             instance_name: String::new(),
             blocks: Vec::new(),
             samplers: Vec::new(),
+            resources: Vec::new(),
             vertex_inputs: Vec::new(),
             varyings: Vec::new(),
             fragment_outputs: Vec::new(),
@@ -158,6 +159,7 @@ impl ProgramCx {
                     {
                         continue;
                     }
+                    let push_constant = b.quals.layout.iter().any(|l| &*l.0 == "push_constant");
                     let explicit = s.layout_u32(&b.quals, "binding", MAX_BINDING, diags);
                     let set = s.layout_u32(&b.quals, "set", MAX_SET, diags).unwrap_or(0);
                     let members: Vec<(String, Ty)> = s
@@ -208,6 +210,7 @@ impl ProgramCx {
                             set,
                             binding: explicit.unwrap_or(0),
                             buffer: b.quals.storage() == Some(Storage::Buffer),
+                            push_constant,
                             stages: vec![s.input.stage],
                             span: s.toks[b.name_tok].span,
                         },
@@ -218,6 +221,11 @@ impl ProgramCx {
             for smp in &s.info.samplers {
                 if let Some(b) = smp.binding {
                     used.insert((0, b));
+                }
+            }
+            for r in &s.info.resources {
+                if let Some(b) = r.binding {
+                    used.insert((r.set, b));
                 }
             }
         }
@@ -233,7 +241,7 @@ impl ProgramCx {
         if !self.uniforms.is_empty() {
             self.uniform_binding = Some(take(&mut used));
         }
-        for b in &mut self.blocks {
+        for b in self.blocks.iter_mut().filter(|b| !b.info.push_constant) {
             b.info.binding = match b.explicit {
                 Some(e) => e,
                 None => take_in(&mut used, b.info.set),
@@ -276,6 +284,39 @@ impl ProgramCx {
                     comparison,
                     stages: vec![s.input.stage],
                     span: smp.span,
+                });
+            }
+        }
+        for &si in &order {
+            let s = &stages[si];
+            for r in &s.info.resources {
+                if let Some(e) = self.resources.iter_mut().find(|e| *e.name == *r.name) {
+                    if e.ty != *r.ty {
+                        diags.push(
+                            Diagnostic::error(
+                                "E0402",
+                                format!(
+                                    "uniform '{}' is declared {} in one stage and {} in another",
+                                    r.name, e.ty, r.ty
+                                ),
+                            )
+                            .at(r.span, "here")
+                            .also(e.span, "and here"),
+                        );
+                    }
+                    if !e.stages.contains(&s.input.stage) {
+                        e.stages.push(s.input.stage);
+                    }
+                    continue;
+                }
+                let binding = r.binding.unwrap_or_else(|| take_in(&mut used, r.set));
+                self.resources.push(Resource {
+                    name: r.name.as_str().to_owned(),
+                    ty: r.ty.as_str().to_owned(),
+                    set: r.set,
+                    binding,
+                    stages: vec![s.input.stage],
+                    span: r.span,
                 });
             }
         }

@@ -342,6 +342,20 @@ pub fn write(
         message,
         words: Vec::new(),
     };
+    // The binding map numbers set 0's resources; another set's would take the same slots.
+    if let Some(name) = module
+        .global_variables
+        .iter()
+        .find(|(_, v)| v.binding.is_some_and(|b| b.group != 0))
+        .map(|(_, v)| v.name.clone().unwrap_or_default())
+    {
+        return Err(fail(format!(
+            "'{name}' is outside descriptor set 0: glint's {} binding map places set 0 only; declare it with layout(set = 0)",
+            target.name()
+        )));
+    }
+    let (module, info) = crate::without_overrides(module, info).map_err(fail)?;
+    let (module, info) = (&*module, &*info);
     let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| match target {
         Target::GlslEs300 | Target::Glsl330 => glsl::write(target, stage, module, info),
         Target::Msl => msl::write(stage, module, info, map).map_err(fail),

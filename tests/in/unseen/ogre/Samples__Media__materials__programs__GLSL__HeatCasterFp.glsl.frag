@@ -1,0 +1,6 @@
+varying vec2 NDotV;
+
+void main()
+{
+   gl_FragColor = vec4(NDotV.x);
+}

@@ -1,0 +1,7 @@
+#version 300 es
+
+precision lowp float;
+
+void main(){
+
+}

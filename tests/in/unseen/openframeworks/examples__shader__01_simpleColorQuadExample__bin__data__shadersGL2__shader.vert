@@ -1,0 +1,6 @@
+OF_GLSL_SHADER_HEADER
+
+void main()
+{
+	gl_Position = ftransform();
+}

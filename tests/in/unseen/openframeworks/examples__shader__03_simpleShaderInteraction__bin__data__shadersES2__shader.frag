@@ -1,0 +1,9 @@
+
+precision highp float;
+
+uniform vec4 mouseColor;
+
+void main()
+{
+	gl_FragColor = mouseColor;
+}

@@ -1,0 +1,7 @@
+#version 120
+
+void main()
+{
+    texCoordVarying = gl_MultiTexCoord0.xy;
+	gl_Position = ftransform();
+}

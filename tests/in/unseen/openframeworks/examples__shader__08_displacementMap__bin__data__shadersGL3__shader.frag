@@ -1,0 +1,11 @@
+#version 150
+
+uniform sampler2DRect tex0;
+in vec2 varyingtexcoord;
+
+out vec4 outputColor;
+ 
+void main()
+{
+    outputColor = texture(tex0, varyingtexcoord);
+}

@@ -1,0 +1,36 @@
+#version 460
+
+/* Copyright (c) 2024-2025, Arm Limited and Contributors
+ *
+ * SPDX-License-Identifier: Apache-2.0
+ *
+ * Licensed under the Apache License, Version 2.0 the "License";
+ * you may not use this file except in compliance with the License.
+ * You may obtain a copy of the License at
+ *
+ *     http://www.apache.org/licenses/LICENSE-2.0
+ *
+ * Unless required by applicable law or agreed to in writing, software
+ * distributed under the License is distributed on an "AS IS" BASIS,
+ * WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+ * See the License for the specific language governing permissions and
+ * limitations under the License.
+ */
+
+// Simple fullscreen triangle procedural vertex shader. UVs are also output for consumption by the blit.frag fragment shader.
+
+layout (location = 0) out vec2 out_uv;
+
+void main()
+{
+	vec2 vertices[] =
+	{
+		vec2(-1.0f,  3.0f),
+		vec2(-1.0f, -1.0f),
+		vec2( 3.0f, -1.0f),
+	};
+	vec2 vertex = vertices[gl_VertexIndex % 3].xy;
+	gl_Position = vec4(vertex, 0.0f, 1.0f);
+	out_uv = (vertex + 1.0) / 2.0f;
+}
+

@@ -1,0 +1,119 @@
+//! Vulkan-style GLSL that glslangValidator `-V` takes (`tests/in/modern/`, one stage a file):
+//! separate textures and samplers, storage images and buffers, push constants,
+//! specialization constants, compute shaders with shared memory and barriers. Every file
+//! compiles; its SPIR-V passes spirv-val and its WGSL naga and tint; its WGSL matches the
+//! committed snapshot (`tests/out/modern/`).
+
+mod common;
+
+use std::path::PathBuf;
+use std::process::Command;
+
+use common::{compile, root, run, snapshot, tool};
+use glint_core::{render, MessageFormat};
+
+fn files() -> Vec<PathBuf> {
+    let mut out: Vec<PathBuf> = std::fs::read_dir(root().join("tests/in/modern"))
+        .expect("tests/in/modern")
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .collect();
+    out.sort();
+    assert!(out.len() >= 3, "only {} files", out.len());
+    out
+}
+
+fn name(p: &std::path::Path) -> String {
+    p.file_name()
+        .expect("a file")
+        .to_string_lossy()
+        .into_owned()
+}
+
+/// Every file compiles; its WGSL and warnings match their snapshots.
+fn every_modern_file_compiles() {
+    let mut failures = Vec::new();
+    for f in files() {
+        let (files, r) = compile(&[&f]);
+        match r {
+            Err(d) => failures.push(format!(
+                "{}:\n{}",
+                name(&f),
+                render(&files, &d, MessageFormat::Human, false)
+            )),
+            Ok(c) => {
+                let s = &c.stages[0];
+                let wgsl = s.wgsl.as_deref().expect("the default targets hold WGSL");
+                snapshot(&format!("modern/{}.wgsl", name(&f)), wgsl, &mut failures);
+                let warnings = render(&files, &c.warnings, MessageFormat::Human, false);
+                snapshot(
+                    &format!("modern/{}.warnings.txt", name(&f)),
+                    &warnings,
+                    &mut failures,
+                );
+            }
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+/// glslangValidator -V takes every file: a refusal would be glint's alone.
+fn glslang_takes_every_modern_file() {
+    let glslang = tool("glslangValidator");
+    for f in files() {
+        let (ok, out) = run(Command::new(&glslang)
+            .args(["-V", "--target-env", "vulkan1.1", "-o", "/dev/null"])
+            .arg(&f));
+        assert!(ok, "glslangValidator -V refuses {}: {out}", name(&f));
+    }
+}
+
+/// Each output through an independent validator.
+fn validate(ext: &str, mut command: impl FnMut(&std::path::Path) -> Command) {
+    let dir = std::env::temp_dir().join(format!("glint-modern-{ext}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    for f in files() {
+        let (_, r) = compile(&[&f]);
+        let c = r.unwrap_or_else(|_| panic!("{} compiles", name(&f)));
+        let s = &c.stages[0];
+        let out = dir.join(format!("{}.{ext}", name(&f)));
+        let bytes = if ext == "spv" {
+            s.spirv_bytes()
+        } else {
+            s.wgsl.clone().expect("WGSL").into_bytes()
+        };
+        std::fs::write(&out, bytes).expect("write");
+        let (ok, text) = run(&mut command(&out));
+        assert!(ok, "{} rejects {}: {text}", ext, name(&f));
+    }
+}
+
+fn spirv_passes_spirv_val() {
+    let v = tool("spirv-val");
+    validate("spv", |f| {
+        let mut c = Command::new(&v);
+        c.args(["--target-env", "vulkan1.1"]).arg(f);
+        c
+    });
+}
+
+fn wgsl_passes_naga_and_tint() {
+    let naga = tool("naga");
+    let tint = tool("tint");
+    validate("wgsl", |f| {
+        let mut c = Command::new(&naga);
+        c.arg(f);
+        c
+    });
+    validate("wgsl", |f| {
+        let mut c = Command::new(&tint);
+        c.args(["--format", "wgsl", "-o", "/dev/null"]).arg(f);
+        c
+    });
+}
+
+glint_testkit::harness! {
+    every_modern_file_compiles,
+    #[needs(glint_testkit::tool("glslangValidator"))] glslang_takes_every_modern_file,
+    #[needs(glint_testkit::tool("spirv-val"))] spirv_passes_spirv_val,
+    #[needs(glint_testkit::tool("naga"), glint_testkit::tool("tint"))] wgsl_passes_naga_and_tint,
+}
