@@ -251,22 +251,9 @@ impl ProgramCx {
             let s = &stages[si];
             for smp in &s.info.samplers {
                 if let Some(e) = self.samplers.iter_mut().find(|e| *e.name == *smp.name) {
-                    if e.ty != *smp.ty {
-                        diags.push(
-                            Diagnostic::error(
-                                "E0402",
-                                format!(
-                                    "uniform '{}' is declared {} in one stage and {} in another",
-                                    smp.name, e.ty, smp.ty
-                                ),
-                            )
-                            .at(smp.span, "here")
-                            .also(e.span, "and here"),
-                        );
-                    }
-                    if !e.stages.contains(&s.input.stage) {
-                        e.stages.push(s.input.stage);
-                    }
+                    let here = (smp.ty.as_str(), smp.span);
+                    redeclared(&smp.name, here, (&e.ty, e.span), diags);
+                    add_stage(&mut e.stages, s.input.stage);
                     continue;
                 }
                 let (_, comparison) = split_sampler(&smp.ty).expect("checked in collect");
@@ -291,22 +278,8 @@ impl ProgramCx {
             let s = &stages[si];
             for r in &s.info.resources {
                 if let Some(e) = self.resources.iter_mut().find(|e| *e.name == *r.name) {
-                    if e.ty != *r.ty {
-                        diags.push(
-                            Diagnostic::error(
-                                "E0402",
-                                format!(
-                                    "uniform '{}' is declared {} in one stage and {} in another",
-                                    r.name, e.ty, r.ty
-                                ),
-                            )
-                            .at(r.span, "here")
-                            .also(e.span, "and here"),
-                        );
-                    }
-                    if !e.stages.contains(&s.input.stage) {
-                        e.stages.push(s.input.stage);
-                    }
+                    redeclared(&r.name, (r.ty.as_str(), r.span), (&e.ty, e.span), diags);
+                    add_stage(&mut e.stages, s.input.stage);
                     continue;
                 }
                 let binding = r.binding.unwrap_or_else(|| take_in(&mut used, r.set));
@@ -516,5 +489,30 @@ impl ProgramCx {
                 self.fragment_outputs.push(iface(&d, l));
             }
         }
+    }
+}
+
+/// An opaque uniform a later stage declares again (`here`: its type and place): E0402 where
+/// its type differs from the `earlier` declaration's.
+fn redeclared(name: &str, here: (&str, Span), earlier: (&str, Span), diags: &mut Vec<Diagnostic>) {
+    if here.0 != earlier.0 {
+        diags.push(
+            Diagnostic::error(
+                "E0402",
+                format!(
+                    "uniform '{name}' is declared {} in one stage and {} in another",
+                    earlier.0, here.0
+                ),
+            )
+            .at(here.1, "here")
+            .also(earlier.1, "and here"),
+        );
+    }
+}
+
+/// Adds `stage` to the stages that declare a resource, once.
+fn add_stage(stages: &mut Vec<Stage>, stage: Stage) {
+    if !stages.contains(&stage) {
+        stages.push(stage);
     }
 }
