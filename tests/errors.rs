@@ -40,6 +40,10 @@ fn cases() -> Vec<(String, Vec<PathBuf>)> {
 const STRICTER_THAN_GLSLANG: &[&str] = &[
     // WGSL's and naga's matrices are column-major: a row_major block has no form there.
     "row_major_block",
+    // WebGPU gives a vertex shader no draw parameters (gl_BaseInstance, gl_DrawID).
+    "draw_parameter_has_no_wgsl_form",
+    // WGSL's storage textures have no 1D arrays.
+    "storage_image_1d_array",
     // A fragment input no vertex output feeds: the GL specification makes it a link error,
     // which glslang's -l does not check, and WebGPU refuses such a pipeline.
     "link_missing_varying",

@@ -27,6 +27,7 @@
 // and the tables editors and tests ask (texture functions, compatibility built-ins,
 // extensions). `lex` (tokens, for editors), `source` (reading shader files) and `consteval`
 // (the constant evaluator) are public modules.
+mod array_sizes;
 mod compat_builtins;
 pub mod consteval;
 mod diag;

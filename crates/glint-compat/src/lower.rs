@@ -29,6 +29,7 @@
 
 use std::collections::{HashMap, HashSet};
 
+use crate::array_sizes;
 use crate::compat_builtins;
 use crate::consteval::{self, int_literal_too_big, parse_int};
 use crate::diag::{Diagnostic, FileId, Files, LineDirective, Span};
@@ -459,6 +460,7 @@ fn lower(
             tokens = sampler_arrays::split(tokens, &consts, dynamic, shown_names, &mut diags);
         }
         tokens = texture_forms::lower(tokens);
+        tokens = array_sizes::fill(tokens);
         let items = parse::parse(&tokens, eof, &mut diags);
         stages.push(StageCx {
             input: *input,
@@ -551,6 +553,17 @@ struct StageCx {
     toks: Vec<Token>,
     items: Vec<Item>,
     info: StageInfo,
+}
+
+impl StageCx {
+    /// Whether the stage names the variable `d` declares anywhere but in its declaration.
+    fn reads(&self, d: &IoDecl) -> bool {
+        let decl = self.items[d.item].range();
+        self.toks
+            .iter()
+            .enumerate()
+            .any(|(i, t)| !decl.contains(&i) && t.kind == Kind::Ident && *t.text == *d.name)
+    }
 }
 
 #[derive(Default)]
@@ -695,6 +708,8 @@ struct ProgramCx {
     blocks: Vec<UserBlock>,
     samplers: Vec<Sampler>,
     resources: Vec<Resource>,
+    /// Fragment inputs nothing reads and no vertex output feeds: left out of the stage.
+    dropped_inputs: HashSet<Text>,
     vertex_inputs: Vec<Interface>,
     varyings: Vec<Interface>,
     fragment_outputs: Vec<Interface>,

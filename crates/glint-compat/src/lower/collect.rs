@@ -315,6 +315,16 @@ impl StageCx {
                         .at(t.span, "a point's own coordinate")
                         .note("draw each point as a quad and pass the corner's coordinate (0 to 1) as a varying; read that instead"),
                 ),
+                "gl_BaseInstance" | "gl_BaseVertex" | "gl_DrawID" | "gl_BaseInstanceARB"
+                | "gl_BaseVertexARB" | "gl_DrawIDARB" => diags.push(
+                    Diagnostic::error("E0329", format!("'{}' has no WGSL form: WebGPU gives a vertex shader no draw parameters", t.text))
+                        .at(t.span, "a draw parameter")
+                        .note(if t.text.starts_with("gl_Draw") {
+                            "pass the draw's index in a uniform or an instance attribute of your own"
+                        } else {
+                            "WebGPU's vertex and instance indices count from the draw's first vertex and first instance already (gl_VertexIndex, gl_InstanceIndex); pass anything else in a uniform"
+                        }),
+                ),
                 "gl_SamplePosition" if stage == Stage::Fragment => diags.push(
                     Diagnostic::error("E0329", "gl_SamplePosition has no WGSL form: WebGPU gives a sample's index, not its position")
                         .at(t.span, "the sample's position in the pixel")
@@ -694,8 +704,12 @@ impl StageCx {
                             continue;
                         }
                         if split_sampler(&var.ty.name).is_none() {
-                            let note = match var.ty.name.as_str() {
-                                "samplerBuffer" | "isamplerBuffer" | "usamplerBuffer" => "WGSL has no buffer textures: read a storage buffer instead",
+                            let name = var.ty.name.as_str();
+                            let note = match name {
+                                "samplerBuffer" | "isamplerBuffer" | "usamplerBuffer" | "textureBuffer" | "itextureBuffer" | "utextureBuffer" | "imageBuffer" | "iimageBuffer" | "uimageBuffer" => "WGSL has no buffer textures: read a storage buffer instead",
+                                _ if name.contains("subpassInput") => "WebGPU has no subpass inputs: bind the attachment as a texture and read it with texelFetch at ivec2(gl_FragCoord.xy)",
+                                _ if name.contains("image") => "WGSL's storage textures are 1D, 2D, 2D arrays and 3D",
+                                _ if name.contains("texture") => "WGSL's textures are 1D, 2D, 2D arrays, 3D, cubes, cube arrays and 2D multisampled",
                                 _ => "glint splits combined samplers of 1D, 2D, 3D, cube and 2D and cube array textures (and lowers rectangle, 1D shadow and 1D array ones to 2D forms)",
                             };
                             diags.push(
@@ -946,8 +960,15 @@ pub(super) fn is_default_block_layout(q: &parse::Qualifiers) -> bool {
 /// `samplerShadow`) and storage images (`image2D`, `uimage2DArray`, ...): naga takes them
 /// as they are written. Buffer textures and subpass inputs are not among them.
 pub(super) fn is_separate_resource(ty: &str) -> bool {
-    let kind =
-        |t: &str| (t.starts_with("texture") || t.starts_with("image")) && !t.ends_with("Buffer");
+    // The dimensions WGSL's sampled and storage textures have.
+    let kind = |t: &str| match (t.strip_prefix("texture"), t.strip_prefix("image")) {
+        (Some(dim), _) => matches!(
+            dim,
+            "1D" | "2D" | "2DArray" | "3D" | "Cube" | "CubeArray" | "2DMS"
+        ),
+        (_, Some(dim)) => matches!(dim, "1D" | "2D" | "2DArray" | "3D"),
+        _ => false,
+    };
     // `image2D` itself starts with the `i` of `iimage2D`.
     let signed = [ty.strip_prefix('i'), ty.strip_prefix('u')];
     matches!(ty, "sampler" | "samplerShadow") || kind(ty) || signed.into_iter().flatten().any(kind)

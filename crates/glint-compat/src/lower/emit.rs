@@ -340,7 +340,11 @@ impl ProgramCx {
             }
             Some(Storage::Attribute | Storage::Varying | Storage::In | Storage::Out) => {
                 let start = toks[var.range.start].span;
-                for io in s.info.io.iter().filter(|d| d.item == idx) {
+                let stage = s.input.stage;
+                let dropped = |d: &IoDecl| {
+                    stage == Stage::Fragment && !d.output && self.dropped_inputs.contains(&d.name)
+                };
+                for io in s.info.io.iter().filter(|d| d.item == idx && !dropped(d)) {
                     self.emit_io(w, s, si, io, &var.quals, &[], start);
                 }
             }
@@ -417,6 +421,14 @@ impl ProgramCx {
         if let Some(i) = &io.interpolation {
             tail.push(' ');
             tail.push_str(i);
+        } else if io.output
+            && s.input.stage == Stage::Vertex
+            && matches!(io.ty.scalar(), Some(Scalar::Int | Scalar::Uint))
+        {
+            // GLSL asks `flat` of the fragment input only (GLSL 4.60, 4.5); WGSL of both
+            // sides of an integer varying, and the vertex output's interpolation is no
+            // other.
+            tail.push_str(" flat");
         }
         for &o in all.flat_map(|q| &q.other) {
             tail.push(' ');

@@ -20,6 +20,7 @@ impl ProgramCx {
             blocks: Vec::new(),
             samplers: Vec::new(),
             resources: Vec::new(),
+            dropped_inputs: HashSet::new(),
             vertex_inputs: Vec::new(),
             varyings: Vec::new(),
             fragment_outputs: Vec::new(),
@@ -417,6 +418,21 @@ impl ProgramCx {
                         read.insert(v.name.as_str());
                     }
                     match matched {
+                        // GLSL's link rule holds for the inputs a shader uses (GLSL 4.60,
+                        // 4.3.4): one nothing reads is dropped, as glslang links it.
+                        None if d.shown.is_none() && !stages[fi].reads(d) => {
+                            diags.push(
+                                Diagnostic::warning(
+                                    "W0402",
+                                    format!(
+                                        "fragment input '{}' is never read and no vertex output feeds it: dropped",
+                                        d.name
+                                    ),
+                                )
+                                .at(d.span, "not read"),
+                            );
+                            self.dropped_inputs.insert(d.name.clone());
+                        }
                         None => diags.push(
                             Diagnostic::error(
                                 "E0403",

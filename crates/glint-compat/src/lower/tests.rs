@@ -170,7 +170,7 @@ fn version_rules() {
 fn link_errors_name_both_sides() {
     let r = lower(
         "#version 150\nout vec3 c;\nuniform float s;\nvoid main() { c = vec3(s); gl_Position = vec4(0.0); }",
-        "#version 150\nin vec4 c;\nin vec2 d;\nuniform int s;\nvoid main() { gl_FragColor = c; }",
+        "#version 150\nin vec4 c;\nin vec2 d;\nuniform int s;\nvoid main() { gl_FragColor = c + d.x; }",
     );
     assert_eq!(
         messages(r),
