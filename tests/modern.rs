@@ -111,7 +111,82 @@ fn wgsl_passes_naga_and_tint() {
     });
 }
 
+/// Files of naga's tests that naga takes and glint refuses, each for its reason.
+const NAGA_TAKES_GLINT_REFUSES: &[(&str, &str)] = &[(
+    "naga__tests__in__glsl__declarations.frag",
+    "a fragment output block, which GLSL forbids (glslangValidator: \"'output block' : not supported in this stage: fragment\")",
+)];
+
+/// glint takes every GLSL file of naga's own front-end tests that naga takes
+/// (`tests/in/unseen/naga-glsl/`: naga's `tests/in/glsl/` at the commit its `SOURCE.md`
+/// names), judged by the naga glint compiles with: its GLSL front end and its validator with
+/// naga's default capabilities take the file, and naga reads back the WGSL it writes (a
+/// file that makes WGSL with no WGSL form, such as a 1D array storage texture, is glint's
+/// located error, not a file naga takes). The exceptions, with their reasons, are
+/// `NAGA_TAKES_GLINT_REFUSES`.
+fn glint_takes_what_naga_takes() {
+    let dir = root().join("tests/in/unseen/naga-glsl");
+    let mut files: Vec<PathBuf> = std::fs::read_dir(&dir)
+        .expect("tests/in/unseen/naga-glsl")
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| {
+            p.extension()
+                .is_some_and(|e| e == "vert" || e == "frag" || e == "comp")
+        })
+        .collect();
+    files.sort();
+    let mut naga_takes = 0;
+    let mut failures = Vec::new();
+    for f in &files {
+        let stage = match f.extension().and_then(|e| e.to_str()) {
+            Some("vert") => naga::ShaderStage::Vertex,
+            Some("frag") => naga::ShaderStage::Fragment,
+            _ => naga::ShaderStage::Compute,
+        };
+        let src = std::fs::read_to_string(f).expect("read");
+        let takes = naga::front::glsl::Frontend::default()
+            .parse(&naga::front::glsl::Options::from(stage), &src)
+            .ok()
+            .is_some_and(|m| {
+                naga::valid::Validator::new(
+                    naga::valid::ValidationFlags::all(),
+                    naga::valid::Capabilities::default(),
+                )
+                .validate(&m)
+                .ok()
+                .and_then(|info| {
+                    naga::back::wgsl::write_string(
+                        &m,
+                        &info,
+                        naga::back::wgsl::WriterFlags::empty(),
+                    )
+                    .ok()
+                })
+                .is_some_and(|wgsl| naga::front::wgsl::parse_str(&wgsl).is_ok())
+            });
+        if !takes || NAGA_TAKES_GLINT_REFUSES.iter().any(|(n, _)| *n == name(f)) {
+            continue;
+        }
+        naga_takes += 1;
+        let (files, r) = compile(&[f]);
+        if let Err(d) = r {
+            failures.push(format!(
+                "{}:\n{}",
+                name(f),
+                render(&files, &d, MessageFormat::Human, false)
+            ));
+        }
+    }
+    assert!(
+        naga_takes >= 30,
+        "naga takes only {naga_takes} of {}",
+        files.len()
+    );
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
 glint_testkit::harness! {
+    glint_takes_what_naga_takes,
     every_modern_file_compiles,
     #[needs(glint_testkit::tool("glslangValidator"))] glslang_takes_every_modern_file,
     #[needs(glint_testkit::tool("spirv-val"))] spirv_passes_spirv_val,

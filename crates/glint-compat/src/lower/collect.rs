@@ -454,10 +454,29 @@ impl StageCx {
         let last = b.members.len().saturating_sub(1);
         for (mi, m) in b.members.iter().enumerate() {
             for d in &m.decls {
-                // A buffer's last member may be a runtime-sized array: `float data[];`.
+                // A buffer's last member may be a runtime-sized array: `float data[];`, or
+                // `float[] data;` (the size on the type).
+                let unsized_dim =
+                    |dims: &[ArrayDim]| dims.first().is_some_and(|a| a.size.is_empty());
+                let on_type = d.array.is_empty() && unsized_dim(&m.ty.array);
                 let runtime = storage == Some(Storage::Buffer)
                     && mi == last
-                    && d.array.first().is_some_and(|a| a.size.is_empty());
+                    && (unsized_dim(&d.array) || on_type);
+                if runtime && on_type {
+                    let element = parse::TypeSpec {
+                        array: m.ty.array[1..].to_vec(),
+                        ..m.ty.clone()
+                    };
+                    match self.resolve(&element, &[]) {
+                        Ok(t) => members.push((
+                            d.name.clone(),
+                            Ty::Array(Box::new(t), 0),
+                            self.toks[d.name_tok].span,
+                        )),
+                        Err(e) => diags.push(e),
+                    }
+                    continue;
+                }
                 if runtime {
                     match self.resolve(&m.ty, &d.array[1..]) {
                         Ok(t) => members.push((
