@@ -462,23 +462,18 @@ impl StageCx {
                 let runtime = storage == Some(Storage::Buffer)
                     && mi == last
                     && (unsized_dim(&d.array) || on_type);
-                if runtime && on_type {
-                    let element = parse::TypeSpec {
-                        array: m.ty.array[1..].to_vec(),
-                        ..m.ty.clone()
-                    };
-                    match self.resolve(&element, &[]) {
-                        Ok(t) => members.push((
-                            d.name.clone(),
-                            Ty::Array(Box::new(t), 0),
-                            self.toks[d.name_tok].span,
-                        )),
-                        Err(e) => diags.push(e),
-                    }
-                    continue;
-                }
                 if runtime {
-                    match self.resolve(&m.ty, &d.array[1..]) {
+                    // The element: the type without the runtime dimension, wherever it stood.
+                    let element = if on_type {
+                        let ty = parse::TypeSpec {
+                            array: m.ty.array[1..].to_vec(),
+                            ..m.ty.clone()
+                        };
+                        self.resolve(&ty, &[])
+                    } else {
+                        self.resolve(&m.ty, &d.array[1..])
+                    };
+                    match element {
                         Ok(t) => members.push((
                             d.name.clone(),
                             Ty::Array(Box::new(t), 0),
