@@ -253,6 +253,11 @@ struct Outcome {
     status: u8,
 }
 
+/// mimalloc: large programs compile in half to two thirds of the time the system allocator
+/// takes (BENCHMARKS.md, "Whole processes").
+#[global_allocator]
+static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
+
 fn main() -> std::process::ExitCode {
     std::process::ExitCode::from(glint_main())
 }

@@ -53,8 +53,9 @@ pub use diag::{
 pub use extensions::{Extension, EXTENSIONS};
 pub use lower::{
     load_includes, lower_program, texture_function, Block, ClipSpace, Input, Interface,
-    LoweredStage, Options, Program, Sampler, Uniform,
+    LoweredStage, Options, Program, Resource, Sampler, Uniform,
 };
+pub use polyfill::ATOMICS;
 pub use pp::{check_macro_name, preprocess, Preprocessed};
 pub use srcmap::SourceMap;
 pub use types::{is_std140_padding, Scalar, Ty};

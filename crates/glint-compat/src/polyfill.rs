@@ -17,6 +17,59 @@ pub struct Polyfill {
 
 /// Sorted by `builtin`.
 const POLYFILLS: &[Polyfill] = &[
+    // GLSL's atomic functions on buffer and shared memory, which naga's GLSL front end lacks:
+    // each call becomes a call of glint's function of the same meaning for one invocation,
+    // and glint-core turns every such call into the atomic operation on its memory
+    // (`ATOMICS` names them).
+    Polyfill {
+        builtin: "atomicAdd",
+        name: "glint_atomicAdd",
+        optional: false,
+        definition: "uint glint_atomicAdd(inout uint m, uint v) { uint o = m; m = o + v; return o; }
+int glint_atomicAdd(inout int m, int v) { int o = m; m = o + v; return o; }",
+    },
+    Polyfill {
+        builtin: "atomicAnd",
+        name: "glint_atomicAnd",
+        optional: false,
+        definition: "uint glint_atomicAnd(inout uint m, uint v) { uint o = m; m = o & v; return o; }
+int glint_atomicAnd(inout int m, int v) { int o = m; m = o & v; return o; }",
+    },
+    Polyfill {
+        builtin: "atomicExchange",
+        name: "glint_atomicExchange",
+        optional: false,
+        definition: "uint glint_atomicExchange(inout uint m, uint v) { uint o = m; m = v; return o; }
+int glint_atomicExchange(inout int m, int v) { int o = m; m = v; return o; }",
+    },
+    Polyfill {
+        builtin: "atomicMax",
+        name: "glint_atomicMax",
+        optional: false,
+        definition: "uint glint_atomicMax(inout uint m, uint v) { uint o = m; m = max(o, v); return o; }
+int glint_atomicMax(inout int m, int v) { int o = m; m = max(o, v); return o; }",
+    },
+    Polyfill {
+        builtin: "atomicMin",
+        name: "glint_atomicMin",
+        optional: false,
+        definition: "uint glint_atomicMin(inout uint m, uint v) { uint o = m; m = min(o, v); return o; }
+int glint_atomicMin(inout int m, int v) { int o = m; m = min(o, v); return o; }",
+    },
+    Polyfill {
+        builtin: "atomicOr",
+        name: "glint_atomicOr",
+        optional: false,
+        definition: "uint glint_atomicOr(inout uint m, uint v) { uint o = m; m = o | v; return o; }
+int glint_atomicOr(inout int m, int v) { int o = m; m = o | v; return o; }",
+    },
+    Polyfill {
+        builtin: "atomicXor",
+        name: "glint_atomicXor",
+        optional: false,
+        definition: "uint glint_atomicXor(inout uint m, uint v) { uint o = m; m = o ^ v; return o; }
+int glint_atomicXor(inout int m, int v) { int o = m; m = o ^ v; return o; }",
+    },
     // The helpers of crate::texture_forms (samplers WGSL lacks, as 2D forms), which that pass
     // calls by these names: a 1D array's (x, layer) as a 2D array's (x, middle row, layer).
     Polyfill {
@@ -162,3 +215,15 @@ mod tests {
         assert!(super::of("isnanx").is_none());
     }
 }
+
+/// glint's function for each GLSL atomic function it lowers (see `POLYFILLS`): (glint's
+/// name, the GLSL built-in). glint-core rewrites each call of one into the atomic operation.
+pub const ATOMICS: &[(&str, &str)] = &[
+    ("glint_atomicAdd", "atomicAdd"),
+    ("glint_atomicAnd", "atomicAnd"),
+    ("glint_atomicExchange", "atomicExchange"),
+    ("glint_atomicMax", "atomicMax"),
+    ("glint_atomicMin", "atomicMin"),
+    ("glint_atomicOr", "atomicOr"),
+    ("glint_atomicXor", "atomicXor"),
+];

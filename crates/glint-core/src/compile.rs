@@ -444,7 +444,31 @@ fn module_of(
         size_clip_distances(&mut module, n);
     }
     workgroup_barriers(&mut module);
-    let info = validate(files, lowered, &module)?;
+    let atomics = crate::atomics::lower(&mut module);
+    if let Err(unlowered) = &atomics {
+        return Err(unlowered
+            .iter()
+            .map(|u| {
+                Diagnostic::error(
+                    "E1400",
+                    format!(
+                        "'{}' takes a member of a buffer block or a shared variable",
+                        u.builtin
+                    ),
+                )
+                .at(errors::map_span(lowered, u.span), "not such memory")
+                .note("atomic functions work on an int or uint of a storage buffer or shared memory (a member, an element, or the whole variable), which other invocations can see")
+            })
+            .collect());
+    }
+    let mut info = validate(files, lowered, &module)?;
+    if matches!(atomics, Ok(true)) {
+        guarded(files, lowered, "naga's compaction", || {
+            crate::atomics::prune(&mut module);
+            Ok::<(), String>(())
+        })?;
+        info = validate(files, lowered, &module)?;
+    }
     Ok((module, info))
 }
 

@@ -18,6 +18,7 @@
 //! assert!(wgsl.contains("var<uniform> uniforms: Uniforms;"));
 //! ```
 
+mod atomics;
 pub mod compile;
 pub mod errors;
 pub mod limits;
