@@ -443,7 +443,8 @@ fn module_of(
     if let Some(n) = lowered.clip_distances {
         size_clip_distances(&mut module, n);
     }
-    workgroup_barriers(&mut module);
+    crate::front_fixes::workgroup_barriers(&mut module);
+    crate::front_fixes::member_loads(&mut module);
     let atomics = crate::atomics::lower(&mut module);
     if let Err(unlowered) = &atomics {
         return Err(unlowered
@@ -470,42 +471,6 @@ fn module_of(
         info = validate(files, lowered, &module)?;
     }
     Ok((module, info))
-}
-
-/// GLSL's `barrier()` is a workgroup's control barrier, ordering its shared memory (GLSL
-/// 4.60, 8.16; glslang writes `OpControlBarrier Workgroup Workgroup WorkgroupMemory`): WGSL's
-/// `workgroupBarrier()`. naga's GLSL front end gives it every barrier flag, subgroups' among
-/// them, which WebGPU lacks.
-fn workgroup_barriers(module: &mut naga::Module) {
-    fn block(b: &mut naga::Block) {
-        use naga::Statement as S;
-        for st in b.iter_mut() {
-            match st {
-                S::ControlBarrier(flags) if *flags == naga::Barrier::all() => {
-                    *flags = naga::Barrier::WORK_GROUP;
-                }
-                S::Block(inner) => block(inner),
-                S::If { accept, reject, .. } => {
-                    block(accept);
-                    block(reject);
-                }
-                S::Switch { cases, .. } => cases.iter_mut().for_each(|c| block(&mut c.body)),
-                S::Loop {
-                    body, continuing, ..
-                } => {
-                    block(body);
-                    block(continuing);
-                }
-                _ => {}
-            }
-        }
-    }
-    for (_, f) in module.functions.iter_mut() {
-        block(&mut f.body);
-    }
-    for ep in &mut module.entry_points {
-        block(&mut ep.function.body);
-    }
 }
 
 /// Gives `gl_ClipDistance` its `n` elements: naga's GLSL front end declares the built-in as an

@@ -21,6 +21,7 @@
 mod atomics;
 pub mod compile;
 pub mod errors;
+mod front_fixes;
 pub mod limits;
 pub mod lint;
 pub mod reflect;
