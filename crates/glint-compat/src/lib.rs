@@ -32,6 +32,7 @@ mod compat_builtins;
 pub mod consteval;
 mod diag;
 mod extensions;
+mod legacy;
 pub mod lex;
 mod lower;
 mod opaque_members;

@@ -17,7 +17,7 @@
 //! with the output model and the driver, [`lower_program`]):
 //! - `lower/include.rs`: what `#include` may read, and [`load_includes`];
 //! - `lower/collect.rs`: `StageCx::collect`, what each stage declares and the version's rules;
-//! - `lower/legacy.rs`: the legacy texture functions and built-ins lowering changes;
+//! - `legacy.rs`: the legacy texture functions and built-ins lowering changes;
 //! - `lower/link.rs`: `ProgramCx::link`, the default block, bindings, locations, link errors;
 //! - `lower/emit.rs`: `ProgramCx::emit`, each stage's GLSL 450 and its source map;
 //! - `lower/rewrite.rs`: the `Rewriter`, planning the per-token edits of function bodies,
@@ -803,16 +803,15 @@ mod collect;
 mod edits;
 mod emit;
 mod include;
-mod legacy;
 mod link;
 mod rewrite;
 
+pub use crate::legacy::texture_function;
+use crate::legacy::{is_legacy_name, LEGACY_NAMES, TEXTURE_FUNCTIONS};
 use edits::Edits;
 use emit::matrix_column;
 pub use include::load_includes;
 use include::{include_roots, resolve_include};
-pub use legacy::texture_function;
-use legacy::{is_legacy_name, LEGACY_NAMES, TEXTURE_FUNCTIONS};
 use rewrite::Rewriter;
 
 #[cfg(test)]

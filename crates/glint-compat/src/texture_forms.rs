@@ -11,7 +11,7 @@
 //!
 //! The application binds a 2D texture (of height 1 for the 1D forms), which reflection
 //! reports. The legacy names (`texture2DRect`, `shadow2DRect`, `shadow1D`, ...) follow: they
-//! stay, and the rewriter makes them modern (`lower::texture_function`).
+//! stay, and the rewriter makes them modern (`legacy::texture_function`).
 //! Uses are found where the sampler (a uniform or a parameter of one of these types) is a
 //! texture call's first argument; the helper functions are polyfills (`crate::polyfill`).
 //!
@@ -19,8 +19,8 @@
 
 use std::collections::HashMap;
 
+use crate::legacy::texture_function;
 use crate::lex::{arguments, Kind, Text, Token};
-use crate::lower::texture_function;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum Form {

@@ -457,3 +457,14 @@ pub fn glsl_type(module: &naga::Module, ty: &naga::Type) -> String {
         _ => ty.name.clone().unwrap_or_else(|| "value".into()),
     }
 }
+
+/// The message of a caught panic.
+pub fn panic_message(p: &(dyn std::any::Any + Send)) -> String {
+    if let Some(s) = p.downcast_ref::<&str>() {
+        s.to_string()
+    } else if let Some(s) = p.downcast_ref::<String>() {
+        s.clone()
+    } else {
+        "unknown panic".into()
+    }
+}

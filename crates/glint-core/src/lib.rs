@@ -24,6 +24,7 @@ pub mod errors;
 mod front_fixes;
 pub mod limits;
 pub mod lint;
+mod model;
 pub mod reflect;
 pub mod render;
 pub mod targets;
@@ -31,45 +32,11 @@ mod usage;
 mod wgsl_parts;
 pub mod words;
 
-pub use compile::{
-    compile_program, compile_with_includes, is_internal, Compiled, CompiledStage, Options,
-    COMPILE_STACK,
-};
+pub use compile::{compile_program, compile_with_includes, is_internal, COMPILE_STACK};
 pub use glint_compat::{check_macro_name, load_includes, source, Options as LowerOptions};
 pub use glint_compat::{
     ClipSpace, Diagnostic, FileId, Files, Input, Program, Scalar, Severity, Span, Stage, Ty,
 };
+pub use model::{Compiled, CompiledStage, Options};
 pub use render::{render, MessageFormat};
 pub use targets::{BindingMap, Target, TargetOutput};
-
-/// `module` with its specialization constants (`layout(constant_id = N) const`, naga's
-/// overrides) replaced by their defaults, for the writers that take no overrides (SPIR-V,
-/// GLSL, MSL, HLSL: naga writes none of them as specialization constants); WGSL keeps them
-/// as `override` declarations, which a WebGPU pipeline sets. Borrowed where there are none.
-///
-/// # Errors
-/// naga's message where a default cannot be evaluated.
-pub(crate) fn without_overrides<'a>(
-    module: &'a naga::Module,
-    info: &'a naga::valid::ModuleInfo,
-) -> Result<
-    (
-        std::borrow::Cow<'a, naga::Module>,
-        std::borrow::Cow<'a, naga::valid::ModuleInfo>,
-    ),
-    String,
-> {
-    if module.overrides.is_empty() {
-        return Ok((
-            std::borrow::Cow::Borrowed(module),
-            std::borrow::Cow::Borrowed(info),
-        ));
-    }
-    naga::back::pipeline_constants::process_overrides(
-        module,
-        info,
-        None,
-        &naga::back::PipelineConstants::default(),
-    )
-    .map_err(|e| e.to_string())
-}

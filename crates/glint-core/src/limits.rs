@@ -7,7 +7,7 @@
 
 use glint_compat::{Diagnostic, Span, Stage};
 
-use crate::compile::Compiled;
+use crate::model::Compiled;
 
 /// WebGPU's default `maxUniformBufferBindingSize`, bytes.
 pub const MAX_UNIFORM_BUFFER_BINDING_SIZE: u32 = 65536;

@@ -16,8 +16,8 @@
 use glint_compat::{Diagnostic, LoweredStage, Severity, Stage};
 use naga::{BinaryOperator as B, Expression as E, Handle, MathFunction as M};
 
-use crate::compile::{Compiled, CompiledStage};
 use crate::errors::map_span;
+use crate::model::{Compiled, CompiledStage};
 
 /// A uniform member read by `h`: `Load(AccessIndex(GlobalVariable(uniform), i))`.
 fn uniform_member<'a>(

@@ -4,7 +4,8 @@
 
 use glint_compat::{Stage, Ty};
 
-use crate::compile::Compiled;
+use crate::model::Compiled;
+use crate::usage::user_members;
 
 /// One entry of a uniform block's layout as glslang's reflection lists it: every member, and
 /// below each struct its members, named `s.p`; an array of structs both as `ss[i].f` for each
@@ -19,18 +20,6 @@ pub struct MemberLayout {
     pub offset: u32,
     /// Bytes the member covers (arrays: stride times length).
     pub size: u32,
-}
-
-/// The members of a block or struct that the user declared, with their index in naga's struct:
-/// all but the padding glint adds for std140 (`glint_compat::is_std140_padding`).
-pub(crate) fn user_members(
-    members: &[naga::StructMember],
-) -> impl Iterator<Item = (u32, &naga::StructMember)> {
-    (0u32..).zip(members).filter(|(_, m)| {
-        !m.name
-            .as_deref()
-            .is_some_and(glint_compat::is_std140_padding)
-    })
 }
 
 /// Bytes a value of `ty` covers in a buffer.

@@ -3,7 +3,7 @@
 
 use std::collections::HashSet;
 
-use crate::{Compiled, CompiledStage};
+use crate::model::{Compiled, CompiledStage};
 
 /// The uniform global at `binding` in a stage's module, if the stage declares it.
 pub(crate) fn uniform_global(
@@ -78,11 +78,23 @@ pub(crate) fn unread_uniforms(c: &Compiled) -> Vec<usize> {
         return Vec::new();
     };
     let used: Vec<HashSet<u32>> = c.stages.iter().map(|s| used_members(s, binding)).collect();
-    crate::reflect::user_members(members)
+    user_members(members)
         .map(|(index, _)| index)
         .enumerate()
         .take(c.program.uniforms.len())
         .filter(|(_, index)| !used.iter().any(|u| u.contains(index)))
         .map(|(k, _)| k)
         .collect()
+}
+
+/// The members of a block or struct that the user declared, with their index in naga's struct:
+/// all but the padding glint adds for std140 (`glint_compat::is_std140_padding`).
+pub(crate) fn user_members(
+    members: &[naga::StructMember],
+) -> impl Iterator<Item = (u32, &naga::StructMember)> {
+    (0u32..).zip(members).filter(|(_, m)| {
+        !m.name
+            .as_deref()
+            .is_some_and(glint_compat::is_std140_padding)
+    })
 }

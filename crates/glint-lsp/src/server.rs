@@ -115,7 +115,7 @@ impl Server {
                         lsp_server::ErrorCode::InternalError as i32,
                         format!(
                             "internal error in glint while answering {method}: {}",
-                            glint_core::compile::panic_message(&*p)
+                            glint_core::errors::panic_message(&*p)
                         ),
                     ),
                 };

@@ -1,5 +1,5 @@
-use super::legacy::LEGACY_NAMES;
 use super::*;
+use crate::legacy::LEGACY_NAMES;
 
 fn lower(vert: &str, frag: &str) -> Result<Program, Vec<Diagnostic>> {
     let mut files = Files::new();

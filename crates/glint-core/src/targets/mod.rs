@@ -20,7 +20,6 @@
 
 use std::collections::BTreeMap;
 
-use crate::compile::naga_stage;
 use crate::Stage;
 
 mod glsl;
@@ -354,7 +353,7 @@ pub fn write(
             target.name()
         )));
     }
-    let (module, info) = crate::without_overrides(module, info).map_err(fail)?;
+    let (module, info) = without_overrides(module, info).map_err(fail)?;
     let (module, info) = (&*module, &*info);
     let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| match target {
         Target::GlslEs300 | Target::Glsl330 => glsl::write(target, stage, module, info),
@@ -367,7 +366,7 @@ pub fn write(
         Ok(Err(e)) => Err(e),
         Err(p) => Err(fail(format!(
             "naga's {target} writer panicked: {}",
-            crate::compile::panic_message(&*p)
+            crate::errors::panic_message(&*p)
         ))),
     }
 }
@@ -413,4 +412,45 @@ mod tests {
         );
         assert!(!crate::words::contains("uTexture", "uTex"));
     }
+}
+
+/// naga's name for a stage.
+pub(crate) fn naga_stage(stage: Stage) -> naga::ShaderStage {
+    match stage {
+        Stage::Vertex => naga::ShaderStage::Vertex,
+        Stage::Fragment => naga::ShaderStage::Fragment,
+        Stage::Compute => naga::ShaderStage::Compute,
+    }
+}
+
+/// `module` with its specialization constants (`layout(constant_id = N) const`, naga's
+/// overrides) replaced by their defaults, for the writers that take no overrides (SPIR-V,
+/// GLSL, MSL, HLSL: naga writes none of them as specialization constants); WGSL keeps them
+/// as `override` declarations, which a WebGPU pipeline sets. Borrowed where there are none.
+///
+/// # Errors
+/// naga's message where a default cannot be evaluated.
+pub(crate) fn without_overrides<'a>(
+    module: &'a naga::Module,
+    info: &'a naga::valid::ModuleInfo,
+) -> Result<
+    (
+        std::borrow::Cow<'a, naga::Module>,
+        std::borrow::Cow<'a, naga::valid::ModuleInfo>,
+    ),
+    String,
+> {
+    if module.overrides.is_empty() {
+        return Ok((
+            std::borrow::Cow::Borrowed(module),
+            std::borrow::Cow::Borrowed(info),
+        ));
+    }
+    naga::back::pipeline_constants::process_overrides(
+        module,
+        info,
+        None,
+        &naga::back::PipelineConstants::default(),
+    )
+    .map_err(|e| e.to_string())
 }

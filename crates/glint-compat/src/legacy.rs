@@ -1,11 +1,11 @@
 //! The legacy built-in names lowering changes, one table each: the texture functions
 //! (`texture2D` -> `texture`) and the other built-ins the rewriter replaces. The version rules
-//! (`collect`) and the rewriter ask these, and the language server's hover asks
+//! (`lower/collect.rs`), the rewriter and `texture_forms` ask these, and the language server's hover asks
 //! [`texture_function`].
 
 /// Every legacy texture function: its name, its modern name, and whether its result was a
 /// vec4 that the modern call returns as a float (the shadow functions).
-pub(super) const TEXTURE_FUNCTIONS: &[(&str, &str, bool)] = &[
+pub(crate) const TEXTURE_FUNCTIONS: &[(&str, &str, bool)] = &[
     ("shadow1D", "texture", true),
     ("shadow1DGradARB", "textureGrad", true),
     ("shadow1DLod", "textureLod", true),
@@ -66,7 +66,7 @@ pub fn texture_function(name: &str) -> Option<(&'static str, bool)> {
 
 /// Built-in names the rewriter changes besides [`TEXTURE_FUNCTIONS`] (sorted, for binary
 /// search).
-pub(super) const LEGACY_NAMES: &[&str] = &[
+pub(crate) const LEGACY_NAMES: &[&str] = &[
     "gl_FragColor",
     "gl_FragData",
     "gl_FragDepthEXT",
@@ -79,6 +79,6 @@ pub(super) const LEGACY_NAMES: &[&str] = &[
 ];
 
 /// Whether the rewriter may change the built-in `name`.
-pub(super) fn is_legacy_name(name: &str) -> bool {
+pub(crate) fn is_legacy_name(name: &str) -> bool {
     LEGACY_NAMES.binary_search(&name).is_ok() || texture_function(name).is_some()
 }
