@@ -203,6 +203,18 @@ pub fn builtins() -> impl Iterator<Item = &'static str> {
     POLYFILLS.iter().map(|p| p.builtin)
 }
 
+/// glint's function for each GLSL atomic function it lowers (see `POLYFILLS`): (glint's
+/// name, the GLSL built-in). glint-core rewrites each call of one into the atomic operation.
+pub const ATOMICS: &[(&str, &str)] = &[
+    ("glint_atomicAdd", "atomicAdd"),
+    ("glint_atomicAnd", "atomicAnd"),
+    ("glint_atomicExchange", "atomicExchange"),
+    ("glint_atomicMax", "atomicMax"),
+    ("glint_atomicMin", "atomicMin"),
+    ("glint_atomicOr", "atomicOr"),
+    ("glint_atomicXor", "atomicXor"),
+];
+
 #[cfg(test)]
 mod tests {
     #[test]
@@ -215,15 +227,3 @@ mod tests {
         assert!(super::of("isnanx").is_none());
     }
 }
-
-/// glint's function for each GLSL atomic function it lowers (see `POLYFILLS`): (glint's
-/// name, the GLSL built-in). glint-core rewrites each call of one into the atomic operation.
-pub const ATOMICS: &[(&str, &str)] = &[
-    ("glint_atomicAdd", "atomicAdd"),
-    ("glint_atomicAnd", "atomicAnd"),
-    ("glint_atomicExchange", "atomicExchange"),
-    ("glint_atomicMax", "atomicMax"),
-    ("glint_atomicMin", "atomicMin"),
-    ("glint_atomicOr", "atomicOr"),
-    ("glint_atomicXor", "atomicXor"),
-];

@@ -389,31 +389,6 @@ fn name_from_text(placed: &mut [Placed], text: &str, sep: &str) {
     }
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn target_lists_parse_in_glint_order() {
-        assert_eq!(
-            Target::parse_list("msl,spirv,msl").unwrap(),
-            vec![Target::Spirv, Target::Msl]
-        );
-        let e = Target::parse_list("spirv,metal").unwrap_err();
-        assert!(e.starts_with("unknown target 'metal'"), "{e}");
-        assert!(e.contains("glsl-es300"), "{e}");
-    }
-
-    #[test]
-    fn words_are_replaced_whole() {
-        assert_eq!(
-            crate::words::replace("a _g_fs _g_fsx x_g_fs _g_fs;", "_g_fs", "u"),
-            "a u _g_fsx x_g_fs u;"
-        );
-        assert!(!crate::words::contains("uTexture", "uTex"));
-    }
-}
-
 /// naga's name for a stage.
 pub(crate) fn naga_stage(stage: Stage) -> naga::ShaderStage {
     match stage {
@@ -453,4 +428,29 @@ pub(crate) fn without_overrides<'a>(
         &naga::back::PipelineConstants::default(),
     )
     .map_err(|e| e.to_string())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn target_lists_parse_in_glint_order() {
+        assert_eq!(
+            Target::parse_list("msl,spirv,msl").unwrap(),
+            vec![Target::Spirv, Target::Msl]
+        );
+        let e = Target::parse_list("spirv,metal").unwrap_err();
+        assert!(e.starts_with("unknown target 'metal'"), "{e}");
+        assert!(e.contains("glsl-es300"), "{e}");
+    }
+
+    #[test]
+    fn words_are_replaced_whole() {
+        assert_eq!(
+            crate::words::replace("a _g_fs _g_fsx x_g_fs _g_fs;", "_g_fs", "u"),
+            "a u _g_fsx x_g_fs u;"
+        );
+        assert!(!crate::words::contains("uTexture", "uTex"));
+    }
 }

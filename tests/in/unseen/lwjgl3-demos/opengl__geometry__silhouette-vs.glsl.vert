@@ -1,0 +1,12 @@
+/*
+ * Copyright LWJGL. All rights reserved.
+ * License terms: https://www.lwjgl.org/license
+ */
+#version 110
+
+uniform mat4 viewProjMatrix;
+attribute vec3 position;
+
+void main(void) {
+  gl_Position = viewProjMatrix * vec4(position, 1.0);
+}

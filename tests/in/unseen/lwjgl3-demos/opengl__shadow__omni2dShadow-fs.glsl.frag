@@ -1,0 +1,9 @@
+/*
+ * Copyright LWJGL. All rights reserved.
+ * License terms: https://www.lwjgl.org/license
+ */
+#version 150
+
+void main(void) {
+	/* Nothing to do here... we are only rendering depth */
+}
