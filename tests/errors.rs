@@ -44,6 +44,8 @@ const STRICTER_THAN_GLSLANG: &[&str] = &[
     "draw_parameter_has_no_wgsl_form",
     // WGSL's storage textures have no 1D arrays.
     "storage_image_1d_array",
+    // WGSL has no f64: double precision, in every shape, is E0305.
+    "double_matrix_uniform",
     // A fragment input no vertex output feeds: the GL specification makes it a link error,
     // which glslang's -l does not check, and WebGPU refuses such a pipeline.
     "link_missing_varying",

@@ -29,7 +29,8 @@ fn name(p: &std::path::Path) -> String {
         .into_owned()
 }
 
-/// Every file compiles; its WGSL and warnings match their snapshots.
+/// Every file compiles; its WGSL, reflection (JSON and text) and warnings match their
+/// snapshots.
 fn every_modern_file_compiles() {
     let mut failures = Vec::new();
     for f in files() {
@@ -44,6 +45,18 @@ fn every_modern_file_compiles() {
                 let s = &c.stages[0];
                 let wgsl = s.wgsl.as_deref().expect("the default targets hold WGSL");
                 snapshot(&format!("modern/{}.wgsl", name(&f)), wgsl, &mut failures);
+                let reflection = glint_core::reflect::reflect(&c);
+                let json = serde_json::to_string_pretty(&reflection).expect("serializes");
+                snapshot(
+                    &format!("modern/{}.reflect.json", name(&f)),
+                    &(json + "\n"),
+                    &mut failures,
+                );
+                snapshot(
+                    &format!("modern/{}.reflect.txt", name(&f)),
+                    &reflection.to_text(),
+                    &mut failures,
+                );
                 let warnings = render(&files, &c.warnings, MessageFormat::Human, false);
                 snapshot(
                     &format!("modern/{}.warnings.txt", name(&f)),
@@ -65,6 +78,69 @@ fn glslang_takes_every_modern_file() {
             .arg(&f));
         assert!(ok, "glslangValidator -V refuses {}: {out}", name(&f));
     }
+}
+
+/// The buffer blocks' offsets and the runtime arrays' strides glint reflects are glslang's
+/// (its SPIR-V's Offset and ArrayStride decorations).
+fn buffer_layouts_equal_glslangs() {
+    let glslang = tool("glslangValidator");
+    let dis = tool("spirv-dis");
+    let dir = std::env::temp_dir().join(format!("glint-modern-layout-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let mut compared = 0;
+    for f in files() {
+        let (_, r) = compile(&[&f]);
+        let c = r.unwrap_or_else(|_| panic!("{} compiles", name(&f)));
+        let reflection = glint_core::reflect::reflect(&c);
+        if reflection.storage_buffers.is_empty() {
+            continue;
+        }
+        let spv = dir.join(format!("{}.spv", name(&f)));
+        let (ok, out) = run(Command::new(&glslang)
+            .args(["-V", "--target-env", "vulkan1.1", "-o"])
+            .arg(&spv)
+            .arg(&f));
+        assert!(ok, "{out}");
+        let (ok, asm) = run(Command::new(&dis).arg("--raw-id").arg(&spv));
+        assert!(ok, "{asm}");
+        for b in &reflection.storage_buffers {
+            let mut theirs = std::collections::HashMap::new();
+            common::glslang_block_layout(&asm, &b.name, &mut theirs);
+            for m in &b.members {
+                assert_eq!(
+                    theirs.get(&m.name),
+                    Some(&m.offset),
+                    "{} {}.{}: {theirs:?}",
+                    name(&f),
+                    b.name,
+                    m.name
+                );
+                compared += 1;
+            }
+            if let Some(rt) = &b.runtime_array {
+                assert_eq!(
+                    theirs.get(&rt.name),
+                    Some(&rt.offset),
+                    "{} {}",
+                    name(&f),
+                    rt.name
+                );
+                // The runtime array's stride: `OpDecorate %arr ArrayStride N` of its type.
+                let stride = asm.lines().any(|l| {
+                    l.contains("ArrayStride") && l.ends_with(&format!(" {}", rt.element_stride))
+                });
+                assert!(
+                    stride,
+                    "{} {}: no ArrayStride {}",
+                    name(&f),
+                    rt.name,
+                    rt.element_stride
+                );
+                compared += 1;
+            }
+        }
+    }
+    assert!(compared >= 8, "only {compared} members compared");
 }
 
 /// Each output through an independent validator.
@@ -190,5 +266,6 @@ glint_testkit::harness! {
     every_modern_file_compiles,
     #[needs(glint_testkit::tool("glslangValidator"))] glslang_takes_every_modern_file,
     #[needs(glint_testkit::tool("spirv-val"))] spirv_passes_spirv_val,
+    #[needs(glint_testkit::tool("glslangValidator"), glint_testkit::tool("spirv-dis"))] buffer_layouts_equal_glslangs,
     #[needs(glint_testkit::tool("naga"), glint_testkit::tool("tint"))] wgsl_passes_naga_and_tint,
 }

@@ -336,11 +336,18 @@ fn module_of(
             )])
         }
         Ok(Err(e)) => {
-            return Err(e
-                .errors
-                .iter()
-                .map(|e| errors::from_glsl(lowered, e))
-                .collect());
+            // naga's front end reports some errors twice (a qualifier it does not take, once
+            // per pass over the declaration): each once.
+            let mut diags: Vec<Diagnostic> = Vec::with_capacity(e.errors.len());
+            for d in e.errors.iter().map(|e| errors::from_glsl(lowered, e)) {
+                let same = |x: &Diagnostic| {
+                    x.code == d.code && x.message == d.message && x.labels == d.labels
+                };
+                if !diags.iter().any(same) {
+                    diags.push(d);
+                }
+            }
+            return Err(diags);
         }
         Ok(Ok(m)) => m,
     };

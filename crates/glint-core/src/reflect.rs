@@ -7,6 +7,13 @@ use glint_compat::{Stage, Ty};
 use crate::model::Compiled;
 use crate::usage::user_members;
 
+mod resources;
+mod text;
+pub use resources::{
+    BufferMember, Override, PushConstants, ResourceKind, RuntimeArray, SeparateResource,
+    StorageBuffer,
+};
+
 /// One entry of a uniform block's layout as glslang's reflection lists it: every member, and
 /// below each struct its members, named `s.p`; an array of structs both as `ss[i].f` for each
 /// element and as `ss.f` (element 0). A view of [`UniformBlock`], made by
@@ -38,6 +45,21 @@ pub struct Reflection {
     pub vertex_inputs: Vec<VertexInput>,
     pub varyings: Vec<Varying>,
     pub fragment_outputs: Vec<FragmentOutput>,
+    /// Buffer blocks (`layout(std430) buffer`), laid out as naga laid out the validated module.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub storage_buffers: Vec<StorageBuffer>,
+    /// Separate textures and samplers and storage images, as Vulkan's GLSL declares them.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub resources: Vec<SeparateResource>,
+    /// The `layout(push_constant)` block (wgpu's immediates).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub push_constants: Option<PushConstants>,
+    /// Specialization constants (`layout(constant_id = N) const`): WGSL overrides.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub overrides: Vec<Override>,
+    /// A compute stage's `local_size_x`, `_y`, `_z`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub workgroup_size: Option<[u32; 3]>,
     /// Where each resource is in each target besides SPIR-V and WGSL that the compile wrote
     /// (absent when none was asked for).
     #[serde(skip_serializing_if = "Vec::is_empty")]
@@ -266,16 +288,7 @@ fn image_of(c: &Compiled, binding: u32) -> Option<(TextureDimension, SampleType,
         else {
             return None;
         };
-        use naga::ImageDimension as D;
-        let dimension = match (dim, arrayed) {
-            (D::D1, false) => TextureDimension::D1,
-            (D::D1, true) => TextureDimension::D1Array,
-            (D::D2, false) => TextureDimension::D2,
-            (D::D2, true) => TextureDimension::D2Array,
-            (D::D3, _) => TextureDimension::D3,
-            (D::Cube, false) => TextureDimension::Cube,
-            (D::Cube, true) => TextureDimension::CubeArray,
-        };
+        let dimension = dimension_of(dim, arrayed);
         let (sample, multi) = match class {
             naga::ImageClass::Sampled { kind, multi } => (
                 match kind {
@@ -290,6 +303,20 @@ fn image_of(c: &Compiled, binding: u32) -> Option<(TextureDimension, SampleType,
         };
         Some((dimension, sample, multi))
     })
+}
+
+/// A texture's view dimension from naga's image type.
+pub(crate) fn dimension_of(dim: naga::ImageDimension, arrayed: bool) -> TextureDimension {
+    use naga::ImageDimension as D;
+    match (dim, arrayed) {
+        (D::D1, false) => TextureDimension::D1,
+        (D::D1, true) => TextureDimension::D1Array,
+        (D::D2, false) => TextureDimension::D2,
+        (D::D2, true) => TextureDimension::D2Array,
+        (D::D3, _) => TextureDimension::D3,
+        (D::Cube, false) => TextureDimension::Cube,
+        (D::Cube, true) => TextureDimension::CubeArray,
+    }
 }
 
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
@@ -670,104 +697,17 @@ pub fn reflect(c: &Compiled) -> Reflection {
         vertex_inputs,
         varyings,
         fragment_outputs,
+        storage_buffers: resources::storage_buffers(c),
+        resources: resources::separate_resources(c),
+        push_constants: resources::push_constants(c),
+        overrides: resources::overrides(c),
+        workgroup_size: c.stages.iter().find_map(|s| {
+            s.module
+                .entry_points
+                .iter()
+                .find(|e| e.stage == naga::ShaderStage::Compute)
+                .map(|e| e.workgroup_size)
+        }),
         targets,
-    }
-}
-
-impl Reflection {
-    /// A plain-text summary, one line per item.
-    pub fn to_text(&self) -> String {
-        use std::fmt::Write as _;
-        let mut s = String::new();
-        fn members(s: &mut String, list: &[Member], indent: usize) {
-            for m in list {
-                let _ = writeln!(
-                    s,
-                    "{:indent$}{:>6} {:>6}  {} {}{}",
-                    "",
-                    m.offset,
-                    m.size,
-                    m.ty,
-                    m.name,
-                    m.default
-                        .as_ref()
-                        .map(|d| format!(" = {d}"))
-                        .unwrap_or_default(),
-                );
-                members(s, &m.members, indent + 4);
-            }
-        }
-        for b in &self.uniform_blocks {
-            let _ = writeln!(
-                s,
-                "uniform block {} (set {}, binding {}): {} bytes",
-                b.name, b.set, b.binding, b.size
-            );
-            let _ = writeln!(s, "  offset   size  member");
-            members(&mut s, &b.members, 2);
-        }
-        for t in &self.textures {
-            let _ = writeln!(
-                s,
-                "texture {} ({} {}) at set {}, binding {}",
-                t.name, t.dimension, t.sample_type, t.set, t.binding
-            );
-        }
-        for t in &self.samplers {
-            let _ = writeln!(
-                s,
-                "sampler {}{} at set {}, binding {}",
-                t.name,
-                if t.comparison { " (comparison)" } else { "" },
-                t.set,
-                t.binding
-            );
-        }
-        for i in &self.vertex_inputs {
-            if i.location_count > 1 {
-                let _ = writeln!(
-                    s,
-                    "vertex input {} {} at locations {} to {} ({} each)",
-                    i.ty,
-                    i.name,
-                    i.location,
-                    i.location + i.location_count - 1,
-                    i.format
-                );
-            } else {
-                let _ = writeln!(
-                    s,
-                    "vertex input {} {} at location {} ({})",
-                    i.ty, i.name, i.location, i.format
-                );
-            }
-        }
-        for i in &self.varyings {
-            let _ = writeln!(
-                s,
-                "varying {} {} {} at location {}",
-                i.interpolation, i.ty, i.name, i.location
-            );
-        }
-        for i in &self.fragment_outputs {
-            let _ = writeln!(
-                s,
-                "fragment output {} {} at location {}",
-                i.ty, i.name, i.location
-            );
-        }
-        for t in &self.targets {
-            for st in &t.stages {
-                let _ = writeln!(
-                    s,
-                    "{} {} stage: entry point {}",
-                    t.target, st.stage, st.entry_point
-                );
-                for r in &st.resources {
-                    let _ = writeln!(s, "  binding {}: {} {}", r.binding, r.name, r.slot);
-                }
-            }
-        }
-        s
     }
 }

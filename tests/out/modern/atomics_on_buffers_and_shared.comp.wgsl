@@ -13,7 +13,7 @@ struct Histogram_1 {
 }
 
 @group(0) @binding(0) 
-var<storage, read_write> global: Values;
+var<storage> global: Values;
 @group(0) @binding(1) 
 var<storage, read_write> histogram: Histogram_1;
 var<workgroup> local_bins: array<atomic<u32>, 16>;

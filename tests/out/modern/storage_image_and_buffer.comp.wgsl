@@ -7,7 +7,7 @@ var result: texture_storage_2d<rgba8unorm,write>;
 @group(0) @binding(1) 
 var heights: texture_storage_2d<r32float,read>;
 @group(0) @binding(2) 
-var<storage, read_write> palette: Palette;
+var<storage> palette: Palette;
 var<workgroup> tile: array<f32, 64>;
 var<private> gl_GlobalInvocationID_1: vec3<u32>;
 var<private> gl_LocalInvocationIndex_1: u32;

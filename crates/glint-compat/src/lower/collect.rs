@@ -126,16 +126,11 @@ impl StageCx {
 
     pub(super) fn resolve(&self, ty: &TypeSpec, dims: &[ArrayDim]) -> Result<Ty, Diagnostic> {
         let structs = &self.info.structs;
-        let mut t =
-            Ty::from_name(&ty.name, |n| structs.iter().any(|s| &*s.0 == n)).ok_or_else(|| {
-                Diagnostic::error("E0304", format!("unknown type '{}'", ty.name))
-                    .at(self.toks[ty.name_tok].span, "not a type")
-            })?;
-        if matches!(
-            t,
-            Ty::Scalar(Scalar::Double) | Ty::Vector(Scalar::Double, _)
-        ) || (ty.name.starts_with("dmat"))
-        {
+        // Double precision is one diagnostic, whatever the shape (`double`, `dvec3`, `dmat4`).
+        let double = matches!(ty.name.as_str(), "double")
+            || ty.name.starts_with("dvec")
+            || ty.name.starts_with("dmat");
+        if double && !structs.iter().any(|s| *s.0 == *ty.name) {
             return Err(Diagnostic::error(
                 "E0305",
                 format!(
@@ -145,6 +140,11 @@ impl StageCx {
             )
             .at(self.toks[ty.name_tok].span, "WGSL has no f64"));
         }
+        let mut t =
+            Ty::from_name(&ty.name, |n| structs.iter().any(|s| &*s.0 == n)).ok_or_else(|| {
+                Diagnostic::error("E0304", format!("unknown type '{}'", ty.name))
+                    .at(self.toks[ty.name_tok].span, "not a type")
+            })?;
         for d in ty.array.iter().rev().chain(dims.iter().rev()) {
             t = Ty::Array(Box::new(t), self.array_len(d)?);
         }

@@ -543,9 +543,16 @@ impl ProgramCx {
         }
         let span = toks[b.name_tok].span;
         w.gen_lines("", span);
+        // Memory qualifiers (`readonly buffer`: WGSL's `var<storage, read>`) stay.
+        let memory: String = b
+            .quals
+            .other
+            .iter()
+            .map(|&i| format!("{} ", toks[i].text))
+            .collect();
         w.gen(
             &format!(
-                "layout({}) {} ",
+                "layout({}) {memory}{} ",
                 layout.join(", "),
                 if info.buffer { "buffer" } else { "uniform" }
             ),
