@@ -46,6 +46,8 @@ const STRICTER_THAN_GLSLANG: &[&str] = &[
     "storage_image_1d_array",
     // WGSL has no f64: double precision, in every shape, is E0305.
     "double_matrix_uniform",
+    // A std140 buffer's array of scalars: WGSL's storage layout has no 16-byte stride for it.
+    "std140_buffer_scalar_array",
     // A fragment input no vertex output feeds: the GL specification makes it a link error,
     // which glslang's -l does not check, and WebGPU refuses such a pipeline.
     "link_missing_varying",

@@ -80,8 +80,9 @@ fn glslang_takes_every_modern_file() {
     }
 }
 
-/// The buffer blocks' offsets and the runtime arrays' strides glint reflects are glslang's
-/// (its SPIR-V's Offset and ArrayStride decorations).
+/// The offsets of the buffer blocks' and the push-constant block's members and the runtime
+/// arrays' strides glint reflects are glslang's (its SPIR-V's Offset and ArrayStride
+/// decorations).
 fn buffer_layouts_equal_glslangs() {
     let glslang = tool("glslangValidator");
     let dis = tool("spirv-dis");
@@ -92,7 +93,7 @@ fn buffer_layouts_equal_glslangs() {
         let (_, r) = compile(&[&f]);
         let c = r.unwrap_or_else(|_| panic!("{} compiles", name(&f)));
         let reflection = glint_core::reflect::reflect(&c);
-        if reflection.storage_buffers.is_empty() {
+        if reflection.storage_buffers.is_empty() && reflection.push_constants.is_none() {
             continue;
         }
         let spv = dir.join(format!("{}.spv", name(&f)));
@@ -125,9 +126,17 @@ fn buffer_layouts_equal_glslangs() {
                     name(&f),
                     rt.name
                 );
-                // The runtime array's stride: `OpDecorate %arr ArrayStride N` of its type.
+                // The runtime array's stride: `OpDecorate %A ArrayStride N` where
+                // `%A = OpTypeRuntimeArray ...`.
+                let runtime_ids: Vec<&str> = asm
+                    .lines()
+                    .filter(|l| l.contains("= OpTypeRuntimeArray"))
+                    .filter_map(|l| l.split_whitespace().next())
+                    .collect();
                 let stride = asm.lines().any(|l| {
-                    l.contains("ArrayStride") && l.ends_with(&format!(" {}", rt.element_stride))
+                    let w: Vec<&str> = l.split_whitespace().collect();
+                    matches!(w.as_slice(), ["OpDecorate", id, "ArrayStride", n]
+                        if runtime_ids.contains(id) && *n == rt.element_stride.to_string())
                 });
                 assert!(
                     stride,
@@ -135,6 +144,20 @@ fn buffer_layouts_equal_glslangs() {
                     name(&f),
                     rt.name,
                     rt.element_stride
+                );
+                compared += 1;
+            }
+        }
+        if let Some(p) = &reflection.push_constants {
+            let mut theirs = std::collections::HashMap::new();
+            common::glslang_block_layout(&asm, &p.name, &mut theirs);
+            for m in &p.members {
+                assert_eq!(
+                    theirs.get(&m.name),
+                    Some(&m.offset),
+                    "{} {}",
+                    name(&f),
+                    m.name
                 );
                 compared += 1;
             }

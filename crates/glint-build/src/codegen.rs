@@ -79,6 +79,12 @@ pub fn check_names(program: &str, c: &Compiled) -> Result<(), String> {
             snake_case(&suggestion)
         ));
     }
+    if let Some(b) = c.program.blocks.iter().find(|b| b.buffer) {
+        return Err(format!(
+            "buffer block '{}': the generated Rust binds uniform blocks and combined samplers only so far; {program} needs its storage buffer bound by hand (glint reflect lists its layout)",
+            b.name
+        ));
+    }
     if let Some(b) = c.program.blocks.iter().find(|b| b.push_constant) {
         return Err(format!(
             "push-constant block '{}': the generated Rust has no push constants yet; declare it as a uniform block for {program}",
@@ -92,6 +98,12 @@ pub fn check_names(program: &str, c: &Compiled) -> Result<(), String> {
         ));
     }
     let r = reflect::reflect(c);
+    if let Some(t) = r.textures.iter().find(|t| t.set != 0) {
+        return Err(format!(
+            "sampler '{}' is in set {}: the generated Rust has one bind group, set 0; declare it with layout(set = 0) (or no set) for {program}",
+            t.name, t.set
+        ));
+    }
     if let Some(b) = r.uniform_blocks.iter().find(|b| b.set != 0) {
         return Err(format!(
             "uniform block '{}' is in set {}: the generated Rust has one bind group, set 0; declare the block with layout(set = 0) (or no set) for {program}",

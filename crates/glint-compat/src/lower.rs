@@ -136,6 +136,8 @@ pub struct Sampler {
     pub name: String,
     /// The GLSL type the user wrote (`sampler2D`).
     pub ty: String,
+    /// The descriptor set of both halves: the user's `layout(set = N)`, else 0.
+    pub set: u32,
     pub texture_binding: u32,
     pub sampler_binding: u32,
     /// The names glint gives the texture and the sampler.
@@ -148,7 +150,7 @@ pub struct Sampler {
 
 /// A separate texture (`texture2D`), sampler (`sampler`, `samplerShadow`) or storage image
 /// (`layout(rgba8) uniform writeonly image2D`) as Vulkan's GLSL declares it: passed to naga
-/// as written, at the user's set and binding (or the next free binding of set 0).
+/// as written, at the user's set and binding (or the next free binding of its set).
 #[derive(Clone, Debug)]
 pub struct Resource {
     pub name: String,
@@ -611,6 +613,8 @@ struct UniformDecl {
 struct SamplerDecl {
     name: Text,
     ty: Text,
+    /// The user's `layout(set = N)`, else 0.
+    set: u32,
     binding: Option<u32>,
     span: Span,
 }
@@ -669,7 +673,7 @@ fn tok_span(toks: &[Token], r: &std::ops::Range<usize>) -> Span {
 const MAX_BINDING: u32 = 65535;
 
 /// The largest descriptor set (bind group) a layout may name: WebGPU's default
-/// maxBindGroups is 4, its adapters' limit at most 8 (W1008 tells a program over 4).
+/// maxBindGroups is 4, its adapters' limit at most 8.
 const MAX_SET: u32 = 7;
 
 struct UserBlock {

@@ -68,6 +68,7 @@ pub(crate) fn lower(module: &mut Module) -> Result<bool, Vec<Unlowered>> {
         module.entry_points[i].function = f;
     }
     let mut globals: Vec<Handle<naga::GlobalVariable>> = touched.iter().map(|t| t.0).collect();
+    globals.sort_by_key(|g| g.index());
     globals.dedup();
     for global in globals {
         let paths: Vec<&[Step]> = touched
@@ -142,15 +143,7 @@ fn rewrite_block(
                 result,
             } => {
                 if let Some(&(_, builtin)) = atomic_fns.iter().find(|(h, _)| h == function) {
-                    match atomic_of(
-                        module,
-                        f,
-                        &items[..i - 1],
-                        &items[i..],
-                        builtin,
-                        arguments,
-                        *result,
-                    ) {
+                    match atomic_of(module, f, &items[i..], arguments) {
                         Some((pointer, local, global, path)) => {
                             let fun =
                                 function_of(builtin).expect("every ATOMICS entry has an operation");
@@ -213,11 +206,8 @@ fn rewrite_block(
 fn atomic_of(
     module: &Module,
     f: &Function,
-    _before: &[(Statement, Span)],
     after: &[(Statement, Span)],
-    _builtin: &str,
     arguments: &[Handle<Expression>],
-    _result: Option<Handle<Expression>>,
 ) -> Option<(
     Handle<Expression>,
     Handle<Expression>,

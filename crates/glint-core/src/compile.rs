@@ -358,8 +358,9 @@ fn module_of(
         size_clip_distances(&mut module, n);
     }
     crate::front_fixes::workgroup_barriers(&mut module);
-    crate::front_fixes::member_loads(&mut module);
     let atomics = crate::atomics::lower(&mut module);
+    // After the atomics: a block holding atomics is one of those that cannot be loaded whole.
+    crate::front_fixes::member_loads(&mut module);
     if let Err(unlowered) = &atomics {
         return Err(unlowered
             .iter()

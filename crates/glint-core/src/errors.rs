@@ -436,7 +436,7 @@ pub fn glsl_type(module: &naga::Module, ty: &naga::Type) -> String {
         _ => "",
     };
     match &ty.inner {
-        T::Scalar(s) => scalar(*s).to_string(),
+        T::Scalar(s) | T::Atomic(s) => scalar(*s).to_string(),
         T::Vector { size, scalar: s } => format!("{}vec{}", prefix(*s), *size as u8),
         T::Matrix { columns, rows, .. } if *columns as u8 == *rows as u8 => {
             format!("mat{}", *columns as u8)

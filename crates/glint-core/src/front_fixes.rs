@@ -42,7 +42,7 @@ pub(crate) fn workgroup_barriers(module: &mut naga::Module) {
 /// runtime-sized array, or holding atomics): naga's front end loads the instance, then takes
 /// the member of the value, which its validator refuses ("loading of ... can't be done").
 /// GLSL reads the member alone: the load moves below the member access, onto the member's
-/// pointer. Where the loaded value has other uses the module stays as it was refused.
+/// pointer. A load that more than one access reads is left as it is (and refused).
 pub(crate) fn member_loads(module: &mut naga::Module) {
     use naga::{Expression, TypeInner};
     let unloadable = |module: &naga::Module, ty: naga::Handle<naga::Type>| {
@@ -72,6 +72,14 @@ pub(crate) fn member_loads(module: &mut naga::Module) {
     }
     let fix = |f: &mut naga::Function| {
         let handles: Vec<naga::Handle<Expression>> = f.expressions.iter().map(|(h, _)| h).collect();
+        // How many accesses read each expression.
+        let mut reads: std::collections::HashMap<naga::Handle<Expression>, u32> =
+            std::collections::HashMap::new();
+        for (_, e) in f.expressions.iter() {
+            if let Expression::AccessIndex { base, .. } | Expression::Access { base, .. } = e {
+                *reads.entry(*base).or_default() += 1;
+            }
+        }
         for a in handles {
             let Expression::AccessIndex { base: load, index } = f.expressions[a] else {
                 continue;
@@ -80,6 +88,7 @@ pub(crate) fn member_loads(module: &mut naga::Module) {
                 continue;
             };
             if !matches!(f.expressions[pointer], Expression::GlobalVariable(g) if globals.contains(&g))
+                || reads.get(&load) != Some(&1)
             {
                 continue;
             }

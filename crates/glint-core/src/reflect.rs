@@ -273,13 +273,16 @@ impl std::fmt::Display for SampleType {
 
 /// The dimension, sample type and multisampling of the texture at `binding` in any stage's
 /// module.
-fn image_of(c: &Compiled, binding: u32) -> Option<(TextureDimension, SampleType, bool)> {
+fn image_of(
+    c: &Compiled,
+    binding: naga::ResourceBinding,
+) -> Option<(TextureDimension, SampleType, bool)> {
     c.stages.iter().find_map(|s| {
         let (_, v) = s
             .module
             .global_variables
             .iter()
-            .find(|(_, v)| v.binding == Some(naga::ResourceBinding { group: 0, binding }))?;
+            .find(|(_, v)| v.binding == Some(binding))?;
         let naga::TypeInner::Image {
             dim,
             arrayed,
@@ -612,11 +615,17 @@ pub fn reflect(c: &Compiled) -> Reflection {
         .iter()
         .filter_map(|s| {
             // Every texture glint declares is in some stage's validated module.
-            let (dimension, sample_type, multisampled) = image_of(c, s.texture_binding)?;
+            let (dimension, sample_type, multisampled) = image_of(
+                c,
+                naga::ResourceBinding {
+                    group: s.set,
+                    binding: s.texture_binding,
+                },
+            )?;
             Some(Texture {
                 name: s.name.clone(),
                 texture_name: s.texture_name.clone(),
-                set: 0,
+                set: s.set,
                 binding: s.texture_binding,
                 dimension,
                 sample_type,
@@ -631,7 +640,7 @@ pub fn reflect(c: &Compiled) -> Reflection {
         .map(|s| SamplerBinding {
             name: s.name.clone(),
             sampler_name: s.sampler_name.clone(),
-            set: 0,
+            set: s.set,
             binding: s.sampler_binding,
             comparison: s.comparison,
             stages: stages_of(&s.stages),

@@ -489,7 +489,23 @@ impl StageCx {
                 }
             }
         }
-        if storage == Some(Storage::Uniform) {
+        let push_constant = b.quals.layout.iter().any(|l| &*l.0 == "push_constant");
+        if push_constant {
+            // WGSL's immediate data is std430 and holds no arrays (tint refuses them).
+            for (name, ty, span) in &members {
+                if matches!(ty, Ty::Array(..)) {
+                    diags.push(
+                        Diagnostic::error(
+                            "E0338",
+                            format!("'{name}' ({ty}): a push-constant block holds no arrays in WebGPU"),
+                        )
+                        .at(*span, "an array")
+                        .note("WGSL's immediate data takes scalars, vectors, matrices and structs of them: give each element a member of its own, or move the array to a uniform block"),
+                    );
+                }
+            }
+        } else if storage == Some(Storage::Uniform) {
+            // Uniform blocks are std140: their members get glint's std140 lowering.
             self.info.blocks.push((
                 b.name.clone(),
                 b.instance.as_ref().map(|i| i.name.clone()),
@@ -737,9 +753,13 @@ impl StageCx {
                             continue;
                         }
                         let binding = self.layout_u32(&var.quals, "binding", MAX_BINDING, diags);
+                        let set = self
+                            .layout_u32(&var.quals, "set", MAX_SET, diags)
+                            .unwrap_or(0);
                         self.info.samplers.push(SamplerDecl {
                             name: d.name.clone(),
                             ty: var.ty.name.clone(),
+                            set,
                             binding,
                             span,
                         });

@@ -139,7 +139,7 @@ impl ProgramCx {
                         idx,
                         buffer_packing,
                     };
-                    self.emit_block(&mut w, s, cx, b, &edits, &mut emitted);
+                    self.emit_block(&mut w, s, cx, b, &edits, &mut emitted, diags);
                 }
                 Item::Function(f) => {
                     emit_range(&mut w, toks, f.range.clone(), &edits);
@@ -326,9 +326,11 @@ impl ProgramCx {
                     let span = toks[d.name_tok].span;
                     w.gen_lines(
                         &format!(
-                            "layout(set = 0, binding = {}) uniform {tex_ty} {};\nlayout(set = 0, binding = {}) uniform {} {};",
+                            "layout(set = {}, binding = {}) uniform {tex_ty} {};\nlayout(set = {}, binding = {}) uniform {} {};",
+                            smp.set,
                             smp.texture_binding,
                             smp.texture_name,
+                            smp.set,
                             smp.sampler_binding,
                             if cmp { "samplerShadow" } else { "sampler" },
                             smp.sampler_name
@@ -349,6 +351,32 @@ impl ProgramCx {
                 }
             }
             _ => emit_range(w, toks, var.range.clone(), edits),
+        }
+    }
+
+    /// A std140 buffer block's members that WGSL cannot lay out so (arrays of scalars and
+    /// 2-vectors, and what holds them: WGSL's storage layout has no 16-byte stride for them,
+    /// and glint lowers such members in uniform blocks only): E0337 at each.
+    fn check_std140_buffer(&self, s: &StageCx, b: &BlockDecl, diags: &mut Vec<Diagnostic>) {
+        for m in &b.members {
+            for d in &m.decls {
+                let Ok(ty) = s.resolve(&m.ty, &d.array) else {
+                    continue;
+                };
+                if needs_std140_lowering(&ty, &self.structs) {
+                    diags.push(
+                        Diagnostic::error(
+                            "E0337",
+                            format!(
+                                "'{}' ({ty}) in the std140 buffer block '{}' has no WGSL layout",
+                                d.name, b.name
+                            ),
+                        )
+                        .at(s.toks[d.name_tok].span, "std140 gives it 16 bytes an element")
+                        .note("WGSL's storage buffers lay such arrays out as std430 does: declare the block std430 (and lay the data out so), or store vec4 elements"),
+                    );
+                }
+            }
         }
     }
 
@@ -373,10 +401,7 @@ impl ProgramCx {
                 .collect();
             layout.push(format!("set = {}, binding = {}", res.set, res.binding));
             let mut text = format!("layout({}) uniform ", layout.join(", "));
-            for &o in &var.quals.other {
-                text.push_str(&toks[o].text);
-                text.push(' ');
-            }
+            text.push_str(&memory_qualifiers(toks, &var.quals));
             let qualifiers = text.len();
             text.push_str(&format!("{} {};", var.ty.name, r.name));
             w.gen_lines("", toks[var.range.start].span);
@@ -465,6 +490,7 @@ impl ProgramCx {
         w.gen_lines("", io.span);
     }
 
+    #[allow(clippy::too_many_arguments)]
     pub(super) fn emit_block(
         &self,
         w: &mut Writer,
@@ -473,6 +499,7 @@ impl ProgramCx {
         b: &BlockDecl,
         edits: &Edits,
         emitted: &mut HashSet<Text>,
+        diags: &mut Vec<Diagnostic>,
     ) {
         let BlockCx {
             si,
@@ -523,7 +550,11 @@ impl ProgramCx {
                 None => k.to_string(),
             })
             .collect();
-        if !info.buffer && !layout.iter().any(|l| l == "std430") {
+        if info.push_constant && !layout.iter().any(|l| l == "std430") {
+            // Vulkan's GLSL lays push constants out std430 by default, as glslang does.
+            let explicit_std140 = b.quals.layout.iter().any(|(k, _, _)| &**k == "std140");
+            layout.insert(0, if explicit_std140 { "std140" } else { "std430" }.into());
+        } else if !info.buffer && !layout.iter().any(|l| l == "std430") {
             layout.insert(0, "std140".into());
         } else if info.buffer && !layout.iter().any(|l| l == "std430" || l == "std140") {
             let explicit_std140 = b
@@ -536,6 +567,9 @@ impl ProgramCx {
             } else {
                 buffer_packing
             };
+            if packing == "std140" {
+                self.check_std140_buffer(s, b, diags);
+            }
             layout.insert(0, packing.into());
         }
         if !info.push_constant {
@@ -543,13 +577,9 @@ impl ProgramCx {
         }
         let span = toks[b.name_tok].span;
         w.gen_lines("", span);
-        // Memory qualifiers (`readonly buffer`: WGSL's `var<storage, read>`) stay.
-        let memory: String = b
-            .quals
-            .other
-            .iter()
-            .map(|&i| format!("{} ", toks[i].text))
-            .collect();
+        // Memory qualifiers naga takes (`readonly buffer`: WGSL's `var<storage, read>`) stay;
+        // `coherent` and `volatile` go (WGSL's storage is coherent, and naga knows neither).
+        let memory = memory_qualifiers(toks, &b.quals);
         w.gen(
             &format!(
                 "layout({}) {memory}{} ",
@@ -669,4 +699,16 @@ pub(super) fn matrix_column(name: &str, k: u32) -> String {
 /// The tokens' text run together: a layout value (`binding = N + 1`).
 fn token_text(toks: &[Token]) -> String {
     toks.iter().map(|t| &*t.text).collect()
+}
+
+/// The memory qualifiers of `quals` that naga's GLSL front end takes, each followed by a
+/// space: `readonly`, `writeonly`, `restrict`.
+fn memory_qualifiers(toks: &[Token], quals: &Qualifiers) -> String {
+    quals
+        .other
+        .iter()
+        .map(|&i| &*toks[i].text)
+        .filter(|q| matches!(*q, "readonly" | "writeonly" | "restrict"))
+        .map(|q| format!("{q} "))
+        .collect()
 }

@@ -192,11 +192,36 @@ impl ProgramCx {
                                 .note("every stage that declares a block needs the same members, of the same types, in the same order"),
                             );
                         }
-                        if !e.info.stages.contains(&s.input.stage) {
-                            e.info.stages.push(s.input.stage);
+                        add_stage(&mut e.info.stages, s.input.stage);
+                        // One block, one place: the stages that place it agree (GLSL 4.60,
+                        // 4.4.5: a binding given in one stage binds the block in all).
+                        let placed = |set: u32, b: Option<u32>| match b {
+                            Some(b) => format!("set {set}, binding {b}"),
+                            None => format!("set {set}"),
+                        };
+                        let differs = set != e.info.set
+                            || matches!((explicit, e.explicit), (Some(a), Some(b)) if a != b);
+                        if differs {
+                            diags.push(
+                                Diagnostic::error(
+                                    "E0409",
+                                    format!(
+                                        "block '{}' is at {} in one stage and {} in another",
+                                        b.name,
+                                        placed(e.info.set, e.explicit),
+                                        placed(set, explicit)
+                                    ),
+                                )
+                                .at(s.toks[b.name_tok].span, "this declaration")
+                                .also(e.info.span, "and this one")
+                                .note("give the block the same layout(set, binding) in every stage, or in one of them only"),
+                            );
                         }
                         if e.explicit.is_none() {
                             e.explicit = explicit;
+                            if let Some(b) = explicit {
+                                used.insert((set, b));
+                            }
                         }
                         continue;
                     }
@@ -221,7 +246,7 @@ impl ProgramCx {
             }
             for smp in &s.info.samplers {
                 if let Some(b) = smp.binding {
-                    used.insert((0, b));
+                    used.insert((smp.set, b));
                 }
             }
             for r in &s.info.resources {
@@ -258,13 +283,14 @@ impl ProgramCx {
                     continue;
                 }
                 let (_, comparison) = split_sampler(&smp.ty).expect("checked in collect");
-                let texture_binding = smp.binding.unwrap_or_else(|| take(&mut used));
-                let sampler_binding = take(&mut used);
+                let texture_binding = smp.binding.unwrap_or_else(|| take_in(&mut used, smp.set));
+                let sampler_binding = take_in(&mut used, smp.set);
                 let sampler_name = format!("{}{}", smp.name, self.sampler_param_suffix);
                 let sampler_name = self.fresh(stages, &sampler_name);
                 self.samplers.push(Sampler {
                     name: smp.name.as_str().to_owned(),
                     ty: smp.ty.as_str().to_owned(),
+                    set: smp.set,
                     texture_binding,
                     sampler_binding,
                     texture_name: smp.name.as_str().to_owned(),

@@ -150,6 +150,8 @@ pub enum ResourceKind {
     ReadOnlyBuffer,
     StorageBuffer,
     Texture,
+    /// A storage image (`image2D`): HLSL's `RWTexture`, a `u` register.
+    StorageTexture,
     Sampler,
 }
 
@@ -160,6 +162,7 @@ impl ResourceKind {
             ResourceKind::ReadOnlyBuffer => "read-only-storage-buffer",
             ResourceKind::StorageBuffer => "storage-buffer",
             ResourceKind::Texture => "texture",
+            ResourceKind::StorageTexture => "storage-texture",
             ResourceKind::Sampler => "sampler",
         }
     }
@@ -170,7 +173,7 @@ impl ResourceKind {
             ResourceKind::UniformBuffer
             | ResourceKind::ReadOnlyBuffer
             | ResourceKind::StorageBuffer => "buffer",
-            ResourceKind::Texture => "texture",
+            ResourceKind::Texture | ResourceKind::StorageTexture => "texture",
             ResourceKind::Sampler => "sampler",
         }
     }
@@ -180,7 +183,7 @@ impl ResourceKind {
         match self {
             ResourceKind::UniformBuffer => 'b',
             ResourceKind::ReadOnlyBuffer | ResourceKind::Texture => 't',
-            ResourceKind::StorageBuffer => 'u',
+            ResourceKind::StorageBuffer | ResourceKind::StorageTexture => 'u',
             ResourceKind::Sampler => 's',
         }
     }
@@ -283,6 +286,10 @@ fn resource_kind(module: &naga::Module, var: &naga::GlobalVariable) -> Option<Re
             })
         }
         naga::AddressSpace::Handle => match module.types[var.ty].inner {
+            naga::TypeInner::Image {
+                class: naga::ImageClass::Storage { .. },
+                ..
+            } => Some(ResourceKind::StorageTexture),
             naga::TypeInner::Image { .. } => Some(ResourceKind::Texture),
             naga::TypeInner::Sampler { .. } => Some(ResourceKind::Sampler),
             _ => None,

@@ -26,7 +26,7 @@ pub(super) fn write(
                 target.buffer = Some(index);
                 target.mutable = true;
             }
-            ResourceKind::Texture => target.texture = Some(index),
+            ResourceKind::Texture | ResourceKind::StorageTexture => target.texture = Some(index),
             ResourceKind::Sampler => {
                 target.sampler = Some(msl::BindSamplerTarget::Resource(index));
             }
