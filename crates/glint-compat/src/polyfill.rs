@@ -20,7 +20,7 @@ const POLYFILLS: &[Polyfill] = &[
     // GLSL's atomic functions on buffer and shared memory, which naga's GLSL front end lacks:
     // each call becomes a call of glint's function of the same meaning for one invocation,
     // and glint-core turns every such call into the atomic operation on its memory
-    // (`ATOMICS` names them).
+    // (`atomic_builtin` names them).
     Polyfill {
         builtin: "atomicAdd",
         name: "glint_atomicAdd",
@@ -203,17 +203,15 @@ pub fn builtins() -> impl Iterator<Item = &'static str> {
     POLYFILLS.iter().map(|p| p.builtin)
 }
 
-/// glint's function for each GLSL atomic function it lowers (see `POLYFILLS`): (glint's
-/// name, the GLSL built-in). glint-core rewrites each call of one into the atomic operation.
-pub const ATOMICS: &[(&str, &str)] = &[
-    ("glint_atomicAdd", "atomicAdd"),
-    ("glint_atomicAnd", "atomicAnd"),
-    ("glint_atomicExchange", "atomicExchange"),
-    ("glint_atomicMax", "atomicMax"),
-    ("glint_atomicMin", "atomicMin"),
-    ("glint_atomicOr", "atomicOr"),
-    ("glint_atomicXor", "atomicXor"),
-];
+/// The GLSL atomic function whose polyfill (see `POLYFILLS`) is glint's function `name`
+/// (`glint_atomicAdd`: `atomicAdd`): glint-core rewrites each call of one into the atomic
+/// operation.
+pub fn atomic_builtin(name: &str) -> Option<&'static str> {
+    POLYFILLS
+        .iter()
+        .find(|p| p.name == name && p.builtin.starts_with("atomic"))
+        .map(|p| p.builtin)
+}
 
 #[cfg(test)]
 mod tests {

@@ -219,12 +219,16 @@ impl fmt::Display for Ty {
 pub fn is_opaque_name(name: &str) -> bool {
     let opaque =
         |n: &str| n.starts_with("sampler") || n.starts_with("image") || n.starts_with("texture");
-    // `image2D` itself starts with the `i` of `iimage2D`.
-    let signed = [name.strip_prefix('i'), name.strip_prefix('u')];
-    opaque(name)
-        || signed.into_iter().flatten().any(opaque)
-        || name == "atomic_uint"
-        || name.starts_with("subpassInput")
+    opaque_stems(name).any(opaque) || name == "atomic_uint" || name.starts_with("subpassInput")
+}
+
+/// An opaque type's name and the name without an `i` or `u` prefix (`iimage2D`: `iimage2D`,
+/// `image2D`), for the rules that look past the sample type: `image2D` itself starts with the
+/// `i` of `iimage2D`, so each form is tried.
+pub fn opaque_stems(name: &str) -> impl Iterator<Item = &str> {
+    [Some(name), name.strip_prefix('i'), name.strip_prefix('u')]
+        .into_iter()
+        .flatten()
 }
 
 /// The combined sampler types glint splits into a texture and a sampler: the texture type and

@@ -1,6 +1,6 @@
 //! GLSL's atomic functions in naga's IR. naga's GLSL front end has none (gfx-rs/wgpu#4372):
 //! glint-compat lowers `atomicAdd(m, v)` to a call of its own function `glint_atomicAdd(inout m,
-//! v)` ([`glint_compat::ATOMICS`]), which naga's front end reads as a copy of `m` into a local,
+//! v)` ([`glint_compat::atomic_builtin`]), which naga's front end reads as a copy of `m` into a local,
 //! the call, and a store of the local back into `m`. This pass, on the module the front end
 //! made, replaces each such call and its two copies with `Statement::Atomic` on `m` itself, and
 //! gives the memory it touches (a buffer's or workgroup variable's member, element or whole)
@@ -43,8 +43,7 @@ pub(crate) fn lower(module: &mut Module) -> Result<bool, Vec<Unlowered>> {
         .iter()
         .filter_map(|(h, f)| {
             let name = f.name.as_deref()?;
-            let (_, builtin) = glint_compat::ATOMICS.iter().find(|(n, _)| *n == name)?;
-            Some((h, *builtin))
+            Some((h, glint_compat::atomic_builtin(name)?))
         })
         .collect();
     if atomic_fns.is_empty() {
@@ -145,8 +144,8 @@ fn rewrite_block(
                 if let Some(&(_, builtin)) = atomic_fns.iter().find(|(h, _)| h == function) {
                     match atomic_of(module, f, &items[i..], arguments) {
                         Some((pointer, local, global, path)) => {
-                            let fun =
-                                function_of(builtin).expect("every ATOMICS entry has an operation");
+                            let fun = function_of(builtin)
+                                .expect("every atomic polyfill has an operation");
                             let scalar = pointee_scalar(module, f, local);
                             if let (Some(r), Some(scalar)) = (*result, scalar) {
                                 let ty = scalar_type(module, scalar);

@@ -1003,7 +1003,5 @@ pub(super) fn is_separate_resource(ty: &str) -> bool {
         (_, Some(dim)) => matches!(dim, "1D" | "2D" | "2DArray" | "3D"),
         _ => false,
     };
-    // `image2D` itself starts with the `i` of `iimage2D`.
-    let signed = [ty.strip_prefix('i'), ty.strip_prefix('u')];
-    matches!(ty, "sampler" | "samplerShadow") || kind(ty) || signed.into_iter().flatten().any(kind)
+    matches!(ty, "sampler" | "samplerShadow") || crate::types::opaque_stems(ty).any(kind)
 }

@@ -129,8 +129,8 @@ impl ProgramCx {
                             .at(u.span, format!("declared {} here", u.ty))
                             .also(existing.span, format!("declared {} here", existing.ty)),
                         );
-                    } else if !existing.stages.contains(&s.input.stage) {
-                        existing.stages.push(s.input.stage);
+                    } else {
+                        add_stage(&mut existing.stages, s.input.stage);
                     }
                     continue;
                 }
