@@ -27,12 +27,6 @@ if [ "$missing" = 1 ]; then
     fi
 fi
 
-# glint-build formats generated Rust with rustfmt (the shader crate's snapshot is rustfmt's):
-# a toolchain installed with rustup's minimal profile lacks it.
-if ! command -v rustfmt >/dev/null && command -v rustup >/dev/null; then
-    rustup component add rustfmt
-fi
-
 # Mesa's device-select layer complains without a session; it changes nothing here.
 export NODEVICE_SELECT=1
 cargo test --workspace "$@"

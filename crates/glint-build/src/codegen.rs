@@ -9,41 +9,15 @@
 
 use std::fmt::Write as _;
 
-use glint_core::reflect::{self, Reflection, ShaderStage, UniformBlock};
-use glint_core::{Compiled, Program, Scalar, Ty};
+use glint_core::reflect::{self, Reflection, ShaderStage};
+use glint_core::{BlockLayout, Compiled};
 
-/// `AmbientProduct` -> `ambient_product`, `vPosition` -> `v_position`, `u_color` -> `u_color`.
-pub fn snake_case(name: &str) -> String {
-    let mut out = String::new();
-    let chars: Vec<char> = name.chars().collect();
-    for (i, &c) in chars.iter().enumerate() {
-        if c.is_ascii_uppercase() {
-            let prev_lower =
-                i > 0 && (chars[i - 1].is_ascii_lowercase() || chars[i - 1].is_ascii_digit());
-            let next_lower = chars.get(i + 1).is_some_and(|n| n.is_ascii_lowercase());
-            let prev_upper = i > 0 && chars[i - 1].is_ascii_uppercase();
-            if i > 0 && (prev_lower || (prev_upper && next_lower)) && !out.ends_with('_') {
-                out.push('_');
-            }
-            out.push(c.to_ascii_lowercase());
-        } else {
-            out.push(c);
-        }
-    }
-    let out = out.trim_start_matches('_').to_string();
-    let out = if out.is_empty() {
-        "field".to_string()
-    } else {
-        out
-    };
-    if is_keyword(&out) {
-        format!("r#{out}")
-    } else {
-        out
-    }
-}
+pub use crate::names::{camel_case, snake_case};
+use crate::names::{is_keyword, resource_ident};
+use crate::resources::{self, Binding};
+pub use crate::structs::rust_field;
+use crate::structs::{block_struct, nested_struct};
 
-/// `lecture` -> `Lecture`, `Light` -> `Light`.
 /// Items at the top of the generated file that name what a missing crate feature breaks: the
 /// generated structs are `bytemuck::Pod` with glam fields, so without glam's `bytemuck`
 /// feature the error (E0277, `Vec4: Pod` not satisfied) points here, at a function whose name
@@ -79,24 +53,6 @@ pub fn check_names(program: &str, c: &Compiled) -> Result<(), String> {
             snake_case(&suggestion)
         ));
     }
-    if let Some(b) = c.program.blocks.iter().find(|b| b.buffer) {
-        return Err(format!(
-            "buffer block '{}': the generated Rust binds uniform blocks and combined samplers only so far; {program} needs its storage buffer bound by hand (glint reflect lists its layout)",
-            b.name
-        ));
-    }
-    if let Some(b) = c.program.blocks.iter().find(|b| b.push_constant) {
-        return Err(format!(
-            "push-constant block '{}': the generated Rust has no push constants yet; declare it as a uniform block for {program}",
-            b.name
-        ));
-    }
-    if let Some(r) = c.program.resources.first() {
-        return Err(format!(
-            "'{}' is a {}: the generated Rust binds uniform blocks and combined samplers only; use a sampler2D (or the combined type of its dimension) for {program}",
-            r.name, r.ty
-        ));
-    }
     let r = reflect::reflect(c);
     if let Some(t) = r.textures.iter().find(|t| t.set != 0) {
         return Err(format!(
@@ -110,6 +66,7 @@ pub fn check_names(program: &str, c: &Compiled) -> Result<(), String> {
             b.name, b.set
         ));
     }
+    resources::check(program, c, &r)?;
     let mut groups: Vec<(String, Vec<&str>)> = r
         .uniform_blocks
         .iter()
@@ -129,6 +86,69 @@ pub fn check_names(program: &str, c: &Compiled) -> Result<(), String> {
             ));
         }
     }
+    for s in resources::struct_sets(&c.program).1 {
+        groups.push((
+            format!("{program}::{}", camel_case(&s)),
+            c.program
+                .struct_members(&s)
+                .unwrap_or(&[])
+                .iter()
+                .map(|m| m.0.as_str())
+                .collect(),
+        ));
+    }
+    for b in &r.storage_buffers {
+        groups.push((
+            format!("{program}::{}", camel_case(&b.name)),
+            b.members.iter().map(|m| m.name.as_str()).collect(),
+        ));
+    }
+    if let Some(p) = &r.push_constants {
+        groups.push((
+            format!("{program}::{}", camel_case(&p.name)),
+            p.members.iter().map(|m| m.name.as_str()).collect(),
+        ));
+    }
+    groups.push((
+        format!("{program}::Overrides"),
+        r.overrides.iter().map(|o| o.name.as_str()).collect(),
+    ));
+    let args = bindings(&mut String::new(), c, &r);
+    groups.push((
+        format!("{program}::bind_group"),
+        args.iter().map(|b| b.arg.as_str()).collect(),
+    ));
+    // Two Rust items of one name: a type the block or struct becomes.
+    let mut types: Vec<(String, String)> = Vec::new();
+    let (std140, std430) = resources::struct_sets(&c.program);
+    let items = std140
+        .iter()
+        .chain(std430.iter().filter(|s| !std140.contains(s)))
+        .map(|s| (camel_case(s), format!("struct '{s}'")))
+        .chain(
+            r.uniform_blocks
+                .iter()
+                .map(|b| (camel_case(&b.name), format!("block '{}'", b.name))),
+        )
+        .chain(
+            r.storage_buffers
+                .iter()
+                .map(|b| (camel_case(&b.name), format!("buffer block '{}'", b.name))),
+        )
+        .chain(r.push_constants.iter().map(|b| {
+            (
+                camel_case(&b.name),
+                format!("push-constant block '{}'", b.name),
+            )
+        }));
+    for (rust, what) in items {
+        if let Some((_, other)) = types.iter().find(|t| t.0 == rust) {
+            return Err(format!(
+                "{other} and {what} both become the Rust type {program}::{rust}: rename one of them in the GLSL"
+            ));
+        }
+        types.push((rust, what));
+    }
     groups.push((
         format!("{program}::Vertex"),
         r.vertex_inputs.iter().map(|v| v.name.as_str()).collect(),
@@ -146,637 +166,6 @@ pub fn check_names(program: &str, c: &Compiled) -> Result<(), String> {
     Ok(())
 }
 
-pub fn camel_case(name: &str) -> String {
-    let mut out = String::new();
-    let mut up = true;
-    for c in name.chars() {
-        if c == '_' || c == '-' {
-            up = true;
-        } else if up {
-            out.push(c.to_ascii_uppercase());
-            up = false;
-        } else {
-            out.push(c);
-        }
-    }
-    out
-}
-
-fn is_keyword(s: &str) -> bool {
-    matches!(
-        s,
-        "as" | "break"
-            | "const"
-            | "continue"
-            | "crate"
-            | "else"
-            | "enum"
-            | "extern"
-            | "false"
-            | "fn"
-            | "for"
-            | "if"
-            | "impl"
-            | "in"
-            | "let"
-            | "loop"
-            | "match"
-            | "mod"
-            | "move"
-            | "mut"
-            | "pub"
-            | "ref"
-            | "return"
-            | "self"
-            | "static"
-            | "struct"
-            | "super"
-            | "trait"
-            | "true"
-            | "type"
-            | "unsafe"
-            | "use"
-            | "where"
-            | "while"
-            | "async"
-            | "await"
-            | "dyn"
-            | "abstract"
-            | "become"
-            | "box"
-            | "do"
-            | "final"
-            | "macro"
-            | "override"
-            | "priv"
-            | "typeof"
-            | "unsized"
-            | "virtual"
-            | "yield"
-            | "try"
-            | "gen"
-    )
-}
-
-/// How a GLSL type is stored in a std140 Rust struct, and what its constructor takes.
-struct Field {
-    /// The Rust type of the field.
-    storage: String,
-    /// The Rust type the constructor takes.
-    param: String,
-    /// The expression converting `param` (a variable named by `{}`) to `storage`.
-    convert: String,
-    /// Bytes of `storage`.
-    size: u32,
-}
-
-fn scalar_rust(s: Scalar) -> &'static str {
-    match s {
-        Scalar::Float => "f32",
-        Scalar::Int => "i32",
-        Scalar::Uint | Scalar::Bool => "u32",
-        Scalar::Double => "f64",
-    }
-}
-
-fn vec_rust(s: Scalar, n: u8) -> String {
-    let p = match s {
-        Scalar::Float => "",
-        Scalar::Int => "I",
-        Scalar::Uint | Scalar::Bool => "U",
-        Scalar::Double => "D",
-    };
-    format!("glam::{p}Vec{n}")
-}
-
-/// `[[f32; 4]; C]` columns of a matrix, from a glam matrix or column arrays.
-fn matrix_field(c: u8, r: u8) -> Field {
-    if c == r && c == 4 {
-        return Field {
-            storage: "glam::Mat4".into(),
-            param: "glam::Mat4".into(),
-            convert: "{}".into(),
-            size: 64,
-        };
-    }
-    let (param, col) = if c == r {
-        (format!("glam::Mat{c}"), "{}.col(CI).to_array()".to_string())
-    } else {
-        (format!("[[f32; {r}]; {c}]"), "{}[CI]".to_string())
-    };
-    let cols: Vec<String> = (0..c)
-        .map(|i| {
-            let col = col.replace("CI", &i.to_string());
-            let parts: Vec<String> = (0..4)
-                .map(|k| {
-                    if k < r {
-                        format!("{col}[{k}]")
-                    } else {
-                        "0.0".into()
-                    }
-                })
-                .collect();
-            format!("[{}]", parts.join(", "))
-        })
-        .collect();
-    Field {
-        storage: format!("[[f32; 4]; {c}]"),
-        param,
-        convert: format!("[{}]", cols.join(", ")),
-        size: 16 * c as u32,
-    }
-}
-
-/// The generated Rust field of a uniform: its name and its type (`model_view`,
-/// `glam::Mat4`), as [`program_module`] writes it.
-pub fn rust_field(name: &str, ty: &Ty, program: &Program) -> (String, String) {
-    (snake_case(name), field(ty, program).storage)
-}
-
-fn field(ty: &Ty, program: &Program) -> Field {
-    match ty {
-        Ty::Scalar(Scalar::Bool) => Field {
-            storage: "u32".into(),
-            param: "bool".into(),
-            convert: "u32::from({})".into(),
-            size: 4,
-        },
-        Ty::Scalar(s) => Field {
-            storage: scalar_rust(*s).into(),
-            param: scalar_rust(*s).into(),
-            convert: "{}".into(),
-            size: 4,
-        },
-        Ty::Vector(Scalar::Bool, n) => Field {
-            storage: vec_rust(Scalar::Uint, *n),
-            param: format!("[bool; {n}]"),
-            convert: format!(
-                "{}::from_array({{}}.map(u32::from))",
-                vec_rust(Scalar::Uint, *n)
-            ),
-            size: 4 * *n as u32,
-        },
-        Ty::Vector(s, n) => Field {
-            storage: vec_rust(*s, *n),
-            param: vec_rust(*s, *n),
-            convert: "{}".into(),
-            size: 4 * *n as u32,
-        },
-        Ty::Matrix(c, r) => matrix_field(*c, *r),
-        Ty::Struct(name) => Field {
-            storage: camel_case(name),
-            param: camel_case(name),
-            convert: "{}".into(),
-            size: struct_size(name, program),
-        },
-        Ty::Array(e, n) => {
-            let n = *n;
-            match &**e {
-                // 16-byte std140 stride: each element in its own vec4.
-                Ty::Scalar(s) => {
-                    let (st, conv) = if *s == Scalar::Bool {
-                        ("u32", "u32::from(x)")
-                    } else {
-                        (scalar_rust(*s), "x")
-                    };
-                    let zero = if st == "f32" { "0.0" } else { "0" };
-                    Field {
-                        storage: format!("[[{st}; 4]; {n}]"),
-                        param: format!("[{}; {n}]", if *s == Scalar::Bool { "bool" } else { st }),
-                        convert: format!("{{}}.map(|x| [{conv}, {zero}, {zero}, {zero}])"),
-                        size: 16 * n,
-                    }
-                }
-                Ty::Vector(s, k) if *k < 4 => {
-                    let st = scalar_rust(*s);
-                    let zero = if st == "f32" { "0.0" } else { "0" };
-                    let conv = if *s == Scalar::Bool {
-                        ".map(u32::from)"
-                    } else {
-                        ""
-                    };
-                    let parts: Vec<String> = (0..4)
-                        .map(|i| {
-                            if i < *k {
-                                format!("a[{i}]")
-                            } else {
-                                zero.to_string()
-                            }
-                        })
-                        .collect();
-                    let param = if *s == Scalar::Bool {
-                        format!("[[bool; {k}]; {n}]")
-                    } else {
-                        format!("[{}; {n}]", vec_rust(*s, *k))
-                    };
-                    let get = if *s == Scalar::Bool {
-                        "x"
-                    } else {
-                        "x.to_array()"
-                    };
-                    Field {
-                        storage: format!("[[{st}; 4]; {n}]"),
-                        param,
-                        convert: format!(
-                            "{{}}.map(|x| {{ let a = {get}{conv}; [{}] }})",
-                            parts.join(", ")
-                        ),
-                        size: 16 * n,
-                    }
-                }
-                Ty::Matrix(c, r) if !(*c == 4 && *r == 4) => {
-                    let m = matrix_field(*c, *r);
-                    Field {
-                        storage: format!("[{}; {n}]", m.storage),
-                        param: format!("[{}; {n}]", m.param),
-                        convert: format!("{{}}.map(|m| {})", m.convert.replace("{}", "m")),
-                        size: m.size * n,
-                    }
-                }
-                other => {
-                    let f = field(other, program);
-                    let convert = if f.convert == "{}" {
-                        "{}".to_string()
-                    } else {
-                        format!("{{}}.map(|x| {})", f.convert.replace("{}", "x"))
-                    };
-                    Field {
-                        storage: format!("[{}; {n}]", f.storage),
-                        param: format!("[{}; {n}]", f.param),
-                        convert,
-                        size: f.size * n,
-                    }
-                }
-            }
-        }
-        Ty::Opaque(_) | Ty::Void => Field {
-            storage: "u32".into(),
-            param: "u32".into(),
-            convert: "{}".into(),
-            size: 4,
-        },
-    }
-}
-
-/// std140 size of a struct (glint-compat's rules, through the program).
-fn struct_size(name: &str, program: &Program) -> u32 {
-    program.std140_align_size(&Ty::Struct(name.into())).1
-}
-
-/// std140 (alignment, size) of a type (glint-compat's rules, through the program).
-fn std140(ty: &Ty, program: &Program) -> (u32, u32) {
-    program.std140_align_size(ty)
-}
-
-/// One generated `#[repr(C)]` struct: fields at the given offsets with explicit padding.
-struct StructGen<'a> {
-    rust_name: String,
-    doc: String,
-    /// (GLSL name, GLSL type, offset).
-    members: Vec<(String, Ty, u32)>,
-    size: u32,
-    program: &'a Program,
-    defaults: Vec<Option<String>>,
-}
-
-impl StructGen<'_> {
-    fn write(&self, out: &mut String) {
-        let name = &self.rust_name;
-        let _ = writeln!(out, "#[doc = {:?}]", self.doc);
-        // Padding fields are public so that `Struct { field, ..Zeroable::zeroed() }` works
-        // outside the module; their names start with `_` so that no GLSL name collides.
-        out.push_str("#[repr(C)]\n#[derive(Clone, Copy, Debug, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]\n#[allow(clippy::pub_underscore_fields)]\n");
-        let _ = writeln!(out, "pub struct {name} {{");
-        let mut cur = 0;
-        let mut pad = 0;
-        let mut fields = Vec::new();
-        for (glsl, ty, offset) in &self.members {
-            if *offset > cur {
-                let _ = writeln!(
-                    out,
-                    "#[doc = \" std140 padding\"] pub _pad{pad}: [u32; {}],",
-                    (offset - cur) / 4
-                );
-                pad += 1;
-            }
-            let f = field(ty, self.program);
-            let _ = writeln!(
-                out,
-                "#[doc = {:?}] pub {}: {},",
-                format!(" `{ty} {glsl}`"),
-                snake_case(glsl),
-                f.storage
-            );
-            cur = offset + f.size;
-            fields.push((glsl, ty, offset, f));
-        }
-        let mut tail = None;
-        if self.size > cur {
-            let _ = writeln!(
-                out,
-                "#[doc = \" std140 padding\"] pub _pad{pad}: [u32; {}],",
-                (self.size - cur) / 4
-            );
-            tail = Some(pad);
-        }
-        out.push_str("}\n");
-        let _ = writeln!(
-            out,
-            "#[allow(clippy::manual_assert)] const _: () = if core::mem::size_of::<{name}>() != {} {{ panic!(\"{name} must be {} bytes, as the std140 block is\") }};",
-            self.size, self.size
-        );
-        for (glsl, _, offset, _) in &fields {
-            let _ = writeln!(
-                out,
-                "const _: () = assert!(core::mem::offset_of!({name}, {}) == {offset}, \"'{glsl}' must be at offset {offset}\");",
-                snake_case(glsl)
-            );
-        }
-        // The constructor: glam values in, padding zeroed.
-        let _ = writeln!(out, "impl {name} {{");
-        let _ = writeln!(
-            out,
-            "/// Builds the block from its members; padding is zeroed."
-        );
-        out.push_str("#[allow(clippy::too_many_arguments)]\n#[must_use]\n");
-        let params: Vec<String> = fields
-            .iter()
-            .map(|(g, _, _, f)| format!("{}: {}", snake_case(g), f.param))
-            .collect();
-        let _ = writeln!(out, "pub fn new({}) -> Self {{", params.join(", "));
-        out.push_str("Self {\n");
-        let mut pad_i = 0;
-        let mut cur = 0;
-        for (g, _, offset, f) in &fields {
-            if **offset > cur {
-                let _ = writeln!(out, "_pad{pad_i}: [0; {}],", (**offset - cur) / 4);
-                pad_i += 1;
-            }
-            let var = snake_case(g);
-            if f.convert == "{}" {
-                let _ = writeln!(out, "{var},");
-            } else {
-                let _ = writeln!(out, "{var}: {},", f.convert.replace("{}", &var));
-            }
-            cur = **offset + f.size;
-        }
-        if let Some(t) = tail {
-            let _ = writeln!(out, "_pad{t}: [0; {}],", (self.size - cur) / 4);
-        }
-        out.push_str("}\n}\n}\n");
-        // Default: the GLSL initializers where they are plain values, zero elsewhere.
-        let sets: Vec<String> = fields
-            .iter()
-            .zip(&self.defaults)
-            .filter_map(|((g, ty, _, f), d)| {
-                let v = d.as_deref().and_then(|d| default_value(ty, d))?;
-                Some(format!(
-                    "value.{} = {};",
-                    snake_case(g),
-                    f.convert.replace("{}", &v)
-                ))
-            })
-            .collect();
-        let _ = writeln!(out, "impl Default for {name} {{");
-        out.push_str("/// The GLSL initializers' values; members without one are zero.\n");
-        out.push_str("fn default() -> Self {\n");
-        if sets.is_empty() {
-            out.push_str("bytemuck::Zeroable::zeroed()\n");
-        } else {
-            out.push_str("let mut value: Self = bytemuck::Zeroable::zeroed();\n");
-            for s in sets {
-                out.push_str(&s);
-                out.push('\n');
-            }
-            out.push_str("value\n");
-        }
-        out.push_str("}\n}\n");
-        // A setter per member, taking the glam or Rust value and storing it as std140 lays
-        // it out (mat3, bool and scalar arrays have padded forms a field cannot take as is).
-        let _ = writeln!(out, "impl {name} {{");
-        for (g, ty, _, f) in &fields {
-            let var = snake_case(g);
-            let bare = var.trim_start_matches("r#");
-            let _ = writeln!(out, "/// Sets `{ty} {g}`.");
-            let _ = writeln!(
-                out,
-                "pub fn set_{bare}(&mut self, {var}: {}) {{ self.{var} = {}; }}",
-                f.param,
-                f.convert.replace("{}", &var)
-            );
-        }
-        out.push_str("}\n");
-        // The named initializer: every member by name, glam values, converted with `From`,
-        // so two members of one type cannot be swapped by position.
-        let values = format!("{name}Values");
-        let first = fields
-            .first()
-            .map_or_else(|| "member".to_string(), |(g, _, _, _)| snake_case(g));
-        let _ = writeln!(
-            out,
-            "/// [`{name}`]'s members by name, as glam and Rust values: `{name}::from({values} {{ {first}: value, ..Default::default() }})`. `Default` is each type's own (glam's matrices are the identity)."
-        );
-        // Arrays of over 32 elements have no `Default` to derive: then it is written out.
-        let array_len = |param: &str| -> Option<(String, usize)> {
-            let inner = param.strip_prefix('[')?.strip_suffix(']')?;
-            let (elem, n) = inner.rsplit_once(';')?;
-            Some((elem.trim().to_string(), n.trim().parse().ok()?))
-        };
-        let derive = fields
-            .iter()
-            .all(|(_, _, _, f)| array_len(&f.param).is_none_or(|(_, n)| n <= 32));
-        out.push_str(if derive {
-            "#[derive(Clone, Copy, Debug, Default, PartialEq)]\n"
-        } else {
-            "#[derive(Clone, Copy, Debug, PartialEq)]\n"
-        });
-        let _ = writeln!(out, "pub struct {values} {{");
-        for (g, ty, _, f) in &fields {
-            let _ = writeln!(out, "/// `{ty} {g}`");
-            let _ = writeln!(out, "pub {}: {},", snake_case(g), f.param);
-        }
-        out.push_str("}\n");
-        if !derive {
-            let _ = writeln!(out, "impl Default for {values} {{");
-            out.push_str("fn default() -> Self {\nSelf {\n");
-            for (g, _, _, f) in &fields {
-                let value = match array_len(&f.param) {
-                    Some((elem, n)) => format!("[<{elem}>::default(); {n}]"),
-                    None => format!("<{}>::default()", f.param),
-                };
-                let _ = writeln!(out, "{}: {value},", snake_case(g));
-            }
-            out.push_str("}\n}\n}\n");
-        }
-        let _ = writeln!(out, "impl From<{values}> for {name} {{");
-        let args: Vec<String> = fields
-            .iter()
-            .map(|(g, _, _, _)| format!("v.{}", snake_case(g)))
-            .collect();
-        let _ = writeln!(
-            out,
-            "fn from(v: {values}) -> Self {{ Self::new({}) }}",
-            args.join(", ")
-        );
-        out.push_str("}\n");
-    }
-}
-
-/// A Rust value of the constructor's parameter type for a GLSL initializer such as `1.5`,
-/// `vec3 ( 0.0 , 1.0 , 0.0 )` or `true`; `None` for anything else.
-fn default_value(ty: &Ty, init: &str) -> Option<String> {
-    let toks: Vec<&str> = init.split_whitespace().collect();
-    let number = |t: &[&str], s: Scalar| -> Option<String> {
-        let (neg, t) = match t {
-            ["-", rest @ ..] => ("-", rest),
-            _ => ("", t),
-        };
-        let [lit] = t else { return None };
-        let lit = lit.trim_end_matches(['f', 'F', 'u', 'U']);
-        match s {
-            Scalar::Float => lit.parse::<f64>().ok().map(|v| format!("{neg}{v:?}_f32")),
-            Scalar::Int => lit.parse::<i64>().ok().map(|v| format!("{neg}{v}_i32")),
-            Scalar::Uint => lit.parse::<u64>().ok().map(|v| format!("{v}_u32")),
-            Scalar::Bool => match lit {
-                "true" => Some("true".into()),
-                "false" => Some("false".into()),
-                _ => None,
-            },
-            Scalar::Double => None,
-        }
-    };
-    match ty {
-        Ty::Scalar(s) => number(&toks, *s),
-        Ty::Vector(s, n) if *s != Scalar::Bool => {
-            let inner = toks.get(2..toks.len().checked_sub(1)?)?;
-            if toks.first().is_none_or(|t| *t != ty.to_string())
-                || toks.get(1) != Some(&"(")
-                || toks.last() != Some(&")")
-            {
-                return None;
-            }
-            let args: Vec<Option<String>> =
-                inner.split(|t| *t == ",").map(|a| number(a, *s)).collect();
-            let args: Option<Vec<String>> = args.into_iter().collect();
-            let args = args?;
-            let v = vec_rust(*s, *n);
-            match args.len() {
-                1 => Some(format!("{v}::splat({})", args[0])),
-                k if k == *n as usize => Some(format!("{v}::new({})", args.join(", "))),
-                _ => None,
-            }
-        }
-        _ => None,
-    }
-}
-
-fn block_struct<'a>(c: &'a Compiled, b: &UniformBlock) -> StructGen<'a> {
-    let program = &c.program;
-    let users: Vec<(String, Ty, Option<String>)> = if b.default {
-        program
-            .uniforms
-            .iter()
-            .map(|u| (u.name.clone(), u.ty.clone(), u.default.clone()))
-            .collect()
-    } else {
-        program
-            .blocks
-            .iter()
-            .find(|x| x.name == b.name)
-            .map(|x| {
-                x.members
-                    .iter()
-                    .map(|(n, t)| (n.clone(), t.clone(), None))
-                    .collect()
-            })
-            .unwrap_or_default()
-    };
-    let members = users
-        .iter()
-        .zip(&b.members)
-        .map(|((n, t, _), m)| (n.clone(), t.clone(), m.offset))
-        .collect();
-    let glsl = if b.default {
-        "the loose uniforms".to_string()
-    } else {
-        format!("uniform block `{}`", b.name)
-    };
-    StructGen {
-        rust_name: camel_case(&b.name),
-        doc: format!(
-            " std140 layout of {glsl} (set {}, binding {}, {} bytes).",
-            b.set, b.binding, b.size
-        ),
-        members,
-        size: b.size,
-        program,
-        defaults: users.into_iter().map(|u| u.2).collect(),
-    }
-}
-
-/// Structs (by GLSL name) that blocks' members use, inner ones first.
-fn structs_used(ty: &Ty, program: &Program, out: &mut Vec<String>) {
-    match ty {
-        Ty::Struct(s) => {
-            if out.iter().any(|x| x == &**s) {
-                return;
-            }
-            for (_, t) in program.struct_members(s).unwrap_or(&[]) {
-                structs_used(t, program, out);
-            }
-            out.push(s.to_string());
-        }
-        Ty::Array(e, _) => structs_used(e, program, out),
-        _ => {}
-    }
-}
-
-/// The reflected layout of struct `name` (member offsets, size) wherever a block holds it.
-fn struct_layout(r: &Reflection, name: &str) -> Option<(Vec<u32>, u32)> {
-    fn find(list: &[reflect::Member], name: &str) -> Option<(Vec<u32>, u32)> {
-        for m in list {
-            let elem = m.ty.split('[').next().unwrap_or("");
-            if elem == name && !m.members.is_empty() {
-                let size = m.array_stride.unwrap_or(m.size);
-                return Some((m.members.iter().map(|x| x.offset).collect(), size));
-            }
-            if let Some(found) = find(&m.members, name) {
-                return Some(found);
-            }
-        }
-        None
-    }
-    r.uniform_blocks.iter().find_map(|b| find(&b.members, name))
-}
-
-fn nested_struct<'a>(name: &str, program: &'a Program, r: &Reflection) -> StructGen<'a> {
-    let members = program.struct_members(name).unwrap_or(&[]);
-    // Offsets from naga's layout of the validated module; std140's rules only as a fallback.
-    let (offsets, size) = struct_layout(r, name).unwrap_or_else(|| {
-        let mut off = 0u32;
-        let mut list = Vec::new();
-        for (_, t) in members {
-            let (a, s) = std140(t, program);
-            off = off.div_ceil(a) * a;
-            list.push(off);
-            off += s;
-        }
-        (list, struct_size(name, program))
-    });
-    StructGen {
-        rust_name: camel_case(name),
-        doc: format!(" std140 layout of GLSL struct `{name}`."),
-        members: members
-            .iter()
-            .zip(offsets)
-            .map(|((n, t), o)| (n.clone(), t.clone(), o))
-            .collect(),
-        size,
-        program,
-        defaults: vec![None; members.len()],
-    }
-}
-
 /// `vertex`, `fragment`, `compute`: the generated functions' prefix.
 fn short_stage_fn(s: glint_core::Stage) -> &'static str {
     match s {
@@ -791,19 +180,6 @@ fn stage_const(s: glint_core::Stage) -> &'static str {
         glint_core::Stage::Vertex => "VERTEX",
         glint_core::Stage::Fragment => "FRAGMENT",
         glint_core::Stage::Compute => "COMPUTE",
-    }
-}
-
-fn visibility(stages: &[ShaderStage]) -> &'static str {
-    let v = stages.contains(&ShaderStage::Vertex);
-    let f = stages.contains(&ShaderStage::Fragment);
-    let c = stages.contains(&ShaderStage::Compute);
-    match (v, f, c) {
-        (true, true, _) => "wgpu::ShaderStages::VERTEX_FRAGMENT",
-        (true, false, _) => "wgpu::ShaderStages::VERTEX",
-        (false, true, _) => "wgpu::ShaderStages::FRAGMENT",
-        (false, false, true) => "wgpu::ShaderStages::COMPUTE",
-        _ => "wgpu::ShaderStages::VERTEX_FRAGMENT",
     }
 }
 
@@ -847,18 +223,9 @@ pub fn program_module_with(
         )
     );
     let _ = writeln!(out, "pub mod {} {{", snake_case(name));
-    // Structs used by blocks, then the blocks.
-    let mut used = Vec::new();
-    for u in &program.uniforms {
-        structs_used(&u.ty, program, &mut used);
-    }
-    for b in &program.blocks {
-        for (_, t) in &b.members {
-            structs_used(t, program, &mut used);
-        }
-    }
-    for s in &used {
-        nested_struct(s, program, &r).write(&mut out);
+    // Structs used by uniform blocks, then the blocks; then the buffers' and push constants'.
+    for s in &resources::struct_sets(program).0 {
+        nested_struct(s, program, &r, BlockLayout::Std140).write(&mut out);
     }
     for b in &r.uniform_blocks {
         block_struct(c, b).write(&mut out);
@@ -876,6 +243,8 @@ pub fn program_module_with(
                 .join(", ")
         );
     }
+    resources::write_buffers(&mut out, c, &r);
+    resources::write_overrides(&mut out, &r);
     // The vertex struct and its layout.
     if !r.vertex_inputs.is_empty() {
         let mut inputs = r.vertex_inputs.clone();
@@ -943,85 +312,8 @@ pub fn program_module_with(
         out.push_str("/// The vertex buffer layout of [`Vertex`].\n");
         let _ = writeln!(out, "pub const VERTEX_BUFFER_LAYOUT: wgpu::VertexBufferLayout<'static> = wgpu::VertexBufferLayout {{ array_stride: {offset}, step_mode: wgpu::VertexStepMode::Vertex, attributes: &VERTEX_ATTRIBUTES }};");
     }
-    // Bind group layout entries, in binding order.
-    let mut entries: Vec<(u32, String)> = Vec::new();
-    for b in &r.uniform_blocks {
-        let stages: Vec<ShaderStage> = c.stages.iter().map(|s| s.lowered.stage.into()).collect();
-        entries.push((
-            b.binding,
-            format!(
-                "wgpu::BindGroupLayoutEntry {{ binding: {}, visibility: {}, ty: wgpu::BindingType::Buffer {{ ty: wgpu::BufferBindingType::Uniform, has_dynamic_offset: false, min_binding_size: core::num::NonZeroU64::new({}) }}, count: None }}",
-                b.binding,
-                visibility(&stages),
-                b.size
-            ),
-        ));
-    }
-    for t in &r.textures {
-        use reflect::{SampleType, TextureDimension as D};
-        let sample = match t.sample_type {
-            SampleType::Sint => "wgpu::TextureSampleType::Sint".to_string(),
-            SampleType::Uint => "wgpu::TextureSampleType::Uint".to_string(),
-            SampleType::Depth => "wgpu::TextureSampleType::Depth".to_string(),
-            SampleType::Float => format!(
-                "wgpu::TextureSampleType::Float {{ filterable: {} }}",
-                !t.multisampled
-            ),
-        };
-        // WebGPU has no 1D array view: glint refuses sampler1DArray before this (E0315).
-        let dim = match t.dimension {
-            D::D1 | D::D1Array => "D1",
-            D::D2 => "D2",
-            D::D2Array => "D2Array",
-            D::D3 => "D3",
-            D::Cube => "Cube",
-            D::CubeArray => "CubeArray",
-        };
-        entries.push((
-            t.binding,
-            format!(
-                "wgpu::BindGroupLayoutEntry {{ binding: {}, visibility: {}, ty: wgpu::BindingType::Texture {{ sample_type: {sample}, view_dimension: wgpu::TextureViewDimension::{dim}, multisampled: {} }}, count: None }}",
-                t.binding,
-                visibility(&t.stages),
-                t.multisampled
-            ),
-        ));
-    }
-    for s in &r.samplers {
-        let filtering = r
-            .textures
-            .iter()
-            .find(|t| t.name == s.name)
-            .is_some_and(|t| t.sample_type == reflect::SampleType::Float && !t.multisampled);
-        let kind = if s.comparison {
-            "Comparison"
-        } else if filtering {
-            "Filtering"
-        } else {
-            "NonFiltering"
-        };
-        entries.push((
-            s.binding,
-            format!(
-                "wgpu::BindGroupLayoutEntry {{ binding: {}, visibility: {}, ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::{kind}), count: None }}",
-                s.binding,
-                visibility(&s.stages)
-            ),
-        ));
-    }
-    entries.sort_by_key(|e| e.0);
-    out.push_str("/// The program's bind group 0, in binding order.\n");
-    let _ = writeln!(
-        out,
-        "pub const BIND_GROUP_LAYOUT_ENTRIES: [wgpu::BindGroupLayoutEntry; {}] = [{}];",
-        entries.len(),
-        entries
-            .into_iter()
-            .map(|e| e.1)
-            .collect::<Vec<_>>()
-            .join(", ")
-    );
-    write_bindings(&mut out, name, &r);
+    let entries = bindings(&mut out, c, &r);
+    write_bindings(&mut out, name, c, &r, &entries);
     let _ = writeln!(
         out,
         "/// The macros the program was compiled with (`NAME`, `VALUE`), the builder's and its variant's: a compile at run time (glint-runtime's `Pipeline::reload`) builds the same variant with them.\npub const DEFINES: &[(&str, &str)] = &[{}];",
@@ -1096,28 +388,32 @@ pub fn program_module_with(
     out
 }
 
-/// A Rust identifier from a GLSL resource name (`material.diffuse` is `material_diffuse`,
-/// an element of a sampler array `shadowMaps[2]` is `shadow_maps_2`, `lights[1].shadowMap`
-/// is `lights_1_shadow_map`).
-fn resource_ident(name: &str) -> String {
-    snake_case(&name.replace(['.', '['], "_").replace(']', ""))
-}
-
-/// Binding constants named after the GLSL resources, and the wgpu objects of group 0 and the
-/// pipeline's stages built from the generated items alone: `bind_group_layout`,
-/// `pipeline_layout`, `bind_group` (one argument per resource, in binding order, named after
-/// the GLSL names), `vertex_state` and `fragment_state`.
-fn write_bindings(out: &mut String, program: &str, r: &Reflection) {
-    // (binding, argument, its type, the entry's resource expression)
-    let mut resources: Vec<(u32, String, &str, String)> = Vec::new();
+/// Group 0's bindings in binding order: uniform blocks, combined samplers' textures and
+/// samplers, buffers, separate textures, samplers and storage textures; the binding
+/// constants of the textures and samplers are written to `out`.
+fn bindings(out: &mut String, c: &Compiled, r: &Reflection) -> Vec<Binding> {
+    use reflect::SampleType;
+    let mut list = Vec::new();
+    let program_stages: Vec<ShaderStage> =
+        c.stages.iter().map(|s| s.lowered.stage.into()).collect();
     for b in &r.uniform_blocks {
         let arg = if b.default {
             "uniforms".to_string()
         } else {
             resource_ident(&b.name)
         };
-        let resource = format!("{arg}.as_entire_binding()");
-        resources.push((b.binding, arg, "&wgpu::Buffer", resource));
+        list.push(Binding {
+            binding: b.binding,
+            entry: format!(
+                "wgpu::BindGroupLayoutEntry {{ binding: {}, visibility: {}, ty: wgpu::BindingType::Buffer {{ ty: wgpu::BufferBindingType::Uniform, has_dynamic_offset: false, min_binding_size: core::num::NonZeroU64::new({}) }}, count: None }}",
+                b.binding,
+                resources::visibility(&program_stages),
+                b.size
+            ),
+            resource: format!("{arg}.as_entire_binding()"),
+            arg,
+            arg_ty: "&wgpu::Buffer",
+        });
     }
     for t in &r.textures {
         let base = resource_ident(&t.name);
@@ -1128,10 +424,34 @@ fn write_bindings(out: &mut String, program: &str, r: &Reflection) {
             "pub const {upper}_TEXTURE_BINDING: u32 = {};",
             t.binding
         );
-        let resource = format!("wgpu::BindingResource::TextureView({base})");
-        resources.push((t.binding, base, "&wgpu::TextureView", resource));
+        list.push(Binding {
+            binding: t.binding,
+            entry: format!(
+                "wgpu::BindGroupLayoutEntry {{ binding: {}, visibility: {}, ty: wgpu::BindingType::Texture {{ sample_type: {}, view_dimension: wgpu::TextureViewDimension::{}, multisampled: {} }}, count: None }}",
+                t.binding,
+                resources::visibility(&t.stages),
+                resources::sample_type(t.sample_type, t.multisampled),
+                resources::view_dimension(t.dimension),
+                t.multisampled
+            ),
+            resource: format!("wgpu::BindingResource::TextureView({base})"),
+            arg: base,
+            arg_ty: "&wgpu::TextureView",
+        });
     }
     for smp in &r.samplers {
+        let filtering = r
+            .textures
+            .iter()
+            .find(|t| t.name == smp.name)
+            .is_some_and(|t| t.sample_type == SampleType::Float && !t.multisampled);
+        let kind = if smp.comparison {
+            "Comparison"
+        } else if filtering {
+            "Filtering"
+        } else {
+            "NonFiltering"
+        };
         let base = resource_ident(&smp.name);
         let upper = base.trim_start_matches("r#").to_uppercase();
         let _ = writeln!(
@@ -1145,31 +465,80 @@ fn write_bindings(out: &mut String, program: &str, r: &Reflection) {
             smp.binding
         );
         let arg = format!("{}_sampler", base.trim_start_matches("r#"));
-        let resource = format!("wgpu::BindingResource::Sampler({arg})");
-        resources.push((smp.binding, arg, "&wgpu::Sampler", resource));
+        list.push(Binding {
+            binding: smp.binding,
+            entry: format!(
+                "wgpu::BindGroupLayoutEntry {{ binding: {}, visibility: {}, ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::{kind}), count: None }}",
+                smp.binding,
+                resources::visibility(&smp.stages)
+            ),
+            resource: format!("wgpu::BindingResource::Sampler({arg})"),
+            arg,
+            arg_ty: "&wgpu::Sampler",
+        });
     }
-    resources.sort_by_key(|x| x.0);
+    list.extend(resources::bindings(out, r));
+    list.sort_by_key(|b| b.binding);
+    list
+}
+
+/// The wgpu objects of group 0 and the pipeline's stages built from the generated items
+/// alone: `BIND_GROUP_LAYOUT_ENTRIES`, `bind_group_layout`, `pipeline_layout`, `bind_group`
+/// (one argument per resource, in binding order, named after the GLSL names), and
+/// `vertex_state` and `fragment_state`, or `WORKGROUP_SIZE` and `compute_pipeline`, for the
+/// stages the program has.
+fn write_bindings(
+    out: &mut String,
+    program: &str,
+    c: &Compiled,
+    r: &Reflection,
+    bindings: &[Binding],
+) {
+    out.push_str("/// The program's bind group 0, in binding order.\n");
+    let _ = writeln!(
+        out,
+        "pub const BIND_GROUP_LAYOUT_ENTRIES: [wgpu::BindGroupLayoutEntry; {}] = [{}];",
+        bindings.len(),
+        bindings
+            .iter()
+            .map(|b| b.entry.as_str())
+            .collect::<Vec<_>>()
+            .join(", ")
+    );
     let _ = writeln!(
         out,
         "/// Group 0's layout ([`BIND_GROUP_LAYOUT_ENTRIES`]).\n#[must_use]\npub fn bind_group_layout(device: &wgpu::Device) -> wgpu::BindGroupLayout {{ device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {{ label: Some(\"{program}\"), entries: &BIND_GROUP_LAYOUT_ENTRIES }}) }}"
     );
+    let (immediates, immediates_doc) = match &r.push_constants {
+        Some(p) => (
+            format!("{}::SIZE", camel_case(&p.name)),
+            format!(
+                ", and [`{}::SIZE`] bytes of immediate data for the push constants",
+                camel_case(&p.name)
+            ),
+        ),
+        None => ("0".to_string(), String::new()),
+    };
     let _ = writeln!(
         out,
-        "/// A pipeline layout with `layout` (from [`bind_group_layout`]) as group 0.\n#[must_use]\npub fn pipeline_layout(device: &wgpu::Device, layout: &wgpu::BindGroupLayout) -> wgpu::PipelineLayout {{ device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {{ label: Some(\"{program}\"), bind_group_layouts: &[Some(layout)], immediate_size: 0 }}) }}"
+        "/// A pipeline layout with `layout` (from [`bind_group_layout`]) as group 0{immediates_doc}.\n#[must_use]\npub fn pipeline_layout(device: &wgpu::Device, layout: &wgpu::BindGroupLayout) -> wgpu::PipelineLayout {{ device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {{ label: Some(\"{program}\"), bind_group_layouts: &[Some(layout)], immediate_size: {immediates} }}) }}"
     );
-    let params: Vec<String> = resources
+    let params: Vec<String> = bindings
         .iter()
-        .map(|(_, arg, ty, _)| format!("{arg}: {ty}"))
+        .map(|b| format!("{}: {}", b.arg, b.arg_ty))
         .collect();
-    let entries: Vec<String> = resources
+    let entries: Vec<String> = bindings
         .iter()
-        .map(|(binding, _, _, resource)| {
-            format!("wgpu::BindGroupEntry {{ binding: {binding}, resource: {resource} }}")
+        .map(|b| {
+            format!(
+                "wgpu::BindGroupEntry {{ binding: {}, resource: {} }}",
+                b.binding, b.resource
+            )
         })
         .collect();
-    let docs: Vec<String> = resources
+    let docs: Vec<String> = bindings
         .iter()
-        .map(|(binding, arg, _, _)| format!("`{}` at {binding}", arg.trim_start_matches("r#")))
+        .map(|b| format!("`{}` at {}", b.arg.trim_start_matches("r#"), b.binding))
         .collect();
     let comma = if params.is_empty() { "" } else { ", " };
     let _ = writeln!(
@@ -1179,89 +548,29 @@ fn write_bindings(out: &mut String, program: &str, r: &Reflection) {
         params.join(", "),
         entries.join(", ")
     );
-    if r.vertex_inputs.is_empty() {
-        let _ = writeln!(out, "/// The vertex stage of a render pipeline: `module` holds [`VERTEX_WGSL`] or [`VERTEX_SPIRV`]; the program takes no vertex buffer.\n#[must_use]\npub fn vertex_state(module: &wgpu::ShaderModule) -> wgpu::VertexState<'_> {{ wgpu::VertexState {{ module, entry_point: Some(VERTEX_ENTRY), compilation_options: wgpu::PipelineCompilationOptions::default(), buffers: &[] }} }}");
-    } else {
-        let _ = writeln!(out, "/// The vertex stage of a render pipeline: `module` holds [`VERTEX_WGSL`] or [`VERTEX_SPIRV`], one vertex buffer of [`Vertex`].\n#[must_use]\npub fn vertex_state(module: &wgpu::ShaderModule) -> wgpu::VertexState<'_> {{ wgpu::VertexState {{ module, entry_point: Some(VERTEX_ENTRY), compilation_options: wgpu::PipelineCompilationOptions::default(), buffers: &[Some(VERTEX_BUFFER_LAYOUT)] }} }}");
+    let has = |stage| c.stages.iter().any(|s| s.stage() == stage);
+    if has(glint_core::Stage::Vertex) {
+        if r.vertex_inputs.is_empty() {
+            let _ = writeln!(out, "/// The vertex stage of a render pipeline: `module` holds [`VERTEX_WGSL`] or [`VERTEX_SPIRV`]; the program takes no vertex buffer.\n#[must_use]\npub fn vertex_state(module: &wgpu::ShaderModule) -> wgpu::VertexState<'_> {{ wgpu::VertexState {{ module, entry_point: Some(VERTEX_ENTRY), compilation_options: wgpu::PipelineCompilationOptions::default(), buffers: &[] }} }}");
+        } else {
+            let _ = writeln!(out, "/// The vertex stage of a render pipeline: `module` holds [`VERTEX_WGSL`] or [`VERTEX_SPIRV`], one vertex buffer of [`Vertex`].\n#[must_use]\npub fn vertex_state(module: &wgpu::ShaderModule) -> wgpu::VertexState<'_> {{ wgpu::VertexState {{ module, entry_point: Some(VERTEX_ENTRY), compilation_options: wgpu::PipelineCompilationOptions::default(), buffers: &[Some(VERTEX_BUFFER_LAYOUT)] }} }}");
+        }
     }
-    let _ = writeln!(out, "/// The fragment stage of a render pipeline: `module` holds [`FRAGMENT_WGSL`] or [`FRAGMENT_SPIRV`], writing `targets` (one per fragment output location).\n#[must_use]\npub fn fragment_state<'a>(module: &'a wgpu::ShaderModule, targets: &'a [Option<wgpu::ColorTargetState>]) -> wgpu::FragmentState<'a> {{ wgpu::FragmentState {{ module, entry_point: Some(FRAGMENT_ENTRY), compilation_options: wgpu::PipelineCompilationOptions::default(), targets }} }}");
+    if has(glint_core::Stage::Fragment) {
+        let _ = writeln!(out, "/// The fragment stage of a render pipeline: `module` holds [`FRAGMENT_WGSL`] or [`FRAGMENT_SPIRV`], writing `targets` (one per fragment output location).\n#[must_use]\npub fn fragment_state<'a>(module: &'a wgpu::ShaderModule, targets: &'a [Option<wgpu::ColorTargetState>]) -> wgpu::FragmentState<'a> {{ wgpu::FragmentState {{ module, entry_point: Some(FRAGMENT_ENTRY), compilation_options: wgpu::PipelineCompilationOptions::default(), targets }} }}");
+    }
+    if has(glint_core::Stage::Compute) {
+        resources::write_compute(out, program, r);
+    }
 }
 
-/// Formats generated Rust: prettyplease in-process, then rustfmt where it is installed (as
-/// rustup's default profile installs it; `$RUSTFMT` names another), so that the file is
-/// rustfmt-clean. The same input and rustfmt give the same bytes; without rustfmt (or if it
-/// fails) the prettyplease text stands.
+/// Formats generated Rust with prettyplease, in-process: the same input gives the same bytes
+/// on every machine, whatever toolchain components are installed (no rustfmt is run).
 ///
 /// # Errors
 /// The text is not valid Rust (a bug in glint's generator): the parser's message.
 pub fn format(source: &str) -> Result<String, String> {
     let file =
         syn::parse_file(source).map_err(|e| format!("generated Rust does not parse: {e}"))?;
-    let pretty = prettyplease::unparse(&file);
-    Ok(rustfmt(&pretty).unwrap_or(pretty))
-}
-
-/// `text` through `rustfmt --edition 2021`, if it runs and succeeds.
-fn rustfmt(text: &str) -> Option<String> {
-    use std::io::Write as _;
-    use std::process::{Command, Stdio};
-    let program = std::env::var_os("RUSTFMT").unwrap_or_else(|| "rustfmt".into());
-    let mut child = Command::new(program)
-        .args(["--edition", "2021", "--emit", "stdout", "--quiet"])
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::null())
-        .spawn()
-        .ok()?;
-    // A thread writes while this one reads: a large file would fill both pipes otherwise.
-    let mut stdin = child.stdin.take()?;
-    let input = text.to_string();
-    let writer = std::thread::spawn(move || stdin.write_all(input.as_bytes()));
-    let out = child.wait_with_output().ok()?;
-    writer.join().ok()?.ok()?;
-    if !out.status.success() {
-        return None;
-    }
-    String::from_utf8(out.stdout)
-        .ok()
-        .filter(|s| !s.trim().is_empty())
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn names() {
-        assert_eq!(snake_case("AmbientProduct"), "ambient_product");
-        assert_eq!(snake_case("vPosition"), "v_position");
-        assert_eq!(snake_case("u_matrix"), "u_matrix");
-        assert_eq!(snake_case("MVPMatrix"), "mvp_matrix");
-        assert_eq!(snake_case("type"), "r#type");
-        assert_eq!(camel_case("phong_vertex"), "PhongVertex");
-    }
-
-    #[test]
-    fn defaults() {
-        assert_eq!(
-            default_value(&Ty::Scalar(Scalar::Float), "1.5"),
-            Some("1.5_f32".into())
-        );
-        assert_eq!(
-            default_value(&Ty::Scalar(Scalar::Int), "- 3"),
-            Some("-3_i32".into())
-        );
-        assert_eq!(
-            default_value(&Ty::Vector(Scalar::Float, 3), "vec3 ( 0.0 , 1.0 , 0.0 )"),
-            Some("glam::Vec3::new(0.0_f32, 1.0_f32, 0.0_f32)".into())
-        );
-        assert_eq!(
-            default_value(&Ty::Vector(Scalar::Float, 4), "vec4 ( 1.0 )"),
-            Some("glam::Vec4::splat(1.0_f32)".into())
-        );
-        assert_eq!(
-            default_value(&Ty::Scalar(Scalar::Float), "sin ( 1.0 )"),
-            None
-        );
-    }
+    Ok(prettyplease::unparse(&file))
 }

@@ -35,6 +35,9 @@ use glint_core::{
 };
 
 pub mod codegen;
+mod names;
+mod resources;
+mod structs;
 
 /// The file the generated module is written to, in the output directory.
 pub const MODULE_FILE: &str = "glint_shaders.rs";

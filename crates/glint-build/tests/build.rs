@@ -26,6 +26,71 @@ fn lecture(out: &Path) -> Builder {
         .out_dir(out)
 }
 
+/// The programs of `examples/compute-app` (compute programs with buffers, atomics, a storage
+/// image, overrides and push constants; a render program with a separate texture and
+/// sampler), as its build script builds them.
+fn compute_app(out: &Path) -> Builder {
+    Builder::new()
+        .base_dir(PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../examples/compute-app"))
+        .shader_modules()
+        .program("particles", ["glsl/particles.comp"])
+        .program("histogram", ["glsl/histogram.comp"])
+        .program("gradient", ["glsl/gradient.comp"])
+        .program("show", ["glsl/show.vert", "glsl/show.frag"])
+        .program("scale", ["glsl/scale.comp"])
+        .allow_in("scale", "W1008")
+        .out_dir(out)
+}
+
+/// The generated module of the compute app's programs against its committed snapshot
+/// (`tests/snapshots/compute_app.rs.txt`, `GLINT_BLESS=1` rewrites it); the app itself is
+/// built, run and checked on the GPU by glint-runtime's tests/compute_app.rs.
+#[test]
+fn the_compute_apps_module_matches_its_snapshot() {
+    let out = temp("compute-app");
+    let o = compute_app(&out).try_compile().expect("compiles");
+    let text = std::fs::read_to_string(&o.module).expect("module");
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/snapshots/compute_app.rs.txt");
+    if std::env::var("GLINT_BLESS").is_ok_and(|v| v == "1") {
+        std::fs::create_dir_all(path.parent().expect("dir")).expect("dir");
+        std::fs::write(&path, &text).expect("write the snapshot");
+    }
+    let want = std::fs::read_to_string(&path).expect("a snapshot (GLINT_BLESS=1 writes it)");
+    assert!(
+        want == text,
+        "the compute app's module differs from tests/snapshots/compute_app.rs.txt from line {} (rerun with GLINT_BLESS=1 and review git diff)",
+        want.lines()
+            .zip(text.lines())
+            .position(|(a, b)| a != b)
+            .map_or(0, |l| l + 1)
+    );
+    // What the particle example promises an application.
+    for item in [
+        "pub struct Particle {",
+        "pub position: glam::Vec3,",
+        "pub mass: f32,",
+        "core::mem::size_of::<Particle>() != 32",
+        "pub type ParticlesElement = Particle;",
+        "pub const fn size_for(n: u64) -> u64",
+        "pub const WORKGROUP_SIZE: [u32; 3] = [64, 1, 1];",
+        "pub fn compute_pipeline(",
+        "pub fn compute_module(device: &wgpu::Device)",
+        "wgpu::BufferBindingType::Storage {",
+        "read_only: true,",
+        "read_only: false,",
+        "wgpu::StorageTextureAccess::WriteOnly",
+        "format: wgpu::TextureFormat::Rgba8Unorm",
+        "wgpu::SamplerBindingType::Filtering",
+        "pub struct Overrides {",
+        "(\"0\", f64::from(self.drag))",
+        "immediate_size: Push::SIZE",
+        // std430's tight uint[16].
+        "pub bins: [u32; 16],",
+    ] {
+        assert!(text.contains(item), "the module has {item}");
+    }
+}
+
 #[test]
 fn writes_the_module_and_the_shaders() {
     let out = temp("outputs");

@@ -59,5 +59,5 @@ pub use lower::{
 pub use polyfill::atomic_builtin;
 pub use pp::{check_macro_name, preprocess, Preprocessed};
 pub use srcmap::SourceMap;
-pub use types::{is_std140_padding, Scalar, Ty};
+pub use types::{align_size, is_std140_padding, BlockLayout, Scalar, Ty};
 pub use version::{Profile, Stage, Version};

@@ -222,9 +222,14 @@ impl Program {
             .map(|s| s.1.as_slice())
     }
 
-    /// The std140 alignment and size of `ty` with this program's structs: the rules of
-    /// `types::std140_align_size`, the one place glint knows them.
+    /// The std140 alignment and size of `ty` with this program's structs.
     pub fn std140_align_size(&self, ty: &Ty) -> (u32, u32) {
+        self.align_size(ty, crate::types::BlockLayout::Std140)
+    }
+
+    /// The alignment and size of `ty` in a block of `layout` with this program's structs:
+    /// the rules of `types::align_size`, the one place glint knows them.
+    pub fn align_size(&self, ty: &Ty, layout: crate::types::BlockLayout) -> (u32, u32) {
         // The struct table only for a type that holds a struct (codegen asks once a member).
         fn holds_struct(ty: &Ty) -> bool {
             match ty {
@@ -234,7 +239,7 @@ impl Program {
             }
         }
         if !holds_struct(ty) {
-            return crate::types::std140_align_size(ty, &crate::types::Structs::default());
+            return crate::types::align_size(ty, layout, &crate::types::Structs::default());
         }
         let structs: crate::types::Structs = self
             .structs
@@ -248,7 +253,7 @@ impl Program {
                 )
             })
             .collect();
-        crate::types::std140_align_size(ty, &structs)
+        crate::types::align_size(ty, layout, &structs)
     }
 }
 
@@ -584,6 +589,9 @@ struct StageInfo {
     functions: HashSet<Text>,
     /// Uniform blocks: name, instance, members (name, type, span).
     blocks: Vec<BlockInfo>,
+    /// Buffer and push-constant blocks, as `blocks` (their members get no std140 lowering;
+    /// a runtime-sized last member is an array of length 0).
+    buffer_blocks: Vec<BlockInfo>,
     frag_color: Option<Span>,
     frag_data: Vec<(u32, Span)>,
     writes_position: bool,

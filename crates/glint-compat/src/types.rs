@@ -287,11 +287,33 @@ fn round_up(align: u32, n: u32) -> u32 {
     n.div_ceil(align) * align
 }
 
+/// The two standard block layouts (OpenGL 4.6, section 7.6.2.2): `std140`, the uniform
+/// blocks', and `std430`, which buffer blocks and push constants default to.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum BlockLayout {
+    Std140,
+    Std430,
+}
+
 /// The std140 base alignment and size of a value of `ty` in a uniform block (OpenGL 4.6,
 /// section 7.6.2.2). glint's statement of the std140 rules: the storage types glint declares
 /// are laid out to these offsets, and [`std140_padding`] makes naga and WGSL agree with them.
 pub fn std140_align_size(ty: &Ty, structs: &Structs) -> (u32, u32) {
+    align_size(ty, BlockLayout::Std140, structs)
+}
+
+/// The base alignment and size of a value of `ty` in a block of `layout` (OpenGL 4.6,
+/// section 7.6.2.2): the one statement of both rule sets. std430 is std140 without rule 4's
+/// and rule 9's rounding of arrays' and structs' alignment (and so their strides) up to a
+/// vec4's: `float[4]` has stride 4, a `mat2` columns 8 bytes apart, a struct of one `float`
+/// size 4.
+pub fn align_size(ty: &Ty, layout: BlockLayout, structs: &Structs) -> (u32, u32) {
     let width = |s: &Scalar| if *s == Scalar::Double { 8 } else { 4 };
+    // Rules 4 and 9: std140 rounds an array's or struct's alignment up to a vec4's.
+    let min_align = match layout {
+        BlockLayout::Std140 => STD140_STRUCT_ALIGN,
+        BlockLayout::Std430 => 1,
+    };
     match ty {
         Ty::Scalar(s) => (width(s), width(s)),
         Ty::Vector(s, n) => {
@@ -299,19 +321,23 @@ pub fn std140_align_size(ty: &Ty, structs: &Structs) -> (u32, u32) {
             let align = if *n == 2 { 2 * w } else { 4 * w };
             (align, w * u32::from(*n))
         }
-        // Rule 5: C columns, each an array element of rule 4 (stride 16 for float columns).
-        Ty::Matrix(c, _) => (STD140_STRUCT_ALIGN, STD140_STRUCT_ALIGN * u32::from(*c)),
+        // Rule 5: C columns, each an array element of rule 4 (a float column vector).
+        Ty::Matrix(c, r) => {
+            let (ca, cs) = align_size(&Ty::Vector(Scalar::Float, *r), layout, structs);
+            let align = ca.max(min_align);
+            (align, round_up(align, cs) * u32::from(*c))
+        }
         Ty::Array(e, n) => {
-            let (ea, es) = std140_align_size(e, structs);
-            let align = ea.max(STD140_STRUCT_ALIGN);
+            let (ea, es) = align_size(e, layout, structs);
+            let align = ea.max(min_align);
             let stride = round_up(align, es);
             (align, stride.saturating_mul((*n).max(1)))
         }
         Ty::Struct(s) => {
             let mut end = 0;
-            let mut align = STD140_STRUCT_ALIGN;
+            let mut align = min_align;
             for (_, t) in structs.get(s).into_iter().flatten() {
-                let (a, sz) = std140_align_size(t, structs);
+                let (a, sz) = align_size(t, layout, structs);
                 align = align.max(a);
                 end = round_up(a, end).saturating_add(sz);
             }
@@ -627,5 +653,45 @@ mod tests {
         let p = std140_padding([&f, &Ty::Struct(Text::from("P")), &f], &s);
         assert_eq!((p.before, p.after), (vec![0, 0, 0], 0));
         assert!(is_std140_padding("glint_pad12") && !is_std140_padding("glint_pad"));
+    }
+
+    #[test]
+    fn std430_drops_rule_4_and_9_rounding() {
+        let mut s = structs();
+        s.insert(
+            Text::from("S"),
+            vec![(Text::from("a"), Ty::Scalar(Scalar::Float))],
+        );
+        s.insert(
+            Text::from("Particle"),
+            vec![
+                (Text::from("position"), Ty::Vector(Scalar::Float, 3)),
+                (Text::from("mass"), Ty::Scalar(Scalar::Float)),
+                (Text::from("velocity"), Ty::Vector(Scalar::Float, 3)),
+                (Text::from("age"), Ty::Scalar(Scalar::Float)),
+            ],
+        );
+        let std430 = |t: &Ty| align_size(t, BlockLayout::Std430, &s);
+        let f = Ty::Scalar(Scalar::Float);
+        let arr = |t: Ty, n| Ty::Array(Box::new(t), n);
+        // Arrays of scalars and vec2s are tight; vec3's alignment stays a vec4's (rule 3).
+        assert_eq!(std430(&arr(f.clone(), 4)), (4, 16));
+        assert_eq!(std430(&arr(Ty::Vector(Scalar::Float, 2), 3)), (8, 24));
+        assert_eq!(std430(&arr(Ty::Vector(Scalar::Float, 3), 2)), (16, 32));
+        // Matrices are arrays of their columns: mat2's are 8 bytes apart, mat3's 16.
+        assert_eq!(std430(&Ty::Matrix(2, 2)), (8, 16));
+        assert_eq!(std430(&Ty::Matrix(3, 2)), (8, 24));
+        assert_eq!(std430(&Ty::Matrix(3, 3)), (16, 48));
+        assert_eq!(std430(&Ty::Matrix(4, 4)), (16, 64));
+        // Structs keep their largest member's alignment; std140 rounds it to 16.
+        assert_eq!(std430(&Ty::Struct(Text::from("S"))), (4, 4));
+        assert_eq!(std430(&Ty::Struct(Text::from("Particle"))), (16, 32));
+        assert_eq!(std430(&arr(Ty::Struct(Text::from("S")), 3)), (4, 12));
+        // std140 is unchanged through the same function.
+        assert_eq!(
+            align_size(&arr(f, 4), BlockLayout::Std140, &s),
+            std140_align_size(&arr(Ty::Scalar(Scalar::Float), 4), &s)
+        );
+        assert_eq!(std140_align_size(&Ty::Matrix(2, 2), &s), (16, 32));
     }
 }

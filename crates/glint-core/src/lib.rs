@@ -35,7 +35,8 @@ pub mod words;
 pub use compile::{compile_program, compile_with_includes, is_internal, COMPILE_STACK};
 pub use glint_compat::{check_macro_name, load_includes, source, Options as LowerOptions};
 pub use glint_compat::{
-    ClipSpace, Diagnostic, FileId, Files, Input, Program, Scalar, Severity, Span, Stage, Ty,
+    BlockLayout, ClipSpace, Diagnostic, FileId, Files, Input, Program, Scalar, Severity, Span,
+    Stage, Ty,
 };
 pub use model::{Compiled, CompiledStage, Options};
 pub use render::{render, MessageFormat};

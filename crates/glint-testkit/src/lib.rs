@@ -36,6 +36,8 @@ pub enum Need {
     Gpu,
     /// A wgpu adapter on GL (llvmpipe), for what must also work without Vulkan.
     Gl,
+    /// A wgpu adapter with immediate data (push constants): `wgpu::Features::IMMEDIATES`.
+    Immediates,
 }
 
 /// A wgpu adapter on Vulkan (lavapipe, or a real GPU) or GL (llvmpipe).
@@ -43,6 +45,9 @@ pub const GPU: Need = Need::Gpu;
 
 /// A wgpu adapter on GL (llvmpipe, or a real GPU's GL driver).
 pub const GL: Need = Need::Gl;
+
+/// A wgpu adapter with immediate data (push constants), as lavapipe and Vulkan GPUs have.
+pub const IMMEDIATES: Need = Need::Immediates;
 
 /// An executable on `PATH`.
 pub const fn tool(name: &'static str) -> Need {
@@ -96,6 +101,27 @@ fn gpu_missing(gl_only: bool) -> Option<String> {
     }
 }
 
+/// Why the first Vulkan or GL adapter has no immediates, or `None` when it has them.
+fn immediates_missing() -> Option<String> {
+    static MISSING: OnceLock<Option<String>> = OnceLock::new();
+    MISSING
+        .get_or_init(|| {
+            let instance = wgpu::Instance::new(wgpu::InstanceDescriptor {
+                backends: wgpu::Backends::VULKAN | wgpu::Backends::GL,
+                ..wgpu::InstanceDescriptor::new_without_display_handle_from_env()
+            });
+            let adapter =
+                pollster::block_on(instance.request_adapter(&Default::default())).ok()?;
+            (!adapter.features().contains(wgpu::Features::IMMEDIATES)).then(|| {
+                format!(
+                    "the adapter ({}) has no immediate data (wgpu::Features::IMMEDIATES, push constants)",
+                    adapter.get_info().name
+                )
+            })
+        })
+        .clone()
+}
+
 impl Need {
     /// Why this need is not met here, or `None`.
     pub fn missing(self) -> Option<String> {
@@ -105,6 +131,7 @@ impl Need {
                 .then(|| format!("{t} is not on PATH (install {})", package_of(t))),
             Need::Gpu => gpu_missing(false),
             Need::Gl => gpu_missing(true),
+            Need::Immediates => gpu_missing(false).or_else(immediates_missing),
         }
     }
 }

@@ -504,13 +504,17 @@ impl StageCx {
                     );
                 }
             }
-        } else if storage == Some(Storage::Uniform) {
+        }
+        let info = (
+            b.name.clone(),
+            b.instance.as_ref().map(|i| i.name.clone()),
+            members,
+        );
+        if storage == Some(Storage::Uniform) && !push_constant {
             // Uniform blocks are std140: their members get glint's std140 lowering.
-            self.info.blocks.push((
-                b.name.clone(),
-                b.instance.as_ref().map(|i| i.name.clone()),
-                members,
-            ));
+            self.info.blocks.push(info);
+        } else {
+            self.info.buffer_blocks.push(info);
         }
     }
 

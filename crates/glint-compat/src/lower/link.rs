@@ -167,6 +167,7 @@ impl ProgramCx {
                         .info
                         .blocks
                         .iter()
+                        .chain(&s.info.buffer_blocks)
                         .find(|x| x.0 == b.name)
                         .map(|x| {
                             x.2.iter()

@@ -35,6 +35,10 @@ pub struct BufferMember {
     pub offset: u32,
     pub size: u32,
     pub array_stride: Option<u32>,
+    /// A struct's members (of an element, for an array of structs), offsets relative to the
+    /// struct's start.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub members: Vec<BufferMember>,
 }
 
 /// A buffer block's runtime-sized last member: a buffer for `n` elements holds
@@ -47,6 +51,9 @@ pub struct RuntimeArray {
     pub ty: String,
     pub offset: u32,
     pub element_stride: u32,
+    /// The element's members where it is a struct, offsets relative to its start.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub members: Vec<BufferMember>,
 }
 
 /// A separate texture, sampler or storage image.
@@ -153,6 +160,7 @@ fn buffer_members(
                 ty: crate::errors::glsl_type(module, &module.types[*base]),
                 offset: m.offset,
                 element_stride: *stride,
+                members: struct_members(module, *base),
             });
             continue;
         }
@@ -162,9 +170,20 @@ fn buffer_members(
             offset: m.offset,
             size: type_size(module, m.ty),
             array_stride: stride,
+            members: struct_members(module, m.ty),
         });
     }
     (out, runtime)
+}
+
+/// The members of the struct `ty` holds (`ty` itself or its arrays' element), as naga laid
+/// them out; none for other types.
+fn struct_members(module: &naga::Module, ty: naga::Handle<naga::Type>) -> Vec<BufferMember> {
+    match module.types[ty].inner {
+        naga::TypeInner::Array { base, .. } => struct_members(module, base),
+        naga::TypeInner::Struct { .. } => buffer_members(module, ty).0,
+        _ => Vec::new(),
+    }
 }
 
 pub(super) fn storage_buffers(c: &Compiled) -> Vec<StorageBuffer> {

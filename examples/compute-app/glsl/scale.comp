@@ -1,0 +1,19 @@
+#version 450
+// Scales an array by a factor given as a push constant.
+layout(local_size_x = 64) in;
+
+layout(push_constant) uniform Push {
+    float factor;
+    uint count;
+} push;
+
+layout(std430, binding = 0) buffer Data {
+    float data[];
+};
+
+void main() {
+    uint i = gl_GlobalInvocationID.x;
+    if (i < push.count) {
+        data[i] *= push.factor;
+    }
+}
