@@ -284,8 +284,76 @@ fn glint_takes_what_naga_takes() {
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 
+/// Every modern file writes MSL and HLSL (the targets with a binding map), each resource,
+/// the runtime-sized arrays' sizes buffer and the push-constant block at a slot of its own:
+/// no two declarations share a `[[buffer(N)]]` (or texture, sampler) or a `register(xN)`.
+fn msl_and_hlsl_give_every_resource_a_slot_of_its_own() {
+    let mut failures = Vec::new();
+    for f in files() {
+        let (files, inputs) = common::load(&[&f]);
+        let options = glint_core::Options {
+            targets: vec![glint_core::Target::Msl, glint_core::Target::Hlsl],
+            ..glint_core::Options::default()
+        };
+        let c = match glint_core::compile_program(&files, &inputs, &options) {
+            Ok(c) => c,
+            // The documented refusal: MSL and HLSL place set 0 only, located at the resource.
+            Err(d)
+                if d.iter().all(|d| {
+                    d.message.contains("outside descriptor set 0") && d.labels.first().is_some()
+                }) =>
+            {
+                continue;
+            }
+            Err(d) => {
+                failures.push(format!(
+                    "{}:\n{}",
+                    name(&f),
+                    render(&files, &d, MessageFormat::Human, false)
+                ));
+                continue;
+            }
+        };
+        for o in &c.stages[0].outputs {
+            let text = &o.source;
+            let (open, close) = match o.target {
+                glint_core::Target::Msl => ("[[", "]]"),
+                _ => ("register(", ")"),
+            };
+            let mut seen = std::collections::BTreeSet::new();
+            let mut rest = text.as_str();
+            while let Some(at) = rest.find(open) {
+                rest = &rest[at + open.len()..];
+                let Some(end) = rest.find(close) else { break };
+                let slot = &rest[..end];
+                let bound = slot.starts_with("buffer(")
+                    || slot.starts_with("texture(")
+                    || slot.starts_with("sampler(")
+                    || (o.target == glint_core::Target::Hlsl
+                        && slot.starts_with(['b', 't', 's', 'u']));
+                if bound && !seen.insert(slot.to_string()) {
+                    failures.push(format!("{} {:?}: {slot} twice", name(&f), o.target));
+                }
+            }
+            for r in &o.resources {
+                if !text.contains(&r.slot) {
+                    failures.push(format!(
+                        "{} {:?}: {} at {} is not in the text",
+                        name(&f),
+                        o.target,
+                        r.name,
+                        r.slot
+                    ));
+                }
+            }
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
 glint_testkit::harness! {
     glint_takes_what_naga_takes,
+    msl_and_hlsl_give_every_resource_a_slot_of_its_own,
     every_modern_file_compiles,
     #[needs(glint_testkit::tool("glslangValidator"))] glslang_takes_every_modern_file,
     #[needs(glint_testkit::tool("spirv-val"))] spirv_passes_spirv_val,

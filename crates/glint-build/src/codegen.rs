@@ -368,7 +368,12 @@ pub fn program_module_with(
                     o.target.language()
                 );
                 for r in &o.resources {
-                    let _ = writeln!(out, "/// - {}: `{}`, `{}`", r.binding, r.name, r.slot);
+                    if r.binding == glint_core::targets::Placed::ADDED {
+                        // No binding of the program's: the sizes buffer, the push constants.
+                        let _ = writeln!(out, "/// - `{}`, `{}`", r.name, r.slot);
+                    } else {
+                        let _ = writeln!(out, "/// - {}: `{}`, `{}`", r.binding, r.name, r.slot);
+                    }
                 }
             }
             let _ = writeln!(

@@ -160,7 +160,11 @@ impl Reflection {
                     t.target, st.stage, st.entry_point
                 );
                 for r in &st.resources {
-                    let _ = writeln!(s, "  binding {}: {} {}", r.binding, r.name, r.slot);
+                    if r.binding == crate::targets::Placed::ADDED {
+                        let _ = writeln!(s, "  (the target's): {} {}", r.name, r.slot);
+                    } else {
+                        let _ = writeln!(s, "  binding {}: {} {}", r.binding, r.name, r.slot);
+                    }
                 }
             }
         }

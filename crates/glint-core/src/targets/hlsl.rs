@@ -15,7 +15,11 @@ pub(super) fn write(
     use naga::back::hlsl;
     let mut binding_map = hlsl::BindingMap::new();
     let mut placed = Vec::new();
+    let mut next_cbuffer = 0u32;
     for (var, b, slot) in map.bound(module) {
+        if slot.kind == ResourceKind::UniformBuffer {
+            next_cbuffer = next_cbuffer.max(slot.hlsl_register + 1);
+        }
         // naga reaches samplers through a heap and an index buffer (how wgpu's Direct3D 12
         // back end binds them); the index it uses is the binding, which the rewrite below
         // turns into the sampler's own register.
@@ -47,10 +51,28 @@ pub(super) fn write(
             ..hlsl::BindTarget::default()
         },
     )]);
+    // The push-constant block (naga's immediates) is a constant buffer of its own, in the
+    // first `b` register after the uniform blocks'.
+    let immediates = module
+        .global_variables
+        .iter()
+        .find(|(_, v)| v.space == naga::AddressSpace::Immediate);
+    if let Some((_, v)) = immediates {
+        placed.push(Placed {
+            binding: Placed::ADDED,
+            name: v.name.clone().unwrap_or_default(),
+            slot: format!("register(b{next_cbuffer})"),
+        });
+    }
     let options = hlsl::Options {
         shader_model: hlsl::ShaderModel::V5_1,
         binding_map,
         sampler_buffer_binding_map,
+        immediates_target: immediates.map(|_| hlsl::BindTarget {
+            space: 0,
+            register: next_cbuffer,
+            ..hlsl::BindTarget::default()
+        }),
         fake_missing_bindings: false,
         ..hlsl::Options::default()
     };

@@ -298,9 +298,25 @@ fn resource_kind(module: &naga::Module, var: &naga::GlobalVariable) -> Option<Re
     }
 }
 
+fn binding_or_null<S: serde::Serializer>(b: &u32, s: S) -> Result<S::Ok, S::Error> {
+    if *b == Placed::ADDED {
+        s.serialize_none()
+    } else {
+        s.serialize_u32(*b)
+    }
+}
+
+impl Placed {
+    /// The binding of what a target adds beside the program's resources.
+    pub const ADDED: u32 = u32::MAX;
+}
+
 /// Where one resource of a stage is in one target's output.
 #[derive(Clone, Debug, PartialEq, Eq, serde::Serialize)]
 pub struct Placed {
+    /// The program's binding, or [`Placed::ADDED`] for what the target adds: MSL's buffer of
+    /// runtime-sized arrays' sizes, the push-constant block (`null` in JSON).
+    #[serde(serialize_with = "binding_or_null")]
     pub binding: u32,
     /// The name an app looks it up by: the GLSL uniform block or sampler uniform, or the MSL
     /// or HLSL parameter/global.

@@ -14,6 +14,7 @@ pub(super) fn write(
     use naga::back::msl;
     let mut resources = msl::EntryPointResources::default();
     let mut placed = Vec::new();
+    let mut next_buffer = 0u8;
     for (var, b, slot) in map.bound(module) {
         let index = u8::try_from(slot.msl_index)
             .map_err(|_| format!("{} needs MSL index {}", slot.name, slot.msl_index))?;
@@ -21,10 +22,12 @@ pub(super) fn write(
         match slot.kind {
             ResourceKind::UniformBuffer | ResourceKind::ReadOnlyBuffer => {
                 target.buffer = Some(index);
+                next_buffer = next_buffer.max(index.saturating_add(1));
             }
             ResourceKind::StorageBuffer => {
                 target.buffer = Some(index);
                 target.mutable = true;
+                next_buffer = next_buffer.max(index.saturating_add(1));
             }
             ResourceKind::Texture | ResourceKind::StorageTexture => target.texture = Some(index),
             ResourceKind::Sampler => {
@@ -36,6 +39,23 @@ pub(super) fn write(
             binding: b.binding,
             name: var.name.clone().unwrap_or_default(),
             slot: slot.msl(),
+        });
+    }
+    // A runtime-sized array's length comes from a buffer of the bound buffers' sizes, which
+    // Metal has no query for: the first buffer index after the program's own.
+    resources.sizes_buffer = Some(next_buffer);
+    // The push-constant block (naga's immediates): the buffer index after that.
+    let immediates = module
+        .global_variables
+        .iter()
+        .find(|(_, v)| v.space == naga::AddressSpace::Immediate);
+    if let Some((_, v)) = immediates {
+        let index = next_buffer.saturating_add(1);
+        resources.immediates_buffer = Some(index);
+        placed.push(Placed {
+            binding: Placed::ADDED,
+            name: v.name.clone().unwrap_or_default(),
+            slot: format!("[[buffer({index})]]"),
         });
     }
     let options = msl::Options {
@@ -56,6 +76,13 @@ pub(super) fn write(
         None => return Err("no entry point was written".into()),
     };
     name_from_text(&mut placed, &text, " ");
+    if text.contains("_buffer_sizes") {
+        placed.push(Placed {
+            binding: Placed::ADDED,
+            name: "_buffer_sizes".into(),
+            slot: format!("[[buffer({next_buffer})]]"),
+        });
+    }
     placed.sort_by_key(|p| p.binding);
     Ok(TargetOutput {
         target: Target::Msl,
