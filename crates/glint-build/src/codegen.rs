@@ -54,18 +54,6 @@ pub fn check_names(program: &str, c: &Compiled) -> Result<(), String> {
         ));
     }
     let r = reflect::reflect(c);
-    if let Some(t) = r.textures.iter().find(|t| t.set != 0) {
-        return Err(format!(
-            "sampler '{}' is in set {}: the generated Rust has one bind group, set 0; declare it with layout(set = 0) (or no set) for {program}",
-            t.name, t.set
-        ));
-    }
-    if let Some(b) = r.uniform_blocks.iter().find(|b| b.set != 0) {
-        return Err(format!(
-            "uniform block '{}' is in set {}: the generated Rust has one bind group, set 0; declare the block with layout(set = 0) (or no set) for {program}",
-            b.name, b.set
-        ));
-    }
     resources::check(program, c, &r)?;
     let mut groups: Vec<(String, Vec<&str>)> = r
         .uniform_blocks
@@ -408,6 +396,7 @@ fn bindings(out: &mut String, c: &Compiled, r: &Reflection) -> Vec<Binding> {
             resource_ident(&b.name)
         };
         list.push(Binding {
+            set: b.set,
             binding: b.binding,
             entry: format!(
                 "wgpu::BindGroupLayoutEntry {{ binding: {}, visibility: {}, ty: wgpu::BindingType::Buffer {{ ty: wgpu::BufferBindingType::Uniform, has_dynamic_offset: false, min_binding_size: core::num::NonZeroU64::new({}) }}, count: None }}",
@@ -423,13 +412,18 @@ fn bindings(out: &mut String, c: &Compiled, r: &Reflection) -> Vec<Binding> {
     for t in &r.textures {
         let base = resource_ident(&t.name);
         let upper = base.trim_start_matches("r#").to_uppercase();
-        let _ = writeln!(out, "/// The binding of `{}`'s texture in group 0.", t.name);
+        let _ = writeln!(
+            out,
+            "/// The binding of `{}`'s texture in group {}.",
+            t.name, t.set
+        );
         let _ = writeln!(
             out,
             "pub const {upper}_TEXTURE_BINDING: u32 = {};",
             t.binding
         );
         list.push(Binding {
+            set: t.set,
             binding: t.binding,
             entry: format!(
                 "wgpu::BindGroupLayoutEntry {{ binding: {}, visibility: {}, ty: wgpu::BindingType::Texture {{ sample_type: {}, view_dimension: wgpu::TextureViewDimension::{}, multisampled: {} }}, count: None }}",
@@ -461,8 +455,8 @@ fn bindings(out: &mut String, c: &Compiled, r: &Reflection) -> Vec<Binding> {
         let upper = base.trim_start_matches("r#").to_uppercase();
         let _ = writeln!(
             out,
-            "/// The binding of `{}`'s sampler in group 0.",
-            smp.name
+            "/// The binding of `{}`'s sampler in group {}.",
+            smp.name, smp.set
         );
         let _ = writeln!(
             out,
@@ -471,6 +465,7 @@ fn bindings(out: &mut String, c: &Compiled, r: &Reflection) -> Vec<Binding> {
         );
         let arg = format!("{}_sampler", base.trim_start_matches("r#"));
         list.push(Binding {
+            set: smp.set,
             binding: smp.binding,
             entry: format!(
                 "wgpu::BindGroupLayoutEntry {{ binding: {}, visibility: {}, ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::{kind}), count: None }}",
@@ -483,7 +478,7 @@ fn bindings(out: &mut String, c: &Compiled, r: &Reflection) -> Vec<Binding> {
         });
     }
     list.extend(resources::bindings(out, r));
-    list.sort_by_key(|b| b.binding);
+    list.sort_by_key(|b| (b.set, b.binding));
     list
 }
 
@@ -499,21 +494,69 @@ fn write_bindings(
     r: &Reflection,
     bindings: &[Binding],
 ) {
-    out.push_str("/// The program's bind group 0, in binding order.\n");
-    let _ = writeln!(
-        out,
-        "pub const BIND_GROUP_LAYOUT_ENTRIES: [wgpu::BindGroupLayoutEntry; {}] = [{}];",
-        bindings.len(),
-        bindings
+    // Set 0's items keep the plain names; another set N's are `bind_group_N...`.
+    let mut sets: Vec<u32> = bindings.iter().map(|b| b.set).collect();
+    sets.push(0);
+    sets.sort_unstable();
+    sets.dedup();
+    for &set in &sets {
+        let (entries_name, layout_fn, group_fn) = if set == 0 {
+            (
+                "BIND_GROUP_LAYOUT_ENTRIES".to_string(),
+                "bind_group_layout".to_string(),
+                "bind_group".to_string(),
+            )
+        } else {
+            (
+                format!("BIND_GROUP_{set}_LAYOUT_ENTRIES"),
+                format!("bind_group_{set}_layout"),
+                format!("bind_group_{set}"),
+            )
+        };
+        let list: Vec<&Binding> = bindings.iter().filter(|b| b.set == set).collect();
+        let _ = writeln!(
+            out,
+            "/// The program's bind group {set} (descriptor set {set}), in binding order."
+        );
+        let _ = writeln!(
+            out,
+            "pub const {entries_name}: [wgpu::BindGroupLayoutEntry; {}] = [{}];",
+            list.len(),
+            list.iter()
+                .map(|b| b.entry.as_str())
+                .collect::<Vec<_>>()
+                .join(", ")
+        );
+        let _ = writeln!(
+            out,
+            "/// Group {set}'s layout ([`{entries_name}`]).\n#[must_use]\npub fn {layout_fn}(device: &wgpu::Device) -> wgpu::BindGroupLayout {{ device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {{ label: Some(\"{program} group {set}\"), entries: &{entries_name} }}) }}"
+        );
+        let params: Vec<String> = list
             .iter()
-            .map(|b| b.entry.as_str())
-            .collect::<Vec<_>>()
-            .join(", ")
-    );
-    let _ = writeln!(
-        out,
-        "/// Group 0's layout ([`BIND_GROUP_LAYOUT_ENTRIES`]).\n#[must_use]\npub fn bind_group_layout(device: &wgpu::Device) -> wgpu::BindGroupLayout {{ device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {{ label: Some(\"{program}\"), entries: &BIND_GROUP_LAYOUT_ENTRIES }}) }}"
-    );
+            .map(|b| format!("{}: {}", b.arg, b.arg_ty))
+            .collect();
+        let entries: Vec<String> = list
+            .iter()
+            .map(|b| {
+                format!(
+                    "wgpu::BindGroupEntry {{ binding: {}, resource: {} }}",
+                    b.binding, b.resource
+                )
+            })
+            .collect();
+        let docs: Vec<String> = list
+            .iter()
+            .map(|b| format!("`{}` at {}", b.arg.trim_start_matches("r#"), b.binding))
+            .collect();
+        let comma = if params.is_empty() { "" } else { ", " };
+        let _ = writeln!(
+            out,
+            "/// Group {set}'s bind group (`layout` from [`{layout_fn}`]), each resource at its binding: {}.\n#[must_use]\n#[allow(clippy::too_many_arguments)]\npub fn {group_fn}(device: &wgpu::Device, layout: &wgpu::BindGroupLayout{comma}{}) -> wgpu::BindGroup {{ device.create_bind_group(&wgpu::BindGroupDescriptor {{ label: Some(\"{program} group {set}\"), layout, entries: &[{}] }}) }}",
+            if docs.is_empty() { "none".to_string() } else { docs.join(", ") },
+            params.join(", "),
+            entries.join(", ")
+        );
+    }
     let (immediates, immediates_doc) = match &r.push_constants {
         Some(p) => (
             format!("{}::SIZE", camel_case(&p.name)),
@@ -524,34 +567,36 @@ fn write_bindings(
         ),
         None => ("0".to_string(), String::new()),
     };
-    let _ = writeln!(
-        out,
-        "/// A pipeline layout with `layout` (from [`bind_group_layout`]) as group 0{immediates_doc}.\n#[must_use]\npub fn pipeline_layout(device: &wgpu::Device, layout: &wgpu::BindGroupLayout) -> wgpu::PipelineLayout {{ device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {{ label: Some(\"{program}\"), bind_group_layouts: &[Some(layout)], immediate_size: {immediates} }}) }}"
-    );
-    let params: Vec<String> = bindings
+    // One layout argument per set the program uses; a set between them it leaves empty.
+    let last = sets.last().copied().unwrap_or(0);
+    let params: String = sets
         .iter()
-        .map(|b| format!("{}: {}", b.arg, b.arg_ty))
+        .filter(|&&s| s != 0)
+        .map(|s| format!(", layout_{s}: &wgpu::BindGroupLayout"))
         .collect();
-    let entries: Vec<String> = bindings
-        .iter()
-        .map(|b| {
-            format!(
-                "wgpu::BindGroupEntry {{ binding: {}, resource: {} }}",
-                b.binding, b.resource
-            )
+    let layouts: Vec<String> = (0..=last)
+        .map(|s| match s {
+            0 => "Some(layout)".to_string(),
+            s if sets.contains(&s) => format!("Some(layout_{s})"),
+            _ => "None".to_string(),
         })
         .collect();
-    let docs: Vec<String> = bindings
-        .iter()
-        .map(|b| format!("`{}` at {}", b.arg.trim_start_matches("r#"), b.binding))
-        .collect();
-    let comma = if params.is_empty() { "" } else { ", " };
+    let sets_doc = if sets.len() > 1 {
+        format!(
+            ", and `layout_N` (from `bind_group_N_layout`) as group N for the program's other sets ({})",
+            sets[1..]
+                .iter()
+                .map(u32::to_string)
+                .collect::<Vec<_>>()
+                .join(", ")
+        )
+    } else {
+        String::new()
+    };
     let _ = writeln!(
         out,
-        "/// Group 0's bind group, each resource at its binding: {}.\n#[must_use]\n#[allow(clippy::too_many_arguments)]\npub fn bind_group(device: &wgpu::Device, layout: &wgpu::BindGroupLayout{comma}{}) -> wgpu::BindGroup {{ device.create_bind_group(&wgpu::BindGroupDescriptor {{ label: Some(\"{program}\"), layout, entries: &[{}] }}) }}",
-        if docs.is_empty() { "none".to_string() } else { docs.join(", ") },
-        params.join(", "),
-        entries.join(", ")
+        "/// A pipeline layout with `layout` (from [`bind_group_layout`]) as group 0{sets_doc}{immediates_doc}.\n#[must_use]\npub fn pipeline_layout(device: &wgpu::Device, layout: &wgpu::BindGroupLayout{params}) -> wgpu::PipelineLayout {{ device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {{ label: Some(\"{program}\"), bind_group_layouts: &[{}], immediate_size: {immediates} }}) }}",
+        layouts.join(", ")
     );
     let has = |stage| c.stages.iter().any(|s| s.stage() == stage);
     if has(glint_core::Stage::Vertex) {

@@ -18,6 +18,8 @@ use crate::structs::{field, nested_struct, structs_used, StructGen};
 
 /// One binding of a bind group: its layout entry and the `bind_group` argument it takes.
 pub(crate) struct Binding {
+    /// The descriptor set: the bind group.
+    pub(crate) set: u32,
     pub(crate) binding: u32,
     /// The `wgpu::BindGroupLayoutEntry` expression.
     pub(crate) entry: String,
@@ -169,24 +171,12 @@ pub(crate) fn buffer_layout(b: &StorageBuffer, program: &Program) -> Option<Bloc
 /// Why the program's buffers, push constants and overrides cannot become Rust, or `Ok`.
 pub(crate) fn check(program_name: &str, c: &Compiled, r: &Reflection) -> Result<(), String> {
     for b in &r.storage_buffers {
-        if b.set != 0 {
-            return Err(format!(
-                "buffer block '{}' is in set {}: the generated Rust has one bind group, set 0; declare the block with layout(set = 0) (or no set) for {program_name}",
-                b.name, b.set
-            ));
-        }
         if buffer_layout(b, &c.program).is_none() {
             return Err(format!(
                 "buffer block '{}': naga's offsets are neither std430's nor std140's, so glint-build cannot write its struct; glint reflect lists the offsets",
                 b.name
             ));
         }
-    }
-    if let Some(x) = r.resources.iter().find(|x| x.set != 0) {
-        return Err(format!(
-            "'{}' is in set {}: the generated Rust has one bind group, set 0; declare it with layout(set = 0) (or no set) for {program_name}",
-            x.name, x.set
-        ));
     }
     if let Some(x) = r
         .resources
@@ -409,6 +399,7 @@ pub(crate) fn bindings(out: &mut String, r: &Reflection) -> Vec<Binding> {
             .as_ref()
             .map_or(b.size, |a| a.offset + a.element_stride);
         list.push(Binding {
+            set: b.set,
             binding: b.binding,
             entry: format!(
                 "wgpu::BindGroupLayoutEntry {{ binding: {}, visibility: {}, ty: wgpu::BindingType::Buffer {{ ty: wgpu::BufferBindingType::Storage {{ read_only: {} }}, has_dynamic_offset: false, min_binding_size: core::num::NonZeroU64::new({min}) }}, count: None }}",
@@ -432,8 +423,8 @@ fn resource_binding(out: &mut String, x: &SeparateResource) -> Binding {
     let upper = arg.trim_start_matches("r#").to_uppercase();
     let _ = writeln!(
         out,
-        "/// The binding of `{} {}` in group 0.\npub const {upper}_BINDING: u32 = {};",
-        x.ty, x.name, x.binding
+        "/// The binding of `{} {}` in group {}.\npub const {upper}_BINDING: u32 = {};",
+        x.ty, x.name, x.set, x.binding
     );
     let dim = view_dimension(x.dimension.unwrap_or(TextureDimension::D2));
     let (ty, arg_ty, resource) = match x.kind {
@@ -479,6 +470,7 @@ fn resource_binding(out: &mut String, x: &SeparateResource) -> Binding {
         }
     };
     Binding {
+        set: x.set,
         binding: x.binding,
         entry: format!(
             "wgpu::BindGroupLayoutEntry {{ binding: {}, visibility: {}, ty: {ty}, count: None }}",

@@ -84,6 +84,9 @@ fn the_compute_apps_module_matches_its_snapshot() {
         "pub struct Overrides {",
         "(\"0\", f64::from(self.drag))",
         "immediate_size: Push::SIZE",
+        // The sampler's descriptor set 1 as bind group 1.
+        "pub fn bind_group_1_layout(device: &wgpu::Device)",
+        "layout_1: &wgpu::BindGroupLayout",
         // std430's tight uint[16].
         "pub bins: [u32; 16],",
     ] {

@@ -1,7 +1,8 @@
 #version 450
-// The texture the compute stage wrote, sampled through a separate texture and sampler.
+// The texture the compute stage wrote, sampled through a separate texture and sampler (the
+// sampler in a descriptor set of its own).
 layout(binding = 0) uniform texture2D ramp;
-layout(binding = 1) uniform sampler nearest;
+layout(set = 1, binding = 0) uniform sampler nearest;
 
 layout(location = 0) out vec4 color;
 

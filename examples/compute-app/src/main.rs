@@ -290,6 +290,7 @@ fn run_ramp(gpu: &Gpu) {
         ..Default::default()
     });
     let layout = show::bind_group_layout(&gpu.device);
+    let layout_1 = show::bind_group_1_layout(&gpu.device);
     let vertex = show::vertex_module(&gpu.device);
     let fragment = show::fragment_module(&gpu.device);
     let targets = [Some(wgpu::ColorTargetState::from(
@@ -299,7 +300,7 @@ fn run_ramp(gpu: &Gpu) {
         .device
         .create_render_pipeline(&wgpu::RenderPipelineDescriptor {
             label: Some("show"),
-            layout: Some(&show::pipeline_layout(&gpu.device, &layout)),
+            layout: Some(&show::pipeline_layout(&gpu.device, &layout, &layout_1)),
             vertex: show::vertex_state(&vertex),
             fragment: Some(show::fragment_state(&fragment, &targets)),
             primitive: wgpu::PrimitiveState::default(),
@@ -308,7 +309,8 @@ fn run_ramp(gpu: &Gpu) {
             multiview_mask: None,
             cache: None,
         });
-    let bind_group = show::bind_group(&gpu.device, &layout, &view, &sampler);
+    let bind_group = show::bind_group(&gpu.device, &layout, &view);
+    let bind_group_1 = show::bind_group_1(&gpu.device, &layout_1, &sampler);
     let target = frame.create_view(&Default::default());
     let mut encoder = gpu.device.create_command_encoder(&Default::default());
     {
@@ -327,6 +329,7 @@ fn run_ramp(gpu: &Gpu) {
         });
         pass.set_pipeline(&pipeline);
         pass.set_bind_group(0, &bind_group, &[]);
+        pass.set_bind_group(1, &bind_group_1, &[]);
         pass.draw(0..3, 0..1);
     }
     // 16 texels of 4 bytes: 64 bytes a row; rows are padded to wgpu's 256.
