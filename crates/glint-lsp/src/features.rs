@@ -460,6 +460,91 @@ pub fn references(a: &Analysis, text: &str, at: usize) -> Vec<lsp::Location> {
     out
 }
 
+/// A member of a buffer block or of the push-constant block (or of a struct either holds):
+/// its std430 offset, size and strides as naga laid them out, and its block.
+fn buffer_hover(r: &glint_core::reflect::Reflection, name: &str) -> Option<String> {
+    use glint_core::reflect::BufferMember;
+    fn find<'a>(list: &'a [BufferMember], name: &str) -> Option<(&'a BufferMember, bool)> {
+        list.iter()
+            .find(|m| m.name == name)
+            .map(|m| (m, true))
+            .or_else(|| {
+                list.iter()
+                    .find_map(|m| find(&m.members, name).map(|(x, _)| (x, false)))
+            })
+    }
+    let line = |m: &BufferMember, top: bool| {
+        let mut s = format!(
+            "std430: offset {}{}, size {}",
+            m.offset,
+            if top { "" } else { " in its struct" },
+            m.size
+        );
+        if let Some(st) = m.array_stride {
+            s.push_str(&format!(", array stride {st}"));
+        }
+        s
+    };
+    for b in &r.storage_buffers {
+        let access = if b.read_only {
+            "read-only"
+        } else {
+            "read-write"
+        };
+        let block = format!(
+            "buffer block `{}` (set {}, binding {}, {access}), {} bytes{}",
+            b.name,
+            b.set,
+            b.binding,
+            b.size,
+            if b.runtime_array.is_some() {
+                " before its runtime-sized array"
+            } else {
+                ""
+            }
+        );
+        if let Some(a) = b.runtime_array.as_ref().filter(|a| a.name == name) {
+            return Some(format!(
+                "**buffer member** `{} {}[]`
+
+std430: runtime-sized, offset {}, element stride {}: a buffer of n elements holds {} + n * {} bytes
+
+{block}",
+                a.ty, a.name, a.offset, a.element_stride, a.offset, a.element_stride
+            ));
+        }
+        let nested = b.runtime_array.as_ref().map_or(&[][..], |a| &a.members[..]);
+        if let Some((m, top)) =
+            find(&b.members, name).or_else(|| find(nested, name).map(|(m, _)| (m, false)))
+        {
+            return Some(format!(
+                "**buffer member** `{} {}`
+
+{}
+
+{block}",
+                m.ty,
+                m.name,
+                line(m, top)
+            ));
+        }
+    }
+    let p = r.push_constants.as_ref()?;
+    let (m, top) = find(&p.members, name)?;
+    Some(format!(
+        "**push constant** `{} {}`
+
+{}
+
+push-constant block `{}` (immediate data), {} bytes",
+        m.ty,
+        m.name,
+        line(m, top),
+        p.name,
+        p.size
+    ))
+}
+
 /// Hover: a uniform's std140 layout, binding and generated Rust field; a varying's two
 /// declarations and location; a vertex input's location and format; what a legacy built-in
 /// becomes.
@@ -524,6 +609,27 @@ fn hover_text(a: &Analysis, path: &Path, name: &str) -> Option<String> {
         if !m.stages.is_empty() {
             let stages: Vec<String> = m.stages.iter().map(ToString::to_string).collect();
             s.push_str(&format!("\n\nread by: {}", stages.join(", ")));
+        }
+        return Some(s);
+    }
+    if let Some(s) = buffer_hover(&r, name) {
+        return Some(s);
+    }
+    if let Some(x) = r.resources.iter().find(|x| x.name == name) {
+        let mut s = format!(
+            "**{}** `{} {}`: set {}, binding {}",
+            match x.kind {
+                glint_core::reflect::ResourceKind::Texture => "texture",
+                glint_core::reflect::ResourceKind::Sampler => "sampler",
+                glint_core::reflect::ResourceKind::StorageTexture => "storage texture",
+            },
+            x.ty,
+            x.name,
+            x.set,
+            x.binding
+        );
+        if let (Some(f), Some(acc)) = (&x.format, &x.access) {
+            s.push_str(&format!(", format {f}, access {acc}"));
         }
         return Some(s);
     }

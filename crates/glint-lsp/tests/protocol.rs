@@ -688,8 +688,72 @@ fn half_typed_lines_never_break_the_server() {
     println!("half-typed lines: {checked} positions checked");
 }
 
+/// Hover over a compute program's buffer members: std430 offsets (a struct's members within
+/// it), the runtime-sized array's stride, the push constants and separate resources.
+fn buffer_members_hover_with_their_std430_layout() {
+    let dir = scratch(
+        "compute",
+        &[
+            "examples/compute-app/glsl/particles.comp",
+            "examples/compute-app/glsl/histogram.comp",
+            "examples/compute-app/glsl/scale.comp",
+            "examples/compute-app/glsl/gradient.comp",
+        ],
+    );
+    let mut c = Client::start(&dir);
+    let hover = |c: &mut Client, file: &Path, needle: &str| -> String {
+        c.open(file);
+        let _ = c.diagnostics(file);
+        let (l, ch) = find(file, needle, 1);
+        c.at("textDocument/hover", file, l, ch)["contents"]["value"]
+            .as_str()
+            .unwrap_or_default()
+            .to_string()
+    };
+    let particles = dir.join("particles.comp");
+    for (needle, wants) in [
+        (
+            "mass;",
+            &["`float mass`", "std430: offset 12 in its struct, size 4"][..],
+        ),
+        (
+            "particles[];",
+            &[
+                "`Particle particles[]`",
+                "element stride 32",
+                "buffer block `Particles` (set 0, binding 0, read-write)",
+            ][..],
+        ),
+    ] {
+        let text = hover(&mut c, &particles, needle);
+        for want in wants {
+            assert!(
+                text.contains(want),
+                "hover of {needle} lacks '{want}':\n{text}"
+            );
+        }
+    }
+    let text = hover(&mut c, &dir.join("histogram.comp"), "bins[16]");
+    assert!(
+        text.contains("std430: offset 0, size 64, array stride 4"),
+        "{text}"
+    );
+    let text = hover(&mut c, &dir.join("scale.comp"), "count;");
+    assert!(text.contains("**push constant** `uint count`"), "{text}");
+    assert!(text.contains("std430: offset 4, size 4"), "{text}");
+    let text = hover(&mut c, &dir.join("gradient.comp"), "ramp;");
+    assert!(
+        text.contains(
+            "**storage texture** `image2D ramp`: set 0, binding 0, format rgba8unorm, access write"
+        ),
+        "{text}"
+    );
+    c.stop();
+}
+
 glint_testkit::harness! {
     lecture_diagnostics_hover_and_navigation,
+    buffer_members_hover_with_their_std430_layout,
     links_includes_and_bad_requests,
     glint_toml_programs_includes_and_macros,
     every_fix_compiles_and_silences_its_warning,
