@@ -71,7 +71,7 @@ pub(crate) fn watch_scene(
     backend: BackendArg,
     verbose: bool,
 ) -> Result<Outcome, UsageError> {
-    use glint_runtime::scene::Scene;
+    use glint_scene::scene::Scene;
     let gpu = gpu_for(backend)?;
     let stamp = |files: &[PathBuf]| -> Vec<Option<(std::time::SystemTime, u64)>> {
         files
@@ -124,7 +124,7 @@ fn render_once(
     out: &Path,
     verbose: bool,
 ) -> Result<(Outcome, Option<Vec<PathBuf>>), UsageError> {
-    use glint_runtime::scene::{render_scene, save_png, RenderError, Scene};
+    use glint_scene::scene::{render_scene, save_png, RenderError, Scene};
     let scene = match Scene::from_file(path) {
         Ok(s) => s,
         Err(e) => {

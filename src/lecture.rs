@@ -28,8 +28,8 @@ pub(crate) const LECTURE_SCENE: &str = include_str!("../scenes/lecture.toml");
 /// Renders the lecture's scene to a PNG, compares the GPU's floating-point frame with the f64
 /// reference, and prints a short speed-against-error table against the exact sphere.
 fn render_lecture(out_dir: &Path) -> Result<(), UsageError> {
-    use glint_runtime::reference::{compare, ground_truth, image_error, reference};
-    use glint_runtime::scene::{render_scene, render_scene_timed, save_png, Frequency, Scene};
+    use glint_scene::reference::{compare, ground_truth, image_error, reference};
+    use glint_scene::scene::{render_scene, render_scene_timed, save_png, Frequency, Scene};
     let scene = Scene::from_str(LECTURE_SCENE, Path::new("scenes/lecture.toml"))
         .map_err(|e| UsageError::new(e.to_string()))?;
     let gpu = match glint_runtime::Gpu::new(wgpu::Backends::VULKAN | wgpu::Backends::GL) {
@@ -55,13 +55,7 @@ fn render_lecture(out_dir: &Path) -> Result<(), UsageError> {
     );
     // The GPU's f32 results read back exactly; an adapter that cannot render Rgba32Float (GL on
     // llvmpipe) stores them as halves, and the comparison allows what that loses.
-    let float_format = [
-        wgpu::TextureFormat::Rgba32Float,
-        wgpu::TextureFormat::Rgba16Float,
-    ]
-    .into_iter()
-    .find(|f| gpu.can_render_to(*f));
-    let Some(float_format) = float_format else {
+    let Some(float_format) = gpu.float_format() else {
         println!("  this adapter renders neither Rgba32Float nor Rgba16Float: no comparison with the f64 model");
         return Ok(());
     };
@@ -71,7 +65,7 @@ fn render_lecture(out_dir: &Path) -> Result<(), UsageError> {
         .map_err(|e| UsageError::new(e.to_string()))?
         .frame;
     let want = reference(&float_scene).map_err(|e| UsageError::new(e.to_string()))?;
-    let (rel, _) = glint_runtime::reference::storage_tolerance(float_format);
+    let (rel, _) = glint_runtime::storage_tolerance(float_format);
     let read_back = if rel > 0.0 {
         format!("{float_format:?}, so the tolerance adds 2^-10 of each value, a half's last place")
     } else {

@@ -6,7 +6,7 @@
 //! views of the same rows.
 //!
 //! The ground truth is the analytic sphere ray-cast in f64 through each pixel centre and shaded
-//! with the same model in f64 (`glint_runtime::reference::ground_truth`); the error is
+//! with the same model in f64 (`glint_scene::reference::ground_truth`); the error is
 //! taken on the interior mask of NUMERICS.md section 5 (`image_error`). Times are medians of
 //! frames drawn into reused targets (no read back) after a warm-up frame, by GPU timestamp
 //! queries where the adapter has them and by wall time otherwise (the report says which).
@@ -14,11 +14,11 @@
 use std::fmt::Write as _;
 use std::path::Path;
 
-use glint_runtime::reference::{compare, ground_truth, image_error, reference, ImageError};
-use glint_runtime::scene::{
+use glint_runtime::{Clock, Frame};
+use glint_scene::reference::{compare, ground_truth, image_error, reference, ImageError};
+use glint_scene::scene::{
     render_scene, render_scene_timed, Frequency, MeshKind, Model, Program, Scene,
 };
-use glint_runtime::{Clock, Frame};
 use serde_json::json;
 
 /// Why the report could not be made: the GPU, the adapter, a file.
@@ -128,7 +128,7 @@ fn hard_case_scenes(base: &Scene) -> Vec<(&'static str, Scene)> {
             on_plane(s);
             let target = [0.3, 0.0, -0.5];
             s.lights[0].position = [target[0] + 0.2 * height, height, target[2], 1.0];
-            s.lights[0].spot = Some(glint_runtime::scene::SpotSpec {
+            s.lights[0].spot = Some(glint_scene::scene::SpotSpec {
                 direction: [-0.2 * height, -height, 0.0],
                 cutoff,
                 exponent: 2.0,

@@ -79,20 +79,7 @@ pub fn render(
         size,
     );
     gpu.queue.submit([encoder.finish()]);
-    let slice = readback.slice(..);
-    let (tx, rx) = std::sync::mpsc::channel();
-    slice.map_async(wgpu::MapMode::Read, move |r| {
-        let _ = tx.send(r);
-    });
-    device
-        .poll(wgpu::PollType::wait_indefinitely())
-        .map_err(|e| Error::Readback(e.to_string()))?;
-    rx.recv()
-        .map_err(|e| Error::Readback(e.to_string()))?
-        .map_err(|e| Error::Readback(e.to_string()))?;
-    let view = slice
-        .get_mapped_range()
-        .map_err(|e| Error::Readback(format!("{e:?}")))?;
+    let view = crate::compute::map_read(gpu, &readback)?;
     let mut pixels = Vec::with_capacity((width * height) as usize);
     for y in 0..height {
         let line = &view[(y * row) as usize..(y * row + width * texel) as usize];
@@ -327,4 +314,16 @@ fn targets(
         view_formats: &[],
     });
     (color, depth)
+}
+
+/// What storing a channel in `format` adds to the tolerance, as (relative, absolute): nothing
+/// for `Rgba32Float` (the GPU's own f32 result is read back); for `Rgba16Float`, for adapters
+/// (wgpu's GL backend on Mesa) that cannot render `Rgba32Float`, one unit in the last place of
+/// a half (2^-10 of the value: llvmpipe's conversion truncates rather than rounds, measured
+/// at up to 1.9 times the f32 tolerance with half an ulp) and the smallest subnormal (2^-24).
+pub fn storage_tolerance(format: wgpu::TextureFormat) -> (f64, f64) {
+    match format {
+        wgpu::TextureFormat::Rgba16Float => (2f64.powi(-10), 2f64.powi(-24)),
+        _ => (0.0, 0.0),
+    }
 }

@@ -16,17 +16,20 @@
 //! # Ok(()) }
 //! ```
 //!
+//! Compute programs run from their generated items too ([`Gpu::dispatch`],
+//! [`Gpu::read_buffer`], [`Gpu::read_texture`], [`workgroups`]).
+//!
 //! A program with samplers binds its textures too:
 //! `pipeline.bind_with(&gpu, &uniforms, &[&Texture::load(&gpu, path, TextureOptions::default())?])`.
 
+mod compute;
 mod frame;
 pub mod mesh;
-pub mod reference;
 mod reload;
-pub mod scene;
 mod texture;
 
-pub use frame::{render, time_frames, Clock, Draw, Frame};
+pub use compute::workgroups;
+pub use frame::{render, storage_tolerance, time_frames, Clock, Draw, Frame};
 pub use texture::{srgb_to_linear, Texels, Texture, TextureOptions};
 
 use std::fmt;
@@ -121,9 +124,21 @@ impl Gpu {
 
     fn on(adapter: wgpu::Adapter) -> Result<Self, Error> {
         let info = adapter.get_info();
-        // Timestamp queries, where the adapter has them, time frames on the GPU itself.
+        // Timestamp queries, where the adapter has them, time frames on the GPU itself;
+        // immediates (push constants), where it has them, as much as it allows.
+        let features =
+            adapter.features() & (wgpu::Features::TIMESTAMP_QUERY | wgpu::Features::IMMEDIATES);
+        let required_limits = wgpu::Limits {
+            max_immediate_size: if features.contains(wgpu::Features::IMMEDIATES) {
+                adapter.limits().max_immediate_size
+            } else {
+                0
+            },
+            ..Default::default()
+        };
         let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
-            required_features: adapter.features() & wgpu::Features::TIMESTAMP_QUERY,
+            required_features: features,
+            required_limits,
             ..Default::default()
         }))
         .map_err(|e| Error::Device(e.to_string()))?;
@@ -148,6 +163,19 @@ impl Gpu {
             .get_texture_format_features(format)
             .allowed_usages
             .contains(wgpu::TextureUsages::RENDER_ATTACHMENT)
+    }
+
+    /// The floating-point format accuracy checks render to and read back: `Rgba32Float`
+    /// (the GPU's f32 results exactly), else `Rgba16Float` (an adapter that cannot render
+    /// that, such as wgpu's GL backend on llvmpipe; [`storage_tolerance`] says what it
+    /// loses), or `None`.
+    pub fn float_format(&self) -> Option<wgpu::TextureFormat> {
+        [
+            wgpu::TextureFormat::Rgba32Float,
+            wgpu::TextureFormat::Rgba16Float,
+        ]
+        .into_iter()
+        .find(|f| self.can_render_to(*f))
     }
 }
 

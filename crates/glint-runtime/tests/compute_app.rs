@@ -1,6 +1,7 @@
 //! `examples/compute-app`, an application outside the workspace (glint-build as its build
-//! dependency by path), built and run as a user would: it runs Vulkan-style GLSL compute
-//! programs and draws what one wrote, from the generated items alone. Each result is checked
+//! dependency by path, glint-runtime as a dependency), built and run as a user would: it runs
+//! Vulkan-style GLSL compute programs and draws what one wrote, from the generated items and
+//! glint-runtime's dispatch and read back. Each result is checked
 //! here against the CPU: a particle step over a std430 struct array with a std140 block (bit
 //! for bit), the same step with its specialization constant overridden, a histogram made
 //! with atomics (exact), a storage image written by compute and drawn through a separate
@@ -30,14 +31,15 @@ fn output() -> &'static HashMap<String, Vec<Vec<String>>> {
         let _ = std::fs::remove_dir_all(&app);
         glint_testkit::copy_dir(&root.join("examples/compute-app"), &app);
         let manifest = std::fs::read_to_string(app.join("Cargo.toml")).expect("manifest");
-        std::fs::write(
-            app.join("Cargo.toml"),
-            manifest.replace(
-                "path = \"../../crates/glint-build\"",
-                &format!("path = {:?}", root.join("crates/glint-build")),
-            ),
-        )
-        .expect("manifest");
+        let manifest = ["glint-build", "glint-runtime"]
+            .iter()
+            .fold(manifest, |m, c| {
+                m.replace(
+                    &format!("path = \"../../crates/{c}\""),
+                    &format!("path = {:?}", root.join("crates").join(c)),
+                )
+            });
+        std::fs::write(app.join("Cargo.toml"), manifest).expect("manifest");
         // The workspace's lock file: the same versions, and nothing to fetch.
         std::fs::copy(root.join("Cargo.lock"), app.join("Cargo.lock")).expect("lock");
         let out = Command::new(env!("CARGO"))

@@ -226,7 +226,7 @@ fn lecture_against_models(gpu: &Gpu, model: M4<f64>) -> (Vec<String>, Vec<String
                 }
                 let got = got as f64;
                 // What the frame's format loses in storing the value (nothing for Rgba32Float).
-                let (rel, abs) = glint_runtime::reference::storage_tolerance(frame.format);
+                let (rel, abs) = glint_runtime::storage_tolerance(frame.format);
                 let tol =
                     4e-6 + 2e-5 * want.abs() + s_max * (2e-6 * shininess) + rel * want.abs() + abs;
                 worst = worst.max((got - want).abs() / tol);

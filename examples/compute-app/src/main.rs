@@ -1,12 +1,13 @@
 //! Runs the app's compute programs and draws what one of them wrote, with nothing but the
 //! items glint-build generated: the std430 and std140 structs, `bind_group_layout`,
 //! `bind_group`, `pipeline_layout`, `compute_module`, `compute_pipeline`, `WORKGROUP_SIZE`,
-//! `Overrides` and the push-constant struct. It prints its inputs and what the GPU gave back,
+//! `Overrides` and the push-constant struct, and glint-runtime's buffers, dispatch and read
+//! back. It prints its inputs and what the GPU gave back,
 //! one item a line, for glint-runtime's tests/compute_app.rs to check against the CPU.
 
 #![allow(clippy::print_stdout)]
 
-use wgpu::util::DeviceExt as _;
+use glint_runtime::{workgroups, Gpu};
 
 include!(concat!(env!("OUT_DIR"), "/glint_shaders.rs"));
 
@@ -14,108 +15,10 @@ const PARTICLES: u32 = 100;
 const VALUES: u32 = 1000;
 const RAMP: u32 = 16;
 
-struct Gpu {
-    device: wgpu::Device,
-    queue: wgpu::Queue,
-    /// The adapter has immediates (push constants), and the device was asked for them.
-    immediates: bool,
-}
-
+/// glint-runtime's adapter (Vulkan, else GL), with immediates where the adapter has them.
 fn gpu() -> Gpu {
-    let instance = wgpu::Instance::new(wgpu::InstanceDescriptor {
-        backends: wgpu::Backends::VULKAN | wgpu::Backends::GL,
-        ..wgpu::InstanceDescriptor::new_without_display_handle_from_env()
-    });
-    let adapter = pollster::block_on(instance.request_adapter(&Default::default()))
-        .expect("a wgpu adapter (lavapipe: mesa-vulkan-drivers)");
-    let immediates = adapter.features().contains(wgpu::Features::IMMEDIATES)
-        && adapter.limits().max_immediate_size >= scale::Push::SIZE;
-    let mut limits = wgpu::Limits::downlevel_defaults().using_resolution(adapter.limits());
-    let mut features = wgpu::Features::empty();
-    if immediates {
-        features |= wgpu::Features::IMMEDIATES;
-        limits.max_immediate_size = scale::Push::SIZE;
-    }
-    let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
-        required_features: features,
-        required_limits: limits,
-        ..Default::default()
-    }))
-    .expect("a device");
-    Gpu {
-        device,
-        queue,
-        immediates,
-    }
-}
-
-impl Gpu {
-    fn storage(&self, label: &str, bytes: &[u8]) -> wgpu::Buffer {
-        self.device
-            .create_buffer_init(&wgpu::util::BufferInitDescriptor {
-                label: Some(label),
-                contents: bytes,
-                usage: wgpu::BufferUsages::STORAGE
-                    | wgpu::BufferUsages::COPY_SRC
-                    | wgpu::BufferUsages::COPY_DST,
-            })
-    }
-
-    fn uniform(&self, label: &str, bytes: &[u8]) -> wgpu::Buffer {
-        self.device
-            .create_buffer_init(&wgpu::util::BufferInitDescriptor {
-                label: Some(label),
-                contents: bytes,
-                usage: wgpu::BufferUsages::UNIFORM,
-            })
-    }
-
-    /// The bytes of `buffer`, copied through a mappable buffer.
-    fn read(&self, buffer: &wgpu::Buffer) -> Vec<u8> {
-        let staging = self.device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("read back"),
-            size: buffer.size(),
-            usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        });
-        let mut encoder = self.device.create_command_encoder(&Default::default());
-        encoder.copy_buffer_to_buffer(buffer, 0, &staging, 0, buffer.size());
-        self.queue.submit([encoder.finish()]);
-        staging
-            .slice(..)
-            .map_async(wgpu::MapMode::Read, |r| r.expect("mapped"));
-        self.device
-            .poll(wgpu::PollType::wait_indefinitely())
-            .expect("the device finishes");
-        let bytes = staging
-            .slice(..)
-            .get_mapped_range()
-            .expect("mapped")
-            .to_vec();
-        staging.unmap();
-        bytes
-    }
-
-    /// Runs `pipeline` over `groups` workgroups with `bind_group`, and `immediates` if any.
-    fn dispatch(
-        &self,
-        pipeline: &wgpu::ComputePipeline,
-        bind_group: &wgpu::BindGroup,
-        immediates: Option<&[u8]>,
-        groups: [u32; 3],
-    ) {
-        let mut encoder = self.device.create_command_encoder(&Default::default());
-        {
-            let mut pass = encoder.begin_compute_pass(&Default::default());
-            pass.set_pipeline(pipeline);
-            pass.set_bind_group(0, bind_group, &[]);
-            if let Some(data) = immediates {
-                pass.set_immediates(0, data);
-            }
-            pass.dispatch_workgroups(groups[0], groups[1], groups[2]);
-        }
-        self.queue.submit([encoder.finish()]);
-    }
+    Gpu::new(wgpu::Backends::VULKAN | wgpu::Backends::GL)
+        .expect("a wgpu adapter (lavapipe: mesa-vulkan-drivers)")
 }
 
 fn numbers(v: impl IntoIterator<Item = impl std::fmt::Debug>) -> String {
@@ -188,12 +91,12 @@ fn run_particles(gpu: &Gpu) {
         let mut bytes = vec![0u8; particles::Particles::size_for(u64::from(PARTICLES)) as usize];
         let at = particles::Particles::ARRAY_OFFSET as usize;
         bytes[at..].copy_from_slice(bytemuck::cast_slice(&start));
-        let buffer = gpu.storage("particles", &bytes);
-        let sim_buffer = gpu.uniform("sim", bytemuck::bytes_of(&sim));
+        let buffer = gpu.storage_buffer("particles", &bytes);
+        let sim_buffer = gpu.uniform_buffer("sim", bytemuck::bytes_of(&sim));
         let bind_group = particles::bind_group(&gpu.device, &layout, &buffer, &sim_buffer);
-        let groups = PARTICLES.div_ceil(particles::WORKGROUP_SIZE[0]);
-        gpu.dispatch(&pipeline, &bind_group, None, [groups, 1, 1]);
-        let out = gpu.read(&buffer);
+        let groups = workgroups([PARTICLES, 1, 1], particles::WORKGROUP_SIZE);
+        gpu.dispatch(&pipeline, &[&bind_group], &[], groups);
+        let out = gpu.read_buffer(&buffer).expect("read back");
         let out: &[particles::ParticlesElement] = bytemuck::cast_slice(&out[at..]);
         let drag = overrides.unwrap_or_default().drag;
         for p in out {
@@ -226,8 +129,8 @@ fn run_histogram(gpu: &Gpu) {
     bytes[..core::mem::size_of::<histogram::Values>()].copy_from_slice(bytemuck::bytes_of(&header));
     let at = histogram::Values::ARRAY_OFFSET as usize;
     bytes[at..].copy_from_slice(bytemuck::cast_slice(&values));
-    let values_buffer = gpu.storage("values", &bytes);
-    let bins = gpu.storage("bins", bytemuck::bytes_of(&histogram::Bins::new([0; 16])));
+    let values_buffer = gpu.storage_buffer("values", &bytes);
+    let bins = gpu.storage_buffer("bins", bytemuck::bytes_of(&histogram::Bins::new([0; 16])));
     let layout = histogram::bind_group_layout(&gpu.device);
     let pipeline = histogram::compute_pipeline(
         &gpu.device,
@@ -235,9 +138,10 @@ fn run_histogram(gpu: &Gpu) {
         &histogram::compute_module(&gpu.device),
     );
     let bind_group = histogram::bind_group(&gpu.device, &layout, &values_buffer, &bins);
-    let groups = VALUES.div_ceil(histogram::WORKGROUP_SIZE[0]);
-    gpu.dispatch(&pipeline, &bind_group, None, [groups, 1, 1]);
-    let out: histogram::Bins = bytemuck::pod_read_unaligned(&gpu.read(&bins));
+    let groups = workgroups([VALUES, 1, 1], histogram::WORKGROUP_SIZE);
+    gpu.dispatch(&pipeline, &[&bind_group], &[], groups);
+    let out: histogram::Bins =
+        bytemuck::pod_read_unaligned(&gpu.read_buffer(&bins).expect("read back"));
     println!("bins {}", numbers(out.bins));
 }
 
@@ -267,12 +171,11 @@ fn run_ramp(gpu: &Gpu) {
         &gradient::compute_module(&gpu.device),
     );
     let bind_group = gradient::bind_group(&gpu.device, &layout, &view);
-    let [wx, wy, _] = gradient::WORKGROUP_SIZE;
     gpu.dispatch(
         &pipeline,
-        &bind_group,
-        None,
-        [RAMP.div_ceil(wx), RAMP.div_ceil(wy), 1],
+        &[&bind_group],
+        &[],
+        workgroups([RAMP, RAMP, 1], gradient::WORKGROUP_SIZE),
     );
 
     let frame = gpu.device.create_texture(&wgpu::TextureDescriptor {
@@ -332,36 +235,11 @@ fn run_ramp(gpu: &Gpu) {
         pass.set_bind_group(1, &bind_group_1, &[]);
         pass.draw(0..3, 0..1);
     }
-    // 16 texels of 4 bytes: 64 bytes a row; rows are padded to wgpu's 256.
-    let row = wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
-    let read = gpu.device.create_buffer(&wgpu::BufferDescriptor {
-        label: Some("frame read back"),
-        size: u64::from(row * RAMP),
-        usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
-        mapped_at_creation: false,
-    });
-    encoder.copy_texture_to_buffer(
-        frame.as_image_copy(),
-        wgpu::TexelCopyBufferInfo {
-            buffer: &read,
-            layout: wgpu::TexelCopyBufferLayout {
-                offset: 0,
-                bytes_per_row: Some(row),
-                rows_per_image: None,
-            },
-        },
-        size,
-    );
     gpu.queue.submit([encoder.finish()]);
-    read.slice(..)
-        .map_async(wgpu::MapMode::Read, |r| r.expect("mapped"));
-    gpu.device
-        .poll(wgpu::PollType::wait_indefinitely())
-        .expect("the device finishes");
-    let bytes = read.slice(..).get_mapped_range().expect("mapped").to_vec();
+    let bytes = gpu.read_texture(&frame).expect("read back");
     for y in 0..RAMP {
         for x in 0..RAMP {
-            let at = (y * row + x * 4) as usize;
+            let at = ((y * RAMP + x) * 4) as usize;
             println!("ramp {x} {y} {}", numbers(&bytes[at..at + 4]));
         }
     }
@@ -370,7 +248,7 @@ fn run_ramp(gpu: &Gpu) {
 /// Scales an array by a factor given in the push-constant block, where the adapter has
 /// immediates.
 fn run_scale(gpu: &Gpu) {
-    if !gpu.immediates {
+    if !gpu.has_immediates() {
         println!("scale skipped: the adapter has no wgpu::Features::IMMEDIATES");
         return;
     }
@@ -381,7 +259,7 @@ fn run_scale(gpu: &Gpu) {
     });
     println!("scale-factor {:?}", push.factor);
     println!("data-in {}", numbers(&data));
-    let buffer = gpu.storage("data", bytemuck::cast_slice(&data));
+    let buffer = gpu.storage_buffer("data", bytemuck::cast_slice(&data));
     let layout = scale::bind_group_layout(&gpu.device);
     let pipeline = scale::compute_pipeline(
         &gpu.device,
@@ -389,14 +267,13 @@ fn run_scale(gpu: &Gpu) {
         &scale::compute_module(&gpu.device),
     );
     let bind_group = scale::bind_group(&gpu.device, &layout, &buffer);
-    let groups = VALUES.div_ceil(scale::WORKGROUP_SIZE[0]);
     gpu.dispatch(
         &pipeline,
-        &bind_group,
-        Some(bytemuck::bytes_of(&push)),
-        [groups, 1, 1],
+        &[&bind_group],
+        bytemuck::bytes_of(&push),
+        workgroups([VALUES, 1, 1], scale::WORKGROUP_SIZE),
     );
-    let out = gpu.read(&buffer);
+    let out = gpu.read_buffer(&buffer).expect("read back");
     let out: &[scale::DataElement] = bytemuck::cast_slice(&out);
     println!("data-out {}", numbers(out));
 }

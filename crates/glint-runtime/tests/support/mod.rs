@@ -12,15 +12,10 @@ pub fn gpu() -> Gpu {
 
 /// The floating-point format the comparisons read back: `Rgba32Float`, or `Rgba16Float` where
 /// the adapter cannot render that (wgpu's GL backend on Mesa), whose rounding
-/// `glint_runtime::reference::compare` allows for.
+/// `glint_scene::reference::compare` allows for.
 pub fn float_format(gpu: &Gpu) -> wgpu::TextureFormat {
-    [
-        wgpu::TextureFormat::Rgba32Float,
-        wgpu::TextureFormat::Rgba16Float,
-    ]
-    .into_iter()
-    .find(|f| gpu.can_render_to(*f))
-    .expect("the adapter renders Rgba32Float or Rgba16Float")
+    gpu.float_format()
+        .expect("the adapter renders Rgba32Float or Rgba16Float")
 }
 
 /// The corners of a quad over the whole frame, counter-clockwise: (x, y) in clip space and

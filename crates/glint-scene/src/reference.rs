@@ -10,8 +10,7 @@ use glint_lighting::linalg::{v4, V3};
 use glint_lighting::{robust, Light, Material, Products, Reflection};
 
 use crate::scene::{Frequency, Model, Scene, SceneError};
-use crate::texture::Texels;
-use crate::Frame;
+use glint_runtime::{storage_tolerance, Frame, Texels};
 
 /// The reference at one pixel.
 #[derive(Clone, Copy, Debug)]
@@ -383,18 +382,6 @@ impl std::fmt::Display for Comparison {
     }
 }
 
-/// What storing a channel in `format` adds to the tolerance, as (relative, absolute): nothing
-/// for `Rgba32Float` (the GPU's own f32 result is read back); for `Rgba16Float`, for adapters
-/// (wgpu's GL backend on Mesa) that cannot render `Rgba32Float`, one unit in the last place of
-/// a half (2^-10 of the value: llvmpipe's conversion truncates rather than rounds, measured
-/// at up to 1.9 times the f32 tolerance with half an ulp) and the smallest subnormal (2^-24).
-pub fn storage_tolerance(format: wgpu::TextureFormat) -> (f64, f64) {
-    match format {
-        wgpu::TextureFormat::Rgba16Float => (2f64.powi(-10), 2f64.powi(-24)),
-        _ => (0.0, 0.0),
-    }
-}
-
 /// Compares a floating-point frame (`Rgba32Float`, or `Rgba16Float` where the adapter cannot
 /// render that; alpha 0 where the clear colour is) with the reference, per channel within
 /// `4e-6 + 2e-5 |I| + S (2e-6 beta)` (NUMERICS.md section 2, ks Is <= 1; the floor once per
@@ -463,7 +450,7 @@ enum Analytic {
         centre: V3<f64>,
         radius: f64,
     },
-    /// A flat polygon: its vertices (a fan from the first, as [`crate::mesh::polygon`]
+    /// A flat polygon: its vertices (a fan from the first, as [`glint_runtime::mesh::polygon`]
     /// triangulates it) and its unit normal by Newell's method.
     Polygon {
         points: Vec<V3<f64>>,

@@ -14,9 +14,10 @@ use glint_lighting::linalg::{v3, v4, M4, V3, V4};
 use glint_lighting::{robust, Light, Material, Products};
 use serde::Deserialize;
 
-use crate::mesh::{self, MeshData};
-use crate::texture::Texels;
-use crate::{program, render, Draw, Error, Frame, Gpu, Mesh, Pipeline, Texture, TextureOptions};
+use glint_runtime::mesh::{self, MeshData};
+use glint_runtime::{
+    program, render, Draw, Error, Frame, Gpu, Mesh, Pipeline, Texels, Texture, TextureOptions,
+};
 
 /// The most lights a scene holds: the length of the scene variants' light arrays (the shader
 /// crate's build defines `LIGHTS` as this; the generated setters' array types check it).
@@ -1041,9 +1042,9 @@ macro_rules! render_variant {
             .collect();
         let o = &$scene.output;
         let times = if $frames > 0 {
-            crate::time_frames($gpu, &draws, $format, o.width, o.height, $frames)?
+            glint_runtime::time_frames($gpu, &draws, $format, o.width, o.height, $frames)?
         } else {
-            (Vec::new(), crate::Clock::Wall)
+            (Vec::new(), glint_runtime::Clock::Wall)
         };
         (
             render($gpu, &draws, $format, o.width, o.height, o.background)?,
@@ -1068,7 +1069,7 @@ pub fn render_scene(
 }
 
 /// Renders a scene as [`render_scene`] does, after timing `frames` frames of the same draws
-/// with [`crate::time_frames`] (milliseconds each, draw only, after a warm-up frame, and the
+/// with [`glint_runtime::time_frames`] (milliseconds each, draw only, after a warm-up frame, and the
 /// clock that measured them).
 ///
 /// # Errors
@@ -1079,7 +1080,7 @@ pub fn render_scene_timed(
     scene: &Scene,
     format: wgpu::TextureFormat,
     frames: usize,
-) -> Result<(Rendered, Vec<f64>, crate::Clock), RenderError> {
+) -> Result<(Rendered, Vec<f64>, glint_runtime::Clock), RenderError> {
     let view = scene.view();
     let proj = scene.projection();
     let lights = scene.eye_lights();

@@ -7,11 +7,23 @@
 
 use std::path::{Path, PathBuf};
 
-use glint_runtime::reference::{compare, reference};
-use glint_runtime::scene::{render_scene, Scene};
 use glint_runtime::Gpu;
+use glint_scene::reference::{compare, reference};
+use glint_scene::scene::{render_scene, Scene};
 
-mod support;
+mod support {
+    /// An adapter, Vulkan first, then GL (the harness runs these tests only where one exists).
+    pub fn gpu() -> glint_runtime::Gpu {
+        glint_runtime::Gpu::new(wgpu::Backends::VULKAN | wgpu::Backends::GL)
+            .expect("the harness found an adapter")
+    }
+
+    /// The floating-point format the comparisons read back.
+    pub fn float_format(gpu: &glint_runtime::Gpu) -> wgpu::TextureFormat {
+        gpu.float_format()
+            .expect("the adapter renders Rgba32Float or Rgba16Float")
+    }
+}
 
 fn scenes_dir() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../scenes")
@@ -215,9 +227,9 @@ fn per_fragment_lighting_converges_to_the_exact_sphere() {
         );
         let s = scene(&text);
         let r = render_scene(&gpu, &s, format).expect("renders");
-        let e = glint_runtime::reference::image_error(
+        let e = glint_scene::reference::image_error(
             &r.frame,
-            &glint_runtime::reference::ground_truth(&s).expect("a sphere has an exact form"),
+            &glint_scene::reference::ground_truth(&s).expect("a sphere has an exact form"),
         );
         eprintln!(
             "N_lat {n_lat}: RMSE {:.3e}, max {:.3e}, PSNR {:.1} dB over {} interior pixels",
@@ -254,7 +266,7 @@ fn a_spotlight_of_a_hundredth_of_a_degree_lights_the_exact_plane() {
     for (cutoff, height) in [(20.0, 4.0), (0.01, 2000.0)] {
         let s = spot_on_a_plane(cutoff, height);
         let r = render_scene(&gpu, &s, support::float_format(&gpu)).expect("renders");
-        let truth = glint_runtime::reference::ground_truth(&s).expect("a plane has an exact form");
+        let truth = glint_scene::reference::ground_truth(&s).expect("a plane has an exact form");
         // Lit: well above the ambient term (0.2, 0, 0.2).
         let lit = |c: [f64; 3]| c[1] > 0.1;
         let lit_truth = truth.iter().flatten().filter(|(c, _)| lit(*c)).count();
@@ -264,7 +276,7 @@ fn a_spotlight_of_a_hundredth_of_a_degree_lights_the_exact_plane() {
             .iter()
             .filter(|p| lit([p[0] as f64, p[1] as f64, p[2] as f64]))
             .count();
-        let e = glint_runtime::reference::image_error(&r.frame, &truth);
+        let e = glint_scene::reference::image_error(&r.frame, &truth);
         eprintln!(
             "cutoff {cutoff} degrees: {lit_truth} pixels lit exactly, {lit_gpu} on the GPU; RMSE {:.2e}, max {:.2e}",
             e.rmse, e.max

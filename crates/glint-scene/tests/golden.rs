@@ -8,8 +8,8 @@
 
 use std::path::PathBuf;
 
-use glint_runtime::scene::{render_scene, save_png, Scene};
 use glint_runtime::{Frame, Gpu};
+use glint_scene::scene::{render_scene, save_png, Scene};
 
 fn load(path: &std::path::Path) -> Option<image::RgbaImage> {
     image::open(path).ok().map(|i| i.to_rgba8())
