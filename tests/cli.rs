@@ -978,7 +978,7 @@ fn quick_report_measures_second_order_convergence_per_fragment() {
     let rows = j["rows"].as_array().expect("rows");
     assert_eq!(rows.len(), 5 * 4);
     // Per-fragment lighting interpolates the normal linearly: the error falls as h^2, so each
-    // doubling of N_lat divides the RMSE by about 4 (NUMERICS.md section 5).
+    // doubling of N_lat divides the RMSE by about 4 (docs/numerics.md section 5).
     let mut orders = 0;
     for r in rows.iter().filter(|r| {
         r["variant"]

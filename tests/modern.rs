@@ -300,7 +300,7 @@ fn msl_and_hlsl_give_every_resource_a_slot_of_its_own() {
             // The documented refusal: MSL and HLSL place set 0 only, located at the resource.
             Err(d)
                 if d.iter().all(|d| {
-                    d.message.contains("outside descriptor set 0") && d.labels.first().is_some()
+                    d.message.contains("outside descriptor set 0") && !d.labels.is_empty()
                 }) =>
             {
                 continue;

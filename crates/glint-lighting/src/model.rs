@@ -274,7 +274,7 @@ pub mod robust {
     }
 
     /// How close a point is to the places where the model changes abruptly, for excluding
-    /// ill-conditioned pixels from comparisons (NUMERICS.md section 2).
+    /// ill-conditioned pixels from comparisons (docs/numerics.md section 2).
     #[derive(Clone, Copy, Debug, PartialEq)]
     pub struct Conditioning<T> {
         pub n_dot_l: T,

@@ -33,7 +33,7 @@ fn batch_is_within_tolerance_of_f64_and_has_no_nan() {
         for (g, w) in got.iter().zip(&want) {
             for (g, w) in g.iter().zip(w) {
                 assert!(g.is_finite());
-                // NUMERICS.md section 2, with ks Is S <= 1 and the specular term's beta.
+                // docs/numerics.md section 2, with ks Is S <= 1 and the specular term's beta.
                 let tol = 4e-6 + 2e-5 * w.abs() + 2e-6 * shininess.max(1.0) * 2.0;
                 assert!(
                     (*g as f64 - w).abs() <= tol,

@@ -1,4 +1,4 @@
-//! The hard cases of NUMERICS.md section 3, one named test each: the robust model gives no
+//! The hard cases of docs/numerics.md section 3, one named test each: the robust model gives no
 //! NaN and stays within a stated bound of the f64 result; the lecture's model shows the hazard
 //! the case predicts, measured.
 
@@ -196,7 +196,7 @@ fn high_shininess_condition_number() {
             "S = {}",
             r64.specular
         );
-        // Within the tolerance of NUMERICS.md section 2 for the specular term.
+        // Within the tolerance of docs/numerics.md section 2 for the specular term.
         let bound = 2e-5 + 2e-6 * beta * 4.0;
         assert!(
             rel < bound,

@@ -36,7 +36,7 @@ fn material(shininess: f64) -> Material<f64> {
 proptest! {
     #![proptest_config(ProptestConfig { cases: 2000, ..ProptestConfig::default() })]
 
-    /// Robust f32 against robust f64, per channel, within NUMERICS.md section 2's tolerance:
+    /// Robust f32 against robust f64, per channel, within docs/numerics.md section 2's tolerance:
     /// |I32 - I64| <= 4e-6 + 2e-5 |I64| + ks Is S (2e-6 beta), away from the ill-conditioned
     /// places (|n.l|, |n.v| < 1e-4, 1 + l.v < 1e-4).
     #[test]

@@ -7,7 +7,7 @@
 //!
 //! The ground truth is the analytic sphere ray-cast in f64 through each pixel centre and shaded
 //! with the same model in f64 (`glint_scene::reference::ground_truth`); the error is
-//! taken on the interior mask of NUMERICS.md section 5 (`image_error`). Times are medians of
+//! taken on the interior mask of docs/numerics.md section 5 (`image_error`). Times are medians of
 //! frames drawn into reused targets (no read back) after a warm-up frame, by GPU timestamp
 //! queries where the adapter has them and by wall time otherwise (the report says which).
 
@@ -71,7 +71,7 @@ struct HardRow {
     program: &'static str,
     /// The largest per-channel error over the compared pixels, linear units.
     max_error: f64,
-    /// That error as a fraction of NUMERICS.md's GPU-against-f64 tolerance (above 1 fails).
+    /// That error as a fraction of docs/numerics.md's GPU-against-f64 tolerance (above 1 fails).
     worst: f64,
     /// The same with the rasterizer's interpolation precision added to the tolerance.
     worst_raster: f64,
@@ -85,7 +85,7 @@ struct HardRow {
     exact: Option<ImageError>,
 }
 
-/// The hard cases of NUMERICS.md section 3 that the lecture's scene can show, each a change
+/// The hard cases of docs/numerics.md section 3 that the lecture's scene can show, each a change
 /// to the scene.
 fn hard_case_scenes(base: &Scene) -> Vec<(&'static str, Scene)> {
     let mut cases = vec![("the lecture's scene", base.clone())];
@@ -658,7 +658,7 @@ fn markdown(
         "## Hard cases ({0}x{0}, Blinn-Phong; the sphere N_lat 32, the plane two triangles)\n",
         sweep.sizes[0]
     );
-    let _ = writeln!(s, "Each program against the f64 robust model of the same mesh, interpolated as the program does (per vertex or per fragment): `tolerance` is the largest error as a fraction of the GPU-against-f64 tolerance of NUMERICS.md section 2 (above 1 fails); `with raster` adds to that tolerance, per pixel, how far the reference colour moves when the barycentric weights move by the rasterizer's precision (vertex positions snapped to 1/256 pixel): interpolating across a step (the specular switch at shininess 0, where the specular term jumps from 0 to ks at the terminator) or across a sliver triangle (the flattened sphere's rim) is ill-conditioned in the weights, and an error within `with raster` <= 1 is the rasterizer's, not the lighting's; excluded pixels are at triangle edges, ill-conditioned (|n.l| < 1e-4, 1 + l.v < 1e-4, within 1 % of a spot's edge in 1 - cos) or in the silhouette band. Then against the exact image (the sphere or the plane ray-cast in f64; none for the scaled sphere, an ellipsoid), on the interior mask and with nothing excluded: there the per-vertex programs' tessellation error shows, and the ill-conditioned pixels count.\n");
+    let _ = writeln!(s, "Each program against the f64 robust model of the same mesh, interpolated as the program does (per vertex or per fragment): `tolerance` is the largest error as a fraction of the GPU-against-f64 tolerance of docs/numerics.md section 2 (above 1 fails); `with raster` adds to that tolerance, per pixel, how far the reference colour moves when the barycentric weights move by the rasterizer's precision (vertex positions snapped to 1/256 pixel): interpolating across a step (the specular switch at shininess 0, where the specular term jumps from 0 to ks at the terminator) or across a sliver triangle (the flattened sphere's rim) is ill-conditioned in the weights, and an error within `with raster` <= 1 is the rasterizer's, not the lighting's; excluded pixels are at triangle edges, ill-conditioned (|n.l| < 1e-4, 1 + l.v < 1e-4, within 1 % of a spot's edge in 1 - cos) or in the silhouette band. Then against the exact image (the sphere or the plane ray-cast in f64; none for the scaled sphere, an ellipsoid), on the interior mask and with nothing excluded: there the per-vertex programs' tessellation error shows, and the ill-conditioned pixels count.\n");
     let _ = writeln!(
         s,
         "| case | program | max error | tolerance | with raster | compared | excluded | NaN/Inf pixels | RMSE, exact | max, exact |"

@@ -1,6 +1,6 @@
 //! The lecture's per-vertex program on the GPU against the f64 CPU reference: every covered
 //! pixel of an Rgba32Float frame equals the lecture model's per-vertex colours, interpolated
-//! perspective-correctly, within NUMERICS.md section 2's tolerance; ill-conditioned and
+//! perspective-correctly, within docs/numerics.md section 2's tolerance; ill-conditioned and
 //! edge pixels are excluded and counted. With `CI=true` a missing adapter fails the test.
 
 #![allow(clippy::print_stderr)]
@@ -133,10 +133,10 @@ fn lecture_against_models(gpu: &Gpu, model: M4<f64>) -> (Vec<String>, Vec<String
         ));
         let vecs = lecture::vectors(&u64s, pos, nor);
         spec.push(vecs.n.dot(vecs.h).max(0.0).powf(shininess));
-        // Where the lecture's model is ill-conditioned (NUMERICS.md section 2).
+        // Where the lecture's model is ill-conditioned (docs/numerics.md section 2).
         bad.push(vecs.l.dot(vecs.n).abs() < 1e-4 || 1.0 + vecs.l.dot(vecs.e) < 1e-4);
         // The silhouette band: a surface seen edge-on, where coverage and interpolation are
-        // geometry, not lighting (NUMERICS.md section 5's interior mask is n.v > 0.2).
+        // geometry, not lighting (docs/numerics.md section 5's interior mask is n.v > 0.2).
         grazing.push(vecs.n.dot(vecs.e) < 0.1);
         let c = proj * (mv * pos);
         // Window coordinates (lavapipe interpolates from unsnapped positions; snapping them

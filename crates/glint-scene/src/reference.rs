@@ -3,7 +3,7 @@
 //! over the lights, per vertex then interpolated perspective-correctly, or per fragment from
 //! the interpolated eye-space position, normal and texture coordinates (the maps sampled as
 //! the GPU samples them: [`Texels::sample`]), as the scene's shader does. [`compare`] measures
-//! a GPU frame against it within NUMERICS.md section 2's tolerance, excluding and counting
+//! a GPU frame against it within docs/numerics.md section 2's tolerance, excluding and counting
 //! what the tolerance excludes.
 
 use glint_lighting::linalg::{v4, V3};
@@ -384,7 +384,7 @@ impl std::fmt::Display for Comparison {
 
 /// Compares a floating-point frame (`Rgba32Float`, or `Rgba16Float` where the adapter cannot
 /// render that; alpha 0 where the clear colour is) with the reference, per channel within
-/// `4e-6 + 2e-5 |I| + S (2e-6 beta)` (NUMERICS.md section 2, ks Is <= 1; the floor once per
+/// `4e-6 + 2e-5 |I| + S (2e-6 beta)` (docs/numerics.md section 2, ks Is <= 1; the floor once per
 /// light, `S` summed over the lights), plus what the GPU's sampling of the maps may add
 /// ([`RefPixel::texture`]) and what the frame's format loses in storing the value
 /// ([`storage_tolerance`]).
