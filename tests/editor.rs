@@ -60,7 +60,6 @@ fn lua_string(s: &str) -> String {
 }
 
 fn neovim_gets_diagnostics_hover_and_a_fix() {
-    let nvim = tool("nvim");
     let dir = std::env::temp_dir().join(format!("glint-nvim-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).expect("scratch");
@@ -81,26 +80,16 @@ fn neovim_gets_diagnostics_hover_and_a_fix() {
         ),
     )
     .expect("script");
-    let mut child = Command::new(nvim)
-        .args(["--headless", "--clean", "-n", "-i", "NONE", "-c"])
-        .arg(format!("luafile {}", script.display()))
-        .env("XDG_STATE_HOME", &dir)
-        .env("XDG_DATA_HOME", &dir)
-        .stdin(Stdio::null())
-        .stdout(Stdio::null())
-        .stderr(Stdio::null())
-        .spawn()
-        .expect("nvim starts");
-    let start = Instant::now();
-    while child.try_wait().expect("wait").is_none() {
-        if start.elapsed() > Duration::from_secs(120) {
-            let _ = child.kill();
-            panic!("nvim did not finish in two minutes");
-        }
-        std::thread::sleep(Duration::from_millis(50));
-    }
-    let text = std::fs::read_to_string(&out).expect("nvim wrote its result");
-    let r: serde_json::Value = serde_json::from_str(&text).expect("JSON");
+    let args = [
+        "--headless".to_string(),
+        "--clean".into(),
+        "-n".into(),
+        "-i".into(),
+        "NONE".into(),
+        "-c".into(),
+        format!("luafile {}", script.display()),
+    ];
+    let r = run_nvim(&dir, &args, &out);
     assert_eq!(r["ok"], serde_json::json!(true), "{r}");
     // The fragment stage's one warning, where glint check puts it (lecture.frag:8:5).
     let d = &r["diagnostics"];
@@ -130,6 +119,96 @@ fn neovim_gets_diagnostics_hover_and_a_fix() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
+/// What a check script wrote, running `nvim` headless with `args` in `dir` until it quits.
+fn run_nvim(dir: &std::path::Path, args: &[String], out: &std::path::Path) -> serde_json::Value {
+    let nvim = tool("nvim");
+    let glint = PathBuf::from(env!("CARGO_BIN_EXE_glint"));
+    // `glint` on PATH, as the documentation asks.
+    let path = std::env::join_paths(
+        std::iter::once(glint.parent().expect("a folder").to_path_buf()).chain(
+            std::env::split_paths(&std::env::var_os("PATH").unwrap_or_default()),
+        ),
+    )
+    .expect("a PATH");
+    let mut child = Command::new(nvim)
+        .args(args)
+        .current_dir(dir)
+        .env("PATH", path)
+        .env("XDG_STATE_HOME", dir)
+        .env("XDG_DATA_HOME", dir)
+        .env("XDG_CONFIG_HOME", dir)
+        .stdin(Stdio::null())
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .expect("nvim starts");
+    let start = Instant::now();
+    while child.try_wait().expect("wait").is_none() {
+        if start.elapsed() > Duration::from_secs(120) {
+            let _ = child.kill();
+            panic!("nvim did not finish in two minutes");
+        }
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    let text = std::fs::read_to_string(out).expect("nvim wrote its result");
+    serde_json::from_str(&text).expect("JSON")
+}
+
+/// docs/editors.md's Neovim block, as written, is the `init.lua` of a headless Neovim that
+/// opens the lecture's fragment shader: the file becomes `glsl`, the server starts and its
+/// diagnostic arrives.
+fn the_documented_neovim_setup_starts_the_server() {
+    let docs = std::fs::read_to_string(root().join("docs/editors.md")).expect("docs");
+    let marker = "<!-- tests/editor.rs runs this block as written -->\n```lua\n";
+    let start = docs.find(marker).expect("the marked block") + marker.len();
+    let block = &docs[start..start + docs[start..].find("```").expect("its end")];
+    let dir = std::env::temp_dir().join(format!("glint-nvim-doc-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("scratch");
+    let dir = dir.canonicalize().expect("canonical");
+    for f in ["lecture.vert", "lecture.frag"] {
+        std::fs::copy(root().join("shaders/glsl").join(f), dir.join(f)).expect("copy");
+    }
+    std::fs::write(dir.join("init.lua"), block).expect("init.lua");
+    let out = dir.join("result.json");
+    std::fs::write(
+        dir.join("check.lua"),
+        format!(
+            r#"local buf = vim.api.nvim_get_current_buf()
+vim.wait(30000, function() return #vim.diagnostic.get(buf) > 0 end, 20)
+local codes = {{}}
+for _, d in ipairs(vim.diagnostic.get(buf)) do
+  local code = d.user_data and d.user_data.lsp and d.user_data.lsp.code or d.code
+  table.insert(codes, code)
+end
+vim.fn.writefile({{ vim.fn.json_encode({{ filetype = vim.bo[buf].filetype, codes = codes, clients = #vim.lsp.buf_get_clients(buf) }}) }}, {})
+vim.cmd('qa!')
+"#,
+            lua_string(&out.display().to_string())
+        ),
+    )
+    .expect("check.lua");
+    let args: Vec<String> = [
+        "--headless",
+        "-u",
+        "init.lua",
+        "-n",
+        "-i",
+        "NONE",
+        "lecture.frag",
+        "-c",
+        "luafile check.lua",
+    ]
+    .map(String::from)
+    .to_vec();
+    let r = run_nvim(&dir, &args, &out);
+    assert_eq!(r["filetype"], serde_json::json!("glsl"), "{r}");
+    assert_eq!(r["clients"], serde_json::json!(1), "{r}");
+    assert_eq!(r["codes"], serde_json::json!(["W1006"]), "{r}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
 glint_testkit::harness! {
     #[needs(glint_testkit::tool("nvim"))] neovim_gets_diagnostics_hover_and_a_fix,
+    #[needs(glint_testkit::tool("nvim"))] the_documented_neovim_setup_starts_the_server,
 }
