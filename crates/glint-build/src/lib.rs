@@ -96,7 +96,12 @@ impl fmt::Display for Error {
 /// rendered diagnostic rather than a struct dump.
 impl fmt::Debug for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        fmt::Display::fmt(self, f)
+        match self {
+            // Rust prints `Error: ` before this: the diagnostics start on a line of their own
+            // (`error[E0324]: ...` whole, its source lines under it), as rustc's do.
+            Error::Shader(s) => write!(f, "glint-build: the shaders have errors\n{}", s.trim_end()),
+            _ => fmt::Display::fmt(self, f),
+        }
     }
 }
 

@@ -292,6 +292,13 @@ fn shader_errors_are_rendered_at_the_users_line() {
         "{text}"
     );
     assert!(text.contains("┌─ bad.vert:4:5"), "{text}");
+    // As a build script's `main` returns it, Rust prints `Error: ` and the Debug form: the
+    // first diagnostic starts whole on the next line.
+    let shown = format!("Error: {:?}", Error::Shader(text));
+    assert!(
+        shown.starts_with("Error: glint-build: the shaders have errors\nerror[E0324]: "),
+        "{shown}"
+    );
 }
 
 #[test]

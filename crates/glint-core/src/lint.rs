@@ -349,12 +349,25 @@ fn lint_function(
         }
         match e {
             E::Math { fun: M::Normalize, arg, .. } => {
-                if let E::Binary { op: B::Add | B::Subtract, .. } = f.expressions[*arg] {
+                if let E::Binary { op: op @ (B::Add | B::Subtract), .. } = f.expressions[*arg] {
+                    // The note speaks of what the expression is: a sum (the halfway vector
+                    // of two directions) or a difference (of two positions).
+                    let (message, note) = if op == B::Add {
+                        (
+                            "normalize of a sum that can be zero",
+                            "normalize(0) is undefined on the GPU (NaN): a sum of two directions, such as the halfway vector L + E, is zero where they point opposite ways (the light exactly opposite the viewer); check dot(v, v) > 1e-12 first or use a fallback",
+                        )
+                    } else {
+                        (
+                            "normalize of a difference that can be zero",
+                            "normalize(0) is undefined on the GPU (NaN): a difference of two positions, such as light position minus surface point, is zero where they meet (a surface point at the light); check dot(v, v) > 1e-12 first or use a fallback",
+                        )
+                    };
                     cx.warn(
                         f, h, "W1001",
-                        "normalize of a sum or difference that can be zero".into(),
+                        message.into(),
                         "zero when the two vectors cancel",
-                        "normalize(0) is undefined on the GPU (NaN): the halfway vector L + E is zero with the light opposite the viewer, a difference of positions is zero at the light; check dot(v, v) > 1e-12 first or use a fallback",
+                        note,
                     );
                 }
             }
