@@ -289,6 +289,28 @@ fn assert_clean_failure(o: &Output, code: i32) {
     );
 }
 
+/// A program whose block would hold more members than SPIR-V and WGSL structs allow (16 383)
+/// is a located error, at the first uniform past the limit, not output spirv-val and tint
+/// refuse.
+fn structs_past_spirvs_member_limit_are_located_errors() {
+    let n = 16_384;
+    let mut src = String::from("#version 330\n");
+    for i in 0..n {
+        src.push_str(&format!("uniform float u{i};\n"));
+    }
+    // Read in a loop over a few, so the program's size stays small.
+    src.push_str("out vec4 c;\nvoid main() { c = vec4(u0 + u16382 + u16383); }\n");
+    let o = check_file("struct-limit", src.as_bytes());
+    assert_clean_failure(&o, 1);
+    let (_, err) = text(&o);
+    assert!(
+        err.contains("error[E1202]: the loose uniforms' block holds 16384 members"),
+        "{err}"
+    );
+    // u16383 is on line 16385 (the version line first), its name at column 15.
+    assert!(err.contains("struct-limit.frag:16385:15"), "{err}");
+}
+
 fn binary_input_is_an_error_not_a_crash() {
     let bytes: Vec<u8> = (0..4096u32)
         .map(|i| (i.wrapping_mul(2654435761) >> 13) as u8)
@@ -1486,6 +1508,7 @@ glint_testkit::harness! {
     usage_and_io_errors_exit_2,
     help_documents_exit_statuses,
     binary_input_is_an_error_not_a_crash,
+    structs_past_spirvs_member_limit_are_located_errors,
     deep_nesting_is_an_error_not_a_stack_overflow,
     eight_bit_text_is_read_and_judged_outside_comments,
     stages_webgpu_lacks_are_errors,

@@ -25,6 +25,9 @@ pub const MAX_UNIFORM_BUFFERS_PER_STAGE: usize = 12;
 pub const MAX_BINDINGS_PER_BIND_GROUP: u32 = 1000;
 /// WGSL's limit on a function's parameters (an entry point takes one per input).
 pub const MAX_FUNCTION_PARAMETERS: usize = 255;
+/// SPIR-V's universal limit on a struct's members (its specification's section 2.17), which
+/// spirv-val and tint enforce for SPIR-V and WGSL alike.
+pub const MAX_STRUCT_MEMBERS: usize = 16383;
 
 fn exceeds(
     limit: &str,
@@ -250,6 +253,46 @@ pub fn check(c: &Compiled) -> Vec<Diagnostic> {
                 )
                 .at(span, "one too many from here")
                 .note("pack the values into vectors (four floats to a vec4) or arrays"),
+            );
+        }
+    }
+    // Invalid SPIR-V and WGSL on any device: a struct of more members than SPIR-V allows
+    // (the loose uniforms' block above all, with glint's std140 padding among them).
+    let mut reported: Vec<&str> = Vec::new();
+    for s in &c.stages {
+        for (_, ty) in s.module.types.iter() {
+            let naga::TypeInner::Struct { members, .. } = &ty.inner else {
+                continue;
+            };
+            let name = ty.name.as_deref().unwrap_or("");
+            if members.len() <= MAX_STRUCT_MEMBERS || reported.contains(&name) {
+                continue;
+            }
+            reported.push(name);
+            // The first of the user's members past the limit, else the block's declaration.
+            let first_past = members[MAX_STRUCT_MEMBERS..]
+                .iter()
+                .filter_map(|m| m.name.as_deref())
+                .find(|n| !glint_compat::is_std140_padding(n));
+            let span = first_past
+                .and_then(|n| p.uniforms.iter().find(|u| u.name == n).map(|u| u.span))
+                .or_else(|| p.blocks.iter().find(|b| b.name == name).map(|b| b.span))
+                .or_else(|| p.uniforms.first().map(|u| u.span))
+                .unwrap_or(Span::new(s.lowered.file, 0, 0));
+            let what = if name == p.uniform_block_name {
+                format!("the loose uniforms' block holds {} members", members.len())
+            } else {
+                format!("'{name}' has {} members", members.len())
+            };
+            out.push(
+                Diagnostic::error(
+                    "E1202",
+                    format!(
+                        "{what} (glint's std140 padding counted); a SPIR-V or WGSL struct holds at most {MAX_STRUCT_MEMBERS}"
+                    ),
+                )
+                .at(span, "past the limit from here")
+                .note("group the values into arrays, vectors or uniform blocks of their own"),
             );
         }
     }
