@@ -109,7 +109,7 @@ pub(super) fn write(
         return Err(TargetError {
             target,
             message: "GLSL ES 3.00 has no gl_ClipDistance, which this stage writes (WebGL 2 has it only through an extension some devices have)".into(),
-            words: vec!["gl_ClipDistance"],
+            words: vec!["gl_ClipDistance".into()],
         });
     }
     let version = if target == Target::GlslEs300 {
@@ -282,7 +282,7 @@ fn glsl_error(target: Target, e: naga::back::glsl::Error) -> TargetError {
     TargetError {
         target,
         message,
-        words,
+        words: words.into_iter().map(Into::into).collect(),
     }
 }
 

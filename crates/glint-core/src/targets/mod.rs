@@ -342,8 +342,9 @@ pub struct TargetError {
     pub target: Target,
     pub message: String,
     /// GLSL words whose first use in the stage's source is where to point (the built-in or
-    /// function the target lacks); empty when no word says it.
-    pub words: Vec<&'static str>,
+    /// function the target lacks, or the user's resource the target cannot place); empty
+    /// when no word says it.
+    pub words: Vec<std::borrow::Cow<'static, str>>,
 }
 
 /// Writes one stage's validated module in `target` (GLSL, MSL or HLSL; SPIR-V and WGSL are
@@ -371,10 +372,13 @@ pub fn write(
         .find(|(_, v)| v.binding.is_some_and(|b| b.group != 0))
         .map(|(_, v)| v.name.clone().unwrap_or_default())
     {
-        return Err(fail(format!(
-            "'{name}' is outside descriptor set 0: glint's {} binding map places set 0 only; declare it with layout(set = 0)",
-            target.name()
-        )));
+        return Err(TargetError {
+            words: vec![name.clone().into()],
+            ..fail(format!(
+                "'{name}' is outside descriptor set 0: glint's {} binding map places set 0 only; declare it with layout(set = 0)",
+                target.name()
+            ))
+        });
     }
     let (module, info) = without_overrides(module, info).map_err(fail)?;
     let (module, info) = (&*module, &*info);
