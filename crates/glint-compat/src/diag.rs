@@ -157,6 +157,8 @@ impl SourceFile {
 #[derive(Clone, Debug, Default)]
 pub struct Files {
     files: Vec<SourceFile>,
+    /// Which file each `#include "name"` in a file means, as `load_includes_with` found.
+    includes: Vec<(FileId, String, FileId)>,
 }
 
 impl Files {
@@ -175,6 +177,22 @@ impl Files {
         for f in &mut self.files {
             f.shown = show(&f.name);
         }
+    }
+
+    /// Records that `#include "name"` in `includer` means `file` (what `load_includes_with`
+    /// found through its loader; the lowering reads no files and asks [`Files::included`]).
+    pub fn record_include(&mut self, includer: FileId, name: String, file: FileId) {
+        if self.included(includer, &name).is_none() {
+            self.includes.push((includer, name, file));
+        }
+    }
+
+    /// The file `#include "name"` in `includer` means, if one was recorded.
+    pub fn included(&self, includer: FileId, name: &str) -> Option<FileId> {
+        self.includes
+            .iter()
+            .find(|(i, n, _)| *i == includer && n == name)
+            .map(|&(_, _, f)| f)
     }
 
     pub fn get(&self, id: FileId) -> &SourceFile {

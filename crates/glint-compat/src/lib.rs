@@ -53,8 +53,9 @@ pub use diag::{
 };
 pub use extensions::{Extension, EXTENSIONS};
 pub use lower::{
-    load_includes, lower_program, texture_function, Block, ClipSpace, Input, Interface,
-    LoweredStage, Options, Program, Resource, Sampler, Uniform,
+    load_includes, load_includes_with, lower_program, texture_function, Block, ClipSpace, FsLoader,
+    Input, Interface, Loader, LoweredStage, MemoryLoader, Options, Program, Resource, Sampler,
+    Uniform,
 };
 pub use polyfill::atomic_builtin;
 pub use pp::{check_macro_name, preprocess, Preprocessed};

@@ -15,7 +15,7 @@
 //!
 //! The stages, each in a file of its own, sharing `StageCx` and `ProgramCx` (defined here,
 //! with the output model and the driver, [`lower_program`]):
-//! - `lower/include.rs`: what `#include` may read, and [`load_includes`];
+//! - `lower/include.rs`: the [`Loader`] `#include` reads through, and [`load_includes_with`];
 //! - `lower/collect.rs`: `StageCx::collect`, what each stage declares and the version's rules;
 //! - `legacy.rs`: the legacy texture functions and built-ins lowering changes;
 //! - `lower/link.rs`: `ProgramCx::link`, the default block, bindings, locations, link errors;
@@ -339,16 +339,12 @@ fn lower(
     // Names the user wrote with two underscores (GLSL reserves them, glslang only warns):
     // glint's generated names have them, so a user name must not be one.
     let mut double_underscore: Vec<(String, Span)> = Vec::new();
-    // Canonicalizing the roots costs system calls: only a program that includes pays them.
-    let roots = std::cell::OnceCell::new();
+    // The lowering reads no files: `load_includes_with` read them and recorded which file
+    // each directive means.
     let resolver = |name: &str, includer: FileId| -> Result<(FileId, String), String> {
-        let roots = roots.get_or_init(|| include_roots(files, inputs, options));
-        let path = resolve_include(files, includer, name, options, roots)?;
-        let shown = path.display().to_string();
         files
-            .iter()
-            .find(|(_, f)| f.name == shown)
-            .map(|(id, f)| (id, f.text.clone()))
+            .included(includer, name)
+            .map(|id| (id, files.get(id).text.clone()))
             .ok_or_else(|| {
                 "the file was not loaded (glint_compat::load_includes reads included files)"
                     .to_string()
@@ -814,8 +810,7 @@ pub use crate::legacy::texture_function;
 use crate::legacy::{is_legacy_name, LEGACY_NAMES, TEXTURE_FUNCTIONS};
 use edits::Edits;
 use emit::matrix_column;
-pub use include::load_includes;
-use include::{include_roots, resolve_include};
+pub use include::{load_includes, load_includes_with, FsLoader, Loader, MemoryLoader};
 use rewrite::Rewriter;
 
 #[cfg(test)]

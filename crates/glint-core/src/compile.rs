@@ -68,13 +68,20 @@ pub fn compile_program(
     // The main thread's stack (8 MB by default) is less than MIN_STACK, and asking how much
     // is left of it reads /proc: it always compiles on a stack of its own. Other threads (a
     // test's has 2 MB, a worker's may have plenty) ask.
-    let here = std::thread::current().name() != Some("main")
-        && stacker::remaining_stack().is_some_and(|r| r >= MIN_STACK);
-    let result = if here {
-        guarded()
-    } else {
-        stacker::grow(COMPILE_STACK, guarded)
+    #[cfg(not(target_family = "wasm"))]
+    let result = {
+        let here = std::thread::current().name() != Some("main")
+            && stacker::remaining_stack().is_some_and(|r| r >= MIN_STACK);
+        if here {
+            guarded()
+        } else {
+            stacker::grow(COMPILE_STACK, guarded)
+        }
     };
+    // WebAssembly has one stack, its size fixed when the module is linked (glint-wasm links
+    // a deep one), and no threads: the compile runs here, and `on_thread` runs inline.
+    #[cfg(target_family = "wasm")]
+    let result = guarded();
     match result {
         Ok(r) => r,
         Err(p) => {
@@ -110,6 +117,25 @@ pub fn compile_with_includes(
     options: &Options,
 ) -> Result<Compiled, Vec<Diagnostic>> {
     let errors = glint_compat::load_includes(files, inputs, &options.lower);
+    if errors.is_empty() {
+        compile_program(files, inputs, options)
+    } else {
+        Err(errors)
+    }
+}
+
+/// [`compile_with_includes`] with the included files read through `loader`
+/// ([`glint_compat::load_includes_with`]): a browser page's tabs, an editor's buffers.
+///
+/// # Errors
+/// As [`compile_program`], or the include errors.
+pub fn compile_with_loader(
+    files: &mut Files,
+    inputs: &[Input],
+    options: &Options,
+    loader: &dyn glint_compat::Loader,
+) -> Result<Compiled, Vec<Diagnostic>> {
+    let errors = glint_compat::load_includes_with(files, inputs, &options.lower, loader);
     if errors.is_empty() {
         compile_program(files, inputs, options)
     } else {

@@ -32,8 +32,13 @@ mod usage;
 mod wgsl_parts;
 pub mod words;
 
-pub use compile::{compile_program, compile_with_includes, is_internal, COMPILE_STACK};
-pub use glint_compat::{check_macro_name, load_includes, source, Options as LowerOptions};
+pub use compile::{
+    compile_program, compile_with_includes, compile_with_loader, is_internal, COMPILE_STACK,
+};
+pub use glint_compat::{
+    check_macro_name, load_includes, load_includes_with, source, FsLoader, Loader, MemoryLoader,
+    Options as LowerOptions,
+};
 pub use glint_compat::{
     ClipSpace, Diagnostic, FileId, Files, Input, Program, Scalar, Severity, Span, Stage, Ty,
 };
