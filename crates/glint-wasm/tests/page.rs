@@ -1,1 +1,240 @@
-fn main() {}
+//! The playground in headless Chromium: the site built once by the code `cargo xtask
+//! playground` runs (`xtask::build_playground`: the release wasm, wasm-bindgen's glue, the
+//! page), served by `xtask::serve`, and driven by `tests/selftest.js`, which acts on the page
+//! as a user would and writes what the page then shows as JSON.
+//!
+//! Chromium's `--dump-dom` prints the page once its load event fires: the script holds the
+//! load with an image this test's second server answers only when the script asks, so the
+//! page runs in real time (a virtual time budget would make `performance.now` virtual too,
+//! and the timings the script records meaningless).
+
+#![allow(clippy::print_stderr)] // the measured timings are printed for BENCHMARKS.md
+
+use std::io::{BufRead as _, BufReader, Read as _};
+use std::net::TcpListener;
+use std::path::PathBuf;
+use std::process::{Command, Stdio};
+use std::sync::OnceLock;
+
+use serde_json::Value;
+
+const LECTURE_VERT: &str = include_str!("../../../shaders/glsl/lecture.vert");
+const LECTURE_FRAG: &str = include_str!("../../../shaders/glsl/lecture.frag");
+
+/// The built site and the port it is served on: built once for every test of the run.
+fn site() -> &'static (PathBuf, u16) {
+    static SITE: OnceLock<(PathBuf, u16)> = OnceLock::new();
+    SITE.get_or_init(|| {
+        let target = std::env::var_os("CARGO_TARGET_DIR")
+            .map_or_else(|| xtask::workspace_root().join("target"), PathBuf::from);
+        let options = xtask::BuildOptions::new(target.join("playground-test"));
+        let dir = xtask::build_playground(&options).unwrap_or_else(|e| panic!("{e}"));
+        // The page as the site has it, with the test's script after the page's own.
+        let index = std::fs::read_to_string(dir.join("index.html")).expect("index.html");
+        let test_page = index.replace(
+            "</body>",
+            "<script type=\"module\" src=\"selftest.js\"></script>\n</body>",
+        );
+        assert_ne!(test_page, index, "index.html has a </body>");
+        std::fs::write(dir.join("selftest.html"), test_page).expect("selftest.html");
+        std::fs::write(dir.join("selftest.js"), include_str!("selftest.js")).expect("selftest.js");
+        let listener = TcpListener::bind("127.0.0.1:0").expect("a local port");
+        let port = listener.local_addr().expect("an address").port();
+        let served = dir.clone();
+        std::thread::spawn(move || xtask::serve(&served, listener));
+        (dir, port)
+    })
+}
+
+/// Holds every request until one asks for `/release`, then drops them all (the held image
+/// fails, the page's load event fires). Returns the port.
+fn hold_server() -> u16 {
+    let listener = TcpListener::bind("127.0.0.1:0").expect("a local port");
+    let port = listener.local_addr().expect("an address").port();
+    std::thread::spawn(move || {
+        let mut held = Vec::new();
+        for stream in listener.incoming() {
+            let Ok(stream) = stream else { break };
+            let mut line = String::new();
+            let _ = BufReader::new(&stream).read_line(&mut line);
+            if line.contains("/release") {
+                break;
+            }
+            held.push(stream);
+        }
+    });
+    port
+}
+
+/// Opens `selftest.html` with `query` (after `?`, without the hold port) and `hash`, and
+/// returns what the script wrote.
+fn run_page(query: &str, hash: &str) -> Value {
+    let (_, port) = site();
+    let hold = hold_server();
+    let url = format!("http://127.0.0.1:{port}/selftest.html?hold={hold}&{query}{hash}");
+    let chromium = glint_testkit::tool_path("chromium").expect("the harness found chromium");
+    let profile =
+        std::env::temp_dir().join(format!("glint-playground-{}-{hold}", std::process::id()));
+    let mut child = Command::new(chromium)
+        .args([
+            "--headless=new",
+            "--no-sandbox",
+            "--use-angle=swiftshader",
+            "--enable-unsafe-swiftshader",
+            "--disable-gpu-sandbox",
+            "--no-first-run",
+            "--disable-extensions",
+            // A script that never releases the load still ends.
+            "--timeout=120000",
+            "--window-size=1280,800",
+        ])
+        .arg(format!("--user-data-dir={}", profile.display()))
+        .arg("--dump-dom")
+        .arg(&url)
+        .stdout(Stdio::piped())
+        .stderr(Stdio::null())
+        .spawn()
+        .expect("chromium starts");
+    let mut dom = String::new();
+    child
+        .stdout
+        .take()
+        .expect("stdout")
+        .read_to_string(&mut dom)
+        .expect("the DOM");
+    let _ = child.wait();
+    let _ = std::fs::remove_dir_all(&profile);
+    let json = dom
+        .split("<pre id=\"selftest\">")
+        .nth(1)
+        .and_then(|r| r.split("</pre>").next())
+        .unwrap_or_else(|| {
+            panic!(
+                "no result in the page {url}:\n{}",
+                &dom[..dom.len().min(3000)]
+            )
+        });
+    let json = json
+        .replace("&lt;", "<")
+        .replace("&gt;", ">")
+        .replace("&quot;", "\"")
+        .replace("&amp;", "&");
+    let out: Value = serde_json::from_str(&json).unwrap_or_else(|e| panic!("{e}: {json}"));
+    assert_eq!(
+        out["errors"],
+        Value::Array(vec![]),
+        "the script failed: {}",
+        out["errors"]
+    );
+    assert_eq!(
+        out["started"], true,
+        "the page did not start: {}",
+        out["initial"]["status"]
+    );
+    out
+}
+
+fn the_lecture(out: &Value) {
+    assert_eq!(out["vertex"], "lecture.vert");
+    assert_eq!(out["fragment"], "lecture.frag");
+    assert_eq!(out["files"]["lecture.vert"], LECTURE_VERT);
+    assert_eq!(out["files"]["lecture.frag"], LECTURE_FRAG);
+    assert_eq!(out["files"].as_object().map(|f| f.len()), Some(2));
+}
+
+fn offset(layout: &Value, name: &str) -> Option<u64> {
+    layout.as_array()?.iter().find(|m| m["name"] == name)?["offset"].as_u64()
+}
+
+/// The default page: the lecture compiles without error, its table shows the offsets, a
+/// control changes the pixels, a typo is an error at its line, an include of another tab
+/// compiles; the share link it makes opens the same program.
+fn the_lecture_compiles_draws_reports_errors_and_shares() {
+    let out = run_page("selftest=main", "");
+    the_lecture(&out);
+    let initial = &out["initial"];
+    assert_eq!(initial["compile"], "ok", "{}", initial["status"]);
+    assert_eq!(initial["errors"], Value::Array(vec![]));
+    // The layout table's row: name, type, offset, size, strides.
+    assert_eq!(initial["model_view"][0], "ModelView");
+    assert_eq!(initial["model_view"][2], "48");
+    assert_eq!(initial["model_view"][3], "64");
+    assert_eq!(initial["model_view"][5], "16", "ModelView's matrix stride");
+    assert_eq!(initial["shininess"][2], "192");
+    assert_eq!(initial["shininess"][1], "float");
+
+    // The preview drew the sphere, and moving the diffuse colour redrew it differently.
+    assert!(
+        out["lit"].as_u64().unwrap_or(0) > 2000,
+        "lit pixels: {}",
+        out["lit"]
+    );
+    assert_eq!(
+        out["has_picker"], true,
+        "a colour picker for DiffuseProduct"
+    );
+    assert_eq!(out["has_slider"], true, "a slider for Shininess");
+    assert_eq!(out["redrawn"], true);
+    let changed = out["control_changed_pixels"].as_u64().unwrap_or(0);
+    assert!(changed > 1000, "only {changed} pixels changed");
+
+    // The typo: an error at lecture.frag line 8, in the list and in the gutter.
+    let typo = &out["typo"];
+    assert_eq!(typo["compile"], "error");
+    let first = typo["errors"][0].as_str().unwrap_or("");
+    assert!(first.starts_with("lecture.frag:8:"), "{}", typo["errors"]);
+    assert!(
+        typo["messages"][0].as_str().unwrap_or("").contains("colr"),
+        "{}",
+        typo["messages"]
+    );
+    assert_eq!(typo["gutter_errors"], serde_json::json!([8]));
+
+    // The include of another tab.
+    let include = &out["include"];
+    assert_eq!(include["compile"], "ok", "{}", include["status"]);
+    assert!(include["tabs"]
+        .as_array()
+        .is_some_and(|t| t.iter().any(|n| n == "tint.glsl")));
+    assert!(
+        offset(&out["include_layout"], "TintColor").is_some(),
+        "{}",
+        out["include_layout"]
+    );
+
+    eprintln!(
+        "playground: compile {} ms (wasm call, median of {}), edit to frame {} ms without the debounce, {} ms typed (150 ms debounce included)",
+        out["compile_ms"]["median"], out["compile_ms"]["runs"], out["edit_to_frame_ms"]["median"], out["typed_edit_to_frame_ms"]
+    );
+
+    // The share link opens the same program.
+    let share = out["share"].as_str().expect("a share link");
+    let hash = share
+        .find("#p=")
+        .map(|at| &share[at..])
+        .expect("the program in the fragment");
+    let shared = run_page("selftest=load", hash);
+    the_lecture(&shared);
+    assert_eq!(shared["initial"]["compile"], "ok");
+    assert_eq!(offset(&shared["layout"], "Shininess"), Some(192));
+}
+
+/// `?vert=URL&frag=URL` opens those files (relative URLs, same origin).
+fn vert_and_frag_links_open_those_files() {
+    let out = run_page(
+        "selftest=load&vert=shaders/lecture.vert&frag=shaders/lecture.frag",
+        "",
+    );
+    the_lecture(&out);
+    assert_eq!(
+        out["initial"]["compile"], "ok",
+        "{}",
+        out["initial"]["status"]
+    );
+    assert_eq!(offset(&out["layout"], "ModelView"), Some(48));
+}
+
+glint_testkit::harness! {
+    #[needs(glint_testkit::tool("chromium"), glint_testkit::tool("wasm-bindgen"))] the_lecture_compiles_draws_reports_errors_and_shares,
+    #[needs(glint_testkit::tool("chromium"), glint_testkit::tool("wasm-bindgen"))] vert_and_frag_links_open_those_files,
+}
