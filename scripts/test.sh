@@ -33,6 +33,19 @@ if ! command -v rustfmt >/dev/null && command -v rustup >/dev/null; then
     rustup component add rustfmt
 fi
 
+# The playground's test (crates/glint-wasm/tests/page.rs) builds glint for WebAssembly and
+# runs wasm-bindgen's CLI, which must be the version the workspace pins.
+if command -v rustup >/dev/null && ! rustup target list --installed | grep -q '^wasm32-unknown-unknown$'; then
+    rustup target add wasm32-unknown-unknown
+fi
+wasm_bindgen=$(sed -n 's/^wasm-bindgen = "=\(.*\)"$/\1/p' Cargo.toml)
+if [ "$(wasm-bindgen --version 2>/dev/null | cut -d' ' -f2)" != "$wasm_bindgen" ]; then
+    echo "test.sh: installing wasm-bindgen-cli $wasm_bindgen"
+    # Without --locked only where a registry mirror lacks a version the CLI's lock file names.
+    cargo install wasm-bindgen-cli --version "=$wasm_bindgen" --locked ||
+        cargo install wasm-bindgen-cli --version "=$wasm_bindgen"
+fi
+
 # Mesa's device-select layer complains without a session; it changes nothing here.
 export NODEVICE_SELECT=1
 cargo test --workspace "$@"

@@ -1,9 +1,11 @@
 //! glint compiled to WebAssembly: the playground page's compiler. Its central function,
-//! [`compile_program_json`], takes a program's files by name (the page's tabs), the names of
-//! its vertex and fragment shaders, and returns one JSON object: the diagnostics (as
+//! [`compile_tabs`], takes a program's files by name (the page's tabs) and the names of its
+//! vertex and fragment shaders, and returns one JSON value: the diagnostics (as
 //! `glint --message-format json` writes them), the uniform layout, the reflection (as
-//! `glint reflect` writes it), each target's text and the Rust glint-build would generate.
-//! [`compile`] is the same for JavaScript (wasm-bindgen).
+//! `glint reflect` writes it), each target's text and, when asked, the Rust glint-build would
+//! generate. [`compile`] and [`rust`] are the same for JavaScript (wasm-bindgen): the page
+//! compiles on every edit and asks for the Rust, which costs more than the compile, only
+//! while its panel is open.
 //!
 //! It reads no files: `#include "name"` names another of the given files
 //! ([`glint_core::MemoryLoader`]).
@@ -13,11 +15,12 @@
 //!     "a.vert": "#version 150\nin vec4 p;\nuniform mat4 M;\nvoid main() { gl_Position = M * p; }\n",
 //!     "a.frag": "#version 150\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n",
 //! });
-//! let out = glint_wasm::compile_program_json(&files.to_string(), "a.vert", "a.frag");
+//! let out = glint_wasm::compile_program_json(&files.to_string(), "a.vert", "a.frag", true);
 //! let out: serde_json::Value = serde_json::from_str(&out).unwrap();
 //! assert_eq!(out["ok"], true);
 //! assert_eq!(out["layout"][0]["name"], "M");
 //! assert!(out["targets"]["glsl-es300"]["vertex"].as_str().unwrap().contains("#version 300 es"));
+//! assert!(out["rust"].as_str().unwrap().contains("pub mod a"));
 //! ```
 
 use std::collections::BTreeMap;
@@ -38,11 +41,39 @@ const TARGETS: [Target; 4] = [
     Target::Hlsl,
 ];
 
+thread_local! {
+    /// The last program [`compile`] compiled, for [`rust`].
+    static LAST: std::cell::RefCell<Option<(Compiled, String, String)>> =
+        const { std::cell::RefCell::new(None) };
+}
+
 /// For JavaScript: `files` a JSON object `{name: text}`, `vertex` and `fragment` two of its
-/// names; returns [`compile_program_json`]'s JSON text.
+/// names; returns [`compile_program_json`]'s JSON text without the Rust (`rust` is `null`)
+/// and keeps the compiled program for [`rust`].
 #[wasm_bindgen]
 pub fn compile(files: &str, vertex: &str, fragment: &str) -> String {
-    compile_program_json(files, vertex, fragment)
+    let (value, compiled) = match serde_json::from_str::<BTreeMap<String, String>>(files) {
+        Ok(files) => compile_tabs_keeping(&files, vertex, fragment, false),
+        Err(e) => (
+            usage(&format!("the files are not a JSON object of texts: {e}")),
+            None,
+        ),
+    };
+    LAST.with(|last| {
+        *last.borrow_mut() = compiled.map(|c| (c, vertex.to_string(), fragment.to_string()))
+    });
+    value.to_string()
+}
+
+/// For JavaScript: the Rust module of the program [`compile`] compiled last, as JSON
+/// `{rust, rust_error}` (`rust` a string or `null`, `rust_error` why not or `null`).
+#[wasm_bindgen]
+pub fn rust() -> String {
+    LAST.with(|last| match &*last.borrow() {
+        Some((c, vertex, fragment)) => rust_json(c, vertex, fragment),
+        None => json!({"rust": null, "rust_error": "the program did not compile"}),
+    })
+    .to_string()
 }
 
 /// glint's version, for the page's footer.
@@ -51,8 +82,18 @@ pub fn version() -> String {
     env!("CARGO_PKG_VERSION").to_string()
 }
 
-/// Compiles the program `vertex` + `fragment` of `files` (a JSON object `{name: text}`) and
-/// returns a JSON object with these keys (`docs/reflection.md` describes `reflection`):
+/// [`compile_tabs`] on `files`, a JSON object `{name: text}`, as JSON text. A `files` that
+/// is not such an object gives `ok: false` and one diagnostic without a file.
+pub fn compile_program_json(files: &str, vertex: &str, fragment: &str, with_rust: bool) -> String {
+    let value = match serde_json::from_str::<BTreeMap<String, String>>(files) {
+        Ok(files) => compile_tabs(&files, vertex, fragment, with_rust),
+        Err(e) => usage(&format!("the files are not a JSON object of texts: {e}")),
+    };
+    value.to_string()
+}
+
+/// Compiles the program `vertex` + `fragment` of `files` and returns a JSON object with these
+/// keys (`docs/reflection.md` describes `reflection`):
 /// - `ok`: whether it compiled (warnings allowed);
 /// - `diagnostics`: every error and warning, each `{file, line, column, end_line,
 ///   end_column, severity, code, message, notes}` as `glint --message-format json` writes it;
@@ -60,27 +101,31 @@ pub fn version() -> String {
 ///   type, offset, size}`;
 /// - `reflection`: the reflection, or `null`;
 /// - `targets`: `{"wgsl" | "glsl-es300" | "glsl330" | "msl" | "hlsl": {vertex, fragment}}`;
-/// - `rust`: the module glint-build generates for the program (`null` with `rust_error`
-///   saying why when it cannot).
-///
-/// A `files` that is not such an object gives `ok: false` and one diagnostic without a file.
-pub fn compile_program_json(files: &str, vertex: &str, fragment: &str) -> String {
-    let value = match serde_json::from_str::<BTreeMap<String, String>>(files) {
-        Ok(files) => compile_tabs(&files, vertex, fragment),
-        Err(e) => usage(&format!("the files are not a JSON object of texts: {e}")),
-    };
-    value.to_string()
+/// - `rust`: with `with_rust`, the module glint-build generates for the program (`null` with
+///   `rust_error` saying why when it cannot); else `null`.
+pub fn compile_tabs(
+    files: &BTreeMap<String, String>,
+    vertex: &str,
+    fragment: &str,
+    with_rust: bool,
+) -> Value {
+    compile_tabs_keeping(files, vertex, fragment, with_rust).0
 }
 
-/// [`compile_program_json`] on files already read.
-pub fn compile_tabs(files: &BTreeMap<String, String>, vertex: &str, fragment: &str) -> Value {
+/// [`compile_tabs`], and the compiled program.
+fn compile_tabs_keeping(
+    files: &BTreeMap<String, String>,
+    vertex: &str,
+    fragment: &str,
+    with_rust: bool,
+) -> (Value, Option<Compiled>) {
     let (Some(vs), Some(fs)) = (files.get(vertex), files.get(fragment)) else {
         let missing = if files.contains_key(vertex) {
             fragment
         } else {
             vertex
         };
-        return usage(&format!("no file named '{missing}'"));
+        return (usage(&format!("no file named '{missing}'")), None);
     };
     let mut all = Files::new();
     let inputs = [
@@ -96,20 +141,33 @@ pub fn compile_tabs(files: &BTreeMap<String, String>, vertex: &str, fragment: &s
         ..Options::default()
     };
     match compile_with_loader(&mut all, &inputs, &options, &loader) {
-        Err(diags) => json!({
-            "ok": false,
-            "diagnostics": diagnostics(&all, &diags),
-            "layout": [],
-            "reflection": null,
-            "targets": {},
-            "rust": null,
-            "rust_error": "the program did not compile",
-        }),
-        Ok(c) => compiled(&all, &c, vertex, fragment),
+        Err(diags) => (
+            json!({
+                "ok": false,
+                "diagnostics": diagnostics(&all, &diags),
+                "layout": [],
+                "reflection": null,
+                "targets": {},
+                "rust": null,
+                "rust_error": "the program did not compile",
+            }),
+            None,
+        ),
+        Ok(c) => {
+            let mut value = compiled(&all, &c);
+            if with_rust {
+                if let (Value::Object(v), Value::Object(r)) =
+                    (&mut value, rust_json(&c, vertex, fragment))
+                {
+                    v.extend(r);
+                }
+            }
+            (value, Some(c))
+        }
     }
 }
 
-fn compiled(files: &Files, c: &Compiled, vertex: &str, fragment: &str) -> Value {
+fn compiled(files: &Files, c: &Compiled) -> Value {
     let reflection = glint_core::reflect::reflect(c);
     let layout: Vec<Value> = reflection
         .uniform_blocks
@@ -140,10 +198,6 @@ fn compiled(files: &Files, c: &Compiled, vertex: &str, fragment: &str) -> Value 
         }
         targets.insert(t.name().into(), Value::Object(stages));
     }
-    let (rust, rust_error) = match rust_module(c, vertex, fragment) {
-        Ok(r) => (Value::from(r), Value::Null),
-        Err(e) => (Value::Null, Value::from(e)),
-    };
     let errors = c.warnings.iter().any(Diagnostic::is_error);
     json!({
         "ok": !errors,
@@ -151,9 +205,17 @@ fn compiled(files: &Files, c: &Compiled, vertex: &str, fragment: &str) -> Value 
         "layout": layout,
         "reflection": serde_json::to_value(&reflection).unwrap_or(Value::Null),
         "targets": targets,
-        "rust": rust,
-        "rust_error": rust_error,
+        "rust": null,
+        "rust_error": null,
     })
+}
+
+/// `{rust, rust_error}`: the Rust module of `c`, or why there is none.
+fn rust_json(c: &Compiled, vertex: &str, fragment: &str) -> Value {
+    match rust_module(c, vertex, fragment) {
+        Ok(r) => json!({"rust": r, "rust_error": null}),
+        Err(e) => json!({"rust": null, "rust_error": e}),
+    }
 }
 
 /// The module glint-build writes for the program, named after the vertex shader's file.
@@ -212,7 +274,7 @@ mod tests {
             .iter()
             .map(|(n, t)| (n.to_string(), t.to_string()))
             .collect();
-        compile_tabs(&files, vertex, fragment)
+        compile_tabs(&files, vertex, fragment, true)
     }
 
     fn offset_of(out: &Value, name: &str) -> u64 {
@@ -305,7 +367,8 @@ mod tests {
     #[test]
     fn files_that_are_not_an_object_are_one_usage_diagnostic() {
         let out: Value =
-            serde_json::from_str(&compile_program_json("[1]", "a.vert", "a.frag")).expect("JSON");
+            serde_json::from_str(&compile_program_json("[1]", "a.vert", "a.frag", true))
+                .expect("JSON");
         assert_eq!(out["ok"], false);
         assert_eq!(out["diagnostics"][0]["code"], "usage");
     }

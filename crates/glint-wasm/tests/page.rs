@@ -178,6 +178,9 @@ fn the_lecture_compiles_draws_reports_errors_and_shares() {
     let changed = out["control_changed_pixels"].as_u64().unwrap_or(0);
     assert!(changed > 1000, "only {changed} pixels changed");
 
+    assert_eq!(out["rust_module"], true, "the Rust panel shows the generated module");
+    assert_eq!(out["wgsl_panel"], true, "the WGSL panel shows the vertex entry point");
+
     // The typo: an error at lecture.frag line 8, in the list and in the gutter.
     let typo = &out["typo"];
     assert_eq!(typo["compile"], "error");
@@ -203,8 +206,8 @@ fn the_lecture_compiles_draws_reports_errors_and_shares() {
     );
 
     eprintln!(
-        "playground: compile {} ms (wasm call, median of {}), edit to frame {} ms without the debounce, {} ms typed (150 ms debounce included)",
-        out["compile_ms"]["median"], out["compile_ms"]["runs"], out["edit_to_frame_ms"]["median"], out["typed_edit_to_frame_ms"]
+        "playground: compile {} ms (wasm call, median of {}; min {}), compile and panels {} ms, edit to frame {} ms without the debounce (read back), {} ms typed (150 ms debounce included, no read back), Rust {} ms",
+        out["compile_ms"]["median"], out["compile_ms"]["runs"], out["compile_ms"]["min"], out["compile_now_ms"], out["edit_to_frame_ms"]["median"], out["typed_edit_to_frame_ms"], out["rust_ms"]
     );
 
     // The share link opens the same program.

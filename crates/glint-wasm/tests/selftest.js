@@ -108,6 +108,22 @@ async function main() {
     frame.push(performance.now() - t0);
   }
   out.edit_to_frame_ms = { median: median(frame), runs: frame.length };
+  const noFrame = [];
+  for (let i = 0; i < 30; i++) {
+    const t0 = performance.now();
+    pg.compileNow();
+    noFrame.push(performance.now() - t0);
+  }
+  out.compile_now_ms = median(noFrame);
+
+  // The panels: the Rust (made when its panel opens) and a target's text.
+  const t0 = performance.now();
+  $('#output-tabs [data-output="rust"]').click();
+  out.rust_ms = performance.now() - t0;
+  out.rust_module = (text('#output-panel pre') || '').includes('pub mod lecture {');
+  $('#output-tabs [data-output="wgsl"]').click();
+  out.wgsl_panel = (text('#output-panel') || '').includes('@vertex');
+  $('#output-tabs [data-output="layout"]').click();
   // The same through an input event, the debounce included.
   await type(pg.state.vertex, lecture[pg.state.vertex] + '\n');
   await until('the frame after an edit', () => pg.stats.lastEditToFrameMs !== null);

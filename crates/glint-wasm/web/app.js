@@ -1,6 +1,6 @@
 // The playground: tabs of files, glint (WebAssembly) compiling them on every edit, the
 // diagnostics at their lines, the layout, reflection and every target's text, and the preview.
-import init, { compile, version } from './pkg/glint_wasm.js';
+import init, { compile, rust, version } from './pkg/glint_wasm.js';
 import { Preview } from './preview.js';
 import { Scene, buildControls } from './controls.js';
 
@@ -298,7 +298,11 @@ function renderOutput() {
   panel.dataset.output = key;
   if (key === 'layout') panel.append(layoutTable(r));
   else if (key === 'reflection') panel.append(pre(r.reflection ? JSON.stringify(r.reflection, null, 2) : 'The program did not compile.'));
-  else if (key === 'rust') panel.append(pre(r.rust ?? ('No Rust: ' + r.rust_error)));
+  else if (key === 'rust') {
+    // Generated only while this panel is open: it costs more than the compile.
+    if (r.ok && r.rust === null && r.rust_error === null) Object.assign(r, JSON.parse(rust()));
+    panel.append(pre(r.rust ?? ('No Rust: ' + r.rust_error)));
+  }
   else {
     const t = r.targets[key];
     if (!t) { panel.append(pre('The program did not compile.')); return; }
