@@ -178,8 +178,14 @@ fn the_lecture_compiles_draws_reports_errors_and_shares() {
     let changed = out["control_changed_pixels"].as_u64().unwrap_or(0);
     assert!(changed > 1000, "only {changed} pixels changed");
 
-    assert_eq!(out["rust_module"], true, "the Rust panel shows the generated module");
-    assert_eq!(out["wgsl_panel"], true, "the WGSL panel shows the vertex entry point");
+    assert_eq!(
+        out["rust_module"], true,
+        "the Rust panel shows the generated module"
+    );
+    assert_eq!(
+        out["wgsl_panel"], true,
+        "the WGSL panel shows the vertex entry point"
+    );
 
     // The typo: an error at lecture.frag line 8, in the list and in the gutter.
     let typo = &out["typo"];
@@ -235,6 +241,17 @@ fn vert_and_frag_links_open_those_files() {
         out["initial"]["status"]
     );
     assert_eq!(offset(&out["layout"], "ModelView"), Some(48));
+    // A file that is not there: said, and the lecture instead.
+    let missing = run_page(
+        "selftest=load&vert=shaders/nothing.vert&frag=shaders/lecture.frag",
+        "",
+    );
+    the_lecture(&missing);
+    let status = missing["initial"]["status"].as_str().unwrap_or("");
+    assert!(
+        status.contains("cannot open") && status.contains("nothing.vert: 404"),
+        "{status}"
+    );
 }
 
 glint_testkit::harness! {

@@ -11,7 +11,7 @@ const OUTPUTS = [
   ['glsl-es300', 'GLSL ES 3.00'], ['glsl330', 'GLSL 330'], ['msl', 'MSL'], ['hlsl', 'HLSL'], ['rust', 'Rust'],
 ];
 
-const state = { files: {}, vertex: '', fragment: '', active: '', result: null, output: 'layout' };
+const state = { files: {}, vertex: '', fragment: '', active: '', result: null, output: 'layout', notice: '' };
 const scene = new Scene();
 const memory = new Map(); // control values by uniform name and type, across compiles
 const preview = new Preview($('preview'));
@@ -68,11 +68,11 @@ async function loadUrls(vert, frag) {
 async function loadInitial() {
   const hash = location.hash.startsWith('#p=') ? location.hash.slice(3) : null;
   if (hash) {
-    try { return decodeProgram(hash); } catch (e) { setStatus('error', 'the share link holds no program: ' + e.message); }
+    try { return decodeProgram(hash); } catch (e) { state.notice = 'the share link holds no program (' + e.message + '): the lecture instead'; }
   }
   const q = new URLSearchParams(location.search);
   if (q.get('vert') && q.get('frag')) {
-    try { return await loadUrls(q.get('vert'), q.get('frag')); } catch (e) { setStatus('error', 'cannot open ' + e.message); }
+    try { return await loadUrls(q.get('vert'), q.get('frag')); } catch (e) { state.notice = 'cannot open ' + e.message + ': the lecture instead'; }
   }
   return loadUrls('shaders/lecture.vert', 'shaders/lecture.frag');
 }
@@ -181,6 +181,7 @@ function compileNow() {
   setStatus(result.ok ? 'ok' : 'error', result.ok
     ? `compiled in ${stats.lastCompileMs.toFixed(1)} ms${warnings ? `, ${warnings} warning${warnings > 1 ? 's' : ''}` : ''}`
     : `${errors} error${errors > 1 ? 's' : ''}`);
+  if (state.notice) { $('status').textContent += ' · ' + state.notice; $('status').classList.add('error'); }
   document.body.dataset.compile = result.ok ? 'ok' : 'error';
   renderTabs();
   renderGutter();

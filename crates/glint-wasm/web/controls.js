@@ -136,5 +136,7 @@ export function buildControls(root, blocks, scene, memory, onChange) {
     p.textContent = 'No uniforms to control besides the camera and the light.';
     root.append(p);
   }
-  return (m) => sceneValue(m, scene) || values.get(m.name) || null;
+  const identity = (n) => Array.from({ length: n * n }, (_, i) => (i % (n + 1) === 0 ? 1 : 0));
+  return (m) => sceneValue(m, scene) || values.get(m.name) ||
+    (/^mat[234]$/.test(m.type) ? identity(+m.type[3]) : null);
 }

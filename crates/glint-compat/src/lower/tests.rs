@@ -320,3 +320,39 @@ fn scalar_structs_are_padded_to_std140() {
         "{src}"
     );
 }
+
+/// Includes from memory: a tab including a tab including a tab, and a name no tab has.
+#[test]
+fn includes_come_through_the_callers_loader() {
+    let loader: MemoryLoader = [
+        (
+            "light.glsl",
+            "#include \"consts.glsl\"\nuniform vec4 Light;\n",
+        ),
+        ("consts.glsl", "const float K = 2.0;\n"),
+    ]
+    .into_iter()
+    .collect();
+    let mut files = Files::new();
+    let vert = "#version 150\n#include \"light.glsl\"\nin vec4 p;\nvoid main() { gl_Position = p * Light * K; }\n";
+    let inputs = [files.add_stage("a.vert", vert, Stage::Vertex)];
+    let errors = load_includes_with(&mut files, &inputs, &Options::default(), &loader);
+    assert!(errors.is_empty(), "{errors:?}");
+    assert_eq!(files.len(), 3, "both included files read once");
+    let (p, _) = lower_program(&files, &inputs, &Options::default()).expect("lowers");
+    assert!(p.uniforms.iter().any(|u| u.name == "Light"));
+
+    let mut files = Files::new();
+    let inputs = [files.add_stage(
+        "b.vert",
+        "#version 150\n#include \"none.glsl\"\nvoid main() {}\n",
+        Stage::Vertex,
+    )];
+    let errors = load_includes_with(&mut files, &inputs, &Options::default(), &loader);
+    assert_eq!(errors.len(), 1);
+    assert_eq!(errors[0].code, "E0122");
+    assert_eq!(
+        errors[0].message,
+        "cannot include \"none.glsl\": no file of that name"
+    );
+}
