@@ -70,6 +70,11 @@ fn hold_server() -> u16 {
 /// returns what the script wrote.
 fn run_page(query: &str, hash: &str) -> Value {
     let (_, port) = site();
+    // One Chromium at a time: the timings the script records are not another's.
+    static ONE: std::sync::Mutex<()> = std::sync::Mutex::new(());
+    let _one = ONE
+        .lock()
+        .unwrap_or_else(std::sync::PoisonError::into_inner);
     let hold = hold_server();
     let url = format!("http://127.0.0.1:{port}/selftest.html?hold={hold}&{query}{hash}");
     let chromium = glint_testkit::tool_path("chromium").expect("the harness found chromium");
@@ -212,8 +217,8 @@ fn the_lecture_compiles_draws_reports_errors_and_shares() {
     );
 
     eprintln!(
-        "playground: compile {} ms (wasm call, median of {}; min {}), compile and panels {} ms, edit to frame {} ms without the debounce (read back), {} ms typed (150 ms debounce included, no read back), Rust {} ms",
-        out["compile_ms"]["median"], out["compile_ms"]["runs"], out["compile_ms"]["min"], out["compile_now_ms"], out["edit_to_frame_ms"]["median"], out["typed_edit_to_frame_ms"], out["rust_ms"]
+        "playground: compile {} ms (wasm call, median of {}; min {}, p10 {}, p90 {}), compile and panels {} ms, edit to frame {} ms without the debounce (read back; WebGL link {} ms), {} ms typed (150 ms debounce included, no read back), Rust {} ms",
+        out["compile_ms"]["median"], out["compile_ms"]["runs"], out["compile_ms"]["min"], out["compile_ms"]["p10"], out["compile_ms"]["p90"], out["compile_now_ms"], out["edit_to_frame_ms"]["median"], out["link_ms"], out["typed_edit_to_frame_ms"], out["rust_ms"]
     );
 
     // The share link opens the same program.
@@ -254,7 +259,98 @@ fn vert_and_frag_links_open_those_files() {
     );
 }
 
+/// The preview's frame of the lecture equals wgpu's frame of the same mesh and uniform bytes
+/// (glint's WGSL/SPIR-V through glint-runtime), within the tolerance of
+/// crates/glint-runtime/tests/webgl2.rs: over the pixels covered in both, the mean of each
+/// pixel's largest channel difference under 0.5/255, at most 1 % over 2/255, none over
+/// 8/255; at most 1 % of the frame covered in one only.
+fn the_preview_draws_what_wgpu_draws() {
+    let out = run_page("selftest=frame", "");
+    let f = &out["frame"];
+    let floats = |v: &Value| -> Vec<f32> {
+        v.as_array()
+            .expect("numbers")
+            .iter()
+            .map(|x| x.as_f64().expect("a number") as f32)
+            .collect()
+    };
+    let size = f["size"].as_u64().expect("a size") as u32;
+    let (pos, nrm) = (floats(&f["pos"]), floats(&f["nrm"]));
+    let indices: Vec<u32> = floats(&f["idx"]).into_iter().map(|i| i as u32).collect();
+    let block: Vec<u8> = floats(&f["block"]).into_iter().map(|b| b as u8).collect();
+    let webgl: Vec<u8> = floats(&f["pixels"]).into_iter().map(|b| b as u8).collect();
+    assert_eq!(webgl.len(), (size * size * 4) as usize);
+    let vertices: Vec<shaders::lecture::Vertex> = pos
+        .chunks(3)
+        .zip(nrm.chunks(3))
+        .map(|(p, n)| shaders::lecture::Vertex {
+            v_position: [p[0], p[1], p[2], 1.0],
+            v_normal: [n[0], n[1], n[2]],
+        })
+        .collect();
+    let n = std::mem::size_of::<shaders::lecture::Uniforms>();
+    let uniforms: shaders::lecture::Uniforms = bytemuck::pod_read_unaligned(&block[..n]);
+
+    let gpu = glint_runtime::Gpu::new(wgpu::Backends::VULKAN | wgpu::Backends::GL)
+        .expect("the harness found an adapter");
+    let format = wgpu::TextureFormat::Rgba8Unorm;
+    let desc = glint_runtime::program!(shaders::lecture, Uniforms);
+    let pipeline = glint_runtime::Pipeline::new(&gpu, &desc, format).expect("a pipeline");
+    let binding = pipeline.bind(&gpu, &uniforms);
+    let mesh = glint_runtime::Mesh::new(&gpu, &vertices, &indices);
+    let draw = glint_runtime::Draw {
+        pipeline: &pipeline,
+        mesh: &mesh,
+        binding: &binding,
+    };
+    let frame =
+        glint_runtime::render(&gpu, &[draw], format, size, size, [0.0; 4]).expect("a wgpu frame");
+
+    let (mut covered, mut one_only, mut worst) = (0usize, 0usize, 0u8);
+    let mut histogram = [0usize; 256];
+    for (i, p) in frame.pixels.iter().enumerate() {
+        let (x, y) = (i as u32 % size, i as u32 / size);
+        // GL's rows start at the bottom, wgpu's at the top.
+        let at = (((size - 1 - y) * size + x) * 4) as usize;
+        let theirs = &webgl[at..at + 4];
+        let ours: Vec<u8> = p.iter().map(|c| (c * 255.0).round() as u8).collect();
+        if (ours[3] > 0) != (theirs[3] > 0) {
+            one_only += 1;
+            continue;
+        }
+        if ours[3] > 0 {
+            covered += 1;
+            let d = (0..4)
+                .map(|c| ours[c].abs_diff(theirs[c]))
+                .max()
+                .unwrap_or(0);
+            histogram[d as usize] += 1;
+            worst = worst.max(d);
+        }
+    }
+    assert!(covered > 1000, "only {covered} pixels covered in both");
+    assert!(
+        one_only * 100 <= (size * size) as usize,
+        "{one_only} pixels covered in one frame only"
+    );
+    let mean = histogram
+        .iter()
+        .enumerate()
+        .map(|(d, n)| d * n)
+        .sum::<usize>() as f64
+        / covered as f64;
+    let over = histogram[3..].iter().sum::<usize>();
+    eprintln!(
+        "playground preview against wgpu: {covered} pixels covered in both, {one_only} in one; differences {:?}, mean {mean:.3}/255",
+        &histogram[..=worst as usize]
+    );
+    assert!(mean < 0.5, "mean difference {mean}/255");
+    assert!(over * 100 <= covered, "{over} pixels differ by over 2/255");
+    assert!(worst <= 8, "covered pixels differ by up to {worst}/255");
+}
+
 glint_testkit::harness! {
+    #[needs(glint_testkit::tool("chromium"), glint_testkit::tool("wasm-bindgen"), glint_testkit::GPU)] the_preview_draws_what_wgpu_draws,
     #[needs(glint_testkit::tool("chromium"), glint_testkit::tool("wasm-bindgen"))] the_lecture_compiles_draws_reports_errors_and_shares,
     #[needs(glint_testkit::tool("chromium"), glint_testkit::tool("wasm-bindgen"))] vert_and_frag_links_open_those_files,
 }

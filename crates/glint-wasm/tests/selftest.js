@@ -74,6 +74,17 @@ async function main() {
   out.vertex = pg.state.vertex;
   out.fragment = pg.state.fragment;
   out.layout = pg.state.result.layout;
+  if (scenario === 'frame') {
+    // A 64x64 frame on a transparent background, and the mesh and uniform bytes it drew.
+    const c = pg.preview.canvas;
+    const size = [c.width, c.height];
+    c.width = 64; c.height = 64;
+    pg.preview.clear = [0, 0, 0, 0];
+    pg.redraw();
+    const m = pg.preview.last.mesh;
+    out.frame = { size: 64, pixels: Array.from(pixels()), block: Array.from(pg.preview.last.blocks[0]), pos: m.pos, nrm: m.nrm, idx: m.idx };
+    [c.width, c.height] = size;
+  }
   if (scenario !== 'main') return;
 
   // Moving a control changes the preview.
@@ -92,21 +103,25 @@ async function main() {
   // The compile in the page, many times: the wasm call alone, and what an edit costs up to
   // the new frame without the debounce (compile, panels, controls, draw, read back).
   const files = JSON.stringify(pg.state.files);
-  for (let i = 0; i < 5; i++) compile(files, pg.state.vertex, pg.state.fragment);
+  // Warm: V8 compiles the module's hot functions again with its optimizing tier.
+  for (let i = 0; i < 50; i++) compile(files, pg.state.vertex, pg.state.fragment);
   const runs = [];
-  for (let i = 0; i < 200; i++) {
+  for (let i = 0; i < 300; i++) {
     const t0 = performance.now();
     compile(files, pg.state.vertex, pg.state.fragment);
     runs.push(performance.now() - t0);
   }
-  out.compile_ms = { median: median(runs), mean: runs.reduce((a, b) => a + b, 0) / runs.length, min: Math.min(...runs), runs: runs.length };
-  const frame = [];
+  const pct = (p) => [...runs].sort((a, b) => a - b)[Math.floor(p * (runs.length - 1))];
+  out.compile_ms = { median: median(runs), mean: runs.reduce((a, b) => a + b, 0) / runs.length, min: Math.min(...runs), p10: pct(0.1), p90: pct(0.9), runs: runs.length };
+  const frame = [], link = [];
   for (let i = 0; i < 30; i++) {
     const t0 = performance.now();
     pg.compileNow();
     pixels();
     frame.push(performance.now() - t0);
+    link.push(pg.stats.lastLinkMs);
   }
+  out.link_ms = median(link);
   out.edit_to_frame_ms = { median: median(frame), runs: frame.length };
   const noFrame = [];
   for (let i = 0; i < 30; i++) {

@@ -18,7 +18,7 @@ const preview = new Preview($('preview'));
 let valueOf = () => null;
 let timer = null;
 // What the tests and the benchmark read.
-const stats = { compiles: 0, lastCompileMs: 0, frames: 0, lastEditToFrameMs: null };
+const stats = { compiles: 0, lastCompileMs: 0, lastLinkMs: 0, frames: 0, lastEditToFrameMs: null };
 let editStart = null;
 
 // ---- loading: a share link, ?vert=&frag=, or the lecture ----
@@ -320,7 +320,9 @@ function renderOutput() {
 function updatePreview() {
   const r = state.result;
   const es = r.targets['glsl-es300'];
+  const t0 = performance.now();
   const err = preview.setProgram(es.vertex, es.fragment, r.reflection);
+  stats.lastLinkMs = performance.now() - t0;
   showPreviewError(err);
   if (err) return;
   valueOf = buildControls($('controls'), r.reflection.uniform_blocks, scene, memory, redraw);
@@ -419,7 +421,7 @@ async function main() {
 
 // For tests and the benchmark: the state, and the page's own functions.
 window.playground = {
-  state, stats, preview, compileNow, share, encodeProgram,
+  state, stats, preview, compileNow, share, encodeProgram, redraw,
   setFile(name, text) { state.files[name] = text; if (state.active === name) $('code').value = text; renderTabs(); },
   selectFile,
   ready: main().then(() => true, (e) => { setStatus('error', 'the playground failed to start: ' + e.message); document.body.dataset.compile = 'failed'; return false; }),

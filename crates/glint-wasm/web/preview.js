@@ -151,6 +151,9 @@ export class Preview {
     this.program = null;
     this.meshName = '';
     this.frames = 0;
+    this.clear = [0.08, 0.09, 0.11, 1];
+    // What the last frame drew with (the test draws the same with wgpu).
+    this.last = { mesh: null, blocks: [] };
     if (this.gl) this.checker = this.checkerboard();
   }
 
@@ -232,6 +235,7 @@ export class Preview {
     gl.bufferData(gl.ELEMENT_ARRAY_BUFFER, new Uint32Array(m.idx), gl.STATIC_DRAW);
     this.count = m.idx.length;
     this.meshName = name;
+    this.last.mesh = m;
   }
 
   // Draws with `valueOf(member)` for each uniform block member; returns a GL error or null.
@@ -241,10 +245,12 @@ export class Preview {
     this.setMesh(mesh);
     const { p, blocks, samplers } = this.program;
     gl.useProgram(p);
-    blocks.forEach((b, i) => {
+    this.last.blocks = blocks.map((b, i) => {
+      const bytes = b.refl ? blockBytes(b.refl, b.size, valueOf) : new Uint8Array(b.size);
       gl.bindBuffer(gl.UNIFORM_BUFFER, b.buffer);
-      gl.bufferData(gl.UNIFORM_BUFFER, b.refl ? blockBytes(b.refl, b.size, valueOf) : new Uint8Array(b.size), gl.DYNAMIC_DRAW);
+      gl.bufferData(gl.UNIFORM_BUFFER, bytes, gl.DYNAMIC_DRAW);
       gl.bindBufferBase(gl.UNIFORM_BUFFER, i, b.buffer);
+      return bytes;
     });
     samplers.forEach((loc, i) => {
       gl.activeTexture(gl.TEXTURE0 + i);
@@ -254,7 +260,7 @@ export class Preview {
     gl.bindVertexArray(this.vao);
     gl.viewport(0, 0, this.canvas.width, this.canvas.height);
     gl.enable(gl.DEPTH_TEST);
-    gl.clearColor(0.08, 0.09, 0.11, 1);
+    gl.clearColor(...this.clear);
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
     gl.drawElements(gl.TRIANGLES, this.count, gl.UNSIGNED_INT, 0);
     this.frames++;
