@@ -215,6 +215,24 @@ fn the_lecture_compiles_draws_reports_errors_and_shares() {
         "{}",
         out["include_layout"]
     );
+    // `#pragma parameter Gain "gain" 2.0 0.0 4.0 0.5` in the included tab: the slider's range.
+    let gain = &out["gain"];
+    assert_eq!(
+        (&gain["min"], &gain["max"], &gain["step"], &gain["value"]),
+        (
+            &Value::from("0"),
+            &Value::from("4"),
+            &Value::from("0.5"),
+            &Value::from("2")
+        ),
+        "{gain}"
+    );
+    assert!(
+        gain["label"]
+            .as_str()
+            .is_some_and(|l| l.starts_with("gain (Gain)")),
+        "{gain}"
+    );
 
     eprintln!(
         "playground: compile {} ms (wasm call, median of {}; min {}, p10 {}, p90 {}), compile and panels {} ms, edit to frame {} ms without the debounce (read back; WebGL link {} ms), {} ms typed (150 ms debounce included, no read back), Rust {} ms",

@@ -149,9 +149,11 @@ async function main() {
   out.typo = shown();
 
   // A file of another tab, included.
-  pg.setFile('tint.glsl', 'uniform vec4 TintColor;\nvec4 tinted(vec4 c) { return c * TintColor; }\n');
+  pg.setFile('tint.glsl', '#pragma parameter Gain "gain" 2.0 0.0 4.0 0.5\nuniform float Gain;\nuniform vec4 TintColor;\nvec4 tinted(vec4 c) { return c * TintColor * Gain; }\n');
   await type(pg.state.fragment, '#version 150\n#include "tint.glsl"\nin vec4 color;\nvoid main() { gl_FragColor = tinted(color); }\n');
   out.include = shown();
+  const gain = $('input[data-uniform="Gain:float"]');
+  out.gain = gain && { min: gain.min, max: gain.max, step: gain.step, value: gain.value, label: gain.closest('label').textContent };
   out.include_layout = pg.state.result.layout;
 
   // Back to the lecture, shared.

@@ -317,6 +317,20 @@ function renderOutput() {
 
 // ---- preview ----
 
+// `#pragma parameter NAME "label" default min max [step]` (RetroArch's convention) in any
+// file: the slider of the uniform NAME.
+function pragmaParameters() {
+  const out = new Map();
+  const re = /^[ \t]*#[ \t]*pragma[ \t]+parameter[ \t]+(\w+)[ \t]+"([^"]*)"[ \t]+(\S+)[ \t]+(\S+)[ \t]+(\S+)(?:[ \t]+(\S+))?/gm;
+  for (const text of Object.values(state.files)) {
+    for (const [, name, label, value, min, max, step] of text.matchAll(re)) {
+      if ([value, min, max].some((x) => Number.isNaN(+x))) continue;
+      out.set(name, { label, value: +value, min: +min, max: +max, step: step && !Number.isNaN(+step) ? +step : (max - min) / 100 });
+    }
+  }
+  return out;
+}
+
 function updatePreview() {
   const r = state.result;
   const es = r.targets['glsl-es300'];
@@ -325,7 +339,7 @@ function updatePreview() {
   stats.lastLinkMs = performance.now() - t0;
   showPreviewError(err);
   if (err) return;
-  valueOf = buildControls($('controls'), r.reflection.uniform_blocks, scene, memory, redraw);
+  valueOf = buildControls($('controls'), r.reflection.uniform_blocks, scene, memory, redraw, pragmaParameters());
   redraw();
 }
 

@@ -80,8 +80,9 @@ function range(m) {
 }
 
 // Builds the controls for `blocks` into `root`; `onChange` runs on every change. Values that
-// the user set survive a recompile (by name and type). Returns `valueOf(member)`.
-export function buildControls(root, blocks, scene, memory, onChange) {
+// the user set survive a recompile (by name and type); `pragmas` gives sliders' ranges by
+// uniform name (`#pragma parameter`). Returns `valueOf(member)`.
+export function buildControls(root, blocks, scene, memory, onChange, pragmas = new Map()) {
   root.replaceChildren();
   const values = new Map();
   const add = (label, input, key) => {
@@ -109,14 +110,15 @@ export function buildControls(root, blocks, scene, memory, onChange) {
         input.addEventListener('input', () => { set(); onChange(); });
         add(`${m.name} (${m.type})`, input, key);
       } else {
-        const [lo, hi, step] = range(m);
+        const pragma = pragmas.get(m.name);
+        const [lo, hi, step] = pragma ? [pragma.min, pragma.max, pragma.step] : range(m);
         const inputs = [];
         const set = () => { values.set(m.name, inputs.map((i) => +i.value)); memory.set(key, inputs.map((i) => i.value)); };
         const saved = memory.get(key);
         for (let c = 0; c < n; c++) {
           const input = document.createElement('input');
           input.type = 'range'; input.min = lo; input.max = hi; input.step = step;
-          input.value = saved ? saved[c] : defaultScalar(m);
+          input.value = saved ? saved[c] : pragma ? pragma.value : defaultScalar(m);
           input.setAttribute('aria-label', n > 1 ? `${m.name}.${'xyzw'[c]}` : m.name);
           input.dataset.uniform = n > 1 ? `${key}.${'xyzw'[c]}` : key;
           input.addEventListener('input', () => { set(); onChange(); });
@@ -126,7 +128,7 @@ export function buildControls(root, blocks, scene, memory, onChange) {
         const span = document.createElement('span');
         span.className = 'inputs';
         span.append(...inputs);
-        add(`${m.name} (${m.type})`, span, null);
+        add(pragma ? `${pragma.label} (${m.name})` : `${m.name} (${m.type})`, span, null);
       }
     }
   }
