@@ -27,8 +27,8 @@ use std::collections::BTreeMap;
 
 use glint_build::codegen;
 use glint_core::{
-    compile_with_loader, render, Compiled, Diagnostic, Files, MemoryLoader, MessageFormat, Options,
-    Stage, Target,
+    compile_with_loader, render, Compiled, Diagnostic, Files, Input, MemoryLoader, MessageFormat,
+    Options, Stage, Target,
 };
 use serde_json::{json, Value};
 use wasm_bindgen::prelude::wasm_bindgen;
@@ -144,7 +144,7 @@ fn compile_tabs_keeping(
         Err(diags) => (
             json!({
                 "ok": false,
-                "diagnostics": diagnostics(&all, &diags),
+                "diagnostics": diagnostics(&all, &inputs, &diags),
                 "layout": [],
                 "reflection": null,
                 "targets": {},
@@ -154,7 +154,7 @@ fn compile_tabs_keeping(
             None,
         ),
         Ok(c) => {
-            let mut value = compiled(&all, &c);
+            let mut value = compiled(&all, &inputs, &c);
             if with_rust {
                 if let (Value::Object(v), Value::Object(r)) =
                     (&mut value, rust_json(&c, vertex, fragment))
@@ -167,7 +167,7 @@ fn compile_tabs_keeping(
     }
 }
 
-fn compiled(files: &Files, c: &Compiled) -> Value {
+fn compiled(files: &Files, inputs: &[Input], c: &Compiled) -> Value {
     let reflection = glint_core::reflect::reflect(c);
     let layout: Vec<Value> = reflection
         .uniform_blocks
@@ -201,7 +201,7 @@ fn compiled(files: &Files, c: &Compiled) -> Value {
     let errors = c.warnings.iter().any(Diagnostic::is_error);
     json!({
         "ok": !errors,
-        "diagnostics": diagnostics(files, &c.warnings),
+        "diagnostics": diagnostics(files, inputs, &c.warnings),
         "layout": layout,
         "reflection": serde_json::to_value(&reflection).unwrap_or(Value::Null),
         "targets": targets,
@@ -238,14 +238,40 @@ fn rust_module(c: &Compiled, vertex: &str, fragment: &str) -> Result<String, Str
     ))
 }
 
-/// The diagnostics as `--message-format json` writes them (one object a line), as an array.
-fn diagnostics(files: &Files, diags: &[Diagnostic]) -> Value {
+/// The diagnostics as `--message-format json` writes them (one object a line), as an array;
+/// a warning the language server can fix also gets `fix`: `{title, file, text}`, the whole
+/// file's text with the fix applied.
+fn diagnostics(files: &Files, inputs: &[Input], diags: &[Diagnostic]) -> Value {
     let text = render(files, diags, MessageFormat::Json, false);
     Value::Array(
         text.lines()
-            .filter_map(|l| serde_json::from_str::<Value>(l).ok())
+            .zip(diags)
+            .filter_map(|(l, d)| {
+                let mut v = serde_json::from_str::<Value>(l).ok()?;
+                if let (Some(fix), Value::Object(o)) = (fix_of(files, inputs, d), &mut v) {
+                    o.insert("fix".into(), fix);
+                }
+                Some(v)
+            })
             .collect(),
     )
+}
+
+/// The language server's fix of warning `d` (`glint_lsp::fixes`), applied to its file.
+fn fix_of(files: &Files, inputs: &[Input], d: &Diagnostic) -> Option<Value> {
+    if d.is_error() {
+        return None;
+    }
+    let span = d.primary_span()?;
+    let f = files.get(span.file);
+    // An included file has no stage of its own.
+    let stage = inputs.iter().find(|i| i.file == span.file).map(|i| i.stage);
+    let fix = glint_lsp::fixes::fix(d, &f.text, span.start as usize, span.end as usize, stage)?;
+    Some(json!({
+        "title": fix.title,
+        "file": f.name,
+        "text": glint_lsp::fixes::apply(&f.text, &fix.edits),
+    }))
 }
 
 /// A problem with the request itself, in the diagnostics' shape.
@@ -320,6 +346,10 @@ mod tests {
             .find(|d| d["code"] == "W1001")
             .expect("W1001");
         assert_eq!(w1001["file"], "lecture.vert");
+        // The language server's fix, applied to the file.
+        let fixed = w1001["fix"]["text"].as_str().expect("W1001's fix");
+        assert!(fixed.contains("max(length("), "{fixed}");
+        assert_eq!(w1001["fix"]["file"], "lecture.vert");
         assert_eq!(w1001["line"], 19); // normalize( LightPosition.xyz - pos )
     }
 

@@ -192,6 +192,20 @@ fn the_lecture_compiles_draws_reports_errors_and_shares() {
         "the WGSL panel shows the vertex entry point"
     );
 
+    // The lints' fixes are offered; W1006's (gl_FragColor) applied compiles without it.
+    assert!(
+        out["fixes"].as_array().is_some_and(|f| f.len() >= 3),
+        "{}",
+        out["fixes"]
+    );
+    assert_eq!(out["w1006_before"], 1);
+    assert_eq!(out["w1006_after"], 0, "{}", out["fixed_fragment"]);
+    assert_eq!(out["fixed_compile"], "ok");
+    assert!(!out["fixed_fragment"]
+        .as_str()
+        .unwrap_or("gl_FragColor")
+        .contains("gl_FragColor"));
+
     // The typo: an error at lecture.frag line 8, in the list and in the gutter.
     let typo = &out["typo"];
     assert_eq!(typo["compile"], "error");

@@ -144,6 +144,17 @@ async function main() {
   await until('the frame after an edit', () => pg.stats.lastEditToFrameMs !== null);
   out.typed_edit_to_frame_ms = pg.stats.lastEditToFrameMs;
 
+  // The lints' fixes: W1006's on gl_FragColor, applied.
+  pg.selectFile(pg.state.fragment);
+  const warnings = (code) => pg.state.result.diagnostics.filter((d) => d.code === code && d.file === pg.state.fragment).length;
+  out.fixes = [...document.querySelectorAll('#diagnostics .fix')].map((b) => b.textContent);
+  const w1006 = [...document.querySelectorAll('#diagnostics li')].find((li) => li.textContent.includes('W1006') && li.textContent.includes(pg.state.fragment + ':'));
+  out.w1006_before = warnings('W1006');
+  w1006?.querySelector('.fix')?.click();
+  out.w1006_after = warnings('W1006');
+  out.fixed_fragment = pg.state.files[pg.state.fragment];
+  out.fixed_compile = document.body.dataset.compile;
+
   // A typo in the fragment shader: its error at its line, in the list and the gutter.
   await type(pg.state.fragment, lecture[pg.state.fragment].replace('gl_FragColor = color;', 'gl_FragColor = colr;'));
   out.typo = shown();

@@ -222,6 +222,19 @@ function renderDiagnostics() {
     }
     if (d.file && d.file in state.files) b.addEventListener('click', () => goTo(d.file, d.line, d.column));
     li.append(b);
+    // The language server's fix, as its code action offers it.
+    if (d.fix && d.fix.file in state.files) {
+      const f = document.createElement('button');
+      f.type = 'button';
+      f.className = 'fix';
+      f.textContent = 'fix: ' + d.fix.title;
+      f.addEventListener('click', () => {
+        state.files[d.fix.file] = d.fix.text;
+        selectFile(d.fix.file);
+        compileNow();
+      });
+      li.append(f);
+    }
     list.append(li);
   }
   if (!diags.length) {
