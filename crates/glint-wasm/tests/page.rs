@@ -1,0 +1,388 @@
+//! The playground in headless Chromium: the site built once by the code `cargo xtask
+//! playground` runs (`xtask::build_playground`: the release wasm, wasm-bindgen's glue, the
+//! page), served by `xtask::serve`, and driven by `tests/selftest.js`, which acts on the page
+//! as a user would and writes what the page then shows as JSON.
+//!
+//! Chromium's `--dump-dom` prints the page once its load event fires: the script holds the
+//! load with an image this test's second server answers only when the script asks, so the
+//! page runs in real time (a virtual time budget would make `performance.now` virtual too,
+//! and the timings the script records meaningless).
+
+#![allow(clippy::print_stderr)] // the measured timings are printed for BENCHMARKS.md
+
+use std::io::{BufRead as _, BufReader, Read as _};
+use std::net::TcpListener;
+use std::path::PathBuf;
+use std::process::{Command, Stdio};
+use std::sync::OnceLock;
+
+use serde_json::Value;
+
+const LECTURE_VERT: &str = include_str!("../../../shaders/glsl/lecture.vert");
+const LECTURE_FRAG: &str = include_str!("../../../shaders/glsl/lecture.frag");
+
+/// The built site and the port it is served on: built once for every test of the run.
+fn site() -> &'static (PathBuf, u16) {
+    static SITE: OnceLock<(PathBuf, u16)> = OnceLock::new();
+    SITE.get_or_init(|| {
+        let target = std::env::var_os("CARGO_TARGET_DIR")
+            .map_or_else(|| xtask::workspace_root().join("target"), PathBuf::from);
+        let options = xtask::BuildOptions::new(target.join("playground-test"));
+        let dir = xtask::build_playground(&options).unwrap_or_else(|e| panic!("{e}"));
+        // The page as the site has it, with the test's script after the page's own.
+        let index = std::fs::read_to_string(dir.join("index.html")).expect("index.html");
+        let test_page = index.replace(
+            "</body>",
+            "<script type=\"module\" src=\"selftest.js\"></script>\n</body>",
+        );
+        assert_ne!(test_page, index, "index.html has a </body>");
+        std::fs::write(dir.join("selftest.html"), test_page).expect("selftest.html");
+        std::fs::write(dir.join("selftest.js"), include_str!("selftest.js")).expect("selftest.js");
+        let listener = TcpListener::bind("127.0.0.1:0").expect("a local port");
+        let port = listener.local_addr().expect("an address").port();
+        let served = dir.clone();
+        std::thread::spawn(move || xtask::serve(&served, listener));
+        (dir, port)
+    })
+}
+
+/// Holds every request until one asks for `/release`, then drops them all (the held image
+/// fails, the page's load event fires). Returns the port.
+fn hold_server() -> u16 {
+    let listener = TcpListener::bind("127.0.0.1:0").expect("a local port");
+    let port = listener.local_addr().expect("an address").port();
+    std::thread::spawn(move || {
+        let mut held = Vec::new();
+        for stream in listener.incoming() {
+            let Ok(stream) = stream else { break };
+            let mut line = String::new();
+            let _ = BufReader::new(&stream).read_line(&mut line);
+            if line.contains("/release") {
+                break;
+            }
+            held.push(stream);
+        }
+    });
+    port
+}
+
+/// Opens `selftest.html` with `query` (after `?`, without the hold port) and `hash`, and
+/// returns what the script wrote.
+fn run_page(query: &str, hash: &str) -> Value {
+    let (_, port) = site();
+    // One Chromium at a time: the timings the script records are not another's.
+    static ONE: std::sync::Mutex<()> = std::sync::Mutex::new(());
+    let _one = ONE
+        .lock()
+        .unwrap_or_else(std::sync::PoisonError::into_inner);
+    let hold = hold_server();
+    let url = format!("http://127.0.0.1:{port}/selftest.html?hold={hold}&{query}{hash}");
+    let chromium = glint_testkit::tool_path("chromium").expect("the harness found chromium");
+    let profile =
+        std::env::temp_dir().join(format!("glint-playground-{}-{hold}", std::process::id()));
+    let mut child = Command::new(chromium)
+        .args([
+            "--headless=new",
+            "--no-sandbox",
+            "--use-angle=swiftshader",
+            "--enable-unsafe-swiftshader",
+            "--disable-gpu-sandbox",
+            "--no-first-run",
+            "--disable-extensions",
+            // A script that never releases the load still ends.
+            "--timeout=120000",
+            "--window-size=1280,800",
+        ])
+        .arg(format!("--user-data-dir={}", profile.display()))
+        .arg("--dump-dom")
+        .arg(&url)
+        .stdout(Stdio::piped())
+        .stderr(Stdio::null())
+        .spawn()
+        .expect("chromium starts");
+    let mut dom = String::new();
+    child
+        .stdout
+        .take()
+        .expect("stdout")
+        .read_to_string(&mut dom)
+        .expect("the DOM");
+    let _ = child.wait();
+    let _ = std::fs::remove_dir_all(&profile);
+    let json = dom
+        .split("<pre id=\"selftest\">")
+        .nth(1)
+        .and_then(|r| r.split("</pre>").next())
+        .unwrap_or_else(|| {
+            panic!(
+                "no result in the page {url}:\n{}",
+                &dom[..dom.len().min(3000)]
+            )
+        });
+    let json = json
+        .replace("&lt;", "<")
+        .replace("&gt;", ">")
+        .replace("&quot;", "\"")
+        .replace("&amp;", "&");
+    let out: Value = serde_json::from_str(&json).unwrap_or_else(|e| panic!("{e}: {json}"));
+    assert_eq!(
+        out["errors"],
+        Value::Array(vec![]),
+        "the script failed: {}",
+        out["errors"]
+    );
+    assert_eq!(
+        out["started"], true,
+        "the page did not start: {}",
+        out["initial"]["status"]
+    );
+    out
+}
+
+fn the_lecture(out: &Value) {
+    assert_eq!(out["vertex"], "lecture.vert");
+    assert_eq!(out["fragment"], "lecture.frag");
+    assert_eq!(out["files"]["lecture.vert"], LECTURE_VERT);
+    assert_eq!(out["files"]["lecture.frag"], LECTURE_FRAG);
+    assert_eq!(out["files"].as_object().map(|f| f.len()), Some(2));
+}
+
+fn offset(layout: &Value, name: &str) -> Option<u64> {
+    layout.as_array()?.iter().find(|m| m["name"] == name)?["offset"].as_u64()
+}
+
+/// The default page: the lecture compiles without error, its table shows the offsets, a
+/// control changes the pixels, a typo is an error at its line, an include of another tab
+/// compiles; the share link it makes opens the same program.
+fn the_lecture_compiles_draws_reports_errors_and_shares() {
+    let out = run_page("selftest=main", "");
+    the_lecture(&out);
+    let initial = &out["initial"];
+    assert_eq!(initial["compile"], "ok", "{}", initial["status"]);
+    assert_eq!(initial["errors"], Value::Array(vec![]));
+    // The layout table's row: name, type, offset, size, strides.
+    assert_eq!(initial["model_view"][0], "ModelView");
+    assert_eq!(initial["model_view"][2], "48");
+    assert_eq!(initial["model_view"][3], "64");
+    assert_eq!(initial["model_view"][5], "16", "ModelView's matrix stride");
+    assert_eq!(initial["shininess"][2], "192");
+    assert_eq!(initial["shininess"][1], "float");
+
+    // The preview drew the sphere, and moving the diffuse colour redrew it differently.
+    assert!(
+        out["lit"].as_u64().unwrap_or(0) > 2000,
+        "lit pixels: {}",
+        out["lit"]
+    );
+    assert_eq!(
+        out["has_picker"], true,
+        "a colour picker for DiffuseProduct"
+    );
+    assert_eq!(out["has_slider"], true, "a slider for Shininess");
+    assert_eq!(out["redrawn"], true);
+    let changed = out["control_changed_pixels"].as_u64().unwrap_or(0);
+    assert!(changed > 1000, "only {changed} pixels changed");
+
+    assert_eq!(
+        out["rust_module"], true,
+        "the Rust panel shows the generated module"
+    );
+    assert_eq!(
+        out["wgsl_panel"], true,
+        "the WGSL panel shows the vertex entry point"
+    );
+
+    // The lints' fixes are offered; W1006's (gl_FragColor) applied compiles without it.
+    assert!(
+        out["fixes"].as_array().is_some_and(|f| f.len() >= 3),
+        "{}",
+        out["fixes"]
+    );
+    assert_eq!(out["w1006_before"], 1);
+    assert_eq!(out["w1006_after"], 0, "{}", out["fixed_fragment"]);
+    assert_eq!(out["fixed_compile"], "ok");
+    assert!(!out["fixed_fragment"]
+        .as_str()
+        .unwrap_or("gl_FragColor")
+        .contains("gl_FragColor"));
+
+    // The typo: an error at lecture.frag line 8, in the list and in the gutter.
+    let typo = &out["typo"];
+    assert_eq!(typo["compile"], "error");
+    let first = typo["errors"][0].as_str().unwrap_or("");
+    assert!(first.starts_with("lecture.frag:8:"), "{}", typo["errors"]);
+    assert!(
+        typo["messages"][0].as_str().unwrap_or("").contains("colr"),
+        "{}",
+        typo["messages"]
+    );
+    assert_eq!(typo["gutter_errors"], serde_json::json!([8]));
+
+    // The include of another tab.
+    let include = &out["include"];
+    assert_eq!(include["compile"], "ok", "{}", include["status"]);
+    assert!(include["tabs"]
+        .as_array()
+        .is_some_and(|t| t.iter().any(|n| n == "tint.glsl")));
+    assert!(
+        offset(&out["include_layout"], "TintColor").is_some(),
+        "{}",
+        out["include_layout"]
+    );
+    // `#pragma parameter Gain "gain" 2.0 0.0 4.0 0.5` in the included tab: the slider's range.
+    let gain = &out["gain"];
+    assert_eq!(
+        (&gain["min"], &gain["max"], &gain["step"], &gain["value"]),
+        (
+            &Value::from("0"),
+            &Value::from("4"),
+            &Value::from("0.5"),
+            &Value::from("2")
+        ),
+        "{gain}"
+    );
+    assert!(
+        gain["label"]
+            .as_str()
+            .is_some_and(|l| l.starts_with("gain (Gain)")),
+        "{gain}"
+    );
+
+    eprintln!(
+        "playground: compile {} ms (wasm call, median of {}; min {}, p10 {}, p90 {}), compile and panels {} ms, edit to frame {} ms without the debounce (read back; WebGL link {} ms), {} ms typed (150 ms debounce included, no read back), Rust {} ms",
+        out["compile_ms"]["median"], out["compile_ms"]["runs"], out["compile_ms"]["min"], out["compile_ms"]["p10"], out["compile_ms"]["p90"], out["compile_now_ms"], out["edit_to_frame_ms"]["median"], out["link_ms"], out["typed_edit_to_frame_ms"], out["rust_ms"]
+    );
+
+    // The share link opens the same program.
+    let share = out["share"].as_str().expect("a share link");
+    let hash = share
+        .find("#p=")
+        .map(|at| &share[at..])
+        .expect("the program in the fragment");
+    let shared = run_page("selftest=load", hash);
+    the_lecture(&shared);
+    assert_eq!(shared["initial"]["compile"], "ok");
+    assert_eq!(offset(&shared["layout"], "Shininess"), Some(192));
+}
+
+/// `?vert=URL&frag=URL` opens those files (relative URLs, same origin).
+fn vert_and_frag_links_open_those_files() {
+    let out = run_page(
+        "selftest=load&vert=shaders/lecture.vert&frag=shaders/lecture.frag",
+        "",
+    );
+    the_lecture(&out);
+    assert_eq!(
+        out["initial"]["compile"], "ok",
+        "{}",
+        out["initial"]["status"]
+    );
+    assert_eq!(offset(&out["layout"], "ModelView"), Some(48));
+    // A file that is not there: said, and the lecture instead.
+    let missing = run_page(
+        "selftest=load&vert=shaders/nothing.vert&frag=shaders/lecture.frag",
+        "",
+    );
+    the_lecture(&missing);
+    let status = missing["initial"]["status"].as_str().unwrap_or("");
+    assert!(
+        status.contains("cannot open") && status.contains("nothing.vert: 404"),
+        "{status}"
+    );
+}
+
+/// The preview's frame of the lecture equals wgpu's frame of the same mesh and uniform bytes
+/// (glint's WGSL/SPIR-V through glint-runtime), within the tolerance of
+/// crates/glint-runtime/tests/webgl2.rs: over the pixels covered in both, the mean of each
+/// pixel's largest channel difference under 0.5/255, at most 1 % over 2/255, none over
+/// 8/255; at most 1 % of the frame covered in one only.
+fn the_preview_draws_what_wgpu_draws() {
+    let out = run_page("selftest=frame", "");
+    let f = &out["frame"];
+    let floats = |v: &Value| -> Vec<f32> {
+        v.as_array()
+            .expect("numbers")
+            .iter()
+            .map(|x| x.as_f64().expect("a number") as f32)
+            .collect()
+    };
+    let size = f["size"].as_u64().expect("a size") as u32;
+    let (pos, nrm) = (floats(&f["pos"]), floats(&f["nrm"]));
+    let indices: Vec<u32> = floats(&f["idx"]).into_iter().map(|i| i as u32).collect();
+    let block: Vec<u8> = floats(&f["block"]).into_iter().map(|b| b as u8).collect();
+    let webgl: Vec<u8> = floats(&f["pixels"]).into_iter().map(|b| b as u8).collect();
+    assert_eq!(webgl.len(), (size * size * 4) as usize);
+    let vertices: Vec<shaders::lecture::Vertex> = pos
+        .chunks(3)
+        .zip(nrm.chunks(3))
+        .map(|(p, n)| shaders::lecture::Vertex {
+            v_position: [p[0], p[1], p[2], 1.0],
+            v_normal: [n[0], n[1], n[2]],
+        })
+        .collect();
+    let n = std::mem::size_of::<shaders::lecture::Uniforms>();
+    let uniforms: shaders::lecture::Uniforms = bytemuck::pod_read_unaligned(&block[..n]);
+
+    let gpu = glint_runtime::Gpu::new(wgpu::Backends::VULKAN | wgpu::Backends::GL)
+        .expect("the harness found an adapter");
+    let format = wgpu::TextureFormat::Rgba8Unorm;
+    let desc = glint_runtime::program!(shaders::lecture, Uniforms);
+    let pipeline = glint_runtime::Pipeline::new(&gpu, &desc, format).expect("a pipeline");
+    let binding = pipeline.bind(&gpu, &uniforms);
+    let mesh = glint_runtime::Mesh::new(&gpu, &vertices, &indices);
+    let draw = glint_runtime::Draw {
+        pipeline: &pipeline,
+        mesh: &mesh,
+        binding: &binding,
+    };
+    let frame =
+        glint_runtime::render(&gpu, &[draw], format, size, size, [0.0; 4]).expect("a wgpu frame");
+
+    let (mut covered, mut one_only, mut worst) = (0usize, 0usize, 0u8);
+    let mut histogram = [0usize; 256];
+    for (i, p) in frame.pixels.iter().enumerate() {
+        let (x, y) = (i as u32 % size, i as u32 / size);
+        // GL's rows start at the bottom, wgpu's at the top.
+        let at = (((size - 1 - y) * size + x) * 4) as usize;
+        let theirs = &webgl[at..at + 4];
+        let ours: Vec<u8> = p.iter().map(|c| (c * 255.0).round() as u8).collect();
+        if (ours[3] > 0) != (theirs[3] > 0) {
+            one_only += 1;
+            continue;
+        }
+        if ours[3] > 0 {
+            covered += 1;
+            let d = (0..4)
+                .map(|c| ours[c].abs_diff(theirs[c]))
+                .max()
+                .unwrap_or(0);
+            histogram[d as usize] += 1;
+            worst = worst.max(d);
+        }
+    }
+    assert!(covered > 1000, "only {covered} pixels covered in both");
+    assert!(
+        one_only * 100 <= (size * size) as usize,
+        "{one_only} pixels covered in one frame only"
+    );
+    let mean = histogram
+        .iter()
+        .enumerate()
+        .map(|(d, n)| d * n)
+        .sum::<usize>() as f64
+        / covered as f64;
+    let over = histogram[3..].iter().sum::<usize>();
+    eprintln!(
+        "playground preview against wgpu: {covered} pixels covered in both, {one_only} in one; differences {:?}, mean {mean:.3}/255",
+        &histogram[..=worst as usize]
+    );
+    assert!(mean < 0.5, "mean difference {mean}/255");
+    assert!(over * 100 <= covered, "{over} pixels differ by over 2/255");
+    assert!(worst <= 8, "covered pixels differ by up to {worst}/255");
+}
+
+glint_testkit::harness! {
+    #[needs(glint_testkit::tool("chromium"), glint_testkit::tool("wasm-bindgen"), glint_testkit::GPU)] the_preview_draws_what_wgpu_draws,
+    #[needs(glint_testkit::tool("chromium"), glint_testkit::tool("wasm-bindgen"))] the_lecture_compiles_draws_reports_errors_and_shares,
+    #[needs(glint_testkit::tool("chromium"), glint_testkit::tool("wasm-bindgen"))] vert_and_frag_links_open_those_files,
+}
