@@ -56,7 +56,7 @@ pub use lower::{
     load_includes, lower_program, texture_function, Block, ClipSpace, Input, Interface,
     LoweredStage, Options, Program, Resource, Sampler, Uniform,
 };
-pub use polyfill::atomic_builtin;
+pub use polyfill::{atomic_builtin, barrier_builtin};
 pub use pp::{check_macro_name, preprocess, Preprocessed};
 pub use srcmap::SourceMap;
 pub use types::{is_std140_padding, Scalar, Ty};

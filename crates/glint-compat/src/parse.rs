@@ -41,6 +41,9 @@ pub struct Qualifiers {
     pub precision: Vec<usize>,
     /// Every other qualifier token (`centroid`, `invariant`, memory qualifiers, ...).
     pub other: Vec<usize>,
+    /// The `in` of a `const in` parameter (GLSL 4.60, 6.1.1): it says nothing `const` does
+    /// not, and naga takes `const` alone.
+    pub redundant_in: Option<usize>,
     pub range: Range<usize>,
 }
 
@@ -426,6 +429,12 @@ impl<'a> Parser<'a> {
     }
 
     fn qualifiers(&mut self) -> PResult<Qualifiers> {
+        self.qualifiers_of(false)
+    }
+
+    /// Qualifiers of a declaration, or of a function's parameter (`param`), which may be
+    /// `const in` (`in const` too: GLSL 4.20 takes qualifiers in any order).
+    fn qualifiers_of(&mut self, param: bool) -> PResult<Qualifiers> {
         let mut q = Qualifiers {
             range: self.pos..self.pos,
             ..Qualifiers::default()
@@ -457,6 +466,22 @@ impl<'a> Parser<'a> {
                 }
                 q.layout_ranges.push(i..self.pos);
             } else if let Some(s) = storage_of(&t.text) {
+                if let Some((prev_s, prev)) = q.storage.filter(|_| param) {
+                    match (prev_s, s) {
+                        (Storage::Const, Storage::In) if q.redundant_in.is_none() => {
+                            q.redundant_in = Some(i);
+                            self.pos += 1;
+                            continue;
+                        }
+                        (Storage::In, Storage::Const) if q.redundant_in.is_none() => {
+                            q.storage = Some((s, i));
+                            q.redundant_in = Some(prev);
+                            self.pos += 1;
+                            continue;
+                        }
+                        _ => {}
+                    }
+                }
                 if let Some((_, prev)) = q.storage {
                     // `centroid in` etc. are separate tokens; two storage words are an error.
                     return Err(Diagnostic::error(
@@ -688,7 +713,7 @@ impl<'a> Parser<'a> {
                 self.pos += 1;
             }
             while !self.peek_is(")") {
-                let pq = self.qualifiers()?;
+                let pq = self.qualifiers_of(true)?;
                 let pty = self.type_spec()?;
                 let pname = if self.peek().is_some_and(Token::is_ident) {
                     Some(self.ident("a parameter name")?)

@@ -35,6 +35,14 @@ int glint_atomicAdd(inout int m, int v) { int o = m; m = o + v; return o; }",
         definition: "uint glint_atomicAnd(inout uint m, uint v) { uint o = m; m = o & v; return o; }
 int glint_atomicAnd(inout int m, int v) { int o = m; m = o & v; return o; }",
     },
+    // The value it read, and `v` stored where that value equals `c` (the compare-exchange).
+    Polyfill {
+        builtin: "atomicCompSwap",
+        name: "glint_atomicCompSwap",
+        optional: false,
+        definition: "uint glint_atomicCompSwap(inout uint m, uint c, uint v) { uint o = m; if (o == c) m = v; return o; }
+int glint_atomicCompSwap(inout int m, int c, int v) { int o = m; if (o == c) m = v; return o; }",
+    },
     Polyfill {
         builtin: "atomicExchange",
         name: "glint_atomicExchange",
@@ -112,6 +120,14 @@ vec4 glint_rect_coord(vec4 p, vec2 size) { return vec4(p.xy / size, p.zw); }",
         optional: false,
         definition: "",
     },
+    // GLSL's memory barriers, which naga's GLSL front end lacks: glint-core turns each call of
+    // these empty functions into the memory barrier itself (`barrier_builtin` names them).
+    Polyfill {
+        builtin: "groupMemoryBarrier",
+        name: "glint_groupMemoryBarrier",
+        optional: false,
+        definition: "void glint_groupMemoryBarrier() {}",
+    },
     // The adjugate over the determinant (mat3: the rows of the inverse are the cross products
     // of the columns; mat4: by its 2x2 minors). A singular matrix divides by zero, as
     // GLSL leaves undefined.
@@ -173,6 +189,41 @@ mat3x4 glint_matrixCompMult(mat3x4 a, mat3x4 b) { return mat3x4(a[0] * b[0], a[1
 mat4x2 glint_matrixCompMult(mat4x2 a, mat4x2 b) { return mat4x2(a[0] * b[0], a[1] * b[1], a[2] * b[2], a[3] * b[3]); }
 mat4x3 glint_matrixCompMult(mat4x3 a, mat4x3 b) { return mat4x3(a[0] * b[0], a[1] * b[1], a[2] * b[2], a[3] * b[3]); }",
     },
+    Polyfill {
+        builtin: "memoryBarrier",
+        name: "glint_memoryBarrier",
+        optional: false,
+        definition: "void glint_memoryBarrier() {}",
+    },
+    Polyfill {
+        builtin: "memoryBarrierBuffer",
+        name: "glint_memoryBarrierBuffer",
+        optional: false,
+        definition: "void glint_memoryBarrierBuffer() {}",
+    },
+    Polyfill {
+        builtin: "memoryBarrierImage",
+        name: "glint_memoryBarrierImage",
+        optional: false,
+        definition: "void glint_memoryBarrierImage() {}",
+    },
+    Polyfill {
+        builtin: "memoryBarrierShared",
+        name: "glint_memoryBarrierShared",
+        optional: false,
+        definition: "void glint_memoryBarrierShared() {}",
+    },
+    // The fractional part, and the whole part through `i`, both with the sign of x (GLSL
+    // 4.60, 8.3); naga's front end takes no output argument.
+    Polyfill {
+        builtin: "modf",
+        name: "glint_modf",
+        optional: false,
+        definition: "float glint_modf(float x, out float i) { i = trunc(x); return x - i; }
+vec2 glint_modf(vec2 x, out vec2 i) { i = trunc(x); return x - i; }
+vec3 glint_modf(vec3 x, out vec3 i) { i = trunc(x); return x - i; }
+vec4 glint_modf(vec4 x, out vec4 i) { i = trunc(x); return x - i; }",
+    },
     // The first argument is a column, the second a row: column i of the result is c * r[i].
     Polyfill {
         builtin: "outerProduct",
@@ -210,6 +261,18 @@ pub fn atomic_builtin(name: &str) -> Option<&'static str> {
     POLYFILLS
         .iter()
         .find(|p| p.name == name && p.builtin.starts_with("atomic"))
+        .map(|p| p.builtin)
+}
+
+/// The memory barrier built-in whose polyfill is `name` (glint-core writes the barrier).
+pub fn barrier_builtin(name: &str) -> Option<&'static str> {
+    POLYFILLS
+        .iter()
+        .find(|p| {
+            p.name == name
+                && p.definition.starts_with("void ")
+                && p.builtin.contains("emoryBarrier")
+        })
         .map(|p| p.builtin)
 }
 

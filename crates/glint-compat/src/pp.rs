@@ -425,6 +425,35 @@ pub fn preprocess_with(
     if !chunk.is_empty() {
         append(&mut out, pp.expand(chunk));
     }
+    // A line continuation (a backslash at the end of a line) is GLSL 4.20's and ES 3.00's,
+    // and GL_ARB_shading_language_420pack's (glslang refuses it elsewhere; in a comment it
+    // ends the comment there). glint joins the lines in every version: a warning says that a
+    // driver may not.
+    if !pp.version.at_least(420, 300)
+        && !extensions
+            .iter()
+            .any(|(n, b, _)| n == "GL_ARB_shading_language_420pack" && b != "disable")
+    {
+        let bytes = text.as_bytes();
+        let at = (0..bytes.len()).find(|&i| {
+            bytes[i] == b'\\'
+                && (bytes.get(i + 1) == Some(&b'\n')
+                    || (bytes.get(i + 1) == Some(&b'\r') && bytes.get(i + 2) == Some(&b'\n')))
+        });
+        if let Some(i) = at {
+            pp.diags.push(
+                Diagnostic::warning(
+                    "W0101",
+                    format!(
+                        "a line continuation needs GLSL 4.20 or ES 3.00; this file is {}",
+                        pp.version
+                    ),
+                )
+                .at(Span::new(file, i, i + 1), "the line goes on after this backslash")
+                .note("glslang and some drivers refuse it here (in a comment, they end the comment at the line's end): join the lines, or add '#extension GL_ARB_shading_language_420pack : require'"),
+            );
+        }
+    }
     let eof = Span::new(file, text.len(), text.len());
     for c in conds {
         pp.diags.push(
@@ -1203,5 +1232,34 @@ mod tests {
         let (_, d) = pp(&src, &[]);
         assert_eq!(d.len(), 1, "{d:?}");
         assert_eq!(d[0].code, "E0115");
+    }
+
+    /// A line continuation is GLSL 4.20's, ES 3.00's and GL_ARB_shading_language_420pack's
+    /// (glslang refuses it elsewhere): the lines are joined, with warning W0101 at the first.
+    #[test]
+    fn line_continuation_before_420_is_a_warning() {
+        let warned = |src: &str| {
+            let mut d = Vec::new();
+            let p = preprocess(FileId(0), src, Stage::Fragment, &[], &mut d);
+            assert!(
+                p.tokens.iter().any(|t| t.is("vec4")),
+                "{src}: the lines are joined"
+            );
+            d.iter()
+                .filter(|d| d.code == "W0101")
+                .map(|d| d.primary_span().map(|s| s.start))
+                .collect::<Vec<_>>()
+        };
+        let body = "#define TINT(c) \\\n    vec4(c)\n#define TWO \\\n 2\nvec4 y = TINT(TWO);\n";
+        assert_eq!(warned(&format!("#version 330\n{body}")), vec![Some(29)]);
+        assert_eq!(warned(&format!("#version 100\n{body}")), vec![Some(29)]);
+        assert_eq!(
+            warned(&format!("#version 110\n// a note \\\n{body}")),
+            vec![Some(23)]
+        );
+        assert!(warned(&format!("#version 420\n{body}")).is_empty());
+        assert!(warned(&format!("#version 300 es\n{body}")).is_empty());
+        let pack = "#extension GL_ARB_shading_language_420pack : enable\n";
+        assert!(warned(&format!("#version 330\n{pack}{body}")).is_empty());
     }
 }

@@ -294,7 +294,7 @@ mod tests {
     /// Writing runs of tokens gives the text and the map that writing them one by one does.
     #[test]
     fn runs_are_laid_out_as_single_tokens() {
-        let src = "#version 150\n#define TWO 2.0\n#define F(x) (x * TWO)\nuniform float a;\n\n\n\
+        let src = "#version 420\n#define TWO 2.0\n#define F(x) (x * TWO)\nuniform float a;\n\n\n\
                    void main()  {\n\tfloat b=a+1.0; // note\n    float c = F(b) /* x */ + b;\n\
                    #ifdef GL_ES\n    c = 0.0;\n#endif\n  \n    gl_Position = vec4(c, \\\n b, 0.0, 1.0);\n}\n";
         let mut files = Files::new();

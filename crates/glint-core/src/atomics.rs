@@ -25,6 +25,8 @@ fn function_of(builtin: &str) -> Option<AtomicFunction> {
         "atomicAdd" => AtomicFunction::Add,
         "atomicAnd" => AtomicFunction::And,
         "atomicExchange" => AtomicFunction::Exchange { compare: None },
+        // Its comparand is the call's second argument (`rewrite_block`).
+        "atomicCompSwap" => AtomicFunction::Exchange { compare: None },
         "atomicMax" => AtomicFunction::Max,
         "atomicMin" => AtomicFunction::Min,
         "atomicOr" => AtomicFunction::InclusiveOr,
@@ -48,6 +50,14 @@ pub(crate) fn lower(module: &mut Module) -> Result<bool, Vec<Unlowered>> {
         .collect();
     if atomic_fns.is_empty() {
         return Ok(false);
+    }
+    if atomic_fns.iter().any(|(_, b)| *b == "atomicCompSwap") {
+        // The result type of a compare-exchange (the old value, whether it exchanged).
+        for scalar in [Scalar::U32, Scalar::I32] {
+            module.generate_predeclared_type(
+                naga::PredeclaredType::AtomicCompareExchangeWeakResult(scalar),
+            );
+        }
     }
     let mut failures = Vec::new();
     // The memory each rewritten operation touches: (global, the access path to it).
@@ -144,27 +154,105 @@ fn rewrite_block(
                 if let Some(&(_, builtin)) = atomic_fns.iter().find(|(h, _)| h == function) {
                     match atomic_of(module, f, &items[i..], arguments) {
                         Some((pointer, local, global, path)) => {
-                            let fun = function_of(builtin)
+                            let mut fun = function_of(builtin)
                                 .expect("every atomic polyfill has an operation");
+                            let mut value = arguments[1];
+                            if builtin == "atomicCompSwap" {
+                                fun = AtomicFunction::Exchange {
+                                    compare: Some(arguments[1]),
+                                };
+                                value = arguments[2];
+                            }
                             let scalar = pointee_scalar(module, f, local);
+                            // A compare-exchange's result is a struct: its old value goes
+                            // through the spill local, which the call's result then loads.
+                            let mut old_value = None;
+                            let mut atomic_result = *result;
                             if let (Some(r), Some(scalar)) = (*result, scalar) {
                                 let ty = scalar_type(module, scalar);
-                                f.expressions[r] = Expression::AtomicResult {
-                                    ty,
-                                    comparison: false,
-                                };
+                                let exchange =
+                                    naga::PredeclaredType::AtomicCompareExchangeWeakResult(scalar);
+                                match module.special_types.predeclared_types.get(&exchange) {
+                                    Some(&ty) if builtin == "atomicCompSwap" => {
+                                        let res = f.expressions.append(
+                                            Expression::AtomicResult {
+                                                ty,
+                                                comparison: true,
+                                            },
+                                            span,
+                                        );
+                                        atomic_result = Some(res);
+                                        old_value = Some((r, res));
+                                    }
+                                    _ => {
+                                        f.expressions[r] = Expression::AtomicResult {
+                                            ty,
+                                            comparison: false,
+                                        };
+                                    }
+                                }
                             }
                             // The copy into the spill local before the call goes too.
                             remove_last_store_to(&mut out, local);
-                            out.push(
-                                Statement::Atomic {
-                                    pointer,
-                                    fun,
-                                    value: arguments[1],
-                                    result: *result,
-                                },
-                                span,
-                            );
+                            let atomic = Statement::Atomic {
+                                pointer,
+                                fun,
+                                value,
+                                result: atomic_result,
+                            };
+                            match old_value {
+                                None => out.push(atomic, span),
+                                Some((r, res)) => {
+                                    // GLSL's compare-exchange is strong, WGSL's weak (it may fail
+                                    // though the values are equal): it is tried again until it
+                                    // exchanged or the value differs.
+                                    let mut append = |e| f.expressions.append(e, span);
+                                    let old = append(Expression::AccessIndex {
+                                        base: res,
+                                        index: 0,
+                                    });
+                                    let exchanged = append(Expression::AccessIndex {
+                                        base: res,
+                                        index: 1,
+                                    });
+                                    let differs = append(Expression::Binary {
+                                        op: naga::BinaryOperator::NotEqual,
+                                        left: old,
+                                        right: arguments[1],
+                                    });
+                                    let done = append(Expression::Binary {
+                                        op: naga::BinaryOperator::LogicalOr,
+                                        left: exchanged,
+                                        right: differs,
+                                    });
+                                    let mut body = Block::with_capacity(3);
+                                    body.push(atomic, span);
+                                    body.push(
+                                        Statement::Emit(naga::Range::new_from_bounds(old, done)),
+                                        span,
+                                    );
+                                    body.push(
+                                        Statement::Store {
+                                            pointer: local,
+                                            value: old,
+                                        },
+                                        span,
+                                    );
+                                    out.push(
+                                        Statement::Loop {
+                                            body,
+                                            continuing: Block::new(),
+                                            break_if: Some(done),
+                                        },
+                                        span,
+                                    );
+                                    f.expressions[r] = Expression::Load { pointer: local };
+                                    out.push(
+                                        Statement::Emit(naga::Range::new_from_bounds(r, r)),
+                                        span,
+                                    );
+                                }
+                            }
                             skip_store_of = Some(local);
                             if !touched.iter().any(|(g, p)| *g == global && *p == path) {
                                 touched.push((global, path));
@@ -198,7 +286,8 @@ fn rewrite_block(
     *block = out;
 }
 
-/// For a call of an atomic function with `arguments` (the spill local, the value): the
+/// For a call of an atomic function with `arguments` (the spill local, the value; for a
+/// compare-exchange the spill local, the comparand, the value): the
 /// memory's pointer (the store back after the call writes to it), the spill local, and the
 /// global and path the pointer reaches. `None` where the call does not have that shape.
 #[allow(clippy::type_complexity)]
@@ -213,7 +302,7 @@ fn atomic_of(
     Handle<naga::GlobalVariable>,
     Vec<Step>,
 )> {
-    let [local, _value] = arguments else {
+    let (Some(local), 2..=3) = (arguments.first(), arguments.len()) else {
         return None;
     };
     if !matches!(f.expressions[*local], Expression::LocalVariable(_)) {

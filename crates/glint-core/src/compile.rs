@@ -358,9 +358,11 @@ fn module_of(
         size_clip_distances(&mut module, n);
     }
     crate::front_fixes::workgroup_barriers(&mut module);
+    crate::front_fixes::memory_barriers(&mut module);
     let atomics = crate::atomics::lower(&mut module);
     // After the atomics: a block holding atomics is one of those that cannot be loaded whole.
     crate::front_fixes::member_loads(&mut module);
+    crate::front_fixes::out_arguments(&mut module);
     if let Err(unlowered) = &atomics {
         return Err(unlowered
             .iter()

@@ -38,6 +38,66 @@ pub(crate) fn workgroup_barriers(module: &mut naga::Module) {
     }
 }
 
+/// GLSL's memory barriers (`memoryBarrierShared()`, `groupMemoryBarrier()`, ...; GLSL 4.60,
+/// 8.17), which naga's front end lacks, are calls of glint-compat's empty functions: each
+/// becomes naga's memory barrier on the memory it orders (glslang's `OpMemoryBarrier`). WGSL
+/// has no barrier on memory alone: naga writes it as the workgroup or storage barrier, which
+/// orders at least as much.
+pub(crate) fn memory_barriers(module: &mut naga::Module) {
+    use naga::Barrier;
+    let fns: Vec<(naga::Handle<naga::Function>, Barrier)> = module
+        .functions
+        .iter()
+        .filter_map(|(h, f)| {
+            let flags = match glint_compat::barrier_builtin(f.name.as_deref()?)? {
+                "memoryBarrierShared" => Barrier::WORK_GROUP,
+                "memoryBarrierBuffer" => Barrier::STORAGE,
+                "memoryBarrierImage" => Barrier::TEXTURE,
+                _ => Barrier::STORAGE | Barrier::WORK_GROUP,
+            };
+            Some((h, flags))
+        })
+        .collect();
+    if fns.is_empty() {
+        return;
+    }
+    fn block(b: &mut naga::Block, fns: &[(naga::Handle<naga::Function>, Barrier)]) {
+        use naga::Statement as S;
+        for st in b.iter_mut() {
+            match st {
+                S::Call {
+                    function,
+                    result: None,
+                    ..
+                } => {
+                    if let Some(&(_, flags)) = fns.iter().find(|(h, _)| h == function) {
+                        *st = S::MemoryBarrier(flags);
+                    }
+                }
+                S::Block(inner) => block(inner, fns),
+                S::If { accept, reject, .. } => {
+                    block(accept, fns);
+                    block(reject, fns);
+                }
+                S::Switch { cases, .. } => cases.iter_mut().for_each(|c| block(&mut c.body, fns)),
+                S::Loop {
+                    body, continuing, ..
+                } => {
+                    block(body, fns);
+                    block(continuing, fns);
+                }
+                _ => {}
+            }
+        }
+    }
+    for (_, f) in module.functions.iter_mut() {
+        block(&mut f.body, &fns);
+    }
+    for ep in &mut module.entry_points {
+        block(&mut ep.function.body, &fns);
+    }
+}
+
 /// `inst.member` of a block whose whole value cannot be loaded (a buffer block ending in a
 /// runtime-sized array, or holding atomics): naga's front end loads the instance, then takes
 /// the member of the value, which its validator refuses ("loading of ... can't be done").
@@ -106,5 +166,186 @@ pub(crate) fn member_loads(module: &mut naga::Module) {
     }
     for ep in &mut module.entry_points {
         fix(&mut ep.function);
+    }
+}
+
+/// An `out` or `inout` argument that is part of a variable (`set(v.y)`, `set(a[i])`,
+/// `set(s.m)`): GLSL passes it by copy (GLSL 4.60, 6.1.1: copied in at the call, copied back
+/// out when the function returns). naga's front end passes a pointer into the variable that no
+/// statement evaluates (its SPIR-V writer then panics), and WGSL takes no pointer to a vector's
+/// component: the call gets a local of its own, copied from the part before and back after.
+pub(crate) fn out_arguments(module: &mut naga::Module) {
+    use naga::{Handle, Type, TypeInner};
+    // Each function's parameters: the pointee type of those GLSL passes out.
+    let params: Vec<Vec<Option<Handle<Type>>>> = module
+        .functions
+        .iter()
+        .map(|(_, f)| {
+            f.arguments
+                .iter()
+                .map(|a| match module.types[a.ty].inner {
+                    TypeInner::Pointer { base, .. } => Some(base),
+                    _ => None,
+                })
+                .collect()
+        })
+        .collect();
+    if params.iter().all(|p| p.iter().all(Option::is_none)) {
+        return;
+    }
+    for (_, f) in module.functions.iter_mut() {
+        copy_parts(f, &params);
+    }
+    for ep in &mut module.entry_points {
+        copy_parts(&mut ep.function, &params);
+    }
+}
+
+fn copy_parts(f: &mut naga::Function, params: &[Vec<Option<naga::Handle<naga::Type>>>]) {
+    let mut emitted = vec![false; f.expressions.len()];
+    mark_emitted(&f.body, &mut emitted);
+    let mut body = std::mem::take(&mut f.body);
+    copy_parts_in(&mut body, f, params, &mut emitted);
+    f.body = body;
+}
+
+fn mark_emitted(b: &naga::Block, emitted: &mut [bool]) {
+    use naga::Statement as S;
+    for st in b.iter() {
+        match st {
+            S::Emit(r) => r.clone().for_each(|h| emitted[h.index()] = true),
+            S::Block(inner) => mark_emitted(inner, emitted),
+            S::If { accept, reject, .. } => {
+                mark_emitted(accept, emitted);
+                mark_emitted(reject, emitted);
+            }
+            S::Switch { cases, .. } => cases.iter().for_each(|c| mark_emitted(&c.body, emitted)),
+            S::Loop {
+                body, continuing, ..
+            } => {
+                mark_emitted(body, emitted);
+                mark_emitted(continuing, emitted);
+            }
+            _ => {}
+        }
+    }
+}
+
+fn copy_parts_in(
+    b: &mut naga::Block,
+    f: &mut naga::Function,
+    params: &[Vec<Option<naga::Handle<naga::Type>>>],
+    emitted: &mut Vec<bool>,
+) {
+    use naga::{Expression, Range, Statement as S};
+    let old = std::mem::take(b);
+    for (mut st, span) in old.span_into_iter() {
+        let mut after = Vec::new();
+        match &mut st {
+            S::Block(inner) => copy_parts_in(inner, f, params, emitted),
+            S::If { accept, reject, .. } => {
+                copy_parts_in(accept, f, params, emitted);
+                copy_parts_in(reject, f, params, emitted);
+            }
+            S::Switch { cases, .. } => {
+                for c in cases.iter_mut() {
+                    copy_parts_in(&mut c.body, f, params, emitted);
+                }
+            }
+            S::Loop {
+                body, continuing, ..
+            } => {
+                copy_parts_in(body, f, params, emitted);
+                copy_parts_in(continuing, f, params, emitted);
+            }
+            S::Call {
+                function,
+                arguments,
+                ..
+            } => {
+                for (i, arg) in arguments.iter_mut().enumerate() {
+                    let Some(&Some(ty)) = params.get(function.index()).and_then(|p| p.get(i))
+                    else {
+                        continue;
+                    };
+                    if !matches!(
+                        f.expressions[*arg],
+                        Expression::Access { .. } | Expression::AccessIndex { .. }
+                    ) {
+                        continue;
+                    }
+                    // The access chain (and its indices) evaluated here, where GLSL does.
+                    let mut chain = Vec::new();
+                    unemitted_chain(f, *arg, emitted, &mut chain);
+                    chain.sort_unstable();
+                    chain.dedup();
+                    for h in chain {
+                        b.push(S::Emit(Range::new_from_bounds(h, h)), span);
+                        emitted[h.index()] = true;
+                    }
+                    let part = *arg;
+                    let local = f.local_variables.append(
+                        naga::LocalVariable {
+                            name: None,
+                            ty,
+                            init: None,
+                        },
+                        span,
+                    );
+                    let copy = f.expressions.append(Expression::LocalVariable(local), span);
+                    let value = f
+                        .expressions
+                        .append(Expression::Load { pointer: part }, span);
+                    b.push(S::Emit(Range::new_from_bounds(value, value)), span);
+                    b.push(
+                        S::Store {
+                            pointer: copy,
+                            value,
+                        },
+                        span,
+                    );
+                    *arg = copy;
+                    after.push((part, copy));
+                }
+            }
+            _ => {}
+        }
+        b.push(st, span);
+        for (part, copy) in after {
+            let value = f
+                .expressions
+                .append(Expression::Load { pointer: copy }, span);
+            b.push(S::Emit(Range::new_from_bounds(value, value)), span);
+            b.push(
+                S::Store {
+                    pointer: part,
+                    value,
+                },
+                span,
+            );
+        }
+    }
+    emitted.resize(f.expressions.len(), true);
+}
+
+/// The expressions of an access chain that no `Emit` evaluates yet.
+fn unemitted_chain(
+    f: &naga::Function,
+    h: naga::Handle<naga::Expression>,
+    emitted: &[bool],
+    out: &mut Vec<naga::Handle<naga::Expression>>,
+) {
+    use naga::Expression;
+    let e = &f.expressions[h];
+    if !e.needs_pre_emit() && !emitted.get(h.index()).copied().unwrap_or(true) {
+        out.push(h);
+    }
+    match *e {
+        Expression::Access { base, index } => {
+            unemitted_chain(f, base, emitted, out);
+            unemitted_chain(f, index, emitted, out);
+        }
+        Expression::AccessIndex { base, .. } => unemitted_chain(f, base, emitted, out),
+        _ => {}
     }
 }

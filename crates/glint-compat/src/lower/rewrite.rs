@@ -391,8 +391,230 @@ impl<'a> Rewriter<'a> {
         }
     }
 
+    /// `layout(local_size_x_id = N) in;` (GLSL for Vulkan): the workgroup's size on that axis
+    /// is specialization constant N. naga's front end takes sizes only, and its WGSL writer
+    /// writes no override into `@workgroup_size`: the size becomes N's default (the
+    /// initializer of `layout(constant_id = N) const int`, else the layout's own
+    /// `local_size_x`, else 1), warning W0307.
+    fn workgroup_size_ids(&mut self) {
+        let toks = &self.s.toks;
+        let mut consts: Option<parse::IntConsts> = None;
+        // The workgroup's size, for `gl_WorkGroupSize`.
+        let mut sizes = [1i64; 3];
+        for item in &self.s.items {
+            let Item::QualifierOnly(q, _) = item else {
+                continue;
+            };
+            if q.storage() != Some(Storage::In) {
+                continue;
+            }
+            for (axis, key) in ["local_size_x", "local_size_y", "local_size_z"]
+                .iter()
+                .enumerate()
+            {
+                if let Some(v) = q.layout_value(key) {
+                    let consts =
+                        consts.get_or_insert_with(|| parse::global_int_consts(&self.s.items, toks));
+                    if let Ok(n) = parse::eval_int(&toks[v.clone()], consts) {
+                        sizes[axis] = n;
+                    }
+                }
+            }
+            for (name, value, ni) in &q.layout {
+                let Some(axis) = name
+                    .strip_prefix("local_size_")
+                    .and_then(|a| a.strip_suffix("_id"))
+                    .filter(|a| matches!(*a, "x" | "y" | "z"))
+                else {
+                    continue;
+                };
+                let Some(value) = value else { continue };
+                let consts =
+                    consts.get_or_insert_with(|| parse::global_int_consts(&self.s.items, toks));
+                let Ok(id) = parse::eval_int(&toks[value.clone()], consts) else {
+                    continue; // naga's front end says what is wrong with it
+                };
+                let size_key = format!("local_size_{axis}");
+                let explicit = q
+                    .layout_value(&size_key)
+                    .and_then(|v| parse::eval_int(&toks[v.clone()], consts).ok());
+                // The specialization constant with that id, and its default.
+                let spec = self.s.items.iter().find_map(|it| match it {
+                    Item::Var(v) => {
+                        let vid = v.quals.layout_value("constant_id")?;
+                        if parse::eval_int(&toks[vid.clone()], consts).ok()? != id {
+                            return None;
+                        }
+                        let d = v.decls.first()?;
+                        Some((d.name.clone(), consts.get(&d.name).copied()))
+                    }
+                    _ => None,
+                });
+                let size = spec.as_ref().and_then(|s| s.1).or(explicit).unwrap_or(1);
+                if explicit.is_none() {
+                    sizes[usize::from(axis.as_bytes()[0] - b'x')] = size;
+                }
+                if explicit.is_some() {
+                    // `local_size_x = M, local_size_x_id = N`: the size stays; the id goes,
+                    // with the comma beside it.
+                    let end = value.end;
+                    let (from, to) = if toks.get(end).is_some_and(|t| t.is(",")) {
+                        (*ni, end + 1)
+                    } else {
+                        (ni - 1, end)
+                    };
+                    for i in from..to {
+                        self.edits.set(i, "");
+                    }
+                } else {
+                    self.edits.set(*ni, &size_key);
+                    for (k, i) in value.clone().enumerate() {
+                        self.edits.set(
+                            i,
+                            if k == 0 {
+                                size.to_string()
+                            } else {
+                                String::new()
+                            },
+                        );
+                    }
+                }
+                let named = match &spec {
+                    Some((n, _)) => format!("'{n}' (constant_id = {id})"),
+                    None => format!("specialization constant {id}"),
+                };
+                // The size the SPIR-V gets too, so that the two targets agree.
+                self.diags.push(
+                    Diagnostic::warning(
+                        "W0307",
+                        format!("the workgroup's {axis} size is fixed at {size}, the default of {named}"),
+                    )
+                    .at(toks[*ni].span.to(toks[value.end - 1].span), "taken as its default")
+                    .note("WGSL can size a workgroup by an override, but naga writes its @workgroup_size as numbers: a pipeline that sets this constant still gets the default size"),
+                );
+            }
+        }
+        // `gl_WorkGroupSize` is the constant size (GLSL 4.60, 7.1.6), which naga's front end
+        // reads as an input that its WGSL writer has no form of.
+        if self.s.input.stage == Stage::Compute {
+            let [x, y, z] = sizes;
+            for (i, t) in toks.iter().enumerate() {
+                if t.is("gl_WorkGroupSize") && !toks[..i].last().is_some_and(|p| p.is(".")) {
+                    self.edits.set(i, format!("uvec3({x}u, {y}u, {z}u)"));
+                }
+            }
+        }
+    }
+
+    /// Swizzles of a scalar variable (`x.rrr`, `x.x`; GLSL 4.20, 5.5: a scalar takes the
+    /// first component's letters), which naga's front end takes of vectors only: `vec3(x)`
+    /// and `x`. Names are followed by scope (globals, parameters, declarations in the body,
+    /// `float a, b` among them), so that a vector of the same name keeps its swizzle.
+    fn scalar_swizzles(
+        &mut self,
+        range: std::ops::Range<usize>,
+        params: Vec<(Text, Option<&'static str>)>,
+    ) {
+        let toks = &self.s.toks;
+        if !toks[range.clone()].iter().any(|t| t.is(".")) {
+            return;
+        }
+        let mut globals: HashMap<Text, Option<&'static str>> = HashMap::new();
+        for item in &self.s.items {
+            match item {
+                Item::Var(v) => {
+                    for d in &v.decls {
+                        let scalar = scalar_vector(&v.ty.name)
+                            .filter(|_| v.ty.array.is_empty() && d.array.is_empty());
+                        globals.insert(d.name.clone(), scalar);
+                    }
+                }
+                Item::Block(b) => {
+                    for m in &b.members {
+                        for d in &m.decls {
+                            globals.insert(d.name.clone(), None);
+                        }
+                    }
+                }
+                _ => {}
+            }
+        }
+        let mut scopes: Vec<HashMap<Text, Option<&'static str>>> =
+            vec![globals, params.into_iter().collect()];
+        // The type a declaration statement declares (`float a, b`), and its bracket depth.
+        let mut declaring: Option<(Option<&'static str>, usize)> = None;
+        let mut depth = 0usize;
+        for i in range {
+            let t = &toks[i];
+            match t.single() {
+                b'{' => scopes.push(HashMap::new()),
+                b'}' => {
+                    scopes.pop();
+                }
+                b'(' | b'[' => depth += 1,
+                b')' | b']' => depth = depth.saturating_sub(1),
+                b';' => declaring = None,
+                _ => {}
+            }
+            if !t.is_ident() {
+                continue;
+            }
+            let prev = i.checked_sub(1).map(|p| &toks[p]);
+            if prev.is_some_and(|p| p.is(".")) {
+                continue;
+            }
+            let next = toks.get(i + 1);
+            // A declaration: `TYPE name` (not a call, not a member), or `, name` after one.
+            let declared = match prev {
+                Some(p)
+                    if p.is_ident()
+                        && !matches!(&*p.text, "return" | "else" | "do" | "case")
+                        && !toks[..i - 1].last().is_some_and(|q| q.is(".")) =>
+                {
+                    let ty = scalar_vector(&p.text);
+                    declaring = Some((ty, depth));
+                    Some(ty)
+                }
+                Some(p) if p.is(",") => declaring.filter(|d| d.1 == depth).map(|d| d.0),
+                _ => None,
+            };
+            if let Some(ty) = declared {
+                if let Some(sc) = scopes.last_mut() {
+                    sc.insert(t.text.clone(), ty);
+                }
+                continue;
+            }
+            let Some(vector) = scopes
+                .iter()
+                .rev()
+                .find_map(|sc| sc.get(&t.text))
+                .copied()
+                .flatten()
+            else {
+                continue;
+            };
+            let (Some(_), Some(swz)) = (next.filter(|n| n.is(".")), toks.get(i + 2)) else {
+                continue;
+            };
+            let n = swz.text.len();
+            let first = swz.text.as_bytes().first().copied();
+            let scalar_swizzle = (1..=4).contains(&n)
+                && matches!(first, Some(b'x' | b'r' | b's'))
+                && swz.text.bytes().all(|b| Some(b) == first);
+            if !scalar_swizzle {
+                continue;
+            }
+            if n > 1 {
+                self.edits.wrap(i, i, &format!("{vector}{n}("), ")");
+            }
+            self.edits.set(i + 1, "");
+            self.edits.set(i + 2, "");
+        }
+    }
+
     pub(super) fn plan(&mut self) {
         self.widen_struct_members();
+        self.workgroup_size_ids();
         let toks = &self.s.toks;
         // Precision qualifiers go everywhere; naga has none.
         for (i, t) in toks.iter().enumerate() {
@@ -405,6 +627,9 @@ impl<'a> Rewriter<'a> {
                 Item::Function(f) => {
                     // naga takes no parameter without a name (`float f(vec4);`): name it.
                     for (k, p) in f.params.iter().enumerate() {
+                        if let Some(i) = p.quals.redundant_in {
+                            self.edits.set(i, "");
+                        }
                         if p.name.is_none() && p.ty.name.as_str() != "void" {
                             let last = p.ty.range.end.max(p.ty.name_tok + 1) - 1;
                             self.edits.after(last, &format!(" glint_arg{k}"));
@@ -484,6 +709,18 @@ impl<'a> Rewriter<'a> {
                         }
                     }
                     if let Some(body) = &f.body {
+                        let scalars: Vec<(Text, Option<&'static str>)> = f
+                            .params
+                            .iter()
+                            .filter_map(|p| {
+                                let (n, _) = p.name.as_ref()?;
+                                Some((
+                                    n.clone(),
+                                    scalar_vector(&p.ty.name).filter(|_| p.ty.array.is_empty()),
+                                ))
+                            })
+                            .collect();
+                        self.scalar_swizzles(body.clone(), scalars);
                         self.body(body.clone(), &params, shadow, struct_params);
                     }
                 }
@@ -914,6 +1151,17 @@ pub(super) fn struct_holder(ty: &Ty) -> Option<Holder> {
 }
 
 /// The index of a one-component swizzle (`y`, `g`, `t`: 1).
+/// The vector type stem of a scalar type (`float` -> `vec`), for scalar swizzles.
+fn scalar_vector(ty: &str) -> Option<&'static str> {
+    Some(match ty {
+        "float" => "vec",
+        "int" => "ivec",
+        "uint" => "uvec",
+        "bool" => "bvec",
+        _ => return None,
+    })
+}
+
 pub(super) fn component(swizzle: &str) -> Option<usize> {
     let c = swizzle.chars().next().filter(|_| swizzle.len() == 1)?;
     ["xyzw", "rgba", "stpq"].iter().find_map(|set| set.find(c))

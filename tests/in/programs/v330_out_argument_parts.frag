@@ -1,0 +1,13 @@
+#version 330
+// An inout component of a fragment output, and an out argument into a matrix column.
+in vec4 weights;
+out vec4 color;
+void scale(inout float c, float k) { c *= k; }
+void column(out vec3 c) { c = vec3(1.0, 0.5, 0.25); }
+void main() {
+    mat3 m = mat3(0.0);
+    column(m[1]);
+    color = weights;
+    scale(color.a, 0.5);
+    color.rgb += m[1];
+}
