@@ -1,0 +1,49 @@
+/* Copyright (c) 2026, Sascha Willems
+ *
+ * SPDX-License-Identifier: MIT
+ *
+ */
+
+#version 450
+
+layout (set = 1, binding = 0) uniform sampler2D samplerTexture;
+
+layout (location = 0) in vec3 inNormal;
+layout (location = 1) in vec4 inColor;
+layout (location = 2) in vec3 inWorldPos;
+layout (location = 3) in vec2 inUV;
+
+layout (location = 0) out vec4 outColor;
+layout (location = 1) out vec4 outPositionDepth;
+layout (location = 2) out vec4 outNormal;
+layout (location = 3) out vec4 outAlbedo;
+
+layout (constant_id = 0) const float NEAR_PLANE = 0.1f;
+layout (constant_id = 1) const float FAR_PLANE = 256.0f;
+
+float linearDepth(float depth)
+{
+	float z = depth * 2.0f - 1.0f; 
+	return (2.0f * NEAR_PLANE * FAR_PLANE) / (FAR_PLANE + NEAR_PLANE - z * (FAR_PLANE - NEAR_PLANE));	
+}
+
+void main() 
+{
+	outPositionDepth = vec4(inWorldPos, 1.0);
+
+	vec3 N = normalize(inNormal);
+	N.y = -N.y;
+	outNormal = vec4(N, 1.0);
+
+	vec4 sampledColor = texture(samplerTexture, inUV);
+	if (sampledColor.a < 0.5) {
+		discard;
+	};
+	outAlbedo = sampledColor * inColor;
+
+	// Store linearized depth in alpha component
+	outPositionDepth.a = linearDepth(gl_FragCoord.z);
+
+	// Write color attachments to avoid undefined behaviour (validation error)
+	outColor = vec4(0.0);
+}
