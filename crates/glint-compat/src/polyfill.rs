@@ -112,6 +112,72 @@ vec4 glint_1d_shadow_coord(vec4 p) { return vec4(p.x, 0.5 * p.w, p.z, p.w); }",
 vec3 glint_rect_coord(vec3 p, vec2 size) { return vec3(p.xy / size, p.z); }
 vec4 glint_rect_coord(vec4 p, vec2 size) { return vec4(p.xy / size, p.zw); }",
     },
+    // A swizzle that repeats the first component (`.rrr`) of an expression that may be a
+    // scalar (GLSL 4.20 lets scalars be swizzled; naga's front end does not): the rewriter
+    // calls these instead (`Rewriter::scalar_swizzles`).
+    Polyfill {
+        builtin: "glint_splat2",
+        name: "glint_splat2",
+        optional: false,
+        definition: "vec2 glint_splat2(float x) { return vec2(x); }
+vec2 glint_splat2(vec2 v) { return v.xx; }
+vec2 glint_splat2(vec3 v) { return v.xx; }
+vec2 glint_splat2(vec4 v) { return v.xx; }
+ivec2 glint_splat2(int x) { return ivec2(x); }
+ivec2 glint_splat2(ivec2 v) { return v.xx; }
+ivec2 glint_splat2(ivec3 v) { return v.xx; }
+ivec2 glint_splat2(ivec4 v) { return v.xx; }
+uvec2 glint_splat2(uint x) { return uvec2(x); }
+uvec2 glint_splat2(uvec2 v) { return v.xx; }
+uvec2 glint_splat2(uvec3 v) { return v.xx; }
+uvec2 glint_splat2(uvec4 v) { return v.xx; }
+bvec2 glint_splat2(bool x) { return bvec2(x); }
+bvec2 glint_splat2(bvec2 v) { return v.xx; }
+bvec2 glint_splat2(bvec3 v) { return v.xx; }
+bvec2 glint_splat2(bvec4 v) { return v.xx; }",
+    },
+    Polyfill {
+        builtin: "glint_splat3",
+        name: "glint_splat3",
+        optional: false,
+        definition: "vec3 glint_splat3(float x) { return vec3(x); }
+vec3 glint_splat3(vec2 v) { return v.xxx; }
+vec3 glint_splat3(vec3 v) { return v.xxx; }
+vec3 glint_splat3(vec4 v) { return v.xxx; }
+ivec3 glint_splat3(int x) { return ivec3(x); }
+ivec3 glint_splat3(ivec2 v) { return v.xxx; }
+ivec3 glint_splat3(ivec3 v) { return v.xxx; }
+ivec3 glint_splat3(ivec4 v) { return v.xxx; }
+uvec3 glint_splat3(uint x) { return uvec3(x); }
+uvec3 glint_splat3(uvec2 v) { return v.xxx; }
+uvec3 glint_splat3(uvec3 v) { return v.xxx; }
+uvec3 glint_splat3(uvec4 v) { return v.xxx; }
+bvec3 glint_splat3(bool x) { return bvec3(x); }
+bvec3 glint_splat3(bvec2 v) { return v.xxx; }
+bvec3 glint_splat3(bvec3 v) { return v.xxx; }
+bvec3 glint_splat3(bvec4 v) { return v.xxx; }",
+    },
+    Polyfill {
+        builtin: "glint_splat4",
+        name: "glint_splat4",
+        optional: false,
+        definition: "vec4 glint_splat4(float x) { return vec4(x); }
+vec4 glint_splat4(vec2 v) { return v.xxxx; }
+vec4 glint_splat4(vec3 v) { return v.xxxx; }
+vec4 glint_splat4(vec4 v) { return v.xxxx; }
+ivec4 glint_splat4(int x) { return ivec4(x); }
+ivec4 glint_splat4(ivec2 v) { return v.xxxx; }
+ivec4 glint_splat4(ivec3 v) { return v.xxxx; }
+ivec4 glint_splat4(ivec4 v) { return v.xxxx; }
+uvec4 glint_splat4(uint x) { return uvec4(x); }
+uvec4 glint_splat4(uvec2 v) { return v.xxxx; }
+uvec4 glint_splat4(uvec3 v) { return v.xxxx; }
+uvec4 glint_splat4(uvec4 v) { return v.xxxx; }
+bvec4 glint_splat4(bool x) { return bvec4(x); }
+bvec4 glint_splat4(bvec2 v) { return v.xxxx; }
+bvec4 glint_splat4(bvec3 v) { return v.xxxx; }
+bvec4 glint_splat4(bvec4 v) { return v.xxxx; }",
+    },
     // textureSize, as crate::texture_forms writes it where the user did not: a version
     // before GLSL 130 has no textureSize of its own.
     Polyfill {

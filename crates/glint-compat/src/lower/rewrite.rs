@@ -544,8 +544,61 @@ impl<'a> Rewriter<'a> {
         // The type a declaration statement declares (`float a, b`), and its bracket depth.
         let mut declaring: Option<(Option<&'static str>, usize)> = None;
         let mut depth = 0usize;
+        let splat = |swz: Option<&Token>| {
+            let swz = swz?;
+            let n = swz.text.len();
+            let first = swz.text.as_bytes().first().copied();
+            ((1..=4).contains(&n)
+                && matches!(first, Some(b'x' | b'r' | b's'))
+                && swz.text.bytes().all(|b| Some(b) == first))
+            .then_some(n)
+        };
         for i in range {
             let t = &toks[i];
+            // `(...).rrr`, `f(...).rrr`: the expression's type is not followed, so a function
+            // of glint's takes it, a scalar or a vector (`glint_splat3`).
+            if t.is(")") && toks.get(i + 1).is_some_and(|n| n.is(".")) {
+                if let Some(n @ 2..=4) = splat(toks.get(i + 2)) {
+                    let mut depth = 0usize;
+                    let open = (0..=i).rev().find(|&k| {
+                        match toks[k].single() {
+                            b')' => depth += 1,
+                            b'(' => depth -= 1,
+                            _ => {}
+                        }
+                        depth == 0
+                    });
+                    if let Some(open) = open {
+                        let start = match open.checked_sub(1).map(|k| &toks[k]) {
+                            Some(c)
+                                if c.is_ident()
+                                    && !matches!(
+                                        &*c.text,
+                                        "return"
+                                            | "if"
+                                            | "while"
+                                            | "for"
+                                            | "switch"
+                                            | "else"
+                                            | "case"
+                                    ) =>
+                            {
+                                open - 1
+                            }
+                            _ => open,
+                        };
+                        let name = format!("glint_splat{n}");
+                        self.edits.wrap(start, i, &format!("{name}("), ")");
+                        self.edits.set(i + 1, "");
+                        self.edits.set(i + 2, "");
+                        if let Some(p) = polyfill::of(&name) {
+                            if !self.polyfills.iter().any(|q| q.name == p.name) {
+                                self.polyfills.push(p);
+                            }
+                        }
+                    }
+                }
+            }
             match t.single() {
                 b'{' => scopes.push(HashMap::new()),
                 b'}' => {
@@ -593,17 +646,9 @@ impl<'a> Rewriter<'a> {
             else {
                 continue;
             };
-            let (Some(_), Some(swz)) = (next.filter(|n| n.is(".")), toks.get(i + 2)) else {
+            let Some(n) = next.filter(|n| n.is(".")).and(splat(toks.get(i + 2))) else {
                 continue;
             };
-            let n = swz.text.len();
-            let first = swz.text.as_bytes().first().copied();
-            let scalar_swizzle = (1..=4).contains(&n)
-                && matches!(first, Some(b'x' | b'r' | b's'))
-                && swz.text.bytes().all(|b| Some(b) == first);
-            if !scalar_swizzle {
-                continue;
-            }
             if n > 1 {
                 self.edits.wrap(i, i, &format!("{vector}{n}("), ")");
             }
