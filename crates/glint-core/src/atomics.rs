@@ -238,11 +238,23 @@ fn rewrite_block(
                                         },
                                         span,
                                     );
+                                    // The exit in the body, not as the loop's `break_if`: naga's
+                                    // MSL writer cannot read the atomic's result there.
+                                    let mut exit = Block::with_capacity(1);
+                                    exit.push(Statement::Break, span);
+                                    body.push(
+                                        Statement::If {
+                                            condition: done,
+                                            accept: exit,
+                                            reject: Block::new(),
+                                        },
+                                        span,
+                                    );
                                     out.push(
                                         Statement::Loop {
                                             body,
                                             continuing: Block::new(),
-                                            break_if: Some(done),
+                                            break_if: None,
                                         },
                                         span,
                                     );

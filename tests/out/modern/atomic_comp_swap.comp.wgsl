@@ -105,8 +105,8 @@ fn main_1() {
     loop {
         let _e48 = atomicCompareExchangeWeak((&global.owner[_e22]), 0u, _e21);
         local = _e48.old_value;
-        continuing {
-            break if (_e48.exchanged || (_e48.old_value != 0u));
+        if (_e48.exchanged || (_e48.old_value != 0u)) {
+            break;
         }
     }
     let _e25 = local;
@@ -119,8 +119,8 @@ fn main_1() {
     loop {
         let _e53 = atomicCompareExchangeWeak((&lock), 0i, i32(_e31));
         local_2 = _e53.old_value;
-        continuing {
-            break if (_e53.exchanged || (_e53.old_value != 0i));
+        if (_e53.exchanged || (_e53.old_value != 0i)) {
+            break;
         }
     }
     let _e34 = local_2;
@@ -129,8 +129,8 @@ fn main_1() {
     loop {
         let _e58 = atomicCompareExchangeWeak((&global.owner[0i]), _e36, 0u);
         local_3 = _e58.old_value;
-        continuing {
-            break if (_e58.exchanged || (_e58.old_value != _e36));
+        if (_e58.exchanged || (_e58.old_value != _e36)) {
+            break;
         }
     }
     let _e41 = before;
