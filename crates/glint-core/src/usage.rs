@@ -36,10 +36,26 @@ pub(crate) fn block_in(
 /// stage's code reads: member accesses that something refers to (naga's GLSL front end adds
 /// an access for every block member to every function, used or not).
 pub(crate) fn used_members(stage: &CompiledStage, binding: naga::ResourceBinding) -> HashSet<u32> {
+    match uniform_global(&stage.module, binding) {
+        Some((handle, _)) => members_read(stage, handle),
+        None => HashSet::new(),
+    }
+}
+
+/// [`used_members`] for the buffer block (storage or push-constant global) `is` picks.
+pub(crate) fn used_buffer_members(
+    stage: &CompiledStage,
+    is: impl Fn(&naga::GlobalVariable) -> bool,
+) -> HashSet<u32> {
+    match stage.module.global_variables.iter().find(|(_, v)| is(v)) {
+        Some((handle, _)) => members_read(stage, handle),
+        None => HashSet::new(),
+    }
+}
+
+/// Member indices of the global `handle` that a stage's code reads.
+fn members_read(stage: &CompiledStage, handle: naga::Handle<naga::GlobalVariable>) -> HashSet<u32> {
     let module = &stage.module;
-    let Some((handle, _)) = uniform_global(module, binding) else {
-        return HashSet::new();
-    };
     let mut used = HashSet::new();
     let functions = module
         .functions
@@ -55,9 +71,13 @@ pub(crate) fn used_members(stage: &CompiledStage, binding: naga::ResourceBinding
     for (f, info) in functions {
         for (h, e) in f.expressions.iter() {
             if let naga::Expression::AccessIndex { base, index } = e {
-                if matches!(f.expressions[*base], naga::Expression::GlobalVariable(g) if g == handle)
-                    && info[h].ref_count > 0
-                {
+                // Through the global's pointer, or through a load of the whole of it.
+                let of_global = |x: naga::Handle<naga::Expression>| matches!(f.expressions[x], naga::Expression::GlobalVariable(g) if g == handle);
+                let on = match f.expressions[*base] {
+                    naga::Expression::Load { pointer } => of_global(pointer),
+                    _ => of_global(*base),
+                };
+                if on && info[h].ref_count > 0 {
                     used.insert(*index);
                 }
             }

@@ -39,6 +39,10 @@ pub struct BufferMember {
     /// struct's start.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub members: Vec<BufferMember>,
+    /// Stages whose code reads or writes the member (a block's own members; none listed
+    /// for a struct's).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub stages: Vec<ShaderStage>,
 }
 
 /// A buffer block's runtime-sized last member: a buffer for `n` elements holds
@@ -54,6 +58,9 @@ pub struct RuntimeArray {
     /// The element's members where it is a struct, offsets relative to its start.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub members: Vec<BufferMember>,
+    /// Stages whose code reads or writes the array.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub stages: Vec<ShaderStage>,
 }
 
 /// A separate texture, sampler or storage image.
@@ -161,6 +168,7 @@ fn buffer_members(
                 offset: m.offset,
                 element_stride: *stride,
                 members: struct_members(module, *base),
+                stages: Vec::new(),
             });
             continue;
         }
@@ -171,6 +179,7 @@ fn buffer_members(
             size: type_size(module, m.ty),
             array_stride: stride,
             members: struct_members(module, m.ty),
+            stages: Vec::new(),
         });
     }
     (out, runtime)
@@ -183,6 +192,40 @@ fn struct_members(module: &naga::Module, ty: naga::Handle<naga::Type>) -> Vec<Bu
         naga::TypeInner::Array { base, .. } => struct_members(module, base),
         naga::TypeInner::Struct { .. } => buffer_members(module, ty).0,
         _ => Vec::new(),
+    }
+}
+
+/// Each of a block's members (and its runtime-sized array) gets the stages whose code reads or
+/// writes it; `is` picks the block's global in a stage's module. The members are in naga's
+/// order, the runtime-sized array last.
+fn set_member_stages(
+    c: &Compiled,
+    members: &mut [BufferMember],
+    runtime_array: Option<&mut RuntimeArray>,
+    is: impl Fn(&naga::GlobalVariable) -> bool,
+) {
+    let used: Vec<(ShaderStage, std::collections::HashSet<u32>)> = c
+        .stages
+        .iter()
+        .map(|s| {
+            (
+                ShaderStage::from(s.stage()),
+                crate::usage::used_buffer_members(s, &is),
+            )
+        })
+        .collect();
+    let stages_of = |index: u32| -> Vec<ShaderStage> {
+        used.iter()
+            .filter(|(_, u)| u.contains(&index))
+            .map(|(s, _)| *s)
+            .collect()
+    };
+    let n = members.len();
+    for (i, m) in (0u32..).zip(members.iter_mut()) {
+        m.stages = stages_of(i);
+    }
+    if let Some(a) = runtime_array {
+        a.stages = stages_of(u32::try_from(n).unwrap_or(u32::MAX));
     }
 }
 
@@ -201,7 +244,10 @@ pub(super) fn storage_buffers(c: &Compiled) -> Vec<StorageBuffer> {
             let naga::AddressSpace::Storage { access } = var.space else {
                 return None;
             };
-            let (members, runtime_array) = buffer_members(module, var.ty);
+            let (mut members, mut runtime_array) = buffer_members(module, var.ty);
+            set_member_stages(c, &mut members, runtime_array.as_mut(), |v| {
+                v.binding == Some(binding)
+            });
             let size = runtime_array
                 .as_ref()
                 .map_or_else(|| type_size(module, var.ty), |r| r.offset);
@@ -303,7 +349,10 @@ pub(super) fn push_constants(c: &Compiled) -> Option<PushConstants> {
     let b = c.program.blocks.iter().find(|b| b.push_constant)?;
     let (stages, first) = declared(c, |v| v.space == naga::AddressSpace::Immediate);
     let (module, var) = first?;
-    let (members, _) = buffer_members(module, var.ty);
+    let (mut members, _) = buffer_members(module, var.ty);
+    set_member_stages(c, &mut members, None, |v| {
+        v.space == naga::AddressSpace::Immediate
+    });
     Some(PushConstants {
         name: b.name.clone(),
         instance: b.instance.clone(),
