@@ -1,5 +1,5 @@
 //! Compiles the app's GLSL with glint: the modules `particles`, `histogram`, `gradient`,
-//! `show` and `scale` in `$OUT_DIR/glint_shaders.rs`.
+//! `show`, `scale` and `normals` in `$OUT_DIR/glint_shaders.rs`.
 
 fn main() -> Result<(), glint_build::Error> {
     glint_build::Builder::new()
@@ -10,6 +10,7 @@ fn main() -> Result<(), glint_build::Error> {
         .program("gradient", ["glsl/gradient.comp"])
         .program("show", ["glsl/show.vert", "glsl/show.frag"])
         .program("scale", ["glsl/scale.comp"])
+        .program("normals", ["glsl/normals.comp"])
         // The app asks for immediates (push constants) where the adapter has them.
         .allow_in("scale", "W1008")
         .compile()?;

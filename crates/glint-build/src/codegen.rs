@@ -3,9 +3,8 @@
 //! bind group layout entries, entry points and the shader bytes. The generated code depends
 //! on bytemuck, glam and wgpu only.
 //!
-//! Why one file of some 1 100 lines: every item of a program's module is written from the
-//! same reflection and name rules (`snake_case`, `camel_case`, `resource_ident`), which one
-//! file keeps in one place.
+//! The module's order and its bindings live here; the structs in `structs.rs`, the modern
+//! resource kinds in `resources.rs`, the name rules in `names.rs`.
 
 use std::fmt::Write as _;
 
@@ -129,6 +128,35 @@ pub fn check_names(program: &str, c: &Compiled) -> Result<(), String> {
                 format!("push-constant block '{}'", b.name),
             )
         }));
+    // The names codegen adds beside them: `{Name}Values`, `{Buffer}Element`, `Vertex`,
+    // `Overrides`.
+    let mut items: Vec<(String, String)> = items.collect();
+    let added: Vec<(String, String)> = items
+        .iter()
+        .map(|(rust, what)| {
+            (
+                format!("{rust}Values"),
+                format!("the named initializer of {what}"),
+            )
+        })
+        .chain(r.storage_buffers.iter().map(|b| {
+            (
+                format!("{}Element", camel_case(&b.name)),
+                format!("the element type of buffer block '{}'", b.name),
+            )
+        }))
+        .chain(
+            (!r.vertex_inputs.is_empty())
+                .then(|| ("Vertex".to_string(), "the vertex struct".to_string())),
+        )
+        .chain((!r.overrides.is_empty()).then(|| {
+            (
+                "Overrides".to_string(),
+                "the specialization constants' struct".to_string(),
+            )
+        }))
+        .collect();
+    items.extend(added);
     for (rust, what) in items {
         if let Some((_, other)) = types.iter().find(|t| t.0 == rust) {
             return Err(format!(

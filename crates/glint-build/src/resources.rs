@@ -190,6 +190,28 @@ pub(crate) fn check(program_name: &str, c: &Compiled, r: &Reflection) -> Result<
             x.format.as_deref().unwrap_or("none")
         ));
     }
+    // The push-constant struct is written std430: naga's offsets must be std430's (a block
+    // declared std140 is not).
+    if let (Some(p), Some(block)) = (
+        &r.push_constants,
+        c.program.blocks.iter().find(|b| b.push_constant),
+    ) {
+        let mut end = 0u32;
+        let mut rules = Vec::new();
+        for (_, t) in &block.members {
+            let (a, sz) = c.program.align_size(t, BlockLayout::Std430);
+            let at = end.div_ceil(a) * a;
+            rules.push(at);
+            end = at + sz;
+        }
+        let reflected: Vec<u32> = p.members.iter().map(|m| m.offset).collect();
+        if rules != reflected {
+            return Err(format!(
+                "push-constant block '{}' is not laid out as std430 (naga's offsets {reflected:?}, std430's {rules:?}); the generated Rust writes push constants as std430: declare the block without a std140 layout",
+                p.name
+            ));
+        }
+    }
     // A struct held by a uniform block and by a buffer is one Rust struct: the two layouts
     // must place it alike.
     let (std140, std430) = struct_sets(&c.program);
@@ -262,11 +284,17 @@ fn members_struct<'a>(
     }
 }
 
-/// The Rust type of one element of a runtime-sized array of `elem`.
+/// The Rust type of one element of a runtime-sized array of `elem`: an element of the
+/// array's field, so that it spans the array's stride (a `vec3` element is `[f32; 4]`).
 fn element_type(elem: &Ty, program: &Program, layout: BlockLayout) -> String {
     match elem {
         Ty::Struct(s) => camel_case(s),
-        t => field(t, program, layout).storage,
+        t => {
+            let one = field(&Ty::Array(Box::new(t.clone()), 1), program, layout).storage;
+            one.strip_prefix('[')
+                .and_then(|x| x.strip_suffix("; 1]"))
+                .map_or(one.clone(), str::to_string)
+        }
     }
 }
 

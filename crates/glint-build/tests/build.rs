@@ -38,6 +38,7 @@ fn compute_app(out: &Path) -> Builder {
         .program("gradient", ["glsl/gradient.comp"])
         .program("show", ["glsl/show.vert", "glsl/show.frag"])
         .program("scale", ["glsl/scale.comp"])
+        .program("normals", ["glsl/normals.comp"])
         .allow_in("scale", "W1008")
         .out_dir(out)
 }
@@ -87,6 +88,8 @@ fn the_compute_apps_module_matches_its_snapshot() {
         // The sampler's descriptor set 1 as bind group 1.
         "pub fn bind_group_1_layout(device: &wgpu::Device)",
         "layout_1: &wgpu::BindGroupLayout",
+        // A vec3 element spans its 16-byte stride.
+        "pub type NormalsElement = [f32; 4];",
         // std430's tight uint[16].
         "pub bins: [u32; 16],",
     ] {

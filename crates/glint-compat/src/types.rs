@@ -688,10 +688,7 @@ mod tests {
         assert_eq!(std430(&Ty::Struct(Text::from("Particle"))), (16, 32));
         assert_eq!(std430(&arr(Ty::Struct(Text::from("S")), 3)), (4, 12));
         // std140 is unchanged through the same function.
-        assert_eq!(
-            align_size(&arr(f, 4), BlockLayout::Std140, &s),
-            std140_align_size(&arr(Ty::Scalar(Scalar::Float), 4), &s)
-        );
+        assert_eq!(align_size(&arr(f, 4), BlockLayout::Std140, &s), (16, 64));
         assert_eq!(std140_align_size(&Ty::Matrix(2, 2), &s), (16, 32));
     }
 }

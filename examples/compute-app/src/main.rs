@@ -97,7 +97,7 @@ fn run_particles(gpu: &Gpu) {
         let groups = workgroups([PARTICLES, 1, 1], particles::WORKGROUP_SIZE);
         gpu.dispatch(&pipeline, &[&bind_group], &[], groups);
         let out = gpu.read_buffer(&buffer).expect("read back");
-        let out: &[particles::ParticlesElement] = bytemuck::cast_slice(&out[at..]);
+        let out: Vec<particles::ParticlesElement> = bytemuck::pod_collect_to_vec(&out[at..]);
         let drag = overrides.unwrap_or_default().drag;
         for p in out {
             println!(
@@ -274,9 +274,13 @@ fn run_scale(gpu: &Gpu) {
         workgroups([VALUES, 1, 1], scale::WORKGROUP_SIZE),
     );
     let out = gpu.read_buffer(&buffer).expect("read back");
-    let out: &[scale::DataElement] = bytemuck::cast_slice(&out);
+    let out: Vec<scale::DataElement> = bytemuck::pod_collect_to_vec(&out);
     println!("data-out {}", numbers(out));
 }
+
+/// The byte size of a `vec3` array's element, as the generated type holds it (16: std430
+/// aligns a vec3 as a vec4), checked when the app is built.
+const _: () = assert!(core::mem::size_of::<normals::NormalsElement>() == 16);
 
 fn main() {
     let gpu = gpu();
