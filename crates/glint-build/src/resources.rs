@@ -135,34 +135,21 @@ pub(crate) fn buffer_layout(b: &StorageBuffer, program: &Program) -> Option<Bloc
     [BlockLayout::Std430, BlockLayout::Std140]
         .into_iter()
         .find(|&layout| {
-            let mut end = 0u32;
-            let mut offsets = Vec::new();
-            for (_, t) in &block.members {
-                let t = match t {
-                    // The runtime-sized array: aligned as one element is.
-                    Ty::Array(e, 0) => &**e,
-                    t => t,
-                };
-                let (a, s) = program.align_size(t, layout);
-                let at = end.div_ceil(a) * a;
-                offsets.push(at);
-                end = at + s;
-            }
             let reflected: Vec<u32> = b
                 .members
                 .iter()
                 .map(|m| m.offset)
                 .chain(b.runtime_array.as_ref().map(|a| a.offset))
                 .collect();
-            offsets == reflected
+            program.member_offsets(block.members.iter().map(|m| &m.1), layout) == reflected
                 && b.runtime_array.as_ref().is_none_or(|a| {
-                    let e = block.members.last().map(|m| match &m.1 {
-                        Ty::Array(e, _) => (**e).clone(),
-                        t => t.clone(),
-                    });
-                    e.is_some_and(|e| {
-                        let (al, s) = program.align_size(&e, layout);
-                        s.div_ceil(al) * al == a.element_stride
+                    // The stride of one element of the runtime-sized array.
+                    block.members.last().is_some_and(|m| match &m.1 {
+                        Ty::Array(e, _) => {
+                            let one = Ty::Array(e.clone(), 1);
+                            program.align_size(&one, layout).1 == a.element_stride
+                        }
+                        _ => false,
                     })
                 })
         })
@@ -196,14 +183,9 @@ pub(crate) fn check(program_name: &str, c: &Compiled, r: &Reflection) -> Result<
         &r.push_constants,
         c.program.blocks.iter().find(|b| b.push_constant),
     ) {
-        let mut end = 0u32;
-        let mut rules = Vec::new();
-        for (_, t) in &block.members {
-            let (a, sz) = c.program.align_size(t, BlockLayout::Std430);
-            let at = end.div_ceil(a) * a;
-            rules.push(at);
-            end = at + sz;
-        }
+        let rules = c
+            .program
+            .member_offsets(block.members.iter().map(|m| &m.1), BlockLayout::Std430);
         let reflected: Vec<u32> = p.members.iter().map(|m| m.offset).collect();
         if rules != reflected {
             return Err(format!(
@@ -217,16 +199,13 @@ pub(crate) fn check(program_name: &str, c: &Compiled, r: &Reflection) -> Result<
     let (std140, std430) = struct_sets(&c.program);
     for s in std430.iter().filter(|s| std140.contains(s)) {
         let ty = Ty::Struct(s.as_str().into());
+        let members = c.program.struct_members(s).unwrap_or(&[]);
         let offsets = |layout| {
-            let mut end = 0u32;
-            let mut list = Vec::new();
-            for (_, t) in c.program.struct_members(s).unwrap_or(&[]) {
-                let (a, sz) = c.program.align_size(t, layout);
-                let at = end.div_ceil(a) * a;
-                list.push(at);
-                end = at + sz;
-            }
-            (list, c.program.align_size(&ty, layout))
+            (
+                c.program
+                    .member_offsets(members.iter().map(|m| &m.1), layout),
+                c.program.align_size(&ty, layout),
+            )
         };
         if offsets(BlockLayout::Std140) != offsets(BlockLayout::Std430) {
             return Err(format!(
@@ -311,10 +290,7 @@ pub(crate) fn write_buffers(out: &mut String, c: &Compiled, r: &Reflection) {
             continue;
         };
         let layout = buffer_layout(b, program).unwrap_or(BlockLayout::Std430);
-        let rules = match layout {
-            BlockLayout::Std140 => "std140",
-            BlockLayout::Std430 => "std430",
-        };
+        let rules = layout.name();
         let rust = camel_case(&b.name);
         let access = if b.read_only {
             "read-only"

@@ -300,10 +300,7 @@ pub(crate) struct StructGen<'a> {
 impl StructGen<'_> {
     pub(crate) fn write(&self, out: &mut String) {
         let name = &self.rust_name;
-        let rules = match self.layout {
-            BlockLayout::Std140 => "std140",
-            BlockLayout::Std430 => "std430",
-        };
+        let rules = self.layout.name();
         let _ = writeln!(out, "#[doc = {:?}]", self.doc);
         // Padding fields are public so that `Struct { field, ..Zeroable::zeroed() }` works
         // outside the module; their names start with `_` so that no GLSL name collides.
@@ -661,20 +658,12 @@ pub(crate) fn nested_struct<'a>(
             .map(|o| (o, program.align_size(&Ty::Struct(name.into()), layout).1)),
     };
     let (offsets, size) = reflected.unwrap_or_else(|| {
-        let mut off = 0u32;
-        let mut list = Vec::new();
-        for (_, t) in members {
-            let (a, s) = program.align_size(t, layout);
-            off = off.div_ceil(a) * a;
-            list.push(off);
-            off += s;
-        }
-        (list, program.align_size(&Ty::Struct(name.into()), layout).1)
+        (
+            program.member_offsets(members.iter().map(|m| &m.1), layout),
+            program.align_size(&Ty::Struct(name.into()), layout).1,
+        )
     });
-    let rules = match layout {
-        BlockLayout::Std140 => "std140",
-        BlockLayout::Std430 => "std430",
-    };
+    let rules = layout.name();
     StructGen {
         rust_name: camel_case(name),
         layout,

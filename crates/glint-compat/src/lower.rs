@@ -227,6 +227,26 @@ impl Program {
         self.align_size(ty, crate::types::BlockLayout::Std140)
     }
 
+    /// The offsets of a block's or struct's members of types `members`, in order, in a block
+    /// of `layout`: each at the end of the one before rounded up to its alignment
+    /// ([`Program::align_size`]; a runtime-sized array is aligned as an array).
+    pub fn member_offsets<'a>(
+        &self,
+        members: impl IntoIterator<Item = &'a Ty>,
+        layout: crate::types::BlockLayout,
+    ) -> Vec<u32> {
+        let mut end = 0u32;
+        members
+            .into_iter()
+            .map(|t| {
+                let (a, size) = self.align_size(t, layout);
+                let at = end.div_ceil(a) * a;
+                end = at.saturating_add(size);
+                at
+            })
+            .collect()
+    }
+
     /// The alignment and size of `ty` in a block of `layout` with this program's structs:
     /// the rules of `types::align_size`, the one place glint knows them.
     pub fn align_size(&self, ty: &Ty, layout: crate::types::BlockLayout) -> (u32, u32) {

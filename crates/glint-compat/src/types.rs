@@ -295,6 +295,16 @@ pub enum BlockLayout {
     Std430,
 }
 
+impl BlockLayout {
+    /// `std140` or `std430`, as GLSL's layout qualifier spells it.
+    pub fn name(self) -> &'static str {
+        match self {
+            BlockLayout::Std140 => "std140",
+            BlockLayout::Std430 => "std430",
+        }
+    }
+}
+
 /// The std140 base alignment and size of a value of `ty` in a uniform block (OpenGL 4.6,
 /// section 7.6.2.2). glint's statement of the std140 rules: the storage types glint declares
 /// are laid out to these offsets, and [`std140_padding`] makes naga and WGSL agree with them.
