@@ -12,7 +12,6 @@
 
 use std::collections::HashMap;
 use std::path::PathBuf;
-use std::process::Command;
 use std::sync::OnceLock;
 
 fn root() -> PathBuf {
@@ -27,31 +26,8 @@ fn output() -> &'static HashMap<String, Vec<Vec<String>>> {
     static OUT: OnceLock<HashMap<String, Vec<Vec<String>>>> = OnceLock::new();
     OUT.get_or_init(|| {
         let root = root();
-        let app = std::env::temp_dir().join(format!("glint-compute-app-{}", std::process::id()));
-        let _ = std::fs::remove_dir_all(&app);
-        glint_testkit::copy_dir(&root.join("examples/compute-app"), &app);
-        let manifest = std::fs::read_to_string(app.join("Cargo.toml")).expect("manifest");
-        let manifest = ["glint-build", "glint-runtime"]
-            .iter()
-            .fold(manifest, |m, c| {
-                m.replace(
-                    &format!("path = \"../../crates/{c}\""),
-                    &format!("path = {:?}", root.join("crates").join(c)),
-                )
-            });
-        std::fs::write(app.join("Cargo.toml"), manifest).expect("manifest");
-        // The workspace's lock file: the same versions, and nothing to fetch.
-        std::fs::copy(root.join("Cargo.lock"), app.join("Cargo.lock")).expect("lock");
-        let out = Command::new(env!("CARGO"))
-            .args(["run", "--offline", "--quiet"])
-            .env("CARGO_TARGET_DIR", root.join("target/app-test"))
-            .current_dir(&app)
-            .output()
-            .expect("cargo runs");
-        let stdout = String::from_utf8_lossy(&out.stdout).into_owned();
-        let stderr = String::from_utf8_lossy(&out.stderr);
-        assert!(out.status.success(), "{stderr}");
-        assert!(!stderr.contains("warning"), "{stderr}");
+        let app = glint_testkit::example_app(&root, "compute-app");
+        let stdout = glint_testkit::run_app(&app, &root.join("target/app-test"));
         let _ = std::fs::remove_dir_all(&app);
         let mut map: HashMap<String, Vec<Vec<String>>> = HashMap::new();
         for line in stdout.lines() {

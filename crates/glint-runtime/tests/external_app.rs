@@ -7,7 +7,6 @@
 #![allow(clippy::print_stderr)]
 
 use std::path::PathBuf;
-use std::process::Command;
 
 use glint_runtime::Texels;
 
@@ -123,33 +122,8 @@ fn check(o: &Output, diffuse: f64) -> f64 {
 
 fn an_app_outside_the_workspace_draws_a_textured_two_light_quad_from_the_generated_items() {
     let root = root();
-    let app = std::env::temp_dir().join(format!("glint-lit-app-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&app);
-    glint_testkit::copy_dir(&root.join("examples/lit-app"), &app);
-    let manifest = std::fs::read_to_string(app.join("Cargo.toml")).expect("manifest");
-    std::fs::write(
-        app.join("Cargo.toml"),
-        manifest.replace(
-            "path = \"../../crates/glint-build\"",
-            &format!("path = {:?}", root.join("crates/glint-build")),
-        ),
-    )
-    .expect("manifest");
-    // The workspace's lock file: the same versions, and nothing to fetch.
-    std::fs::copy(root.join("Cargo.lock"), app.join("Cargo.lock")).expect("lock");
-    let run = || {
-        let out = Command::new(env!("CARGO"))
-            .args(["run", "--offline", "--quiet"])
-            .env("CARGO_TARGET_DIR", root.join("target/app-test"))
-            .current_dir(&app)
-            .output()
-            .expect("cargo runs");
-        let stdout = String::from_utf8_lossy(&out.stdout).into_owned();
-        let stderr = String::from_utf8_lossy(&out.stderr);
-        assert!(out.status.success(), "{stderr}");
-        assert!(!stderr.contains("warning"), "{stderr}");
-        parse(&stdout)
-    };
+    let app = glint_testkit::example_app(&root, "lit-app");
+    let run = || parse(&glint_testkit::run_app(&app, &root.join("target/app-test")));
     let first = run();
     let worst = check(&first, 1.0);
     eprintln!("the app's frame: worst error {worst:.3} of the tolerance");

@@ -252,3 +252,48 @@ pub fn copy_dir(from: &std::path::Path, to: &std::path::Path) {
         }
     }
 }
+
+/// An example application of the workspace (`examples/NAME`, a crate outside it) copied to a
+/// scratch directory as a user would have it: its path dependencies on glint's crates
+/// (`path = "../../crates/..."`) pointed at `root`'s, and `root`'s lock file beside it (the
+/// same versions, nothing to fetch). Returns the copy's directory.
+pub fn example_app(root: &std::path::Path, name: &str) -> PathBuf {
+    let app = std::env::temp_dir().join(format!("glint-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&app);
+    copy_dir(&root.join("examples").join(name), &app);
+    let manifest = std::fs::read_to_string(app.join("Cargo.toml")).expect("manifest");
+    let mut out = String::new();
+    let mut rest = manifest.as_str();
+    let from = "path = \"../../crates/";
+    while let Some(at) = rest.find(from) {
+        let tail = &rest[at + from.len()..];
+        let end = tail.find('"').expect("a closing quote");
+        out.push_str(&rest[..at]);
+        out.push_str(&format!(
+            "path = {:?}",
+            root.join("crates").join(&tail[..end])
+        ));
+        rest = &tail[end + 1..];
+    }
+    out.push_str(rest);
+    std::fs::write(app.join("Cargo.toml"), out).expect("manifest");
+    std::fs::copy(root.join("Cargo.lock"), app.join("Cargo.lock")).expect("lock");
+    app
+}
+
+/// `cargo run --offline --quiet` in `app` (an [`example_app`]) with `target_dir` as its
+/// target directory: its standard output, after asserting that it succeeded and that
+/// building it printed no warning.
+pub fn run_app(app: &std::path::Path, target_dir: &std::path::Path) -> String {
+    let out =
+        std::process::Command::new(std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into()))
+            .args(["run", "--offline", "--quiet"])
+            .env("CARGO_TARGET_DIR", target_dir)
+            .current_dir(app)
+            .output()
+            .expect("cargo runs");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{stderr}");
+    assert!(!stderr.contains("warning"), "{stderr}");
+    String::from_utf8_lossy(&out.stdout).into_owned()
+}
