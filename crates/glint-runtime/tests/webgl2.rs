@@ -227,42 +227,8 @@ fn the_lecture_as_glsl_es_300_draws_in_webgl2_as_in_wgpu() {
         .collect();
     assert_eq!(webgl.len(), (SIZE * SIZE * 4) as usize);
 
-    let (mut covered, mut coverage_differs, mut worst) = (0, 0, 0u8);
-    let mut histogram = [0usize; 256];
-    for (i, p) in frame.pixels.iter().enumerate() {
-        let ours: Vec<u8> = p.iter().map(|c| (c * 255.0).round() as u8).collect();
-        let theirs = &webgl[i * 4..i * 4 + 4];
-        let (a, b) = (ours[3] > 0, theirs[3] > 0);
-        if a != b {
-            coverage_differs += 1;
-            continue;
-        }
-        if a {
-            covered += 1;
-            let d = (0..4)
-                .map(|c| ours[c].abs_diff(theirs[c]))
-                .max()
-                .unwrap_or(0);
-            histogram[d as usize] += 1;
-            worst = worst.max(d);
-        }
-    }
-    assert!(covered > 1000, "only {covered} pixels covered in both");
-    assert!(
-        coverage_differs * 100 <= (SIZE * SIZE) as usize,
-        "{coverage_differs} pixels covered in one frame only"
-    );
-    let mean = histogram
-        .iter()
-        .enumerate()
-        .map(|(d, n)| d * n)
-        .sum::<usize>() as f64
-        / covered as f64;
-    let over = histogram[3..].iter().sum::<usize>();
-    eprintln!("webgl2: {covered} pixels covered in both, {coverage_differs} in one; difference histogram {:?}, mean {mean:.3}/255", &histogram[..=worst as usize]);
-    assert!(mean < 0.5, "mean difference {mean}/255");
-    assert!(over * 100 <= covered, "{over} pixels differ by over 2/255");
-    assert!(worst <= 8, "covered pixels differ by up to {worst}/255");
+    let summary = glint_testkit::assert_frames_match(&frame.pixels, &webgl);
+    eprintln!("webgl2: {summary}");
 }
 
 glint_testkit::harness! {

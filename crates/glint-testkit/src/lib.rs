@@ -297,3 +297,50 @@ pub fn run_app(app: &std::path::Path, target_dir: &std::path::Path) -> String {
     assert!(!stderr.contains("warning"), "{stderr}");
     String::from_utf8_lossy(&out.stdout).into_owned()
 }
+
+/// Asserts that a WebGL2 frame (`theirs`: RGBA8 bytes, rows from the top, as wgpu's) draws
+/// what wgpu's frame (`ours`: its pixels, values in [0, 1]) draws, within the WebGL2
+/// comparison's tolerance: more than 1000 pixels covered (alpha > 0) in both, at most 1 % of
+/// the frame covered in one only, and over the pixels covered in both a mean difference
+/// under 0.5/255, at most 1 % of them over 2/255 and none over 8/255 (each the largest
+/// channel's difference). Returns a line describing the comparison, for the test's output.
+pub fn assert_frames_match(ours: &[[f32; 4]], theirs: &[u8]) -> String {
+    assert_eq!(theirs.len(), ours.len() * 4, "frames of the same size");
+    let (mut covered, mut one_only, mut worst) = (0usize, 0usize, 0u8);
+    let mut histogram = [0usize; 256];
+    for (p, theirs) in ours.iter().zip(theirs.chunks_exact(4)) {
+        let ours: Vec<u8> = p.iter().map(|c| (c * 255.0).round() as u8).collect();
+        if (ours[3] > 0) != (theirs[3] > 0) {
+            one_only += 1;
+            continue;
+        }
+        if ours[3] > 0 {
+            covered += 1;
+            let d = (0..4)
+                .map(|c| ours[c].abs_diff(theirs[c]))
+                .max()
+                .unwrap_or(0);
+            histogram[d as usize] += 1;
+            worst = worst.max(d);
+        }
+    }
+    assert!(covered > 1000, "only {covered} pixels covered in both");
+    assert!(
+        one_only * 100 <= ours.len(),
+        "{one_only} pixels covered in one frame only"
+    );
+    let mean = histogram
+        .iter()
+        .enumerate()
+        .map(|(d, n)| d * n)
+        .sum::<usize>() as f64
+        / covered as f64;
+    let over = histogram[3..].iter().sum::<usize>();
+    assert!(mean < 0.5, "mean difference {mean}/255");
+    assert!(over * 100 <= covered, "{over} pixels differ by over 2/255");
+    assert!(worst <= 8, "covered pixels differ by up to {worst}/255");
+    format!(
+        "{covered} pixels covered in both, {one_only} in one; difference histogram {:?}, mean {mean:.3}/255",
+        &histogram[..=worst as usize]
+    )
+}

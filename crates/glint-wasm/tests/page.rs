@@ -338,47 +338,15 @@ fn the_preview_draws_what_wgpu_draws() {
     let frame =
         glint_runtime::render(&gpu, &[draw], format, size, size, [0.0; 4]).expect("a wgpu frame");
 
-    let (mut covered, mut one_only, mut worst) = (0usize, 0usize, 0u8);
-    let mut histogram = [0usize; 256];
-    for (i, p) in frame.pixels.iter().enumerate() {
-        let (x, y) = (i as u32 % size, i as u32 / size);
-        // GL's rows start at the bottom, wgpu's at the top.
-        let at = (((size - 1 - y) * size + x) * 4) as usize;
-        let theirs = &webgl[at..at + 4];
-        let ours: Vec<u8> = p.iter().map(|c| (c * 255.0).round() as u8).collect();
-        if (ours[3] > 0) != (theirs[3] > 0) {
-            one_only += 1;
-            continue;
-        }
-        if ours[3] > 0 {
-            covered += 1;
-            let d = (0..4)
-                .map(|c| ours[c].abs_diff(theirs[c]))
-                .max()
-                .unwrap_or(0);
-            histogram[d as usize] += 1;
-            worst = worst.max(d);
-        }
-    }
-    assert!(covered > 1000, "only {covered} pixels covered in both");
-    assert!(
-        one_only * 100 <= (size * size) as usize,
-        "{one_only} pixels covered in one frame only"
-    );
-    let mean = histogram
-        .iter()
-        .enumerate()
-        .map(|(d, n)| d * n)
-        .sum::<usize>() as f64
-        / covered as f64;
-    let over = histogram[3..].iter().sum::<usize>();
-    eprintln!(
-        "playground preview against wgpu: {covered} pixels covered in both, {one_only} in one; differences {:?}, mean {mean:.3}/255",
-        &histogram[..=worst as usize]
-    );
-    assert!(mean < 0.5, "mean difference {mean}/255");
-    assert!(over * 100 <= covered, "{over} pixels differ by over 2/255");
-    assert!(worst <= 8, "covered pixels differ by up to {worst}/255");
+    // GL's rows start at the bottom, wgpu's at the top.
+    let rows: Vec<u8> = webgl
+        .chunks_exact((size * 4) as usize)
+        .rev()
+        .flatten()
+        .copied()
+        .collect();
+    let summary = glint_testkit::assert_frames_match(&frame.pixels, &rows);
+    eprintln!("playground preview against wgpu: {summary}");
 }
 
 glint_testkit::harness! {
