@@ -389,6 +389,26 @@ fn module_of(
     // After the atomics: a block holding atomics is one of those that cannot be loaded whole.
     crate::front_fixes::member_loads(&mut module);
     crate::front_fixes::out_arguments(&mut module);
+    let vertex_writes = crate::front_fixes::vertex_storage_read_only(&mut module);
+    if !vertex_writes.is_empty() {
+        return Err(vertex_writes
+            .iter()
+            .map(|&(h, span)| {
+                let g = &module.global_variables[h];
+                let name = g.name.as_deref().unwrap_or("this resource");
+                let what = match g.space {
+                    naga::AddressSpace::Storage { .. } => "storage buffer",
+                    _ => "storage image",
+                };
+                Diagnostic::error(
+                    "E0339",
+                    format!("the vertex shader writes the {what} '{name}': WebGPU's vertex shaders may only read storage"),
+                )
+                .at(errors::map_span(lowered, span), "written by the vertex shader")
+                .note("write it from a compute or fragment shader, or pass the value on to the fragment shader as an output")
+            })
+            .collect());
+    }
     if let Err(unlowered) = &atomics {
         return Err(unlowered
             .iter()

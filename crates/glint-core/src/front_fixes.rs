@@ -349,3 +349,97 @@ fn unemitted_chain(
         _ => {}
     }
 }
+
+/// Storage buffers and images of a vertex shader. WebGPU's vertex stage may only read them
+/// (WebGPU 9.1.3: no `read_write` storage buffer or writable storage texture is visible to a
+/// vertex shader), while GLSL's `buffer` and `image2D` are read-write unless declared
+/// `readonly`. One the shader never writes becomes read-only (the same program); one it writes
+/// is returned, with the span of its declaration, for an error.
+pub(crate) fn vertex_storage_read_only(
+    module: &mut naga::Module,
+) -> Vec<(naga::Handle<naga::GlobalVariable>, naga::Span)> {
+    use naga::{AddressSpace, Expression, ImageClass, Statement as S, StorageAccess, TypeInner};
+    if module.entry_points.first().map(|ep| ep.stage) != Some(naga::ShaderStage::Vertex) {
+        return Vec::new();
+    }
+    let writable = |module: &naga::Module, g: &naga::GlobalVariable| match g.space {
+        AddressSpace::Storage { access } => access.contains(StorageAccess::STORE),
+        AddressSpace::Handle => matches!(
+            module.types[g.ty].inner,
+            TypeInner::Image { class: ImageClass::Storage { access, .. }, .. }
+                if access.contains(StorageAccess::STORE)
+        ),
+        _ => false,
+    };
+    let candidates: Vec<_> = module
+        .global_variables
+        .iter()
+        .filter(|(_, g)| writable(module, g))
+        .map(|(h, _)| h)
+        .collect();
+    if candidates.is_empty() {
+        return Vec::new();
+    }
+    // The global a pointer or image expression starts from.
+    fn root(f: &naga::Function, mut e: naga::Handle<Expression>) -> Option<naga::Handle<naga::GlobalVariable>> {
+        loop {
+            match f.expressions[e] {
+                Expression::Access { base, .. } | Expression::AccessIndex { base, .. } => e = base,
+                Expression::GlobalVariable(g) => return Some(g),
+                _ => return None,
+            }
+        }
+    }
+    fn written(f: &naga::Function, b: &naga::Block, out: &mut Vec<naga::Handle<naga::GlobalVariable>>) {
+        for st in b.iter() {
+            match st {
+                S::Store { pointer, .. } | S::Atomic { pointer, .. } => out.extend(root(f, *pointer)),
+                S::ImageStore { image, .. } | S::ImageAtomic { image, .. } => out.extend(root(f, *image)),
+                S::Block(inner) => written(f, inner, out),
+                S::If { accept, reject, .. } => {
+                    written(f, accept, out);
+                    written(f, reject, out);
+                }
+                S::Switch { cases, .. } => cases.iter().for_each(|c| written(f, &c.body, out)),
+                S::Loop { body, continuing, .. } => {
+                    written(f, body, out);
+                    written(f, continuing, out);
+                }
+                _ => {}
+            }
+        }
+    }
+    let mut stored = Vec::new();
+    for (_, f) in module.functions.iter() {
+        written(f, &f.body, &mut stored);
+    }
+    for ep in &module.entry_points {
+        written(&ep.function, &ep.function.body, &mut stored);
+    }
+    let mut refused = Vec::new();
+    for h in candidates {
+        if stored.contains(&h) {
+            refused.push((h, module.global_variables.get_span(h)));
+            continue;
+        }
+        let ty = module.global_variables[h].ty;
+        match module.global_variables[h].space {
+            AddressSpace::Storage { .. } => {
+                module.global_variables[h].space = AddressSpace::Storage {
+                    access: StorageAccess::LOAD,
+                };
+            }
+            _ => {
+                let mut image = module.types[ty].clone();
+                if let TypeInner::Image { class: ImageClass::Storage { access, .. }, .. } =
+                    &mut image.inner
+                {
+                    *access = StorageAccess::LOAD;
+                }
+                let span = module.types.get_span(ty);
+                module.global_variables[h].ty = module.types.insert(image, span);
+            }
+        }
+    }
+    refused
+}

@@ -493,13 +493,13 @@ impl StageCx {
         if push_constant {
             // WGSL's immediate data is std430 and holds no arrays (tint refuses them).
             for (name, ty, span) in &members {
-                if matches!(ty, Ty::Array(..)) {
+                if let Some((path, ty)) = self.array_within(name, ty) {
                     diags.push(
                         Diagnostic::error(
                             "E0338",
-                            format!("'{name}' ({ty}): a push-constant block holds no arrays in WebGPU"),
+                            format!("'{path}' ({ty}): a push-constant block holds no arrays in WebGPU"),
                         )
-                        .at(*span, "an array")
+                        .at(*span, if path == **name { "an array" } else { "holds an array" })
                         .note("WGSL's immediate data takes scalars, vectors, matrices and structs of them: give each element a member of its own, or move the array to a uniform block"),
                     );
                 }
@@ -515,6 +515,21 @@ impl StageCx {
             self.info.blocks.push(info);
         } else {
             self.info.buffer_blocks.push(info);
+        }
+    }
+
+    /// The first array in a value of type `ty` named `name`, looking into the structs it
+    /// holds: its path (`cull.frustum`) and type.
+    fn array_within(&self, name: &str, ty: &Ty) -> Option<(String, Ty)> {
+        match ty {
+            Ty::Array(..) => Some((name.to_string(), ty.clone())),
+            Ty::Struct(s) => {
+                let (_, members, ..) = self.info.structs.iter().find(|d| d.0 == *s)?;
+                members
+                    .iter()
+                    .find_map(|(m, t)| self.array_within(&format!("{name}.{m}"), t))
+            }
+            _ => None,
         }
     }
 

@@ -683,7 +683,15 @@ impl<'a> Rewriter<'a> {
                     // GLSL lets a non-void function fall off its end (the value is undefined);
                     // naga does not: a return of a zero value ends it, as naga zeroes locals.
                     if let Some(body) = f.body.as_ref().filter(|_| f.ret.name.as_str() != "void") {
-                        if !ends_with_return(&self.s.toks, body) {
+                        let last = last_statement(&self.s.toks, body);
+                        if last.is_some_and(|k| self.s.toks[k].is("discard")) {
+                            // naga's front end drops what follows a `discard` in its block,
+                            // and WGSL's `discard` does not end a function (it demotes the
+                            // invocation): the return below must stay.
+                            let k = last.expect("checked above");
+                            self.edits.wrap(k, k, "if (true) ", "");
+                        }
+                        if !last.is_some_and(|k| self.s.toks[k].is("return")) {
                             let ret = &self.s.toks[f.ret.range.clone()];
                             let ty: String =
                                 ret.iter().map(|t| &*t.text).collect::<Vec<_>>().join(" ");
@@ -1239,12 +1247,13 @@ pub(super) fn chain_start(toks: &[Token], matching: &[usize], last: usize) -> us
     }
 }
 
-/// Whether the body's last statement is a `return` (so control cannot fall off the end).
-pub(super) fn ends_with_return(toks: &[Token], body: &std::ops::Range<usize>) -> bool {
+/// The first token of the body's last statement where it ends in `;` (a `return`, say), so
+/// that whether control can fall off the end can be read from it.
+pub(super) fn last_statement(toks: &[Token], body: &std::ops::Range<usize>) -> Option<usize> {
     // The last `;` before the closing brace, and the statement it ends.
     let inner = body.start + 1..body.end.saturating_sub(1);
     if inner.is_empty() || !toks[inner.end - 1].is(";") {
-        return false;
+        return None;
     }
     let mut k = inner.end - 1;
     while k > inner.start {
@@ -1254,5 +1263,5 @@ pub(super) fn ends_with_return(toks: &[Token], body: &std::ops::Range<usize>) ->
         }
         k -= 1;
     }
-    toks[k].is("return")
+    Some(k)
 }

@@ -1,0 +1,25 @@
+﻿//
+#version 460
+
+layout(location = 0) out vec2 out_uv;
+layout(location = 1) flat out uint out_texIndex;
+
+struct ImDrawVert
+{
+	float x, y, z, u, v;
+	uint texIdx;
+};
+
+layout(binding = 0) readonly buffer SBO    { ImDrawVert data[]; } sbo;
+
+void main()
+{
+	uint idx = gl_VertexIndex;
+
+	ImDrawVert v = sbo.data[idx];
+
+	out_uv       = vec2(v.u, v.v);
+	out_texIndex = v.texIdx;
+
+	gl_Position = vec4(vec2(v.x, v.y), 0.0, 1.0);
+}

@@ -1,0 +1,24 @@
+#version 100
+
+uniform mat4	ciModelView;
+uniform mat4	ciModelViewProjection;
+uniform mat3	ciNormalMatrix;
+
+uniform mat4	ciViewMatrix;
+uniform mat4	ciViewMatrixInverse;
+
+attribute vec4		ciPosition;
+attribute vec3		ciNormal;
+
+varying highp vec3	NormalWorldSpace;
+varying highp vec3  EyeDirWorldSpace;
+
+void main( void )
+{
+	vec4 positionViewSpace = ciModelView * ciPosition;
+	vec4 eyeDirViewSpace = positionViewSpace - vec4( 0, 0, 0, 1 ); // eye is always at 0,0,0 in view space
+	EyeDirWorldSpace = vec3( ciViewMatrixInverse * eyeDirViewSpace );
+	vec3 normalViewSpace = ciNormalMatrix * ciNormal;
+	NormalWorldSpace = normalize( vec3( vec4( normalViewSpace, 0 ) * ciViewMatrix ) );
+	gl_Position = ciModelViewProjection * ciPosition;
+}
