@@ -38,6 +38,11 @@ fn cases() -> Vec<(String, Vec<PathBuf>)> {
 /// Cases glint refuses although glslangValidator accepts them, each for a reason: what glint
 /// cannot write as valid SPIR-V and WGSL, or what only glint checks.
 const STRICTER_THAN_GLSLANG: &[&str] = &[
+    // WebGPU's vertex shaders may only read storage buffers and images.
+    "vertex_stage_writes_a_buffer",
+    // WGSL's immediate data holds no arrays, a struct's members' neither (tint refuses them).
+    "push_constant_array",
+    "push_constant_struct_array",
     // WGSL's and naga's matrices are column-major: a row_major block has no form there.
     "row_major_block",
     // WebGPU gives a vertex shader no draw parameters (gl_BaseInstance, gl_DrawID).
@@ -126,12 +131,18 @@ fn glint_rejects_what_glslang_rejects_at_the_same_line() {
     for (name, paths) in cases() {
         let refs: Vec<&std::path::Path> = paths.iter().map(|p| p.as_path()).collect();
         // Linked, as a program is: a call of a function defined nowhere is a link error.
+        // GL rules, or Vulkan's for a Vulkan-style file (whose SPIR-V goes to the scratch
+        // folder).
         let mut cmd = Command::new(&glslang);
+        if paths.iter().any(|p| common::vulkan_style(p)) {
+            cmd.args(["-V", "--target-env", "vulkan1.1"]);
+        }
         cmd.arg("-l");
         for p in &paths {
             cmd.arg(glslang_input(p, &scratch));
         }
-        let (ok, out) = run(cmd.current_dir(root()));
+        std::fs::create_dir_all(&scratch).expect("scratch");
+        let (ok, out) = run(cmd.current_dir(&scratch));
         let (files, r) = compile(&refs);
         let ours = match r {
             Ok(_) if ok => continue,

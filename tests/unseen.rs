@@ -27,7 +27,7 @@ use std::process::Command;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::{LazyLock, Mutex};
 
-use common::{glslang_block_layout, root, run, tool};
+use common::{glslang_block_layout, root, run, tool, vulkan_style};
 use glint_core::reflect::{reflect, BufferMember, Reflection};
 use glint_core::{compile_with_includes, is_internal, Files, Options, Stage};
 use regex::Regex;
@@ -52,43 +52,6 @@ struct Measured {
     failures: Vec<String>,
     /// Block members whose offsets were compared with glslang's.
     compared: usize,
-}
-
-static VERSION: LazyLock<Regex> = LazyLock::new(|| {
-    Regex::new(r"(?m)^[ \t]*#[ \t]*version[ \t]+(\d+)[ \t]*(\w+)?").expect("regex")
-});
-static COMMENT: LazyLock<Regex> =
-    LazyLock::new(|| Regex::new(r"(?s)/\*.*?\*/|//[^\n]*").expect("regex"));
-static VULKAN: LazyLock<Vec<Regex>> = LazyLock::new(|| {
-    [
-        r"\blayout\s*\([^)]*\bset\s*=",
-        r"\bpush_constant\b",
-        r"\bconstant_id\b",
-        r"\bGL_KHR_vulkan_glsl\b",
-        r"\bgl_VertexIndex\b",
-        r"\bgl_InstanceIndex\b",
-        r"\b[iu]?subpassInput(MS)?\b",
-        // A separate texture type as a declaration's type (`texture2D tex;`), not the legacy
-        // `texture2D(...)` call.
-        r"\b[iu]?texture(1D|2D|3D|Cube|2DRect|Buffer)(Array)?(MS)?(Array)?\s+[A-Za-z_]\w*\s*[;\[,]",
-        r"\bsampler(Shadow)?\s+[A-Za-z_]\w*\s*[;\[,]",
-    ]
-    .iter()
-    .map(|r| Regex::new(r).expect("regex"))
-    .collect()
-});
-
-/// Whether a file is written for Vulkan (see the module's documentation).
-fn vulkan_style(path: &Path) -> bool {
-    let bytes = std::fs::read(path).unwrap_or_default();
-    let text = COMMENT.replace_all(&String::from_utf8_lossy(&bytes), " ").into_owned();
-    if let Some(c) = VERSION.captures(&text) {
-        let version: u32 = c[1].parse().unwrap_or(0);
-        if version >= 440 && c.get(2).map_or("", |m| m.as_str()) != "compatibility" {
-            return true;
-        }
-    }
-    VULKAN.iter().any(|r| r.is_match(&text))
 }
 
 /// A TSV file's rows as maps from its header's column names.

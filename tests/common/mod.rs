@@ -6,7 +6,10 @@ use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
+use std::sync::LazyLock;
+
 use glint_core::{compile_program, Compiled, Diagnostic, Files, Input, Options, Stage};
+use regex::Regex;
 
 pub fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -447,4 +450,44 @@ pub fn real_world_programs() -> Vec<(String, String, PathBuf, PathBuf)> {
         }
     }
     out
+}
+
+static VERSION: LazyLock<Regex> = LazyLock::new(|| {
+    Regex::new(r"(?m)^[ \t]*#[ \t]*version[ \t]+(\d+)[ \t]*(\w+)?").expect("regex")
+});
+static COMMENT: LazyLock<Regex> =
+    LazyLock::new(|| Regex::new(r"(?s)/\*.*?\*/|//[^\n]*").expect("regex"));
+static VULKAN: LazyLock<Vec<Regex>> = LazyLock::new(|| {
+    [
+        r"\blayout\s*\([^)]*\bset\s*=",
+        r"\bpush_constant\b",
+        r"\bconstant_id\b",
+        r"\bGL_KHR_vulkan_glsl\b",
+        r"\bgl_VertexIndex\b",
+        r"\bgl_InstanceIndex\b",
+        r"\b[iu]?subpassInput(MS)?\b",
+        // A separate texture type as a declaration's type (`texture2D tex;`), not the legacy
+        // `texture2D(...)` call.
+        r"\b[iu]?texture(1D|2D|3D|Cube|2DRect|Buffer)(Array)?(MS)?(Array)?\s+[A-Za-z_]\w*\s*[;\[,]",
+        r"\bsampler(Shadow)?\s+[A-Za-z_]\w*\s*[;\[,]",
+    ]
+    .iter()
+    .map(|r| Regex::new(r).expect("regex"))
+    .collect()
+});
+
+/// Whether a file is written for Vulkan, so that glslangValidator judges it with `-V`: a
+/// `#version` of 440 or later that is not `compatibility`, or descriptor sets, push constants,
+/// specialization constants, Vulkan's built-ins, subpass inputs or separate textures and
+/// samplers.
+pub fn vulkan_style(path: &Path) -> bool {
+    let bytes = std::fs::read(path).unwrap_or_default();
+    let text = COMMENT.replace_all(&String::from_utf8_lossy(&bytes), " ").into_owned();
+    if let Some(c) = VERSION.captures(&text) {
+        let version: u32 = c[1].parse().unwrap_or(0);
+        if version >= 440 && c.get(2).map_or("", |m| m.as_str()) != "compatibility" {
+            return true;
+        }
+    }
+    VULKAN.iter().any(|r| r.is_match(&text))
 }

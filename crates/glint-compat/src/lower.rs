@@ -385,6 +385,20 @@ fn lower(
             &resolver,
             &mut diags,
         );
+        if pre.version.span.is_none() {
+            // GLSL (1.10, 3.3) reads a file without `#version` as 1.10; GLSL ES and
+            // glslangValidator (whose default is ES 1.00) read it as ES 1.00, whose rules
+            // differ (precision, reserved words, built-ins): say which glint took.
+            let first = text.find('\n').unwrap_or(text.len());
+            diags.push(
+                Diagnostic::warning(
+                    "W0102",
+                    "this file has no #version: glint reads it as GLSL 1.10, as desktop GL does; glslangValidator and GLSL ES read it as ES 1.00",
+                )
+                .at(Span::new(input.file, 0, first), "no #version before this")
+                .note("write '#version 110' on the first line for desktop GL, or '#version 100' for WebGL 1 and GLSL ES"),
+            );
+        }
         // Diagnostics number lines as `#line` says, in each file it appears in.
         let mut by_file: Vec<(FileId, Vec<LineDirective>)> = Vec::new();
         for &(file, end, number) in &pre.line_directives {

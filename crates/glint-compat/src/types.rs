@@ -404,10 +404,16 @@ impl Std140Padding {
 
 const PADDING_PREFIX: &str = "glint_pad";
 
-/// Whether a block or struct member is padding glint declared ([`std140_padding`]).
+/// The padding members that place a member at its `layout(offset = N)`.
+pub(crate) const OFFSET_PADDING_PREFIX: &str = "glint_offset_pad";
+
+/// Whether a block or struct member is padding glint declared ([`std140_padding`], or before
+/// a member placed with `layout(offset = N)`).
 pub fn is_std140_padding(name: &str) -> bool {
-    name.strip_prefix(PADDING_PREFIX)
-        .is_some_and(|n| !n.is_empty() && n.bytes().all(|b| b.is_ascii_digit()))
+    [PADDING_PREFIX, OFFSET_PADDING_PREFIX].iter().any(|p| {
+        name.strip_prefix(p)
+            .is_some_and(|n| !n.is_empty() && n.bytes().all(|b| b.is_ascii_digit()))
+    })
 }
 
 /// The padding a block or struct whose members have the user's types `members` needs (see

@@ -4,6 +4,6 @@
 layout(set = 0, binding = 0) buffer Counters { uint drawn; } counters;
 layout(location = 0) in vec3 position;
 void main() {
-    counters.drawn = uint(gl_VertexIndex);
+    counters.drawn += 1u;
     gl_Position = vec4(position, 1.0);
 }

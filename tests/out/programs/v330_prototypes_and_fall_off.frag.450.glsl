@@ -11,7 +11,12 @@ vec3 pick(float x) {
     else if (x > 0.25)
         return vec3(0.0, 1.0, 0.0); { vec3 glint_undefined; return glint_undefined; }
 }
+vec3 shade(float x) {
+    if (x > 0.75)
+        return vec3(0.0, 0.0, 1.0);if (true) 
+    discard; { vec3 glint_undefined; return glint_undefined; }
+}
 void main() {
-    color = vec4(pick(k) * weight(c, k), 1.0);
+    color = vec4((pick(k) + shade(k)) * weight(c, k), 1.0);
 }
 float weight(vec4 v, float s) { return dot(v, vec4(s)); }

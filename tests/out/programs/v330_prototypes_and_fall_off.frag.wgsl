@@ -42,14 +42,34 @@ fn pick(x: f32) -> vec3<f32> {
     }
 }
 
+fn shade(x_2: f32) -> vec3<f32> {
+    var x_3: f32;
+    var glint_undefined_1: vec3<f32>;
+
+    x_3 = x_2;
+    let _e6 = x_3;
+    if (_e6 > 0.75f) {
+        return vec3<f32>(0f, 0f, 1f);
+    }
+    if true {
+        discard;
+    }
+    {
+        let _e15 = glint_undefined_1;
+        return _e15;
+    }
+}
+
 fn main_1() {
     let _e4 = uniforms.k;
     let _e5 = pick(_e4);
-    let _e6 = c_1;
-    let _e7 = uniforms.k;
-    let _e8 = weight(_e6, _e7);
-    let _e9 = (_e5 * _e8);
-    color = vec4<f32>(_e9.x, _e9.y, _e9.z, 1f);
+    let _e6 = uniforms.k;
+    let _e7 = shade(_e6);
+    let _e9 = c_1;
+    let _e10 = uniforms.k;
+    let _e11 = weight(_e9, _e10);
+    let _e12 = ((_e5 + _e7) * _e11);
+    color = vec4<f32>(_e12.x, _e12.y, _e12.z, 1f);
     return;
 }
 

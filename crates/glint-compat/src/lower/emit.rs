@@ -2,6 +2,7 @@
 //! glint writes, the user's text with the rewriter's edits).
 
 use super::*;
+use crate::BlockLayout;
 
 impl ProgramCx {
     /// Structs the block needs, inner ones first.
@@ -593,13 +594,33 @@ impl ProgramCx {
                 .iter()
                 .find(|x| *x.block == *b.name && *x.name == *m)
         };
-        if b.quals.storage() != Some(Storage::Uniform)
-            || !b
-                .members
+        let relaid = b.quals.storage() == Some(Storage::Uniform)
+            && b.members
                 .iter()
                 .flat_map(|m| &m.decls)
-                .any(|d| lowered(&d.name).is_some())
-        {
+                .any(|d| lowered(&d.name).is_some());
+        let explicit = b.members.iter().any(|m| m.quals.layout_value("offset").is_some());
+        if explicit {
+            let packing = if layout.iter().any(|l| l == "std430") {
+                BlockLayout::Std430
+            } else {
+                BlockLayout::Std140
+            };
+            if relaid {
+                diags.push(
+                    Diagnostic::error(
+                        "E0340",
+                        format!("block '{}' places members with layout(offset = N) and holds members glint lays out again for WGSL's std140 (arrays of scalars or 2-vectors, structs of them)", b.name),
+                    )
+                    .at(span, "this block")
+                    .note("give the block either explicit offsets or such members, not both: move one kind into a block of its own"),
+                );
+                return;
+            }
+            self.emit_explicit_offsets(w, s, b, &info.members, packing, edits, diags);
+            return;
+        }
+        if !relaid {
             // The rest of the block as written, from its name on.
             emit_range(w, toks, b.name_tok..b.range.end, edits);
             return;
@@ -644,6 +665,81 @@ impl ProgramCx {
         for x in self.block_members.iter().filter(|x| *x.block == *b.name) {
             self.emit_at_fn(w, &x.ty, &x.base(), || x.at_fn(), span);
         }
+    }
+}
+
+impl ProgramCx {
+    /// A block's members from its name on, members placed with `layout(offset = N)` (GLSL
+    /// 4.60, 4.4.5; Vulkan's push constants split between stages) preceded by the padding
+    /// members that put them there, the qualifier dropped (naga's front end has none). The
+    /// offset must be a multiple of the member's alignment and not before the end of the
+    /// member before it (as glslang requires): E0340 otherwise.
+    #[allow(clippy::too_many_arguments)]
+    fn emit_explicit_offsets(
+        &self,
+        w: &mut Writer,
+        s: &StageCx,
+        b: &BlockDecl,
+        members: &[(String, Ty)],
+        packing: BlockLayout,
+        edits: &Edits,
+        diags: &mut Vec<Diagnostic>,
+    ) {
+        let toks = &s.toks;
+        let open = b.members.first().map_or(b.range.end - 2, |m| m.range.start);
+        emit_range(w, toks, b.name_tok..open, edits);
+        let mut end = 0u32;
+        let mut next_pad = 0u32;
+        let mut k = 0;
+        for m in &b.members {
+            let offset = m.quals.layout_value("offset").map(|r| {
+                (
+                    s.layout_u32(&m.quals, "offset", u32::MAX / 2, diags),
+                    tok_span(toks, r),
+                )
+            });
+            let mut from = m.range.start;
+            for (j, d) in m.decls.iter().enumerate() {
+                let ty = members.get(k).map(|x| &x.1);
+                k += 1;
+                let Some(ty) = ty else { continue };
+                let (align, size) = crate::types::align_size(ty, packing, &self.structs);
+                let natural = end.div_ceil(align.max(1)) * align.max(1);
+                let mut at = natural;
+                if let (0, Some((Some(n), span))) = (j, offset) {
+                    if n % align.max(1) != 0 || n < natural {
+                        let why = if n % align.max(1) != 0 {
+                            format!("'{}' ({ty}) is aligned to {align} bytes in {}", d.name, packing.name())
+                        } else {
+                            format!("the member before it ends at byte {end}")
+                        };
+                        diags.push(
+                            Diagnostic::error(
+                                "E0340",
+                                format!("layout(offset = {n}) cannot place '{}': {why}", d.name),
+                            )
+                            .at(span, "this offset")
+                            .note(format!("the next offset it may have is {natural}")),
+                        );
+                    } else {
+                        let mut padding = String::new();
+                        for _ in 0..(n - end) / 4 {
+                            padding.push_str(&format!("float {}{next_pad}; ", crate::types::OFFSET_PADDING_PREFIX));
+                            next_pad += 1;
+                        }
+                        w.gen(&padding, toks[d.name_tok].span);
+                        at = n;
+                    }
+                    // The declaration without its layout qualifier.
+                    let q = m.quals.layout_ranges.last().map_or(from, |r| r.end);
+                    emit_range(w, toks, from..m.quals.layout_ranges.first().map_or(from, |r| r.start), edits);
+                    from = q;
+                }
+                end = at.saturating_add(size);
+            }
+            emit_range(w, toks, from..m.range.end, edits);
+        }
+        emit_range(w, toks, b.members.last().map_or(open, |m| m.range.end)..b.range.end, edits);
     }
 }
 

@@ -43,6 +43,9 @@ pub struct BufferMember {
     /// for a struct's).
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub stages: Vec<ShaderStage>,
+    /// Its index among the members of naga's struct, which holds glint's padding too.
+    #[serde(skip)]
+    pub(crate) index: u32,
 }
 
 /// A buffer block's runtime-sized last member: a buffer for `n` elements holds
@@ -61,6 +64,9 @@ pub struct RuntimeArray {
     /// Stages whose code reads or writes the array.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub stages: Vec<ShaderStage>,
+    /// Its index among the members of naga's struct.
+    #[serde(skip)]
+    pub(crate) index: u32,
 }
 
 /// A separate texture, sampler or storage image.
@@ -149,7 +155,7 @@ fn buffer_members(
     };
     let mut out = Vec::new();
     let mut runtime = None;
-    for m in members {
+    for (index, m) in crate::usage::user_members(members) {
         let name = m.name.clone().unwrap_or_default();
         let inner = &module.types[m.ty].inner;
         let stride = match inner {
@@ -169,6 +175,7 @@ fn buffer_members(
                 element_stride: *stride,
                 members: struct_members(module, *base),
                 stages: Vec::new(),
+                index,
             });
             continue;
         }
@@ -180,6 +187,7 @@ fn buffer_members(
             array_stride: stride,
             members: struct_members(module, m.ty),
             stages: Vec::new(),
+            index,
         });
     }
     (out, runtime)
@@ -220,12 +228,11 @@ fn set_member_stages(
             .map(|(s, _)| *s)
             .collect()
     };
-    let n = members.len();
-    for (i, m) in (0u32..).zip(members.iter_mut()) {
-        m.stages = stages_of(i);
+    for m in members.iter_mut() {
+        m.stages = stages_of(m.index);
     }
     if let Some(a) = runtime_array {
-        a.stages = stages_of(u32::try_from(n).unwrap_or(u32::MAX));
+        a.stages = stages_of(a.index);
     }
 }
 
