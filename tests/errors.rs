@@ -43,6 +43,8 @@ const STRICTER_THAN_GLSLANG: &[&str] = &[
     // WGSL's immediate data holds no arrays, a struct's members' neither (tint refuses them).
     "push_constant_array",
     "push_constant_struct_array",
+    // GL lets two samplers share a texture unit; a bind group holds one resource a binding.
+    "two_samplers_at_one_binding",
     // WGSL's and naga's matrices are column-major: a row_major block has no form there.
     "row_major_block",
     // WebGPU gives a vertex shader no draw parameters (gl_BaseInstance, gl_DrawID).

@@ -389,6 +389,7 @@ fn module_of(
     // After the atomics: a block holding atomics is one of those that cannot be loaded whole.
     crate::front_fixes::member_loads(&mut module);
     crate::front_fixes::out_arguments(&mut module);
+    crate::front_fixes::switch_cases_that_end(&mut module);
     let vertex_writes = crate::front_fixes::vertex_storage_read_only(&mut module);
     if !vertex_writes.is_empty() {
         return Err(vertex_writes

@@ -443,3 +443,48 @@ pub(crate) fn vertex_storage_read_only(
     }
     refused
 }
+
+/// A switch case that ends in `return`, `discard` or `continue` cannot fall through: naga's
+/// front end marks every case without a final `break` as falling through, which WGSL cannot
+/// express (E1203 before). Such cases end where they are.
+pub(crate) fn switch_cases_that_end(module: &mut naga::Module) {
+    use naga::Statement as S;
+    fn ends(b: &naga::Block) -> bool {
+        match b.last() {
+            Some(S::Return { .. } | S::Kill | S::Continue | S::Break) => true,
+            Some(S::Block(inner)) => ends(inner),
+            Some(S::If { accept, reject, .. }) => ends(accept) && ends(reject),
+            _ => false,
+        }
+    }
+    fn block(b: &mut naga::Block) {
+        for st in b.iter_mut() {
+            match st {
+                S::Switch { cases, .. } => {
+                    for c in cases.iter_mut() {
+                        block(&mut c.body);
+                        if c.fall_through && ends(&c.body) {
+                            c.fall_through = false;
+                        }
+                    }
+                }
+                S::Block(inner) => block(inner),
+                S::If { accept, reject, .. } => {
+                    block(accept);
+                    block(reject);
+                }
+                S::Loop { body, continuing, .. } => {
+                    block(body);
+                    block(continuing);
+                }
+                _ => {}
+            }
+        }
+    }
+    for (_, f) in module.functions.iter_mut() {
+        block(&mut f.body);
+    }
+    for ep in &mut module.entry_points {
+        block(&mut ep.function.body);
+    }
+}

@@ -22,11 +22,11 @@ fn main_1() {
     let _e10 = textureLoad(heights, vec2<i32>(i32(_e6), 0i));
     h = _e10.x;
     let _e15 = gl_InstanceIndex_1;
-    let _e18 = transforms.models[_e15];
-    let _e19 = position_1;
-    let _e21 = h;
-    let _e24 = (_e19 + vec3<f32>(0f, _e21, 0f));
-    gl_Position = (_e18 * vec4<f32>(_e24.x, _e24.y, _e24.z, 1f));
+    let _e19 = transforms.models[i32(_e15)];
+    let _e20 = position_1;
+    let _e22 = h;
+    let _e25 = (_e20 + vec3<f32>(0f, _e22, 0f));
+    gl_Position = (_e19 * vec4<f32>(_e25.x, _e25.y, _e25.z, 1f));
     return;
 }
 

@@ -256,6 +256,7 @@ impl ProgramCx {
                 }
             }
         }
+        let moved = self.binding_claims(stages, &order, diags);
         let take_in = |used: &mut HashSet<(u32, u32)>, set: u32| {
             let mut next = 0;
             while used.contains(&(set, next)) {
@@ -269,7 +270,7 @@ impl ProgramCx {
             self.uniform_binding = Some(take(&mut used));
         }
         for b in self.blocks.iter_mut().filter(|b| !b.info.push_constant) {
-            b.info.binding = match b.explicit {
+            b.info.binding = match b.explicit.filter(|_| !moved.contains(&b.info.name)) {
                 Some(e) => e,
                 None => take_in(&mut used, b.info.set),
             };
@@ -284,7 +285,10 @@ impl ProgramCx {
                     continue;
                 }
                 let (_, comparison) = split_sampler(&smp.ty).expect("checked in collect");
-                let texture_binding = smp.binding.unwrap_or_else(|| take_in(&mut used, smp.set));
+                let texture_binding = smp
+                    .binding
+                    .filter(|_| !moved.contains(smp.name.as_str()))
+                    .unwrap_or_else(|| take_in(&mut used, smp.set));
                 let sampler_binding = take_in(&mut used, smp.set);
                 let sampler_name = format!("{}{}", smp.name, self.sampler_param_suffix);
                 let sampler_name = self.fresh(stages, &sampler_name);
@@ -310,7 +314,10 @@ impl ProgramCx {
                     add_stage(&mut e.stages, s.input.stage);
                     continue;
                 }
-                let binding = r.binding.unwrap_or_else(|| take_in(&mut used, r.set));
+                let binding = r
+                    .binding
+                    .filter(|_| !moved.contains(r.name.as_str()))
+                    .unwrap_or_else(|| take_in(&mut used, r.set));
                 self.resources.push(Resource {
                     name: r.name.as_str().to_owned(),
                     ty: r.ty.as_str().to_owned(),
@@ -347,6 +354,79 @@ impl ProgramCx {
             let n = self.fresh(stages, &format!("fragData{k}"));
             self.frag_data_names.push((k, n));
         }
+    }
+
+    /// The explicit bindings, claimed in declaration order (blocks, then samplers and
+    /// textures, then the other resources). GL numbers uniform blocks, storage blocks, texture
+    /// units and image units apart (glslang `-l` takes an image and a sampler both at
+    /// `binding = 0`); a WebGPU bind group numbers its resources together. Of two of different
+    /// kinds at one binding the later moves to a free one (warning W0405, returned here); two
+    /// of one kind are error E0410, as they are for GL too.
+    fn binding_claims(
+        &self,
+        stages: &[StageCx],
+        order: &[usize],
+        diags: &mut Vec<Diagnostic>,
+    ) -> HashSet<String> {
+        let mut claims: HashMap<(u32, u32), (&'static str, String, Span)> = HashMap::new();
+        let mut moved = HashSet::new();
+        let mut claim = |set: u32, binding: u32, kind: &'static str, name: &str, span: Span| {
+            let Some((k, other, at)) = claims.get(&(set, binding)) else {
+                claims.insert((set, binding), (kind, name.to_string(), span));
+                return;
+            };
+            if other == name {
+                return; // the same resource, declared by another stage
+            }
+            if *k != kind {
+                diags.push(
+                    Diagnostic::warning(
+                        "W0405",
+                        format!("'{name}' ({kind}) and '{other}' ({k}) both say binding {binding}: '{name}' moves to a free binding of set {set}"),
+                    )
+                    .at(span, "moved")
+                    .also(*at, "keeps the binding")
+                    .note("GL numbers uniform blocks, storage blocks, texture units and image units apart; a WebGPU bind group numbers them together. glint reflect gives the binding each resource has; give them different bindings to choose them yourself"),
+                );
+                moved.insert(name.to_string());
+            } else {
+                diags.push(
+                    Diagnostic::error(
+                        "E0410",
+                        format!("'{name}' and '{other}' are both at set {set}, binding {binding}"),
+                    )
+                    .at(span, "this declaration")
+                    .also(*at, "the binding's first")
+                    .note("a bind group holds one resource at each binding: give one of them another binding"),
+                );
+            }
+        };
+        for b in self.blocks.iter().filter(|b| !b.info.push_constant) {
+            if let Some(e) = b.explicit {
+                let kind = if b.info.buffer { "a storage block" } else { "a uniform block" };
+                claim(b.info.set, e, kind, &b.info.name, b.info.span);
+            }
+        }
+        for &si in order {
+            for smp in &stages[si].info.samplers {
+                if let Some(e) = smp.binding {
+                    claim(smp.set, e, "a texture", &smp.name, smp.span);
+                }
+            }
+        }
+        for &si in order {
+            for r in &stages[si].info.resources {
+                if let Some(e) = r.binding {
+                    let kind = if r.ty.contains("image") {
+                        "an image"
+                    } else {
+                        "a texture"
+                    };
+                    claim(r.set, e, kind, &r.name, r.span);
+                }
+            }
+        }
+        moved
     }
 
     pub(super) fn assign_locations(&mut self, stages: &[StageCx], diags: &mut Vec<Diagnostic>) {

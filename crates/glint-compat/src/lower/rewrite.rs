@@ -1143,6 +1143,10 @@ impl<'a> Rewriter<'a> {
                 self.edits.set(i, POINT_SIZE_VARIABLE);
             } else if name == "gl_VertexID" {
                 self.edits.set(i, "int(gl_VertexIndex)");
+            } else if matches!(name, "gl_VertexIndex" | "gl_InstanceIndex" | "gl_SampleID") {
+                // GLSL declares them `int` (GL_KHR_vulkan_glsl; GLSL 4.60, 7.1); naga's
+                // front end, `uint`, which an `int` cannot be given without a conversion.
+                self.edits.set(i, format!("int({name})"));
             } else if name == "gl_InstanceID" {
                 self.edits.set(i, "int(gl_InstanceIndex)");
                 self.diags.push(
