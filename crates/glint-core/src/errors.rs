@@ -195,12 +195,65 @@ fn specific_message(module: &naga::Module, e: &naga::valid::ValidationError) -> 
                 None => format!("cannot initialise '{want} {name}' with a value of another type"),
             })
         }
+        FunctionError::InvalidStoreTypes { pointer, value } => {
+            let (name, ty) = variable_of(module, func, *pointer)?;
+            Some(match value_type(module, func, *value) {
+                Some(got) => format!("cannot assign a value of type {got} to '{name}' ({ty})"),
+                None => format!("cannot assign a value of another type to '{name}' ({ty})"),
+            })
+        }
+        FunctionError::Expression {
+            source: naga::valid::ExpressionError::InvalidArrayType(_),
+            ..
+        } => Some(
+            "'.length()' of something that is not an array: glint takes it of arrays (a vector's or matrix's length is a constant: write the number)"
+                .into(),
+        ),
         FunctionError::InvalidReturnType {
             expected_ty: None, ..
         } => Some("a void function cannot return a value".into()),
         FunctionError::InvalidReturnType { .. } => {
             Some("the returned value does not have the function's return type".into())
         }
+        _ => None,
+    }
+}
+
+/// The variable a pointer expression is (not a part of one): its name and GLSL type.
+fn variable_of(
+    module: &naga::Module,
+    func: &naga::Function,
+    pointer: naga::Handle<naga::Expression>,
+) -> Option<(String, String)> {
+    let (name, ty) = match func.expressions[pointer] {
+        naga::Expression::LocalVariable(l) => {
+            let v = &func.local_variables[l];
+            (v.name.clone()?, v.ty)
+        }
+        naga::Expression::GlobalVariable(g) => {
+            let v = &module.global_variables[g];
+            (v.name.clone()?, v.ty)
+        }
+        _ => return None,
+    };
+    Some((name, glsl_type(module, &module.types[ty])))
+}
+
+/// The GLSL type of a value where it can be read off the expression alone: a variable's
+/// load, an argument, a literal, a constructor.
+fn value_type(
+    module: &naga::Module,
+    func: &naga::Function,
+    value: naga::Handle<naga::Expression>,
+) -> Option<String> {
+    match func.expressions[value] {
+        naga::Expression::Load { pointer } => variable_of(module, func, pointer).map(|v| v.1),
+        naga::Expression::FunctionArgument(i) => {
+            let ty = func.arguments.get(i as usize)?.ty;
+            Some(glsl_type(module, &module.types[ty]))
+        }
+        naga::Expression::Literal(ref l) => Some(literal_type(l).to_string()),
+        naga::Expression::Compose { ty, .. } => Some(glsl_type(module, &module.types[ty])),
         _ => None,
     }
 }

@@ -123,6 +123,23 @@ impl ProgramCx {
                             )
                             .at(tok_span(toks, r), "ignored"),
                         );
+                    } else if let Some(&(_, _, at)) = q
+                        .layout
+                        .iter()
+                        .find(|l| &*l.0 == "early_fragment_tests")
+                        .filter(|_| q.layout.len() == 1)
+                    {
+                        // WebGPU has no way to ask for the depth and stencil tests before the
+                        // fragment shader (GLSL 4.60, 4.4.1.3); an implementation runs them
+                        // early where the shader cannot tell.
+                        diags.push(
+                            Diagnostic::warning(
+                                "W0308",
+                                "'early_fragment_tests' is dropped: WebGPU has no way to ask for the depth and stencil tests before the fragment shader",
+                            )
+                            .at(toks[at].span, "ignored")
+                            .note("a shader that writes storage or images and relies on fragments the depth test rejects not running must test the depth itself (read the depth texture)"),
+                        );
                     } else {
                         emit_range(&mut w, toks, r.clone(), &edits);
                     }
