@@ -45,6 +45,8 @@ const STRICTER_THAN_GLSLANG: &[&str] = &[
     "push_constant_struct_array",
     // GL lets two samplers share a texture unit; a bind group holds one resource a binding.
     "two_samplers_at_one_binding",
+    // A barrier after a return some invocations take: undefined in GLSL, refused by WGSL.
+    "barrier_after_divergent_return",
     // WGSL's and naga's matrices are column-major: a row_major block has no form there.
     "row_major_block",
     // WebGPU gives a vertex shader no draw parameters (gl_BaseInstance, gl_DrawID).

@@ -580,6 +580,15 @@ fn compile_stage(
     // written before the names unless each one names an expression that is used anyway (and
     // before a fall-through is refused, so that a SPIR-V writer's failure is the one reported).
     let deep = DeepNames::of(&module, &info);
+    if let Some(d) = crate::uniformity::divergent_barriers(&module).filter(|_| options.wgsl) {
+        return Err(vec![Diagnostic::error(
+            "E1204",
+            "this barrier is reached by only some invocations of the workgroup, which WGSL forbids",
+        )
+        .at(errors::map_span(lowered, d.barrier), "not every invocation reaches it")
+        .also(errors::map_span(lowered, d.cause), "invocations part here")
+        .note("WGSL requires every workgroup barrier in uniform control flow (tint refuses the shader otherwise): instead of returning early, put the work under the condition (`if (index < count) { ... }`) and keep each barrier outside it, where every invocation reaches it; or leave WGSL out of the targets")]);
+    }
     let fall_through = fall_through_switch(&module).filter(|_| options.wgsl);
     let spirv_first = if fall_through.is_some() || deep.names_unused(&info) {
         Some(write_spirv(&module)?)

@@ -28,6 +28,7 @@ mod model;
 pub mod reflect;
 pub mod render;
 pub mod targets;
+mod uniformity;
 mod usage;
 mod wgsl_parts;
 pub mod words;

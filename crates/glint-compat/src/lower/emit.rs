@@ -814,14 +814,17 @@ fn token_text(toks: &[Token]) -> String {
     toks.iter().map(|t| &*t.text).collect()
 }
 
-/// The memory qualifiers of `quals` that naga's GLSL front end takes, each followed by a
-/// space: `readonly`, `writeonly`, `restrict`.
+/// The memory qualifiers of a block's `quals` that naga's GLSL front end takes, each followed
+/// by a space: `readonly`, `restrict`, and `writeonly` but on a buffer block (WGSL's storage
+/// buffers are read or read-write; GLSL forbids reading a `writeonly` one, so read-write
+/// means the same).
 fn memory_qualifiers(toks: &[Token], quals: &Qualifiers) -> String {
+    let buffer = quals.storage() == Some(Storage::Buffer);
     quals
         .other
         .iter()
         .map(|&i| &*toks[i].text)
-        .filter(|q| matches!(*q, "readonly" | "writeonly" | "restrict"))
+        .filter(|q| matches!(*q, "readonly" | "restrict") || (*q == "writeonly" && !buffer))
         .map(|q| format!("{q} "))
         .collect()
 }

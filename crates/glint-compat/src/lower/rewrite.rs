@@ -657,9 +657,71 @@ impl<'a> Rewriter<'a> {
         }
     }
 
+    /// Arrays sized by a specialization constant (`shared vec4 data[SIZE]` after
+    /// `layout(constant_id = 0) const int SIZE = 512;`, GL_KHR_vulkan_glsl): naga's front end
+    /// takes no override as a size (nor does WGSL, but for workgroup arrays), so the size is
+    /// the constant's default, as glint's own layouts already count it, warning W0309.
+    fn spec_constant_sizes(&mut self) {
+        let toks = &self.s.toks;
+        let specs: Vec<&Text> = self
+            .s
+            .items
+            .iter()
+            .filter_map(|it| match it {
+                Item::Var(v) if v.quals.layout_value("constant_id").is_some() => {
+                    v.decls.first().map(|d| &d.name)
+                }
+                _ => None,
+            })
+            .collect();
+        if specs.is_empty() {
+            return;
+        }
+        let consts = parse::global_int_consts(&self.s.items, toks);
+        // Every array dimension of a global, a block member or a struct member, with the name
+        // of what it sizes.
+        fn of_decl<'a>(v: &'a VarDecl, dims: &mut Vec<(&'a ArrayDim, &'a Text)>) {
+            for d in &v.decls {
+                for a in v.ty.array.iter().chain(&d.array) {
+                    dims.push((a, &d.name));
+                }
+            }
+        }
+        let mut dims: Vec<(&ArrayDim, &Text)> = Vec::new();
+        for item in &self.s.items {
+            match item {
+                Item::Var(v) => of_decl(v, &mut dims),
+                Item::Block(b) => b.members.iter().for_each(|m| of_decl(m, &mut dims)),
+                Item::Struct(def) => def.members.iter().for_each(|m| of_decl(m, &mut dims)),
+                _ => {}
+            }
+        }
+        for (dim, name) in dims {
+            for i in dim.size.clone() {
+                let t = &toks[i];
+                let Some(spec) = specs.iter().find(|s| ***s == *t.text) else {
+                    continue;
+                };
+                let Some(value) = consts.get(*spec) else {
+                    continue; // naga's front end says what is wrong with it
+                };
+                self.edits.set(i, value.to_string());
+                self.diags.push(
+                    Diagnostic::warning(
+                        "W0309",
+                        format!("the size of '{name}' is fixed at specialization constant '{spec}''s default, {value}"),
+                    )
+                    .at(t.span, "the default")
+                    .note("WGSL sizes arrays with constants (naga's GLSL front end gives none an override): a pipeline that sets the constant still gets this size; declare the largest size it needs"),
+                );
+            }
+        }
+    }
+
     pub(super) fn plan(&mut self) {
         self.widen_struct_members();
         self.workgroup_size_ids();
+        self.spec_constant_sizes();
         let toks = &self.s.toks;
         // Precision qualifiers go everywhere; naga has none.
         for (i, t) in toks.iter().enumerate() {
