@@ -61,4 +61,4 @@ pub use polyfill::{atomic_builtin, barrier_builtin};
 pub use pp::{check_macro_name, preprocess, Preprocessed};
 pub use srcmap::SourceMap;
 pub use types::{align_size, is_std140_padding, BlockLayout, Scalar, Ty};
-pub use version::{Profile, Stage, Version};
+pub use version::{since_table, Profile, Stage, Version, DESKTOP_VERSIONS, ES_VERSIONS, NEVER};

@@ -385,6 +385,20 @@ fn lower(
             &resolver,
             &mut diags,
         );
+        if let Some(span) = pre.version.span.filter(|s| {
+            pre.version.is_es() && pre.version.number >= 300 && s.start > 0
+        }) {
+            // GLSL ES 3.00, 3.3: "The #version directive must be present in the first line
+            // of a shader"; glslang refuses even a comment or blank line before it.
+            diags.push(
+                Diagnostic::warning(
+                    "W0104",
+                    "in GLSL ES 3.00 and later, #version must be the first line of the file",
+                )
+                .at(span, "after other text")
+                .note("glslangValidator and WebGL2 refuse a comment or blank line before it: move it to the first line"),
+            );
+        }
         if pre.version.span.is_none() {
             // GLSL (1.10, 3.3) reads a file without `#version` as 1.10; GLSL ES and
             // glslangValidator (whose default is ES 1.00) read it as ES 1.00, whose rules
@@ -504,7 +518,13 @@ fn lower(
             version: pre.version,
             toks: tokens,
             items,
-            info: StageInfo::default(),
+            info: StageInfo {
+                pack420: pre
+                    .extensions
+                    .iter()
+                    .any(|(n, b, _)| n == "GL_ARB_shading_language_420pack" && b != "disable"),
+                ..StageInfo::default()
+            },
         });
     }
     if diags.iter().any(Diagnostic::is_error) {
@@ -605,6 +625,8 @@ impl StageCx {
 
 #[derive(Default)]
 struct StageInfo {
+    /// `#extension GL_ARB_shading_language_420pack` (`{ }` initializer lists before 420).
+    pack420: bool,
     consts: crate::parse::IntConsts,
     /// Struct name -> (members, item index, span of the name).
     structs: Vec<StructInfo>,

@@ -167,3 +167,82 @@ impl fmt::Display for Version {
         }
     }
 }
+
+/// Never, in this profile (for [`since`]).
+pub const NEVER: u32 = u32::MAX;
+
+/// The versions a built-in function, type, operator or form first appears in (desktop GLSL,
+/// GLSL ES; [`NEVER`] where the profile lacks it), as glslang's `-l` reads them: the one table
+/// of them, which warning W0103 asks. `(name, desktop, es)`.
+const SINCE: &[(&str, u32, u32)] = &[
+    ("%", 130, 300),
+    ("%=", 130, 300),
+    ("&", 130, 300),
+    ("&=", 130, 300),
+    ("<<", 130, 300),
+    ("<<=", 130, 300),
+    (">>", 130, 300),
+    (">>=", 130, 300),
+    ("^", 130, 300),
+    ("^=", 130, 300),
+    ("acosh", 130, 300),
+    ("asinh", 130, 300),
+    ("atanh", 130, 300),
+    ("bitCount", 400, 310),
+    ("bitfieldExtract", 400, 310),
+    ("bitfieldInsert", 400, 310),
+    ("bitfieldReverse", 400, 310),
+    ("cosh", 130, 300),
+    ("determinant", 150, 300),
+    ("findLSB", 400, 310),
+    ("findMSB", 400, 310),
+    ("floatBitsToInt", 330, 300),
+    ("floatBitsToUint", 330, 300),
+    ("intBitsToFloat", 330, 300),
+    ("inverse", 150, 300),
+    ("isinf", 130, 300),
+    ("isnan", 130, 300),
+    ("mat2x2", 120, 300),
+    ("mat2x3", 120, 300),
+    ("mat2x4", 120, 300),
+    ("mat3x2", 120, 300),
+    ("mat3x3", 120, 300),
+    ("mat3x4", 120, 300),
+    ("mat4x2", 120, 300),
+    ("mat4x3", 120, 300),
+    ("mat4x4", 120, 300),
+    ("outerProduct", 120, 300),
+    ("packHalf2x16", 420, 300),
+    ("round", 130, 300),
+    ("roundEven", 130, 300),
+    ("sinh", 130, 300),
+    ("switch", 130, 300),
+    ("tanh", 130, 300),
+    ("transpose", 120, 300),
+    ("trunc", 130, 300),
+    ("uint", 130, 300),
+    ("uintBitsToFloat", 330, 300),
+    ("unpackHalf2x16", 420, 300),
+    ("uvec2", 130, 300),
+    ("uvec3", 130, 300),
+    ("uvec4", 130, 300),
+    ("|", 130, 300),
+    ("|=", 130, 300),
+    ("~", 130, 300),
+];
+
+/// The versions `name` (a built-in's name, a type, an operator's token) first appears in:
+/// `(desktop, es)` ([`NEVER`] where the profile lacks it). `None` for what every version has.
+pub fn since(name: &str) -> Option<(u32, u32)> {
+    let k = SINCE.binary_search_by(|(n, _, _)| n.cmp(&name)).ok()?;
+    Some((SINCE[k].1, SINCE[k].2))
+}
+
+/// Every entry of the table [`since`] reads: `(name, desktop, es)`.
+pub fn since_table() -> &'static [(&'static str, u32, u32)] {
+    SINCE
+}
+
+/// `{ ... }` initializer lists (`float a[2] = { 1.0, 2.0 };`): GLSL 4.20 (or
+/// `GL_ARB_shading_language_420pack`); no GLSL ES.
+pub const INITIALIZER_LISTS: (u32, u32) = (420, NEVER);

@@ -198,15 +198,19 @@ impl StageCx {
         // Built-ins used anywhere.
         let mut precision_float = false;
         let mut checked_precision = !(v.is_es() && stage == Stage::Fragment);
+        let mut since_warned: Vec<String> = Vec::new();
         for (i, t) in self.toks.iter().enumerate() {
             // Only a GLSL ES fragment shader needs a default float precision.
             if !checked_precision && !precision_float {
                 if t.is("precision") && self.toks.get(i + 2).is_some_and(|t| t.is("float")) {
                     precision_float = true;
                 }
+                // A constructor (`vec4(x)`) takes its precision from its arguments (GLSL ES
+                // 3.00, 4.5.2): only declarations need one.
                 let qualified = i > 0
                     && (parse::is_precision(&self.toks[i - 1].text)
-                        || self.toks[i - 1].is("precision"));
+                        || self.toks[i - 1].is("precision"))
+                    || self.toks.get(i + 1).is_some_and(|n| n.is("("));
                 let float_type = || {
                     matches!(Ty::from_name(&t.text, |_| false),
                         Some(ty) if ty.scalar() == Some(Scalar::Float) && !ty.is_opaque())
@@ -220,6 +224,7 @@ impl StageCx {
                     );
                 }
             }
+            self.check_since(i, v, &mut since_warned, diags);
             if !t.is_ident() || (i > 0 && self.toks[i - 1].is(".")) {
                 continue;
             }
@@ -408,6 +413,55 @@ impl StageCx {
                 .also(c, "gl_FragColor used here"),
             );
         }
+    }
+
+    /// Warning W0103 at token `i` where it is a built-in function, type, operator or `{ }`
+    /// initializer list the file's version lacks (`crate::version::since`, as glslang reads
+    /// them), once per name a file: glint compiles it, glslang and some drivers refuse it.
+    fn check_since(
+        &self,
+        i: usize,
+        v: crate::version::Version,
+        warned: &mut Vec<String>,
+        diags: &mut Vec<Diagnostic>,
+    ) {
+        let t = &self.toks[i];
+        let (name, (desktop, es)) = if t.is("{")
+            && i > 0
+            && self.toks[i - 1].is("=")
+            && !self.info.pack420
+        {
+            ("{ } initializer lists", crate::version::INITIALIZER_LISTS)
+        } else {
+            let Some(s) = crate::version::since(&t.text) else {
+                return;
+            };
+            // A built-in function only where it is called and not the user's own.
+            let called = self.toks.get(i + 1).is_some_and(|n| n.is("("));
+            let function = t.is_ident() && t.text.as_bytes()[0].is_ascii_lowercase()
+                && !matches!(&*t.text, "uint" | "uvec2" | "uvec3" | "uvec4" | "switch");
+            if function && (!called || self.info.functions.contains(t.text.as_str())) {
+                return;
+            }
+            if i > 0 && self.toks[i - 1].is(".") {
+                return;
+            }
+            (&*t.text, s)
+        };
+        if v.at_least(desktop, es) || warned.iter().any(|w| w == name) {
+            return;
+        }
+        warned.push(name.to_string());
+        let needs = match (desktop, es) {
+            (d, crate::version::NEVER) => format!("GLSL {d} (no GLSL ES has it)"),
+            (crate::version::NEVER, e) => format!("GLSL ES {e} (no desktop GLSL has it)"),
+            (d, e) => format!("GLSL {d} or GLSL ES {e}"),
+        };
+        diags.push(
+            Diagnostic::warning("W0103", format!("'{name}' needs {needs}; this file is {v}"))
+                .at(t.span, "not in this version")
+                .note("glint compiles it, but glslangValidator and a driver that keeps to the version refuse it: raise the #version, or write it as the version has it"),
+        );
     }
 
     /// A uniform or buffer block's layout (or the default one, `layout(std140) uniform;`):

@@ -356,3 +356,31 @@ fn includes_come_through_the_callers_loader() {
         "cannot include \"none.glsl\": no file of that name"
     );
 }
+
+/// The warnings' codes lowering `frag` alone gives.
+fn warning_codes(frag: &str) -> Vec<&'static str> {
+    let mut files = Files::new();
+    let inputs = vec![files.add_stage("t.frag", frag, Stage::Fragment)];
+    match lower_program(&files, &inputs, &Options::default()) {
+        Ok((_, w)) => w.iter().map(|d| d.code).collect(),
+        Err(d) => d.iter().map(|d| d.code).collect(),
+    }
+}
+
+#[test]
+fn a_file_without_version_is_read_as_110_and_says_so() {
+    let body = "void main() { gl_FragColor = vec4(1.0); }";
+    assert!(warning_codes(body).contains(&"W0102"));
+    assert!(!warning_codes(&format!("#version 110\n{body}")).contains(&"W0102"));
+}
+
+#[test]
+fn es_300_version_must_be_the_first_line() {
+    let body = "#version 300 es\nprecision mediump float;\nout vec4 c;\nvoid main() { c = vec4(1.0); }";
+    assert!(!warning_codes(body).contains(&"W0104"));
+    assert!(warning_codes(&format!("// a comment\n{body}")).contains(&"W0104"));
+    assert!(warning_codes(&format!("\n{body}")).contains(&"W0104"));
+    // GLSL ES 1.00 and desktop GLSL take comments before it.
+    let es100 = "// c\n#version 100\nvoid main() { gl_FragColor = vec4(1.0); }";
+    assert!(!warning_codes(es100).contains(&"W0104"));
+}
