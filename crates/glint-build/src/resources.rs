@@ -141,7 +141,7 @@ pub(crate) fn buffer_layout(b: &StorageBuffer, program: &Program) -> Option<Bloc
                 .map(|m| m.offset)
                 .chain(b.runtime_array.as_ref().map(|a| a.offset))
                 .collect();
-            program.member_offsets(block.members.iter().map(|m| &m.1), layout) == reflected
+            program.block_offsets(block, layout) == reflected
                 && b.runtime_array.as_ref().is_none_or(|a| {
                     // The stride of one element of the runtime-sized array.
                     block.members.last().is_some_and(|m| match &m.1 {
@@ -183,9 +183,7 @@ pub(crate) fn check(program_name: &str, c: &Compiled, r: &Reflection) -> Result<
         &r.push_constants,
         c.program.blocks.iter().find(|b| b.push_constant),
     ) {
-        let rules = c
-            .program
-            .member_offsets(block.members.iter().map(|m| &m.1), BlockLayout::Std430);
+        let rules = c.program.block_offsets(block, BlockLayout::Std430);
         let reflected: Vec<u32> = p.members.iter().map(|m| m.offset).collect();
         if rules != reflected {
             return Err(format!(

@@ -120,6 +120,8 @@ pub struct Block {
     pub instance: Option<String>,
     /// Members as the user declared them.
     pub members: Vec<(String, Ty)>,
+    /// Each member's `layout(offset = N)`, where it has one (one entry a member).
+    pub offsets: Vec<Option<u32>>,
     /// The descriptor set (bind group): the user's `layout(set = N)`, else 0.
     pub set: u32,
     pub binding: u32,
@@ -235,12 +237,26 @@ impl Program {
         members: impl IntoIterator<Item = &'a Ty>,
         layout: crate::types::BlockLayout,
     ) -> Vec<u32> {
+        self.placed_offsets(members.into_iter().map(|t| (t, None)), layout)
+    }
+
+    /// A block's member offsets in `layout` ([`Program::member_offsets`]), a member placed
+    /// with `layout(offset = N)` at N.
+    pub fn block_offsets(&self, block: &Block, layout: crate::types::BlockLayout) -> Vec<u32> {
+        let explicit = block.offsets.iter().copied().chain(std::iter::repeat(None));
+        self.placed_offsets(block.members.iter().map(|m| &m.1).zip(explicit), layout)
+    }
+
+    fn placed_offsets<'a>(
+        &self,
+        members: impl Iterator<Item = (&'a Ty, Option<u32>)>,
+        layout: crate::types::BlockLayout,
+    ) -> Vec<u32> {
         let mut end = 0u32;
         members
-            .into_iter()
-            .map(|t| {
+            .map(|(t, explicit)| {
                 let (a, size) = self.align_size(t, layout);
-                let at = end.div_ceil(a) * a;
+                let at = explicit.unwrap_or(end.div_ceil(a) * a);
                 end = at.saturating_add(size);
                 at
             })

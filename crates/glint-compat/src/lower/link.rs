@@ -229,11 +229,22 @@ impl ProgramCx {
                     if let Some(e) = explicit {
                         used.insert((set, e));
                     }
+                    // `layout(offset = N)` places a declaration's first member (the emission
+                    // reports a bad one).
+                    let offsets = b
+                        .members
+                        .iter()
+                        .flat_map(|m| {
+                            let at = s.layout_u32(&m.quals, "offset", u32::MAX / 2, &mut Vec::new());
+                            (0..m.decls.len()).map(move |k| at.filter(|_| k == 0))
+                        })
+                        .collect();
                     self.blocks.push(UserBlock {
                         info: Block {
                             name: b.name.as_str().to_owned(),
                             instance: b.instance.as_ref().map(|i| i.name.as_str().to_owned()),
                             members,
+                            offsets,
                             set,
                             binding: explicit.unwrap_or(0),
                             buffer: b.quals.storage() == Some(Storage::Buffer),
