@@ -41,14 +41,15 @@ pub(crate) fn vec_rust(s: Scalar, n: u8) -> String {
     format!("glam::{p}Vec{n}")
 }
 
-/// `[[f32; 4]; C]` columns of a matrix, from a glam matrix or column arrays.
-fn matrix_field(c: u8, r: u8) -> Field {
+/// `[[f32; 4]; C]` columns of a matrix, from a glam matrix or column arrays; `size` is the
+/// layout's (the caller's `align_size`).
+fn matrix_field(c: u8, r: u8, size: u32) -> Field {
     if c == r && c == 4 {
         return Field {
             storage: "glam::Mat4".into(),
             param: "glam::Mat4".into(),
             convert: "{}".into(),
-            size: 64,
+            size,
         };
     }
     let (param, col) = if c == r {
@@ -75,7 +76,7 @@ fn matrix_field(c: u8, r: u8) -> Field {
         storage: format!("[[f32; 4]; {c}]"),
         param,
         convert: format!("[{}]", cols.join(", ")),
-        size: 16 * c as u32,
+        size,
     }
 }
 
@@ -95,18 +96,21 @@ pub(crate) fn field(ty: &Ty, program: &Program, layout: BlockLayout) -> Field {
             return f;
         }
     }
+    // The field's size is the layout's (glint-compat's `align_size`, the one statement of
+    // the std140 and std430 rules): the arms below say only how it is stored.
+    let size = program.align_size(ty, layout).1;
     match ty {
         Ty::Scalar(Scalar::Bool) => Field {
             storage: "u32".into(),
             param: "bool".into(),
             convert: "u32::from({})".into(),
-            size: 4,
+            size,
         },
         Ty::Scalar(s) => Field {
             storage: scalar_rust(*s).into(),
             param: scalar_rust(*s).into(),
             convert: "{}".into(),
-            size: 4,
+            size,
         },
         Ty::Vector(Scalar::Bool, n) => Field {
             storage: vec_rust(Scalar::Uint, *n),
@@ -115,20 +119,20 @@ pub(crate) fn field(ty: &Ty, program: &Program, layout: BlockLayout) -> Field {
                 "{}::from_array({{}}.map(u32::from))",
                 vec_rust(Scalar::Uint, *n)
             ),
-            size: 4 * *n as u32,
+            size,
         },
         Ty::Vector(s, n) => Field {
             storage: vec_rust(*s, *n),
             param: vec_rust(*s, *n),
             convert: "{}".into(),
-            size: 4 * *n as u32,
+            size,
         },
-        Ty::Matrix(c, r) => matrix_field(*c, *r),
+        Ty::Matrix(c, r) => matrix_field(*c, *r, size),
         Ty::Struct(name) => Field {
             storage: camel_case(name),
             param: camel_case(name),
             convert: "{}".into(),
-            size: program.align_size(ty, layout).1,
+            size,
         },
         Ty::Array(e, n) => {
             let n = *n;
@@ -145,7 +149,7 @@ pub(crate) fn field(ty: &Ty, program: &Program, layout: BlockLayout) -> Field {
                         storage: format!("[[{st}; 4]; {n}]"),
                         param: format!("[{}; {n}]", if *s == Scalar::Bool { "bool" } else { st }),
                         convert: format!("{{}}.map(|x| [{conv}, {zero}, {zero}, {zero}])"),
-                        size: 16 * n,
+                        size,
                     }
                 }
                 Ty::Vector(s, k) if *k < 4 => {
@@ -182,16 +186,16 @@ pub(crate) fn field(ty: &Ty, program: &Program, layout: BlockLayout) -> Field {
                             "{{}}.map(|x| {{ let a = {get}{conv}; [{}] }})",
                             parts.join(", ")
                         ),
-                        size: 16 * n,
+                        size,
                     }
                 }
                 Ty::Matrix(c, r) if !(*c == 4 && *r == 4) => {
-                    let m = matrix_field(*c, *r);
+                    let m = matrix_field(*c, *r, size);
                     Field {
                         storage: format!("[{}; {n}]", m.storage),
                         param: format!("[{}; {n}]", m.param),
                         convert: format!("{{}}.map(|m| {})", m.convert.replace("{}", "m")),
-                        size: m.size * n,
+                        size,
                     }
                 }
                 other => {
@@ -205,7 +209,7 @@ pub(crate) fn field(ty: &Ty, program: &Program, layout: BlockLayout) -> Field {
                         storage: format!("[{}; {n}]", f.storage),
                         param: format!("[{}; {n}]", f.param),
                         convert,
-                        size: f.size * n,
+                        size,
                     }
                 }
             }
