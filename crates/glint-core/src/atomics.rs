@@ -166,31 +166,37 @@ fn rewrite_block(
                             let scalar = pointee_scalar(module, f, local);
                             // A compare-exchange's result is a struct: its old value goes
                             // through the spill local, which the call's result then loads.
+                            // (A compare-exchange whose result is unused gets one too: the
+                            // loop below reads it.)
                             let mut old_value = None;
                             let mut atomic_result = *result;
-                            if let (Some(r), Some(scalar)) = (*result, scalar) {
-                                let ty = scalar_type(module, scalar);
+                            let exchange_type = scalar.and_then(|scalar| {
                                 let exchange =
                                     naga::PredeclaredType::AtomicCompareExchangeWeakResult(scalar);
-                                match module.special_types.predeclared_types.get(&exchange) {
-                                    Some(&ty) if builtin == "atomicCompSwap" => {
-                                        let res = f.expressions.append(
-                                            Expression::AtomicResult {
-                                                ty,
-                                                comparison: true,
-                                            },
-                                            span,
-                                        );
-                                        atomic_result = Some(res);
-                                        old_value = Some((r, res));
-                                    }
-                                    _ => {
-                                        f.expressions[r] = Expression::AtomicResult {
+                                module.special_types.predeclared_types.get(&exchange).copied()
+                            });
+                            match (exchange_type, scalar) {
+                                (Some(ty), _) if builtin == "atomicCompSwap" => {
+                                    let res = f.expressions.append(
+                                        Expression::AtomicResult {
                                             ty,
+                                            comparison: true,
+                                        },
+                                        span,
+                                    );
+                                    atomic_result = Some(res);
+                                    old_value = Some((*result, res));
+                                }
+                                (_, Some(scalar)) => {
+                                    if let Some(r) = *result {
+                                        f.expressions[r] = Expression::AtomicResult {
+                                            ty: scalar_type(module, scalar),
                                             comparison: false,
                                         };
                                     }
                                 }
+                                // Memory of another scalar: naga's validator refuses it.
+                                _ => {}
                             }
                             // The copy into the spill local before the call goes too.
                             remove_last_store_to(&mut out, local);
@@ -258,11 +264,13 @@ fn rewrite_block(
                                         },
                                         span,
                                     );
-                                    f.expressions[r] = Expression::Load { pointer: local };
-                                    out.push(
-                                        Statement::Emit(naga::Range::new_from_bounds(r, r)),
-                                        span,
-                                    );
+                                    if let Some(r) = r {
+                                        f.expressions[r] = Expression::Load { pointer: local };
+                                        out.push(
+                                            Statement::Emit(naga::Range::new_from_bounds(r, r)),
+                                            span,
+                                        );
+                                    }
                                 }
                             }
                             skip_store_of = Some(local);
