@@ -21,6 +21,29 @@ use serde_json::Value;
 const LECTURE_VERT: &str = include_str!("../../../shaders/glsl/lecture.vert");
 const LECTURE_FRAG: &str = include_str!("../../../shaders/glsl/lecture.frag");
 
+/// A program with two samplers, a colour and a scalar: red from `baseMap`, green from
+/// `detailMap`, plus `Gain * TintColor` (the script sets Gain to 0).
+const TEXTURED_VERT: &str = "#version 150
+in vec3 position;
+in vec2 texcoord;
+out vec2 v_uv;
+uniform mat4 mvp;
+void main() { v_uv = texcoord; gl_Position = mvp * vec4(position, 1.0); }
+";
+/// Its warnings (W1006 on `gl_FragColor` and `texture2D`) put diagnostics and fixes, buttons
+/// too, on the page.
+const TEXTURED_FRAG: &str = "#version 150
+in vec2 v_uv;
+uniform sampler2D baseMap;
+uniform sampler2D detailMap;
+uniform vec4 TintColor;
+uniform float Gain;
+void main() {
+    gl_FragColor = vec4(texture2D(baseMap, v_uv).r, texture2D(detailMap, v_uv).g, 0.0, 1.0) + Gain * TintColor;
+}
+";
+const TEXTURED: &str = "vert=selftest/textured.vert&frag=selftest/textured.frag";
+
 /// The built site and the port it is served on: built once for every test of the run.
 fn site() -> &'static (PathBuf, u16) {
     static SITE: OnceLock<(PathBuf, u16)> = OnceLock::new();
@@ -38,6 +61,10 @@ fn site() -> &'static (PathBuf, u16) {
         assert_ne!(test_page, index, "index.html has a </body>");
         std::fs::write(dir.join("selftest.html"), test_page).expect("selftest.html");
         std::fs::write(dir.join("selftest.js"), include_str!("selftest.js")).expect("selftest.js");
+        let programs = dir.join("selftest");
+        std::fs::create_dir_all(&programs).expect("selftest/");
+        std::fs::write(programs.join("textured.vert"), TEXTURED_VERT).expect("textured.vert");
+        std::fs::write(programs.join("textured.frag"), TEXTURED_FRAG).expect("textured.frag");
         let listener = TcpListener::bind("127.0.0.1:0").expect("a local port");
         let port = listener.local_addr().expect("an address").port();
         let served = dir.clone();
@@ -349,8 +376,198 @@ fn the_preview_draws_what_wgpu_draws() {
     eprintln!("playground preview against wgpu: {summary}");
 }
 
+/// Each 2D sampler has a file input named after it and a checkerboard button: an image made
+/// in the page and chosen there is what the preview then samples (and only for its sampler),
+/// a recompile keeps it, the button brings the checkerboard back, a file that is no image is
+/// said and changes nothing.
+fn an_uploaded_image_is_what_its_sampler_draws() {
+    let out = run_page(&format!("selftest=texture&{TEXTURED}"), "");
+    assert_eq!(
+        out["initial"]["compile"], "ok",
+        "{}",
+        out["initial"]["status"]
+    );
+    assert_eq!(out["fieldset_hidden"], false);
+    let rows: Vec<(&str, &str, &str, &str)> = out["samplers"]
+        .as_array()
+        .expect("the sampler rows")
+        .iter()
+        .map(|r| {
+            let s = |k: &str| r[k].as_str().unwrap_or("");
+            (s("name"), s("label"), s("accept"), s("image"))
+        })
+        .collect();
+    assert_eq!(
+        rows,
+        [
+            ("baseMap", "baseMap (sampler2D)", "image/*", "checkerboard"),
+            (
+                "detailMap",
+                "detailMap (sampler2D)",
+                "image/*",
+                "checkerboard"
+            ),
+        ]
+    );
+    let count = |at: &str, what: &str| out[at][what].as_u64().unwrap_or(u64::MAX);
+    let covered = count("checker", "covered");
+    assert!(covered > 2000, "covered pixels: {}", out["checker"]);
+    assert_eq!(count("checker", "red"), 0, "{}", out["checker"]);
+    // baseMap red: red 255 wherever the sphere is, green still the checkerboard's.
+    assert_eq!(out["red_redrawn"], true);
+    assert_eq!(out["red_shown"], "red.png");
+    assert_eq!(count("red", "covered"), covered, "{}", out["red"]);
+    assert_eq!(count("red", "red"), covered, "{}", out["red"]);
+    assert_eq!(count("red", "green"), 0, "{}", out["red"]);
+    // detailMap green too: yellow everywhere, and still after a recompile.
+    assert_eq!(count("both", "yellow"), covered, "{}", out["both"]);
+    assert_eq!(
+        count("recompiled", "yellow"),
+        covered,
+        "{}",
+        out["recompiled"]
+    );
+    assert_eq!(out["kept_file"], 1, "the file input keeps its file");
+    // baseMap's checkerboard again: green stays, red is gone.
+    assert_eq!(out["reset_redrawn"], true);
+    assert_eq!(out["reset_shown"], "checkerboard");
+    assert_eq!(
+        count("reset_base", "green"),
+        covered,
+        "{}",
+        out["reset_base"]
+    );
+    assert_eq!(count("reset_base", "red"), 0, "{}", out["reset_base"]);
+    // Both reset: the first frame's pixels exactly.
+    assert_eq!(out["reset_differing"], 0);
+    let refused = out["not_image"]["shown"].as_str().unwrap_or("");
+    assert!(
+        refused.starts_with("notes.txt is no image"),
+        "{}",
+        out["not_image"]
+    );
+    assert_eq!(out["not_image"]["image"], "checkerboard");
+    // An image is upright on the sphere: its upper half red, its lower black.
+    assert_eq!(
+        out["halves"],
+        serde_json::json!({ "top": 255, "bottom": 0 })
+    );
+}
+
+/// Every control of the page (tabs, buttons, the editor, sliders, colour pickers, file
+/// inputs, the mesh menu, the preview) is in the tab sequence and has an accessible name; a
+/// tab list's other tabs are one arrow key away, as the ARIA tabs pattern has it.
+fn every_control_is_reachable_with_tab_and_named() {
+    let out = run_page(&format!("selftest=keyboard&{TEXTURED}"), "");
+    assert_eq!(
+        out["initial"]["compile"], "ok",
+        "{}",
+        out["initial"]["status"]
+    );
+    assert_eq!(out["positive_tabindex"], serde_json::json!([]));
+    let sequence = out["sequence"].as_array().expect("the tab sequence");
+    for el in sequence {
+        assert_eq!(el["focused"], true, "not focusable: {el}");
+        assert_eq!(el["tab_leaves"], true, "keeps the Tab key: {el}");
+        assert!(
+            el["name"].as_str().is_some_and(|n| !n.is_empty()),
+            "no accessible name: {el}"
+        );
+    }
+    let has = |kind: &str, name: &str| {
+        sequence
+            .iter()
+            .any(|el| el["kind"] == kind && el["name"].as_str().is_some_and(|n| n.contains(name)))
+    };
+    for (kind, name) in [
+        ("tab", "textured.vert (vertex)"),
+        ("tab", "Uniform layout"),
+        ("button", "Share link"),
+        ("button", "+ include file"),
+        ("textarea", "shader source"),
+        ("canvas", "preview"),
+        ("select", "mesh"),
+        ("range", "orbit"),
+        ("range", "light z"),
+        ("range", "Gain"),
+        ("color", "TintColor (vec4)"),
+        ("file", "baseMap (sampler2D)"),
+        ("file", "detailMap (sampler2D)"),
+        ("button", "baseMap: checkerboard"),
+        ("button", "detailMap: checkerboard"),
+        ("button", "textured.frag:8:5 warning[W1006]"),
+        ("button", "fix: "),
+    ] {
+        assert!(
+            has(kind, name),
+            "no {kind} named {name:?} in the tab sequence: {sequence:?}"
+        );
+    }
+    // Outside the sequence only the tabs that are not selected and disabled buttons, each
+    // named too.
+    for el in out["outside"].as_array().expect("the rest") {
+        assert!(
+            el["kind"] == "tab" || el["disabled"] == true,
+            "out of reach: {el}"
+        );
+        assert!(
+            el["name"].as_str().is_some_and(|n| !n.is_empty()),
+            "no accessible name: {el}"
+        );
+    }
+    for (list, tabs) in out["tablists"].as_object().expect("the tab lists") {
+        assert_eq!(tabs["reached"], tabs["all"], "the arrow keys in #{list}");
+    }
+    assert_eq!(
+        out["tablists"]["output-tabs"]["all"]
+            .as_array()
+            .map(Vec::len),
+        Some(8)
+    );
+}
+
+/// At a phone's 390x844 and a laptop's 1280x800 (the page in a frame of that size) nothing is
+/// wider than the viewport, and the editor, the diagnostics and the preview are there to see.
+fn the_page_fits_a_phone_and_a_laptop() {
+    for (width, height) in [(390, 844), (1280, 800)] {
+        let out = run_page(
+            &format!("selftest=layout&frame={width}x{height}&{TEXTURED}"),
+            "",
+        );
+        let l = &out["layout_check"];
+        assert_eq!(out["framed_started"], true, "{l}");
+        assert_eq!(l["compile"], "ok", "{l}");
+        assert_eq!(
+            (&l["inner_width"], &l["inner_height"]),
+            (&width.into(), &height.into()),
+            "{l}"
+        );
+        assert!(
+            l["scroll_width"].as_u64() <= l["client_width"].as_u64(),
+            "{width}x{height}: the page scrolls sideways ({} > {}): {}",
+            l["scroll_width"],
+            l["client_width"],
+            l["overflowing"]
+        );
+        assert_eq!(
+            l["overflowing"],
+            serde_json::json!([]),
+            "{width}x{height}: {l}"
+        );
+        for part in ["editor", "code", "diagnostics", "preview"] {
+            let w = l[part]["width"].as_f64().unwrap_or(0.0);
+            let h = l[part]["height"].as_f64().unwrap_or(0.0);
+            assert!(w > 0.0 && h > 0.0, "{width}x{height}: #{part} is {w}x{h}");
+        }
+        assert_eq!(l["samplers"].as_array().map(Vec::len), Some(2), "{l}");
+    }
+}
+
 glint_testkit::harness! {
     #[needs(glint_testkit::tool("chromium"), glint_testkit::tool("wasm-bindgen"), glint_testkit::GPU)] the_preview_draws_what_wgpu_draws,
     #[needs(glint_testkit::tool("chromium"), glint_testkit::tool("wasm-bindgen"))] the_lecture_compiles_draws_reports_errors_and_shares,
     #[needs(glint_testkit::tool("chromium"), glint_testkit::tool("wasm-bindgen"))] vert_and_frag_links_open_those_files,
+    #[needs(glint_testkit::tool("chromium"), glint_testkit::tool("wasm-bindgen"))] an_uploaded_image_is_what_its_sampler_draws,
+    #[needs(glint_testkit::tool("chromium"), glint_testkit::tool("wasm-bindgen"))] every_control_is_reachable_with_tab_and_named,
+    #[needs(glint_testkit::tool("chromium"), glint_testkit::tool("wasm-bindgen"))] the_page_fits_a_phone_and_a_laptop,
 }

@@ -2,7 +2,7 @@
 // diagnostics at their lines, the layout, reflection and every target's text, and the preview.
 import init, { compile, rust, version } from './pkg/glint_wasm.js';
 import { Preview } from './preview.js';
-import { Scene, buildControls } from './controls.js';
+import { Scene, buildControls, buildSamplers } from './controls.js';
 
 const $ = (id) => document.getElementById(id);
 const DEBOUNCE_MS = 150;
@@ -353,6 +353,7 @@ function updatePreview() {
   showPreviewError(err);
   if (err) return;
   valueOf = buildControls($('controls'), r.reflection.uniform_blocks, scene, memory, redraw, pragmaParameters());
+  buildSamplers($('samplers'), r.reflection.textures, preview, redraw);
   redraw();
 }
 

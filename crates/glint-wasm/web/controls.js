@@ -1,6 +1,7 @@
 // Controls made from the reflected uniforms: colour pickers for colours and light-times-
 // material products, sliders for scalars, the camera and a light for the matrices and
-// positions named as the lecture (ModelView, Projection, LightPosition) or three.js names them.
+// positions named as the lecture (ModelView, Projection, LightPosition) or three.js names them;
+// a checkerboard or an uploaded image for each 2D sampler.
 import { lookAt, normalMatrix, perspective, shape } from './preview.js';
 
 const COLOUR = /colou?r|product|ambient|diffuse|specular|albedo|emissi|tint|light(col|int)/i;
@@ -141,4 +142,68 @@ export function buildControls(root, blocks, scene, memory, onChange, pragmas = n
   const identity = (n) => Array.from({ length: n * n }, (_, i) => (i % (n + 1) === 0 ? 1 : 0));
   return (m) => sceneValue(m, scene) || values.get(m.name) ||
     (/^mat[234]$/.test(m.type) ? identity(+m.type[3]) : null);
+}
+
+// A row for each 2D sampler of `textures` (the reflection's) into `root`: a file input for an
+// image, which `preview` then draws with, and a button for the checkerboard again; `onChange`
+// runs once the texture changed. The rows are made again only when the samplers change, so a
+// recompile keeps the chosen files (the preview keeps their textures by sampler name).
+export function buildSamplers(root, textures, preview, onChange) {
+  const names = textures.filter((t) => t.dimension === '2d' && t.sample_type === 'float').map((t) => t.name);
+  const fieldset = root.closest('fieldset');
+  if (fieldset) fieldset.hidden = !names.length;
+  if (root.dataset.samplers === names.join(',')) return;
+  root.dataset.samplers = names.join(',');
+  root.replaceChildren();
+  for (const name of names) {
+    const row = document.createElement('div');
+    row.className = 'control sampler';
+    row.dataset.sampler = name;
+    const label = document.createElement('label');
+    label.htmlFor = 'sampler-' + name;
+    label.textContent = `${name} (sampler2D)`;
+    const input = document.createElement('input');
+    input.type = 'file';
+    input.accept = 'image/*';
+    input.id = 'sampler-' + name;
+    input.dataset.sampler = name;
+    const shows = document.createElement('span');
+    shows.className = 'image';
+    shows.setAttribute('aria-live', 'polite');
+    const reset = document.createElement('button');
+    reset.type = 'button';
+    reset.textContent = 'checkerboard';
+    reset.dataset.samplerReset = name;
+    reset.setAttribute('aria-label', `${name}: checkerboard`);
+    reset.title = `Draw ${name} with the checkerboard again`;
+    const say = (text, error = false) => {
+      row.dataset.image = preview.imageOf(name);
+      shows.textContent = text ?? preview.imageOf(name);
+      shows.classList.toggle('error', error);
+    };
+    input.addEventListener('change', async () => {
+      const file = input.files[0];
+      if (!file) return;
+      say(`decoding ${file.name}…`);
+      try {
+        // Decoded as the file has it (no colour conversion), its top row last, for GL.
+        const bitmap = await createImageBitmap(file, { imageOrientation: 'flipY', premultiplyAlpha: 'none', colorSpaceConversion: 'none' });
+        preview.setImage(name, bitmap, file.name);
+        bitmap.close();
+        say();
+        onChange();
+      } catch (e) {
+        say(`${file.name} is no image this browser decodes (${e.message})`, true);
+      }
+    });
+    reset.addEventListener('click', () => {
+      preview.resetImage(name);
+      input.value = '';
+      say();
+      onChange();
+    });
+    say();
+    row.append(label, input, reset, shows);
+    root.append(row);
+  }
 }

@@ -50,7 +50,8 @@ function grid(nu, nv, f) {
   for (let j = 0; j <= nv; j++) {
     for (let i = 0; i <= nu; i++) {
       const [p, n] = f(i / nu, j / nv);
-      pos.push(...p); nrm.push(...n); uv.push(i / nu, j / nv);
+      // v = 1 at the top (the sphere's pole, the plane's far edge), as GL's images have it.
+      pos.push(...p); nrm.push(...n); uv.push(i / nu, 1 - j / nv);
     }
   }
   for (let j = 0; j < nv; j++) {
@@ -154,6 +155,9 @@ export class Preview {
     this.clear = [0.08, 0.09, 0.11, 1];
     // What the last frame drew with (the test draws the same with wgpu).
     this.last = { mesh: null, blocks: [] };
+    // Uploaded images by the GLSL name of their sampler; the others draw the checkerboard.
+    // They outlive a recompile, as the controls' values do.
+    this.images = new Map();
     if (this.gl) this.checker = this.checkerboard();
   }
 
@@ -170,6 +174,35 @@ export class Preview {
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
     return t;
   }
+
+  // `source` (an ImageBitmap, a canvas or an image) as the texture of the sampler `name`,
+  // its top row at v = 1; `label` says what it is (a file's name).
+  setImage(name, source, label) {
+    const gl = this.gl;
+    if (!gl) return;
+    this.resetImage(name);
+    const t = gl.createTexture();
+    gl.bindTexture(gl.TEXTURE_2D, t);
+    // An ImageBitmap ignores these (it is made flipped); a canvas or an image needs them.
+    gl.pixelStorei(gl.UNPACK_FLIP_Y_WEBGL, !(source instanceof ImageBitmap));
+    gl.pixelStorei(gl.UNPACK_PREMULTIPLY_ALPHA_WEBGL, false);
+    gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA, gl.RGBA, gl.UNSIGNED_BYTE, source);
+    gl.pixelStorei(gl.UNPACK_FLIP_Y_WEBGL, false);
+    gl.generateMipmap(gl.TEXTURE_2D);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.LINEAR_MIPMAP_LINEAR);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.LINEAR);
+    this.images.set(name, { texture: t, label });
+  }
+
+  // The sampler `name` draws the checkerboard again.
+  resetImage(name) {
+    const image = this.images.get(name);
+    if (image) this.gl.deleteTexture(image.texture);
+    this.images.delete(name);
+  }
+
+  // What the sampler `name` draws: a file's name, or 'checkerboard'.
+  imageOf(name) { return this.images.get(name)?.label ?? 'checkerboard'; }
 
   // Links the program's GLSL ES 3.00; returns an error message or null.
   setProgram(vs, fs, reflection) {
@@ -203,12 +236,18 @@ export class Preview {
       gl.uniformBlockBinding(p, i, i);
       blocks.push({ name, size, refl, buffer: gl.createBuffer() });
     }
-    // Samplers: a checkerboard on every unit.
+    // Samplers, one unit each, by their GLSL name: the ES output keeps it (or adds a `_N`
+    // where it would collide); the reflection's 2D textures in order otherwise.
     const samplers = [];
+    const textures = (reflection.textures || []).filter((t) => t.dimension === '2d' && t.sample_type === 'float');
     const uniforms = gl.getProgramParameter(p, gl.ACTIVE_UNIFORMS);
     for (let i = 0; i < uniforms; i++) {
       const u = gl.getActiveUniform(p, i);
-      if (u.type === gl.SAMPLER_2D) samplers.push(gl.getUniformLocation(p, u.name));
+      if (u.type !== gl.SAMPLER_2D) continue;
+      const es = u.name.replace(/\[0\]$/, '');
+      const t = textures.find((t) => t.name === es) || textures.find((t) => es.startsWith(t.name + '_')) ||
+        textures[samplers.length];
+      samplers.push({ name: t ? t.name : es, loc: gl.getUniformLocation(p, u.name) });
     }
     this.program = { p, blocks, samplers, inputs: reflection.vertex_inputs };
     this.meshName = '';
@@ -252,9 +291,9 @@ export class Preview {
       gl.bindBufferBase(gl.UNIFORM_BUFFER, i, b.buffer);
       return bytes;
     });
-    samplers.forEach((loc, i) => {
+    samplers.forEach(({ name, loc }, i) => {
       gl.activeTexture(gl.TEXTURE0 + i);
-      gl.bindTexture(gl.TEXTURE_2D, this.checker);
+      gl.bindTexture(gl.TEXTURE_2D, this.images.get(name)?.texture || this.checker);
       gl.uniform1i(loc, i);
     });
     gl.bindVertexArray(this.vao);
