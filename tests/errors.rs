@@ -38,7 +38,9 @@ fn cases() -> Vec<(String, Vec<PathBuf>)> {
 /// Cases glint refuses although glslangValidator accepts them, each for a reason: what glint
 /// cannot write as valid SPIR-V and WGSL, or what only glint checks.
 const STRICTER_THAN_GLSLANG: &[&str] = &[
-    // WebGPU's vertex shaders may only read storage buffers and images.
+    // WebGPU's vertex shaders may only read storage buffers and images (and a buffer the
+    // fragment shader writes is one bind group entry with the vertex shader's).
+    "vertex_reads_what_fragment_writes",
     "vertex_stage_writes_a_buffer",
     // WGSL's immediate data holds no arrays, a struct's members' neither (tint refuses them).
     "push_constant_array",

@@ -40,11 +40,14 @@ fn programs() -> Vec<(String, PathBuf, PathBuf)> {
 }
 
 /// Programs that use what a target lacks (checked to be refused with a located E1300), and
-/// the target: GLSL ES 3.00 has no `noperspective`.
+/// the target: GLSL ES 3.00 has no `noperspective`; neither GLSL ES 3.00 nor GLSL 3.30 has
+/// storage buffers.
 const LACKS: &[(&str, Target)] = &[
     ("v130_interpolation", Target::GlslEs300),
     ("v150_io_block_anonymous", Target::GlslEs300),
     ("v330_clip_distances", Target::GlslEs300),
+    ("v430_buffer_both_stages_read", Target::GlslEs300),
+    ("v430_buffer_both_stages_read", Target::Glsl330),
 ];
 
 /// Every target but those the program is known to lack.
@@ -344,12 +347,16 @@ fn every_program_writes_every_target_with_its_layout() {
                 if table != "buffer" {
                     continue;
                 }
-                let slot = c
+                // Uniform blocks' layouts (a storage buffer, or MSL's buffer of runtime array
+                // sizes, is not one).
+                let Some(slot) = c
                     .binding_map
                     .slots
                     .iter()
                     .find(|s| s.kind == ResourceKind::UniformBuffer && s.msl_index == index)
-                    .expect("a buffer slot");
+                else {
+                    continue;
+                };
                 let (_, _, got) = msl_layout(&ty, &msl_structs);
                 if Some(&got) != leaves.get(&slot.binding) {
                     failures.push(format!(
@@ -593,12 +600,15 @@ fn spirv_cross_puts_the_resources_at_the_same_slots() {
                 if table != "buffer" {
                     continue;
                 }
-                let slot = c
+                // Uniform blocks' layouts (see above).
+                let Some(slot) = c
                     .binding_map
                     .slots
                     .iter()
                     .find(|s| s.kind == ResourceKind::UniformBuffer && s.msl_index == *index)
-                    .expect("a buffer slot");
+                else {
+                    continue;
+                };
                 let (_, _, got) = msl_layout(ty, &their_structs);
                 if Some(&got) != leaves.get(&slot.binding) {
                     failures.push(format!(

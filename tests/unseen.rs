@@ -19,6 +19,8 @@
 //! glslang's SPIR-V, or where the counts differ from the table. Run with `--nocapture` (the
 //! harness prints anyway) to see the commonest refusals.
 
+#![allow(clippy::print_stdout)] // the commonest refusals and the table: the measurement's report
+
 mod common;
 
 use std::collections::{BTreeMap, HashMap};
@@ -73,7 +75,9 @@ fn rows(path: &Path) -> Vec<HashMap<String, String>> {
         .collect()
 }
 
-const STAGES: [&str; 8] = ["vert", "frag", "comp", "geom", "tesc", "tese", "mesh", "task"];
+const STAGES: [&str; 8] = [
+    "vert", "frag", "comp", "geom", "tesc", "tese", "mesh", "task",
+];
 
 /// The collections whose files are here (a collection whose licence forbids copying lists
 /// its files in `MANIFEST.tsv` only), and their items.
@@ -87,7 +91,11 @@ fn items() -> Vec<Item> {
     collections.sort();
     let mut out = Vec::new();
     for c in collections {
-        let collection = c.file_name().expect("a name").to_string_lossy().into_owned();
+        let collection = c
+            .file_name()
+            .expect("a name")
+            .to_string_lossy()
+            .into_owned();
         let mut add = |name: String, files: Vec<PathBuf>| {
             if files.iter().all(|f| f.is_file()) {
                 let vulkan = files.iter().any(|f| vulkan_style(f));
@@ -213,10 +221,16 @@ fn measure(item: &Item, tools: &Tools, scratch: &Path) -> Measured {
         for (what, out) in checks {
             let out = out.expect("a validator runs");
             if !out.status.success() {
-                let text = String::from_utf8_lossy(&out.stderr) + String::from_utf8_lossy(&out.stdout);
-                let first = text.lines().find(|l| !l.trim().is_empty()).unwrap_or_default();
-                m.failures
-                    .push(format!("{what} refuses glint's {}: {first}", s.stage().short()));
+                let text =
+                    String::from_utf8_lossy(&out.stderr) + String::from_utf8_lossy(&out.stdout);
+                let first = text
+                    .lines()
+                    .find(|l| !l.trim().is_empty())
+                    .unwrap_or_default();
+                m.failures.push(format!(
+                    "{what} refuses glint's {}: {first}",
+                    s.stage().short()
+                ));
             }
         }
     }
@@ -260,7 +274,10 @@ fn spirv_blocks(text: &str) -> Vec<String> {
             _ => {}
         }
     }
-    blocks.iter().filter_map(|b| names.get(b).cloned()).collect()
+    blocks
+        .iter()
+        .filter_map(|b| names.get(b).cloned())
+        .collect()
 }
 
 /// `members` flattened as glslang's names go (`s.m`; an array of structs' members are
@@ -282,7 +299,11 @@ fn compare_layouts(text: &str, r: &Reflection, m: &mut Measured) {
         } else {
             b.name.clone()
         };
-        let members = b.flattened().into_iter().map(|l| (l.name, l.offset)).collect();
+        let members = b
+            .flattened()
+            .into_iter()
+            .map(|l| (l.name, l.offset))
+            .collect();
         glint.insert(name, members);
     }
     for b in &r.storage_buffers {
@@ -410,7 +431,9 @@ fn unseen_collections_measure_as_documented() {
     for (item, m) in items.iter().zip(&results) {
         counts.entry(item.collection.clone()).or_default().add(m);
         if m.glslang && !m.compiled {
-            *classes.entry(m.refusal.clone().unwrap_or_default()).or_default() += 1;
+            *classes
+                .entry(m.refusal.clone().unwrap_or_default())
+                .or_default() += 1;
         }
         if m.internal {
             failures.push(format!(

@@ -62,13 +62,56 @@ fn shader(version: u32, es: bool, name: &str, stmts: &str, expr: &str) -> String
     format!("{header}{decl}void main() {{\n    {stmts}\n    {out} = vec4({expr});\n}}\n")
 }
 
-fn w0103(text: &str) -> bool {
+/// Whether glint warns W0103 naming `name` on `text`.
+fn w0103(text: &str, name: &str) -> bool {
+    let mut files = Files::new();
+    let input = files.add_stage("since.frag".to_string(), text.to_string(), Stage::Fragment);
+    let named = |d: &glint_core::Diagnostic| {
+        d.code == "W0103" && d.message.starts_with(&format!("'{name}' needs"))
+    };
+    match compile_program(&files, &[input], &Options::default()) {
+        Ok(c) => c.warnings.iter().any(named),
+        Err(d) => d.iter().any(named),
+    }
+}
+
+/// Any W0103 on `text`.
+fn any_w0103(text: &str) -> bool {
     let mut files = Files::new();
     let input = files.add_stage("since.frag".to_string(), text.to_string(), Stage::Fragment);
     match compile_program(&files, &[input], &Options::default()) {
         Ok(c) => c.warnings.iter().any(|d| d.code == "W0103"),
         Err(d) => d.iter().any(|d| d.code == "W0103"),
     }
+}
+
+/// Names of the table used as the user's own (a function, a member, a local) are not
+/// built-ins: no W0103 for them.
+fn users_names_are_not_built_ins() {
+    for text in [
+        "#version 110
+float round(float x) { return x; }
+void main() { gl_FragColor = vec4(round(1.5)); }
+",
+        "#version 110
+struct S { float round; };
+uniform S s;
+void main() { gl_FragColor = vec4(s.round); }
+",
+        "#version 110
+void main() { float transpose = 1.0; gl_FragColor = vec4(transpose); }
+",
+    ] {
+        assert!(!any_w0103(text), "W0103 on:\n{text}");
+    }
+    // A matrix type declared, not constructed, is warned about too.
+    assert!(w0103(
+        "#version 110
+uniform mat2x3 m;
+void main() { gl_FragColor = vec4(m[0], 1.0); }
+",
+        "mat2x3"
+    ));
 }
 
 fn since_table_is_glslangs() {
@@ -94,7 +137,10 @@ fn since_table_is_glslangs() {
             if since == glint_compat::NEVER {
                 continue;
             }
-            let at = versions.iter().position(|&v| v == since).expect("a version");
+            let at = versions
+                .iter()
+                .position(|&v| v == since)
+                .expect("a version");
             let Some(before) = at.checked_sub(1).map(|k| versions[k]) else {
                 continue;
             };
@@ -102,15 +148,19 @@ fn since_table_is_glslangs() {
             let new = shader(since, is_es, name, stmts, &expr);
             let profile = if is_es { "ES " } else { "" };
             if glslang_takes(&old) {
-                failures.push(format!("'{name}': glslang takes it at {profile}{before}:\n{old}"));
+                failures.push(format!(
+                    "'{name}': glslang takes it at {profile}{before}:\n{old}"
+                ));
             }
             if !glslang_takes(&new) {
-                failures.push(format!("'{name}': glslang refuses it at {profile}{since}:\n{new}"));
+                failures.push(format!(
+                    "'{name}': glslang refuses it at {profile}{since}:\n{new}"
+                ));
             }
-            if !w0103(&old) {
+            if !w0103(&old, name) {
                 failures.push(format!("'{name}': no W0103 at {profile}{before}:\n{old}"));
             }
-            if w0103(&new) {
+            if w0103(&new, name) {
                 failures.push(format!("'{name}': W0103 at {profile}{since}:\n{new}"));
             }
             checked += 1;
@@ -123,4 +173,5 @@ fn since_table_is_glslangs() {
 
 glint_testkit::harness! {
     #[needs(glint_testkit::tool("glslangValidator"))] since_table_is_glslangs,
+    users_names_are_not_built_ins,
 }

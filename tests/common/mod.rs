@@ -482,7 +482,9 @@ static VULKAN: LazyLock<Vec<Regex>> = LazyLock::new(|| {
 /// samplers.
 pub fn vulkan_style(path: &Path) -> bool {
     let bytes = std::fs::read(path).unwrap_or_default();
-    let text = COMMENT.replace_all(&String::from_utf8_lossy(&bytes), " ").into_owned();
+    let text = COMMENT
+        .replace_all(&String::from_utf8_lossy(&bytes), " ")
+        .into_owned();
     if let Some(c) = VERSION.captures(&text) {
         let version: u32 = c[1].parse().unwrap_or(0);
         if version >= 440 && c.get(2).map_or("", |m| m.as_str()) != "compatibility" {

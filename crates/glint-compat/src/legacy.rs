@@ -73,6 +73,7 @@ pub(crate) const LEGACY_NAMES: &[&str] = &[
     "gl_InstanceID",
     "gl_InstanceIndex",
     "gl_PointSize",
+    "gl_PrimitiveID",
     "gl_SampleID",
     "gl_VertexID",
     "gl_VertexIndex",

@@ -401,8 +401,13 @@ fn lower(
             &resolver,
             &mut diags,
         );
+        // (Spaces and tabs before it are fine, as glslang reads it.)
         if let Some(span) = pre.version.span.filter(|s| {
-            pre.version.is_es() && pre.version.number >= 300 && s.start > 0
+            pre.version.is_es()
+                && pre.version.number >= 300
+                && text.as_bytes()[..(s.start as usize).min(text.len())]
+                    .iter()
+                    .any(|&b| b != b' ' && b != b'\t')
         }) {
             // GLSL ES 3.00, 3.3: "The #version directive must be present in the first line
             // of a shader"; glslang refuses even a comment or blank line before it.
@@ -415,7 +420,22 @@ fn lower(
                 .note("glslangValidator and WebGL2 refuse a comment or blank line before it: move it to the first line"),
             );
         }
-        if pre.version.span.is_none() {
+        for (name, behavior, span) in &pre.extensions {
+            let why = match name.as_str() {
+                "GL_EXT_debug_printf" => "WebGPU's shaders cannot print: write the values to a storage buffer and read it back",
+                "GL_EXT_buffer_reference" | "GL_EXT_buffer_reference2" | "GL_EXT_buffer_reference_uvec2" => "WebGPU has no pointers into buffers: bind each buffer as a storage buffer and pass indices into it instead of addresses",
+                _ => continue,
+            };
+            if behavior != "disable" {
+                diags.push(
+                    Diagnostic::error("E0345", format!("{name} has no WebGPU form"))
+                        .at(*span, "this extension")
+                        .note(why),
+                );
+            }
+        }
+        // (A `#version` out of place is error E0104 already.)
+        if pre.version.span.is_none() && !diags.iter().any(|d| d.code == "E0104") {
             // GLSL (1.10, 3.3) reads a file without `#version` as 1.10; GLSL ES and
             // glslangValidator (whose default is ES 1.00) read it as ES 1.00, whose rules
             // differ (precision, reserved words, built-ins): say which glint took.

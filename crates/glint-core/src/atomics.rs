@@ -173,7 +173,11 @@ fn rewrite_block(
                             let exchange_type = scalar.and_then(|scalar| {
                                 let exchange =
                                     naga::PredeclaredType::AtomicCompareExchangeWeakResult(scalar);
-                                module.special_types.predeclared_types.get(&exchange).copied()
+                                module
+                                    .special_types
+                                    .predeclared_types
+                                    .get(&exchange)
+                                    .copied()
                             });
                             match (exchange_type, scalar) {
                                 (Some(ty), _) if builtin == "atomicCompSwap" => {

@@ -40,6 +40,55 @@ fn guarded<T, E: std::fmt::Display>(
     }
 }
 
+/// A storage buffer the vertex shader reads and the fragment shader writes: one bind group
+/// layout entry holds it, and WebGPU's entries visible to a vertex shader are read-only
+/// (front_fixes::storage_read_only makes each stage's so where it only reads).
+fn vertex_read_fragment_written(stages: &[CompiledStage]) -> Option<Diagnostic> {
+    let (vertex, fragment) = match stages {
+        [v, f] if v.stage() == Stage::Vertex && f.stage() == Stage::Fragment => (v, f),
+        _ => return None,
+    };
+    let used = |m: &naga::Module, h: naga::Handle<naga::GlobalVariable>| {
+        m.functions
+            .iter()
+            .map(|(_, f)| f)
+            .chain(m.entry_points.iter().map(|e| &e.function))
+            .any(|f| {
+                f.expressions
+                    .iter()
+                    .any(|(_, e)| matches!(e, naga::Expression::GlobalVariable(g) if *g == h))
+            })
+    };
+    for (h, g) in vertex.module.global_variables.iter() {
+        if !matches!(g.space, naga::AddressSpace::Storage { .. }) || !used(&vertex.module, h) {
+            continue;
+        }
+        let Some((fh, fg)) = fragment
+            .module
+            .global_variables
+            .iter()
+            .find(|(_, f)| f.binding.is_some() && f.binding == g.binding)
+        else {
+            continue;
+        };
+        let writes = matches!(fg.space, naga::AddressSpace::Storage { access } if access.contains(naga::StorageAccess::STORE));
+        if writes && used(&fragment.module, fh) {
+            let name = fg.name.as_deref().unwrap_or("this buffer");
+            let span = fragment.module.global_variables.get_span(fh);
+            return Some(
+                Diagnostic::error(
+                    "E0339",
+                    format!("the vertex shader reads the storage buffer '{name}' the fragment shader writes: WebGPU's vertex shaders may only read storage"),
+                )
+                .at(errors::map_span(&fragment.lowered, span), "read-write here")
+                .also(errors::map_span(&vertex.lowered, vertex.module.global_variables.get_span(h)), "read by the vertex shader")
+                .note("one bind group entry holds the buffer for both stages, and an entry a vertex shader sees must be read-only: give each stage a buffer of its own"),
+            );
+        }
+    }
+    None
+}
+
 /// Is `d` an internal error (exit status 3) rather than an error in the input?
 pub fn is_internal(d: &Diagnostic) -> bool {
     d.code == "E9000"
@@ -238,6 +287,10 @@ fn compile_unguarded(
         warnings.append(&mut errors);
         return Err(warnings);
     }
+    if let Some(d) = vertex_read_fragment_written(&stages) {
+        warnings.push(d);
+        return Err(warnings);
+    }
     let binding_map = BindingMap::of(stages.iter().map(|s| &s.module));
     let mut compiled = Compiled {
         program,
@@ -390,7 +443,7 @@ fn module_of(
     crate::front_fixes::member_loads(&mut module);
     crate::front_fixes::out_arguments(&mut module);
     crate::front_fixes::switch_cases_that_end(&mut module);
-    let vertex_writes = crate::front_fixes::vertex_storage_read_only(&mut module);
+    let vertex_writes = crate::front_fixes::storage_read_only(&mut module);
     if !vertex_writes.is_empty() {
         return Err(vertex_writes
             .iter()
@@ -587,7 +640,8 @@ fn compile_stage(
         )
         .at(errors::map_span(lowered, d.barrier), "not every invocation reaches it")
         .also(errors::map_span(lowered, d.cause), "invocations part here")
-        .note("WGSL requires every workgroup barrier in uniform control flow (tint refuses the shader otherwise): instead of returning early, put the work under the condition (`if (index < count) { ... }`) and keep each barrier outside it, where every invocation reaches it; or leave WGSL out of the targets")]);
+        .note("WGSL requires every workgroup barrier in uniform control flow (tint refuses the shader otherwise): instead of returning early, put the work under the condition (`if (index < count) { ... }`) and keep each barrier outside it, where every invocation reaches it; or leave WGSL out of the targets")
+        .note("WGSL counts as differing between invocations the invocation's own built-ins, read-write storage, shared memory and module-scope private variables, where glint keeps GLSL's globals and built-ins: a condition on gl_WorkGroupID or on a global variable counts too; a uniform block's value does not")]);
     }
     let fall_through = fall_through_switch(&module).filter(|_| options.wgsl);
     let spirv_first = if fall_through.is_some() || deep.names_unused(&info) {

@@ -350,21 +350,21 @@ fn unemitted_chain(
     }
 }
 
-/// Storage buffers and images of a vertex shader. WebGPU's vertex stage may only read them
-/// (WebGPU 9.1.3: no `read_write` storage buffer or writable storage texture is visible to a
-/// vertex shader), while GLSL's `buffer` and `image2D` are read-write unless declared
-/// `readonly`. One the shader never writes becomes read-only (the same program); one it writes
-/// is returned, with the span of its declaration, for an error.
-pub(crate) fn vertex_storage_read_only(
+/// Storage a stage never writes becomes read-only: every stage's buffers, and a vertex
+/// shader's images. WebGPU's vertex stage may only read storage (WebGPU 9.1.3: no
+/// `read_write` storage buffer or writable storage texture is visible to a vertex shader),
+/// while GLSL's `buffer` and `image2D` are read-write unless declared `readonly`; and a buffer
+/// the vertex shader reads is one bind group entry with the fragment shader's, so the fragment
+/// stage must read it alike where it does not write it. The program is the same. What a
+/// vertex shader writes is returned, with the span of its declaration, for an error.
+pub(crate) fn storage_read_only(
     module: &mut naga::Module,
 ) -> Vec<(naga::Handle<naga::GlobalVariable>, naga::Span)> {
     use naga::{AddressSpace, Expression, ImageClass, Statement as S, StorageAccess, TypeInner};
-    if module.entry_points.first().map(|ep| ep.stage) != Some(naga::ShaderStage::Vertex) {
-        return Vec::new();
-    }
+    let vertex = module.entry_points.first().map(|ep| ep.stage) == Some(naga::ShaderStage::Vertex);
     let writable = |module: &naga::Module, g: &naga::GlobalVariable| match g.space {
         AddressSpace::Storage { access } => access.contains(StorageAccess::STORE),
-        AddressSpace::Handle => matches!(
+        AddressSpace::Handle if vertex => matches!(
             module.types[g.ty].inner,
             TypeInner::Image { class: ImageClass::Storage { access, .. }, .. }
                 if access.contains(StorageAccess::STORE)
@@ -381,7 +381,10 @@ pub(crate) fn vertex_storage_read_only(
         return Vec::new();
     }
     // The global a pointer or image expression starts from.
-    fn root(f: &naga::Function, mut e: naga::Handle<Expression>) -> Option<naga::Handle<naga::GlobalVariable>> {
+    fn root(
+        f: &naga::Function,
+        mut e: naga::Handle<Expression>,
+    ) -> Option<naga::Handle<naga::GlobalVariable>> {
         loop {
             match f.expressions[e] {
                 Expression::Access { base, .. } | Expression::AccessIndex { base, .. } => e = base,
@@ -390,18 +393,28 @@ pub(crate) fn vertex_storage_read_only(
             }
         }
     }
-    fn written(f: &naga::Function, b: &naga::Block, out: &mut Vec<naga::Handle<naga::GlobalVariable>>) {
+    fn written(
+        f: &naga::Function,
+        b: &naga::Block,
+        out: &mut Vec<naga::Handle<naga::GlobalVariable>>,
+    ) {
         for st in b.iter() {
             match st {
-                S::Store { pointer, .. } | S::Atomic { pointer, .. } => out.extend(root(f, *pointer)),
-                S::ImageStore { image, .. } | S::ImageAtomic { image, .. } => out.extend(root(f, *image)),
+                S::Store { pointer, .. } | S::Atomic { pointer, .. } => {
+                    out.extend(root(f, *pointer))
+                }
+                S::ImageStore { image, .. } | S::ImageAtomic { image, .. } => {
+                    out.extend(root(f, *image))
+                }
                 S::Block(inner) => written(f, inner, out),
                 S::If { accept, reject, .. } => {
                     written(f, accept, out);
                     written(f, reject, out);
                 }
                 S::Switch { cases, .. } => cases.iter().for_each(|c| written(f, &c.body, out)),
-                S::Loop { body, continuing, .. } => {
+                S::Loop {
+                    body, continuing, ..
+                } => {
                     written(f, body, out);
                     written(f, continuing, out);
                 }
@@ -409,17 +422,49 @@ pub(crate) fn vertex_storage_read_only(
             }
         }
     }
-    let mut stored = Vec::new();
-    for (_, f) in module.functions.iter() {
-        written(f, &f.body, &mut stored);
+    // The functions the entry point calls, directly or not: naga's front end keeps every
+    // function, and one nothing calls writes nothing.
+    fn calls(b: &naga::Block, out: &mut Vec<naga::Handle<naga::Function>>) {
+        for st in b.iter() {
+            match st {
+                S::Call { function, .. } => out.push(*function),
+                S::Block(inner) => calls(inner, out),
+                S::If { accept, reject, .. } => {
+                    calls(accept, out);
+                    calls(reject, out);
+                }
+                S::Switch { cases, .. } => cases.iter().for_each(|c| calls(&c.body, out)),
+                S::Loop {
+                    body, continuing, ..
+                } => {
+                    calls(body, out);
+                    calls(continuing, out);
+                }
+                _ => {}
+            }
+        }
     }
+    let mut stored = Vec::new();
+    let mut pending = Vec::new();
+    let mut reached = vec![false; module.functions.len()];
     for ep in &module.entry_points {
         written(&ep.function, &ep.function.body, &mut stored);
+        calls(&ep.function.body, &mut pending);
+    }
+    while let Some(h) = pending.pop() {
+        if std::mem::replace(&mut reached[h.index()], true) {
+            continue;
+        }
+        let f = &module.functions[h];
+        written(f, &f.body, &mut stored);
+        calls(&f.body, &mut pending);
     }
     let mut refused = Vec::new();
     for h in candidates {
         if stored.contains(&h) {
-            refused.push((h, module.global_variables.get_span(h)));
+            if vertex {
+                refused.push((h, module.global_variables.get_span(h)));
+            }
             continue;
         }
         let ty = module.global_variables[h].ty;
@@ -431,8 +476,10 @@ pub(crate) fn vertex_storage_read_only(
             }
             _ => {
                 let mut image = module.types[ty].clone();
-                if let TypeInner::Image { class: ImageClass::Storage { access, .. }, .. } =
-                    &mut image.inner
+                if let TypeInner::Image {
+                    class: ImageClass::Storage { access, .. },
+                    ..
+                } = &mut image.inner
                 {
                     *access = StorageAccess::LOAD;
                 }
@@ -473,7 +520,9 @@ pub(crate) fn switch_cases_that_end(module: &mut naga::Module) {
                     block(accept);
                     block(reject);
                 }
-                S::Loop { body, continuing, .. } => {
+                S::Loop {
+                    body, continuing, ..
+                } => {
                     block(body);
                     block(continuing);
                 }

@@ -4,15 +4,19 @@
 //! undefined, and glslang takes it. naga's validator does not check barriers, so glint does,
 //! on naga's module, before WGSL is written.
 //!
-//! The analysis follows WGSL's where it is sure and stays quiet where it is not, so that a
-//! shader tint takes is never refused: a value is non-uniform when it comes from an
+//! The analysis follows WGSL's and stays quiet where it is unsure (a value of a kind it does
+//! not follow is uniform; the flow after a loop is as before it): a value is non-uniform when
+//! it comes from an
 //! invocation's own built-in (every compute built-in but the workgroup's id and count), a
 //! module-scope private variable (as WGSL reads them; naga keeps GLSL's globals and
 //! built-ins there), a read-write storage buffer, workgroup memory read directly or an
-//! atomic, or a local variable written with one (or written under such a condition). Control flow is non-uniform inside
-//! an `if` or `switch` on such a value, and after a `return` or `discard` taken under one
-//! (for the rest of the function and its callers), or a `break` or `continue` (for the rest
-//! of its loop).
+//! atomic, or a local variable written with one (or written under such a condition). One
+//! difference is on the strict side: WGSL follows a local variable statement by statement,
+//! glint once for the whole function, so a variable given a non-uniform value and later a
+//! uniform one stays non-uniform here. Control flow is non-uniform inside
+//! an `if` or `switch` on such a value, after a `return` or `discard` taken under one (for
+//! the rest of the function; a callee's return ends the callee only), and in a whole loop
+//! that a `break`, `continue` or `return` under one leaves.
 
 use naga::{Expression as E, Handle, Statement as S};
 
@@ -38,6 +42,7 @@ pub(crate) fn divergent_barriers(module: &naga::Module) -> Option<Divergent> {
         module,
         with_barriers,
         returns: vec![false; module.functions.len()],
+        walked: vec![false; module.functions.len()],
     };
     // Which functions return non-uniform values, to a fixpoint.
     loop {
@@ -79,9 +84,9 @@ fn has_barrier(b: &naga::Block, with: &[bool]) -> bool {
         S::Block(inner) => has_barrier(inner, with),
         S::If { accept, reject, .. } => has_barrier(accept, with) || has_barrier(reject, with),
         S::Switch { cases, .. } => cases.iter().any(|c| has_barrier(&c.body, with)),
-        S::Loop { body, continuing, .. } => {
-            has_barrier(body, with) || has_barrier(continuing, with)
-        }
+        S::Loop {
+            body, continuing, ..
+        } => has_barrier(body, with) || has_barrier(continuing, with),
         _ => false,
     })
 }
@@ -107,6 +112,8 @@ struct Cx<'a> {
     with_barriers: Vec<bool>,
     /// Functions (by index) whose result can be non-uniform with uniform arguments.
     returns: Vec<bool>,
+    /// Functions (by index) already walked for barriers.
+    walked: Vec<bool>,
 }
 
 /// One function's values: which expressions and locals are non-uniform.
@@ -140,29 +147,18 @@ impl Cx<'_> {
             let opt = |h: Option<Handle<E>>| h.is_some_and(x);
             let non_uniform = match *e {
                 E::FunctionArgument(i) => args.get(i as usize).copied().unwrap_or(false),
-                E::GlobalVariable(g) => {
-                    let var = &self.module.global_variables[g];
-                    match var.space {
-                        // WGSL reads a module-scope private variable as non-uniform (naga
-                        // keeps GLSL's globals and built-ins in them).
-                        naga::AddressSpace::Private => true,
-                        naga::AddressSpace::WorkGroup => true,
-                        naga::AddressSpace::Storage { access } => {
-                            access.contains(naga::StorageAccess::STORE)
-                        }
-                        _ => false,
-                    }
-                }
-                E::LocalVariable(l) => v.locals[l.index()],
-                E::Load { pointer } => x(pointer),
+                // A pointer is as uniform as its indices; what a load reads through it is
+                // non-uniform where the memory is (`arrayLength` of a read-write buffer is
+                // uniform, its elements are not).
+                E::GlobalVariable(_) => false,
+                E::LocalVariable(_) => false,
+                E::Load { pointer } => x(pointer) || self.memory_non_uniform(f, pointer, v),
                 E::Access { base, index } => x(base) || x(index),
                 E::AccessIndex { base, .. } => x(base),
                 E::Splat { value, .. } => x(value),
                 E::Swizzle { vector, .. } => x(vector),
                 E::Compose { ref components, .. } => components.iter().any(|c| x(*c)),
-                E::Unary { expr, .. } | E::Derivative { expr, .. } | E::As { expr, .. } => {
-                    x(expr)
-                }
+                E::Unary { expr, .. } | E::Derivative { expr, .. } | E::As { expr, .. } => x(expr),
                 E::Binary { left, right, .. } => x(left) || x(right),
                 E::Select {
                     condition,
@@ -214,6 +210,30 @@ impl Cx<'_> {
         }
     }
 
+    /// Whether the memory `pointer` reaches holds non-uniform values: WGSL reads module-scope
+    /// private variables (where naga keeps GLSL's globals and its built-ins, such as
+    /// `gl_WorkGroupID`), workgroup memory and read-write storage as non-uniform; a local as
+    /// what was stored in it.
+    fn memory_non_uniform(&self, f: &naga::Function, mut pointer: Handle<E>, v: &Values) -> bool {
+        loop {
+            match f.expressions[pointer] {
+                E::Access { base, .. } | E::AccessIndex { base, .. } => pointer = base,
+                E::LocalVariable(l) => return v.locals[l.index()],
+                E::GlobalVariable(g) => {
+                    return match self.module.global_variables[g].space {
+                        naga::AddressSpace::Private | naga::AddressSpace::WorkGroup => true,
+                        naga::AddressSpace::Storage { access } => {
+                            access.contains(naga::StorageAccess::STORE)
+                        }
+                        _ => false,
+                    }
+                }
+                // A function's argument: a value (GLSL passes copies).
+                _ => return false,
+            }
+        }
+    }
+
     /// The stores and calls of `b` (`divergent`: the flow there is non-uniform): a variable
     /// written with a non-uniform value, or under a non-uniform condition, is non-uniform.
     fn stores(
@@ -235,14 +255,14 @@ impl Cx<'_> {
                 S::Call {
                     function,
                     ref arguments,
-                    result,
+                    result: Some(r),
                 } => {
-                    if let Some(r) = result {
-                        let args = arguments.iter().any(|a| v.exprs[a.index()]);
-                        v.exprs[r.index()] = divergent || args || self.returns[function.index()];
-                    }
+                    let args = arguments.iter().any(|a| v.exprs[a.index()]);
+                    v.exprs[r.index()] = divergent || args || self.returns[function.index()];
                 }
-                S::Atomic { result: Some(r), .. } => v.exprs[r.index()] = true,
+                S::Atomic {
+                    result: Some(r), ..
+                } => v.exprs[r.index()] = true,
                 S::Return { value: Some(value) } => *returns |= divergent || v.exprs[value.index()],
                 S::Block(ref inner) => self.stores(f, inner, divergent, v, returns),
                 S::If {
@@ -291,7 +311,12 @@ impl Cx<'_> {
     }
 
     /// Finds the first barrier in non-uniform flow in `f` (entered in uniform flow).
-    fn walk_for_barriers(&mut self, f: &naga::Function, args: &[bool], found: &mut Option<Divergent>) {
+    fn walk_for_barriers(
+        &mut self,
+        f: &naga::Function,
+        args: &[bool],
+        found: &mut Option<Divergent>,
+    ) {
         let (v, _) = self.function(f, args);
         let mut flow = Flow::default();
         self.block(f, &f.body, &v, None, &mut flow, found);
@@ -328,8 +353,10 @@ impl Cx<'_> {
                             barrier: *span,
                             cause: c,
                         });
-                    } else {
-                        // An early return inside the callee ends only the callee.
+                    } else if !self.walked[function.index()] {
+                        // Entered in uniform flow with uniform arguments, a callee is walked
+                        // once; an early return inside it ends only the callee.
+                        self.walked[function.index()] = true;
                         let callee = &self.module.functions[function];
                         let (cv, _) = self.function(callee, &[]);
                         self.block(callee, &callee.body, &cv, None, &mut Flow::default(), found);
@@ -366,36 +393,82 @@ impl Cx<'_> {
                     let c = here.or_else(|| {
                         v.exprs[selector.index()].then(|| expression_span(f, selector, *span))
                     });
+                    // A `break` in a case ends the switch only.
+                    let outer = flow.broke;
                     for case in cases {
                         self.block(f, &case.body, v, c, flow, found);
                     }
+                    flow.broke = outer;
                 }
                 S::Loop {
                     ref body,
                     ref continuing,
                     ..
                 } => {
-                    // A break or continue under a non-uniform condition makes the rest of
-                    // the loop, in every iteration, non-uniform; after the loop it is as
-                    // before (WGSL's analysis may say otherwise: glint stays quiet there).
-                    let outer = flow.broke.take();
+                    // A break, continue or return under a non-uniform condition makes the
+                    // whole loop non-uniform, as WGSL's analysis reads it; after the loop the
+                    // flow is as before (WGSL may say otherwise: glint stays quiet there).
+                    let exits = diverging_exit(f, body, v, here, false)
+                        .or_else(|| diverging_exit(f, continuing, v, here, false));
                     let mut inner = Flow {
                         returned: flow.returned,
-                        broke: None,
+                        broke: exits,
                     };
-                    // Twice: what the first pass finds breaking affects the loop's start.
-                    for _ in 0..2 {
-                        self.block(f, body, v, here, &mut inner, found);
-                        self.block(f, continuing, v, here, &mut inner, found);
-                    }
+                    self.block(f, body, v, here, &mut inner, found);
+                    self.block(f, continuing, v, here, &mut inner, found);
                     flow.returned = inner.returned;
-                    flow.broke = outer;
                 }
                 _ => {}
             }
         }
         None
     }
+}
+
+/// The first `break`, `continue`, `return` or `discard` of a loop's block `b` (not of a loop
+/// inside it; a `break` inside a switch ends the switch) taken under a non-uniform condition:
+/// that condition's span. `cause`: the flow at `b` is non-uniform already.
+fn diverging_exit(
+    f: &naga::Function,
+    b: &naga::Block,
+    v: &Values,
+    cause: Option<naga::Span>,
+    in_switch: bool,
+) -> Option<naga::Span> {
+    for (st, span) in b.span_iter() {
+        let found = match *st {
+            S::Break if !in_switch => cause,
+            S::Continue | S::Return { .. } | S::Kill => cause,
+            S::Block(ref inner) => diverging_exit(f, inner, v, cause, in_switch),
+            S::If {
+                condition,
+                ref accept,
+                ref reject,
+            } => {
+                let c = cause.or_else(|| {
+                    v.exprs[condition.index()].then(|| expression_span(f, condition, *span))
+                });
+                diverging_exit(f, accept, v, c, in_switch)
+                    .or_else(|| diverging_exit(f, reject, v, c, in_switch))
+            }
+            S::Switch {
+                selector,
+                ref cases,
+            } => {
+                let c = cause.or_else(|| {
+                    v.exprs[selector.index()].then(|| expression_span(f, selector, *span))
+                });
+                cases
+                    .iter()
+                    .find_map(|case| diverging_exit(f, &case.body, v, c, true))
+            }
+            _ => None,
+        };
+        if found.is_some() {
+            return found;
+        }
+    }
+    None
 }
 
 /// What made the flow non-uniform so far in a function.

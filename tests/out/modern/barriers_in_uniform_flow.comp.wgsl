@@ -41,6 +41,8 @@ fn main_1() {
     var p: u32 = 0u;
     var i: u32;
     var local: f32;
+    var v: f32 = 0f;
+    var k: u32 = 0u;
 
     let _e7 = global.passes;
     if (_e7 == 0u) {
@@ -94,6 +96,38 @@ fn main_1() {
         continuing {
             let _e26 = p;
             p = (_e26 + 1u);
+        }
+    }
+    let _e58 = l_2;
+    switch (i32(_e58) & 1i) {
+        case 0: {
+            {
+                v = 1f;
+                break;
+            }
+        }
+        default: {
+            {
+                v = 2f;
+                break;
+            }
+        }
+    }
+    let _e64 = l_2;
+    let _e66 = v;
+    tile[_e64] = _e66;
+    workgroupBarrier();
+    loop {
+        let _e69 = k;
+        if !((_e69 < u32(i32(arrayLength((&global_1.values)))))) {
+            break;
+        }
+        {
+            workgroupBarrier();
+        }
+        continuing {
+            let _e75 = k;
+            k = (_e75 + 64u);
         }
     }
     return;

@@ -140,6 +140,24 @@ impl StageCx {
             )
             .at(self.toks[ty.name_tok].span, "WGSL has no f64"));
         }
+        if !structs.iter().any(|s| *s.0 == *ty.name) {
+            if let Some(bits) = explicit_width(&ty.name) {
+                return Err(Diagnostic::error(
+                    "E0305",
+                    format!("'{}' ({bits}-bit) is not supported by glint's targets", ty.name),
+                )
+                .at(self.toks[ty.name_tok].span, "no WGSL form")
+                .note("WGSL's scalars are 32-bit (f16 only with WebGPU's shader-f16 feature, which glint does not write): use float, int, uint and their vectors, and packHalf2x16 or bit operations to store narrower values"));
+            }
+            if matches!(ty.name.as_str(), "accelerationStructureEXT" | "rayQueryEXT") {
+                return Err(Diagnostic::error(
+                    "E0315",
+                    format!("'{}' has no WGSL form: WebGPU has no ray tracing", ty.name),
+                )
+                .at(self.toks[ty.name_tok].span, "no WGSL form")
+                .note("trace rays in a shader of your own against triangles or a bounding-volume hierarchy in a storage buffer"));
+            }
+        }
         let mut t =
             Ty::from_name(&ty.name, |n| structs.iter().any(|s| &*s.0 == n)).ok_or_else(|| {
                 Diagnostic::error("E0304", format!("unknown type '{}'", ty.name))
@@ -210,7 +228,7 @@ impl StageCx {
                 let qualified = i > 0
                     && (parse::is_precision(&self.toks[i - 1].text)
                         || self.toks[i - 1].is("precision"))
-                    || self.toks.get(i + 1).is_some_and(|n| n.is("("));
+                    || self.constructor_at(i);
                 let float_type = || {
                     matches!(Ty::from_name(&t.text, |_| false),
                         Some(ty) if ty.scalar() == Some(Scalar::Float) && !ty.is_opaque())
@@ -315,6 +333,31 @@ impl StageCx {
                             .note("to draw larger points in WebGPU, draw each one as a quad (two triangles) of the size you want"),
                     );
                 }
+                "gl_ViewIndex" | "gl_ShadingRateEXT" | "gl_PrimitiveShadingRateEXT"
+                | "gl_BaryCoordEXT" | "gl_BaryCoordNoPerspEXT" | "gl_BaryCoordNV"
+                | "gl_BaryCoordNoPerspNV" => {
+                    let (why, instead) = match &*t.text {
+                        "gl_ViewIndex" => ("WebGPU draws one view a pass (no multiview)", "draw each view in a pass of its own and pass the view's index in a uniform"),
+                        n if n.contains("ShadingRate") => ("WebGPU has no variable-rate shading", "shade every pixel: leave the rate out"),
+                        _ => ("WebGPU gives a fragment shader no barycentric coordinates", "give each vertex of a triangle one of (1, 0, 0), (0, 1, 0), (0, 0, 1) as a varying (unindexed vertices) and read that"),
+                    };
+                    diags.push(
+                        Diagnostic::error("E0329", format!("'{}' has no WGSL form: {why}", t.text))
+                            .at(t.span, "no WGSL form")
+                            .note(instead),
+                    );
+                }
+                name if self.toks.get(i + 1).is_some_and(|n| n.is("("))
+                    && !self.info.functions.contains(name)
+                    && lacking_function(name).is_some() =>
+                {
+                    let (why, instead) = lacking_function(name).expect("checked above");
+                    diags.push(
+                        Diagnostic::error("E0344", format!("'{name}' has no WGSL form: {why}"))
+                            .at(t.span, "no WGSL form")
+                            .note(instead),
+                    );
+                }
                 "gl_PointCoord" if stage == Stage::Fragment => diags.push(
                     Diagnostic::error("E0329", "gl_PointCoord has no WGSL form: WebGPU has no point sprites")
                         .at(t.span, "a point's own coordinate")
@@ -415,6 +458,20 @@ impl StageCx {
         }
     }
 
+    /// Whether the type name at token `i` is a constructor's: `vec4(`, or an array's,
+    /// `float[2](`.
+    fn constructor_at(&self, i: usize) -> bool {
+        let toks = &self.toks;
+        match toks.get(i + 1) {
+            Some(n) if n.is("(") => true,
+            Some(n) if n.is("[") => {
+                let close = (i + 1..toks.len()).find(|&k| toks[k].is("]"));
+                close.is_some_and(|k| toks.get(k + 1).is_some_and(|t| t.is("(")))
+            }
+            _ => false,
+        }
+    }
+
     /// Warning W0103 at token `i` where it is a built-in function, type, operator or `{ }`
     /// initializer list the file's version lacks (`crate::version::since`, as glslang reads
     /// them), once per name a file: glint compiles it, glslang and some drivers refuse it.
@@ -426,28 +483,27 @@ impl StageCx {
         diags: &mut Vec<Diagnostic>,
     ) {
         let t = &self.toks[i];
-        let (name, (desktop, es)) = if t.is("{")
-            && i > 0
-            && self.toks[i - 1].is("=")
-            && !self.info.pack420
-        {
-            ("{ } initializer lists", crate::version::INITIALIZER_LISTS)
-        } else {
-            let Some(s) = crate::version::since(&t.text) else {
-                return;
+        let (name, (desktop, es)) =
+            if t.is("{") && i > 0 && self.toks[i - 1].is("=") && !self.info.pack420 {
+                ("{ } initializer lists", crate::version::INITIALIZER_LISTS)
+            } else {
+                let Some(s) = crate::version::since(&t.text) else {
+                    return;
+                };
+                // A built-in function only where it is called and not the user's own.
+                let called = self.toks.get(i + 1).is_some_and(|n| n.is("("));
+                let function = t.is_ident()
+                    && t.text.as_bytes()[0].is_ascii_lowercase()
+                    && !matches!(&*t.text, "uint" | "uvec2" | "uvec3" | "uvec4" | "switch")
+                    && !t.text.starts_with("mat");
+                if function && (!called || self.info.functions.contains(t.text.as_str())) {
+                    return;
+                }
+                if i > 0 && self.toks[i - 1].is(".") {
+                    return;
+                }
+                (&*t.text, s)
             };
-            // A built-in function only where it is called and not the user's own.
-            let called = self.toks.get(i + 1).is_some_and(|n| n.is("("));
-            let function = t.is_ident() && t.text.as_bytes()[0].is_ascii_lowercase()
-                && !matches!(&*t.text, "uint" | "uvec2" | "uvec3" | "uvec4" | "switch");
-            if function && (!called || self.info.functions.contains(t.text.as_str())) {
-                return;
-            }
-            if i > 0 && self.toks[i - 1].is(".") {
-                return;
-            }
-            (&*t.text, s)
-        };
         if v.at_least(desktop, es) || warned.iter().any(|w| w == name) {
             return;
         }
@@ -1077,4 +1133,53 @@ pub(super) fn is_separate_resource(ty: &str) -> bool {
         _ => false,
     };
     matches!(ty, "sampler" | "samplerShadow") || crate::types::opaque_stems(ty).any(kind)
+}
+
+/// The bit width of a scalar, vector or matrix type of an explicit width other than 32
+/// (GL_EXT_shader_explicit_arithmetic_types: `float16_t`, `f16vec4`, `u8vec2`, `int64_t`, ...),
+/// which WGSL lacks; `double` and `dvec` are E0305 by their own rule.
+fn explicit_width(name: &str) -> Option<u32> {
+    let rest = name
+        .strip_prefix("float")
+        .or_else(|| name.strip_prefix("uint"))
+        .or_else(|| name.strip_prefix("int"))
+        .and_then(|r| r.strip_suffix("_t"))
+        .or_else(|| {
+            let r = name.strip_prefix(['f', 'i', 'u'])?;
+            let digits = r.bytes().take_while(u8::is_ascii_digit).count();
+            let (bits, shape) = r.split_at(digits);
+            (shape.starts_with("vec") || shape.starts_with("mat")).then_some(bits)
+        })?;
+    let bits: u32 = rest.parse().ok()?;
+    matches!(bits, 8 | 16 | 64).then_some(bits)
+}
+
+/// A built-in function of an extension WebGPU has no form of: why, and what to write instead.
+fn lacking_function(name: &str) -> Option<(&'static str, &'static str)> {
+    if name.starts_with("imageAtomic") {
+        return Some((
+            "WebGPU has no atomics on storage textures",
+            "keep the values in a storage buffer of uints, one a pixel (index y * width + x), and use atomicAdd, atomicMax, atomicExchange ... on its elements",
+        ));
+    }
+    if name.starts_with("sparseTexture")
+        || name.starts_with("sparseTexel")
+        || name == "sparseTexelsResidentARB"
+    {
+        return Some((
+            "WebGPU has no sparse (partially resident) textures",
+            "sample the texture with texture(), textureLod() ...: every texel of a WebGPU texture is resident",
+        ));
+    }
+    match name {
+        "debugPrintfEXT" => Some((
+            "WebGPU's shaders cannot print",
+            "write the values to a storage buffer and read it back (glint-runtime's read_buffer)",
+        )),
+        "beginInvocationInterlockARB" | "endInvocationInterlockARB" => Some((
+            "WebGPU has no fragment shader interlock",
+            "order the writes with atomics on a storage buffer instead",
+        )),
+        _ => None,
+    }
 }

@@ -616,7 +616,10 @@ impl ProgramCx {
                 .iter()
                 .flat_map(|m| &m.decls)
                 .any(|d| lowered(&d.name).is_some());
-        let explicit = b.members.iter().any(|m| m.quals.layout_value("offset").is_some());
+        let explicit = b
+            .members
+            .iter()
+            .any(|m| m.quals.layout_value("offset").is_some());
         if explicit {
             let packing = if layout.iter().any(|l| l == "std430") {
                 BlockLayout::Std430
@@ -685,6 +688,9 @@ impl ProgramCx {
     }
 }
 
+/// The largest `layout(offset = N)` glint pads up to (WebGPU's default `maxUniformBufferBindingSize`).
+const MAX_EXPLICIT_OFFSET: u32 = 65536;
+
 impl ProgramCx {
     /// A block's members from its name on, members placed with `layout(offset = N)` (GLSL
     /// 4.60, 4.4.5; Vulkan's push constants split between stages) preceded by the padding
@@ -724,9 +730,15 @@ impl ProgramCx {
                 let natural = end.div_ceil(align.max(1)) * align.max(1);
                 let mut at = natural;
                 if let (0, Some((Some(n), span))) = (j, offset) {
-                    if n % align.max(1) != 0 || n < natural {
-                        let why = if n % align.max(1) != 0 {
-                            format!("'{}' ({ty}) is aligned to {align} bytes in {}", d.name, packing.name())
+                    if n % align.max(1) != 0 || n < natural || n > MAX_EXPLICIT_OFFSET {
+                        let why = if n > MAX_EXPLICIT_OFFSET {
+                            format!("glint places members up to byte {MAX_EXPLICIT_OFFSET} (a uniform binding's default limit in WebGPU)")
+                        } else if n % align.max(1) != 0 {
+                            format!(
+                                "'{}' ({ty}) is aligned to {align} bytes in {}",
+                                d.name,
+                                packing.name()
+                            )
                         } else {
                             format!("the member before it ends at byte {end}")
                         };
@@ -739,24 +751,46 @@ impl ProgramCx {
                             .note(format!("the next offset it may have is {natural}")),
                         );
                     } else {
+                        // Floats to a 16-byte boundary, vec4s, then floats (each lands right
+                        // after the one before: 4- and 16-byte aligned in both layouts).
                         let mut padding = String::new();
-                        for _ in 0..(n - end) / 4 {
-                            padding.push_str(&format!("float {}{next_pad}; ", crate::types::OFFSET_PADDING_PREFIX));
+                        let mut pad_at = end;
+                        while pad_at < n {
+                            let ty = if pad_at.is_multiple_of(16) && n - pad_at >= 16 {
+                                "vec4"
+                            } else {
+                                "float"
+                            };
+                            padding.push_str(&format!(
+                                "{ty} {}{next_pad}; ",
+                                crate::types::OFFSET_PADDING_PREFIX
+                            ));
                             next_pad += 1;
+                            pad_at += if ty == "vec4" { 16 } else { 4 };
                         }
                         w.gen(&padding, toks[d.name_tok].span);
                         at = n;
                     }
                     // The declaration without its layout qualifier.
                     let q = m.quals.layout_ranges.last().map_or(from, |r| r.end);
-                    emit_range(w, toks, from..m.quals.layout_ranges.first().map_or(from, |r| r.start), edits);
+                    emit_range(
+                        w,
+                        toks,
+                        from..m.quals.layout_ranges.first().map_or(from, |r| r.start),
+                        edits,
+                    );
                     from = q;
                 }
                 end = at.saturating_add(size);
             }
             emit_range(w, toks, from..m.range.end, edits);
         }
-        emit_range(w, toks, b.members.last().map_or(open, |m| m.range.end)..b.range.end, edits);
+        emit_range(
+            w,
+            toks,
+            b.members.last().map_or(open, |m| m.range.end)..b.range.end,
+            edits,
+        );
     }
 }
 

@@ -235,7 +235,8 @@ impl ProgramCx {
                         .members
                         .iter()
                         .flat_map(|m| {
-                            let at = s.layout_u32(&m.quals, "offset", u32::MAX / 2, &mut Vec::new());
+                            let at =
+                                s.layout_u32(&m.quals, "offset", u32::MAX / 2, &mut Vec::new());
                             (0..m.decls.len()).map(move |k| at.filter(|_| k == 0))
                         })
                         .collect();
@@ -367,12 +368,14 @@ impl ProgramCx {
         }
     }
 
-    /// The explicit bindings, claimed in declaration order (blocks, then samplers and
-    /// textures, then the other resources). GL numbers uniform blocks, storage blocks, texture
-    /// units and image units apart (glslang `-l` takes an image and a sampler both at
+    /// The explicit bindings, claimed blocks first, then samplers and textures, then the other
+    /// resources (each in declaration order). GL numbers uniform blocks, storage blocks,
+    /// texture units and image units apart (glslang `-l` takes an image and a sampler both at
     /// `binding = 0`); a WebGPU bind group numbers its resources together. Of two of different
-    /// kinds at one binding the later moves to a free one (warning W0405, returned here); two
-    /// of one kind are error E0410, as they are for GL too.
+    /// kinds at one binding the one claimed later moves to a free one (warning W0405, returned
+    /// here; in a Vulkan program, where the numbering is one already, that mends the user's
+    /// clash); two of one kind are error E0410 (GL lets two samplers share a texture unit, but
+    /// a bind group holds one resource a binding).
     fn binding_claims(
         &self,
         stages: &[StageCx],
@@ -414,7 +417,11 @@ impl ProgramCx {
         };
         for b in self.blocks.iter().filter(|b| !b.info.push_constant) {
             if let Some(e) = b.explicit {
-                let kind = if b.info.buffer { "a storage block" } else { "a uniform block" };
+                let kind = if b.info.buffer {
+                    "a storage block"
+                } else {
+                    "a uniform block"
+                };
                 claim(b.info.set, e, kind, &b.info.name, b.info.span);
             }
         }

@@ -657,7 +657,7 @@ impl<'a> Rewriter<'a> {
         }
     }
 
-    /// Arrays sized by a specialization constant (`shared vec4 data[SIZE]` after
+    /// Global, block-member and struct-member arrays sized by a specialization constant (`shared vec4 data[SIZE]` after
     /// `layout(constant_id = 0) const int SIZE = 512;`, GL_KHR_vulkan_glsl): naga's front end
     /// takes no override as a size (nor does WGSL, but for workgroup arrays), so the size is
     /// the constant's default, as glint's own layouts already count it, warning W0309.
@@ -696,7 +696,12 @@ impl<'a> Rewriter<'a> {
                 _ => {}
             }
         }
+        let mut seen = std::collections::HashSet::new();
         for (dim, name) in dims {
+            // A dimension on the type (`float[SIZE] a, b`) sizes every declarator: once.
+            if !seen.insert(dim.range.start) {
+                continue;
+            }
             for i in dim.size.clone() {
                 let t = &toks[i];
                 let Some(spec) = specs.iter().find(|s| ***s == *t.text) else {
@@ -1205,7 +1210,10 @@ impl<'a> Rewriter<'a> {
                 self.edits.set(i, POINT_SIZE_VARIABLE);
             } else if name == "gl_VertexID" {
                 self.edits.set(i, "int(gl_VertexIndex)");
-            } else if matches!(name, "gl_VertexIndex" | "gl_InstanceIndex" | "gl_SampleID") {
+            } else if matches!(
+                name,
+                "gl_VertexIndex" | "gl_InstanceIndex" | "gl_SampleID" | "gl_PrimitiveID"
+            ) {
                 // GLSL declares them `int` (GL_KHR_vulkan_glsl; GLSL 4.60, 7.1); naga's
                 // front end, `uint`, which an `int` cannot be given without a conversion.
                 self.edits.set(i, format!("int({name})"));

@@ -376,7 +376,8 @@ fn a_file_without_version_is_read_as_110_and_says_so() {
 
 #[test]
 fn es_300_version_must_be_the_first_line() {
-    let body = "#version 300 es\nprecision mediump float;\nout vec4 c;\nvoid main() { c = vec4(1.0); }";
+    let body =
+        "#version 300 es\nprecision mediump float;\nout vec4 c;\nvoid main() { c = vec4(1.0); }";
     assert!(!warning_codes(body).contains(&"W0104"));
     assert!(warning_codes(&format!("// a comment\n{body}")).contains(&"W0104"));
     assert!(warning_codes(&format!("\n{body}")).contains(&"W0104"));
