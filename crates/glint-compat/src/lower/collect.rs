@@ -483,6 +483,10 @@ impl StageCx {
         diags: &mut Vec<Diagnostic>,
     ) {
         let t = &self.toks[i];
+        // Every entry of the table is in GLSL 4.20 and GLSL ES 3.10; initializer lists aside.
+        if v.at_least(420, 310) && !t.is("{") {
+            return;
+        }
         let (name, (desktop, es)) =
             if t.is("{") && i > 0 && self.toks[i - 1].is("=") && !self.info.pack420 {
                 ("{ } initializer lists", crate::version::INITIALIZER_LISTS)
