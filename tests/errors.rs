@@ -49,6 +49,12 @@ const STRICTER_THAN_GLSLANG: &[&str] = &[
     "two_samplers_at_one_binding",
     // A barrier after a return some invocations take: undefined in GLSL, refused by WGSL.
     "barrier_after_divergent_return",
+    // What WebGPU lacks: atomics on images, 16-bit types, printing, multiview, ray tracing.
+    "image_atomic_has_no_wgsl_form",
+    "sixteen_bit_types",
+    "debug_printf_has_no_webgpu_form",
+    "view_index_has_no_wgsl_form",
+    "ray_query_type",
     // WGSL's and naga's matrices are column-major: a row_major block has no form there.
     "row_major_block",
     // WebGPU gives a vertex shader no draw parameters (gl_BaseInstance, gl_DrawID).

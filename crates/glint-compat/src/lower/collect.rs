@@ -142,12 +142,7 @@ impl StageCx {
         }
         if !structs.iter().any(|s| *s.0 == *ty.name) {
             if let Some(bits) = explicit_width(&ty.name) {
-                return Err(Diagnostic::error(
-                    "E0305",
-                    format!("'{}' ({bits}-bit) is not supported by glint's targets", ty.name),
-                )
-                .at(self.toks[ty.name_tok].span, "no WGSL form")
-                .note("WGSL's scalars are 32-bit (f16 only with WebGPU's shader-f16 feature, which glint does not write): use float, int, uint and their vectors, and packHalf2x16 or bit operations to store narrower values"));
+                return Err(width_error(&ty.name, bits, self.toks[ty.name_tok].span));
             }
             if matches!(ty.name.as_str(), "accelerationStructureEXT" | "rayQueryEXT") {
                 return Err(Diagnostic::error(
@@ -217,6 +212,7 @@ impl StageCx {
         let mut precision_float = false;
         let mut checked_precision = !(v.is_es() && stage == Stage::Fragment);
         let mut since_warned: Vec<String> = Vec::new();
+        let mut width_reported = false;
         for (i, t) in self.toks.iter().enumerate() {
             // Only a GLSL ES fragment shader needs a default float precision.
             if !checked_precision && !precision_float {
@@ -243,6 +239,15 @@ impl StageCx {
                 }
             }
             self.check_since(i, v, &mut since_warned, diags);
+            if let Some(bits) = explicit_width(&t.text).filter(|_| !width_reported) {
+                // (Once a file: a declaration's type said so already where one did.)
+                width_reported = true;
+                if !self.info.structs.iter().any(|s| *s.0 == *t.text)
+                    && !diags.iter().any(|d| d.code == "E0305")
+                {
+                    diags.push(width_error(&t.text, bits, t.span));
+                }
+            }
             if !t.is_ident() || (i > 0 && self.toks[i - 1].is(".")) {
                 continue;
             }
@@ -1186,4 +1191,14 @@ fn lacking_function(name: &str) -> Option<(&'static str, &'static str)> {
         )),
         _ => None,
     }
+}
+
+/// Error E0305 for a type of `bits` other than 32 ([`explicit_width`]).
+fn width_error(name: &str, bits: u32, span: Span) -> Diagnostic {
+    Diagnostic::error(
+        "E0305",
+        format!("'{name}' ({bits}-bit) is not supported by glint's targets"),
+    )
+    .at(span, "no WGSL form")
+    .note("WGSL's scalars are 32-bit (f16 only with WebGPU's shader-f16 feature, which glint does not write): use float, int, uint and their vectors, and packHalf2x16 or bit operations to store narrower values")
 }
