@@ -231,9 +231,27 @@ const SINCE: &[(&str, u32, u32)] = &[
     ("~", 130, 300),
 ];
 
+/// For each first byte, the lengths (bit n: n bytes) of [`SINCE`]'s names that start with it,
+/// so that most tokens are passed over with one bit test.
+const SINCE_FILTER: [u64; 128] = {
+    let mut table = [0u64; 128];
+    let mut k = 0;
+    while k < SINCE.len() {
+        let n = SINCE[k].0.as_bytes();
+        table[n[0] as usize] |= 1 << n.len();
+        k += 1;
+    }
+    table
+};
+
 /// The versions `name` (a built-in's name, a type, an operator's token) first appears in:
 /// `(desktop, es)` ([`NEVER`] where the profile lacks it). `None` for what every version has.
 pub fn since(name: &str) -> Option<(u32, u32)> {
+    let b = name.as_bytes();
+    let first = *b.first()?;
+    if first >= 128 || b.len() >= 64 || SINCE_FILTER[first as usize] & (1 << b.len()) == 0 {
+        return None;
+    }
     let k = SINCE.binary_search_by(|(n, _, _)| n.cmp(&name)).ok()?;
     Some((SINCE[k].1, SINCE[k].2))
 }

@@ -239,7 +239,14 @@ impl StageCx {
                 }
             }
             self.check_since(i, v, &mut since_warned, diags);
-            if let Some(bits) = explicit_width(&t.text).filter(|_| !width_reported) {
+            let b = t.text.as_bytes();
+            let maybe_width = matches!(b.first(), Some(b'f' | b'i' | b'u'))
+                && b.last().is_some_and(|l| *l == b't' || l.is_ascii_digit());
+            if let Some(bits) = maybe_width
+                .then(|| explicit_width(&t.text))
+                .flatten()
+                .filter(|_| !width_reported)
+            {
                 // (Once a file: a declaration's type said so already where one did.)
                 width_reported = true;
                 if !self.info.structs.iter().any(|s| *s.0 == *t.text)
@@ -352,9 +359,10 @@ impl StageCx {
                             .note(instead),
                     );
                 }
-                name if self.toks.get(i + 1).is_some_and(|n| n.is("("))
-                    && !self.info.functions.contains(name)
-                    && lacking_function(name).is_some() =>
+                name if matches!(name.as_bytes()[0], b'i' | b's' | b'd' | b'b' | b'e')
+                    && lacking_function(name).is_some()
+                    && self.toks.get(i + 1).is_some_and(|n| n.is("("))
+                    && !self.info.functions.contains(name) =>
                 {
                     let (why, instead) = lacking_function(name).expect("checked above");
                     diags.push(
