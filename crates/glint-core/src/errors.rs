@@ -333,6 +333,17 @@ fn semantic(msg: &str) -> String {
     if let Some(name) = msg.strip_prefix("unknown function ") {
         return format!("no function {name} matches these arguments");
     }
+    // naga's type resolution refusing a built-in's arguments: `BuiltinArgumentsInvalid("Dot")`.
+    if let Some(fun) = msg
+        .strip_prefix("can't resolve type: BuiltinArgumentsInvalid(\"")
+        .and_then(|r| r.strip_suffix("\")"))
+    {
+        let name = lower_first(fun);
+        return match fun {
+            "Dot" => "dot() needs two vectors of one size here: glint takes no dot() of scalars (the dot product of two floats is their product: write a * b)".into(),
+            _ => format!("{name}() does not take arguments of these types"),
+        };
+    }
     msg.to_string()
 }
 
