@@ -2,40 +2,79 @@
 //! each turns an IR shape the front end writes, and naga's validator or WebGPU refuses, into
 //! the one GLSL means.
 
+/// Calls `f` on every statement of `b` and of the blocks inside it (a statement before the
+/// blocks it holds).
+fn each_statement_mut(b: &mut naga::Block, f: &mut impl FnMut(&mut naga::Statement)) {
+    use naga::Statement as S;
+    for st in b.iter_mut() {
+        f(st);
+        match st {
+            S::Block(inner) => each_statement_mut(inner, f),
+            S::If { accept, reject, .. } => {
+                each_statement_mut(accept, f);
+                each_statement_mut(reject, f);
+            }
+            S::Switch { cases, .. } => cases
+                .iter_mut()
+                .for_each(|c| each_statement_mut(&mut c.body, f)),
+            S::Loop {
+                body, continuing, ..
+            } => {
+                each_statement_mut(body, f);
+                each_statement_mut(continuing, f);
+            }
+            _ => {}
+        }
+    }
+}
+
+/// Calls `f` on every statement of `b` and of the blocks inside it.
+fn each_statement(b: &naga::Block, f: &mut impl FnMut(&naga::Statement)) {
+    use naga::Statement as S;
+    for st in b.iter() {
+        f(st);
+        match st {
+            S::Block(inner) => each_statement(inner, f),
+            S::If { accept, reject, .. } => {
+                each_statement(accept, f);
+                each_statement(reject, f);
+            }
+            S::Switch { cases, .. } => cases.iter().for_each(|c| each_statement(&c.body, f)),
+            S::Loop {
+                body, continuing, ..
+            } => {
+                each_statement(body, f);
+                each_statement(continuing, f);
+            }
+            _ => {}
+        }
+    }
+}
+
+/// Calls `f` on every function of `module`, entry points among them.
+fn each_function_mut(module: &mut naga::Module, mut f: impl FnMut(&mut naga::Function)) {
+    for (_, func) in module.functions.iter_mut() {
+        f(func);
+    }
+    for ep in &mut module.entry_points {
+        f(&mut ep.function);
+    }
+}
+
 /// GLSL's `barrier()` is a workgroup's control barrier, ordering its shared memory (GLSL
 /// 4.60, 8.16; glslang writes `OpControlBarrier Workgroup Workgroup WorkgroupMemory`): WGSL's
 /// `workgroupBarrier()`. naga's GLSL front end gives it every barrier flag, subgroups' among
 /// them, which WebGPU lacks.
 pub(crate) fn workgroup_barriers(module: &mut naga::Module) {
-    fn block(b: &mut naga::Block) {
-        use naga::Statement as S;
-        for st in b.iter_mut() {
-            match st {
-                S::ControlBarrier(flags) if *flags == naga::Barrier::all() => {
+    each_function_mut(module, |f| {
+        each_statement_mut(&mut f.body, &mut |st| {
+            if let naga::Statement::ControlBarrier(flags) = st {
+                if *flags == naga::Barrier::all() {
                     *flags = naga::Barrier::WORK_GROUP;
                 }
-                S::Block(inner) => block(inner),
-                S::If { accept, reject, .. } => {
-                    block(accept);
-                    block(reject);
-                }
-                S::Switch { cases, .. } => cases.iter_mut().for_each(|c| block(&mut c.body)),
-                S::Loop {
-                    body, continuing, ..
-                } => {
-                    block(body);
-                    block(continuing);
-                }
-                _ => {}
             }
-        }
-    }
-    for (_, f) in module.functions.iter_mut() {
-        block(&mut f.body);
-    }
-    for ep in &mut module.entry_points {
-        block(&mut ep.function.body);
-    }
+        });
+    });
 }
 
 /// GLSL's memory barriers (`memoryBarrierShared()`, `groupMemoryBarrier()`, ...; GLSL 4.60,
@@ -393,62 +432,29 @@ pub(crate) fn storage_read_only(
             }
         }
     }
-    fn written(
-        f: &naga::Function,
-        b: &naga::Block,
-        out: &mut Vec<naga::Handle<naga::GlobalVariable>>,
-    ) {
-        for st in b.iter() {
-            match st {
-                S::Store { pointer, .. } | S::Atomic { pointer, .. } => {
-                    out.extend(root(f, *pointer))
-                }
-                S::ImageStore { image, .. } | S::ImageAtomic { image, .. } => {
-                    out.extend(root(f, *image))
-                }
-                S::Block(inner) => written(f, inner, out),
-                S::If { accept, reject, .. } => {
-                    written(f, accept, out);
-                    written(f, reject, out);
-                }
-                S::Switch { cases, .. } => cases.iter().for_each(|c| written(f, &c.body, out)),
-                S::Loop {
-                    body, continuing, ..
-                } => {
-                    written(f, body, out);
-                    written(f, continuing, out);
-                }
-                _ => {}
+    fn written(f: &naga::Function, out: &mut Vec<naga::Handle<naga::GlobalVariable>>) {
+        each_statement(&f.body, &mut |st| match st {
+            S::Store { pointer, .. } | S::Atomic { pointer, .. } => out.extend(root(f, *pointer)),
+            S::ImageStore { image, .. } | S::ImageAtomic { image, .. } => {
+                out.extend(root(f, *image))
             }
-        }
+            _ => {}
+        });
     }
     // The functions the entry point calls, directly or not: naga's front end keeps every
     // function, and one nothing calls writes nothing.
     fn calls(b: &naga::Block, out: &mut Vec<naga::Handle<naga::Function>>) {
-        for st in b.iter() {
-            match st {
-                S::Call { function, .. } => out.push(*function),
-                S::Block(inner) => calls(inner, out),
-                S::If { accept, reject, .. } => {
-                    calls(accept, out);
-                    calls(reject, out);
-                }
-                S::Switch { cases, .. } => cases.iter().for_each(|c| calls(&c.body, out)),
-                S::Loop {
-                    body, continuing, ..
-                } => {
-                    calls(body, out);
-                    calls(continuing, out);
-                }
-                _ => {}
+        each_statement(b, &mut |st| {
+            if let S::Call { function, .. } = st {
+                out.push(*function);
             }
-        }
+        });
     }
     let mut stored = Vec::new();
     let mut pending = Vec::new();
     let mut reached = vec![false; module.functions.len()];
     for ep in &module.entry_points {
-        written(&ep.function, &ep.function.body, &mut stored);
+        written(&ep.function, &mut stored);
         calls(&ep.function.body, &mut pending);
     }
     while let Some(h) = pending.pop() {
@@ -456,7 +462,7 @@ pub(crate) fn storage_read_only(
             continue;
         }
         let f = &module.functions[h];
-        written(f, &f.body, &mut stored);
+        written(f, &mut stored);
         calls(&f.body, &mut pending);
     }
     let mut refused = Vec::new();
@@ -504,36 +510,13 @@ pub(crate) fn switch_cases_that_end(module: &mut naga::Module) {
             _ => false,
         }
     }
-    fn block(b: &mut naga::Block) {
-        for st in b.iter_mut() {
-            match st {
-                S::Switch { cases, .. } => {
-                    for c in cases.iter_mut() {
-                        block(&mut c.body);
-                        if c.fall_through && ends(&c.body) {
-                            c.fall_through = false;
-                        }
-                    }
+    each_function_mut(module, |f| {
+        each_statement_mut(&mut f.body, &mut |st| {
+            if let S::Switch { cases, .. } = st {
+                for c in cases.iter_mut().filter(|c| c.fall_through && ends(&c.body)) {
+                    c.fall_through = false;
                 }
-                S::Block(inner) => block(inner),
-                S::If { accept, reject, .. } => {
-                    block(accept);
-                    block(reject);
-                }
-                S::Loop {
-                    body, continuing, ..
-                } => {
-                    block(body);
-                    block(continuing);
-                }
-                _ => {}
             }
-        }
-    }
-    for (_, f) in module.functions.iter_mut() {
-        block(&mut f.body);
-    }
-    for ep in &mut module.entry_points {
-        block(&mut ep.function.body);
-    }
+        });
+    });
 }
