@@ -740,7 +740,8 @@ fn buffer_members_hover_with_their_std430_layout() {
     );
     let text = hover(&mut c, &dir.join("scale.comp"), "count;");
     assert!(text.contains("**push constant** `uint count`"), "{text}");
-    assert!(text.contains("std430: offset 4, size 4"), "{text}");
+    // `layout(offset = 16)` places it.
+    assert!(text.contains("std430: offset 16, size 4"), "{text}");
     let text = hover(&mut c, &dir.join("gradient.comp"), "ramp;");
     assert!(
         text.contains(
