@@ -420,13 +420,13 @@ fn lower(
                 .note("glslangValidator and WebGL2 refuse a comment or blank line before it: move it to the first line"),
             );
         }
-        for (name, behavior, span) in &pre.extensions {
+        for (name, _, span) in &pre.extensions {
             let why = match name.as_str() {
                 "GL_EXT_debug_printf" => "WebGPU's shaders cannot print: write the values to a storage buffer and read it back",
                 "GL_EXT_buffer_reference" | "GL_EXT_buffer_reference2" | "GL_EXT_buffer_reference_uvec2" => "WebGPU has no pointers into buffers: bind each buffer as a storage buffer and pass indices into it instead of addresses",
                 _ => continue,
             };
-            if behavior != "disable" {
+            if pp::enabled(&pre.extensions, name) {
                 diags.push(
                     Diagnostic::error("E0345", format!("{name} has no WebGPU form"))
                         .at(*span, "this extension")
@@ -476,10 +476,7 @@ fn lower(
         // GLSL ES 1.00's GL_EXT_frag_depth: gl_FragDepthEXT is gl_FragDepth.
         let frag_depth_ext = pre.version.is_es()
             && input.stage == Stage::Fragment
-            && pre
-                .extensions
-                .iter()
-                .any(|(n, b, _)| n == "GL_EXT_frag_depth" && b != "disable");
+            && pp::enabled(&pre.extensions, "GL_EXT_frag_depth");
         // The identifier before (`float patch` declares a name): only a later keyword asks
         // whether it is a type.
         let mut previous: Option<Text> = None;
@@ -533,9 +530,8 @@ fn lower(
         if struct_seen {
             tokens = opaque_members::split(tokens, shown_names);
         }
-        let gpu_shader5 = pre.extensions.iter().any(|(n, b, _)| {
-            (n == "GL_ARB_gpu_shader5" || n == "GL_EXT_gpu_shader5") && b != "disable"
-        });
+        let gpu_shader5 = pp::enabled(&pre.extensions, "GL_ARB_gpu_shader5")
+            || pp::enabled(&pre.extensions, "GL_EXT_gpu_shader5");
         let dynamic = sampler_arrays::Dynamic::of(pre.version, gpu_shader5);
         let eof = Span::new(input.file, text.len(), text.len());
         if sampler_arrays::present(&tokens) {
@@ -555,10 +551,7 @@ fn lower(
             toks: tokens,
             items,
             info: StageInfo {
-                pack420: pre
-                    .extensions
-                    .iter()
-                    .any(|(n, b, _)| n == "GL_ARB_shading_language_420pack" && b != "disable"),
+                pack420: pp::enabled(&pre.extensions, "GL_ARB_shading_language_420pack"),
                 ..StageInfo::default()
             },
         });

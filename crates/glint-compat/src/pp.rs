@@ -38,6 +38,14 @@ pub struct Preprocessed {
     pub line_directives: Vec<(FileId, usize, i64)>,
 }
 
+/// Whether `extensions` (`#extension NAME : behavior`, in order: `Preprocessed::extensions`)
+/// name `name` with any behaviour but `disable`.
+pub(crate) fn enabled(extensions: &[(String, String, Span)], name: &str) -> bool {
+    extensions
+        .iter()
+        .any(|(n, b, _)| n == name && b != "disable")
+}
+
 struct Cond {
     /// This group's tokens are kept.
     active: bool,
@@ -429,11 +437,7 @@ pub fn preprocess_with(
     // and GL_ARB_shading_language_420pack's (glslang refuses it elsewhere; in a comment it
     // ends the comment there). glint joins the lines in every version: a warning says that a
     // driver may not.
-    if !pp.version.at_least(420, 300)
-        && !extensions
-            .iter()
-            .any(|(n, b, _)| n == "GL_ARB_shading_language_420pack" && b != "disable")
-    {
+    if !pp.version.at_least(420, 300) && !enabled(&extensions, "GL_ARB_shading_language_420pack") {
         let bytes = text.as_bytes();
         let at = (0..bytes.len()).find(|&i| {
             bytes[i] == b'\\'

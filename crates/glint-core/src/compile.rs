@@ -48,19 +48,10 @@ fn vertex_read_fragment_written(stages: &[CompiledStage]) -> Option<Diagnostic> 
         [v, f] if v.stage() == Stage::Vertex && f.stage() == Stage::Fragment => (v, f),
         _ => return None,
     };
-    let used = |m: &naga::Module, h: naga::Handle<naga::GlobalVariable>| {
-        m.functions
-            .iter()
-            .map(|(_, f)| f)
-            .chain(m.entry_points.iter().map(|e| &e.function))
-            .any(|f| {
-                f.expressions
-                    .iter()
-                    .any(|(_, e)| matches!(e, naga::Expression::GlobalVariable(g) if *g == h))
-            })
-    };
     for (h, g) in vertex.module.global_variables.iter() {
-        if !matches!(g.space, naga::AddressSpace::Storage { .. }) || !used(&vertex.module, h) {
+        if !matches!(g.space, naga::AddressSpace::Storage { .. })
+            || !crate::usage::references(&vertex.module, h)
+        {
             continue;
         }
         let Some((fh, fg)) = fragment
@@ -72,7 +63,7 @@ fn vertex_read_fragment_written(stages: &[CompiledStage]) -> Option<Diagnostic> 
             continue;
         };
         let writes = matches!(fg.space, naga::AddressSpace::Storage { access } if access.contains(naga::StorageAccess::STORE));
-        if writes && used(&fragment.module, fh) {
+        if writes && crate::usage::references(&fragment.module, fh) {
             let name = fg.name.as_deref().unwrap_or("this buffer");
             let span = fragment.module.global_variables.get_span(fh);
             return Some(

@@ -53,6 +53,23 @@ pub(crate) fn used_buffer_members(
     }
 }
 
+/// Whether any function of `module` (entry points among them) names the global `handle`.
+pub(crate) fn references(
+    module: &naga::Module,
+    handle: naga::Handle<naga::GlobalVariable>,
+) -> bool {
+    module
+        .functions
+        .iter()
+        .map(|(_, f)| f)
+        .chain(module.entry_points.iter().map(|e| &e.function))
+        .any(|f| {
+            f.expressions
+                .iter()
+                .any(|(_, e)| matches!(e, naga::Expression::GlobalVariable(g) if *g == handle))
+        })
+}
+
 /// Member indices of the global `handle` that a stage's code reads.
 fn members_read(stage: &CompiledStage, handle: naga::Handle<naga::GlobalVariable>) -> HashSet<u32> {
     let module = &stage.module;

@@ -239,14 +239,7 @@ impl StageCx {
                 }
             }
             self.check_since(i, v, &mut since_warned, diags);
-            let b = t.text.as_bytes();
-            let maybe_width = matches!(b.first(), Some(b'f' | b'i' | b'u'))
-                && b.last().is_some_and(|l| *l == b't' || l.is_ascii_digit());
-            if let Some(bits) = maybe_width
-                .then(|| explicit_width(&t.text))
-                .flatten()
-                .filter(|_| !width_reported)
-            {
+            if let Some(bits) = explicit_width(&t.text).filter(|_| !width_reported) {
                 // (Once a file: a declaration's type said so already where one did.)
                 width_reported = true;
                 if !self.info.structs.iter().any(|s| *s.0 == *t.text)
@@ -359,8 +352,7 @@ impl StageCx {
                             .note(instead),
                     );
                 }
-                name if matches!(name.as_bytes()[0], b'i' | b's' | b'd' | b'b' | b'e')
-                    && lacking_function(name).is_some()
+                name if lacking_function(name).is_some()
                     && self.toks.get(i + 1).is_some_and(|n| n.is("("))
                     && !self.info.functions.contains(name) =>
                 {
@@ -1156,6 +1148,13 @@ pub(super) fn is_separate_resource(ty: &str) -> bool {
 /// (GL_EXT_shader_explicit_arithmetic_types: `float16_t`, `f16vec4`, `u8vec2`, `int64_t`, ...),
 /// which WGSL lacks; `double` and `dvec` are E0305 by their own rule.
 fn explicit_width(name: &str) -> Option<u32> {
+    // Most names fail on their first and last bytes (the scan asks of every token).
+    let b = name.as_bytes();
+    if !matches!(b.first(), Some(b'f' | b'i' | b'u'))
+        || !b.last().is_some_and(|l| *l == b't' || l.is_ascii_digit())
+    {
+        return None;
+    }
     let rest = name
         .strip_prefix("float")
         .or_else(|| name.strip_prefix("uint"))
@@ -1173,16 +1172,20 @@ fn explicit_width(name: &str) -> Option<u32> {
 
 /// A built-in function of an extension WebGPU has no form of: why, and what to write instead.
 fn lacking_function(name: &str) -> Option<(&'static str, &'static str)> {
+    // Most names fail on their first byte (the scan asks of every identifier).
+    if !matches!(
+        name.as_bytes().first(),
+        Some(b'i' | b's' | b'd' | b'b' | b'e')
+    ) {
+        return None;
+    }
     if name.starts_with("imageAtomic") {
         return Some((
             "WebGPU has no atomics on storage textures",
             "keep the values in a storage buffer of uints, one a pixel (index y * width + x), and use atomicAdd, atomicMax, atomicExchange ... on its elements",
         ));
     }
-    if name.starts_with("sparseTexture")
-        || name.starts_with("sparseTexel")
-        || name == "sparseTexelsResidentARB"
-    {
+    if name.starts_with("sparseTexture") || name.starts_with("sparseTexel") {
         return Some((
             "WebGPU has no sparse (partially resident) textures",
             "sample the texture with texture(), textureLod() ...: every texel of a WebGPU texture is resident",

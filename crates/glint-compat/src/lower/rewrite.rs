@@ -751,11 +751,10 @@ impl<'a> Rewriter<'a> {
                     // naga does not: a return of a zero value ends it, as naga zeroes locals.
                     if let Some(body) = f.body.as_ref().filter(|_| f.ret.name.as_str() != "void") {
                         let last = last_statement(&self.s.toks, body);
-                        if last.is_some_and(|k| self.s.toks[k].is("discard")) {
+                        if let Some(k) = last.filter(|&k| self.s.toks[k].is("discard")) {
                             // naga's front end drops what follows a `discard` in its block,
                             // and WGSL's `discard` does not end a function (it demotes the
                             // invocation): the return below must stay.
-                            let k = last.expect("checked above");
                             self.edits.wrap(k, k, "if (true) ", "");
                         }
                         if !last.is_some_and(|k| self.s.toks[k].is("return")) {
