@@ -14,7 +14,9 @@
 //! - in `ClipSpace::Gl`, the vertex shader remaps depth from GL's [-w, w] to [0, w].
 //!
 //! The stages, each in a file of its own, sharing `StageCx` and `ProgramCx` (defined here,
-//! with the output model and the driver, [`lower_program`]):
+//! with the output model and the driver, [`lower_program`]: why this file holds some 900
+//! lines, the program model the other crates read and the per-stage checks of the
+//! preprocessed text among them):
 //! - `lower/include.rs`: the [`Loader`] `#include` reads through, and [`load_includes_with`];
 //! - `lower/collect.rs`: `StageCx::collect`, what each stage declares and the version's rules;
 //! - `legacy.rs`: the legacy texture functions and built-ins lowering changes;

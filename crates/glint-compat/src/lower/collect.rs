@@ -2,7 +2,7 @@
 //! and blocks, functions) and the version's and stage's rules, checked in one scan of the
 //! stage's tokens.
 //!
-//! Why one file of some 900 lines: the version and stage rules are checked in one scan of a
+//! Why one file (some 1 200 lines): the version and stage rules are checked in one scan of a
 //! stage's tokens (`StageCx::collect`), beside the per-declaration collection they depend on
 //! (what is declared decides what a use may be); split, the scan would be repeated.
 

@@ -1,5 +1,10 @@
 //! Emission: each stage's GLSL 450 for naga, written with its source map (declarations
 //! glint writes, the user's text with the rewriter's edits).
+//!
+//! Why one file (some 860 lines): a block's emission (its layout qualifiers, its std140 or
+//! explicit-offset padding members, its members as written) writes into the one source map
+//! in declaration order, beside the other items it interleaves with; the explicit-offset
+//! placement could move to a module of its own if it grows.
 
 use super::*;
 use crate::BlockLayout;

@@ -2,7 +2,7 @@
 //! (legacy built-ins and texture functions, sampler arguments, uniforms read through their
 //! std140 form, interface block members, widened matCx2 members, polyfills).
 //!
-//! Why one file of some 950 lines: every rule is applied in one walk over a body's tokens
+//! Why one file (some 1 350 lines): every rule is applied in one walk over a body's tokens
 //! (`Rewriter::body`), which carries the scopes, the call depth and the struct being
 //! declared that the rules consult; the rules' helpers (member accesses, matCx2 widening,
 //! explicit levels) stay beside that walk.
