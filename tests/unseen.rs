@@ -17,7 +17,10 @@
 //! It fails where glint ends in an internal error, where a validator (spirv-val, the naga CLI,
 //! tint) refuses an output glint wrote, where glint's offset of a block member differs from
 //! glslang's SPIR-V, or where the counts differ from the table. Run with `--nocapture` (the
-//! harness prints anyway) to see the commonest refusals.
+//! harness prints anyway) to see the commonest refusals. A collection holding a `HELD_OUT` file
+//! is counted in the table but left out of the refusals printed: it measures whether a rule
+//! fixed from the others is general. `GLINT_UNSEEN_SHOW=E0314` also prints each item (not held
+//! out) whose refusal starts with that text.
 
 #![allow(clippy::print_stdout)] // the commonest refusals and the table: the measurement's report
 
@@ -37,6 +40,9 @@ use regex::Regex;
 /// One item: a stage file alone, or a program (vertex + fragment).
 struct Item {
     collection: String,
+    /// The collection holds a `HELD_OUT` file: its refusals are counted, never printed, so
+    /// that nobody chooses rules from them.
+    held_out: bool,
     name: String,
     files: Vec<PathBuf>,
     vulkan: bool,
@@ -96,11 +102,13 @@ fn items() -> Vec<Item> {
             .expect("a name")
             .to_string_lossy()
             .into_owned();
+        let held_out = c.join("HELD_OUT").is_file();
         let mut add = |name: String, files: Vec<PathBuf>| {
             if files.iter().all(|f| f.is_file()) {
                 let vulkan = files.iter().any(|f| vulkan_style(f));
                 out.push(Item {
                     collection: collection.clone(),
+                    held_out,
                     name,
                     files,
                     vulkan,
@@ -428,9 +436,14 @@ fn unseen_collections_measure_as_documented() {
     let mut classes: BTreeMap<String, usize> = BTreeMap::new();
     let mut failures = Vec::new();
     let mut compared = 0;
+    let show = std::env::var("GLINT_UNSEEN_SHOW").ok();
     for (item, m) in items.iter().zip(&results) {
         counts.entry(item.collection.clone()).or_default().add(m);
-        if m.glslang && !m.compiled {
+        if m.glslang && !m.compiled && !item.held_out {
+            let refusal = m.refusal.as_deref().unwrap_or_default();
+            if show.as_deref().is_some_and(|code| refusal.starts_with(code)) {
+                println!("{}/{}: {refusal}", item.collection, item.name);
+            }
             *classes
                 .entry(m.refusal.clone().unwrap_or_default())
                 .or_default() += 1;
@@ -450,7 +463,7 @@ fn unseen_collections_measure_as_documented() {
     }
     let mut commonest: Vec<(usize, String)> = classes.into_iter().map(|(c, n)| (n, c)).collect();
     commonest.sort_by(|a, b| b.0.cmp(&a.0).then_with(|| a.1.cmp(&b.1)));
-    println!("The commonest refusals of items glslang accepts:");
+    println!("The commonest refusals of items glslang accepts (held-out collections left out):");
     for (n, class) in commonest.iter().take(30) {
         println!("{n:6}  {}", class.chars().take(150).collect::<String>());
     }

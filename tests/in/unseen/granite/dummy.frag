@@ -1,0 +1,6 @@
+#version 450
+precision mediump float;
+
+void main()
+{
+}

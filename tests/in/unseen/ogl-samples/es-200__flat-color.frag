@@ -1,0 +1,7 @@
+uniform highp vec4 Diffuse;
+
+void main ()
+{
+  gl_FragColor = Diffuse;
+}
+

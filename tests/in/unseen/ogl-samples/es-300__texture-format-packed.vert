@@ -1,0 +1,18 @@
+#version 300 es
+
+precision highp float;
+precision highp int;
+layout(std140, column_major) uniform;
+
+uniform mat4 MVP;
+
+in vec2 Position;
+in vec2 Texcoord;
+
+out vec2 FragTexcoord;
+
+void main()
+{	
+	FragTexcoord = Texcoord;
+	gl_Position = MVP * vec4(Position, 0.0, 1.0);
+}

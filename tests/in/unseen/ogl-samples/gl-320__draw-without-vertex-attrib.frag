@@ -1,0 +1,11 @@
+#version 150 core
+
+layout(std140) uniform;
+
+out vec4 Color;
+
+void main()
+{
+	Color = vec4(1.0, 0.5, 0.0, 1.0);
+}
+

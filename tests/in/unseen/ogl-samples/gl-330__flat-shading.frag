@@ -1,0 +1,20 @@
+#version 330 core
+
+#define POSITION		0
+#define COLOR			3
+#define TEXCOORD		4
+#define INSTANCE		7
+#define FRAG_COLOR		0
+
+in block
+{
+	flat vec4 Color;
+} In;
+
+layout(location = FRAG_COLOR, index = 0) out vec4 Color;
+
+void main()
+{
+	Color = In.Color;
+}
+

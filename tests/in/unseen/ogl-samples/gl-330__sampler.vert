@@ -1,0 +1,19 @@
+#version 150 core
+
+precision highp int;
+
+uniform mat4 MVP;
+
+in vec2 Position;
+in vec2 Texcoord;
+
+out block
+{
+	vec2 Texcoord;
+} Out;
+
+void main()
+{	
+	Out.Texcoord = Texcoord;
+	gl_Position = MVP * vec4(Position, 0.0, 1.0);
+}

@@ -1,0 +1,22 @@
+#version 330 core
+#define FRAG_COLOR	0
+
+precision highp float;
+precision highp int;
+layout(std140, column_major) uniform;
+
+uniform usampler2D Diffuse;
+
+in block
+{
+	vec2 Texcoord;
+} In;
+
+layout(location = FRAG_COLOR, index = 0) out vec4 Color;
+
+void main()
+{
+	uvec4 IntColor = texture(Diffuse, In.Texcoord);
+
+	Color = vec4(IntColor.rgb, 1023.0) / 1023.0;
+}

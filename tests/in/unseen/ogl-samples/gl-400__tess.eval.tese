@@ -1,0 +1,29 @@
+#version 400 core
+
+precision highp float;
+precision highp int;
+layout(std140, column_major) uniform;
+layout(quads, equal_spacing, ccw) in; //equal_spacing fractional_even_spacing fractional_odd_spacing
+
+in block
+{
+	vec4 Color;
+} In[];
+
+out block
+{
+	vec4 Color;
+} Out;
+
+vec4 interpolate(in vec4 v0, in vec4 v1, in vec4 v2, in vec4 v3)
+{
+	vec4 a = mix(v0, v1, gl_TessCoord.x);
+	vec4 b = mix(v3, v2, gl_TessCoord.x);
+	return mix(a, b, gl_TessCoord.y);
+}
+
+void main()
+{	
+	gl_Position = interpolate(gl_in[0].gl_Position, gl_in[1].gl_Position, gl_in[2].gl_Position, gl_in[3].gl_Position);
+	Out.Color = interpolate(In[0].Color, In[1].Color, In[2].Color, In[3].Color);
+}

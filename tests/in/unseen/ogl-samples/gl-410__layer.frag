@@ -1,0 +1,27 @@
+#version 410 core
+
+#define FRAG_COLOR	0
+
+precision highp float;
+precision highp int;
+layout(std140, column_major) uniform;
+
+const vec4 ColorArray[4] = vec4[]
+(
+	vec4(1.0, 0.0, 0.0, 1.0),
+	vec4(1.0, 1.0, 0.0, 1.0),
+	vec4(0.0, 1.0, 0.0, 1.0),
+	vec4(0.0, 0.0, 1.0, 1.0)
+);
+
+in block
+{
+	flat int Instance;
+} In;
+
+layout(location = FRAG_COLOR, index = 0) out vec4 Color;
+
+void main()
+{
+	Color = ColorArray[In.Instance];
+}

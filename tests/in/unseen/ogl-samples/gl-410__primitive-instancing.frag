@@ -1,0 +1,19 @@
+#version 410 core
+
+#define POSITION		0
+#define COLOR			3
+#define TEXCOORD		4
+#define FRAG_COLOR		0
+
+precision highp float;
+precision highp int;
+layout(std140, column_major) uniform;
+
+layout(location = COLOR) in vec4 Color;
+layout(location = FRAG_COLOR, index = 0) out vec4 FragColor;
+
+void main()
+{
+	FragColor = Color;
+}
+
