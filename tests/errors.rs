@@ -77,8 +77,6 @@ const STRICTER_THAN_GLSLANG: &[&str] = &[
     // 4294967295 locations for one output: glslang does not count them; glint range-checks
     // every location (at most 1023) before any arithmetic on them.
     "location_count_overflow",
-    // WebGPU has no point sprites: gl_PointCoord has nothing to read in WGSL.
-    "point_coord_has_no_wgsl_form",
     // A user name with two underscores that glint generates for an interface block member
     // (GLSL reserves such names; glslang warns and goes on): the two would be one variable.
     "user_name_is_a_generated_block_member",

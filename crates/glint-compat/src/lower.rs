@@ -158,7 +158,8 @@ pub struct Sampler {
 #[derive(Clone, Debug)]
 pub struct Resource {
     pub name: String,
-    /// The GLSL type the user wrote.
+    /// The GLSL type the user wrote (for a subpass input, the texture it is read from:
+    /// `texture2D` for `subpassInput`).
     pub ty: String,
     pub set: u32,
     pub binding: u32,
@@ -680,6 +681,8 @@ struct StageInfo {
     writes_position: bool,
     /// The first use of `gl_PointSize` (vertex stage): kept in a private variable.
     point_size: Option<Span>,
+    /// The fragment stage reads `gl_PointCoord` (warned once; each use is the point's centre).
+    point_coord: bool,
     /// `out float gl_ClipDistance[N];` (vertex stage): N.
     clip_declared: Option<u32>,
     /// The first use of `gl_ClipDistance` (vertex stage), the largest constant index used

@@ -219,7 +219,8 @@ impl fmt::Display for Ty {
 pub fn is_opaque_name(name: &str) -> bool {
     let opaque =
         |n: &str| n.starts_with("sampler") || n.starts_with("image") || n.starts_with("texture");
-    opaque_stems(name).any(opaque) || name == "atomic_uint" || name.starts_with("subpassInput")
+    let opaque = |n: &str| opaque(n) || n.starts_with("subpassInput");
+    opaque_stems(name).any(opaque) || name == "atomic_uint"
 }
 
 /// An opaque type's name and the name without an `i` or `u` prefix (`iimage2D`: `iimage2D`,

@@ -7,7 +7,7 @@ var<private> o: vec4<f32>;
 
 fn main_1() {
     let _e2 = c_1;
-    o = _e2;
+    o = (_e2 * vec4<f32>(0.5f, 0.5f, 0f, 1f));
     return;
 }
 

@@ -363,11 +363,17 @@ impl StageCx {
                             .note(instead),
                     );
                 }
-                "gl_PointCoord" if stage == Stage::Fragment => diags.push(
-                    Diagnostic::error("E0329", "gl_PointCoord has no WGSL form: WebGPU has no point sprites")
-                        .at(t.span, "a point's own coordinate")
-                        .note("draw each point as a quad and pass the corner's coordinate (0 to 1) as a varying; read that instead"),
-                ),
+                // WebGPU draws every point one pixel wide (W0303 for `gl_PointSize`); the one
+                // fragment of such a point is at its centre, where GLSL's `gl_PointCoord` is
+                // (0.5, 0.5) (GLSL 4.60, 7.1.2).
+                "gl_PointCoord" if stage == Stage::Fragment && !self.info.point_coord => {
+                    self.info.point_coord = true;
+                    diags.push(
+                        Diagnostic::warning("W0310", "gl_PointCoord is (0.5, 0.5) in WebGPU, which draws every point one pixel wide")
+                            .at(t.span, "the centre of a one-pixel point")
+                            .note("to draw point sprites, draw each point as a quad and pass the corner's coordinate (0 to 1) as a varying; read that instead"),
+                    );
+                }
                 "gl_BaseInstance" | "gl_BaseVertex" | "gl_DrawID" | "gl_BaseInstanceARB"
                 | "gl_BaseVertexARB" | "gl_DrawIDARB" => diags.push(
                     Diagnostic::error("E0329", format!("'{}' has no WGSL form: WebGPU gives a vertex shader no draw parameters", t.text))
@@ -855,7 +861,15 @@ impl StageCx {
                             );
                             continue;
                         }
-                        if is_separate_resource(&var.ty.name) {
+                        let subpass = subpass_texture(&var.ty.name);
+                        if let Some(texture) = &subpass {
+                            diags.push(
+                                Diagnostic::warning("W0311", format!("the subpass input '{}' becomes the texture '{texture} {}', read at this fragment's pixel", d.name, d.name))
+                                    .at(span, "read with texelFetch at ivec2(gl_FragCoord.xy)")
+                                    .note("WebGPU has no subpasses: end the pass that writes the attachment and bind its view here as a texture"),
+                            );
+                        }
+                        if subpass.is_some() || is_separate_resource(&var.ty.name) {
                             let binding =
                                 self.layout_u32(&var.quals, "binding", MAX_BINDING, diags);
                             let set = self
@@ -863,7 +877,7 @@ impl StageCx {
                                 .unwrap_or(0);
                             self.info.resources.push(ResourceDecl {
                                 name: d.name.clone(),
-                                ty: var.ty.name.clone(),
+                                ty: subpass.map_or_else(|| var.ty.name.clone(), Text::from),
                                 set,
                                 binding,
                                 item: idx,
@@ -875,7 +889,6 @@ impl StageCx {
                             let name = var.ty.name.as_str();
                             let note = match name {
                                 "samplerBuffer" | "isamplerBuffer" | "usamplerBuffer" | "textureBuffer" | "itextureBuffer" | "utextureBuffer" | "imageBuffer" | "iimageBuffer" | "uimageBuffer" => "WGSL has no buffer textures: read a storage buffer instead",
-                                _ if name.contains("subpassInput") => "WebGPU has no subpass inputs: bind the attachment as a texture and read it with texelFetch at ivec2(gl_FragCoord.xy)",
                                 _ if name.contains("image") => "WGSL's storage textures are 1D, 2D, 2D arrays and 3D",
                                 _ if name.contains("texture") => "WGSL's textures are 1D, 2D, 2D arrays, 3D, cubes, cube arrays and 2D multisampled",
                                 _ => "glint splits combined samplers of 1D, 2D, 3D, cube and 2D and cube array textures (and lowers rectangle, 1D shadow and 1D array ones to 2D forms)",
@@ -1142,6 +1155,22 @@ pub(super) fn is_separate_resource(ty: &str) -> bool {
         _ => false,
     };
     matches!(ty, "sampler" | "samplerShadow") || crate::types::opaque_stems(ty).any(kind)
+}
+
+/// The texture a subpass input (GL_KHR_vulkan_glsl) is read from in WebGPU, which has no
+/// subpasses: `subpassInput` is `texture2D`, `usubpassInputMS` is `utexture2DMS`. A subpass
+/// load reads the attachment at the fragment's own pixel, as `texelFetch` at
+/// `ivec2(gl_FragCoord.xy)` reads the texture (the rewrite writes each `subpassLoad` so).
+pub(super) fn subpass_texture(ty: &str) -> Option<String> {
+    let (prefix, rest) = match ty.as_bytes().first() {
+        Some(b'i' | b'u') => ty.split_at(1),
+        _ => ("", ty),
+    };
+    match rest {
+        "subpassInput" => Some(format!("{prefix}texture2D")),
+        "subpassInputMS" => Some(format!("{prefix}texture2DMS")),
+        _ => None,
+    }
 }
 
 /// The bit width of a scalar, vector or matrix type of an explicit width other than 32

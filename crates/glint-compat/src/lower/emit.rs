@@ -405,7 +405,8 @@ impl ProgramCx {
 
     /// The separate textures, samplers and storage images item `idx` declares, as written
     /// but for their set and binding (the program's) and precision (which naga does not
-    /// take): `layout(rgba8, set = 0, binding = 2) uniform writeonly image2D img;`.
+    /// take): `layout(rgba8, set = 0, binding = 2) uniform writeonly image2D img;`; a subpass
+    /// input as its texture.
     fn emit_resources(&self, w: &mut Writer, s: &StageCx, idx: usize, var: &VarDecl) {
         let toks = &s.toks;
         for r in s.info.resources.iter().filter(|r| r.item == idx) {
@@ -416,7 +417,8 @@ impl ProgramCx {
                 .quals
                 .layout
                 .iter()
-                .filter(|(k, _, _)| !matches!(&**k, "binding" | "set"))
+                // A subpass input's attachment index names nothing in WebGPU.
+                .filter(|(k, _, _)| !matches!(&**k, "binding" | "set" | "input_attachment_index"))
                 .map(|(k, v, _)| match v {
                     Some(v) => format!("{k} = {}", token_text(&toks[v.clone()])),
                     None => k.to_string(),
@@ -426,7 +428,7 @@ impl ProgramCx {
             let mut text = format!("layout({}) uniform ", layout.join(", "));
             text.push_str(&memory_qualifiers(toks, &var.quals));
             let qualifiers = text.len();
-            text.push_str(&format!("{} {};", var.ty.name, r.name));
+            text.push_str(&format!("{} {};", r.ty, r.name));
             w.gen_lines("", toks[var.range.start].span);
             w.gen(&text[..qualifiers], toks[var.range.start].span);
             w.gen(&text[qualifiers..], r.span);

@@ -1207,6 +1207,8 @@ impl<'a> Rewriter<'a> {
                 }
             } else if name == "gl_PointSize" && self.s.input.stage == Stage::Vertex {
                 self.edits.set(i, POINT_SIZE_VARIABLE);
+            } else if name == "gl_PointCoord" && self.s.input.stage == Stage::Fragment {
+                self.edits.set(i, "vec2(0.5)");
             } else if name == "gl_VertexID" {
                 self.edits.set(i, "int(gl_VertexIndex)");
             } else if matches!(
@@ -1233,6 +1235,30 @@ impl<'a> Rewriter<'a> {
                     self.edits.after(close, ")");
                 } else {
                     self.edits.set(i, modern);
+                }
+            } else if name == "subpassLoad"
+                && next.is_some_and(|n| n.is("("))
+                && !self.s.info.functions.contains(name)
+            {
+                // A subpass input is a texture read at the fragment's own pixel (see
+                // `collect::subpass_texture`): subpassLoad(x) is texelFetch(x, pixel, 0), and
+                // subpassLoad(x, sample) of a multisampled one texelFetch(x, pixel, sample).
+                let close = self.matching[i + 1];
+                let toks = &self.s.toks;
+                let mut depth = 0;
+                let mut comma = None;
+                for (k, t) in toks.iter().enumerate().take(close).skip(i + 2) {
+                    match &*t.text {
+                        "(" | "[" | "{" => depth += 1,
+                        ")" | "]" | "}" => depth -= 1,
+                        "," if depth == 0 => comma = comma.or(Some(k)),
+                        _ => {}
+                    }
+                }
+                self.edits.set(i, "texelFetch");
+                match comma {
+                    Some(c) => self.edits.after(c, " ivec2(gl_FragCoord.xy),"),
+                    None => self.edits.after(close - 1, ", ivec2(gl_FragCoord.xy), 0"),
                 }
             } else if matches!(name, "texture" | "textureProj" | "textureOffset")
                 && next.is_some_and(|n| n.is("("))
