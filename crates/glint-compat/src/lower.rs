@@ -604,6 +604,8 @@ fn lower(
     };
     let mut samplers = cx.samplers;
     samplers.iter_mut().for_each(|s| show(&mut s.name));
+    let mut resources = cx.resources;
+    resources.iter_mut().for_each(|r| show(&mut r.name));
     let mut uniforms = cx.uniforms;
     uniforms.iter_mut().for_each(|u| show(&mut u.name));
     let (mut vertex_inputs, mut varyings, mut fragment_outputs) =
@@ -627,7 +629,7 @@ fn lower(
         uniform_instance_name: cx.instance_name,
         blocks: cx.blocks.into_iter().map(|b| b.info).collect(),
         samplers,
-        resources: cx.resources,
+        resources,
         vertex_inputs,
         varyings,
         fragment_outputs,

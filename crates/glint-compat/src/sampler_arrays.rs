@@ -9,7 +9,8 @@
 //! - any other index (where the version allows one: GLSL 400 or `GL_ARB_gpu_shader5`, GLSL
 //!   ES 1.00's loop indices, GLSL ES 3.20; glslang refuses it elsewhere, and so does glint),
 //!   where the element is a whole argument of a texture built-in
-//!   (`texture(shadowMaps[i], uv)`, as in a loop over cascades), becomes a choice among the
+//!   (`texture(shadowMaps[i], uv)`, as in a loop over cascades; or an argument of the combined
+//!   sampler constructor that is one, `texture(sampler2D(maps[i], s), uv)`), becomes a choice among the
 //!   calls, one per element: `(int(i) == 0 ? texture(shadowMaps__0, uv) : int(i) == 1 ? ... :
 //!   texture(shadowMaps__3, uv))`. GLSL evaluates only the chosen call, so the arguments keep
 //!   their meaning; the index is evaluated once per comparison, so it must have no side
@@ -349,6 +350,12 @@ fn takes_sampler(name: &str, functions: &HashSet<Text>) -> bool {
         && !functions.contains(name)
 }
 
+/// Whether `name` constructs a combined sampler from a texture and a sampler
+/// (`sampler2D`, `usampler3D`, `sampler2DArrayShadow`, ...; not `sampler` itself).
+fn is_sampler_constructor(name: &str) -> bool {
+    crate::types::opaque_stems(name).any(|n| n.len() > "sampler".len() && n.starts_with("sampler"))
+}
+
 /// Rewrites every element with a non-constant index into a choice among calls (see the module
 /// documentation).
 fn dynamic_uses(
@@ -390,9 +397,14 @@ fn dynamic_uses(
             i = close + 1;
             continue;
         }
-        // The call that takes the element as a whole argument.
-        let call = enclosing_call(&toks, i, close)
-            .filter(|&(f, _)| takes_sampler(&toks[f].text, functions));
+        // The call that takes the element as a whole argument, through the combined
+        // sampler constructors of Vulkan's GLSL that hold it
+        // (`texture(sampler2D(textures[i], samplers[j]), uv)`).
+        let mut call = enclosing_call(&toks, i, close);
+        while let Some((f, end)) = call.filter(|&(f, _)| is_sampler_constructor(&toks[f].text)) {
+            call = enclosing_call(&toks, f, end);
+        }
+        let call = call.filter(|&(f, _)| takes_sampler(&toks[f].text, functions));
         let Some((f, end)) = call else {
             fail(
                 diags,
@@ -561,6 +573,21 @@ mod tests {
             text.contains("c += ( int ( i ) == 0 ? texture ( t__0 , uv * s [ i ] ) : int ( i ) == 1 ? texture ( t__1 , uv * s [ i ] ) : texture ( t__2 , uv * s [ i ] ) ) ;"),
             "{text}"
         );
+    }
+
+    #[test]
+    fn a_dynamic_index_inside_a_combined_sampler_constructor_chooses_among_calls() {
+        let (text, _, d) = run(
+            "uniform texture2D t; uniform sampler s[2]; void main() { c = texture(sampler2D(t, s[k]), uv); }",
+        );
+        assert!(d.is_empty(), "{d:?}");
+        assert!(
+            text.contains("c = ( int ( k ) == 0 ? texture ( sampler2D ( t , s__0 ) , uv ) : texture ( sampler2D ( t , s__1 ) , uv ) ) ;"),
+            "{text}"
+        );
+        // Not inside a texture function: still refused.
+        let (_, _, d) = run("uniform texture2D t; uniform sampler s[2]; void f(sampler2D x); void main() { f(sampler2D(t, s[k])); }");
+        assert_eq!(d.len(), 1, "{d:?}");
     }
 
     #[test]
