@@ -359,6 +359,27 @@ fn check_generated_names(
     }
 }
 
+/// Removes GL_EXT_nonuniform_qualifier's `nonuniformEXT`, the qualifier (`nonuniformEXT int
+/// i;`) and the constructor (`textures[nonuniformEXT(i)]`, which is its argument): it tells a
+/// Vulkan driver that an index into an array of descriptors may differ between invocations,
+/// and glint's WGSL and SPIR-V index no such array (each element of a sampler array is a
+/// binding of its own, chosen by comparing the index: `sampler_arrays`), so it has nothing to
+/// say there.
+fn drop_nonuniform(tokens: &mut Vec<Token>) {
+    let mut first = None;
+    tokens.retain_mut(|t| {
+        if t.is("nonuniformEXT") {
+            first = Some(t.first);
+            return false;
+        }
+        if let Some(f) = first.take() {
+            t.first |= f;
+            t.space = true;
+        }
+        true
+    });
+}
+
 /// Replaces each `'generated'` in `text` with `'shown'`.
 fn show_names(text: &mut String, shown_names: &[(String, String)]) {
     if !text.contains('\'') {
@@ -533,6 +554,9 @@ fn lower(
         if struct_seen {
             tokens = opaque_members::split(tokens, shown_names);
         }
+        if pp::enabled(&pre.extensions, "GL_EXT_nonuniform_qualifier") {
+            drop_nonuniform(&mut tokens);
+        }
         let gpu_shader5 = pp::enabled(&pre.extensions, "GL_ARB_gpu_shader5")
             || pp::enabled(&pre.extensions, "GL_EXT_gpu_shader5");
         let dynamic = sampler_arrays::Dynamic::of(pre.version, gpu_shader5);
@@ -661,6 +685,9 @@ impl StageCx {
 struct StageInfo {
     /// `#extension GL_ARB_shading_language_420pack` (`{ }` initializer lists before 420).
     pack420: bool,
+    /// A fragment output has `layout(index = 1)`: dual-source blending, whose outputs keep
+    /// their indices; without one, `index = 0` is dropped.
+    dual_source: bool,
     consts: crate::parse::IntConsts,
     /// Struct name -> (members, item index, span of the name).
     structs: Vec<StructInfo>,

@@ -1011,7 +1011,8 @@ const CAPABILITIES: Capabilities = Capabilities::MULTISAMPLED_SHADING
     .union(Capabilities::CUBE_ARRAY_TEXTURES)
     .union(Capabilities::SHADER_FLOAT16_IN_FLOAT32)
     .union(Capabilities::CLIP_DISTANCES)
-    .union(Capabilities::IMMEDIATES);
+    .union(Capabilities::IMMEDIATES)
+    .union(Capabilities::DUAL_SOURCE_BLENDING);
 
 fn validate(
     files: &Files,

@@ -271,6 +271,28 @@ impl std::fmt::Display for SampleType {
     }
 }
 
+/// The dual-source blend source of the fragment output `name`, from the fragment module's
+/// entry point (`@blend_src(1)`).
+fn blend_src(c: &Compiled, name: &str) -> Option<u32> {
+    c.stages.iter().find_map(|s| {
+        let ep = s
+            .module
+            .entry_points
+            .iter()
+            .find(|ep| ep.stage == naga::ShaderStage::Fragment)?;
+        let r = ep.function.result.as_ref()?;
+        let naga::TypeInner::Struct { members, .. } = &s.module.types[r.ty].inner else {
+            return None;
+        };
+        members.iter().find_map(|m| match m.binding {
+            Some(naga::Binding::Location { blend_src, .. }) if m.name.as_deref() == Some(name) => {
+                blend_src
+            }
+            _ => None,
+        })
+    })
+}
+
 /// The dimension, sample type and multisampling of the texture at `binding` in any stage's
 /// module.
 fn image_of(
@@ -362,6 +384,9 @@ pub struct FragmentOutput {
     pub location: u32,
     #[serde(rename = "type")]
     pub ty: String,
+    /// Its source in dual-source blending (`layout(index = 1)`: 1); absent without it.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub blend_src: Option<u32>,
 }
 
 /// A shader stage, as reflection names it.
@@ -677,6 +702,7 @@ pub fn reflect(c: &Compiled) -> Reflection {
             name: i.name.clone(),
             location: i.location,
             ty: i.ty.to_string(),
+            blend_src: blend_src(c, &i.name),
         })
         .collect();
     let mut targets: Vec<TargetReflection> = Vec::new();

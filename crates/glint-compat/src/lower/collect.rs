@@ -991,6 +991,22 @@ impl StageCx {
                     _ => false,
                 };
                 let location = self.layout_u32(&var.quals, "location", MAX_LOCATION, diags);
+                // A fragment output's blend index (GL_ARB_blend_func_extended, GLSL 3.30):
+                // index 1 is dual-source blending's second colour; index 0 alone is the
+                // default and asks for nothing (`emit_io` leaves it out then).
+                if output
+                    && stage == Stage::Fragment
+                    && self.layout_u32(&var.quals, "index", 1, diags) == Some(1)
+                    && !self.info.dual_source
+                {
+                    self.info.dual_source = true;
+                    let r = var.quals.layout_value("index").expect("read above");
+                    diags.push(
+                        Diagnostic::warning("W0312", "dual-source blending needs WebGPU's optional 'dual-source-blending' feature")
+                            .at(tok_span(&self.toks, r), "the second source")
+                            .note("ask the adapter for wgpu::Features::DUAL_SOURCE_BLENDING; the WGSL enables dual_source_blending"),
+                    );
+                }
                 let interpolation = var.quals.interpolation.as_ref().map(|i| i.0.clone());
                 for (k, d) in var.decls.iter().enumerate() {
                     let ty = match self.resolve(&var.ty, &d.array) {

@@ -455,7 +455,7 @@ impl ProgramCx {
         let mut tail = String::with_capacity(32);
         let all = std::iter::once(quals).chain(more.iter().copied());
         for (k, v, _) in all.clone().flat_map(|q| &q.layout) {
-            if &**k == "location" {
+            if &**k == "location" || &**k == "index" && !s.info.dual_source {
                 continue;
             }
             tail.push_str(", ");

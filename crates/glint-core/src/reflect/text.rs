@@ -146,11 +146,15 @@ impl Reflection {
             );
         }
         for i in &self.fragment_outputs {
-            let _ = writeln!(
+            let _ = write!(
                 s,
                 "fragment output {} {} at location {}",
                 i.ty, i.name, i.location
             );
+            if let Some(b) = i.blend_src {
+                let _ = write!(s, ", blend source {b}");
+            }
+            s.push('\n');
         }
         for t in &self.targets {
             for st in &t.stages {
