@@ -284,9 +284,10 @@ fn glint_takes_what_naga_takes() {
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 
-/// Every modern file writes MSL and HLSL (the targets with a binding map), each resource,
-/// the runtime-sized arrays' sizes buffer and the push-constant block at a slot of its own:
-/// no two declarations share a `[[buffer(N)]]` (or texture, sampler) or a `register(xN)`.
+/// Every modern file writes MSL and HLSL (the targets with a binding map), each resource of
+/// every descriptor set, the runtime-sized arrays' sizes buffer and the push-constant block
+/// at a slot of its own: no two declarations share a `[[buffer(N)]]` (or texture, sampler)
+/// or a `register(xN, spaceS)`.
 fn msl_and_hlsl_give_every_resource_a_slot_of_its_own() {
     let mut failures = Vec::new();
     for f in files() {
@@ -297,14 +298,6 @@ fn msl_and_hlsl_give_every_resource_a_slot_of_its_own() {
         };
         let c = match glint_core::compile_program(&files, &inputs, &options) {
             Ok(c) => c,
-            // The documented refusal: MSL and HLSL place set 0 only, located at the resource.
-            Err(d)
-                if d.iter().all(|d| {
-                    d.message.contains("outside descriptor set 0") && !d.labels.is_empty()
-                }) =>
-            {
-                continue;
-            }
             Err(d) => {
                 failures.push(format!(
                     "{}:\n{}",

@@ -75,8 +75,8 @@ fn output(c: &Compiled, stage: Stage, target: Target) -> &str {
         .unwrap_or_else(|| panic!("no {target} output for the {stage} stage"))
 }
 
-/// The module's uniform buffers as leaves (offset, components), by binding.
-fn module_leaves(c: &Compiled) -> BTreeMap<u32, Vec<(u32, u32)>> {
+/// The module's uniform buffers as leaves (offset, components), by set and binding.
+fn module_leaves(c: &Compiled) -> BTreeMap<(u32, u32), Vec<(u32, u32)>> {
     let mut out = BTreeMap::new();
     for s in &c.stages {
         for (binding, leaves) in buffer_layouts(&s.module) {
@@ -282,9 +282,9 @@ fn msl_resources(text: &str) -> BTreeMap<(String, u32), String> {
     out
 }
 
-/// Every HLSL register a declaration takes: (class, number), from `register(t0)` or
-/// `register(t0, space0)`.
-fn hlsl_registers(text: &str) -> BTreeSet<(char, u32)> {
+/// Every HLSL register a declaration takes: (space, class, number), from `register(t0)` (space
+/// 0) or `register(t0, space1)`.
+fn hlsl_registers(text: &str) -> BTreeSet<(u32, char, u32)> {
     let mut out = BTreeSet::new();
     for (i, _) in text.match_indices("register(") {
         let rest = &text[i + "register(".len()..];
@@ -294,10 +294,8 @@ fn hlsl_registers(text: &str) -> BTreeSet<(char, u32)> {
         let space = rest[end..]
             .strip_prefix(", space")
             .map(|r| &r[..r.find(')').expect(")")]);
-        if space.is_some_and(|s| s != "0") {
-            continue;
-        }
-        out.insert((class, spec[1..].parse().expect("a register number")));
+        let space = space.map_or(0, |s| s.parse().expect("a space number"));
+        out.insert((space, class, spec[1..].parse().expect("a register number")));
     }
     out
 }
@@ -305,15 +303,26 @@ fn hlsl_registers(text: &str) -> BTreeSet<(char, u32)> {
 /// A copy of `spirv` whose `Binding` decorations are glint's slot for `target`.
 fn rebind(spirv: &[u32], c: &Compiled, target: Target) -> Vec<u8> {
     let mut words = spirv.to_vec();
+    // OpDecorate %id DescriptorSet n: each variable's set.
+    let mut sets = BTreeMap::new();
+    let mut i = 5;
+    while i < words.len() {
+        let count = (words[i] >> 16) as usize;
+        if words[i] & 0xffff == 71 && count == 4 && words[i + 2] == 34 {
+            sets.insert(words[i + 1], words[i + 3]);
+        }
+        i += count.max(1);
+    }
     let mut i = 5;
     while i < words.len() {
         let count = (words[i] >> 16) as usize;
         let opcode = words[i] & 0xffff;
         // OpDecorate %id Binding n
         if opcode == 71 && count == 4 && words[i + 2] == 33 {
+            let set = sets.get(&words[i + 1]).copied().unwrap_or(0);
             let slot = c
                 .binding_map
-                .get(words[i + 3])
+                .get(set, words[i + 3])
                 .expect("every binding has a slot");
             words[i + 3] = match target {
                 Target::Msl => slot.msl_index,
@@ -358,10 +367,10 @@ fn every_program_writes_every_target_with_its_layout() {
                     continue;
                 };
                 let (_, _, got) = msl_layout(&ty, &msl_structs);
-                if Some(&got) != leaves.get(&slot.binding) {
+                if Some(&got) != leaves.get(&(slot.set, slot.binding)) {
                     failures.push(format!(
                         "{name} {stage}: MSL {ty} at buffer({index}) lays out as {got:?}, the module as {:?}",
-                        leaves.get(&slot.binding)
+                        leaves.get(&(slot.set, slot.binding))
                     ));
                 }
             }
@@ -373,13 +382,16 @@ fn every_program_writes_every_target_with_its_layout() {
             }
             let hlsl_structs = structs(hlsl);
             for line in hlsl.lines().filter(|l| l.starts_with("cbuffer ")) {
-                // cbuffer uniforms : register(b0) { Uniforms uniforms; }
-                let register = line
+                // cbuffer uniforms : register(b0) { Uniforms uniforms; }, or
+                // register(b0, space2) for set 2.
+                let spec = line
                     .split("register(b")
                     .nth(1)
                     .and_then(|r| r.split(')').next())
-                    .and_then(|n| n.parse::<u32>().ok())
                     .expect("a b register");
+                let (register, space) = spec.split_once(", space").unwrap_or((spec, "0"));
+                let register: u32 = register.parse().expect("a b register");
+                let space: u32 = space.parse().expect("a space");
                 let ty = line
                     .split('{')
                     .nth(1)
@@ -389,13 +401,15 @@ fn every_program_writes_every_target_with_its_layout() {
                     .binding_map
                     .slots
                     .iter()
-                    .find(|s| s.kind.hlsl_class() == 'b' && s.hlsl_register == register)
+                    .find(|s| {
+                        s.kind.hlsl_class() == 'b' && s.hlsl_register == register && s.set == space
+                    })
                     .expect("a b slot");
                 let (_, got) = hlsl_layout(ty, &hlsl_structs);
-                if Some(&got) != leaves.get(&slot.binding) {
+                if Some(&got) != leaves.get(&(slot.set, slot.binding)) {
                     failures.push(format!(
-                        "{name} {stage}: HLSL {ty} at b{register} packs as {got:?}, the module as {:?}",
-                        leaves.get(&slot.binding)
+                        "{name} {stage}: HLSL {ty} at b{register}, space{space} packs as {got:?}, the module as {:?}",
+                        leaves.get(&(slot.set, slot.binding))
                     ));
                 }
             }
@@ -610,10 +624,10 @@ fn spirv_cross_puts_the_resources_at_the_same_slots() {
                     continue;
                 };
                 let (_, _, got) = msl_layout(ty, &their_structs);
-                if Some(&got) != leaves.get(&slot.binding) {
+                if Some(&got) != leaves.get(&(slot.set, slot.binding)) {
                     failures.push(format!(
                         "{name} {stage}: spirv-cross's MSL {ty} lays out as {got:?}, glint's module as {:?}",
-                        leaves.get(&slot.binding)
+                        leaves.get(&(slot.set, slot.binding))
                     ));
                 }
                 msl_compared += 1;

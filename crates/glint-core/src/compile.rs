@@ -1096,10 +1096,12 @@ fn check_wgsl(
     Ok(())
 }
 
-/// [`buffer_layouts`]' result: each buffer's binding and its leaves' (offset, scalar width).
-pub type BufferLayouts = Vec<(u32, Vec<(u32, u32)>)>;
+/// [`buffer_layouts`]' result: each buffer's set and binding and its leaves' (offset, scalar
+/// width).
+pub type BufferLayouts = Vec<((u32, u32), Vec<(u32, u32)>)>;
 
-/// Every buffer's binding and the flattened (offset, scalar width) of each leaf member.
+/// Every buffer's set and binding and the flattened (offset, scalar width) of each leaf
+/// member.
 pub fn buffer_layouts(module: &naga::Module) -> BufferLayouts {
     let mut out = Vec::new();
     for (_, var) in module.global_variables.iter() {
@@ -1112,7 +1114,7 @@ pub fn buffer_layouts(module: &naga::Module) -> BufferLayouts {
         let Some(b) = var.binding else { continue };
         let mut leaves = Vec::new();
         flatten(module, var.ty, 0, &mut leaves);
-        out.push((b.binding, leaves));
+        out.push(((b.group, b.binding), leaves));
     }
     out.sort();
     out

@@ -184,6 +184,7 @@ pub(super) fn write(
         let name = free_name(&text, tex.name.as_deref().unwrap_or(""), fallback);
         renames.push((naga_name.clone(), name.clone()));
         resources.push(Placed {
+            set: binding.group,
             binding: binding.binding,
             name: name.clone(),
             slot: "sampler uniform".into(),
@@ -191,6 +192,7 @@ pub(super) fn write(
         if let Some(s) = mapping.sampler {
             if let Some(sb) = module.global_variables[s].binding {
                 resources.push(Placed {
+                    set: sb.group,
                     binding: sb.binding,
                     name,
                     slot: "sampler uniform (with its texture)".into(),
@@ -230,6 +232,7 @@ pub(super) fn write(
             .size(module.to_ctx())
             .next_multiple_of(16);
         resources.push(Placed {
+            set: binding.group,
             binding: binding.binding,
             name,
             slot: format!("uniform block (std140, {size} bytes)"),

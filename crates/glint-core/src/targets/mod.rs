@@ -2,12 +2,13 @@
 //! MSL, HLSL), naga's back ends driven with one binding map that glint chooses for the whole
 //! program, and where each resource ends up in each language.
 //!
-//! The binding map (`docs/targets.md`): glint numbers a program's resources by binding (set 0)
-//! once; each target then counts every kind of resource from 0 in that order. In MSL the
-//! uniform and storage buffers are `[[buffer(i)]]`, the textures `[[texture(i)]]` and the
-//! samplers `[[sampler(i)]]`; in HLSL (shader model 5.1, space 0) the uniform buffers are
-//! `register(b i)`, the textures and read-only buffers `t i`, the samplers `s i`, writable
-//! buffers `u i`. The GLSL outputs have no binding numbers (neither ES 300 nor 330 has
+//! The binding map (`docs/targets.md`): glint numbers a program's resources by descriptor set
+//! and binding once; each target then counts every kind of resource from 0 in that order. In
+//! MSL (one argument table a kind, whatever the set) the uniform and storage buffers are
+//! `[[buffer(i)]]`, the textures `[[texture(i)]]` and the samplers `[[sampler(i)]]`; in HLSL
+//! (shader model 5.1, the set's register space) the uniform buffers are `register(b i)`, the
+//! textures and read-only buffers `t i`, the samplers `s i`, writable buffers `u i`, each
+//! counted from 0 in its space. The GLSL outputs have no binding numbers (neither ES 300 nor 330 has
 //! `layout(binding)`): the app binds by name, and the same counts are the suggested texture
 //! units and uniform block binding points.
 //!
@@ -192,7 +193,8 @@ impl ResourceKind {
 /// One resource of the program and its slot in each language (the binding map).
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Slot {
-    /// glint's binding (set 0), as SPIR-V and WGSL have it.
+    /// glint's descriptor set and binding, as SPIR-V and WGSL have them.
+    pub set: u32,
     pub binding: u32,
     pub kind: ResourceKind,
     /// The resource's name in the naga module (glint's name for it).
@@ -200,7 +202,7 @@ pub struct Slot {
     /// Its index among the resources of its MSL argument table (`buffer`, `texture`,
     /// `sampler`).
     pub msl_index: u32,
-    /// Its HLSL register number (space 0), in its kind's class
+    /// Its HLSL register number in its set's space, in its kind's class
     /// ([`ResourceKind::hlsl_class`]).
     pub hlsl_register: u32,
 }
@@ -211,9 +213,16 @@ impl Slot {
         format!("[[{}({})]]", self.kind.msl_table(), self.msl_index)
     }
 
-    /// `register(b0)` (space 0, which naga leaves unwritten).
+    /// `register(b0)` (space 0, which naga leaves unwritten), `register(t1, space2)`.
     pub fn hlsl(&self) -> String {
-        format!("register({}{})", self.kind.hlsl_class(), self.hlsl_register)
+        match self.set {
+            0 => format!("register({}{})", self.kind.hlsl_class(), self.hlsl_register),
+            set => format!(
+                "register({}{}, space{set})",
+                self.kind.hlsl_class(),
+                self.hlsl_register
+            ),
+        }
     }
 }
 
@@ -224,23 +233,24 @@ pub struct BindingMap {
 }
 
 impl BindingMap {
-    /// The map for resources of `modules` (a program's stages: a binding means the same
-    /// resource in each).
+    /// The map for resources of `modules` (a program's stages: a set and binding mean the
+    /// same resource in each).
     pub fn of<'a>(modules: impl IntoIterator<Item = &'a naga::Module>) -> BindingMap {
-        let mut by_binding: BTreeMap<u32, (ResourceKind, String)> = BTreeMap::new();
+        let mut by_binding: BTreeMap<(u32, u32), (ResourceKind, String)> = BTreeMap::new();
         for module in modules {
             for (_, var) in module.global_variables.iter() {
                 let (Some(binding), Some(kind)) = (var.binding, resource_kind(module, var)) else {
                     continue;
                 };
                 by_binding
-                    .entry(binding.binding)
+                    .entry((binding.group, binding.binding))
                     .or_insert_with(|| (kind, var.name.clone().unwrap_or_default()));
             }
         }
-        // Each MSL table and each HLSL register class counts from 0 in binding order.
+        // Each MSL table counts from 0 in set and binding order, and each HLSL register class
+        // from 0 in each set's space.
         let mut msl: BTreeMap<&str, u32> = BTreeMap::new();
-        let mut hlsl: BTreeMap<char, u32> = BTreeMap::new();
+        let mut hlsl: BTreeMap<(u32, char), u32> = BTreeMap::new();
         let next = |n: &mut u32| {
             let i = *n;
             *n += 1;
@@ -248,19 +258,22 @@ impl BindingMap {
         };
         let slots = by_binding
             .into_iter()
-            .map(|(binding, (kind, name))| Slot {
+            .map(|((set, binding), (kind, name))| Slot {
+                set,
                 binding,
                 kind,
                 name,
                 msl_index: next(msl.entry(kind.msl_table()).or_insert(0)),
-                hlsl_register: next(hlsl.entry(kind.hlsl_class()).or_insert(0)),
+                hlsl_register: next(hlsl.entry((set, kind.hlsl_class())).or_insert(0)),
             })
             .collect();
         BindingMap { slots }
     }
 
-    pub fn get(&self, binding: u32) -> Option<&Slot> {
-        self.slots.iter().find(|s| s.binding == binding)
+    pub fn get(&self, set: u32, binding: u32) -> Option<&Slot> {
+        self.slots
+            .iter()
+            .find(|s| s.set == set && s.binding == binding)
     }
 
     /// The global variables of `module` that the map places: each with its binding and slot.
@@ -270,7 +283,7 @@ impl BindingMap {
     ) -> impl Iterator<Item = (&'m naga::GlobalVariable, naga::ResourceBinding, &'m Slot)> {
         module.global_variables.iter().filter_map(|(_, var)| {
             let b = var.binding?;
-            Some((var, b, self.get(b.binding)?))
+            Some((var, b, self.get(b.group, b.binding)?))
         })
     }
 }
@@ -314,6 +327,8 @@ impl Placed {
 /// Where one resource of a stage is in one target's output.
 #[derive(Clone, Debug, PartialEq, Eq, serde::Serialize)]
 pub struct Placed {
+    /// The program's descriptor set (0 for what the target adds).
+    pub set: u32,
     /// The program's binding, or [`Placed::ADDED`] for what the target adds: MSL's buffer of
     /// runtime-sized arrays' sizes, the push-constant block (`null` in JSON).
     #[serde(serialize_with = "binding_or_null")]
@@ -365,21 +380,6 @@ pub fn write(
         message,
         words: Vec::new(),
     };
-    // The binding map numbers set 0's resources; another set's would take the same slots.
-    if let Some(name) = module
-        .global_variables
-        .iter()
-        .find(|(_, v)| v.binding.is_some_and(|b| b.group != 0))
-        .map(|(_, v)| v.name.clone().unwrap_or_default())
-    {
-        return Err(TargetError {
-            words: vec![name.clone().into()],
-            ..fail(format!(
-                "'{name}' is outside descriptor set 0: glint's {} binding map places set 0 only; declare it with layout(set = 0)",
-                target.name()
-            ))
-        });
-    }
     let (module, info) = without_overrides(module, info).map_err(fail)?;
     let (module, info) = (&*module, &*info);
     let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| match target {

@@ -36,6 +36,7 @@ pub(super) fn write(
         }
         resources.resources.insert(b, target);
         placed.push(Placed {
+            set: b.group,
             binding: b.binding,
             name: var.name.clone().unwrap_or_default(),
             slot: slot.msl(),
@@ -53,6 +54,7 @@ pub(super) fn write(
         let index = next_buffer.saturating_add(1);
         resources.immediates_buffer = Some(index);
         placed.push(Placed {
+            set: 0,
             binding: Placed::ADDED,
             name: v.name.clone().unwrap_or_default(),
             slot: format!("[[buffer({index})]]"),
@@ -78,12 +80,13 @@ pub(super) fn write(
     name_from_text(&mut placed, &text, " ");
     if text.contains("_buffer_sizes") {
         placed.push(Placed {
+            set: 0,
             binding: Placed::ADDED,
             name: "_buffer_sizes".into(),
             slot: format!("[[buffer({next_buffer})]]"),
         });
     }
-    placed.sort_by_key(|p| p.binding);
+    placed.sort_by_key(|p| (p.binding == Placed::ADDED, p.set, p.binding));
     Ok(TargetOutput {
         target: Target::Msl,
         source: text,
