@@ -441,7 +441,10 @@ fn unseen_collections_measure_as_documented() {
         counts.entry(item.collection.clone()).or_default().add(m);
         if m.glslang && !m.compiled && !item.held_out {
             let refusal = m.refusal.as_deref().unwrap_or_default();
-            if show.as_deref().is_some_and(|code| refusal.starts_with(code)) {
+            if show
+                .as_deref()
+                .is_some_and(|code| refusal.starts_with(code))
+            {
                 println!("{}/{}: {refusal}", item.collection, item.name);
             }
             *classes

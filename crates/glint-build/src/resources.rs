@@ -547,10 +547,35 @@ pub(crate) fn write_overrides(out: &mut String, r: &Reflection) {
     );
     let _ = writeln!(
         out,
-        "impl Overrides {{ /// The values keyed as WGSL names the overrides (the constant_id, else the name).\n#[must_use]\npub fn constants(&self) -> [(&'static str, f64); {}] {{ [{}] }} }}",
+        "impl Overrides {{ /// The values keyed as WGSL names the overrides (the constant_id, else the name).\n#[must_use]\npub fn constants(&self) -> [(&'static str, f64); {}] {{ [{}] }}{} }}",
         constants.len(),
-        constants.join(", ")
+        constants.join(", "),
+        workgroup_size_by(r)
     );
+}
+
+/// `Overrides::workgroup_size` where a constant sizes an axis of the compute workgroup
+/// (`local_size_x_id`), else nothing: the size a pipeline made with these values runs.
+fn workgroup_size_by(r: &Reflection) -> String {
+    let (Some(sizes), Some(ids)) = (r.workgroup_size, r.workgroup_size_ids) else {
+        return String::new();
+    };
+    let axes: Vec<String> = sizes
+        .iter()
+        .zip(ids)
+        .map(|(size, id)| {
+            let o = id.and_then(|id| r.overrides.iter().find(|o| o.id == Some(id)));
+            match o {
+                Some(o) if o.ty == "uint" => format!("self.{}", snake_case(&o.name)),
+                Some(o) => format!("self.{} as u32", snake_case(&o.name)),
+                None => size.to_string(),
+            }
+        })
+        .collect();
+    format!(
+        "\n/// The workgroup's size with these values (`local_size_x_id` names a constant): dispatch `n.div_ceil(size[0])` workgroups for `n` invocations; `WORKGROUP_SIZE` is the defaults'.\n#[must_use]\npub fn workgroup_size(&self) -> [u32; 3] {{ [{}] }}",
+        axes.join(", ")
+    )
 }
 
 /// `WORKGROUP_SIZE` and `compute_pipeline` for a program with a compute stage.

@@ -192,6 +192,10 @@ pub struct LoweredStage {
     /// How many clip distances the vertex stage writes (`gl_ClipDistance`), if any: naga's
     /// GLSL front end declares the built-in without a size, which glint-core sets.
     pub clip_distances: Option<u32>,
+    /// The specialization constant (`constant_id`) sizing each axis of a compute stage's
+    /// workgroup (`local_size_x_id` and a constant declared with that id): naga writes WGSL's
+    /// `@workgroup_size` as the defaults, which glint-core replaces by the overrides.
+    pub workgroup_size_ids: [Option<u32>; 3],
 }
 
 /// A lowered program: the GLSL 450 of each stage and what glint decided about its interface.

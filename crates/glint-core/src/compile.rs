@@ -668,6 +668,7 @@ fn compile_stage(
         if uses_derivatives(&module) {
             wgsl.insert_str(0, DERIVATIVE_UNIFORMITY_OFF);
         }
+        crate::workgroup::size_by_overrides(&mut wgsl, lowered.workgroup_size_ids);
         wgsl
     });
     Ok(CompiledStage {

@@ -32,6 +32,7 @@ mod uniformity;
 mod usage;
 mod wgsl_parts;
 pub mod words;
+mod workgroup;
 
 pub use compile::{
     compile_program, compile_with_includes, compile_with_loader, is_internal, COMPILE_STACK,

@@ -60,6 +60,10 @@ pub struct Reflection {
     /// A compute stage's `local_size_x`, `_y`, `_z`.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub workgroup_size: Option<[u32; 3]>,
+    /// The specialization constant (`local_size_x_id`) sizing each axis of the workgroup,
+    /// where one does: `workgroup_size` holds its default, a pipeline's `constants` the size.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub workgroup_size_ids: Option<[Option<u16>; 3]>,
     /// Where each resource is in each target besides SPIR-V and WGSL that the compile wrote
     /// (absent when none was asked for).
     #[serde(skip_serializing_if = "Vec::is_empty")]
@@ -743,6 +747,12 @@ pub fn reflect(c: &Compiled) -> Reflection {
                 .find(|e| e.stage == naga::ShaderStage::Compute)
                 .map(|e| e.workgroup_size)
         }),
+        workgroup_size_ids: c
+            .stages
+            .iter()
+            .map(|s| s.lowered.workgroup_size_ids)
+            .find(|ids| ids.iter().any(Option::is_some))
+            .map(|ids| ids.map(|id| id.and_then(|id| u16::try_from(id).ok()))),
         targets,
     }
 }

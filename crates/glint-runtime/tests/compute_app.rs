@@ -4,7 +4,8 @@
 //! glint-runtime's dispatch and read back. Each result is checked
 //! here against the CPU: a particle step over a std430 struct array with a std140 block (bit
 //! for bit), the same step with its specialization constant overridden, a histogram made
-//! with atomics (exact), a storage image written by compute and drawn through a separate
+//! with atomics (exact) at its workgroup's default width and at a width a specialization
+//! constant sets, a storage image written by compute and drawn through a separate
 //! texture and sampler (pixel by pixel), and an array scaled by a push constant where the
 //! adapter has immediates.
 
@@ -98,15 +99,25 @@ fn a_particle_step_over_std430_structs_equals_the_cpu_bit_for_bit_with_and_witho
     assert_ne!(out[1][5..], out[count + 1][5..]);
 }
 
-fn a_histogram_made_with_atomics_equals_the_cpus() {
+fn a_histogram_made_with_atomics_equals_the_cpus_at_both_workgroup_widths() {
     let values = u32s(&lines("values")[0]);
-    let bins = u32s(&lines("bins")[0]);
     let mut want = [0u32; 16];
     for v in &values {
         want[(v % 16) as usize] += 1;
     }
-    assert_eq!(bins, want, "the GPU's bins and the CPU's");
-    assert_eq!(bins.iter().sum::<u32>() as usize, values.len());
+    let runs = lines("bins");
+    assert_eq!(runs.len(), 2, "the default width and the overridden one");
+    // `WORKGROUP_SIZE` is the constant's default; a pipeline that sets the constant runs its
+    // width (`widest`, one past the largest local invocation id, measured on the GPU).
+    assert_eq!(u32s(&lines("workgroup-size")[0]), [32, 1, 1]);
+    for (run, width) in runs.iter().zip([32, 8]) {
+        let v = u32s(run);
+        assert_eq!(v[0], width, "the constant's value");
+        assert_eq!(v[1], width, "the width the GPU ran with GROUP = {width}");
+        let bins = &v[2..];
+        assert_eq!(bins, want, "the GPU's bins and the CPU's at width {width}");
+        assert_eq!(bins.iter().sum::<u32>() as usize, values.len());
+    }
 }
 
 fn a_storage_image_written_by_compute_draws_through_a_separate_texture_and_sampler() {
@@ -154,7 +165,7 @@ fn a_push_constant_changes_the_result() {
 
 glint_testkit::harness! {
     #[needs(glint_testkit::GPU)] a_particle_step_over_std430_structs_equals_the_cpu_bit_for_bit_with_and_without_its_override,
-    #[needs(glint_testkit::GPU)] a_histogram_made_with_atomics_equals_the_cpus,
+    #[needs(glint_testkit::GPU)] a_histogram_made_with_atomics_equals_the_cpus_at_both_workgroup_widths,
     #[needs(glint_testkit::GPU)] a_storage_image_written_by_compute_draws_through_a_separate_texture_and_sampler,
     #[needs(glint_testkit::IMMEDIATES)] a_push_constant_changes_the_result,
 }

@@ -117,7 +117,8 @@ fn run_particles(gpu: &Gpu) {
     }
 }
 
-/// A histogram with atomics: a read-only buffer (a count, then the values) and the bins.
+/// A histogram with atomics: a read-only buffer (a count, then the values) and the bins, with
+/// the workgroup's default width and with its width overridden.
 fn run_histogram(gpu: &Gpu) {
     let values: Vec<u32> = (0..VALUES).map(|i| (i * i + 7 * i) % 23).collect();
     println!("values {}", numbers(&values));
@@ -130,19 +131,30 @@ fn run_histogram(gpu: &Gpu) {
     let at = histogram::Values::ARRAY_OFFSET as usize;
     bytes[at..].copy_from_slice(bytemuck::cast_slice(&values));
     let values_buffer = gpu.storage_buffer("values", &bytes);
-    let bins = gpu.storage_buffer("bins", bytemuck::bytes_of(&histogram::Bins::new([0; 16])));
     let layout = histogram::bind_group_layout(&gpu.device);
-    let pipeline = histogram::compute_pipeline(
-        &gpu.device,
-        &histogram::pipeline_layout(&gpu.device, &layout),
-        &histogram::compute_module(&gpu.device),
-    );
-    let bind_group = histogram::bind_group(&gpu.device, &layout, &values_buffer, &bins);
-    let groups = workgroups([VALUES, 1, 1], histogram::WORKGROUP_SIZE);
-    gpu.dispatch(&pipeline, &[&bind_group], &[], groups);
-    let out: histogram::Bins =
-        bytemuck::pod_read_unaligned(&gpu.read_buffer(&bins).expect("read back"));
-    println!("bins {}", numbers(out.bins));
+    let pipeline_layout = histogram::pipeline_layout(&gpu.device, &layout);
+    let module = histogram::compute_module(&gpu.device);
+    for overrides in [histogram::Overrides::default(), histogram::Overrides { group: 8 }] {
+        let bins = gpu.storage_buffer("bins", bytemuck::bytes_of(&histogram::Bins::new([0; 16], 0)));
+        let pipeline = histogram::compute_pipeline_with(
+            &gpu.device,
+            &pipeline_layout,
+            &module,
+            &overrides.constants(),
+        );
+        let bind_group = histogram::bind_group(&gpu.device, &layout, &values_buffer, &bins);
+        let groups = workgroups([VALUES, 1, 1], overrides.workgroup_size());
+        gpu.dispatch(&pipeline, &[&bind_group], &[], groups);
+        let out: histogram::Bins =
+            bytemuck::pod_read_unaligned(&gpu.read_buffer(&bins).expect("read back"));
+        println!(
+            "bins {} {} {}",
+            overrides.group,
+            out.widest,
+            numbers(out.bins)
+        );
+    }
+    println!("workgroup-size {}", numbers(histogram::WORKGROUP_SIZE));
 }
 
 /// A storage image written by a compute program, then drawn by a render program that reads

@@ -52,6 +52,7 @@ impl ProgramCx {
         let mut edits = Edits::new(toks.len());
         let mut rw = Rewriter::new(self, s, &mut edits, diags);
         rw.plan();
+        let workgroup_size_ids = rw.workgroup_size_ids;
 
         // Built-ins glint defines itself, before anything can call them.
         for p in &rw.polyfills {
@@ -180,6 +181,7 @@ impl ProgramCx {
             source,
             map,
             clip_distances: s.clip_distances(),
+            workgroup_size_ids,
         }
     }
 

@@ -29,6 +29,9 @@ pub(super) struct Rewriter<'a> {
     returns: HashMap<Text, Text>,
     /// The built-ins called here that glint defines itself ([`polyfill`]), in first use order.
     pub(super) polyfills: Vec<&'static polyfill::Polyfill>,
+    /// The specialization constant sizing each axis of the workgroup, where one declared
+    /// with that id does (`LoweredStage::workgroup_size_ids`).
+    pub(super) workgroup_size_ids: [Option<u32>; 3],
     /// The loose uniforms this stage declares, by name.
     stage_uniforms: HashMap<&'a str, &'a Uniform>,
 }
@@ -134,6 +137,7 @@ impl<'a> Rewriter<'a> {
             global_types,
             returns,
             polyfills: Vec::new(),
+            workgroup_size_ids: [None; 3],
             stage_uniforms: cx
                 .uniforms
                 .iter()
@@ -392,15 +396,16 @@ impl<'a> Rewriter<'a> {
     }
 
     /// `layout(local_size_x_id = N) in;` (GLSL for Vulkan): the workgroup's size on that axis
-    /// is specialization constant N. naga's front end takes sizes only, and its WGSL writer
-    /// writes no override into `@workgroup_size`: the size becomes N's default (the
-    /// initializer of `layout(constant_id = N) const int`, else the layout's own
-    /// `local_size_x`, else 1), warning W0307.
+    /// is specialization constant N. naga's front end takes sizes only, so the layout gets
+    /// N's default (the initializer of `layout(constant_id = N) const int`) and the axis is
+    /// recorded in `workgroup_size_ids`, for glint-core to size WGSL's `@workgroup_size` by
+    /// the override. With no constant of that id, or beside an explicit `local_size_x`, the
+    /// size is fixed (the explicit size, else the default, else 1), warning W0307.
     fn workgroup_size_ids(&mut self) {
         let toks = &self.s.toks;
         let mut consts: Option<parse::IntConsts> = None;
-        // The workgroup's size, for `gl_WorkGroupSize`.
-        let mut sizes = [1i64; 3];
+        // The workgroup's size, for `gl_WorkGroupSize`: a number, or the constant's name.
+        let mut sizes = [1i64; 3].map(|n| n.to_string());
         for item in &self.s.items {
             let Item::QualifierOnly(q, _) = item else {
                 continue;
@@ -416,7 +421,7 @@ impl<'a> Rewriter<'a> {
                     let consts =
                         consts.get_or_insert_with(|| parse::global_int_consts(&self.s.items, toks));
                     if let Ok(n) = parse::eval_int(&toks[v.clone()], consts) {
-                        sizes[axis] = n;
+                        sizes[axis] = format!("{n}u");
                     }
                 }
             }
@@ -451,8 +456,20 @@ impl<'a> Rewriter<'a> {
                     _ => None,
                 });
                 let size = spec.as_ref().and_then(|s| s.1).or(explicit).unwrap_or(1);
-                if explicit.is_none() {
-                    sizes[usize::from(axis.as_bytes()[0] - b'x')] = size;
+                let k = usize::from(axis.as_bytes()[0] - b'x');
+                // A declared constant sizes its axis in WGSL (glint-core writes its name
+                // into `@workgroup_size`, which naga writes as numbers), and
+                // `gl_WorkGroupSize` follows it.
+                let overridden = match &spec {
+                    Some((name, Some(_))) if explicit.is_none() => {
+                        self.workgroup_size_ids[k] = u32::try_from(id).ok();
+                        sizes[k] = format!("uint({name})");
+                        self.workgroup_size_ids[k].is_some()
+                    }
+                    _ => false,
+                };
+                if explicit.is_none() && !overridden {
+                    sizes[k] = format!("{size}u");
                 }
                 if explicit.is_some() {
                     // `local_size_x = M, local_size_x_id = N`: the size stays; the id goes,
@@ -479,18 +496,26 @@ impl<'a> Rewriter<'a> {
                         );
                     }
                 }
-                let named = match &spec {
-                    Some((n, _)) => format!("'{n}' (constant_id = {id})"),
-                    None => format!("specialization constant {id}"),
+                if overridden {
+                    continue;
+                }
+                let (named, note) = match &spec {
+                    Some((n, _)) => (
+                        format!("'{n}' (constant_id = {id})"),
+                        "the layout gives this axis its size as well as the constant: write `local_size_{axis}_id` alone to size it by the constant".to_string(),
+                    ),
+                    None => (
+                        format!("specialization constant {id}"),
+                        format!("no constant is declared with that id, so WGSL has no override to size the workgroup by: declare one, `layout(constant_id = {id}) const uint NAME = {size};`"),
+                    ),
                 };
-                // The size the SPIR-V gets too, so that the two targets agree.
                 self.diags.push(
                     Diagnostic::warning(
                         "W0307",
                         format!("the workgroup's {axis} size is fixed at {size}, the default of {named}"),
                     )
                     .at(toks[*ni].span.to(toks[value.end - 1].span), "taken as its default")
-                    .note("WGSL can size a workgroup by an override, but naga writes its @workgroup_size as numbers: a pipeline that sets this constant still gets the default size"),
+                    .note(note),
                 );
             }
         }
@@ -500,7 +525,7 @@ impl<'a> Rewriter<'a> {
             let [x, y, z] = sizes;
             for (i, t) in toks.iter().enumerate() {
                 if t.is("gl_WorkGroupSize") && !toks[..i].last().is_some_and(|p| p.is(".")) {
-                    self.edits.set(i, format!("uvec3({x}u, {y}u, {z}u)"));
+                    self.edits.set(i, format!("uvec3({x}, {y}, {z})"));
                 }
             }
         }

@@ -117,7 +117,17 @@ impl Reflection {
             );
         }
         if let Some([x, y, z]) = self.workgroup_size {
-            let _ = writeln!(s, "workgroup size {x} x {y} x {z}");
+            let by: Vec<String> = ["x", "y", "z"]
+                .iter()
+                .zip(self.workgroup_size_ids.unwrap_or_default())
+                .filter_map(|(axis, id)| Some(format!("{axis} by constant id {}", id?)))
+                .collect();
+            let by = if by.is_empty() {
+                String::new()
+            } else {
+                format!(" ({}, these the defaults)", by.join(", "))
+            };
+            let _ = writeln!(s, "workgroup size {x} x {y} x {z}{by}");
         }
         for i in &self.vertex_inputs {
             if i.location_count > 1 {

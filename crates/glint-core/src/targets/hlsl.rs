@@ -33,7 +33,12 @@ pub(super) fn write(
         let space = u8::try_from(b.group)
             .ok()
             .filter(|&s| s < u8::MAX)
-            .ok_or_else(|| format!("{} is in descriptor set {}, past HLSL's register spaces", slot.name, b.group))?;
+            .ok_or_else(|| {
+                format!(
+                    "{} is in descriptor set {}, past HLSL's register spaces",
+                    slot.name, b.group
+                )
+            })?;
         binding_map.insert(
             b,
             hlsl::BindTarget {
@@ -165,11 +170,17 @@ fn hlsl_direct_samplers(text: &str, map: &BindingMap) -> Result<String, String> 
         .map(|s| s.set)
         .collect();
     sets.dedup();
-    let unread: Vec<String> = ["nagaSamplerHeap".to_string(), "nagaComparisonSamplerHeap".into()]
-        .into_iter()
-        .chain(sets.iter().map(|g| format!("nagaGroup{g}SamplerIndexArray")))
-        .filter(|name| crate::words::count(&out, name) == 1)
-        .collect();
+    let unread: Vec<String> = [
+        "nagaSamplerHeap".to_string(),
+        "nagaComparisonSamplerHeap".into(),
+    ]
+    .into_iter()
+    .chain(
+        sets.iter()
+            .map(|g| format!("nagaGroup{g}SamplerIndexArray")),
+    )
+    .filter(|name| crate::words::count(&out, name) == 1)
+    .collect();
     let mut kept = String::with_capacity(out.len());
     for line in out.lines() {
         if unread.iter().any(|name| crate::words::contains(line, name)) {
