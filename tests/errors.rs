@@ -55,9 +55,6 @@ const STRICTER_THAN_GLSLANG: &[&str] = &[
     "debug_printf_has_no_webgpu_form",
     "view_index_has_no_wgsl_form",
     "ray_query_type",
-    // naga's front end has no dot() of two floats (GLSL's genType overload); the error says to
-    // write a * b.
-    "dot_of_scalars",
     // WGSL's and naga's matrices are column-major: a row_major block has no form there.
     "row_major_block",
     // WebGPU gives a vertex shader no draw parameters (gl_BaseInstance, gl_DrawID).

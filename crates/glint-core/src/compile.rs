@@ -434,6 +434,7 @@ fn module_of(
     crate::front_fixes::member_loads(&mut module);
     crate::front_fixes::out_arguments(&mut module);
     crate::front_fixes::switch_cases_that_end(&mut module);
+    crate::front_fixes::vector_lengths(&mut module);
     let vertex_writes = crate::front_fixes::storage_read_only(&mut module);
     if !vertex_writes.is_empty() {
         return Err(vertex_writes

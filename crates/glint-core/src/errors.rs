@@ -206,7 +206,7 @@ fn specific_message(module: &naga::Module, e: &naga::valid::ValidationError) -> 
             source: naga::valid::ExpressionError::InvalidArrayType(_),
             ..
         } => Some(
-            "'.length()' of something that is not an array: glint takes it of arrays (a vector's or matrix's length is a constant: write the number)"
+            "'.length()' of something that is not an array, a vector or a matrix: GLSL takes it of those only"
                 .into(),
         ),
         FunctionError::InvalidReturnType {
@@ -340,7 +340,7 @@ fn semantic(msg: &str) -> String {
     {
         let name = lower_first(fun);
         return match fun {
-            "Dot" => "dot() needs two vectors of one size here: glint takes no dot() of scalars (the dot product of two floats is their product: write a * b)".into(),
+            "Dot" => "dot() needs two vectors of one size here: glint takes dot() of two floats where one of them is a float variable or literal, not here (the dot product of two floats is their product: write a * b)".into(),
             _ => format!("{name}() does not take arguments of these types"),
         };
     }

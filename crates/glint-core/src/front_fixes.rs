@@ -520,3 +520,121 @@ pub(crate) fn switch_cases_that_end(module: &mut naga::Module) {
         });
     });
 }
+
+/// `.length()` of a vector or a matrix (GLSL 4.60, 5.9: its number of components or columns,
+/// a constant `int`): naga's front end makes it an `ArrayLength`, which its validator takes of
+/// runtime-sized arrays only. It becomes the number, which no statement emits.
+pub(crate) fn vector_lengths(module: &mut naga::Module) {
+    use naga::{Expression, TypeInner};
+    fn count(inner: &TypeInner, types: &naga::UniqueArena<naga::Type>) -> Option<u32> {
+        match *inner {
+            TypeInner::Vector { size, .. }
+            | TypeInner::ValuePointer {
+                size: Some(size), ..
+            } => Some(size as u32),
+            TypeInner::Matrix { columns, .. } => Some(columns as u32),
+            TypeInner::Pointer { base, .. } => count(&types[base].inner, types),
+            _ => None,
+        }
+    }
+    let lengths = |module: &naga::Module, f: &naga::Function| {
+        let mut found = Vec::new();
+        if !f
+            .expressions
+            .iter()
+            .any(|(_, e)| matches!(e, Expression::ArrayLength(_)))
+        {
+            return found;
+        }
+        let ctx = naga::proc::ResolveContext::with_locals(module, &f.local_variables, &f.arguments);
+        // Every expression's type, in order (each refers to earlier ones only).
+        let mut types: Vec<naga::proc::TypeResolution> = Vec::with_capacity(f.expressions.len());
+        for (h, e) in f.expressions.iter() {
+            if let Expression::ArrayLength(of) = *e {
+                if let Some(n) = types
+                    .get(of.index())
+                    .and_then(|t| count(t.inner_with(&module.types), &module.types))
+                {
+                    found.push((h, n));
+                }
+            }
+            let past = |p: naga::Handle<Expression>| {
+                types
+                    .get(p.index())
+                    .ok_or(naga::proc::ResolveError::InvalidAccess {
+                        expr: p,
+                        indexed: false,
+                    })
+            };
+            match ctx.resolve(e, past) {
+                Ok(t) => types.push(t),
+                // An expression the validator will refuse: nothing after it is looked at.
+                Err(_) => break,
+            }
+        }
+        found
+    };
+    let fix = |f: &mut naga::Function, found: Vec<(naga::Handle<Expression>, u32)>| {
+        if found.is_empty() {
+            return;
+        }
+        for &(h, n) in &found {
+            f.expressions[h] = Expression::Literal(naga::Literal::U32(n));
+        }
+        let literals: std::collections::HashSet<_> = found.iter().map(|&(h, _)| h).collect();
+        unemit(&mut f.body, &literals);
+    };
+    let handles: Vec<_> = module.functions.iter().map(|(h, _)| h).collect();
+    for h in handles {
+        let found = lengths(module, &module.functions[h]);
+        fix(&mut module.functions[h], found);
+    }
+    for i in 0..module.entry_points.len() {
+        let found = lengths(module, &module.entry_points[i].function);
+        fix(&mut module.entry_points[i].function, found);
+    }
+}
+
+/// `b` with the expressions of `out` left out of its `Emit` statements (and those of the blocks
+/// inside it): an emit range around one is split in two.
+fn unemit(b: &mut naga::Block, out: &std::collections::HashSet<naga::Handle<naga::Expression>>) {
+    use naga::Statement as S;
+    let old = std::mem::take(b);
+    for (mut st, span) in old.span_into_iter() {
+        match &mut st {
+            S::Emit(range) if range.clone().any(|h| out.contains(&h)) => {
+                let mut run: Option<(
+                    naga::Handle<naga::Expression>,
+                    naga::Handle<naga::Expression>,
+                )> = None;
+                for h in range.clone() {
+                    if out.contains(&h) {
+                        if let Some((first, last)) = run.take() {
+                            b.push(S::Emit(naga::Range::new_from_bounds(first, last)), span);
+                        }
+                    } else {
+                        run = Some(run.map_or((h, h), |(first, _)| (first, h)));
+                    }
+                }
+                if let Some((first, last)) = run {
+                    b.push(S::Emit(naga::Range::new_from_bounds(first, last)), span);
+                }
+                continue;
+            }
+            S::Block(inner) => unemit(inner, out),
+            S::If { accept, reject, .. } => {
+                unemit(accept, out);
+                unemit(reject, out);
+            }
+            S::Switch { cases, .. } => cases.iter_mut().for_each(|c| unemit(&mut c.body, out)),
+            S::Loop {
+                body, continuing, ..
+            } => {
+                unemit(body, out);
+                unemit(continuing, out);
+            }
+            _ => {}
+        }
+        b.push(st, span);
+    }
+}

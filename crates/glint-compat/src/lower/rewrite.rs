@@ -541,7 +541,11 @@ impl<'a> Rewriter<'a> {
         params: Vec<(Text, Option<&'static str>)>,
     ) {
         let toks = &self.s.toks;
-        if !toks[range.clone()].iter().any(|t| t.is(".")) {
+        if !toks[range.clone()].iter().any(|t| {
+            t.is(".")
+                || matches!(&*t.text, "dot" | "min" | "max" | "clamp")
+                || vector_component(&t.text).is_some()
+        }) {
             return;
         }
         let mut globals: HashMap<Text, Option<&'static str>> = HashMap::new();
@@ -555,9 +559,13 @@ impl<'a> Rewriter<'a> {
                     }
                 }
                 Item::Block(b) => {
+                    // An anonymous block's members are named alone, as globals are.
                     for m in &b.members {
                         for d in &m.decls {
-                            globals.insert(d.name.clone(), None);
+                            let scalar = scalar_vector(&m.ty.name).filter(|_| {
+                                b.instance.is_none() && m.ty.array.is_empty() && d.array.is_empty()
+                            });
+                            globals.insert(d.name.clone(), scalar);
                         }
                     }
                 }
@@ -642,6 +650,107 @@ impl<'a> Rewriter<'a> {
                 continue;
             }
             let next = toks.get(i + 1);
+            // `vec3(b)` of a scalar bool (GLSL 4.60, 5.4.1: each component is 1.0 or 0.0):
+            // naga's front end makes it a scalar, so the bool is converted first, `vec3(float(b))`.
+            if let Some(component) = vector_component(&t.text) {
+                if let Some(close) = next
+                    .filter(|n| n.is("("))
+                    .and_then(|_| crate::lex::closing(toks, i + 1))
+                {
+                    let arg = i + 2..close;
+                    let lookup = |name: &Token| {
+                        scopes
+                            .iter()
+                            .rev()
+                            .find_map(|sc| sc.get(&name.text))
+                            .copied()
+                            .flatten()
+                    };
+                    if is_scalar_bool(&toks[arg.clone()], lookup) {
+                        self.edits
+                            .wrap(arg.start, arg.end - 1, &format!("{component}("), ")");
+                    }
+                }
+            }
+            // `dot(a, b)` of scalars (genType, GLSL 4.60, 8.5) is their product, which naga's
+            // front end has no overload for: `((a) * (b))`.
+            if t.is("dot") {
+                if let Some(close) = next
+                    .filter(|n| n.is("("))
+                    .and_then(|_| crate::lex::closing(toks, i + 1))
+                {
+                    let args = top_level_args(toks, i + 2, close);
+                    let scalar = |k: usize| {
+                        let a = &toks[k];
+                        is_float_literal(&a.text)
+                            || (a.is_ident()
+                                && matches!(
+                                    scopes
+                                        .iter()
+                                        .rev()
+                                        .find_map(|sc| sc.get(&a.text))
+                                        .copied()
+                                        .flatten(),
+                                    Some("vec" | "dvec")
+                                ))
+                    };
+                    if let [a, b] = &args[..] {
+                        let one = |r: &std::ops::Range<usize>| r.len() == 1 && scalar(r.start);
+                        if !a.is_empty() && !b.is_empty() && (one(a) || one(b)) {
+                            self.edits.set(i, "");
+                            self.edits.wrap(a.start, a.end - 1, "(", ")");
+                            self.edits.set(a.end, " * ");
+                            self.edits.wrap(b.start, b.end - 1, "(", ")");
+                        }
+                    }
+                }
+            }
+            // `max(1, u)`: an int literal beside a uint in `min`, `max` or `clamp` is converted
+            // to uint (GLSL 4.60, 4.1.10; the only overload that matches), where naga's front
+            // end finds the int and uint overloads equally good: it gets the `u` suffix.
+            if matches!(&*t.text, "min" | "max" | "clamp") {
+                if let Some(close) = next
+                    .filter(|n| n.is("("))
+                    .and_then(|_| crate::lex::closing(toks, i + 1))
+                {
+                    let args = top_level_args(toks, i + 2, close);
+                    let uint = |a: &std::ops::Range<usize>| {
+                        let a = &toks[a.clone()];
+                        match a {
+                            [x] if x.text.ends_with(['u', 'U'])
+                                && x.text.as_bytes()[0].is_ascii_digit() =>
+                            {
+                                true
+                            }
+                            [x] if x.is_ident() => {
+                                x.is("gl_LocalInvocationIndex")
+                                    || scopes
+                                        .iter()
+                                        .rev()
+                                        .find_map(|sc| sc.get(&x.text))
+                                        .copied()
+                                        .flatten()
+                                        == Some("uvec")
+                            }
+                            [c, open, ..] => {
+                                c.is("uint")
+                                    && open.is("(")
+                                    && crate::lex::closing(a, 1) == Some(a.len() - 1)
+                            }
+                            _ => false,
+                        }
+                    };
+                    if args.iter().any(uint) {
+                        for a in &args {
+                            if let [lit] = &toks[a.clone()] {
+                                if lit.text.bytes().all(|b| b.is_ascii_digit()) {
+                                    self.edits.set(a.start, format!("{}u", lit.text));
+                                }
+                            }
+                        }
+                    }
+                }
+            }
             // A declaration: `TYPE name` (not a call, not a member), or `, name` after one.
             let declared = match prev {
                 Some(p)
@@ -1329,6 +1438,88 @@ pub(super) fn struct_holder(ty: &Ty) -> Option<Holder> {
 
 /// The index of a one-component swizzle (`y`, `g`, `t`: 1).
 /// The vector type stem of a scalar type (`float` -> `vec`), for scalar swizzles.
+/// The arguments of a call whose `(` is at `start - 1` and `)` at `close`: the token ranges
+/// between commas outside brackets.
+fn top_level_args(toks: &[Token], start: usize, close: usize) -> Vec<std::ops::Range<usize>> {
+    let mut args = Vec::new();
+    let mut from = start;
+    let mut depth = 0usize;
+    for k in start..close {
+        match toks[k].single() {
+            b'(' | b'[' => depth += 1,
+            b')' | b']' => depth = depth.saturating_sub(1),
+            b',' if depth == 0 => {
+                args.push(from..k);
+                from = k + 1;
+            }
+            _ => {}
+        }
+    }
+    args.push(from..close);
+    args
+}
+
+/// Whether `text` is a floating-point literal (`1.0`, `.5`, `2e3`, `1.0lf`; not hex).
+fn is_float_literal(text: &str) -> bool {
+    let b = text.as_bytes();
+    matches!(b.first(), Some(b'0'..=b'9' | b'.'))
+        && !text.starts_with("0x")
+        && !text.starts_with("0X")
+        && (text.contains('.') || text.contains(['e', 'E']) || text.ends_with(['f', 'F']))
+}
+
+/// The component type of a numeric vector type's name (`vec3`: `float`).
+fn vector_component(name: &str) -> Option<&'static str> {
+    let (component, n) = [
+        ("ivec", "int"),
+        ("uvec", "uint"),
+        ("dvec", "double"),
+        ("vec", "float"),
+    ]
+    .iter()
+    .find_map(|(p, c)| Some((*c, name.strip_prefix(p)?)))?;
+    matches!(n, "2" | "3" | "4").then_some(component)
+}
+
+/// Whether the tokens `arg` are an expression of type `bool` (a scalar): `true`, `false`, a
+/// name `lookup` finds declared `bool` (`bvec`, as [`scalar_vector`] says), or a comparison or
+/// logical operation outside brackets (below those only `?:`, assignments and the comma bind,
+/// and a comparison of vectors is a scalar too), or one in brackets, or a `!` of one.
+fn is_scalar_bool<'t>(
+    arg: &'t [Token],
+    lookup: impl Fn(&'t Token) -> Option<&'static str>,
+) -> bool {
+    match arg {
+        [] => return false,
+        [t] => return t.is("true") || t.is("false") || (t.is_ident() && lookup(t) == Some("bvec")),
+        _ => {}
+    }
+    let mut depth = 0usize;
+    let mut operator = false;
+    for t in arg {
+        match t.single() {
+            b'(' | b'[' => depth += 1,
+            b')' | b']' => depth = depth.saturating_sub(1),
+            b'?' | b',' | b'=' if depth == 0 => return false,
+            _ => {}
+        }
+        if depth == 0
+            && ["<", ">", "<=", ">=", "==", "!=", "&&", "||", "^^"]
+                .iter()
+                .any(|op| t.is(op))
+        {
+            operator = true;
+        }
+    }
+    if operator {
+        return true;
+    }
+    if arg[0].is("(") && crate::lex::closing(arg, 0) == Some(arg.len() - 1) {
+        return is_scalar_bool(&arg[1..arg.len() - 1], lookup);
+    }
+    arg[0].is("!") && is_scalar_bool(&arg[1..], lookup)
+}
+
 fn scalar_vector(ty: &str) -> Option<&'static str> {
     Some(match ty {
         "float" => "vec",
