@@ -54,6 +54,9 @@ const STRICTER_THAN_GLSLANG: &[&str] = &[
     "sixteen_bit_types",
     "debug_printf_has_no_webgpu_form",
     "view_index_has_no_wgsl_form",
+    "ovr_multiview_has_no_wgsl_form",
+    // WGSL samples float textures only: an integer texture is read with texelFetch.
+    "integer_texture_sampled",
     "ray_query_type",
     // WGSL's and naga's matrices are column-major: a row_major block has no form there.
     "row_major_block",

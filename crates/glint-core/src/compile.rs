@@ -427,6 +427,7 @@ fn module_of(
     if let Some(n) = lowered.clip_distances {
         size_clip_distances(&mut module, n);
     }
+    crate::front_fixes::call_order(&mut module);
     crate::front_fixes::workgroup_barriers(&mut module);
     crate::front_fixes::memory_barriers(&mut module);
     let atomics = crate::atomics::lower(&mut module);

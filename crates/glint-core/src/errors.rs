@@ -203,6 +203,17 @@ fn specific_message(module: &naga::Module, e: &naga::valid::ValidationError) -> 
             })
         }
         FunctionError::Expression {
+            source:
+                naga::valid::ExpressionError::InvalidImageClass(naga::ImageClass::Sampled {
+                    kind: naga::ScalarKind::Uint | naga::ScalarKind::Sint,
+                    ..
+                }),
+            ..
+        } => Some(
+            "an integer texture (usampler or isampler) sampled with texture(): WGSL filters and samples float textures only; read the texel with texelFetch(t, ivec2(uv * vec2(textureSize(t, 0))), 0) (no sampler's wrap or filter applies)"
+                .into(),
+        ),
+        FunctionError::Expression {
             source: naga::valid::ExpressionError::InvalidArrayType(_),
             ..
         } => Some(

@@ -638,3 +638,101 @@ fn unemit(b: &mut naga::Block, out: &std::collections::HashSet<naga::Handle<naga
         b.push(st, span);
     }
 }
+
+/// The functions in an order where each comes after every function it calls. naga's front end
+/// numbers a function where it is first declared: a prototype (`float f(float);`, GLSL 4.60,
+/// 6.1.2) numbers it before the functions its later body calls, which its validator refuses
+/// ("not processed yet"; with an `out` parameter among the callee's, it panicked). GLSL has
+/// no recursion, so the calls order every function; a cycle is left for the validator.
+pub(crate) fn call_order(module: &mut naga::Module) {
+    use naga::{Function, Handle, Statement as S};
+    fn callees(b: &naga::Block, out: &mut Vec<Handle<Function>>) {
+        for st in b.iter() {
+            match st {
+                S::Call { function, .. } => out.push(*function),
+                S::Block(inner) => callees(inner, out),
+                S::If { accept, reject, .. } => {
+                    callees(accept, out);
+                    callees(reject, out);
+                }
+                S::Switch { cases, .. } => cases.iter().for_each(|c| callees(&c.body, out)),
+                S::Loop {
+                    body, continuing, ..
+                } => {
+                    callees(body, out);
+                    callees(continuing, out);
+                }
+                _ => {}
+            }
+        }
+    }
+    let calls: Vec<Vec<Handle<Function>>> = module
+        .functions
+        .iter()
+        .map(|(_, f)| {
+            let mut out = Vec::new();
+            callees(&f.body, &mut out);
+            out
+        })
+        .collect();
+    if calls
+        .iter()
+        .enumerate()
+        .all(|(k, c)| c.iter().all(|h| h.index() < k))
+    {
+        return;
+    }
+    // Callees first (depth first, each function after what it calls), else as declared.
+    fn visit(k: usize, calls: &[Vec<Handle<Function>>], state: &mut [u8], order: &mut Vec<usize>) {
+        if state[k] != 0 {
+            return; // done, or on the path (a cycle)
+        }
+        state[k] = 1;
+        for c in &calls[k] {
+            if c.index() < calls.len() {
+                visit(c.index(), calls, state, order);
+            }
+        }
+        state[k] = 2;
+        order.push(k);
+    }
+    let mut state = vec![0u8; calls.len()];
+    let mut order = Vec::with_capacity(calls.len());
+    for k in 0..calls.len() {
+        visit(k, &calls, &mut state, &mut order);
+    }
+    let mut old: Vec<Option<(Function, naga::Span)>> = module
+        .functions
+        .drain()
+        .map(|(_, f, span)| Some((f, span)))
+        .collect();
+    let mut new_handle = vec![None; old.len()];
+    for &k in &order {
+        if let Some((f, span)) = old[k].take() {
+            new_handle[k] = Some(module.functions.append(f, span));
+        }
+    }
+    let renumber = |h: &mut Handle<Function>| {
+        if let Some(n) = new_handle.get(h.index()).copied().flatten() {
+            *h = n;
+        }
+    };
+    let fix = |f: &mut Function| {
+        for (_, e) in f.expressions.iter_mut() {
+            if let naga::Expression::CallResult(h) = e {
+                renumber(h);
+            }
+        }
+        each_statement_mut(&mut f.body, &mut |st| {
+            if let S::Call { function, .. } = st {
+                renumber(function);
+            }
+        });
+    };
+    for (_, f) in module.functions.iter_mut() {
+        fix(f);
+    }
+    for ep in &mut module.entry_points {
+        fix(&mut ep.function);
+    }
+}

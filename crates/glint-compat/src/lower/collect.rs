@@ -338,11 +338,11 @@ impl StageCx {
                             .note("to draw larger points in WebGPU, draw each one as a quad (two triangles) of the size you want"),
                     );
                 }
-                "gl_ViewIndex" | "gl_ShadingRateEXT" | "gl_PrimitiveShadingRateEXT"
+                "gl_ViewIndex" | "gl_ViewID_OVR" | "gl_ShadingRateEXT" | "gl_PrimitiveShadingRateEXT"
                 | "gl_BaryCoordEXT" | "gl_BaryCoordNoPerspEXT" | "gl_BaryCoordNV"
                 | "gl_BaryCoordNoPerspNV" => {
                     let (why, instead) = match &*t.text {
-                        "gl_ViewIndex" => ("WebGPU draws one view a pass (no multiview)", "draw each view in a pass of its own and pass the view's index in a uniform"),
+                        "gl_ViewIndex" | "gl_ViewID_OVR" => ("WebGPU draws one view a pass (no multiview)", "draw each view in a pass of its own and pass the view's index in a uniform"),
                         n if n.contains("ShadingRate") => ("WebGPU has no variable-rate shading", "shade every pixel: leave the rate out"),
                         _ => ("WebGPU gives a fragment shader no barycentric coordinates", "give each vertex of a triangle one of (1, 0, 0), (0, 1, 0), (0, 0, 1) as a varying (unindexed vertices) and read that"),
                     };
