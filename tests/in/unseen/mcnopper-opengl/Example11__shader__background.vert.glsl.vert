@@ -1,0 +1,16 @@
+#version 150
+
+uniform mat4 u_viewProjectionMatrix;
+uniform mat4 u_modelMatrix;
+
+in vec4 a_vertex;
+
+out vec3 v_ray;
+
+void main(void)
+{
+	// As the rendered object is a sphere, we can use its vertex position as the ray to look up in the cubemap.
+	v_ray = normalize(a_vertex.xyz);
+	
+	gl_Position = u_viewProjectionMatrix*a_vertex;
+}

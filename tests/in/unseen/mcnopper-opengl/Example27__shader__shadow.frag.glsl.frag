@@ -1,0 +1,8 @@
+#version 150
+
+out vec4 fragColor;
+
+void main(void)
+{
+	fragColor = vec4(0.0, 0.0, 0.0, 1.0);
+}

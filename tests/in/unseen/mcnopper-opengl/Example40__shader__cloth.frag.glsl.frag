@@ -1,0 +1,14 @@
+#version 430 core
+
+uniform vec3 u_lightDirection;
+uniform vec4 u_color;
+
+in vec3 v_normal;
+
+out vec4 fragColor;
+
+void main(void)
+{
+	// Two sided rendering, so use absolute value.
+	fragColor = u_color * abs(dot(normalize(v_normal), u_lightDirection));
+}
