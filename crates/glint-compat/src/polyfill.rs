@@ -114,7 +114,7 @@ vec4 glint_rect_coord(vec4 p, vec2 size) { return vec4(p.xy / size, p.zw); }",
     },
     // A swizzle that repeats the first component (`.rrr`) of an expression that may be a
     // scalar (GLSL 4.20 lets scalars be swizzled; naga's front end does not): the rewriter
-    // calls these instead (`Rewriter::scalar_swizzles`).
+    // calls these instead (`Rewriter::scalar_rules`).
     Polyfill {
         builtin: "glint_splat2",
         name: "glint_splat2",

@@ -2,10 +2,11 @@
 //! (legacy built-ins and texture functions, sampler arguments, uniforms read through their
 //! std140 form, interface block members, widened matCx2 members, polyfills).
 //!
-//! Why one file (some 1 350 lines): every rule is applied in one walk over a body's tokens
+//! Why one file (some 1 600 lines): every rule is applied in one walk over a body's tokens
 //! (`Rewriter::body`), which carries the scopes, the call depth and the struct being
-//! declared that the rules consult; the rules' helpers (member accesses, matCx2 widening,
-//! explicit levels) stay beside that walk.
+//! declared that the rules consult, or in the one walk that follows scalar names by scope
+//! (`Rewriter::scalar_rules`); the rules' helpers (member accesses, matCx2 widening,
+//! explicit levels, arguments and literals) stay beside those walks.
 
 use super::*;
 
@@ -531,11 +532,13 @@ impl<'a> Rewriter<'a> {
         }
     }
 
-    /// Swizzles of a scalar variable (`x.rrr`, `x.x`; GLSL 4.20, 5.5: a scalar takes the
-    /// first component's letters), which naga's front end takes of vectors only: `vec3(x)`
-    /// and `x`. Names are followed by scope (globals, parameters, declarations in the body,
-    /// `float a, b` among them), so that a vector of the same name keeps its swizzle.
-    fn scalar_swizzles(
+    /// The rules that need to know which names are scalars, in one walk that follows names
+    /// by scope (globals, an anonymous block's members, parameters, declarations in the body,
+    /// `float a, b` among them): swizzles of a scalar variable (`x.rrr`, `x.x`; GLSL 4.20,
+    /// 5.5: a scalar takes the first component's letters), which naga's front end takes of
+    /// vectors only: `vec3(x)` and `x`, while a vector of the same name keeps its swizzle;
+    /// a vector of a scalar bool; `dot` of floats; int literals beside a uint.
+    fn scalar_rules(
         &mut self,
         range: std::ops::Range<usize>,
         params: Vec<(Text, Option<&'static str>)>,
@@ -973,7 +976,7 @@ impl<'a> Rewriter<'a> {
                                 ))
                             })
                             .collect();
-                        self.scalar_swizzles(body.clone(), scalars);
+                        self.scalar_rules(body.clone(), scalars);
                         self.body(body.clone(), &params, shadow, struct_params);
                     }
                 }
@@ -1444,8 +1447,8 @@ fn top_level_args(toks: &[Token], start: usize, close: usize) -> Vec<std::ops::R
     let mut args = Vec::new();
     let mut from = start;
     let mut depth = 0usize;
-    for k in start..close {
-        match toks[k].single() {
+    for (k, t) in toks.iter().enumerate().take(close).skip(start) {
+        match t.single() {
             b'(' | b'[' => depth += 1,
             b')' | b']' => depth = depth.saturating_sub(1),
             b',' if depth == 0 => {
