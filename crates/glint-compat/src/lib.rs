@@ -57,7 +57,7 @@ pub use lower::{
     Input, Interface, Loader, LoweredStage, MemoryLoader, Options, Program, Resource, Sampler,
     Uniform,
 };
-pub use polyfill::{atomic_builtin, barrier_builtin};
+pub use polyfill::{atomic_builtin, barrier_builtin, gather_builtin};
 pub use pp::{check_macro_name, preprocess, Preprocessed};
 pub use srcmap::SourceMap;
 pub use types::{align_size, is_std140_padding, BlockLayout, Scalar, Ty};

@@ -305,6 +305,26 @@ mat2x4 glint_outerProduct(vec4 c, vec2 r) { return mat2x4(c * r[0], c * r[1]); }
 mat3x4 glint_outerProduct(vec4 c, vec3 r) { return mat3x4(c * r[0], c * r[1], c * r[2]); }
 mat4 glint_outerProduct(vec4 c, vec4 r) { return mat4(c * r[0], c * r[1], c * r[2], c * r[3]); }",
     },
+    // `textureGather` (GLSL 4.00, ES 3.10), which naga's GLSL front end lacks: the call, its
+    // sampler argument passed as texture and sampler, is to one of these, and glint-core makes
+    // each call the gather itself (`gather_builtin`) and leaves the overloads out: their
+    // bodies only declare them. 2D and cube textures; a fourth argument is the component
+    // (a constant) or, with a shadow sampler, the reference depth.
+    Polyfill {
+        builtin: "textureGather",
+        name: "glint_textureGather",
+        optional: false,
+        definition: "vec4 glint_textureGather(texture2D t, sampler s, vec2 p) { return vec4(0.0); }
+vec4 glint_textureGather(texture2D t, sampler s, vec2 p, int c) { return vec4(0.0); }
+ivec4 glint_textureGather(itexture2D t, sampler s, vec2 p) { return ivec4(0); }
+ivec4 glint_textureGather(itexture2D t, sampler s, vec2 p, int c) { return ivec4(0); }
+uvec4 glint_textureGather(utexture2D t, sampler s, vec2 p) { return uvec4(0u); }
+uvec4 glint_textureGather(utexture2D t, sampler s, vec2 p, int c) { return uvec4(0u); }
+vec4 glint_textureGather(textureCube t, sampler s, vec3 p) { return vec4(0.0); }
+vec4 glint_textureGather(textureCube t, sampler s, vec3 p, int c) { return vec4(0.0); }
+vec4 glint_textureGather(texture2D t, samplerShadow s, vec2 p, float r) { return vec4(0.0); }
+vec4 glint_textureGather(textureCube t, samplerShadow s, vec3 p, float r) { return vec4(0.0); }",
+    },
 ];
 
 /// The polyfill of the built-in `name`, if glint has one.
@@ -328,6 +348,11 @@ pub fn atomic_builtin(name: &str) -> Option<&'static str> {
         .iter()
         .find(|p| p.name == name && p.builtin.starts_with("atomic"))
         .map(|p| p.builtin)
+}
+
+/// Whether `name` is the polyfill of `textureGather`, whose calls glint-core makes gathers.
+pub fn gather_builtin(name: &str) -> bool {
+    of("textureGather").is_some_and(|p| p.name == name)
 }
 
 /// The memory barrier built-in whose polyfill is `name` (glint-core writes the barrier).

@@ -436,6 +436,20 @@ fn module_of(
     crate::front_fixes::out_arguments(&mut module);
     crate::front_fixes::switch_cases_that_end(&mut module);
     crate::front_fixes::vector_lengths(&mut module);
+    let gathers = crate::front_fixes::gathers(&mut module);
+    if !gathers.is_empty() {
+        return Err(gathers
+            .iter()
+            .map(|&span| {
+                Diagnostic::error(
+                    "E0346",
+                    "textureGather's component must be a constant integer from 0 to 3",
+                )
+                .at(errors::map_span(lowered, span), "not such a constant")
+                .note("write the component as a literal (0 for red, 1 green, 2 blue, 3 alpha) or a const int; GLSL and WGSL both take a constant only")
+            })
+            .collect());
+    }
     let vertex_writes = crate::front_fixes::storage_read_only(&mut module);
     if !vertex_writes.is_empty() {
         return Err(vertex_writes

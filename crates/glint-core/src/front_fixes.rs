@@ -701,13 +701,21 @@ pub(crate) fn call_order(module: &mut naga::Module) {
     for k in 0..calls.len() {
         visit(k, &calls, &mut state, &mut order);
     }
+    keep_functions(module, &order);
+}
+
+/// `module`'s functions, those at the indices `order` lists, in that order; every call is
+/// renumbered (a call of a function left out keeps its old handle: leave out only what
+/// nothing calls).
+fn keep_functions(module: &mut naga::Module, order: &[usize]) {
+    use naga::{Function, Handle, Statement as S};
     let mut old: Vec<Option<(Function, naga::Span)>> = module
         .functions
         .drain()
         .map(|(_, f, span)| Some((f, span)))
         .collect();
     let mut new_handle = vec![None; old.len()];
-    for &k in &order {
+    for &k in order {
         if let Some((f, span)) = old[k].take() {
             new_handle[k] = Some(module.functions.append(f, span));
         }
@@ -735,4 +743,160 @@ pub(crate) fn call_order(module: &mut naga::Module) {
     for ep in &mut module.entry_points {
         fix(&mut ep.function);
     }
+}
+
+/// `textureGather` (GLSL 4.60, 8.9.4), which naga's GLSL front end lacks: glint-compat calls
+/// its polyfill instead ([`glint_compat::gather_builtin`]), with the texture, the sampler, the
+/// coordinate and the component (a constant) or, with a shadow sampler, the reference depth.
+/// Each call becomes the gather itself. Returns the spans of calls whose component is not a
+/// constant from 0 to 3 (GLSL requires one), which are left as they are.
+pub(crate) fn gathers(module: &mut naga::Module) -> Vec<naga::Span> {
+    use naga::{Expression, Handle, Statement as S};
+    let gather_fns: Vec<Handle<naga::Function>> = module
+        .functions
+        .iter()
+        .filter(|(_, f)| f.name.as_deref().is_some_and(glint_compat::gather_builtin))
+        .map(|(h, _)| h)
+        .collect();
+    if gather_fns.is_empty() {
+        return Vec::new();
+    }
+    // The fourth parameter of each overload: a float is a reference depth.
+    let depth_ref = |module: &naga::Module, f: Handle<naga::Function>| {
+        module.functions[f].arguments.get(3).is_some_and(|a| {
+            matches!(
+                module.types[a.ty].inner,
+                naga::TypeInner::Scalar(naga::Scalar {
+                    kind: naga::ScalarKind::Float,
+                    ..
+                })
+            )
+        })
+    };
+    let constant = |module: &naga::Module, f: &naga::Function, e: Handle<Expression>| {
+        let literal = match f.expressions[e] {
+            Expression::Literal(l) => l,
+            Expression::Constant(c) => match module.global_expressions[module.constants[c].init] {
+                Expression::Literal(l) => l,
+                _ => return None,
+            },
+            _ => return None,
+        };
+        match literal {
+            naga::Literal::I32(n) => u32::try_from(n).ok(),
+            naga::Literal::U32(n) => Some(n),
+            _ => None,
+        }
+    };
+    let mut refused = Vec::new();
+    // The textures a reference depth is compared with: depth textures (naga's front end makes
+    // them so where `texture()` takes them with a shadow sampler; here nothing did).
+    let mut depth_images = Vec::new();
+    let mut fix = |module: &naga::Module, f: &mut naga::Function| {
+        let mut calls = Vec::new();
+        each_statement(&f.body, &mut |st| {
+            if let S::Call {
+                function,
+                arguments,
+                result: Some(r),
+            } = st
+            {
+                if gather_fns.contains(function) {
+                    calls.push((*function, arguments.clone(), *r));
+                }
+            }
+        });
+        let mut made = Vec::new();
+        for (function, args, r) in calls {
+            let (comparing, component) = match args.get(3) {
+                Some(_) if depth_ref(module, function) => (true, Some(0)),
+                Some(&c) => (false, constant(module, f, c)),
+                None => (false, Some(0)),
+            };
+            let component = match component {
+                Some(0) => naga::SwizzleComponent::X,
+                Some(1) => naga::SwizzleComponent::Y,
+                Some(2) => naga::SwizzleComponent::Z,
+                Some(3) => naga::SwizzleComponent::W,
+                _ => {
+                    refused.push(f.expressions.get_span(r));
+                    continue;
+                }
+            };
+            if comparing {
+                if let Expression::GlobalVariable(g) = f.expressions[args[0]] {
+                    depth_images.push(g);
+                }
+            }
+            f.expressions[r] = Expression::ImageSample {
+                image: args[0],
+                sampler: args[1],
+                gather: Some(component),
+                coordinate: args[2],
+                array_index: None,
+                offset: None,
+                level: naga::SampleLevel::Zero,
+                depth_ref: comparing.then(|| args[3]),
+                clamp_to_edge: false,
+            };
+            made.push(r);
+        }
+        if made.is_empty() {
+            return;
+        }
+        each_statement_mut(&mut f.body, &mut |st| {
+            if let S::Call {
+                result: Some(r), ..
+            } = st
+            {
+                if made.contains(r) {
+                    *st = S::Emit(naga::Range::new_from_bounds(*r, *r));
+                }
+            }
+        });
+    };
+    let handles: Vec<_> = module.functions.iter().map(|(h, _)| h).collect();
+    for h in handles {
+        let mut f = std::mem::take(&mut module.functions[h]);
+        fix(module, &mut f);
+        module.functions[h] = f;
+    }
+    for i in 0..module.entry_points.len() {
+        let mut f = std::mem::take(&mut module.entry_points[i].function);
+        fix(module, &mut f);
+        module.entry_points[i].function = f;
+    }
+    // The overloads' bodies go, as nothing calls them now (where every call was made a gather).
+    if refused.is_empty() {
+        let kept: Vec<usize> = module
+            .functions
+            .iter()
+            .filter(|(h, _)| !gather_fns.contains(h))
+            .map(|(h, _)| h.index())
+            .collect();
+        keep_functions(module, &kept);
+    }
+    for g in depth_images {
+        let ty = module.global_variables[g].ty;
+        if let naga::TypeInner::Image {
+            dim,
+            arrayed,
+            class: naga::ImageClass::Sampled { multi: false, .. },
+        } = module.types[ty].inner
+        {
+            let span = module.types.get_span(ty);
+            module.global_variables[g].ty = module.types.insert(
+                naga::Type {
+                    name: None,
+                    inner: naga::TypeInner::Image {
+                        dim,
+                        arrayed,
+                        class: naga::ImageClass::Depth { multi: false },
+                    },
+                },
+                span,
+            );
+        }
+    }
+    refused
 }

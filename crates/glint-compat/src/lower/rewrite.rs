@@ -1187,9 +1187,12 @@ impl<'a> Rewriter<'a> {
                     scopes.pop();
                     struct_vars.pop();
                 }
-                b'(' => calls.push(
-                    prev.is_some_and(|p| p.is_ident() && self.s.info.functions.contains(&p.text)),
-                ),
+                // A call whose sampler arguments are passed as texture and sampler: the user's
+                // functions, and `textureGather`'s polyfill.
+                b'(' => calls.push(prev.is_some_and(|p| {
+                    p.is_ident()
+                        && (self.s.info.functions.contains(&p.text) || p.is("textureGather"))
+                })),
                 b')' => {
                     calls.pop();
                 }
