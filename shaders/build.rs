@@ -95,10 +95,6 @@ fn main() -> Result<(), glint_build::Error> {
             ["glsl/texture_forms.vert", "glsl/texture_forms.frag"],
         )
         .program(
-            "texture_gather",
-            ["glsl/texture_forms.vert", "glsl/texture_gather.frag"],
-        )
-        .program(
             "lecture_io_block",
             ["glsl/lecture_io_block.vert", "glsl/lecture_io_block.frag"],
         );

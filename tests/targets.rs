@@ -41,8 +41,10 @@ fn programs() -> Vec<(String, PathBuf, PathBuf)> {
 
 /// Programs that use what a target lacks (checked to be refused with a located E1300), and
 /// the target: GLSL ES 3.00 has no `noperspective`; neither GLSL ES 3.00 nor GLSL 3.30 has
-/// storage buffers.
+/// storage buffers or `textureGather`.
 const LACKS: &[(&str, Target)] = &[
+    ("texture_gather", Target::GlslEs300),
+    ("texture_gather", Target::Glsl330),
     ("v130_interpolation", Target::GlslEs300),
     ("v150_io_block_anonymous", Target::GlslEs300),
     ("v330_clip_distances", Target::GlslEs300),
@@ -640,9 +642,11 @@ fn spirv_cross_puts_the_resources_at_the_same_slots() {
                 .arg(&spv));
             if !ok {
                 // spirv-cross cannot write a cbuffer whose struct member HLSL packing and
-                // packoffset both misplace (naga pads it instead): nothing to compare.
+                // packoffset both misplace (naga pads it instead), nor a gather compared with
+                // a reference depth (HLSL's GatherCmp, which naga writes): nothing to compare.
                 assert!(
-                    theirs.contains("cannot be expressed"),
+                    theirs.contains("cannot be expressed")
+                        || theirs.contains("GatherCmp does not exist in HLSL"),
                     "{name} {stage}: {theirs}"
                 );
                 continue;

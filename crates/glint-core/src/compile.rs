@@ -735,8 +735,8 @@ fn uses_inverse(module: &naga::Module) -> bool {
     })
 }
 
-/// A target's refusal, at the first use in the stage's file of a word that needs what the
-/// target lacks (else at the file's start).
+/// A target's refusal, at the first use in the stage's code (not its comments) of a word that
+/// needs what the target lacks (else at the file's start).
 fn target_error(
     files: &Files,
     file: glint_compat::FileId,
@@ -746,7 +746,7 @@ fn target_error(
     let at = e
         .words
         .iter()
-        .filter_map(|w| crate::words::first(text, w).map(|i| (i, w.len())))
+        .filter_map(|w| crate::words::first_in_code(text, w).map(|i| (i, w.len())))
         .min();
     let (span, label) = match at {
         Some((i, len)) => (

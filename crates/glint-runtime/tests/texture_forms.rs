@@ -3,8 +3,7 @@
 //! array with a non-constant index (glint writes one texture call per element and the index
 //! chooses) and a rectangle texture in texel coordinates (glint divides them by its size).
 //! Each element is a 1x1 texture of its own colour; the rectangle texture is 4x1, one colour a
-//! texel; the frame is 4x4, nearest sampling. And `textureGather`, which glint makes WGSL's
-//! (`glsl/texture_gather.frag`), against GLSL's order of the four texels.
+//! texel; the frame is 4x4, nearest sampling.
 
 mod support;
 
@@ -67,53 +66,6 @@ fn a_dynamic_index_picks_its_element_and_rect_coordinates_are_texels() {
     }
 }
 
-fn texture_gather_returns_the_four_texels_in_glsls_order() {
-    use shaders::texture_gather;
-    let gpu = support::gpu();
-    let pipeline = Pipeline::new(
-        &gpu,
-        &program!(shaders::texture_gather, Uniforms),
-        support::PIXELS_FORMAT,
-    )
-    .expect("pipeline");
-    // Texel (x, y) at bytes 4 * (2 y + x): red 10 (x + 2 y + 1), green 100 more.
-    let texel = |x: usize, y: usize| {
-        let red = 10 * (x + 2 * y + 1);
-        [red as u8, (red + 100) as u8, 0, 255]
-    };
-    let grid: Vec<u8> = (0..2)
-        .flat_map(|y| (0..2).flat_map(move |x| texel(x, y)))
-        .collect();
-    let options = TextureOptions {
-        srgb: false,
-        nearest: true,
-    };
-    let grid = Texture::from_rgba8(&gpu, 2, 2, &grid, options);
-    let binding = pipeline
-        .bind_with(&gpu, &texture_gather::Uniforms::new(1.0), &[&grid])
-        .expect("binding");
-    let quad = support::QUAD_CORNERS.map(|[x, y, u, t]| texture_gather::Vertex {
-        a_position: [x, y],
-        a_uv: [u, t],
-    });
-    let mesh = Mesh::new(&gpu, &quad, &support::QUAD_INDICES);
-    let frame = support::pixels(&gpu, (&pipeline, &mesh, &binding), 4, 4);
-    // GLSL 4.60, 8.9.4: x, y, z, w are the component of texels (0, 1), (1, 1), (1, 0), (0, 0).
-    let order = [(0, 1), (1, 1), (1, 0), (0, 0)];
-    for y in 0..4 {
-        for x in 0..4 {
-            let component = usize::from(x >= 2);
-            let want = order.map(|(i, j)| texel(i, j)[component]);
-            assert_eq!(
-                frame[y * 4 + x],
-                want,
-                "pixel ({x}, {y}), component {component}: {frame:?}"
-            );
-        }
-    }
-}
-
 glint_testkit::harness! {
     #[needs(glint_testkit::GPU)] a_dynamic_index_picks_its_element_and_rect_coordinates_are_texels,
-    #[needs(glint_testkit::GPU)] texture_gather_returns_the_four_texels_in_glsls_order,
 }

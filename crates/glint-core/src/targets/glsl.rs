@@ -112,6 +112,35 @@ pub(super) fn write(
             words: vec!["gl_ClipDistance".into()],
         });
     }
+    // textureGather is GLSL 4.00's and GLSL ES 3.10's (naga writes it as it is).
+    let gathers = || {
+        module
+            .functions
+            .iter()
+            .map(|(_, f)| f)
+            .chain(module.entry_points.iter().map(|ep| &ep.function))
+            .any(|f| {
+                f.expressions.iter().any(|(_, e)| {
+                    matches!(
+                        e,
+                        naga::Expression::ImageSample {
+                            gather: Some(_),
+                            ..
+                        }
+                    )
+                })
+            })
+    };
+    if matches!(target, Target::GlslEs300 | Target::Glsl330) && gathers() {
+        return Err(TargetError {
+            target,
+            message: format!(
+                "{} has no textureGather, which this stage calls (GLSL 4.00 and GLSL ES 3.10 have it)",
+                target.language()
+            ),
+            words: vec!["textureGather".into()],
+        });
+    }
     let version = if target == Target::GlslEs300 {
         glsl::Version::Embedded {
             version: 300,
