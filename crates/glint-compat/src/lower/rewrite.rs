@@ -653,102 +653,64 @@ impl<'a> Rewriter<'a> {
                 continue;
             }
             let next = toks.get(i + 1);
+            let scalar_of = |name: &Token| scalar_in(&scopes, name);
+            let args = next
+                .filter(|n| n.is("("))
+                .and_then(|_| crate::lex::arguments(toks, i + 1))
+                .unwrap_or_default();
             // `vec3(b)` of a scalar bool (GLSL 4.60, 5.4.1: each component is 1.0 or 0.0):
             // naga's front end makes it a scalar, so the bool is converted first, `vec3(float(b))`.
-            if let Some(component) = vector_component(&t.text) {
-                if let Some(close) = next
-                    .filter(|n| n.is("("))
-                    .and_then(|_| crate::lex::closing(toks, i + 1))
-                {
-                    let arg = i + 2..close;
-                    let lookup = |name: &Token| {
-                        scopes
-                            .iter()
-                            .rev()
-                            .find_map(|sc| sc.get(&name.text))
-                            .copied()
-                            .flatten()
-                    };
-                    if is_scalar_bool(&toks[arg.clone()], lookup) {
-                        self.edits
-                            .wrap(arg.start, arg.end - 1, &format!("{component}("), ")");
-                    }
+            if let (Some(component), [arg]) = (vector_component(&t.text), &args[..]) {
+                if is_scalar_bool(&toks[arg.clone()], scalar_of) {
+                    self.edits
+                        .wrap(arg.start, arg.end - 1, &format!("{component}("), ")");
                 }
             }
             // `dot(a, b)` of scalars (genType, GLSL 4.60, 8.5) is their product, which naga's
             // front end has no overload for: `((a) * (b))`.
-            if t.is("dot") {
-                if let Some(close) = next
-                    .filter(|n| n.is("("))
-                    .and_then(|_| crate::lex::closing(toks, i + 1))
-                {
-                    let args = top_level_args(toks, i + 2, close);
-                    let scalar = |k: usize| {
-                        let a = &toks[k];
-                        is_float_literal(&a.text)
-                            || (a.is_ident()
-                                && matches!(
-                                    scopes
-                                        .iter()
-                                        .rev()
-                                        .find_map(|sc| sc.get(&a.text))
-                                        .copied()
-                                        .flatten(),
-                                    Some("vec" | "dvec")
-                                ))
-                    };
-                    if let [a, b] = &args[..] {
-                        let one = |r: &std::ops::Range<usize>| r.len() == 1 && scalar(r.start);
-                        if !a.is_empty() && !b.is_empty() && (one(a) || one(b)) {
-                            self.edits.set(i, "");
-                            self.edits.wrap(a.start, a.end - 1, "(", ")");
-                            self.edits.set(a.end, " * ");
-                            self.edits.wrap(b.start, b.end - 1, "(", ")");
-                        }
+            if let ("dot", [a, b]) = (&*t.text, &args[..]) {
+                let scalar = |r: &std::ops::Range<usize>| match &toks[r.clone()] {
+                    [x] => {
+                        is_float_literal(&x.text)
+                            || (x.is_ident() && matches!(scalar_of(x), Some("vec" | "dvec")))
                     }
+                    _ => false,
+                };
+                if !a.is_empty() && !b.is_empty() && (scalar(a) || scalar(b)) {
+                    self.edits.set(i, "");
+                    self.edits.wrap(a.start, a.end - 1, "(", ")");
+                    self.edits.set(a.end, " * ");
+                    self.edits.wrap(b.start, b.end - 1, "(", ")");
                 }
             }
             // `max(1, u)`: an int literal beside a uint in `min`, `max` or `clamp` is converted
             // to uint (GLSL 4.60, 4.1.10; the only overload that matches), where naga's front
             // end finds the int and uint overloads equally good: it gets the `u` suffix.
             if matches!(&*t.text, "min" | "max" | "clamp") {
-                if let Some(close) = next
-                    .filter(|n| n.is("("))
-                    .and_then(|_| crate::lex::closing(toks, i + 1))
-                {
-                    let args = top_level_args(toks, i + 2, close);
-                    let uint = |a: &std::ops::Range<usize>| {
-                        let a = &toks[a.clone()];
-                        match a {
-                            [x] if x.text.ends_with(['u', 'U'])
-                                && x.text.as_bytes()[0].is_ascii_digit() =>
-                            {
-                                true
-                            }
-                            [x] if x.is_ident() => {
-                                x.is("gl_LocalInvocationIndex")
-                                    || scopes
-                                        .iter()
-                                        .rev()
-                                        .find_map(|sc| sc.get(&x.text))
-                                        .copied()
-                                        .flatten()
-                                        == Some("uvec")
-                            }
-                            [c, open, ..] => {
-                                c.is("uint")
-                                    && open.is("(")
-                                    && crate::lex::closing(a, 1) == Some(a.len() - 1)
-                            }
-                            _ => false,
+                let uint = |a: &std::ops::Range<usize>| {
+                    let a = &toks[a.clone()];
+                    match a {
+                        [x] if x.text.ends_with(['u', 'U'])
+                            && x.text.as_bytes()[0].is_ascii_digit() =>
+                        {
+                            true
                         }
-                    };
-                    if args.iter().any(uint) {
-                        for a in &args {
-                            if let [lit] = &toks[a.clone()] {
-                                if lit.text.bytes().all(|b| b.is_ascii_digit()) {
-                                    self.edits.set(a.start, format!("{}u", lit.text));
-                                }
+                        [x] if x.is_ident() => {
+                            x.is("gl_LocalInvocationIndex") || scalar_of(x) == Some("uvec")
+                        }
+                        [c, open, ..] => {
+                            c.is("uint")
+                                && open.is("(")
+                                && crate::lex::closing(a, 1) == Some(a.len() - 1)
+                        }
+                        _ => false,
+                    }
+                };
+                if args.iter().any(uint) {
+                    for a in &args {
+                        if let [lit] = &toks[a.clone()] {
+                            if lit.text.bytes().all(|b| b.is_ascii_digit()) {
+                                self.edits.set(a.start, format!("{}u", lit.text));
                             }
                         }
                     }
@@ -774,13 +736,7 @@ impl<'a> Rewriter<'a> {
                 }
                 continue;
             }
-            let Some(vector) = scopes
-                .iter()
-                .rev()
-                .find_map(|sc| sc.get(&t.text))
-                .copied()
-                .flatten()
-            else {
+            let Some(vector) = scalar_in(&scopes, t) else {
                 continue;
             };
             let Some(n) = next.filter(|n| n.is(".")).and(splat(toks.get(i + 2))) else {
@@ -1384,21 +1340,13 @@ impl<'a> Rewriter<'a> {
                 // `collect::subpass_texture`): subpassLoad(x) is texelFetch(x, pixel, 0), and
                 // subpassLoad(x, sample) of a multisampled one texelFetch(x, pixel, sample).
                 let close = self.matching[i + 1];
-                let toks = &self.s.toks;
-                let mut depth = 0;
-                let mut comma = None;
-                for (k, t) in toks.iter().enumerate().take(close).skip(i + 2) {
-                    match &*t.text {
-                        "(" | "[" | "{" => depth += 1,
-                        ")" | "]" | "}" => depth -= 1,
-                        "," if depth == 0 => comma = comma.or(Some(k)),
-                        _ => {}
-                    }
-                }
+                let args = crate::lex::arguments(&self.s.toks, i + 1).unwrap_or_default();
                 self.edits.set(i, "texelFetch");
-                match comma {
-                    Some(c) => self.edits.after(c, " ivec2(gl_FragCoord.xy),"),
-                    None => self.edits.after(close - 1, ", ivec2(gl_FragCoord.xy), 0"),
+                match args.first() {
+                    Some(image) if args.len() > 1 => {
+                        self.edits.after(image.end, " ivec2(gl_FragCoord.xy),");
+                    }
+                    _ => self.edits.after(close - 1, ", ivec2(gl_FragCoord.xy), 0"),
                 }
             } else if matches!(name, "texture" | "textureProj" | "textureOffset")
                 && next.is_some_and(|n| n.is("("))
@@ -1440,29 +1388,6 @@ pub(super) fn struct_holder(ty: &Ty) -> Option<Holder> {
         Ty::Array(e, _) => struct_holder(e),
         _ => None,
     }
-}
-
-/// The index of a one-component swizzle (`y`, `g`, `t`: 1).
-/// The vector type stem of a scalar type (`float` -> `vec`), for scalar swizzles.
-/// The arguments of a call whose `(` is at `start - 1` and `)` at `close`: the token ranges
-/// between commas outside brackets.
-fn top_level_args(toks: &[Token], start: usize, close: usize) -> Vec<std::ops::Range<usize>> {
-    let mut args = Vec::new();
-    let mut from = start;
-    let mut depth = 0usize;
-    for (k, t) in toks.iter().enumerate().take(close).skip(start) {
-        match t.single() {
-            b'(' | b'[' => depth += 1,
-            b')' | b']' => depth = depth.saturating_sub(1),
-            b',' if depth == 0 => {
-                args.push(from..k);
-                from = k + 1;
-            }
-            _ => {}
-        }
-    }
-    args.push(from..close);
-    args
 }
 
 /// Whether `text` is a floating-point literal (`1.0`, `.5`, `2e3`, `1.0lf`; not hex).
@@ -1526,6 +1451,18 @@ fn is_scalar_bool<'t>(
     arg[0].is("!") && is_scalar_bool(&arg[1..], lookup)
 }
 
+/// The scalar type stem ([`scalar_vector`]) the innermost of `scopes` that names `name` gives
+/// it: `None` where it is no scalar, or not named.
+fn scalar_in(scopes: &[HashMap<Text, Option<&'static str>>], name: &Token) -> Option<&'static str> {
+    scopes
+        .iter()
+        .rev()
+        .find_map(|sc| sc.get(&name.text))
+        .copied()
+        .flatten()
+}
+
+/// The vector type stem of a scalar type (`float` -> `vec`), for scalar swizzles.
 fn scalar_vector(ty: &str) -> Option<&'static str> {
     Some(match ty {
         "float" => "vec",
@@ -1536,6 +1473,7 @@ fn scalar_vector(ty: &str) -> Option<&'static str> {
     })
 }
 
+/// The index of a one-component swizzle (`y`, `g`, `t`: 1).
 pub(super) fn component(swizzle: &str) -> Option<usize> {
     let c = swizzle.chars().next().filter(|_| swizzle.len() == 1)?;
     ["xyzw", "rgba", "stpq"].iter().find_map(|set| set.find(c))
