@@ -695,6 +695,14 @@ fn a_target_that_lacks_a_construct_says_where() {
             assert!(e.message.contains(target.name()), "{e:?}");
             let span = e.labels[0].span;
             assert!(span.end > span.start, "{name}: not located: {e:?}");
+            // At the construct's use in code, not at a comment that names it.
+            let text = &files.get(span.file).text;
+            let line_start = text[..span.start as usize].rfind('\n').map_or(0, |n| n + 1);
+            let before = &text[line_start..span.start as usize];
+            assert!(
+                !before.contains("//") && !text[..span.start as usize].contains("/*"),
+                "{name}: located in a comment: {e:?}"
+            );
         }
     }
     let mut files = Files::new();

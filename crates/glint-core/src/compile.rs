@@ -588,15 +588,6 @@ fn size_clip_distances(module: &mut naga::Module, n: u32) {
     naga::compact::compact(module, naga::compact::KeepUnused::Yes);
 }
 
-/// Every function of `module`, entry points included.
-fn functions(module: &naga::Module) -> impl Iterator<Item = &naga::Function> {
-    module
-        .functions
-        .iter()
-        .map(|(_, f)| f)
-        .chain(module.entry_points.iter().map(|e| &e.function))
-}
-
 fn compile_stage(
     files: &Files,
     block: Option<(u32, &str)>,
@@ -722,16 +713,14 @@ fn relower(
 
 /// Whether any function of `module` calls `inverse()`.
 fn uses_inverse(module: &naga::Module) -> bool {
-    functions(module).any(|f| {
-        f.expressions.iter().any(|(_, e)| {
-            matches!(
-                e,
-                naga::Expression::Math {
-                    fun: naga::MathFunction::Inverse,
-                    ..
-                }
-            )
-        })
+    crate::usage::any_expression(module, |e| {
+        matches!(
+            e,
+            naga::Expression::Math {
+                fun: naga::MathFunction::Inverse,
+                ..
+            }
+        )
     })
 }
 
@@ -742,17 +731,13 @@ fn target_error(
     file: glint_compat::FileId,
     e: &crate::targets::TargetError,
 ) -> Diagnostic {
-    let text = &files.get(file).text;
-    let at = e
-        .words
-        .iter()
-        .filter_map(|w| crate::words::first_in_code(text, w).map(|i| (i, w.len())))
-        .min();
+    // The file's tokens (glint-compat's lexer: comments are no tokens).
+    let at = glint_compat::lex::lex(file, &files.get(file).text, &mut Vec::new())
+        .into_iter()
+        .find(|t| e.words.iter().any(|w| t.is(w)))
+        .map(|t| t.span);
     let (span, label) = match at {
-        Some((i, len)) => (
-            Span::new(file, i, i + len),
-            format!("{} cannot express this", e.target),
-        ),
+        Some(span) => (span, format!("{} cannot express this", e.target)),
         None => (Span::new(file, 0, 0), "in this shader".to_string()),
     };
     Diagnostic::error(
@@ -840,14 +825,12 @@ const DERIVATIVE_UNIFORMITY_OFF: &str = "// GLSL has no uniformity rule for deri
 /// Whether any function of `module` takes an implicit derivative: a derivative built-in, or a
 /// texture sample whose level the GPU derives.
 fn uses_derivatives(module: &naga::Module) -> bool {
-    functions(module).any(|f| {
-        f.expressions.iter().any(|(_, e)| match e {
-            naga::Expression::Derivative { .. } => true,
-            naga::Expression::ImageSample { level, .. } => {
-                matches!(level, naga::SampleLevel::Auto | naga::SampleLevel::Bias(_))
-            }
-            _ => false,
-        })
+    crate::usage::any_expression(module, |e| match e {
+        naga::Expression::Derivative { .. } => true,
+        naga::Expression::ImageSample { level, .. } => {
+            matches!(level, naga::SampleLevel::Auto | naga::SampleLevel::Bias(_))
+        }
+        _ => false,
     })
 }
 
@@ -878,7 +861,7 @@ fn fall_through_switch(module: &naga::Module) -> Option<naga::Span> {
         }
         None
     }
-    functions(module).find_map(|f| find(&f.body))
+    crate::usage::functions(module).find_map(|f| find(&f.body))
 }
 
 /// Expressions nest at most this deep in the WGSL glint writes.

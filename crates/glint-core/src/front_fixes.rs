@@ -61,6 +61,25 @@ fn each_function_mut(module: &mut naga::Module, mut f: impl FnMut(&mut naga::Fun
     }
 }
 
+/// Calls `f` on every function of `module`, entry points among them, with the rest of the
+/// module to read (the function is taken out of it meanwhile).
+fn each_function_beside(
+    module: &mut naga::Module,
+    mut f: impl FnMut(&naga::Module, &mut naga::Function),
+) {
+    let handles: Vec<_> = module.functions.iter().map(|(h, _)| h).collect();
+    for h in handles {
+        let mut func = std::mem::take(&mut module.functions[h]);
+        f(module, &mut func);
+        module.functions[h] = func;
+    }
+    for i in 0..module.entry_points.len() {
+        let mut func = std::mem::take(&mut module.entry_points[i].function);
+        f(module, &mut func);
+        module.entry_points[i].function = func;
+    }
+}
+
 /// GLSL's `barrier()` is a workgroup's control barrier, ordering its shared memory (GLSL
 /// 4.60, 8.16; glslang writes `OpControlBarrier Workgroup Workgroup WorkgroupMemory`): WGSL's
 /// `workgroupBarrier()`. naga's GLSL front end gives it every barrier flag, subgroups' among
@@ -574,7 +593,8 @@ pub(crate) fn vector_lengths(module: &mut naga::Module) {
         }
         found
     };
-    let fix = |f: &mut naga::Function, found: Vec<(naga::Handle<Expression>, u32)>| {
+    each_function_beside(module, |module, f| {
+        let found = lengths(module, f);
         if found.is_empty() {
             return;
         }
@@ -583,16 +603,7 @@ pub(crate) fn vector_lengths(module: &mut naga::Module) {
         }
         let literals: std::collections::HashSet<_> = found.iter().map(|&(h, _)| h).collect();
         unemit(&mut f.body, &literals);
-    };
-    let handles: Vec<_> = module.functions.iter().map(|(h, _)| h).collect();
-    for h in handles {
-        let found = lengths(module, &module.functions[h]);
-        fix(&mut module.functions[h], found);
-    }
-    for i in 0..module.entry_points.len() {
-        let found = lengths(module, &module.entry_points[i].function);
-        fix(&mut module.entry_points[i].function, found);
-    }
+    });
 }
 
 /// `b` with the expressions of `out` left out of its `Emit` statements (and those of the blocks
@@ -645,33 +656,17 @@ fn unemit(b: &mut naga::Block, out: &std::collections::HashSet<naga::Handle<naga
 /// ("not processed yet"; with an `out` parameter among the callee's, it panicked). GLSL has
 /// no recursion, so the calls order every function; a cycle is left for the validator.
 pub(crate) fn call_order(module: &mut naga::Module) {
-    use naga::{Function, Handle, Statement as S};
-    fn callees(b: &naga::Block, out: &mut Vec<Handle<Function>>) {
-        for st in b.iter() {
-            match st {
-                S::Call { function, .. } => out.push(*function),
-                S::Block(inner) => callees(inner, out),
-                S::If { accept, reject, .. } => {
-                    callees(accept, out);
-                    callees(reject, out);
-                }
-                S::Switch { cases, .. } => cases.iter().for_each(|c| callees(&c.body, out)),
-                S::Loop {
-                    body, continuing, ..
-                } => {
-                    callees(body, out);
-                    callees(continuing, out);
-                }
-                _ => {}
-            }
-        }
-    }
+    use naga::{Function, Handle};
     let calls: Vec<Vec<Handle<Function>>> = module
         .functions
         .iter()
         .map(|(_, f)| {
             let mut out = Vec::new();
-            callees(&f.body, &mut out);
+            each_statement(&f.body, &mut |st| {
+                if let naga::Statement::Call { function, .. } = st {
+                    out.push(*function);
+                }
+            });
             out
         })
         .collect();
@@ -725,7 +720,7 @@ fn keep_functions(module: &mut naga::Module, order: &[usize]) {
             *h = n;
         }
     };
-    let fix = |f: &mut Function| {
+    each_function_mut(module, |f: &mut Function| {
         for (_, e) in f.expressions.iter_mut() {
             if let naga::Expression::CallResult(h) = e {
                 renumber(h);
@@ -736,13 +731,7 @@ fn keep_functions(module: &mut naga::Module, order: &[usize]) {
                 renumber(function);
             }
         });
-    };
-    for (_, f) in module.functions.iter_mut() {
-        fix(f);
-    }
-    for ep in &mut module.entry_points {
-        fix(&mut ep.function);
-    }
+    });
 }
 
 /// `textureGather` (GLSL 4.60, 8.9.4), which naga's GLSL front end lacks: glint-compat calls
@@ -792,7 +781,7 @@ pub(crate) fn gathers(module: &mut naga::Module) -> Vec<naga::Span> {
     // The textures a reference depth is compared with: depth textures (naga's front end makes
     // them so where `texture()` takes them with a shadow sampler; here nothing did).
     let mut depth_images = Vec::new();
-    let mut fix = |module: &naga::Module, f: &mut naga::Function| {
+    each_function_beside(module, |module, f| {
         let mut calls = Vec::new();
         each_statement(&f.body, &mut |st| {
             if let S::Call {
@@ -854,18 +843,7 @@ pub(crate) fn gathers(module: &mut naga::Module) -> Vec<naga::Span> {
                 }
             }
         });
-    };
-    let handles: Vec<_> = module.functions.iter().map(|(h, _)| h).collect();
-    for h in handles {
-        let mut f = std::mem::take(&mut module.functions[h]);
-        fix(module, &mut f);
-        module.functions[h] = f;
-    }
-    for i in 0..module.entry_points.len() {
-        let mut f = std::mem::take(&mut module.entry_points[i].function);
-        fix(module, &mut f);
-        module.entry_points[i].function = f;
-    }
+    });
     // The overloads' bodies go, as nothing calls them now (where every call was made a gather).
     if refused.is_empty() {
         let kept: Vec<usize> = module

@@ -1,9 +1,27 @@
 //! What each stage's code reads: the one analysis the reflection (a member's `stages`) and
-//! the lints (W1007, a uniform no stage reads) share, over the validated modules.
+//! the lints (W1007, a uniform no stage reads) share, over the validated modules; and the
+//! walk over a module's functions and expressions that the compile's checks ask.
 
 use std::collections::HashSet;
 
 use crate::model::{Compiled, CompiledStage};
+
+/// Every function of `module`, entry points included.
+pub(crate) fn functions(module: &naga::Module) -> impl Iterator<Item = &naga::Function> {
+    module
+        .functions
+        .iter()
+        .map(|(_, f)| f)
+        .chain(module.entry_points.iter().map(|e| &e.function))
+}
+
+/// Whether any function of `module` has an expression `is` picks.
+pub(crate) fn any_expression(
+    module: &naga::Module,
+    is: impl Fn(&naga::Expression) -> bool,
+) -> bool {
+    functions(module).any(|f| f.expressions.iter().any(|(_, e)| is(e)))
+}
 
 /// The uniform global at `binding` in a stage's module, if the stage declares it.
 pub(crate) fn uniform_global(

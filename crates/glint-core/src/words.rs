@@ -20,31 +20,6 @@ pub fn first(text: &str, word: &str) -> Option<usize> {
     positions(text, word).next()
 }
 
-/// The byte offset of the first whole-word `word` in `text` outside its comments (`//` to
-/// the line's end, `/* */`), as GLSL source has them.
-pub fn first_in_code(text: &str, word: &str) -> Option<usize> {
-    let b = text.as_bytes();
-    // The comments' byte ranges, in order.
-    let mut comments = Vec::new();
-    let mut i = 0;
-    while i + 1 < b.len() {
-        match (b[i], b[i + 1]) {
-            (b'/', b'/') => {
-                let end = text[i..].find('\n').map_or(b.len(), |n| i + n);
-                comments.push(i..end);
-                i = end;
-            }
-            (b'/', b'*') => {
-                let end = text[i + 2..].find("*/").map_or(b.len(), |n| i + 2 + n + 2);
-                comments.push(i..end);
-                i = end;
-            }
-            _ => i += 1,
-        }
-    }
-    positions(text, word).find(|p| !comments.iter().any(|c| c.contains(p)))
-}
-
 pub fn contains(text: &str, word: &str) -> bool {
     first(text, word).is_some()
 }
@@ -64,16 +39,4 @@ pub fn replace(text: &str, from: &str, to: &str) -> String {
     }
     out.push_str(&text[last..]);
     out
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn a_word_in_a_comment_is_not_its_use() {
-        let text = "// f here\n/* f, f */ x = f(1); // f";
-        assert_eq!(first_in_code(text, "f"), Some(text.find("f(").unwrap()));
-        assert_eq!(first_in_code("// f", "f"), None);
-    }
 }

@@ -114,22 +114,15 @@ pub(super) fn write(
     }
     // textureGather is GLSL 4.00's and GLSL ES 3.10's (naga writes it as it is).
     let gathers = || {
-        module
-            .functions
-            .iter()
-            .map(|(_, f)| f)
-            .chain(module.entry_points.iter().map(|ep| &ep.function))
-            .any(|f| {
-                f.expressions.iter().any(|(_, e)| {
-                    matches!(
-                        e,
-                        naga::Expression::ImageSample {
-                            gather: Some(_),
-                            ..
-                        }
-                    )
-                })
-            })
+        crate::usage::any_expression(module, |e| {
+            matches!(
+                e,
+                naga::Expression::ImageSample {
+                    gather: Some(_),
+                    ..
+                }
+            )
+        })
     };
     if matches!(target, Target::GlslEs300 | Target::Glsl330) && gathers() {
         return Err(TargetError {
