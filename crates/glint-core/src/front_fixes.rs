@@ -1,6 +1,12 @@
 //! Fixes to what naga's GLSL front end makes of valid GLSL, on its module before validation:
 //! each turns an IR shape the front end writes, and naga's validator or WebGPU refuses, into
 //! the one GLSL means.
+//!
+//! Why one file (some 880 lines): every fix is a small pass over the same unvalidated module
+//! through the walkers at the top (statements, functions, a function beside the module) and
+//! `keep_functions`, which two of them share; `compile::module_of` runs them in one order.
+//! The gather pass (`gathers`, the largest) is the one to move out first, with those walkers
+//! made the crate's, should the file grow.
 
 /// Calls `f` on every statement of `b` and of the blocks inside it (a statement before the
 /// blocks it holds).
